@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.16)
+project(helmsman VERSION 0.1 LANGUAGES C CXX)
+
+# Helmsman: a COLREG-obeying maritime traffic simulator (see README.md).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HELMSMAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HELMSMAN_BUILD_TESTS "Build the Catch2 tests" ON)
+option(HELMSMAN_BUILD_BENCHMARKS "Build the benchmarks (never run by ctest)" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(HELMSMAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+set(HELMSMAN_BIN_DIR ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${HELMSMAN_BIN_DIR})
+
+add_subdirectory(lcmtypes)
+add_subdirectory(common)
+add_subdirectory(sim_process)
+add_subdirectory(logger)
+add_subdirectory(autonomy_process)
+add_subdirectory(tools)
+if(HELMSMAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,42 @@
+// Behaviour data (thesis ch. 4.2.4.1): what every module of the local planner
+// writes in one cycle and the combiner reads. Lives for one cycle only.
+#pragma once
+
+#include "autonomy_process/local_planner/potential.h"
+
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace helmsman {
+
+enum class Role : int8_t { none = 0, give_way = 1, stand_on = 2 };  // = situation_t.ROLE_*
+const char* to_string(Role r);
+
+// An encounter with one other ship, owned by one rule (alg. 4).
+struct Situation {
+  std::string rule;        // "rule14"
+  std::string other_ship;
+  Role role = Role::none;  // fixed for the whole situation
+  double start_t_s = 0.0;  // sim time it started
+  double t_cpa_s = 0.0;    // at start
+  double d_cpa_m = 0.0;    // at start
+  // Module-specific memory (e.g. the side chosen, a helper point).
+  std::vector<double> memory;
+};
+
+struct BehaviorData {
+  // [m/s] velocity limits: the combiner uses (max of lowers, min of uppers).
+  double v_lower_mps = -std::numeric_limits<double>::infinity();
+  double v_upper_mps = std::numeric_limits<double>::infinity();
+  std::vector<PotentialSource> sources;
+
+  void limit_speed(double lower_mps, double upper_mps) {
+    v_lower_mps = std::max(v_lower_mps, lower_mps);
+    v_upper_mps = std::min(v_upper_mps, upper_mps);
+  }
+  void add(PotentialSource s) { sources.push_back(std::move(s)); }
+};
+
+}  // namespace helmsman

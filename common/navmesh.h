@@ -1,0 +1,80 @@
+// Navigation mesh queries (SPEC section 2, thesis ch. 4.1.1.4, 4.2.3, alg. 2-3):
+// validation, polygon-adjacency graph with gates, point location, A* over
+// gate midpoints (Boost.Graph) and the funnel (string pulling) through the
+// route's gates. No CGAL here: generation lives in cgal_navmesh_generate.cpp.
+#pragma once
+
+#include "common/geometry.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace helmsman {
+
+// A bad mesh: names the polygon (index) and the reason.
+struct NavMeshError : std::runtime_error {
+  NavMeshError(int polygon, const std::string& what)
+      : std::runtime_error(what), polygon_index(polygon) {}
+  int polygon_index;
+};
+
+// The segment shared by two neighbouring polygons.
+struct Gate {
+  int polygon_a = -1;
+  int polygon_b = -1;
+  Vec2 a_m = Vec2::Zero();
+  Vec2 b_m = Vec2::Zero();
+  Vec2 midpoint() const { return 0.5 * (a_m + b_m); }
+  double width_m() const { return (b_m - a_m).norm(); }
+};
+
+// Definition 1: the polygons from the ship to the goal and the gates between
+// them, plus the pulled-tight path of corner points to aim along.
+struct Route {
+  bool valid = false;
+  std::string reason;              // why invalid (no goal, outside mesh, unreachable)
+  Vec2 start_m = Vec2::Zero();
+  Vec2 goal_m = Vec2::Zero();
+  std::vector<int> polygons;       // polygon indices, ship's first, goal's last
+  std::vector<Gate> gates;         // gates[i] joins polygons[i] and polygons[i+1],
+                                   // a_m on the left, b_m on the right seen along travel
+  std::vector<Vec2> midpoint_path_m;  // start, gate midpoints chosen by A*, goal
+  std::vector<Vec2> path_m;        // funnel path: start, corners, goal
+  double length_m() const;         // length of path_m
+};
+
+class NavMesh {
+ public:
+  NavMesh() = default;
+  // Validates (each polygon convex with >= 3 points, counter-clockwise after
+  // normalisation, no overlaps, neighbours share exact edge segments) and
+  // builds the adjacency graph. Throws NavMeshError naming the polygon.
+  explicit NavMesh(std::vector<Polygon> polygons);
+
+  const std::vector<Polygon>& polygons() const { return polygons_; }
+  const std::vector<Gate>& gates() const { return gates_; }
+  // Gates of one polygon (indices into gates()).
+  const std::vector<int>& gates_of(int polygon) const { return gates_of_[polygon]; }
+  bool empty() const { return polygons_.empty(); }
+
+  // Polygon containing p (boundary counts), -1 if none. Not a linear scan.
+  int locate(const Vec2& p) const;
+
+  // Alg. 2-3: A* over gate midpoints plus start and goal, Euclidean cost and
+  // heuristic, then the funnel. Invalid route with a reason when start or
+  // goal lies outside the mesh or no chain of gates joins them.
+  Route plan(const Vec2& start_m, const Vec2& goal_m) const;
+
+ private:
+  std::vector<Polygon> polygons_;
+  std::vector<Gate> gates_;
+  std::vector<std::vector<int>> gates_of_;
+  // Uniform grid for point location.
+  Vec2 grid_origin_m_ = Vec2::Zero();
+  double cell_m_ = 1.0;
+  int grid_nx_ = 0, grid_ny_ = 0;
+  std::vector<std::vector<int>> grid_;
+};
+
+}  // namespace helmsman

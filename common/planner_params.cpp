@@ -1,0 +1,34 @@
+#include "common/planner_params.h"
+
+#include <sstream>
+
+namespace helmsman {
+
+// The table is filled by the autonomy modules' documentation (scenarios/FORMAT.md
+// mirrors it). Keep it sorted by module.
+const std::vector<PlannerParamSpec>& planner_param_specs() {
+  static const std::vector<PlannerParamSpec> specs = {
+#include "common/planner_params.inc"
+  };
+  return specs;
+}
+
+const PlannerParamSpec* find_planner_param(const std::string& key) {
+  for (const auto& s : planner_param_specs())
+    if (key == s.key) return &s;
+  return nullptr;
+}
+
+std::optional<std::string> check_planner_param(const std::string& key, double value) {
+  const PlannerParamSpec* s = find_planner_param(key);
+  if (!s) return "unknown planner parameter '" + key + "' (see scenarios/FORMAT.md)";
+  if (!(value >= s->min_value && value <= s->max_value)) {
+    std::ostringstream os;
+    os << key << " = " << value << " is outside [" << s->min_value << ", " << s->max_value << "] "
+       << s->unit;
+    return os.str();
+  }
+  return std::nullopt;
+}
+
+}  // namespace helmsman

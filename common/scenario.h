@@ -1,0 +1,145 @@
+// The scenario model (SPEC section 1, thesis ch. 2.2.5): map, environment,
+// vessel classes, ships and run settings. Loaded from YAML by
+// scenario_loader.h; every key is described in scenarios/FORMAT.md.
+// SI units and radians throughout; the unit is in each field's name.
+#pragma once
+
+#include "common/geometry.h"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace helmsman {
+
+// COLREG vessel categories needed by rules 12, 15 and 18 (table 2.1).
+// Values equal vessel_class_t.TYPE_*.
+enum class VesselType : int8_t {
+  power_driven = 0,
+  sailing = 1,
+  fishing = 2,
+  restricted = 3,  // restricted in her ability to manoeuvre
+  not_under_command = 4,
+  constrained_by_draught = 5,
+};
+const char* to_string(VesselType t);
+std::optional<VesselType> vessel_type_from_string(const std::string& s);
+
+// Who steers a ship. Values equal ship_state_t.CONTROL_*.
+enum class ControlMode : int8_t { autonomous = 0, manual = 1, course_keeping = 2 };
+const char* to_string(ControlMode m);
+std::optional<ControlMode> control_mode_from_string(const std::string& s);
+
+// A straight traffic separation area (rule 10). Lane 1 lies to the right of
+// the centre line seen along angle_rad and carries traffic along angle_rad;
+// lane 2 carries traffic along angle_rad + pi (starboard-hand traffic).
+struct Tsa {
+  std::string name;
+  Vec2 center_m = Vec2::Zero();
+  double angle_rad = 0.0;
+  double length_m = 0.0;            // [m] > 0
+  double width_m = 0.0;             // [m] > separation_width_m
+  double separation_width_m = 0.0;  // [m] >= 0
+  // Outline, counter-clockwise.
+  Polygon outline() const;
+};
+
+struct VesselClass {
+  std::string name;
+  VesselType type = VesselType::power_driven;
+  double length_m = 20.0;          // [m] > 0
+  double beam_m = 5.0;             // [m] > 0
+  double height_m = 5.0;           // [m] >= 0
+  double v_min_mps = -2.0;         // [m/s] <= 0 allowed: astern
+  double v_max_mps = 10.0;         // [m/s] > v_min
+  double a_max_mps2 = 0.5;         // [m/s^2] > 0
+  double a_min_mps2 = -0.5;        // [m/s^2] < 0
+  double omega_max_radps = 0.1;    // [rad/s] > 0
+  double tau_wind = 0.0;           // [-] >= 0
+  double tau_current = 1.0;        // [-] >= 0
+  double clearance_margin_m = 0.0; // [m] >= 0: auto navmesh keeps beam/2 + this from land
+  // Navmesh generated for this class (navmesh: auto); empty: use Scenario::navmesh.
+  std::vector<Polygon> navmesh;
+  // Planner tunables by key (documented in scenarios/FORMAT.md); unknown keys
+  // are rejected by the loader via the registry in planner_params.h.
+  std::map<std::string, double> params;
+};
+
+enum class TaskKind : int8_t { none = 0, move_to = 1, waypoints = 2, shuttle = 3 };  // = task_t.KIND_*
+const char* to_string(TaskKind k);
+
+struct Task {
+  TaskKind kind = TaskKind::none;
+  std::vector<Vec2> points_m;  // goal (1), waypoints (>= 1) or the two ports
+  bool loop = false;           // waypoints: start again at the first
+  double dwell_s = 0.0;        // [s] stay at each port / waypoint
+};
+
+struct Ship {
+  std::string name;
+  std::string vessel_class;  // key into Scenario::classes
+  Vec2 position_m = Vec2::Zero();
+  double heading_rad = 0.0;
+  double speed_mps = 0.0;
+  ControlMode control = ControlMode::autonomous;
+  Task task;  // autonomous ships
+};
+
+// A timed change of the environment; unset fields keep their value.
+struct EnvironmentChange {
+  double t_s = 0.0;
+  std::optional<Vec2> wind_mps;
+  std::optional<Vec2> current_mps;
+  std::optional<double> sight_ratio;
+};
+
+struct Environment {
+  Vec2 wind_mps = Vec2::Zero();     // velocity of the air (direction it moves towards)
+  Vec2 current_mps = Vec2::Zero();  // velocity of the water
+  double sight_ratio = 1.0;         // [-] in [0, 1], 1 = perfect visibility
+};
+
+enum class ClockMode { lockstep, realtime };
+
+struct RunSettings {
+  double duration_s = 300.0;             // [s] sim time, > 0
+  double dt_s = 0.1;                     // [s] simulation step (10 Hz), > 0
+  bool stop_when_goals_reached = true;   // end once every autonomous ship is done
+  ClockMode clock = ClockMode::lockstep;
+  double speed_factor = 1.0;             // [-] real-time mode: sim seconds per wall second
+  double command_timeout_s = 5.0;        // [s] wall: lock-step wait for a command before keeping the last
+  double command_resend_s = 0.25;        // [s] wall: republish the world state while waiting
+  double startup_timeout_s = 30.0;       // [s] wall: wait for autonomy processes to be ready
+  double history_interval_s = 5.0;       // [s] sim: history points for plots (thesis ch. 2.2)
+};
+
+struct Scenario {
+  std::string name;
+  std::string source_file;  // path it was loaded from
+  std::string description;
+  double area_length_m = 2000.0;  // [m] x extent, centred on the origin
+  double area_width_m = 2000.0;   // [m] y extent
+  std::vector<Polygon> land;
+  bool navmesh_auto = false;      // generate the navmesh from land and area
+  std::vector<Polygon> navmesh;   // convex polygons (hand-drawn or generated)
+  std::vector<Tsa> tsas;
+  Environment environment;
+  std::vector<EnvironmentChange> environment_changes;  // sorted by t_s
+  std::map<std::string, VesselClass> classes;
+  std::vector<Ship> ships;
+  RunSettings run;
+  // Raw YAML text of the `expectations` block (checked by the evaluation tools).
+  std::string expectations_yaml;
+
+  const VesselClass& class_of(const Ship& s) const { return classes.at(s.vessel_class); }
+  // The navmesh a ship of class c plans on.
+  const std::vector<Polygon>& navmesh_for(const VesselClass& c) const {
+    return c.navmesh.empty() ? navmesh : c.navmesh;
+  }
+  // Area rectangle, counter-clockwise.
+  Polygon area_polygon() const;
+};
+
+}  // namespace helmsman

@@ -1,0 +1,10 @@
+# The bus logger: every message of the run into one standard LCM log file.
+file(GLOB logger_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER logger_sources EXCLUDE REGEX ".*/main\\.cpp$")
+if(logger_sources)
+  add_library(helmsman_logger STATIC ${logger_sources})
+  target_link_libraries(helmsman_logger PUBLIC helmsman_common)
+  add_executable(logger main.cpp)
+  set_target_properties(logger PROPERTIES OUTPUT_NAME helmsman_logger)
+  target_link_libraries(logger PRIVATE helmsman_logger)
+endif()

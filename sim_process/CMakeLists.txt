@@ -1,0 +1,11 @@
+# helmsman_sim: the simulator (library for tests, thin main for the process).
+file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER sim_sources EXCLUDE REGEX ".*/main\\.cpp$")
+if(sim_sources)
+  add_library(helmsman_sim STATIC ${sim_sources})
+  target_link_libraries(helmsman_sim PUBLIC helmsman_common Threads::Threads)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+    add_executable(sim_process main.cpp)
+    target_link_libraries(sim_process PRIVATE helmsman_sim)
+  endif()
+endif()

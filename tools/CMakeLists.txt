@@ -1,0 +1,21 @@
+# Tools: tools/lib/ is the helmsman_tools library (log reading, CSV export,
+# SVG plots); every tools/<name>.cpp becomes the executable helmsman_<name>;
+# the shell scripts (helmsman-run, helmsman-spy, ...) are used from tools/.
+file(GLOB tools_lib_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
+if(tools_lib_sources)
+  add_library(helmsman_tools STATIC ${tools_lib_sources})
+  target_link_libraries(helmsman_tools PUBLIC helmsman_common)
+endif()
+file(GLOB tool_mains CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${tool_mains})
+  get_filename_component(n ${src} NAME_WE)
+  add_executable(helmsman_${n} ${src})
+  if(TARGET helmsman_tools)
+    target_link_libraries(helmsman_${n} PRIVATE helmsman_tools)
+  else()
+    target_link_libraries(helmsman_${n} PRIVATE helmsman_common)
+  endif()
+  if(TARGET helmsman_navmesh_gen)
+    target_link_libraries(helmsman_${n} PRIVATE helmsman_navmesh_gen)
+  endif()
+endforeach()
