@@ -1,6 +1,7 @@
 #include "common/planner_params.h"
 
 #include <sstream>
+#include <stdexcept>
 
 namespace helmsman {
 
@@ -8,7 +9,8 @@ namespace helmsman {
 // mirrors it). Keep it sorted by module.
 const std::vector<PlannerParamSpec>& planner_param_specs() {
   static const std::vector<PlannerParamSpec> specs = {
-#include "common/planner_params.inc"
+#include "common/planner_params_local_planner.inc"
+#include "common/planner_params_rules.inc"
   };
   return specs;
 }
@@ -29,6 +31,13 @@ std::optional<std::string> check_planner_param(const std::string& key, double va
     return os.str();
   }
   return std::nullopt;
+}
+
+double planner_param(const std::map<std::string, double>& params, const char* key) {
+  const PlannerParamSpec* s = find_planner_param(key);
+  if (!s) throw std::logic_error(std::string("planner parameter not registered: ") + key);
+  const auto it = params.find(key);
+  return it == params.end() ? s->default_value : it->second;
 }
 
 }  // namespace helmsman

@@ -4,6 +4,7 @@
 // Each key is "<module>.<field>", e.g. "rule14.phi_threshold_rad".
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,5 +25,9 @@ const std::vector<PlannerParamSpec>& planner_param_specs();
 const PlannerParamSpec* find_planner_param(const std::string& key);
 // Empty when key and value are acceptable, else the reason.
 std::optional<std::string> check_planner_param(const std::string& key, double value);
+
+// The value of `key` in a class's params, or the registry default.
+// Throws std::logic_error for a key missing from the registry (a programming error).
+double planner_param(const std::map<std::string, double>& params, const char* key);
 
 }  // namespace helmsman
