@@ -5,8 +5,10 @@
 
 #include "common/scenario.h"
 
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace helmsman {
 
@@ -14,11 +16,22 @@ struct ScenarioError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Makes a navmesh of convex polygons for the water of `area` minus `land`
+// grown by clearance_m. The CGAL generator (navmesh_generator.h) has this shape.
+using NavMeshGeneratorFn = std::function<std::vector<Polygon>(
+    const Polygon& area, const std::vector<Polygon>& land, double clearance_m)>;
+
+struct LoadOptions {
+  // Needed for `navmesh: auto`; without it such a file is an error.
+  NavMeshGeneratorFn navmesh_generator;
+};
+
 // Throws ScenarioError. Validates ranges, references (class names, unique
 // ship names), polygons (>= 3 points, simple) and hand-drawn navmeshes
-// (via NavMesh); generates navmeshes for `navmesh: auto` when the CGAL
-// generator is linked in (see navmesh_generator.h).
-Scenario load_scenario(const std::string& path);
-Scenario load_scenario_from_string(const std::string& yaml_text, const std::string& name_for_errors);
+// (via NavMesh); for `navmesh: auto` generates one mesh per vessel class with
+// clearance beam/2 + clearance_margin_m.
+Scenario load_scenario(const std::string& path, const LoadOptions& options = {});
+Scenario load_scenario_from_string(const std::string& yaml_text, const std::string& name_for_errors,
+                                   const LoadOptions& options = {});
 
 }  // namespace helmsman

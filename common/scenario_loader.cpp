@@ -1,0 +1,453 @@
+#include "common/scenario_loader.h"
+
+#include "common/navmesh.h"
+#include "common/planner_params.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace helmsman {
+namespace {
+
+// One YAML node with the path of keys that led to it, so every error can name
+// file, line, column and field.
+class Field {
+ public:
+  Field(const YAML::Node& node, std::string path, const std::string* file, YAML::Mark parent_mark)
+      : node_(node), path_(std::move(path)), file_(file), parent_mark_(parent_mark) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    const YAML::Mark m = node_ && node_.Mark().line >= 0 ? node_.Mark() : parent_mark_;
+    std::ostringstream os;
+    os << *file_ << ':' << (m.line + 1) << ':' << (m.column + 1) << ": " << path_ << ": " << what;
+    throw ScenarioError(os.str());
+  }
+
+  bool present() const { return node_.IsDefined() && !node_.IsNull(); }
+  const YAML::Node& node() const { return node_; }
+  const std::string& path() const { return path_; }
+
+  Field operator[](const std::string& key) const {
+    if (present() && !node_.IsMap()) fail("expected a mapping with key '" + key + "'");
+    const YAML::Node child = present() ? node_[key] : YAML::Node();
+    return Field(child, path_.empty() ? key : path_ + "." + key, file_, mark());
+  }
+  Field operator[](size_t i) const {
+    return Field(node_[i], path_ + "[" + std::to_string(i) + "]", file_, mark());
+  }
+  size_t size() const { return node_.size(); }
+
+  // Rejects keys outside `allowed` (Drake / MOOS-IvP style: typos are errors).
+  void only_keys(std::initializer_list<const char*> allowed) const {
+    if (!present()) return;
+    if (!node_.IsMap()) fail("expected a mapping");
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; })) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        Field(kv.first, path_.empty() ? k : path_ + "." + k, file_, mark())
+            .fail("unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  Field require() const {
+    if (!present()) fail("missing required field");
+    return *this;
+  }
+
+  double number() const {
+    require();
+    if (!node_.IsScalar()) fail("expected a number");
+    double v = 0.0;
+    try {
+      v = node_.as<double>();
+    } catch (const YAML::Exception&) {
+      fail("expected a number, got '" + node_.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail("expected a finite number, got '" + node_.Scalar() + "'");
+    return v;
+  }
+  double number_or(double dflt) const { return present() ? number() : dflt; }
+  double positive_or(double dflt) const {
+    const double v = number_or(dflt);
+    if (!(v > 0.0)) fail("must be > 0, got " + fmt(v));
+    return v;
+  }
+  double non_negative_or(double dflt) const {
+    const double v = number_or(dflt);
+    if (v < 0.0) fail("must be >= 0, got " + fmt(v));
+    return v;
+  }
+  bool boolean_or(bool dflt) const {
+    if (!present()) return dflt;
+    if (!node_.IsScalar()) fail("expected true or false");
+    try {
+      return node_.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail("expected true or false, got '" + node_.Scalar() + "'");
+    }
+  }
+  std::string text() const {
+    require();
+    if (!node_.IsScalar()) fail("expected a string");
+    return node_.Scalar();
+  }
+  std::string text_or(const std::string& dflt) const { return present() ? text() : dflt; }
+
+  Vec2 point() const {
+    require();
+    if (!node_.IsSequence() || node_.size() != 2) fail("expected a point [x_m, y_m]");
+    return {(*this)[0].number(), (*this)[1].number()};
+  }
+  std::vector<Vec2> points(size_t min_count) const {
+    require();
+    if (!node_.IsSequence()) fail("expected a list of points [[x_m, y_m], ...]");
+    if (node_.size() < min_count) fail("expected at least " + std::to_string(min_count) + " points, got " +
+                                       std::to_string(node_.size()));
+    std::vector<Vec2> pts;
+    for (size_t i = 0; i < node_.size(); ++i) pts.push_back((*this)[i].point());
+    return pts;
+  }
+  void sequence() const {
+    require();
+    if (!node_.IsSequence()) fail("expected a list");
+  }
+
+  static std::string fmt(double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  }
+
+ private:
+  YAML::Mark mark() const { return node_ && node_.Mark().line >= 0 ? node_.Mark() : parent_mark_; }
+
+  YAML::Node node_;
+  std::string path_;
+  const std::string* file_;
+  YAML::Mark parent_mark_;
+};
+
+// A velocity given as direction (where it moves towards) and speed.
+Vec2 read_flow(const Field& f) {
+  f.only_keys({"direction_rad", "speed_mps"});
+  const double dir = f["direction_rad"].number_or(0.0);
+  const double speed = f["speed_mps"].non_negative_or(0.0);
+  return heading_vector(dir) * speed;
+}
+
+double read_sight_ratio(const Field& f, double dflt) {
+  const double r = f.number_or(dflt);
+  if (r < 0.0 || r > 1.0) f.fail("must be in [0, 1], got " + Field::fmt(r));
+  return r;
+}
+
+// Land and navmesh polygons must be simple; orientation is normalised to CCW.
+Polygon read_polygon(const Field& f) {
+  Polygon poly = f.points(3);
+  if (std::abs(signed_area(poly)) <= 1e-9) f.fail("polygon has zero area");
+  const size_t n = poly.size();
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j) {
+      if ((j + 1) % n == i || j == i + 1) continue;  // adjacent edges share a vertex
+      if (segments_intersect(poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n]))
+        f.fail("polygon is not simple: edge " + std::to_string(i) + " crosses edge " + std::to_string(j));
+    }
+  if (signed_area(poly) < 0.0) std::reverse(poly.begin(), poly.end());
+  return poly;
+}
+
+Task read_task(const Field& f) {
+  f.only_keys({"goal", "waypoints", "shuttle", "loop", "dwell_s"});
+  Task t;
+  int kinds = 0;
+  if (f["goal"].present()) {
+    t.kind = TaskKind::move_to;
+    t.points_m = {f["goal"].point()};
+    ++kinds;
+  }
+  if (f["waypoints"].present()) {
+    t.kind = TaskKind::waypoints;
+    t.points_m = f["waypoints"].points(1);
+    ++kinds;
+  }
+  if (f["shuttle"].present()) {
+    t.kind = TaskKind::shuttle;
+    t.points_m = f["shuttle"].points(2);
+    if (t.points_m.size() != 2) f["shuttle"].fail("expected exactly two ports [[x_m, y_m], [x_m, y_m]]");
+    ++kinds;
+  }
+  if (kinds > 1) f.fail("give exactly one of goal, waypoints, shuttle");
+  if (kinds == 0) f.fail("missing goal, waypoints or shuttle");
+  t.loop = f["loop"].boolean_or(false);
+  if (t.loop && t.kind != TaskKind::waypoints) f["loop"].fail("loop applies to waypoints only");
+  t.dwell_s = f["dwell_s"].non_negative_or(0.0);
+  return t;
+}
+
+VesselClass read_class(const std::string& name, const Field& f) {
+  f.only_keys({"type", "length_m", "beam_m", "height_m", "v_min_mps", "v_max_mps", "a_max_mps2", "a_min_mps2",
+               "omega_max_radps", "tau_wind", "tau_current", "clearance_margin_m", "autonomy"});
+  VesselClass c;
+  c.name = name;
+  const Field type = f["type"];
+  const auto t = vessel_type_from_string(type.text());
+  if (!t)
+    type.fail("unknown vessel type '" + type.text() +
+              "' (expected power_driven, sailing, fishing, restricted, not_under_command, constrained_by_draught)");
+  c.type = *t;
+  c.length_m = f["length_m"].require().positive_or(c.length_m);
+  c.beam_m = f["beam_m"].require().positive_or(c.beam_m);
+  c.height_m = f["height_m"].non_negative_or(c.height_m);
+  c.v_min_mps = f["v_min_mps"].number_or(c.v_min_mps);
+  c.v_max_mps = f["v_max_mps"].require().positive_or(c.v_max_mps);
+  if (c.v_min_mps > 0.0) f["v_min_mps"].fail("must be <= 0 (ships must be able to stop), got " + Field::fmt(c.v_min_mps));
+  c.a_max_mps2 = f["a_max_mps2"].require().positive_or(c.a_max_mps2);
+  c.a_min_mps2 = f["a_min_mps2"].require().number();
+  if (!(c.a_min_mps2 < 0.0)) f["a_min_mps2"].fail("must be < 0 (largest deceleration), got " + Field::fmt(c.a_min_mps2));
+  c.omega_max_radps = f["omega_max_radps"].require().positive_or(c.omega_max_radps);
+  c.tau_wind = f["tau_wind"].non_negative_or(c.tau_wind);
+  c.tau_current = f["tau_current"].non_negative_or(c.tau_current);
+  c.clearance_margin_m = f["clearance_margin_m"].non_negative_or(c.clearance_margin_m);
+  const Field autonomy = f["autonomy"];
+  if (autonomy.present()) {
+    if (!autonomy.node().IsMap()) autonomy.fail("expected a mapping of planner parameters");
+    for (const auto& kv : autonomy.node()) {
+      const std::string key = kv.first.as<std::string>();
+      const Field pf = autonomy[key];
+      const double v = pf.number();
+      if (const auto err = check_planner_param(key, v)) pf.fail(*err);
+      c.params[key] = v;
+    }
+  }
+  return c;
+}
+
+Tsa read_tsa(const Field& f, size_t index) {
+  f.only_keys({"name", "center_m", "angle_rad", "length_m", "width_m", "separation_width_m"});
+  Tsa t;
+  t.name = f["name"].text_or("tsa" + std::to_string(index));
+  t.center_m = f["center_m"].point();
+  t.angle_rad = f["angle_rad"].require().number();
+  t.length_m = f["length_m"].require().positive_or(1.0);
+  t.width_m = f["width_m"].require().positive_or(1.0);
+  t.separation_width_m = f["separation_width_m"].non_negative_or(0.0);
+  if (t.separation_width_m >= t.width_m)
+    f["separation_width_m"].fail("must be smaller than width_m (" + Field::fmt(t.width_m) + ")");
+  return t;
+}
+
+void read_map(const Field& f, const LoadOptions& opts, Scenario& sc, Field& navmesh_field) {
+  f.require().only_keys({"area", "land", "navmesh"});
+  const Field area = f["area"];
+  area.require().only_keys({"length_m", "width_m"});
+  sc.area_length_m = area["length_m"].require().positive_or(1.0);
+  sc.area_width_m = area["width_m"].require().positive_or(1.0);
+  const Field land = f["land"];
+  if (land.present()) {
+    land.sequence();
+    for (size_t i = 0; i < land.size(); ++i) sc.land.push_back(read_polygon(land[i]));
+  }
+  navmesh_field = f["navmesh"];
+  const Field& nm = navmesh_field;
+  if (!nm.present()) nm.fail("missing required field (a list of convex polygons, or auto)");
+  if (nm.node().IsScalar()) {
+    if (nm.node().Scalar() != "auto") nm.fail("expected auto or a list of convex polygons");
+    if (!opts.navmesh_generator)
+      nm.fail("navmesh: auto needs the CGAL navmesh generator, which this program was not built with");
+    sc.navmesh_auto = true;
+    return;
+  }
+  nm.sequence();
+  for (size_t i = 0; i < nm.size(); ++i) sc.navmesh.push_back(read_polygon(nm[i]));
+}
+
+void check_inside_water(const Scenario& sc, const Field& f, const Vec2& p, const std::string& what) {
+  const double hx = 0.5 * sc.area_length_m, hy = 0.5 * sc.area_width_m;
+  if (std::abs(p.x()) > hx || std::abs(p.y()) > hy)
+    f.fail(what + " (" + Field::fmt(p.x()) + ", " + Field::fmt(p.y()) + ") lies outside the area");
+  for (size_t i = 0; i < sc.land.size(); ++i)
+    if (point_in_polygon(p, sc.land[i]))
+      f.fail(what + " (" + Field::fmt(p.x()) + ", " + Field::fmt(p.y()) + ") lies on land polygon " +
+             std::to_string(i));
+}
+
+Scenario parse(const YAML::Node& root, const std::string& file, const LoadOptions& opts) {
+  const Field top(root, "", &file, YAML::Mark());
+  if (!root.IsMap()) top.fail("expected a mapping at the top level");
+  top.only_keys({"name", "description", "map", "tsas", "environment", "vessel_classes", "ships", "run",
+                 "expectations", "source"});
+  Scenario sc;
+  sc.source_file = file;
+  sc.name = top["name"].text();
+  sc.description = top["description"].text_or("");
+
+  Field navmesh_field = top;
+  read_map(top["map"], opts, sc, navmesh_field);
+
+  const Field tsas = top["tsas"];
+  if (tsas.present()) {
+    tsas.sequence();
+    for (size_t i = 0; i < tsas.size(); ++i) sc.tsas.push_back(read_tsa(tsas[i], i));
+  }
+
+  const Field env = top["environment"];
+  env.only_keys({"wind", "current", "sight_ratio", "changes"});
+  if (env["wind"].present()) sc.environment.wind_mps = read_flow(env["wind"]);
+  if (env["current"].present()) sc.environment.current_mps = read_flow(env["current"]);
+  sc.environment.sight_ratio = read_sight_ratio(env["sight_ratio"], 1.0);
+  const Field changes = env["changes"];
+  if (changes.present()) {
+    changes.sequence();
+    double last_t = -1.0;
+    for (size_t i = 0; i < changes.size(); ++i) {
+      const Field c = changes[i];
+      c.only_keys({"t_s", "wind", "current", "sight_ratio"});
+      EnvironmentChange ec;
+      ec.t_s = c["t_s"].require().non_negative_or(0.0);
+      if (ec.t_s < last_t) c["t_s"].fail("changes must be sorted by t_s");
+      last_t = ec.t_s;
+      if (c["wind"].present()) ec.wind_mps = read_flow(c["wind"]);
+      if (c["current"].present()) ec.current_mps = read_flow(c["current"]);
+      if (c["sight_ratio"].present()) ec.sight_ratio = read_sight_ratio(c["sight_ratio"], 1.0);
+      sc.environment_changes.push_back(ec);
+    }
+  }
+
+  const Field classes = top["vessel_classes"];
+  classes.require();
+  if (!classes.node().IsMap() || classes.size() == 0) classes.fail("expected a mapping of class name -> definition");
+  for (const auto& kv : classes.node()) {
+    const std::string name = kv.first.as<std::string>();
+    sc.classes[name] = read_class(name, classes[name]);
+  }
+
+  const Field ships = top["ships"];
+  ships.sequence();
+  std::set<std::string> names;
+  for (size_t i = 0; i < ships.size(); ++i) {
+    const Field f = ships[i];
+    f.only_keys({"name", "class", "position_m", "heading_rad", "speed_mps", "control", "task"});
+    Ship s;
+    s.name = f["name"].text();
+    if (s.name.empty() || s.name.find_first_of(" \t/.*") != std::string::npos)
+      f["name"].fail("ship names must be non-empty without spaces, '/', '.' or '*' (they name LCM channels)");
+    if (!names.insert(s.name).second) f["name"].fail("duplicate ship name '" + s.name + "'");
+    s.vessel_class = f["class"].text();
+    if (!sc.classes.count(s.vessel_class)) f["class"].fail("unknown vessel class '" + s.vessel_class + "'");
+    s.position_m = f["position_m"].point();
+    check_inside_water(sc, f["position_m"], s.position_m, "position");
+    s.heading_rad = normalize_angle(f["heading_rad"].number_or(0.0));
+    s.speed_mps = f["speed_mps"].number_or(0.0);
+    const VesselClass& c = sc.classes.at(s.vessel_class);
+    if (s.speed_mps < c.v_min_mps || s.speed_mps > c.v_max_mps)
+      f["speed_mps"].fail("must be within the class's [v_min_mps, v_max_mps] = [" + Field::fmt(c.v_min_mps) + ", " +
+                          Field::fmt(c.v_max_mps) + "], got " + Field::fmt(s.speed_mps));
+    const Field control = f["control"];
+    const auto mode = control_mode_from_string(control.text_or("autonomous"));
+    if (!mode) control.fail("expected autonomous, course_keeping or manual, got '" + control.text() + "'");
+    s.control = *mode;
+    if (f["task"].present()) {
+      if (s.control != ControlMode::autonomous) f["task"].fail("only autonomous ships have a task");
+      s.task = read_task(f["task"]);
+      for (size_t k = 0; k < s.task.points_m.size(); ++k)
+        check_inside_water(sc, f["task"], s.task.points_m[k], "task point " + std::to_string(k));
+    }
+    sc.ships.push_back(s);
+  }
+
+  const Field run = top["run"];
+  run.only_keys({"duration_s", "dt_s", "stop_when_goals_reached", "clock", "speed_factor", "command_timeout_s",
+                 "command_resend_s", "startup_timeout_s", "history_interval_s"});
+  RunSettings& r = sc.run;
+  r.duration_s = run["duration_s"].positive_or(r.duration_s);
+  r.dt_s = run["dt_s"].positive_or(r.dt_s);
+  r.stop_when_goals_reached = run["stop_when_goals_reached"].boolean_or(r.stop_when_goals_reached);
+  const std::string clock = run["clock"].text_or("lockstep");
+  if (clock == "lockstep") r.clock = ClockMode::lockstep;
+  else if (clock == "realtime") r.clock = ClockMode::realtime;
+  else run["clock"].fail("expected lockstep or realtime, got '" + clock + "'");
+  r.speed_factor = run["speed_factor"].positive_or(r.speed_factor);
+  r.command_timeout_s = run["command_timeout_s"].positive_or(r.command_timeout_s);
+  r.command_resend_s = run["command_resend_s"].positive_or(r.command_resend_s);
+  r.startup_timeout_s = run["startup_timeout_s"].positive_or(r.startup_timeout_s);
+  r.history_interval_s = run["history_interval_s"].positive_or(r.history_interval_s);
+
+  if (top["expectations"].present()) {
+    YAML::Emitter out;
+    out << top["expectations"].node();
+    sc.expectations_yaml = out.c_str();
+  }
+
+  // Navmesh: generate per class, or validate the hand-drawn one.
+  if (sc.navmesh_auto) {
+    const Polygon area = sc.area_polygon();
+    double smallest_clearance = 1e300;
+    for (auto& [name, c] : sc.classes) {
+      const double clearance_m = 0.5 * c.beam_m + c.clearance_margin_m;
+      try {
+        c.navmesh = opts.navmesh_generator(area, sc.land, clearance_m);
+      } catch (const std::exception& e) {
+        navmesh_field.fail("generating the navmesh for class '" + name + "' failed: " + e.what());
+      }
+      if (c.navmesh.empty()) navmesh_field.fail("generated navmesh for class '" + name + "' is empty");
+      if (clearance_m < smallest_clearance) {
+        smallest_clearance = clearance_m;
+        sc.navmesh = c.navmesh;  // shown by viewers
+      }
+    }
+  }
+  try {
+    if (sc.navmesh_auto) {
+      for (const auto& [name, c] : sc.classes) NavMesh check(c.navmesh);
+    } else {
+      NavMesh check(sc.navmesh);
+    }
+  } catch (const NavMeshError& e) {
+    if (!sc.navmesh_auto && e.polygon_index >= 0 && static_cast<size_t>(e.polygon_index) < navmesh_field.size())
+      navmesh_field[e.polygon_index].fail(e.what());
+    navmesh_field.fail(e.what());
+  }
+  return sc;
+}
+
+}  // namespace
+
+Scenario load_scenario_from_string(const std::string& yaml_text, const std::string& name_for_errors,
+                                   const LoadOptions& options) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    std::ostringstream os;
+    os << name_for_errors << ':' << (e.mark.line + 1) << ':' << (e.mark.column + 1) << ": YAML syntax error: " << e.msg;
+    throw ScenarioError(os.str());
+  }
+  if (!root || root.IsNull()) throw ScenarioError(name_for_errors + ":1:1: the file is empty");
+  try {
+    return parse(root, name_for_errors, options);
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const YAML::Exception& e) {
+    std::ostringstream os;
+    os << name_for_errors << ':' << (e.mark.line + 1) << ':' << (e.mark.column + 1) << ": " << e.msg;
+    throw ScenarioError(os.str());
+  }
+}
+
+Scenario load_scenario(const std::string& path, const LoadOptions& options) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_scenario_from_string(ss.str(), path, options);
+}
+
+}  // namespace helmsman

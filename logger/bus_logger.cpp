@@ -1,0 +1,54 @@
+#include "logger/bus_logger.h"
+
+#include "helmsman/event_t.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace helmsman {
+
+BusLogger::BusLogger(lcm::LCM& lcm, const std::string& path, const std::string& channel_regex)
+    : lcm_(lcm), path_(path) {
+  log_ = lcm_eventlog_create(path.c_str(), "w");
+  if (!log_) throw std::runtime_error(path + ": cannot open the log file for writing: " + std::strerror(errno));
+  sub_ = lcm_.subscribe(channel_regex, &BusLogger::on_message, this);
+}
+
+BusLogger::~BusLogger() { close(); }
+
+void BusLogger::close() {
+  if (sub_) {
+    lcm_.unsubscribe(sub_);
+    sub_ = nullptr;
+  }
+  if (log_) {
+    fflush(log_->f);
+    fsync(fileno(log_->f));
+    lcm_eventlog_destroy(log_);
+    log_ = nullptr;
+  }
+}
+
+void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  if (!log_) return;
+  lcm_eventlog_event_t ev{};
+  ev.eventnum = events_;
+  ev.timestamp = rbuf->recv_utime;  // wall clock of reception: paces lcm-logplayer
+  ev.channellen = static_cast<int32_t>(channel.size());
+  ev.datalen = static_cast<int32_t>(rbuf->data_size);
+  ev.channel = const_cast<char*>(channel.c_str());
+  ev.data = rbuf->data;
+  if (lcm_eventlog_write_event(log_, &ev) != 0) throw std::runtime_error(path_ + ": write failed");
+  fflush(log_->f);  // a killed logger still leaves every completed event
+  ++events_;
+  ++counts_[channel];
+  if (channel == "EVENTS") {
+    event_t e;
+    if (e.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && e.kind == event_t::KIND_RUN_END)
+      run_ended_ = true;
+  }
+}
+
+}  // namespace helmsman

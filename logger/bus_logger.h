@@ -1,0 +1,44 @@
+// Captures every message on the bus into a standard LCM log file (readable by
+// lcm-logplayer, lcm-spy's log mode and tools/helmsman_export_csv).
+// Each event is flushed to the kernel as it is written, so a logger that is
+// killed leaves every completed event readable; SIGINT / SIGTERM close the
+// file cleanly.
+#pragma once
+
+#include <lcm/eventlog.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+namespace helmsman {
+
+class BusLogger {
+ public:
+  // Opens `path` for writing (throws std::runtime_error naming the file).
+  // Subscribes to `channel_regex` (default: everything).
+  BusLogger(lcm::LCM& lcm, const std::string& path, const std::string& channel_regex = ".*");
+  ~BusLogger();
+  BusLogger(const BusLogger&) = delete;
+  BusLogger& operator=(const BusLogger&) = delete;
+
+  int64_t events_written() const { return events_; }
+  const std::map<std::string, int64_t>& counts() const { return counts_; }
+  // Set when an EVENTS message of kind RUN_END was logged.
+  bool run_ended() const { return run_ended_; }
+  void close();
+
+ private:
+  void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+
+  lcm::LCM& lcm_;
+  lcm::Subscription* sub_ = nullptr;
+  lcm_eventlog_t* log_ = nullptr;
+  std::string path_;
+  int64_t events_ = 0;
+  std::map<std::string, int64_t> counts_;
+  bool run_ended_ = false;
+};
+
+}  // namespace helmsman

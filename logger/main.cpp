@@ -1,0 +1,67 @@
+// helmsman_logger: writes every message of the bus into one LCM log file.
+#include "common/cli.h"
+#include "logger/bus_logger.h"
+
+#include <cstdio>
+#include <iostream>
+
+namespace {
+const char* kHelp = R"(helmsman_logger: capture the LCM bus into a standard LCM log file.
+
+usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX]
+                       [--stop-on-run-end] [--exit-with-parent] [--quiet]
+
+  --output FILE       log file to write (lcm-logplayer / lcm-spy / helmsman_export_csv read it)
+  --lcm-url URL       LCM URL (default $LCM_DEFAULT_URL), e.g. udpm://239.255.76.67:24001?ttl=0
+  --channels REGEX    channels to record (default .*: everything)
+  --stop-on-run-end   exit after the simulator's RUN_END event (plus 0.5 s for late messages)
+  --exit-with-parent  exit when the starting process dies (the launcher uses it)
+
+reads: every channel; writes: nothing on the bus.
+Stops cleanly on SIGINT / SIGTERM; every event is flushed as it is written.
+example: helmsman_logger --output runs/x/run.lcmlog --lcm-url 'udpm://239.255.76.67:24001?ttl=0'
+)";
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace helmsman;
+  try {
+    CliArgs args(argc, argv, {"--output", "--lcm-url", "--channels"},
+                 {"--help", "--stop-on-run-end", "--exit-with-parent", "--quiet"});
+    if (args.flag("--help")) {
+      std::cout << kHelp;
+      return 0;
+    }
+    const std::string output = args.require("--output");
+    install_stop_handlers(args.flag("--exit-with-parent"));
+    lcm::LCM lcm(lcm_url_from(args));
+    if (!lcm.good()) {
+      std::cerr << "helmsman_logger: --lcm-url: cannot open LCM at '" << lcm_url_from(args) << "'\n";
+      return 1;
+    }
+    BusLogger logger(lcm, output, args.get("--channels", ".*"));
+    double grace_s = -1.0;
+    while (!stop_requested()) {
+      lcm.handleTimeout(100);
+      if (args.flag("--stop-on-run-end") && logger.run_ended()) {
+        if (grace_s < 0.0) grace_s = 0.0;
+        grace_s += 0.1;
+        if (grace_s >= 0.5) break;
+      }
+    }
+    // Drain what is already queued, then close.
+    while (lcm.handleTimeout(0) > 0) {
+    }
+    logger.close();
+    if (!args.flag("--quiet"))
+      std::fprintf(stderr, "helmsman_logger: %lld events written to %s\n",
+                   static_cast<long long>(logger.events_written()), output.c_str());
+    return 0;
+  } catch (const UsageError& e) {
+    std::cerr << "helmsman_logger: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "helmsman_logger: " << e.what() << "\n";
+    return 1;
+  }
+}
