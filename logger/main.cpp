@@ -3,10 +3,11 @@
 #include "logger/bus_logger.h"
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 
 namespace {
-const char* kHelp = R"(helmsman_logger: capture the LCM bus into a standard LCM log file.
+const char* kHelp = R"HELP(helmsman_logger: capture the LCM bus into a standard LCM log file.
 
 usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX]
                        [--stop-on-run-end] [--exit-with-parent] [--quiet]
@@ -16,17 +17,18 @@ usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX]
   --channels REGEX    channels to record (default .*: everything)
   --stop-on-run-end   exit after the simulator's RUN_END event (plus 0.5 s for late messages)
   --exit-with-parent  exit when the starting process dies (the launcher uses it)
+  --ready-file PATH   create PATH once subscribed (the launcher waits for it)
 
 reads: every channel; writes: nothing on the bus.
 Stops cleanly on SIGINT / SIGTERM; every event is flushed as it is written.
 example: helmsman_logger --output runs/x/run.lcmlog --lcm-url 'udpm://239.255.76.67:24001?ttl=0'
-)";
+)HELP";
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace helmsman;
   try {
-    CliArgs args(argc, argv, {"--output", "--lcm-url", "--channels"},
+    CliArgs args(argc, argv, {"--output", "--lcm-url", "--channels", "--ready-file"},
                  {"--help", "--stop-on-run-end", "--exit-with-parent", "--quiet"});
     if (args.flag("--help")) {
       std::cout << kHelp;
@@ -40,6 +42,10 @@ int main(int argc, char** argv) {
       return 1;
     }
     BusLogger logger(lcm, output, args.get("--channels", ".*"));
+    if (args.has("--ready-file")) {
+      std::ofstream ready(args.get("--ready-file", ""));
+      if (!ready) throw std::runtime_error("--ready-file: cannot create " + args.get("--ready-file", ""));
+    }
     double grace_s = -1.0;
     while (!stop_requested()) {
       lcm.handleTimeout(100);
