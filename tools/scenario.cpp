@@ -1,6 +1,7 @@
 // helmsman_scenario: check a scenario file and answer questions about it
 // (used by the launcher before it starts any process).
 #include "common/cli.h"
+#include "common/planner_params.h"
 #include "common/scenario_loader.h"
 #include "common/scenario_options.h"
 
@@ -14,6 +15,8 @@ usage: helmsman_scenario check FILE        load and validate; print a short desc
        helmsman_scenario ships FILE [--control autonomous|manual|course_keeping]
                                            print ship names, one per line
        helmsman_scenario duration FILE     print run.duration_s
+       helmsman_scenario params            list the planner tunables (vessel_classes.*.autonomy)
+                                           as a Markdown table: key, default, range, unit, meaning
 
 exit codes: 0 ok, 2 bad file or bad arguments (one line naming file, line and field)
 )HELP";
@@ -26,6 +29,13 @@ int main(int argc, char** argv) {
     const auto& p = args.positional();
     if (args.flag("--help")) {
       std::cout << kHelp;
+      return 0;
+    }
+    if (p.size() == 1 && p[0] == "params") {
+      std::cout << "| key | default | range | unit | meaning |\n|---|---|---|---|---|\n";
+      for (const PlannerParamSpec& s : planner_param_specs())
+        std::cout << "| `" << s.key << "` | " << s.default_value << " | [" << s.min_value << ", " << s.max_value
+                  << "] | " << s.unit << " | " << s.doc << " |\n";
       return 0;
     }
     if (p.size() != 2) throw UsageError("expected COMMAND FILE (see --help)");
