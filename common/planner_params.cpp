@@ -11,6 +11,7 @@ const std::vector<PlannerParamSpec>& planner_param_specs() {
   static const std::vector<PlannerParamSpec> specs = {
 #include "common/planner_params_local_planner.inc"
 #include "common/planner_params_rules.inc"
+#include "common/planner_params_autonomy.inc"
   };
   return specs;
 }
