@@ -7,5 +7,11 @@ if(sim_sources)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
     add_executable(sim_process main.cpp)
     target_link_libraries(sim_process PRIVATE helmsman_sim)
+    # The simulator publishes the scenario, navmeshes included, so it needs
+    # the CGAL generator for `navmesh: auto` once that exists.
+    if(TARGET helmsman_navmesh_gen AND EXISTS ${PROJECT_SOURCE_DIR}/common/cgal_scenario_options.cpp)
+      target_link_libraries(sim_process PRIVATE helmsman_navmesh_gen)
+      target_compile_definitions(sim_process PRIVATE HELMSMAN_SIM_NAVMESH_GEN)
+    endif()
   endif()
 endif()

@@ -1,0 +1,148 @@
+#include "sim_process/sim_options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+namespace helmsman {
+
+namespace {
+
+// A positive finite number filling the whole string.
+std::optional<double> parse_positive(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  if (errno != 0 || end != s.c_str() + s.size() || !std::isfinite(x) || x <= 0.0) return std::nullopt;
+  return x;
+}
+
+}  // namespace
+
+SimCliParse parse_sim_options(const std::vector<std::string>& args, const char* env_lcm_url) {
+  SimCliParse r;
+  SimCliOptions& o = r.options;
+  bool url_given = false;
+  std::set<std::string> seen;
+  auto fail = [&](const std::string& msg) {
+    r.error = msg;
+    return r;
+  };
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string name = args[i];
+    std::optional<std::string> value;
+    if (name.rfind("--", 0) != 0) return fail("unexpected argument '" + name + "' (options start with --; see --help)");
+    const std::size_t eq = name.find('=');
+    if (eq != std::string::npos) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    if (name == "--help" || name == "-h") {
+      r.help = true;
+      return r;
+    }
+    const bool is_flag = name == "--no-autonomy" || name == "--exit-with-parent";
+    const bool known = is_flag || name == "--scenario" || name == "--lcm-url" || name == "--run-id" ||
+                       name == "--clock" || name == "--speed-factor" || name == "--duration-s";
+    if (!known) return fail("unknown option '" + name + "' (see --help)");
+    if (!seen.insert(name).second) return fail(name + ": given more than once");
+    if (is_flag) {
+      if (value) return fail(name + ": takes no value, got '" + *value + "'");
+      (name == "--no-autonomy" ? o.no_autonomy : o.exit_with_parent) = true;
+      continue;
+    }
+    if (!value) {
+      if (i + 1 >= args.size()) return fail(name + ": missing value");
+      value = args[++i];
+    }
+    const std::string& v = *value;
+    if (name == "--scenario") {
+      if (v.empty()) return fail("--scenario: expected a file name, got ''");
+      o.scenario_path = v;
+    } else if (name == "--lcm-url") {
+      if (v.empty()) return fail("--lcm-url: expected a URL such as udpm://239.255.76.67:7667?ttl=0, got ''");
+      o.lcm_url = v;
+      url_given = true;
+    } else if (name == "--run-id") {
+      if (v.empty()) return fail("--run-id: expected a non-empty id, got ''");
+      o.run_id = v;
+    } else if (name == "--clock") {
+      if (v == "lockstep") o.clock = ClockMode::lockstep;
+      else if (v == "realtime") o.clock = ClockMode::realtime;
+      else return fail("--clock: expected 'lockstep' or 'realtime', got '" + v + "'");
+    } else if (name == "--speed-factor") {
+      o.speed_factor = parse_positive(v);
+      if (!o.speed_factor) return fail("--speed-factor: expected a positive number, got '" + v + "'");
+    } else if (name == "--duration-s") {
+      o.duration_s = parse_positive(v);
+      if (!o.duration_s) return fail("--duration-s: expected a positive number of seconds, got '" + v + "'");
+    }
+  }
+  if (o.scenario_path.empty()) return fail("--scenario: required option missing (see --help)");
+  if (o.run_id.empty()) return fail("--run-id: required option missing (see --help)");
+  if (!url_given && env_lcm_url) o.lcm_url = env_lcm_url;
+  return r;
+}
+
+std::string sim_help_text() {
+  return R"(sim_process: the Helmsman maritime traffic simulator (10 Hz, thesis ch. 2.2).
+
+Usage: sim_process --scenario FILE --run-id ID [options]
+  --scenario FILE        scenario YAML (scenarios/FORMAT.md)                  (required)
+  --run-id ID            id stamped on every message; others are ignored      (required)
+  --lcm-url URL          LCM provider URL (default: $LCM_DEFAULT_URL, else LCM's default)
+  --no-autonomy          no autonomy processes: autonomous ships keep their initial course and speed
+  --clock MODE           lockstep | realtime (overrides run.clock)
+  --speed-factor X       sim seconds per wall second in realtime mode, > 0 (overrides run.speed_factor)
+  --duration-s S         run length in sim seconds, > 0 (overrides run.duration_s)
+  --exit-with-parent     stop (as on SIGTERM) when the starting process dies (the launcher uses it)
+  --help                 this text
+
+Example:
+  sim_process --scenario scenarios/rule14_head_on.yaml --run-id r1 \
+      --lcm-url 'udpm://239.255.76.67:24567?ttl=0' --clock lockstep
+
+Clock: lockstep computes tick k+1 once every autonomous ship has sent its command
+for tick k (resending WORLD_STATE every run.command_resend_s, giving up on a ship
+after run.command_timeout_s); realtime ticks every dt/speed_factor wall seconds.
+
+Publishes:
+  SCENARIO          scenario_t     at start and every second (wall)
+  WORLD_STATE       world_state_t  every tick (tick 0 = initial state; utime = tick * dt)
+  EVENTS            event_t        collisions, warnings, control changes, RUN_END
+  HEARTBEAT         heartbeat_t    process "sim_process", every second (wall)
+Reads:
+  COMMAND_<ship>    command_t           steering command answering a tick
+  SIM_CONTROL       sim_control_t       pause, resume, step N, speed factor, stop, remove ship
+  CONTROL_HANDOVER  control_handover_t  autonomous / manual / course keeping
+  HEARTBEAT         heartbeat_t         READY/RUNNING of each ship's autonomy (before tick 0)
+  EVENTS            event_t             KIND_TASK_DONE from an autonomy process
+
+Exit status: 0 at the end of a run (duration, all tasks done, SIM_CONTROL stop,
+SIGINT/SIGTERM), 2 on a bad option or scenario.
+)";
+}
+
+void apply_overrides(const SimCliOptions& o, Scenario& sc) {
+  if (o.clock) sc.run.clock = *o.clock;
+  if (o.speed_factor) sc.run.speed_factor = *o.speed_factor;
+  if (o.duration_s) sc.run.duration_s = *o.duration_s;
+}
+
+std::string describe_run(const Scenario& sc, const SimConfig& cfg, const std::string& lcm_url) {
+  std::ostringstream os;
+  const RunSettings& r = sc.run;
+  os << "sim_process: scenario '" << sc.name << "' (" << sc.ships.size() << " ships), run_id " << cfg.run_id
+     << ", lcm " << (lcm_url.empty() ? "(default)" : lcm_url) << ", clock "
+     << (r.clock == ClockMode::lockstep ? "lockstep" : "realtime") << ", dt_s " << r.dt_s << ", duration_s "
+     << r.duration_s << ", speed_factor " << r.speed_factor << ", stop_when_goals_reached "
+     << (r.stop_when_goals_reached ? "true" : "false") << ", command_timeout_s " << r.command_timeout_s
+     << ", command_resend_s " << r.command_resend_s << ", startup_timeout_s " << r.startup_timeout_s
+     << (cfg.no_autonomy ? ", no autonomy" : "");
+  return os.str();
+}
+
+}  // namespace helmsman

@@ -1,0 +1,651 @@
+#include "sim_process/simulator.h"
+
+#include "common/messages.h"
+#include "sim_process/sim_channels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace helmsman {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool positive_finite(double x) { return std::isfinite(x) && x > 0.0; }
+
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+std::string format_number(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+std::string describe_change(const EnvironmentChange& c) {
+  std::string s;
+  if (c.wind_mps) s += "wind (" + format_number(c.wind_mps->x()) + ", " + format_number(c.wind_mps->y()) + ") m/s";
+  if (c.current_mps)
+    s += std::string(s.empty() ? "" : ", ") + "current (" + format_number(c.current_mps->x()) + ", " +
+         format_number(c.current_mps->y()) + ") m/s";
+  if (c.sight_ratio) s += std::string(s.empty() ? "" : ", ") + "sight ratio " + format_number(*c.sight_ratio);
+  return s;
+}
+
+void check_class(const VesselClass& c, const std::string& name) {
+  const bool finite = std::isfinite(c.length_m) && std::isfinite(c.beam_m) && std::isfinite(c.v_min_mps) &&
+                      std::isfinite(c.v_max_mps) && std::isfinite(c.a_max_mps2) && std::isfinite(c.a_min_mps2) &&
+                      std::isfinite(c.omega_max_radps) && std::isfinite(c.tau_wind) && std::isfinite(c.tau_current);
+  if (!finite) throw SimConfigError("vessel class '" + name + "': non-finite value");
+  if (c.length_m <= 0.0 || c.beam_m <= 0.0) throw SimConfigError("vessel class '" + name + "': length and beam must be > 0");
+  if (c.v_min_mps > c.v_max_mps) throw SimConfigError("vessel class '" + name + "': v_min_mps > v_max_mps");
+  if (c.a_max_mps2 < 0.0 || c.a_min_mps2 > 0.0 || c.omega_max_radps < 0.0)
+    throw SimConfigError("vessel class '" + name + "': need a_max_mps2 >= 0, a_min_mps2 <= 0, omega_max_radps >= 0");
+}
+
+}  // namespace
+
+// The cycle of thesis fig. 2.2 (process commands, update objects, detect
+// collisions, publish), with the timed environment changes before publishing
+// so that the state of tick k carries the environment valid from t = k dt on.
+const Simulator::PhaseEntry Simulator::kPhases[] = {
+    {"commands", &Simulator::phase_commands},       {"dynamics", &Simulator::phase_dynamics},
+    {"collisions", &Simulator::phase_collisions},   {"environment", &Simulator::phase_environment},
+    {"publish", &Simulator::phase_publish},
+};
+
+Simulator::Simulator(Scenario scenario, SimConfig config, SimBus& bus)
+    : scenario_(std::move(scenario)), config_(std::move(config)), bus_(bus) {
+  const RunSettings& run = scenario_.run;
+  if (config_.run_id.empty()) throw SimConfigError("run id must not be empty");
+  if (!positive_finite(run.dt_s)) throw SimConfigError("run.dt_s must be > 0, got " + format_number(run.dt_s));
+  if (!positive_finite(run.duration_s))
+    throw SimConfigError("run.duration_s must be > 0, got " + format_number(run.duration_s));
+  if (!positive_finite(run.speed_factor))
+    throw SimConfigError("run.speed_factor must be > 0, got " + format_number(run.speed_factor));
+  if (!positive_finite(run.command_timeout_s)) throw SimConfigError("run.command_timeout_s must be > 0");
+  if (!positive_finite(run.command_resend_s)) throw SimConfigError("run.command_resend_s must be > 0");
+  if (!std::isfinite(run.startup_timeout_s) || run.startup_timeout_s < 0.0)
+    throw SimConfigError("run.startup_timeout_s must be >= 0");
+  if (!positive_finite(config_.scenario_period_s) || !positive_finite(config_.heartbeat_period_s) ||
+      !positive_finite(config_.paused_republish_s) || !positive_finite(config_.realtime_max_lag_s))
+    throw SimConfigError("simulator periods must be > 0");
+
+  dt_s_ = run.dt_s;
+  speed_factor_ = run.speed_factor;
+  // Ticks until run.duration_s; the small tolerance keeps 300 s / 0.1 s at
+  // 3000 ticks despite rounding.
+  final_tick_ = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(run.duration_s / dt_s_ - 1e-9)));
+  land_ = LandModel(scenario_.area_length_m, scenario_.area_width_m, scenario_.land);
+
+  for (const auto& [name, c] : scenario_.classes) check_class(c, name);
+  std::set<std::string> names;
+  for (const Ship& sh : scenario_.ships) {
+    if (sh.name.empty()) throw SimConfigError("a ship has an empty name");
+    if (!names.insert(sh.name).second) throw SimConfigError("duplicate ship name '" + sh.name + "'");
+    auto it = scenario_.classes.find(sh.vessel_class);
+    if (it == scenario_.classes.end())
+      throw SimConfigError("ship '" + sh.name + "': unknown vessel class '" + sh.vessel_class + "'");
+    if (!sh.position_m.allFinite() || !std::isfinite(sh.heading_rad) || !std::isfinite(sh.speed_mps))
+      throw SimConfigError("ship '" + sh.name + "': non-finite initial state");
+    SimShip s;
+    s.name = sh.name;
+    s.vessel_class = &it->second;
+    s.class_name = sh.vessel_class;
+    s.kin.position_m = sh.position_m;
+    s.kin.heading_rad = normalize_angle(sh.heading_rad);
+    s.kin.speed_mps = sh.speed_mps;
+    s.control = sh.control;
+    s.held = hold_command(s.kin.heading_rad, s.kin.speed_mps, it->second);
+    ships_.push_back(s);
+  }
+
+  environment_ = scenario_.environment;
+  std::stable_sort(scenario_.environment_changes.begin(), scenario_.environment_changes.end(),
+                   [](const EnvironmentChange& a, const EnvironmentChange& b) { return a.t_s < b.t_s; });
+  apply_due_environment_changes(0.0, nullptr);  // changes at t <= 0 are the initial environment
+}
+
+// ---------------------------------------------------------------- inputs
+
+void Simulator::on_command(const command_t& m) {
+  if (m.run_id != config_.run_id || phase_ == Phase::finished) return;
+  SimShip* s = find_ship_mut(m.ship);
+  if (!s) {
+    if (warned_unknown_ships_.insert(m.ship).second)
+      publish_event(event_t::KIND_WARNING, m.ship, "", "command for unknown ship '" + m.ship + "' ignored");
+    return;
+  }
+  const ShipCommand u{m.v_target_mps, m.a_mps2, m.psi_target_rad, m.omega_radps};
+  if (!is_finite(u)) {
+    if (!s->bad_command_warned)
+      publish_event(event_t::KIND_WARNING, s->name, "",
+                    "non-finite command for tick " + std::to_string(m.tick) + " ignored", s->kin.position_m);
+    s->bad_command_warned = true;
+    return;
+  }
+  s->bad_command_warned = false;
+  if (scenario_.run.clock == ClockMode::lockstep) {
+    // Tick k+1 is computed from the commands answering tick k. Duplicates
+    // (the autonomy answers every resend) are idempotent: the first counts.
+    if (m.tick == tick_) {
+      if (s->last_command_tick != tick_) {
+        s->last_command = u;
+        s->last_command_tick = tick_;
+      }
+      s->unresponsive = false;
+    } else if (m.tick < tick_ && s->unresponsive) {
+      s->unresponsive = false;  // alive again: wait for it from now on
+    }
+  } else {
+    // Real time: the latest command wins.
+    if (m.tick >= s->last_command_tick && m.tick <= tick_) {
+      s->last_command = u;
+      s->last_command_tick = m.tick;
+    }
+  }
+}
+
+void Simulator::on_sim_control(const sim_control_t& m) {
+  if (m.run_id != config_.run_id || phase_ == Phase::finished) return;
+  switch (m.action) {
+    case sim_control_t::ACTION_PAUSE:
+      paused_ = true;
+      pending_steps_ = 0;
+      next_paused_publish_s_ = -kInf;
+      publish_event(event_t::KIND_INFO, "", "", "paused at tick " + std::to_string(tick_));
+      break;
+    case sim_control_t::ACTION_RESUME:
+      paused_ = false;
+      pending_steps_ = 0;
+      reset_wait_ = true;
+      publish_event(event_t::KIND_INFO, "", "", "resumed at tick " + std::to_string(tick_));
+      break;
+    case sim_control_t::ACTION_STEP:
+      if (m.steps < 1) {
+        publish_event(event_t::KIND_WARNING, "", "", "step: steps must be >= 1, got " + std::to_string(m.steps));
+        break;
+      }
+      paused_ = true;
+      pending_steps_ += m.steps;
+      reset_wait_ = true;
+      break;
+    case sim_control_t::ACTION_SET_SPEED_FACTOR:
+      if (!positive_finite(m.speed_factor)) {
+        publish_event(event_t::KIND_WARNING, "", "",
+                      "speed factor must be > 0, got " + format_number(m.speed_factor) + "; ignored");
+        break;
+      }
+      speed_factor_ = m.speed_factor;
+      reset_wait_ = true;
+      publish_event(event_t::KIND_INFO, "", "",
+                    "speed factor " + format_number(speed_factor_) +
+                        (scenario_.run.clock == ClockMode::lockstep ? " (no effect in lock-step mode)" : ""));
+      break;
+    case sim_control_t::ACTION_STOP:
+      request_stop("stopped by SIM_CONTROL");
+      break;
+    case sim_control_t::ACTION_REMOVE_SHIP: {
+      auto it = std::find_if(ships_.begin(), ships_.end(), [&](const SimShip& s) { return s.name == m.ship; });
+      if (it == ships_.end()) {
+        publish_event(event_t::KIND_WARNING, m.ship, "", "remove: unknown ship '" + m.ship + "'");
+        break;
+      }
+      const Vec2 where = it->kin.position_m;
+      ships_.erase(it);
+      auto& sc_ships = scenario_.ships;
+      sc_ships.erase(std::remove_if(sc_ships.begin(), sc_ships.end(), [&](const Ship& s) { return s.name == m.ship; }),
+                     sc_ships.end());
+      reset_wait_ = true;
+      publish_event(event_t::KIND_SHIP_REMOVED, m.ship, "", "removed at tick " + std::to_string(tick_), where);
+      break;
+    }
+    default:
+      publish_event(event_t::KIND_WARNING, "", "", "unknown SIM_CONTROL action " + std::to_string(m.action));
+  }
+}
+
+void Simulator::on_handover(const control_handover_t& m) {
+  if (m.run_id != config_.run_id || phase_ == Phase::finished) return;
+  SimShip* s = find_ship_mut(m.ship);
+  if (!s) {
+    publish_event(event_t::KIND_WARNING, m.ship, "", "handover: unknown ship '" + m.ship + "'");
+    return;
+  }
+  if (m.mode != ship_state_t::CONTROL_AUTONOMOUS && m.mode != ship_state_t::CONTROL_MANUAL &&
+      m.mode != ship_state_t::CONTROL_COURSE_KEEPING) {
+    publish_event(event_t::KIND_WARNING, s->name, "", "handover: unknown mode " + std::to_string(m.mode));
+    return;
+  }
+  if (m.mode == ship_state_t::CONTROL_MANUAL && !(std::isfinite(m.course_rad) && std::isfinite(m.speed_mps))) {
+    publish_event(event_t::KIND_WARNING, s->name, "", "handover: non-finite manual course or speed");
+    return;
+  }
+  set_control(*s, static_cast<ControlMode>(m.mode), m.course_rad, m.speed_mps);
+}
+
+void Simulator::set_control(SimShip& s, ControlMode mode, double course_rad, double speed_mps) {
+  const VesselClass& c = *s.vessel_class;
+  std::string text = std::string("control: ") + to_string(mode);
+  switch (mode) {
+    case ControlMode::manual: {
+      // The ordered course and speed, reached within the class limits.
+      const double v = std::clamp(speed_mps, c.v_min_mps, c.v_max_mps);
+      const double psi = normalize_angle(course_rad);
+      s.held = hold_command(psi, v, c);
+      text += " (course " + format_number(psi) + " rad, speed " + format_number(v) + " m/s)";
+      break;
+    }
+    case ControlMode::course_keeping:
+      s.held = hold_command(s.kin.heading_rad, s.kin.speed_mps, c);
+      break;
+    case ControlMode::autonomous:
+      // Until the autonomy answers, hold what the ship does now; a command
+      // older than the current tick was computed for another situation.
+      s.held = hold_command(s.kin.heading_rad, s.kin.speed_mps, c);
+      if (s.last_command_tick != tick_) {
+        s.last_command.reset();
+        s.last_command_tick = -1;
+      }
+      s.unresponsive = false;
+      if (config_.no_autonomy) text += " (--no-autonomy: keeps course and speed)";
+      break;
+  }
+  s.control = mode;
+  for (Ship& sh : scenario_.ships)
+    if (sh.name == s.name) sh.control = mode;
+  reset_wait_ = true;
+  publish_event(event_t::KIND_CONTROL_CHANGED, s.name, "", text, s.kin.position_m);
+}
+
+void Simulator::on_heartbeat(const heartbeat_t& m) {
+  if (m.run_id != config_.run_id || m.ship.empty() || m.process == sim_channels::kProcessName) return;
+  if (m.state != heartbeat_t::STATE_READY && m.state != heartbeat_t::STATE_RUNNING) return;
+  if (SimShip* s = find_ship_mut(m.ship)) s->autonomy_ready = true;
+}
+
+void Simulator::on_event(const event_t& m) {
+  if (m.run_id != config_.run_id || m.kind != event_t::KIND_TASK_DONE) return;
+  if (m.source == sim_channels::kProcessName) return;
+  if (SimShip* s = find_ship_mut(m.ship)) s->task_done = true;
+}
+
+// ---------------------------------------------------------------- wall-clock driver
+
+double Simulator::poll(double now_s) {
+  if (phase_ == Phase::finished) return now_s;
+  last_poll_s_ = now_s;
+  if (!polled_) {
+    polled_ = true;
+    startup_begin_s_ = now_s;
+    next_scenario_s_ = now_s;
+    next_heartbeat_s_ = now_s;
+  }
+  if (now_s >= next_scenario_s_) {
+    bus_.publish(to_message(scenario_, config_.run_id, to_utime(time_s())));
+    next_scenario_s_ = now_s + config_.scenario_period_s;
+  }
+  if (now_s >= next_heartbeat_s_) publish_heartbeat(heartbeat_state_);  // also reschedules
+
+  if (phase_ == Phase::starting) {
+    const std::vector<std::string> missing = not_ready_ships();
+    if (!missing.empty()) {
+      if (now_s - startup_begin_s_ < scenario_.run.startup_timeout_s)
+        return std::min({next_scenario_s_, next_heartbeat_s_, startup_begin_s_ + scenario_.run.startup_timeout_s});
+      publish_event(event_t::KIND_WARNING, "", "",
+                    "startup: no READY heartbeat from the autonomy of " + join(missing) + " within " +
+                        format_number(scenario_.run.startup_timeout_s) + " s; starting anyway");
+    }
+    start();
+    last_world_publish_s_ = now_s;
+    wait_begin_s_ = now_s;
+    next_tick_due_s_ = now_s + dt_s_ / speed_factor_;
+    next_paused_publish_s_ = now_s + config_.paused_republish_s;
+    reset_wait_ = false;
+  }
+
+  if (auto reason = end_condition()) {
+    end_run(*reason);
+    return now_s;
+  }
+  const double next = scenario_.run.clock == ClockMode::lockstep ? poll_lockstep(now_s) : poll_realtime(now_s);
+  if (auto reason = end_condition()) {
+    end_run(*reason);
+    return now_s;
+  }
+  return std::min({next, next_scenario_s_, next_heartbeat_s_});
+}
+
+double Simulator::poll_lockstep(double now_s) {
+  if (reset_wait_) {
+    wait_begin_s_ = now_s;  // a pause or handover must not count towards the timeout
+    reset_wait_ = false;
+  }
+  if (paused_ && pending_steps_ == 0) {
+    if (now_s >= next_paused_publish_s_) {
+      publish_world_state(true, now_s);
+      next_paused_publish_s_ = now_s + config_.paused_republish_s;
+    }
+    return next_paused_publish_s_;
+  }
+  const double timeout_s = scenario_.run.command_timeout_s;
+  bool due = commands_complete();
+  if (!due && now_s - wait_begin_s_ >= timeout_s) {
+    for (const std::string& name : missing_commands()) {
+      SimShip* s = find_ship_mut(name);
+      s->unresponsive = true;
+      publish_event(event_t::KIND_WARNING, name, "",
+                    "no command for tick " + std::to_string(tick_) + " within " + format_number(timeout_s) +
+                        " s; keeping its last command and no longer waiting for it",
+                    s->kin.position_m);
+    }
+    due = true;
+  }
+  if (!due) {
+    // UDP may drop a world state or a command; the autonomy answers a resend
+    // of the same tick with the same command.
+    if (now_s - last_world_publish_s_ >= scenario_.run.command_resend_s) publish_world_state(false, now_s);
+    return std::min(last_world_publish_s_ + scenario_.run.command_resend_s, wait_begin_s_ + timeout_s);
+  }
+  step();
+  last_world_publish_s_ = now_s;
+  wait_begin_s_ = now_s;
+  if (paused_ && pending_steps_ > 0 && --pending_steps_ == 0) next_paused_publish_s_ = now_s;
+  return now_s;
+}
+
+double Simulator::poll_realtime(double now_s) {
+  const double period_s = dt_s_ / speed_factor_;
+  if (reset_wait_) {
+    next_tick_due_s_ = now_s + period_s;
+    reset_wait_ = false;
+  }
+  if (paused_ && pending_steps_ == 0) {
+    if (now_s >= next_paused_publish_s_) {
+      publish_world_state(true, now_s);
+      next_paused_publish_s_ = now_s + config_.paused_republish_s;
+    }
+    return next_paused_publish_s_;
+  }
+  if (now_s < next_tick_due_s_) return next_tick_due_s_;
+  step();
+  last_world_publish_s_ = now_s;
+  if (paused_ && pending_steps_ > 0 && --pending_steps_ == 0) next_paused_publish_s_ = now_s;
+  next_tick_due_s_ += period_s;
+  // A process that fell behind (suspended, overloaded) resumes at the normal
+  // rate rather than racing through the backlog.
+  if (now_s - next_tick_due_s_ > config_.realtime_max_lag_s) next_tick_due_s_ = now_s + period_s;
+  return next_tick_due_s_;
+}
+
+void Simulator::request_stop(const std::string& reason) { end_run(reason); }
+
+void Simulator::end_run(const std::string& reason) {
+  if (phase_ == Phase::finished) return;
+  end_reason_ = reason;
+  publish_event(event_t::KIND_RUN_END, "", "",
+                reason + "; final tick " + std::to_string(tick_) + " (t = " + format_number(time_s()) + " s)");
+  phase_ = Phase::finished;
+  publish_heartbeat(heartbeat_t::STATE_STOPPING);
+}
+
+// ---------------------------------------------------------------- deterministic core
+
+void Simulator::start() {
+  if (phase_ != Phase::starting) return;
+  phase_ = Phase::running;
+  if (config_.no_autonomy) {
+    std::vector<std::string> names;
+    for (const SimShip& s : ships_)
+      if (s.control == ControlMode::autonomous) names.push_back(s.name);
+    if (!names.empty())
+      publish_event(event_t::KIND_INFO, "", "",
+                    "--no-autonomy: autonomous ships " + join(names) + " keep their initial course and speed");
+  }
+  // Tick 0 is the initial state; ships placed touching land or each other
+  // are reported at once.
+  TickContext ctx;
+  ctx.tick = 0;
+  ctx.t_s = 0.0;
+  ctx.dt_s = dt_s_;
+  ctx.environment = environment_;
+  ctx.moving.assign(ships_.size(), 1);
+  phase_collisions(ctx);
+  phase_publish(ctx);
+  publish_heartbeat(heartbeat_t::STATE_RUNNING);
+}
+
+bool Simulator::autonomy_drives(const SimShip& s) const {
+  return s.control == ControlMode::autonomous && !config_.no_autonomy;
+}
+
+bool Simulator::waits_for(const SimShip& s) const {
+  return scenario_.run.clock == ClockMode::lockstep && autonomy_drives(s) && !s.collided && !s.unresponsive;
+}
+
+bool Simulator::commands_complete() const {
+  for (const SimShip& s : ships_)
+    if (waits_for(s) && s.last_command_tick != tick_) return false;
+  return true;
+}
+
+std::vector<std::string> Simulator::missing_commands() const {
+  std::vector<std::string> names;
+  for (const SimShip& s : ships_)
+    if (waits_for(s) && s.last_command_tick != tick_) names.push_back(s.name);
+  return names;
+}
+
+std::vector<std::string> Simulator::not_ready_ships() const {
+  std::vector<std::string> names;
+  for (const SimShip& s : ships_)
+    if (autonomy_drives(s) && !s.autonomy_ready) names.push_back(s.name);
+  return names;
+}
+
+void Simulator::step() {
+  if (phase_ == Phase::finished) return;
+  if (phase_ == Phase::starting) start();
+  TickContext ctx;
+  ctx.tick = tick_ + 1;
+  ctx.t_s = static_cast<double>(ctx.tick) * dt_s_;  // never accumulated: no drift
+  ctx.dt_s = dt_s_;
+  ctx.environment = environment_;
+  for (const PhaseEntry& p : kPhases) (this->*p.run)(ctx);
+}
+
+// Phase 1 (thesis fig. 2.2 "Verarbeitung von Kommandos"): the command each
+// ship follows during this step.
+void Simulator::phase_commands(TickContext& ctx) {
+  ctx.commands.resize(ships_.size());
+  ctx.moving.resize(ships_.size());
+  for (std::size_t i = 0; i < ships_.size(); ++i) {
+    const SimShip& s = ships_[i];
+    ctx.moving[i] = !s.collided;
+    ctx.commands[i] = autonomy_drives(s) && s.last_command ? *s.last_command : s.held;
+  }
+}
+
+// Phase 2: eq. 2.14-2.19 for every ship whose dynamics still run.
+void Simulator::phase_dynamics(TickContext& ctx) {
+  for (std::size_t i = 0; i < ships_.size(); ++i) {
+    if (!ctx.moving[i]) continue;
+    SimShip& s = ships_[i];
+    s.kin = step_ship(s.kin, ctx.commands[i], *s.vessel_class, ctx.environment, ctx.dt_s);
+  }
+  tick_ = ctx.tick;
+}
+
+// Phase 3 (thesis ch. 2.2.4): ship-land (and area border), ship-ship. The
+// ships involved stop for good so that the situation stays visible; each
+// new pair is reported once.
+void Simulator::phase_collisions(TickContext& ctx) {
+  std::vector<OrientedRect> rects(ships_.size());
+  for (std::size_t i = 0; i < ships_.size(); ++i) {
+    const SimShip& s = ships_[i];
+    rects[i] = OrientedRect{s.kin.position_m, s.kin.heading_rad, s.vessel_class->length_m, s.vessel_class->beam_m};
+  }
+  std::vector<char> hit(ships_.size(), 0);
+  for (std::size_t i = 0; i < ships_.size(); ++i) {
+    if (!ctx.moving[i]) continue;  // a stopped ship cannot newly touch static land
+    const SimShip& s = ships_[i];
+    const bool left_area = land_.leaves_area(rects[i]);
+    if (!left_area && !land_.hits_land(rects[i])) continue;
+    hit[i] = 1;
+    if (reported_collisions_.insert({s.name, "land"}).second)
+      ctx.events.push_back(make_event(event_t::KIND_COLLISION, s.name, "land",
+                                      left_area ? "left the water area (area border) at tick " + std::to_string(ctx.tick)
+                                                : "ran aground at tick " + std::to_string(ctx.tick),
+                                      s.kin.position_m, ctx.t_s));
+  }
+  for (const ShipPair& p : overlapping_pairs(rects)) {
+    if (!ctx.moving[p.i] && !ctx.moving[p.j]) continue;  // both stopped: nothing new
+    hit[p.i] = hit[p.j] = 1;
+    const SimShip& a = ships_[p.i];
+    const SimShip& b = ships_[p.j];
+    if (reported_collisions_.insert({a.name, b.name}).second)
+      ctx.events.push_back(make_event(event_t::KIND_COLLISION, a.name, b.name,
+                                      "collision with " + b.name + " at tick " + std::to_string(ctx.tick),
+                                      0.5 * (a.kin.position_m + b.kin.position_m), ctx.t_s));
+  }
+  for (std::size_t i = 0; i < ships_.size(); ++i) {
+    if (!hit[i]) continue;
+    SimShip& s = ships_[i];
+    s.collided = true;
+    s.kin.speed_mps = 0.0;
+    s.kin.turn_rate_radps = 0.0;
+  }
+}
+
+// Phase 4: scenario.environment_changes whose time has come (t_s <= tick dt).
+void Simulator::phase_environment(TickContext& ctx) {
+  std::string what;
+  if (apply_due_environment_changes(ctx.t_s, &what))
+    ctx.events.push_back(make_event(event_t::KIND_INFO, "", "", "environment: " + what, Vec2::Zero(), ctx.t_s));
+}
+
+bool Simulator::apply_due_environment_changes(double t_s, std::string* what) {
+  const auto& changes = scenario_.environment_changes;
+  const double tolerance_s = 1e-9 * dt_s_;  // a change at 1.0 s is due at tick 10 despite 10 * 0.1 != 1.0
+  bool any = false;
+  while (next_env_change_ < changes.size() && changes[next_env_change_].t_s <= t_s + tolerance_s) {
+    const EnvironmentChange& c = changes[next_env_change_++];
+    if (c.wind_mps) environment_.wind_mps = *c.wind_mps;
+    if (c.current_mps) environment_.current_mps = *c.current_mps;
+    if (c.sight_ratio) environment_.sight_ratio = *c.sight_ratio;
+    if (what) *what += (what->empty() ? "" : "; ") + describe_change(c);
+    any = true;
+  }
+  return any;
+}
+
+// Phase 5: the new world state, then the events of this tick.
+void Simulator::phase_publish(TickContext& ctx) {
+  bus_.publish(world_state(false));
+  for (const event_t& e : ctx.events) bus_.publish(e);
+}
+
+std::optional<std::string> Simulator::end_condition() const {
+  if (phase_ != Phase::running) return std::nullopt;
+  if (tick_ >= final_tick_) return "duration " + format_number(scenario_.run.duration_s) + " s reached";
+  if (scenario_.run.stop_when_goals_reached) {
+    bool any = false, all_done = true;
+    for (const SimShip& s : ships_) {
+      if (!autonomy_drives(s)) continue;
+      any = true;
+      all_done = all_done && s.task_done;
+    }
+    if (any && all_done) return std::string("every autonomous ship reported its task done");
+  }
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------- messages
+
+world_state_t Simulator::world_state(bool paused_flag) const {
+  world_state_t m;
+  m.utime = to_utime(time_s());
+  m.run_id = config_.run_id;
+  m.tick = tick_;
+  m.paused = paused_flag;
+  m.environment.wind_x_mps = environment_.wind_mps.x();
+  m.environment.wind_y_mps = environment_.wind_mps.y();
+  m.environment.current_x_mps = environment_.current_mps.x();
+  m.environment.current_y_mps = environment_.current_mps.y();
+  m.environment.sight_ratio = environment_.sight_ratio;
+  for (const SimShip& s : ships_) {
+    ship_state_t st;
+    st.name = s.name;
+    st.vessel_class = s.class_name;
+    st.type = static_cast<int8_t>(s.vessel_class->type);
+    st.length_m = s.vessel_class->length_m;
+    st.beam_m = s.vessel_class->beam_m;
+    st.x_m = s.kin.position_m.x();
+    st.y_m = s.kin.position_m.y();
+    st.heading_rad = s.kin.heading_rad;
+    st.speed_mps = s.kin.speed_mps;
+    st.turn_rate_radps = s.kin.turn_rate_radps;
+    st.control_mode = static_cast<int8_t>(s.control);
+    st.collided = s.collided;
+    m.ships.push_back(st);
+  }
+  m.num_ships = static_cast<int32_t>(m.ships.size());
+  return m;
+}
+
+void Simulator::publish_world_state(bool paused_flag, double now_s) {
+  bus_.publish(world_state(paused_flag));
+  last_world_publish_s_ = now_s;
+}
+
+event_t Simulator::make_event(int8_t kind, const std::string& ship, const std::string& other,
+                              const std::string& text, const Vec2& where, double t_s) const {
+  event_t e;
+  e.utime = to_utime(t_s);
+  e.run_id = config_.run_id;
+  e.kind = kind;
+  e.source = sim_channels::kProcessName;
+  e.ship = ship;
+  e.other = other;
+  e.text = text;
+  e.x_m = where.x();
+  e.y_m = where.y();
+  return e;
+}
+
+void Simulator::publish_event(int8_t kind, const std::string& ship, const std::string& other,
+                              const std::string& text, const Vec2& where) {
+  bus_.publish(make_event(kind, ship, other, text, where, time_s()));
+}
+
+void Simulator::publish_heartbeat(int8_t state) {
+  heartbeat_state_ = state;
+  heartbeat_t h;
+  h.utime = to_utime(time_s());
+  h.run_id = config_.run_id;
+  h.process = sim_channels::kProcessName;
+  h.state = state;
+  h.tick = tick_;
+  bus_.publish(h);
+  next_heartbeat_s_ = last_poll_s_ + config_.heartbeat_period_s;
+}
+
+SimShip* Simulator::find_ship_mut(const std::string& name) {
+  for (SimShip& s : ships_)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+const SimShip* Simulator::find_ship(const std::string& name) const {
+  for (const SimShip& s : ships_)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+}  // namespace helmsman
