@@ -21,6 +21,16 @@ class Field {
   Field(const YAML::Node& node, std::string path, const std::string* file, YAML::Mark parent_mark)
       : node_(node), path_(std::move(path)), file_(file), parent_mark_(parent_mark) {}
 
+  Field(const Field&) = default;
+  // YAML::Node's operator= writes through to the referenced node; rebind instead.
+  Field& operator=(const Field& o) {
+    node_.reset(o.node_);
+    path_ = o.path_;
+    file_ = o.file_;
+    parent_mark_ = o.parent_mark_;
+    return *this;
+  }
+
   [[noreturn]] void fail(const std::string& what) const {
     const YAML::Mark m = node_ && node_.Mark().line >= 0 ? node_.Mark() : parent_mark_;
     std::ostringstream os;
@@ -152,7 +162,6 @@ double read_sight_ratio(const Field& f, double dflt) {
 // Land and navmesh polygons must be simple; orientation is normalised to CCW.
 Polygon read_polygon(const Field& f) {
   Polygon poly = f.points(3);
-  if (std::abs(signed_area(poly)) <= 1e-9) f.fail("polygon has zero area");
   const size_t n = poly.size();
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j) {
@@ -160,6 +169,7 @@ Polygon read_polygon(const Field& f) {
       if (segments_intersect(poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n]))
         f.fail("polygon is not simple: edge " + std::to_string(i) + " crosses edge " + std::to_string(j));
     }
+  if (std::abs(signed_area(poly)) <= 1e-9) f.fail("polygon has zero area");
   if (signed_area(poly) < 0.0) std::reverse(poly.begin(), poly.end());
   return poly;
 }
