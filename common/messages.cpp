@@ -82,6 +82,7 @@ scenario_t to_message(const Scenario& sc, const std::string& run_id, int64_t uti
     cm.omega_max_radps = c.omega_max_radps;
     cm.tau_wind = c.tau_wind;
     cm.tau_current = c.tau_current;
+    cm.combiner = c.combiner;
     for (const Polygon& p : c.navmesh) cm.navmesh.push_back(to_message(p));
     cm.num_navmesh = static_cast<int32_t>(cm.navmesh.size());
     for (const auto& [key, value] : c.params) {
@@ -138,6 +139,7 @@ Scenario from_message(const scenario_t& m) {
     c.omega_max_radps = cm.omega_max_radps;
     c.tau_wind = cm.tau_wind;
     c.tau_current = cm.tau_current;
+    c.combiner = cm.combiner;
     for (const polygon_t& p : cm.navmesh) c.navmesh.push_back(from_message(p));
     for (const param_t& pm : cm.params) c.params[pm.key] = pm.value;
     sc.classes[c.name] = c;

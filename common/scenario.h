@@ -62,6 +62,7 @@ struct VesselClass {
   double clearance_margin_m = 0.0; // [m] >= 0: auto navmesh keeps beam/2 + this from land
   // Navmesh generated for this class (navmesh: auto); empty: use Scenario::navmesh.
   std::vector<Polygon> navmesh;
+  std::string combiner = "potential_field";  // local planner's combiner (combiner.h)
   // Planner tunables by key (documented in scenarios/FORMAT.md); unknown keys
   // are rejected by the loader via the registry in planner_params.h.
   std::map<std::string, double> params;

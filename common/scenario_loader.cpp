@@ -204,7 +204,7 @@ Task read_task(const Field& f) {
 
 VesselClass read_class(const std::string& name, const Field& f) {
   f.only_keys({"type", "length_m", "beam_m", "height_m", "v_min_mps", "v_max_mps", "a_max_mps2", "a_min_mps2",
-               "omega_max_radps", "tau_wind", "tau_current", "clearance_margin_m", "autonomy"});
+               "omega_max_radps", "tau_wind", "tau_current", "clearance_margin_m", "combiner", "autonomy"});
   VesselClass c;
   c.name = name;
   const Field type = f["type"];
@@ -226,6 +226,9 @@ VesselClass read_class(const std::string& name, const Field& f) {
   c.tau_wind = f["tau_wind"].non_negative_or(c.tau_wind);
   c.tau_current = f["tau_current"].non_negative_or(c.tau_current);
   c.clearance_margin_m = f["clearance_margin_m"].non_negative_or(c.clearance_margin_m);
+  c.combiner = f["combiner"].text_or(c.combiner);
+  if (c.combiner != "potential_field" && c.combiner != "search_tree")
+    f["combiner"].fail("expected potential_field or search_tree, got '" + c.combiner + "'");
   const Field autonomy = f["autonomy"];
   if (autonomy.present()) {
     if (!autonomy.node().IsMap()) autonomy.fail("expected a mapping of planner parameters");
