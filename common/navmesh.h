@@ -19,7 +19,10 @@ struct NavMeshError : std::runtime_error {
   int polygon_index;
 };
 
-// The segment shared by two neighbouring polygons.
+// The segment shared by two neighbouring polygons. In NavMesh::gates()
+// polygon_a < polygon_b and a_m is on the left, b_m on the right, seen when
+// travelling from polygon_a into polygon_b; in a Route the gate is oriented
+// along the travel direction (polygon_a is the polygon being left).
 struct Gate {
   int polygon_a = -1;
   int polygon_b = -1;
@@ -27,6 +30,17 @@ struct Gate {
   Vec2 b_m = Vec2::Zero();
   Vec2 midpoint() const { return 0.5 * (a_m + b_m); }
   double width_m() const { return (b_m - a_m).norm(); }
+  // The same gate oriented for travel out of polygon `from` (which must be
+  // polygon_a or polygon_b): polygon_a = from, a_m left, b_m right.
+  Gate leaving(int from) const {
+    if (from == polygon_a) return *this;
+    Gate g;
+    g.polygon_a = polygon_b;
+    g.polygon_b = polygon_a;
+    g.a_m = b_m;
+    g.b_m = a_m;
+    return g;
+  }
 };
 
 // Definition 1: the polygons from the ship to the goal and the gates between
@@ -46,6 +60,12 @@ struct Route {
 
 class NavMesh {
  public:
+  // Geometric tolerance of validation, vertex matching and point location,
+  // relative to the mesh size (diagonal of its bounding box): [-] > 0.
+  // 1e-9 of a 10 km sea is 10 um, far below any drawing or ship scale, far
+  // above the rounding of double coordinates (~1e-16 relative).
+  static constexpr double kRelativeTolerance = 1e-9;
+
   NavMesh() = default;
   // Validates (each polygon convex with >= 3 points, counter-clockwise after
   // normalisation, no overlaps, neighbours share exact edge segments) and
@@ -57,6 +77,8 @@ class NavMesh {
   // Gates of one polygon (indices into gates()).
   const std::vector<int>& gates_of(int polygon) const { return gates_of_[polygon]; }
   bool empty() const { return polygons_.empty(); }
+  // Absolute tolerance [m] derived from kRelativeTolerance and the mesh size.
+  double tolerance_m() const { return eps_m_; }
 
   // Polygon containing p (boundary counts), -1 if none. Not a linear scan.
   int locate(const Vec2& p) const;
@@ -75,6 +97,7 @@ class NavMesh {
   double cell_m_ = 1.0;
   int grid_nx_ = 0, grid_ny_ = 0;
   std::vector<std::vector<int>> grid_;
+  double eps_m_ = 0.0;
 };
 
 }  // namespace helmsman
