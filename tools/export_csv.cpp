@@ -1,0 +1,95 @@
+// helmsman_export_csv: ship tracks of a recorded run as CSV, and/or a short
+// run summary. Thin wiring around tools/lib (run_log, csv_export, run_summary).
+#include "tools/lib/csv_export.h"
+#include "tools/lib/run_log.h"
+#include "tools/lib/run_summary.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace {
+
+const char* const kUsage =
+    "usage: helmsman_export_csv LOG [-o out.csv] [--run-id ID] [--summary]\n"
+    "\n"
+    "Reads the LCM log LOG (written by helmsman_logger) and writes one CSV row per\n"
+    "ship per tick:\n"
+    "  t_s,ship,x_m,y_m,heading_rad,speed_mps,type,length_m,beam_m,collided\n"
+    "Numbers are shortest round-trip, so identical runs give identical files.\n"
+    "\n"
+    "  -o FILE       write the CSV to FILE (default: standard output)\n"
+    "  --run-id ID   the run to export (default: run_id of the first SCENARIO)\n"
+    "  --summary     print a short run summary to standard output; the CSV is then\n"
+    "                only written when -o is given\n"
+    "  -h, --help    this text\n"
+    "\n"
+    "Channels read: SCENARIO, WORLD_STATE, EVENTS, ROUTE_<ship>, TASK_<ship>.\n"
+    "Example: helmsman_export_csv runs/head_on.lcmlog -o head_on.csv --summary\n";
+
+int usage_error(const std::string& msg) {
+  std::cerr << "helmsman_export_csv: " << msg << "\n" << kUsage;
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string log_path, out_path;
+  helmsman::RunLogOptions options;
+  options.load_plans = false;
+  bool summary = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "-o" || a == "--output") {
+      if (++i >= argc) return usage_error(a + " needs a file name");
+      out_path = argv[i];
+    } else if (a == "--run-id") {
+      if (++i >= argc) return usage_error("--run-id needs a value");
+      options.run_id = argv[i];
+    } else if (a == "--summary") {
+      summary = true;
+    } else if (!a.empty() && a[0] == '-') {
+      return usage_error("unknown option " + a);
+    } else if (log_path.empty()) {
+      log_path = a;
+    } else {
+      return usage_error("more than one LOG given");
+    }
+  }
+  if (log_path.empty()) return usage_error("no LOG given");
+
+  try {
+    const helmsman::RunLog log = helmsman::read_run_log(log_path, options);
+    if (log.trailing_bytes > 0)
+      std::cerr << "helmsman_export_csv: warning: " << log_path << ": " << log.trailing_bytes
+                << " bytes after the last complete event ignored (log cut off?)\n";
+    if (!out_path.empty()) {
+      std::ofstream out(out_path, std::ios::binary);
+      if (!out) {
+        std::cerr << "helmsman_export_csv: error: cannot write " << out_path << ": " << std::strerror(errno)
+                  << "\n";
+        return 1;
+      }
+      helmsman::write_csv(log, out);
+      out.close();
+      if (!out) {
+        std::cerr << "helmsman_export_csv: error: writing " << out_path << " failed\n";
+        return 1;
+      }
+    } else if (!summary) {
+      helmsman::write_csv(log, std::cout);
+    }
+    if (summary) std::cout << helmsman::format_summary(log);
+    std::cout.flush();
+    return std::cout ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "helmsman_export_csv: error: " << e.what() << "\n";
+    return 1;
+  }
+}

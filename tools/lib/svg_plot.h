@@ -1,0 +1,40 @@
+// SVG chart of a recorded run: area, land, navmesh, TSAs (rule 10), each
+// ship's track with its hull at the history points (every 5 s of sim time,
+// thesis ch. 5), start and goal markers, the latest route, collisions, and
+// optionally the local planner's chosen plan at given times (alg. 8).
+// Legend, scale bar, north arrow and title included. World y is north, so y
+// is flipped; every stroke and font size is in pixels, independent of the
+// map scale, so maps of 2 km and of 100 km read the same.
+#pragma once
+
+#include "tools/lib/run_log.h"
+
+#include <string>
+#include <vector>
+
+namespace helmsman {
+
+struct PlotOptions {
+  // [s] sim times at which to draw each ship's chosen local plan (the plan of
+  // the tick nearest each time); empty: none. Needs RunLog::plans.
+  std::vector<double> plan_times_s;
+  // [s] > 0: hull outlines along the track at multiples of this sim time;
+  // the thesis's history points come every 5 s (ch. 5). scenario_t does not
+  // carry RunSettings::history_interval_s, hence the option.
+  double history_interval_s = 5.0;
+  // [px] > 0: the longer side of the map drawing; the legend comes on top.
+  double map_size_px = 1000.0;
+  // [px] >= 0: a hull shorter than this on the plot also gets a dot marker.
+  double tiny_hull_px = 4.0;
+  // Title; empty: the scenario name (or "run <run_id>" without a scenario).
+  std::string title;
+};
+
+// Scale-bar length: the largest 1, 2 or 5 x 10^k not above max_value (> 0).
+double round_scale_length(double max_value);
+
+// A standalone SVG 1.1 document. Throws std::invalid_argument when the log
+// has neither a scenario nor any world state (nothing to draw).
+std::string render_svg(const RunLog& log, const PlotOptions& options = {});
+
+}  // namespace helmsman

@@ -1,0 +1,116 @@
+// helmsman_plot: SVG chart of a recorded run (tracks, hulls every 5 s, routes,
+// collisions, optional local plans). Thin wiring around tools/lib/svg_plot.
+#include "tools/lib/run_log.h"
+#include "tools/lib/svg_plot.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+const char* const kUsage =
+    "usage: helmsman_plot LOG -o plot.svg [--run-id ID] [--at T1,T2,...] [--title TEXT]\n"
+    "\n"
+    "Draws the run recorded in the LCM log LOG: area, land, navmesh, TSAs, each\n"
+    "ship's track with its hull every 5 s of sim time, start and goal markers, the\n"
+    "latest route (dashed), collisions, legend, scale bar and north arrow.\n"
+    "\n"
+    "  -o FILE       the SVG to write (required)\n"
+    "  --run-id ID   the run to draw (default: run_id of the first SCENARIO)\n"
+    "  --at T,...    also draw each ship's chosen local plan at the ticks nearest\n"
+    "                these sim times [s] (needs PLANNER_DEBUG_<ship> in the log)\n"
+    "  --history S   hull outlines every S seconds of sim time (default 5)\n"
+    "  --title TEXT  title (default: the scenario name)\n"
+    "  -h, --help    this text\n"
+    "\n"
+    "Channels read: SCENARIO, WORLD_STATE, EVENTS, ROUTE_<ship>, TASK_<ship>,\n"
+    "PLANNER_DEBUG_<ship> (with --at).\n"
+    "Example: helmsman_plot runs/head_on.lcmlog -o head_on.svg --at 30,60\n";
+
+int usage_error(const std::string& msg) {
+  std::cerr << "helmsman_plot: " << msg << "\n" << kUsage;
+  return 2;
+}
+
+bool parse_double(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  v = std::strtod(s.c_str(), &end);
+  return errno == 0 && end == s.c_str() + s.size();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string log_path, out_path;
+  helmsman::RunLogOptions options;
+  helmsman::PlotOptions plot;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "-o" || a == "--output") {
+      if (++i >= argc) return usage_error(a + " needs a file name");
+      out_path = argv[i];
+    } else if (a == "--run-id") {
+      if (++i >= argc) return usage_error("--run-id needs a value");
+      options.run_id = argv[i];
+    } else if (a == "--title") {
+      if (++i >= argc) return usage_error("--title needs a value");
+      plot.title = argv[i];
+    } else if (a == "--history") {
+      if (++i >= argc || !parse_double(argv[i], plot.history_interval_s) || !(plot.history_interval_s > 0.0))
+        return usage_error("--history needs a time > 0 [s]");
+    } else if (a == "--at") {
+      if (++i >= argc) return usage_error("--at needs times, e.g. --at 30,60");
+      std::stringstream ss(argv[i]);
+      std::string item;
+      while (std::getline(ss, item, ',')) {
+        double t = 0.0;
+        if (!parse_double(item, t)) return usage_error("--at: not a time: '" + item + "'");
+        plot.plan_times_s.push_back(t);
+      }
+    } else if (!a.empty() && a[0] == '-') {
+      return usage_error("unknown option " + a);
+    } else if (log_path.empty()) {
+      log_path = a;
+    } else {
+      return usage_error("more than one LOG given");
+    }
+  }
+  if (log_path.empty()) return usage_error("no LOG given");
+  if (out_path.empty()) return usage_error("no output given (-o plot.svg)");
+  options.load_plans = !plot.plan_times_s.empty();
+
+  try {
+    const helmsman::RunLog log = helmsman::read_run_log(log_path, options);
+    if (log.trailing_bytes > 0)
+      std::cerr << "helmsman_plot: warning: " << log_path << ": " << log.trailing_bytes
+                << " bytes after the last complete event ignored (log cut off?)\n";
+    if (!plot.plan_times_s.empty() && log.plans.empty())
+      std::cerr << "helmsman_plot: warning: " << log_path << ": no PLANNER_DEBUG_<ship> messages, --at draws hulls only\n";
+    const std::string svg = helmsman::render_svg(log, plot);
+    std::ofstream out(out_path, std::ios::binary);
+    if (!out) {
+      std::cerr << "helmsman_plot: error: cannot write " << out_path << ": " << std::strerror(errno) << "\n";
+      return 1;
+    }
+    out << svg;
+    out.close();
+    if (!out) {
+      std::cerr << "helmsman_plot: error: writing " << out_path << " failed\n";
+      return 1;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "helmsman_plot: error: " << e.what() << "\n";
+    return 1;
+  }
+}
