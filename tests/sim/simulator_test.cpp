@@ -1,0 +1,494 @@
+// The Simulator stepped directly, without LCM: lock-step commands, course
+// keeping, collisions, environment changes, control messages, and the
+// wall-clock driver poll() on a fake clock.
+#include "sim_fixture.h"
+#include "sim_process/simulator.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace helmsman;
+using namespace helmsman::test;
+
+TEST_CASE("lock-step: the commands for tick k produce tick k+1", "[sim][simulator]") {
+  RecordingBus bus;
+  Simulator sim(open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous)}), test_config(), bus);
+  sim.start();
+  REQUIRE(bus.states.size() == 1);
+  CHECK(bus.states[0].tick == 0);
+  CHECK(bus.states[0].utime == 0);
+  CHECK(bus.states[0].ships[0].x_m == 0.0);
+  CHECK_FALSE(sim.commands_complete());
+  CHECK(sim.missing_commands() == std::vector<std::string>{"alpha"});
+
+  SECTION("a command answering tick 0 completes it; tick 1 follows the command") {
+    sim.on_command(make_command("alpha", 0, 10.0, 0.5, 1.0, 0.1));
+    CHECK(sim.commands_complete());
+    sim.step();
+    REQUIRE(bus.states.size() == 2);
+    const ship_state_t& s = bus.states[1].ships[0];
+    CHECK(bus.states[1].tick == 1);
+    CHECK(bus.states[1].utime == 100000);
+    CHECK(s.speed_mps == Approx(5.05));
+    CHECK(s.heading_rad == Approx(0.01));
+    CHECK(s.turn_rate_radps == Approx(0.1));
+    CHECK(s.x_m == Approx(0.1 * 5.025 * std::cos(0.005)));
+    CHECK(s.y_m == Approx(0.1 * 5.025 * std::sin(0.005)));
+    CHECK_FALSE(sim.commands_complete());  // now tick 1 is waited for
+  }
+  SECTION("a stale command (tick 0 while at tick 1) does not count and is not used") {
+    sim.on_command(make_command("alpha", 0, 10.0, 0.5, 0.0, 0.1));
+    sim.step();
+    sim.on_command(make_command("alpha", 0, 0.0, 0.5, 0.0, 0.1));  // resend of tick 0, other values
+    CHECK_FALSE(sim.commands_complete());
+    sim.step();  // forced step: keeps the tick 0 command (accelerate)
+    CHECK(bus.states.back().ships[0].speed_mps == Approx(5.1));
+  }
+  SECTION("the first command for a tick counts, duplicates do not replace it") {
+    sim.on_command(make_command("alpha", 0, 10.0, 0.5, 0.0, 0.1));
+    sim.on_command(make_command("alpha", 0, 0.0, 0.5, 0.0, 0.1));
+    sim.step();
+    CHECK(bus.states.back().ships[0].speed_mps == Approx(5.05));
+  }
+  SECTION("messages of another run, unknown ships and NaN commands are ignored") {
+    sim.on_command(make_command("alpha", 0, 10.0, 0.5, 0.0, 0.1, "other_run"));
+    CHECK_FALSE(sim.commands_complete());
+    sim.on_command(make_command("ghost", 0, 10.0, 0.5, 0.0, 0.1));
+    sim.on_command(make_command("alpha", 0, std::nan(""), 0.5, 0.0, 0.1));
+    CHECK_FALSE(sim.commands_complete());
+    CHECK(bus.events_of_kind(event_t::KIND_WARNING).size() == 2);
+    sim.on_command(make_command("alpha", 0, std::nan(""), 0.5, 0.0, 0.1));  // warned once only
+    CHECK(bus.events_of_kind(event_t::KIND_WARNING).size() == 2);
+  }
+  SECTION("before its first command an autonomous ship holds its initial course and speed") {
+    sim.step();
+    CHECK(bus.states.back().ships[0].speed_mps == 5.0);
+    CHECK(bus.states.back().ships[0].x_m == Approx(0.5));
+  }
+}
+
+TEST_CASE("course keeping and --no-autonomy ships move in a straight line", "[sim][simulator]") {
+  RecordingBus bus;
+  const double psi = 0.3;
+  SECTION("course keeping") {
+    Simulator sim(open_water({make_ship("a", {-100, 50}, psi, 5.0, ControlMode::course_keeping)}), test_config(),
+                  bus);
+    sim.start();
+    CHECK(sim.commands_complete());  // nobody to wait for
+    for (int k = 0; k < 100; ++k) sim.step();
+    const ship_state_t& s = bus.states.back().ships[0];
+    CHECK(bus.states.back().tick == 100);
+    CHECK(s.x_m == Approx(-100 + 50.0 * std::cos(psi)));
+    CHECK(s.y_m == Approx(50 + 50.0 * std::sin(psi)));
+    CHECK(s.heading_rad == psi);
+    CHECK(s.speed_mps == 5.0);
+    CHECK(s.control_mode == ship_state_t::CONTROL_COURSE_KEEPING);
+  }
+  SECTION("--no-autonomy: autonomous ships keep course, an INFO event says so") {
+    Simulator sim(open_water({make_ship("alpha", {0, 0}, psi, 4.0, ControlMode::autonomous)}), test_config(true),
+                  bus);
+    sim.start();
+    const auto infos = bus.events_of_kind(event_t::KIND_INFO);
+    REQUIRE(infos.size() == 1);
+    CHECK(infos[0].text.find("alpha") != std::string::npos);
+    CHECK(sim.commands_complete());
+    sim.on_command(make_command("alpha", 0, 0.0, 0.5, 2.0, 0.1));  // no autonomy: commands do not steer
+    for (int k = 0; k < 50; ++k) sim.step();
+    CHECK(bus.states.back().ships[0].x_m == Approx(20.0 * std::cos(psi)));
+    CHECK(bus.states.back().ships[0].heading_rad == psi);
+    CHECK_FALSE(sim.end_condition());  // no autonomy: nobody can report a task done
+  }
+}
+
+TEST_CASE("collided ships stop where they are and each pair is reported once", "[sim][simulator]") {
+  RecordingBus bus;
+  SECTION("two ships head-on") {
+    // Bows 39.95 m apart, closing at 1 m per tick: 0.95 m gap at tick 39,
+    // 0.05 m overlap at tick 40.
+    Scenario sc = open_water({make_ship("a", {-29.975, 0}, 0.0, 5.0, ControlMode::course_keeping),
+                              make_ship("b", {29.975, 0}, kPi, 5.0, ControlMode::course_keeping),
+                              make_ship("c", {0, 500}, 0.0, 5.0, ControlMode::course_keeping)});
+    sc.environment.current_mps = Vec2(0.3, 0.0);  // stopped ships must not drift either
+    Simulator sim(sc, test_config(), bus);
+    sim.start();
+    int first_tick = -1;
+    for (int k = 1; k <= 100; ++k) {
+      sim.step();
+      if (first_tick < 0 && !bus.events_of_kind(event_t::KIND_COLLISION).empty()) first_tick = k;
+    }
+    // The current moves both alike, so it does not change the closing speed.
+    CHECK(first_tick == 40);
+    const auto hits = bus.events_of_kind(event_t::KIND_COLLISION);
+    REQUIRE(hits.size() == 1);
+    CHECK(hits[0].ship == "a");
+    CHECK(hits[0].other == "b");
+    CHECK(hits[0].utime == 4000000);
+    const world_state_t& at_hit = bus.states[40];
+    const world_state_t& last = bus.states.back();
+    for (int i = 0; i < 2; ++i) {
+      CHECK(last.ships[i].collided);
+      CHECK(last.ships[i].speed_mps == 0.0);
+      CHECK(last.ships[i].x_m == at_hit.ships[i].x_m);
+      CHECK(last.ships[i].y_m == at_hit.ships[i].y_m);
+    }
+    CHECK_FALSE(last.ships[2].collided);  // the bystander sails on
+    CHECK(last.ships[2].x_m == Approx(100 * 0.1 * 5.3));
+  }
+  SECTION("running aground and leaving the area count as land") {
+    Scenario sc = open_water({make_ship("a", {0, 0}, 0.0, 10.0, ControlMode::course_keeping),
+                              make_ship("b", {1960, 500}, 0.0, 10.0, ControlMode::course_keeping)});
+    sc.land.push_back({{50, -100}, {100, -100}, {100, 100}, {50, 100}});
+    Simulator sim(sc, test_config(), bus);
+    sim.start();
+    for (int k = 0; k < 60; ++k) sim.step();
+    const auto hits = bus.events_of_kind(event_t::KIND_COLLISION);
+    REQUIRE(hits.size() == 2);
+    // a: bow reaches x = 50 after 4 s; b: bow reaches 2000 after 3 s.
+    CHECK(hits[0].ship == "b");
+    CHECK(hits[0].other == "land");
+    CHECK(hits[0].utime == 3000000);
+    CHECK(hits[0].text.find("area") != std::string::npos);
+    CHECK(hits[1].ship == "a");
+    CHECK(hits[1].other == "land");
+    CHECK(hits[1].utime == 4000000);
+    CHECK(bus.states.back().ships[0].x_m == Approx(40.0));
+    CHECK(bus.states.back().ships[0].collided);
+  }
+  SECTION("a ship ramming a stopped wreck is a new pair") {
+    Scenario sc = open_water({make_ship("a", {0, 0}, 0.0, 10.0, ControlMode::course_keeping),
+                              make_ship("b", {-100, 0}, 0.0, 10.0, ControlMode::course_keeping)});
+    sc.land.push_back({{50, -100}, {100, -100}, {100, 100}, {50, 100}});
+    Simulator sim(sc, test_config(), bus);
+    sim.start();
+    for (int k = 0; k < 200; ++k) sim.step();
+    const auto hits = bus.events_of_kind(event_t::KIND_COLLISION);
+    REQUIRE(hits.size() == 2);
+    CHECK(hits[0].other == "land");
+    CHECK(hits[1].ship == "a");
+    CHECK(hits[1].other == "b");
+  }
+}
+
+TEST_CASE("environment changes apply at the tick whose time reaches t_s", "[sim][simulator]") {
+  RecordingBus bus;
+  Scenario sc = open_water({make_ship("a", {0, 0}, 0.0, 0.0, ControlMode::course_keeping)});
+  EnvironmentChange ch;
+  ch.t_s = 1.0;
+  ch.current_mps = Vec2(0.0, 2.0);
+  ch.sight_ratio = 0.5;
+  sc.environment_changes.push_back(ch);
+  Simulator sim(sc, test_config(), bus);
+  sim.start();
+  for (int k = 0; k < 12; ++k) sim.step();
+  CHECK(bus.states[9].environment.sight_ratio == 1.0);
+  CHECK(bus.states[10].environment.sight_ratio == 0.5);
+  CHECK(bus.states[10].environment.current_y_mps == 2.0);
+  // Steps up to tick 10 use still water, 10 -> 11 -> 12 the new current.
+  CHECK(bus.states[10].ships[0].y_m == 0.0);
+  CHECK(bus.states[12].ships[0].y_m == Approx(0.4));
+  CHECK(bus.events_of_kind(event_t::KIND_INFO).size() == 1);
+}
+
+TEST_CASE("control handover: manual, course keeping, back to autonomous", "[sim][simulator]") {
+  RecordingBus bus;
+  Simulator sim(open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous)}), test_config(), bus);
+  sim.start();
+  control_handover_t h;
+  h.run_id = "run1";
+  h.ship = "alpha";
+  SECTION("manual: the sim steers to the ordered course and speed within the limits") {
+    h.mode = ship_state_t::CONTROL_MANUAL;
+    h.course_rad = 1.0;
+    h.speed_mps = 25.0;  // above v_max 10: clamped
+    sim.on_handover(h);
+    CHECK(bus.events_of_kind(event_t::KIND_CONTROL_CHANGED).size() == 1);
+    CHECK(sim.commands_complete());  // a manual ship is not waited for
+    for (int k = 0; k < 5; ++k) sim.step();
+    CHECK(bus.states.back().ships[0].heading_rad == Approx(0.05));
+    CHECK(bus.states.back().ships[0].speed_mps == Approx(5.25));
+    CHECK(bus.states.back().ships[0].control_mode == ship_state_t::CONTROL_MANUAL);
+    for (int k = 0; k < 200; ++k) sim.step();
+    CHECK(bus.states.back().ships[0].heading_rad == Approx(1.0));
+    CHECK(bus.states.back().ships[0].speed_mps == Approx(10.0));
+  }
+  SECTION("course keeping holds the course and speed of the moment") {
+    sim.on_command(make_command("alpha", 0, 10.0, 0.5, 1.0, 0.1));
+    for (int k = 0; k < 10; ++k) sim.step();  // turns and speeds up for 1 s (then keeps the last command)
+    const double psi = bus.states.back().ships[0].heading_rad;
+    const double v = bus.states.back().ships[0].speed_mps;
+    h.mode = ship_state_t::CONTROL_COURSE_KEEPING;
+    sim.on_handover(h);
+    for (int k = 0; k < 10; ++k) sim.step();
+    CHECK(bus.states.back().ships[0].heading_rad == psi);
+    CHECK(bus.states.back().ships[0].speed_mps == v);
+    SECTION("and back to autonomous: waited for again") {
+      h.mode = ship_state_t::CONTROL_AUTONOMOUS;
+      sim.on_handover(h);
+      CHECK_FALSE(sim.commands_complete());
+      sim.on_command(make_command("alpha", sim.tick(), 0.0, 0.5, psi, 0.1));
+      CHECK(sim.commands_complete());
+    }
+  }
+  SECTION("unknown ship or mode: a warning, nothing changes") {
+    h.ship = "ghost";
+    sim.on_handover(h);
+    h.ship = "alpha";
+    h.mode = 7;
+    sim.on_handover(h);
+    CHECK(bus.events_of_kind(event_t::KIND_WARNING).size() == 2);
+    CHECK(sim.ships()[0].control == ControlMode::autonomous);
+  }
+}
+
+TEST_CASE("SIM_CONTROL: remove a ship, stop", "[sim][simulator]") {
+  RecordingBus bus;
+  Simulator sim(open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous),
+                            make_ship("bravo", {0, 100}, 0.0, 5.0, ControlMode::autonomous)}),
+                test_config(), bus);
+  sim.start();
+  sim_control_t c;
+  c.run_id = "run1";
+  SECTION("a removed ship leaves the world and is no longer waited for") {
+    sim.on_command(make_command("alpha", 0, 5.0, 0.5, 0.0, 0.1));
+    CHECK_FALSE(sim.commands_complete());
+    c.action = sim_control_t::ACTION_REMOVE_SHIP;
+    c.ship = "bravo";
+    sim.on_sim_control(c);
+    CHECK(bus.events_of_kind(event_t::KIND_SHIP_REMOVED).size() == 1);
+    CHECK(sim.commands_complete());
+    sim.step();
+    CHECK(bus.states.back().num_ships == 1);
+    CHECK(bus.states.back().ships[0].name == "alpha");
+    CHECK(sim.scenario().ships.size() == 1);
+  }
+  SECTION("stop ends the run with RUN_END and a STOPPING heartbeat") {
+    c.action = sim_control_t::ACTION_STOP;
+    sim.on_sim_control(c);
+    CHECK(sim.finished());
+    const auto ends = bus.events_of_kind(event_t::KIND_RUN_END);
+    REQUIRE(ends.size() == 1);
+    CHECK(ends[0].text.find("SIM_CONTROL") != std::string::npos);
+    CHECK(ends[0].text.find("final tick 0") != std::string::npos);
+    CHECK(bus.heartbeats.back().state == heartbeat_t::STATE_STOPPING);
+    sim.step();  // finished: nothing happens
+    CHECK(bus.states.size() == 1);
+  }
+  SECTION("another run's stop is ignored") {
+    c.action = sim_control_t::ACTION_STOP;
+    c.run_id = "other";
+    sim.on_sim_control(c);
+    CHECK_FALSE(sim.finished());
+  }
+}
+
+TEST_CASE("the run ends at the duration or when every autonomous ship is done", "[sim][simulator]") {
+  RecordingBus bus;
+  Scenario sc = open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous),
+                            make_ship("charlie", {0, 100}, 0.0, 5.0, ControlMode::course_keeping)});
+  sc.run.duration_s = 1.0;
+  event_t done;
+  done.run_id = "run1";
+  done.kind = event_t::KIND_TASK_DONE;
+  done.source = "autonomy_process/alpha";
+  done.ship = "alpha";
+  SECTION("duration 1 s = 10 ticks") {
+    Simulator sim(sc, test_config(), bus);
+    CHECK(sim.final_tick() == 10);
+    sim.start();
+    for (int k = 0; k < 9; ++k) sim.step();
+    CHECK_FALSE(sim.end_condition());
+    sim.step();
+    REQUIRE(sim.end_condition());
+    CHECK(sim.end_condition()->find("duration") != std::string::npos);
+  }
+  SECTION("every autonomous ship reported its task done") {
+    sc.run.duration_s = 100.0;
+    Simulator sim(sc, test_config(), bus);
+    sim.start();
+    CHECK_FALSE(sim.end_condition());
+    sim.on_event(done);
+    REQUIRE(sim.end_condition());
+    CHECK(sim.end_condition()->find("task done") != std::string::npos);
+  }
+  SECTION("not when stop_when_goals_reached is off") {
+    sc.run.duration_s = 100.0;
+    sc.run.stop_when_goals_reached = false;
+    Simulator sim(sc, test_config(), bus);
+    sim.start();
+    sim.on_event(done);
+    CHECK_FALSE(sim.end_condition());
+  }
+  SECTION("poll publishes RUN_END with the reason and the final tick") {
+    Simulator sim(sc, test_config(true), bus);
+    double t = 0.0;
+    while (!sim.finished() && t < 10.0) t = std::max(sim.poll(t), t + 1e-3);
+    REQUIRE(sim.finished());
+    CHECK(sim.tick() == 10);
+    const auto ends = bus.events_of_kind(event_t::KIND_RUN_END);
+    REQUIRE(ends.size() == 1);
+    CHECK(ends[0].text.find("final tick 10") != std::string::npos);
+    CHECK(bus.heartbeats.back().state == heartbeat_t::STATE_STOPPING);
+    CHECK(bus.order.back() == "HEARTBEAT");
+  }
+}
+
+TEST_CASE("poll: startup wait, resend, command timeout (fake wall clock)", "[sim][simulator]") {
+  RecordingBus bus;
+  Scenario sc = open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous),
+                            make_ship("bravo", {0, 100}, 0.0, 5.0, ControlMode::autonomous)});
+  sc.run.command_timeout_s = 5.0;
+  sc.run.command_resend_s = 0.25;
+  sc.run.startup_timeout_s = 30.0;
+  Simulator sim(sc, test_config(), bus);
+  heartbeat_t hb;
+  hb.run_id = "run1";
+  hb.process = "autonomy_process";
+  hb.state = heartbeat_t::STATE_READY;
+
+  // t = 0: scenario and a STARTING heartbeat, no world state before the autonomies are ready.
+  double next = sim.poll(0.0);
+  CHECK(bus.scenarios.size() == 1);
+  CHECK(bus.heartbeats.size() == 1);
+  CHECK(bus.heartbeats[0].state == heartbeat_t::STATE_STARTING);
+  CHECK(bus.states.empty());
+  CHECK(next <= 1.0);
+  hb.ship = "alpha";
+  sim.on_heartbeat(hb);
+  sim.poll(0.5);
+  CHECK(bus.states.empty());  // bravo not ready yet
+
+  SECTION("startup timeout: a warning, then tick 0") {
+    sim.poll(30.0);
+    REQUIRE(bus.states.size() == 1);
+    const auto w = bus.events_of_kind(event_t::KIND_WARNING);
+    REQUIRE(w.size() == 1);
+    CHECK(w[0].text.find("bravo") != std::string::npos);
+  }
+  SECTION("all ready: tick 0, then resend while waiting, timeout, go on") {
+    hb.ship = "bravo";
+    hb.state = heartbeat_t::STATE_RUNNING;
+    sim.on_heartbeat(hb);
+    sim.poll(1.0);
+    REQUIRE(bus.states.size() == 1);
+    CHECK(bus.states[0].tick == 0);
+    CHECK(bus.heartbeats.back().state == heartbeat_t::STATE_RUNNING);
+    sim.on_command(make_command("alpha", 0, 10.0, 0.5, 0.0, 0.1));
+    sim.poll(1.1);
+    CHECK(bus.states.size() == 1);  // bravo missing, resend not yet due
+    sim.poll(1.25);
+    CHECK(bus.states.size() == 2);  // resend of tick 0
+    CHECK(bus.states[1].tick == 0);
+    sim.poll(5.9);
+    CHECK(bus.states.back().tick == 0);
+    CHECK(bus.events_of_kind(event_t::KIND_WARNING).empty());
+    sim.poll(6.0);  // 5 s without bravo's command: warn, step with its last (here: hold) command
+    CHECK(bus.states.back().tick == 1);
+    const auto w = bus.events_of_kind(event_t::KIND_WARNING);
+    REQUIRE(w.size() == 1);
+    CHECK(w[0].ship == "bravo");
+    CHECK(w[0].text.find("tick 0") != std::string::npos);
+    // bravo is not waited for any more, alpha is.
+    CHECK(sim.missing_commands() == std::vector<std::string>{"alpha"});
+    sim.on_command(make_command("alpha", 1, 10.0, 0.5, 0.0, 0.1));
+    sim.poll(6.01);
+    CHECK(bus.states.back().tick == 2);
+    // bravo answers again: waited for from now on.
+    sim.on_command(make_command("bravo", 1, 5.0, 0.5, 0.0, 0.1));
+    CHECK(sim.missing_commands() == std::vector<std::string>{"alpha", "bravo"});
+  }
+}
+
+TEST_CASE("poll: pause, keep-alive while paused, step N, resume", "[sim][simulator]") {
+  RecordingBus bus;
+  Simulator sim(open_water({make_ship("a", {0, 0}, 0.0, 5.0, ControlMode::course_keeping)}), test_config(), bus);
+  sim.poll(0.0);
+  REQUIRE(bus.states.size() == 2);  // nobody to wait for: tick 0 and at once tick 1
+  sim_control_t c;
+  c.run_id = "run1";
+  c.action = sim_control_t::ACTION_PAUSE;
+  sim.on_sim_control(c);
+  const int64_t tick = sim.tick();
+  bus.states.clear();
+  sim.poll(0.01);
+  REQUIRE(bus.states.size() == 1);
+  CHECK(bus.states[0].paused);
+  CHECK(bus.states[0].tick == tick);
+  sim.poll(0.5);
+  CHECK(bus.states.size() == 1);
+  sim.poll(1.01);
+  CHECK(bus.states.size() == 2);  // one keep-alive a second
+  CHECK(sim.tick() == tick);
+
+  c.action = sim_control_t::ACTION_STEP;
+  c.steps = 3;
+  sim.on_sim_control(c);
+  bus.states.clear();
+  for (double t = 1.02; t < 1.1; t += 0.01) sim.poll(t);
+  CHECK(sim.tick() == tick + 3);
+  REQUIRE(bus.states.size() == 4);  // three steps, then a paused keep-alive
+  CHECK_FALSE(bus.states[0].paused);
+  CHECK(bus.states[3].paused);
+  CHECK(bus.states[3].tick == tick + 3);
+
+  c.action = sim_control_t::ACTION_RESUME;
+  sim.on_sim_control(c);
+  sim.poll(1.2);
+  CHECK(sim.tick() == tick + 4);
+}
+
+TEST_CASE("poll: real-time clock ticks every dt / speed_factor of wall time", "[sim][simulator]") {
+  RecordingBus bus;
+  Scenario sc = open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous)});
+  sc.run.clock = ClockMode::realtime;
+  sc.run.speed_factor = 2.0;
+  sc.run.startup_timeout_s = 0.0;
+  Simulator sim(sc, test_config(), bus);
+  sim.poll(10.0);  // startup timeout 0: starts at once
+  CHECK(sim.tick() == 0);
+  sim.poll(10.049);
+  CHECK(sim.tick() == 0);  // no command needed in real time, but not yet due
+  sim.poll(10.0501);
+  CHECK(sim.tick() == 1);
+  sim.on_command(make_command("alpha", 1, 10.0, 0.5, 0.0, 0.1));
+  sim.poll(10.1001);
+  CHECK(sim.tick() == 2);
+  CHECK(bus.states.back().ships[0].speed_mps == Approx(5.05));
+  SECTION("speed factor change") {
+    sim_control_t c;
+    c.run_id = "run1";
+    c.action = sim_control_t::ACTION_SET_SPEED_FACTOR;
+    c.speed_factor = 0.5;  // 0.2 s per tick
+    sim.on_sim_control(c);
+    sim.poll(10.11);
+    sim.poll(10.3);
+    CHECK(sim.tick() == 2);
+    sim.poll(10.3101);
+    CHECK(sim.tick() == 3);
+    c.speed_factor = -1.0;
+    sim.on_sim_control(c);
+    CHECK(sim.speed_factor() == 0.5);
+  }
+}
+
+TEST_CASE("configuration errors are reported, not crashed on", "[sim][simulator]") {
+  RecordingBus bus;
+  Scenario sc = open_water({make_ship("a", {0, 0}, 0.0, 5.0, ControlMode::autonomous)});
+  SECTION("dt") {
+    sc.run.dt_s = 0.0;
+    CHECK_THROWS_AS(Simulator(sc, test_config(), bus), SimConfigError);
+  }
+  SECTION("unknown class") {
+    sc.ships[0].vessel_class = "frigate";
+    CHECK_THROWS_WITH(Simulator(sc, test_config(), bus), Catch::Contains("frigate"));
+  }
+  SECTION("duplicate ship") {
+    sc.ships.push_back(sc.ships[0]);
+    CHECK_THROWS_AS(Simulator(sc, test_config(), bus), SimConfigError);
+  }
+  SECTION("empty run id") {
+    SimConfig c = test_config();
+    c.run_id.clear();
+    CHECK_THROWS_AS(Simulator(sc, c, bus), SimConfigError);
+  }
+}
