@@ -30,7 +30,8 @@ const char* const kUsage =
     "Example: helmsman_export_csv runs/head_on.lcmlog -o head_on.csv --summary\n";
 
 int usage_error(const std::string& msg) {
-  std::cerr << "helmsman_export_csv: " << msg << "\n" << kUsage;
+  std::cerr << "helmsman_export_csv: " << msg << "\n"
+            << std::string(kUsage, std::strchr(kUsage, '\n') + 1) << "(--help for more)\n";
   return 2;
 }
 
@@ -69,6 +70,9 @@ int main(int argc, char** argv) {
     if (log.trailing_bytes > 0)
       std::cerr << "helmsman_export_csv: warning: " << log_path << ": " << log.trailing_bytes
                 << " bytes after the last complete event ignored (log cut off?)\n";
+    if (log.num_undecodable > 0)
+      std::cerr << "helmsman_export_csv: warning: " << log_path << ": " << log.num_undecodable
+                << " messages on known channels did not decode (written with other message types?)\n";
     if (!out_path.empty()) {
       std::ofstream out(out_path, std::ios::binary);
       if (!out) {

@@ -14,7 +14,7 @@
 namespace {
 
 const char* const kUsage =
-    "usage: helmsman_plot LOG -o plot.svg [--run-id ID] [--at T1,T2,...] [--title TEXT]\n"
+    "usage: helmsman_plot LOG -o plot.svg [--run-id ID] [--at T1,T2,...] [--history S] [--title TEXT]\n"
     "\n"
     "Draws the run recorded in the LCM log LOG: area, land, navmesh, TSAs, each\n"
     "ship's track with its hull every 5 s of sim time, start and goal markers, the\n"
@@ -33,7 +33,8 @@ const char* const kUsage =
     "Example: helmsman_plot runs/head_on.lcmlog -o head_on.svg --at 30,60\n";
 
 int usage_error(const std::string& msg) {
-  std::cerr << "helmsman_plot: " << msg << "\n" << kUsage;
+  std::cerr << "helmsman_plot: " << msg << "\n"
+            << std::string(kUsage, std::strchr(kUsage, '\n') + 1) << "(--help for more)\n";
   return 2;
 }
 
@@ -94,8 +95,12 @@ int main(int argc, char** argv) {
     if (log.trailing_bytes > 0)
       std::cerr << "helmsman_plot: warning: " << log_path << ": " << log.trailing_bytes
                 << " bytes after the last complete event ignored (log cut off?)\n";
+    if (log.num_undecodable > 0)
+      std::cerr << "helmsman_plot: warning: " << log_path << ": " << log.num_undecodable
+                << " messages on known channels did not decode (written with other message types?)\n";
     if (!plot.plan_times_s.empty() && log.plans.empty())
-      std::cerr << "helmsman_plot: warning: " << log_path << ": no PLANNER_DEBUG_<ship> messages, --at draws hulls only\n";
+      std::cerr << "helmsman_plot: warning: " << log_path
+                << ": no PLANNER_DEBUG_<ship> messages, --at draws hulls only\n";
     const std::string svg = helmsman::render_svg(log, plot);
     std::ofstream out(out_path, std::ios::binary);
     if (!out) {

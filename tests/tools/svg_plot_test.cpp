@@ -146,7 +146,8 @@ RunLog write_and_read(const std::string& path, double area_m, bool collide) {
         w.write("PLANNER_DEBUG_alpha",
                 make_planner_debug("r1", k, "alpha",
                                    {make_node(-1, 0, -500 * s, 0, true), make_node(0, 10, -400 * s, 30 * s, true),
-                                    make_node(1, 20, -300 * s, 40 * s, true), make_node(0, 10, -400 * s, -30 * s, false)}));
+                                    make_node(1, 20, -300 * s, 40 * s, true),
+                                    make_node(0, 10, -400 * s, -30 * s, false)}));
     }
     w.write("ROUTE_alpha", make_route("r1", 0, "alpha", {{-800 * s, 0}, {-100 * s, 100 * s}, {900 * s, 0}}));
     w.write("TASK_alpha", make_task("r1", 1000000, "alpha", 950 * s, -50 * s));
@@ -218,6 +219,7 @@ TEST_CASE("plot of a 2 km map", "[tools][plot]") {
     CHECK(count(first_section(svg, "<g id=\"markers\">", "<g id=\"collisions\">"), "<circle") == 4 + 2);
     // 60 s, history every 5 s: 13 hulls + the final one, per ship, + one per ship for --at.
     CHECK(count(first_section(svg, "<g id=\"ship-alpha\">", "</g>"), "<polygon") == 14);
+    CHECK(count(first_section(svg, "<g id=\"ship-alpha\">", "</g>"), "<circle") == 13);  // not tiny at 47 px
     CHECK(count(svg, "collision alpha x bravo at 60.0 s") == 1);
     CHECK(svg.find("<g id=\"plans\">") != std::string::npos);
     CHECK(svg.find("500 m") != std::string::npos);  // scale bar
@@ -232,8 +234,9 @@ TEST_CASE("plot of a 100 km map reads the same", "[tools][plot]") {
   CHECK(xml_problem(svg).empty());
   CHECK(svg.find(">20 km<") != std::string::npos);
   CHECK(svg.find(">10 NM<") != std::string::npos);
-  // 100 m hulls are ~1 px here: each gets a dot marker.
-  CHECK(count(first_section(svg, "<g id=\"ship-alpha\">", "</g>"), "<circle") == 14);
+  // 100 m hulls are ~1 px here: each of the 14 gets a dot marker, on top of
+  // the 13 history-point dots.
+  CHECK(count(first_section(svg, "<g id=\"ship-alpha\">", "</g>"), "<circle") == 14 + 13);
   CHECK(svg.find("<g id=\"collisions\">") == std::string::npos);
   CHECK(svg.find("<g id=\"plans\">") == std::string::npos);
 }

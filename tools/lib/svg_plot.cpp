@@ -243,7 +243,7 @@ class Plotter {
   }
 
   double legend_height() const {
-    const double lines = 2.0 + 2.0 * static_cast<double>(ships_.size()) + 11.0 +
+    const double lines = 2.0 + 2.0 * static_cast<double>(ships_.size()) + 12.0 +
                          (opt_.plan_times_s.empty() ? 0.0 : 1.0);
     return lines * kLegendLinePx + 20.0;
   }
@@ -383,7 +383,8 @@ class Plotter {
       if (!r || !r->valid || r->num_path < 2) continue;
       std::vector<Vec2> path;
       for (int32_t i = 0; i < r->num_path; ++i) path.emplace_back(r->path_x_m[i], r->path_y_m[i]);
-      polyline(path, "stroke=\"" + s.colour + "\" stroke-width=\"1.5\" stroke-dasharray=\"7 5\" stroke-opacity=\"0.9\"");
+      polyline(path,
+               "stroke=\"" + s.colour + "\" stroke-width=\"1.5\" stroke-dasharray=\"7 5\" stroke-opacity=\"0.9\"");
     }
     out_ << "</g>\n";
   }
@@ -397,17 +398,23 @@ class Plotter {
     const auto c = r.corners();
     polygon(Polygon(c.begin(), c.end()), "fill=\"" + colour + "\" fill-opacity=\"" + num(fill_opacity) +
                                              "\" stroke=\"" + colour + "\" stroke-width=\"" + num(stroke_px) + "\"");
-    if (st.length_m * f_.px_per_m < opt_.tiny_hull_px)
-      out_ << "<circle cx=\"" << num(f_.sx(st.x_m)) << "\" cy=\"" << num(f_.sy(st.y_m))
-           << "\" r=\"2.2\" fill=\"" << colour << "\"/>\n";
+    if (st.length_m * f_.px_per_m < opt_.tiny_hull_px) dot(st, colour, 2.6);
+  }
+
+  void dot(const ship_state_t& st, const std::string& colour, double r_px) {
+    out_ << "<circle cx=\"" << num(f_.sx(st.x_m)) << "\" cy=\"" << num(f_.sy(st.y_m)) << "\" r=\"" << num(r_px)
+         << "\" fill=\"" << colour << "\"/>\n";
   }
 
   void tracks() {
     for (const ShipInfo& s : ships_) {
       out_ << "<g id=\"ship-" << esc(s.name) << "\">\n";
+      // Hulls below the track so that the track stays readable where the
+      // hulls of a long, slow ship overlap; a dot marks each history point.
+      for (const ship_state_t* h : s.history) hull(*h, s.colour, 0.18, 0.7);
+      if (s.last) hull(*s.last, s.colour, 0.7, 1.2);
       polyline(s.track, "stroke=\"" + s.colour + "\" stroke-width=\"1.8\" stroke-linejoin=\"round\"");
-      for (const ship_state_t* h : s.history) hull(*h, s.colour, 0.3, 0.8);
-      if (s.last) hull(*s.last, s.colour, 0.8, 1.2);
+      for (const ship_state_t* h : s.history) dot(*h, s.colour, 1.8);
       out_ << "</g>\n";
     }
   }
@@ -423,7 +430,7 @@ class Plotter {
       for (const ship_state_t& st : ws.ships) {
         const ShipInfo* s = ship(st.name);
         if (!s) continue;
-        hull(st, s->colour, 0.9, 1.5);
+        hull(st, s->colour, 0.55, 1.5);
         text(f_.sx(st.x_m) + 7.0, f_.sy(st.y_m) + 14.0, fixed(utime_to_s(ws.utime), 1) + " s", 10.0,
              s->colour, "start", true);
         const PlannedPath* p = log_.plan_near(st.name, ws.tick);
@@ -518,7 +525,8 @@ class Plotter {
     const double metric_m = round_scale_length(max_m);
     const double nm = round_scale_length(max_m / kMetresPerNauticalMile);
     const bool with_nm = max_m >= kMetresPerNauticalMile;  // a bar of >= 1 NM fits
-    const double box_w = kScaleBarShare * f_.width_px + 24.0;
+    const double bar_px = std::max(metric_m, with_nm ? nm * kMetresPerNauticalMile : 0.0) * f_.px_per_m;
+    const double box_w = bar_px + 24.0;
     const double box_h = with_nm ? 58.0 : 32.0;
     const double x = f_.left_px + 10.0, y = f_.top_px + f_.height_px - 10.0 - box_h;
     out_ << "<g id=\"scale\"><rect x=\"" << num(x) << "\" y=\"" << num(y) << "\" width=\"" << num(box_w)
@@ -589,8 +597,12 @@ class Plotter {
       const double cx = x + 13.0;
       out_ << "<rect x=\"" << num(cx - 9) << "\" y=\"" << num(y - 3) << "\" width=\"18\" height=\"6\" fill=\""
            << grey << "\" fill-opacity=\"0.3\" stroke=\"" << grey << "\" stroke-width=\"0.8\"/>\n";
-      row("hull every " + fixed(opt_.history_interval_s, 0) + " s, true size (dot: tiny)");
+      row("hull every " + num(opt_.history_interval_s) + " s, true size");
     }
+    out_ << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + 26) << "\" y2=\""
+         << num(y) << "\" stroke=\"" << grey << "\" stroke-width=\"1.8\"/><circle cx=\"" << num(x + 13)
+         << "\" cy=\"" << num(y) << "\" r=\"1.8\" fill=\"" << grey << "\"/>\n";
+    row("history point (every " + num(opt_.history_interval_s) + " s)");
     start_marker(x + 13.0, y, grey);
     row("start");
     goal_marker(x + 13.0, y, grey);
@@ -610,7 +622,7 @@ class Plotter {
          << kLandFill << "\" stroke=\"" << kLandStroke << "\"/>\n";
     row("land");
     out_ << "<rect x=\"" << num(x + 2) << "\" y=\"" << num(y - 6) << "\" width=\"22\" height=\"12\" fill=\"none\" "
-         << "stroke=\"" << kNavmeshColour << "\" stroke-width=\"0.8\"/>\n";
+         << "stroke=\"" << kNavmeshColour << "\" stroke-width=\"1\"/>\n";
     row("navigation mesh polygon");
     out_ << "<rect x=\"" << num(x + 2) << "\" y=\"" << num(y - 6) << "\" width=\"22\" height=\"12\" "
          << "fill=\"url(#hatch)\" stroke=\"" << kTsaColour << "\"/>\n";
