@@ -7,6 +7,8 @@
 #include <cmath>
 #include <string>
 
+#include <sys/select.h>
+
 namespace helmsman {
 
 void LcmSimBus::publish(const scenario_t& msg) { lcm_.publish(sim_channels::kScenario, &msg); }
@@ -36,12 +38,27 @@ double wall_s() {
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
 
+// Waits up to timeout_s for the LCM socket to become readable (microsecond
+// resolution: lcm_handle_timeout only takes whole milliseconds, too coarse
+// for lock-step ticks of a fraction of a millisecond). True when readable.
+bool wait_readable(lcm::LCM& lcm, double timeout_s) {
+  const int fd = lcm.getFileno();
+  if (fd < 0) return false;
+  fd_set fds;
+  FD_ZERO(&fds);
+  FD_SET(fd, &fds);
+  timeval tv{};
+  const double t = std::max(0.0, timeout_s);
+  tv.tv_sec = static_cast<time_t>(t);
+  tv.tv_usec = static_cast<suseconds_t>((t - static_cast<double>(tv.tv_sec)) * 1e6);
+  return select(fd + 1, &fds, nullptr, nullptr, &tv) > 0;
+}
+
 }  // namespace
 
 void run_sim_loop(lcm::LCM& lcm, Simulator& sim, const std::function<bool()>& stop_requested) {
-  // [ms] longest single wait, so that a signal is noticed promptly even when
-  // select() is restarted.
-  constexpr int kMaxWaitMs = 100;
+  // [s] longest single wait, so that a stop request is noticed promptly.
+  constexpr double kMaxWait_s = 0.1;
   // [messages] most messages dispatched between two polls, so a flood
   // cannot starve the clock.
   constexpr int kMaxDrain = 10000;
@@ -52,13 +69,10 @@ void run_sim_loop(lcm::LCM& lcm, Simulator& sim, const std::function<bool()>& st
     }
     const double next_s = sim.poll(wall_s());
     if (sim.finished()) break;
-    const double wait_s = next_s - wall_s();
-    const int wait_ms = wait_s <= 0.0 ? 0 : std::min(kMaxWaitMs, static_cast<int>(std::ceil(wait_s * 1e3)));
     // Wait for the first message (or the due time), then take whatever else
     // has arrived so that a tick sees every command already received.
-    if (lcm.handleTimeout(wait_ms) > 0)
-      for (int n = 0; n < kMaxDrain && lcm.handleTimeout(0) > 0; ++n) {
-      }
+    if (!wait_readable(lcm, std::min(kMaxWait_s, next_s - wall_s()))) continue;
+    for (int n = 0; n < kMaxDrain && wait_readable(lcm, 0.0); ++n) lcm.handle();
   }
 }
 

@@ -76,6 +76,8 @@ Simulator::Simulator(Scenario scenario, SimConfig config, SimBus& bus)
   if (!positive_finite(config_.scenario_period_s) || !positive_finite(config_.heartbeat_period_s) ||
       !positive_finite(config_.paused_republish_s) || !positive_finite(config_.realtime_max_lag_s))
     throw SimConfigError("simulator periods must be > 0");
+  if (!std::isfinite(config_.lockstep_min_tick_interval_s) || config_.lockstep_min_tick_interval_s < 0.0)
+    throw SimConfigError("lockstep_min_tick_interval_s must be >= 0");
 
   dt_s_ = run.dt_s;
   speed_factor_ = run.speed_factor;
@@ -347,6 +349,8 @@ double Simulator::poll_lockstep(double now_s) {
     }
     due = true;
   }
+  if (due && now_s < last_step_s_ + config_.lockstep_min_tick_interval_s)
+    return last_step_s_ + config_.lockstep_min_tick_interval_s;
   if (!due) {
     // UDP may drop a world state or a command; the autonomy answers a resend
     // of the same tick with the same command.
@@ -355,9 +359,10 @@ double Simulator::poll_lockstep(double now_s) {
   }
   step();
   last_world_publish_s_ = now_s;
+  last_step_s_ = now_s;
   wait_begin_s_ = now_s;
   if (paused_ && pending_steps_ > 0 && --pending_steps_ == 0) next_paused_publish_s_ = now_s;
-  return now_s;
+  return now_s + config_.lockstep_min_tick_interval_s;
 }
 
 double Simulator::poll_realtime(double now_s) {

@@ -65,6 +65,12 @@ struct SimConfig {
   double paused_republish_s = 1.0;    // [s] wall, > 0: WORLD_STATE (paused = true) period while paused
   double realtime_max_lag_s = 1.0;    // [s] wall, > 0: real-time mode drops a backlog larger than this
                                       //     instead of catching up in a burst
+  // [s] wall, >= 0: lock-step mode computes at most one tick per this
+  // interval. Nothing answers WORLD_STATE over UDP to slow the simulator
+  // down, so without a floor a run with nobody to wait for (--no-autonomy)
+  // bursts thousands of states into the loggers' receive queues, which drop
+  // them. Never changes what is computed.
+  double lockstep_min_tick_interval_s = 0.0005;
 };
 
 // A bad scenario or configuration for the simulator (main: message, exit 2).
@@ -221,6 +227,7 @@ class Simulator {
   double next_heartbeat_s_ = 0.0;
   double last_world_publish_s_ = 0.0;
   double wait_begin_s_ = 0.0;         // lock-step: when waiting for tick_'s commands began
+  double last_step_s_ = -1e300;       // lock-step: wall time of the last step
   double next_tick_due_s_ = 0.0;      // real-time
   double next_paused_publish_s_ = 0.0;
   bool reset_wait_ = false;           // a handler changed what poll() waits for

@@ -1,0 +1,132 @@
+// The simulator over real LCM (udpm loopback, a port of its own): startup on
+// a READY heartbeat, lock-step with a stand-in autonomy answering every
+// world state, the end of the run, and the same result as stepping directly.
+#include "sim_fixture.h"
+#include "sim_process/sim_channels.h"
+#include "sim_process/sim_lcm.h"
+
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <random>
+#include <thread>
+
+using namespace helmsman;
+using namespace helmsman::test;
+
+namespace {
+
+std::string unique_url() {
+  std::random_device rd;
+  const int port = 20000 + static_cast<int>(rd() % 10000);
+  return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
+}
+
+Scenario lcm_scenario() {
+  Scenario sc = open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous),
+                            make_ship("charlie", {0, 300}, 0.5, 4.0, ControlMode::course_keeping)});
+  sc.run.duration_s = 3.0;  // 30 ticks
+  sc.run.startup_timeout_s = 20.0;
+  sc.run.command_timeout_s = 20.0;  // a timeout would make the result differ from direct stepping
+  return sc;
+}
+
+command_t answer(const world_state_t& ws) {
+  const ship_state_t& s = ws.ships[0];
+  return make_command("alpha", ws.tick, 8.0, 0.5, s.heading_rad + 0.3, 0.05);
+}
+
+// Stand-in autonomy process for ship alpha.
+struct FakeAutonomy {
+  explicit FakeAutonomy(lcm::LCM& l) : lcm(l) {}
+  lcm::LCM& lcm;
+  std::map<int64_t, world_state_t> states;  // by tick
+  int64_t answered = 0;
+  bool run_end = false;
+  bool seen_scenario = false;
+
+  void on_state(const lcm::ReceiveBuffer*, const std::string&, const world_state_t* m) {
+    if (m->run_id != "run1") return;
+    states[m->tick] = *m;
+    const command_t c = answer(*m);
+    lcm.publish(std::string(sim_channels::kCommandPrefix) + "alpha", &c);
+    ++answered;
+  }
+  void on_event(const lcm::ReceiveBuffer*, const std::string&, const event_t* m) {
+    if (m->kind == event_t::KIND_RUN_END) run_end = true;
+  }
+  void on_scenario(const lcm::ReceiveBuffer*, const std::string&, const scenario_t* m) {
+    seen_scenario = seen_scenario || (m->run_id == "run1" && m->num_ships == 2);
+  }
+  void send_ready() {
+    heartbeat_t hb;
+    hb.run_id = "run1";
+    hb.process = "autonomy_process";
+    hb.ship = "alpha";
+    hb.state = heartbeat_t::STATE_READY;
+    lcm.publish(sim_channels::kHeartbeat, &hb);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("sim over LCM: lock-step with an autonomy, same states as direct stepping", "[sim][lcm]") {
+  const std::string url = unique_url();
+  lcm::LCM sim_lcm(url);
+  lcm::LCM auto_lcm(url);
+  if (!sim_lcm.good() || !auto_lcm.good()) {
+    WARN("LCM udpm loopback unavailable here (" << url << "); test not run");
+    return;
+  }
+  LcmSimBus bus(sim_lcm);
+  Simulator sim(lcm_scenario(), test_config(), bus);
+  SimLcmInputs inputs(sim_lcm, sim);
+
+  FakeAutonomy fake(auto_lcm);
+  auto_lcm.subscribe(sim_channels::kWorldState, &FakeAutonomy::on_state, &fake);
+  auto_lcm.subscribe(sim_channels::kEvents, &FakeAutonomy::on_event, &fake);
+  auto_lcm.subscribe(sim_channels::kScenario, &FakeAutonomy::on_scenario, &fake);
+
+  std::atomic<bool> abort{false};
+  std::thread sim_thread([&] { run_sim_loop(sim_lcm, sim, [&] { return abort.load(); }); });
+  // Safety net only (never part of what is asserted): give up after 30 s.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  auto last_ready = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  while (!fake.run_end && std::chrono::steady_clock::now() < deadline) {
+    if (fake.states.empty() && std::chrono::steady_clock::now() - last_ready > std::chrono::milliseconds(200)) {
+      fake.send_ready();  // until tick 0 arrives (UDP may drop one)
+      last_ready = std::chrono::steady_clock::now();
+    }
+    auto_lcm.handleTimeout(20);
+  }
+  abort = true;
+  sim_thread.join();
+
+  CHECK(fake.run_end);
+  CHECK(fake.seen_scenario);
+  REQUIRE(sim.finished());
+  CHECK(sim.end_reason().find("duration") != std::string::npos);
+  CHECK(sim.tick() == 30);
+  REQUIRE(fake.states.count(30) == 1);
+
+  // The same commands stepped directly give bit-identical states.
+  RecordingBus rec;
+  Simulator direct(lcm_scenario(), test_config(), rec);
+  direct.start();
+  for (int k = 0; k < 30; ++k) {
+    direct.on_command(answer(rec.states.back()));
+    direct.step();
+  }
+  const world_state_t& a = fake.states.at(30);
+  const world_state_t& b = rec.states.back();
+  REQUIRE(a.num_ships == b.num_ships);
+  for (int i = 0; i < a.num_ships; ++i) {
+    CHECK(a.ships[i].x_m == b.ships[i].x_m);
+    CHECK(a.ships[i].y_m == b.ships[i].y_m);
+    CHECK(a.ships[i].heading_rad == b.ships[i].heading_rad);
+    CHECK(a.ships[i].speed_mps == b.ships[i].speed_mps);
+  }
+  CHECK(a.ships[0].speed_mps == Approx(5.0 + 30 * 0.05));  // the autonomy's commands were followed
+}
