@@ -253,3 +253,28 @@ TEST_CASE("plot escapes names and titles", "[tools][plot]") {
   CHECK(svg.find("&lt;script&gt;&amp;") != std::string::npos);
   CHECK_THROWS_AS(render_svg(RunLog{}), std::invalid_argument);
 }
+
+TEST_CASE("plot draws per-class navmeshes and the last valid route", "[tools][plot]") {
+  RunLog log;
+  log.run_id = "r1";
+  log.scenario = from_message(make_scenario("r1"));
+  log.scenario->navmesh.clear();
+  log.scenario->classes.at("yacht").navmesh = {{{-900, -400}, {900, -400}, {900, 400}},
+                                                {{-900, -400}, {900, 400}, {-900, 400}}};
+  log.world_states.push_back(make_world_state("r1", 0, {make_ship("alpha", 0, 0), make_ship("bravo", 10, 10)}));
+  log.routes.push_back(make_route("r1", 0, "alpha", {{0, 0}, {123, 0}, {900, 0}}));
+  route_t done = make_route("r1", 100000, "alpha", {});
+  done.valid = false;
+  done.reason = "no goal";
+  log.routes.push_back(done);
+  const std::string svg = render_svg(log);
+  CHECK(xml_problem(svg).empty());
+  // alpha (cargo) has no class mesh, bravo (yacht) has: the first ship in
+  // scenario order whose class has one.
+  CHECK(count(first_section(svg, "<g id=\"navmesh\"", "</g>"), "<polygon") == 2);
+  CHECK(svg.find("navigation mesh polygon (yacht)") != std::string::npos);
+  const std::string routes = first_section(svg, "<g id=\"routes\">", "</g>");
+  CHECK(count(routes, "<polyline") == 1);
+  CHECK(log.latest_route("alpha") == &log.routes[1]);
+  CHECK(log.latest_route("alpha", true) == &log.routes[0]);
+}

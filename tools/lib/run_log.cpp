@@ -149,9 +149,9 @@ int RunLog::nearest_state_index(double t_s) const {
   return before <= after ? i - 1 : i;
 }
 
-const route_t* RunLog::latest_route(const std::string& ship) const {
+const route_t* RunLog::latest_route(const std::string& ship, bool valid_only) const {
   for (auto it = routes.rbegin(); it != routes.rend(); ++it)
-    if (it->ship == ship) return &*it;
+    if (it->ship == ship && (it->valid || !valid_only)) return &*it;
   return nullptr;
 }
 

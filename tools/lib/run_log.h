@@ -86,8 +86,8 @@ struct RunLog {
   // Index into world_states of the tick nearest sim time t_s (the earlier on a
   // tie); -1 if there are no world states.
   int nearest_state_index(double t_s) const;
-  // The last route_t of `ship`, or nullptr.
-  const route_t* latest_route(const std::string& ship) const;
+  // The last route_t of `ship` (with valid_only: the last valid one), or nullptr.
+  const route_t* latest_route(const std::string& ship, bool valid_only = false) const;
   // The plan of `ship` with the tick nearest `tick` (the earlier on a tie), or nullptr.
   const PlannedPath* plan_near(const std::string& ship, int64_t tick) const;
   // [s] sim time of the last world state (0 without states).

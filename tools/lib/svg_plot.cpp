@@ -300,12 +300,28 @@ class Plotter {
            << "\"/>\n";
   }
 
-  void navmesh() {
+  // The scenario's navmesh; when the meshes are per class (navmesh: auto,
+  // clearance grows with the beam) the one of the first ship's class.
+  const std::vector<Polygon>* shown_navmesh(std::string* class_name) const {
+    if (!log_.scenario) return nullptr;
     const Scenario& sc = *log_.scenario;
-    if (sc.navmesh.empty()) return;
+    if (!sc.navmesh.empty()) return &sc.navmesh;
+    for (const Ship& s : sc.ships) {
+      const auto it = sc.classes.find(s.vessel_class);
+      if (it != sc.classes.end() && !it->second.navmesh.empty()) {
+        if (class_name) *class_name = it->first;
+        return &it->second.navmesh;
+      }
+    }
+    return nullptr;
+  }
+
+  void navmesh() {
+    const std::vector<Polygon>* mesh = shown_navmesh(nullptr);
+    if (!mesh) return;
     out_ << "<g id=\"navmesh\" fill=\"none\" stroke=\"" << kNavmeshColour
          << "\" stroke-width=\"0.6\" stroke-linejoin=\"round\">\n";
-    for (const Polygon& p : sc.navmesh) polygon(p, "");
+    for (const Polygon& p : *mesh) polygon(p, "");
     out_ << "</g>\n";
   }
 
@@ -379,8 +395,10 @@ class Plotter {
   void routes() {
     out_ << "<g id=\"routes\">\n";
     for (const ShipInfo& s : ships_) {
-      const route_t* r = log_.latest_route(s.name);
-      if (!r || !r->valid || r->num_path < 2) continue;
+      // The last valid one: once the goal is reached the planner publishes
+      // an invalid route ("no goal"), which has nothing to draw.
+      const route_t* r = log_.latest_route(s.name, true);
+      if (!r || r->num_path < 2) continue;
       std::vector<Vec2> path;
       for (int32_t i = 0; i < r->num_path; ++i) path.emplace_back(r->path_x_m[i], r->path_y_m[i]);
       polyline(path,
@@ -623,7 +641,9 @@ class Plotter {
     row("land");
     out_ << "<rect x=\"" << num(x + 2) << "\" y=\"" << num(y - 6) << "\" width=\"22\" height=\"12\" fill=\"none\" "
          << "stroke=\"" << kNavmeshColour << "\" stroke-width=\"1\"/>\n";
-    row("navigation mesh polygon");
+    std::string mesh_class;
+    shown_navmesh(&mesh_class);
+    row(mesh_class.empty() ? std::string("navigation mesh polygon") : "navigation mesh polygon (" + mesh_class + ")");
     out_ << "<rect x=\"" << num(x + 2) << "\" y=\"" << num(y - 6) << "\" width=\"22\" height=\"12\" "
          << "fill=\"url(#hatch)\" stroke=\"" << kTsaColour << "\"/>\n";
     row("TSA separation zone, lane arrows");
