@@ -1,0 +1,181 @@
+#include "autonomy_process/local_planner/rule_module.h"
+
+#include "common/planner_params.h"
+
+#include <cmath>
+
+namespace helmsman {
+
+const VesselClass& own_class_or_default(const WorldView& world) {
+  static const VesselClass fallback{};
+  return world.own_class ? *world.own_class : fallback;
+}
+
+SituationConfig SituationConfig::from_params(const std::map<std::string, double>& p) {
+  SituationConfig c;
+  c.t_max_s = planner_param(p, "situation.t_max_s");
+  c.d_cpa_max_sizes = planner_param(p, "situation.d_cpa_max_sizes");
+  c.d_ofs_sizes = planner_param(p, "situation.d_ofs_sizes");
+  c.end_clear_ratio = planner_param(p, "situation.end_clear_ratio");
+  c.reaim_speed_ratio = planner_param(p, "situation.reaim_speed_ratio");
+  c.v_stopped_mps = planner_param(p, "situation.v_stopped_mps");
+  c.d_side_sizes = planner_param(p, "situation.d_side_sizes");
+  c.give_way_line_factor = planner_param(p, "situation.give_way_line_factor");
+  c.give_way_range_sizes = planner_param(p, "situation.give_way_range_sizes");
+  c.starboard_bias = planner_param(p, "situation.starboard_bias") >= 0.5;
+  c.stand_on_line_s = planner_param(p, "situation.stand_on_line_s");
+  c.stand_on_line_min_lengths = planner_param(p, "situation.stand_on_line_min_lengths");
+  c.stand_on_strength_sizes = planner_param(p, "situation.stand_on_strength_sizes");
+  return c;
+}
+
+Encounter assess_encounter(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
+  const ShipSnapshot& own = world.own;
+  Encounter e;
+  e.distance_m = (other.position_m - own.position_m).norm();
+  e.d_max_m = cfg.d_max_m(own, other);
+  e.approaching = is_approaching(own, other);
+  e.cpa = compute_cpa(own, other);
+  e.d_cpa_max_m = cfg.d_cpa_max_m(own, other);
+  e.bearing_rad = relative_bearing_rad(own, other);
+  e.own_bearing_rad = relative_bearing_rad(other, own);
+  return e;
+}
+
+std::optional<Vec2> next_target(const WorldView& world) {
+  if (world.route && world.route->valid && !world.route->gates.empty())
+    return world.route->gates.front().midpoint();
+  if (world.goal_m) return world.goal_m;
+  if (world.route && world.route->valid) return world.route->goal_m;
+  return std::nullopt;
+}
+
+bool left_behind(const WorldView& world, const ShipSnapshot& other, double d_ofs_m) {
+  const ShipSnapshot& own = world.own;
+  const Vec2 away = own.position_m - other.position_m;  // from the other to own
+  // d_hdg of fig. 4.24: how far own is ahead of the other along own heading.
+  if (away.dot(heading_vector(own.heading_rad)) < d_ofs_m) return false;
+  const std::optional<Vec2> tgt = next_target(world);
+  if (!tgt) return true;
+  const Vec2 to_tgt = *tgt - own.position_m;
+  const double n = to_tgt.norm();
+  // At the target there is no direction: the heading test decides alone.
+  if (n < 1e-6) return true;
+  // d_tgt of fig. 4.24: the same along the direction to the next target.
+  return away.dot(to_tgt / n) >= d_ofs_m;
+}
+
+namespace {
+
+// True when a ship moving with v_own from own's position never comes closer
+// to `other` than limit_m (present motion of the other).
+bool clear_with(const ShipSnapshot& own, const Vec2& v_own, const ShipSnapshot& other, double limit_m) {
+  const Cpa c = compute_cpa(own.position_m, v_own, other.position_m, other.velocity_mps());
+  if (c.t_cpa_s <= 0.0) return (own.position_m - other.position_m).norm() >= limit_m;
+  return c.d_cpa_m >= limit_m;
+}
+
+}  // namespace
+
+std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig& cfg) {
+  const std::optional<Vec2> tgt = next_target(world);
+  if (!tgt) return std::nullopt;
+  const Vec2 to_tgt = *tgt - world.own.position_m;
+  if (to_tgt.norm() < 1e-6) return std::nullopt;
+  const double v = std::max(std::abs(world.own.speed_mps),
+                            cfg.reaim_speed_ratio * own_class_or_default(world).v_max_mps);
+  return to_tgt.normalized() * v;
+}
+
+bool way_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
+  const ShipSnapshot& own = world.own;
+  const double limit = cfg.end_clear_ratio * cfg.d_cpa_max_m(own, other);
+  if (!clear_with(own, own.velocity_mps(), other, limit)) return false;
+  // The combiner steers for the target once the situation is gone, at about
+  // its cruise speed: that course must be clear as well, else the situation
+  // would just start again.
+  const std::optional<Vec2> v = reaim_velocity(world, cfg);
+  return !v || clear_with(own, *v, other, limit);
+}
+
+bool common_end(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
+  return left_behind(world, other, cfg.d_ofs_m(world.own, other)) || way_clear(world, other, cfg);
+}
+
+Situation make_situation(const char* tag, const WorldView& world, const ShipSnapshot& other, Role role,
+                         const Encounter& e) {
+  Situation s;
+  s.rule = tag;
+  s.other_ship = other.name;
+  s.role = role;
+  s.start_t_s = world.t_s;
+  s.t_cpa_s = e.cpa.t_cpa_s;
+  s.d_cpa_m = e.cpa.d_cpa_m;
+  return s;
+}
+
+Role role_against(bool own_gives_way, const ShipSnapshot& other, const SituationConfig& cfg) {
+  if (own_gives_way) return Role::give_way;
+  return std::abs(other.speed_mps) < cfg.v_stopped_mps ? Role::give_way : Role::stand_on;
+}
+
+PotentialSource give_way_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
+                              const SituationConfig& cfg) {
+  PotentialSource s;
+  s.kind = SourceKind::movable_line;
+  s.origin = tag;
+  s.other_ship = other.name;
+  s.strength_m = cfg.give_way_range_m(own, other);
+  const Vec2 half = heading_vector(other.heading_rad) * (0.5 * cfg.give_way_line_factor * other.length_m);
+  s.points_m = {other.position_m - half, other.position_m + half};
+  s.speed_mps = other.speed_mps;
+  s.accel_mps2 = 0.0;
+  s.heading_rad = other.heading_rad;
+  s.turn_rate_radps = other.turn_rate_radps;
+  return s;
+}
+
+PotentialSource port_side_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
+                               const Vec2& from_m, const SituationConfig& cfg) {
+  PotentialSource s;
+  s.kind = SourceKind::line;
+  s.origin = tag;
+  s.other_ship = other.name;
+  s.strength_m = cfg.give_way_range_m(own, other);
+  s.points_m = {from_m, own.position_m + port_vector(own.heading_rad) * cfg.d_side_m(own, other)};
+  return s;
+}
+
+PotentialSource stand_on_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
+                              const SituationConfig& cfg) {
+  PotentialSource s;
+  s.kind = SourceKind::directed_line;
+  s.origin = tag;
+  s.other_ship = other.name;
+  s.strength_m = -cfg.stand_on_strength_sizes * cfg.sizes_m(own, other);
+  const double len = std::max(std::abs(own.speed_mps) * cfg.stand_on_line_s,
+                              cfg.stand_on_line_min_lengths * own.length_m);
+  s.points_m = {own.position_m, own.position_m + heading_vector(own.heading_rad) * len};
+  return s;
+}
+
+void add_give_way(const char* tag, const WorldView& world, const ShipSnapshot& other,
+                  const SituationConfig& cfg, BehaviorData& data) {
+  data.add(give_way_line(tag, world.own, other, cfg));
+  // Without a prescribed side a lone line over the other ship can sit
+  // straight across own's track: its force then only brakes (thesis case C,
+  // ch. 5.1.16). Seamanship resolves the doubt by altering to starboard and
+  // leaving the other to port, as rules 14 and 15 do; a line from the other
+  // ship to own's port side says exactly that. Only for ships forward of the
+  // beam: one abaft the beam is not in the way ahead.
+  if (cfg.starboard_bias && std::abs(relative_bearing_rad(world.own, other)) < 0.5 * kPi)
+    data.add(port_side_line(tag, world.own, other, other.position_m, cfg));
+}
+
+void add_stand_on(const char* tag, const WorldView& world, const ShipSnapshot& other,
+                  const SituationConfig& cfg, BehaviorData& data) {
+  if (cfg.stand_on_strength_sizes <= 0.0) return;
+  data.add(stand_on_line(tag, world.own, other, cfg));
+}
+
+}  // namespace helmsman

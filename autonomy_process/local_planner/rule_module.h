@@ -1,0 +1,198 @@
+// The per-other-ship rule interface (thesis ch. 4.2.4.3, alg. 4; SPEC
+// section 3) and what the encounter rules 12, 13, 14, 15, 17 and 18 share:
+// the common start test (eq. 4.12-4.16), the common end test (fig. 4.24),
+// the give-way and stand-on processing, and their configuration.
+//
+// An EncounterRule is a pure function of the world and one other ship; the
+// state machine (no situation <-> situation, alg. 4) lives in
+// situation_tracker.h, which owns at most one encounter situation per other
+// ship plus the rule-17 layer.
+//
+// Sizes: every distance threshold is given in "sizes", the sum of the two
+// ships' sizes max(length, beam) (the form of eq. 4.17), so that the same
+// configuration fits 20 m craft and 150 m ships; times are in seconds, so
+// that distances derived from speeds grow with speed.
+#pragma once
+
+#include "autonomy_process/local_planner/behavior.h"
+#include "autonomy_process/local_planner/cpa.h"
+#include "autonomy_process/local_planner/world_view.h"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <string>
+
+namespace helmsman {
+
+// [m] size of a ship for distance thresholds: max(length, beam) (eq. 4.17).
+inline double ship_size_m(const ShipSnapshot& s) { return std::max(s.length_m, s.beam_m); }
+
+// The own vessel class; VesselClass{} when the world view has none.
+const VesselClass& own_class_or_default(const WorldView& world);
+
+// Rules 14 and 15 bind two power-driven vessels. Two vessels of the same
+// other non-sailing type (two fishing vessels, two restricted ones...) have
+// no rule-18 order between them; both are under power, so they follow the
+// power-driven steering rules as well (COLREG rule 3(b)).
+inline bool power_driven_pair(VesselType own, VesselType other) {
+  return own == other && own != VesselType::sailing;
+}
+
+// Shared tunables of the encounter rules, keys "situation.<field>".
+struct SituationConfig {
+  // [s] [10, 7200] eq. 4.12: only ships closer than d_max = (v_own + v_other)
+  // t_max are considered. 15 min: two 10 kn ships are seen from 5 NM; for
+  // 10 m/s craft every encounter of the thesis's 2 km maps is seen at once.
+  double t_max_s = 900.0;
+  // [sizes] [0.5, 50] risk of collision when d_cpa < d_cpa_max = k (size_own
+  // + size_other): two 20 m craft 240 m, two 150 m ships 1800 m (~1 NM, the
+  // usual open-sea CPA limit).
+  double d_cpa_max_sizes = 6.0;
+  // [sizes] [0, 20] fig. 4.24 end: own has left the other behind by d_ofs =
+  // k (size_own + size_other) along its heading and towards its next target
+  // (about two ship lengths clear).
+  double d_ofs_sizes = 1.0;
+  // [-] [1, 10] early end ("past and clear"): the range is opening beyond, or
+  // both the present course and the course straight to the next target pass
+  // at, ratio x d_cpa_max or more. Returns to track as soon as that is safe
+  // (the thesis returned late); 20 % hysteresis against a restart.
+  double end_clear_ratio = 1.2;
+  // [-] [0, 1] speed assumed for the course to the target in that test:
+  // max(v_own, ratio x v_max) (a ship that slowed down will speed up again).
+  double reaim_speed_ratio = 0.5;
+  // [m/s] [0, 5] another ship slower than this (0.5 kn) is stopped: it cannot
+  // keep out of the way, so own gives way instead of standing on.
+  double v_stopped_mps = 0.25;
+  // [sizes] [0, 20] lateral offset of the lines laid to own's port side
+  // (the d_offset of rules 14, 15 and alg. 7): k (size_own + size_other).
+  double d_side_sizes = 1.0;
+  // [-] [0.5, 20] c of l_pot = c l_other (SPEC): the movable give-way line
+  // covers the other's hull and one of its lengths ahead and astern.
+  double give_way_line_factor = 3.0;
+  // [sizes] [0.5, 50] strength = range of the give-way sources, k (size_own +
+  // size_other): the field reaches out to the safe passing distance.
+  double give_way_range_sizes = 6.0;
+  // [0/1] 1: a give-way without a prescribed side (rules 12, 13, 18) also
+  // lays a line from the other ship to own's port side, so that own alters
+  // to starboard (rule 8 practice) and a field straight against the heading
+  // cannot stall it (thesis case C); 0: only the movable line (thesis).
+  bool starboard_bias = true;
+  // [s] [1, 1800] stand-on (rule 17 keep course): directed line along own
+  // heading of length max(v_own t, min_lengths l_own)...
+  double stand_on_line_s = 60.0;
+  // [ship lengths] [0, 100] ... at least this long.
+  double stand_on_line_min_lengths = 2.0;
+  // [sizes] [0, 50] |c| of that attractive line, k (size_own + size_other):
+  // holds the course against weak fields; yields to give-way-sized ones.
+  double stand_on_strength_sizes = 2.0;
+
+  static SituationConfig from_params(const std::map<std::string, double>& params);
+
+  double sizes_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
+    return ship_size_m(own) + ship_size_m(other);
+  }
+  // eq. 4.12
+  double d_max_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
+    return (std::abs(own.speed_mps) + std::abs(other.speed_mps)) * t_max_s;
+  }
+  double d_cpa_max_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
+    return d_cpa_max_sizes * sizes_m(own, other);
+  }
+  double d_ofs_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
+    return d_ofs_sizes * sizes_m(own, other);
+  }
+  double d_side_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
+    return d_side_sizes * sizes_m(own, other);
+  }
+  double give_way_range_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
+    return give_way_range_sizes * sizes_m(own, other);
+  }
+};
+
+// The geometry every encounter start test needs (ch. 4.2.4.3, eq. 4.12-4.16).
+struct Encounter {
+  double distance_m = 0.0;
+  double d_max_m = 0.0;      // eq. 4.12
+  bool approaching = false;  // the range decreases
+  Cpa cpa;                   // own = ship 1, other = ship 2
+  double d_cpa_max_m = 0.0;
+  double bearing_rad = 0.0;        // of the other from own's bow (> 0 port)
+  double own_bearing_rad = 0.0;    // of own from the other's bow
+
+  // Common start (eq. 4.12): d < d_max, approaching, d_cpa < d_cpa_max.
+  bool risk() const { return distance_m < d_max_m && approaching && cpa.d_cpa_m < d_cpa_max_m; }
+};
+Encounter assess_encounter(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
+
+// The next target of own ship: the midpoint of the route's next gate, else
+// the goal; none without either (ch. 4.2.4.3, Situationsende).
+std::optional<Vec2> next_target(const WorldView& world);
+
+// Fig. 4.24: own has left `other` behind by d_ofs_m along its heading and
+// along the direction to its next target (only the heading without one).
+bool left_behind(const WorldView& world, const ShipSnapshot& other, double d_ofs_m);
+
+// "Past and clear" (SituationConfig::end_clear_ratio): for own's present
+// velocity and for one aimed at the next target, either the range opens and
+// already exceeds ratio d_cpa_max, or the CPA in the future is at least that.
+bool way_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
+
+// Velocity own would take to steer straight for its next target at
+// max(v_own, reaim_speed_ratio v_max); none without a target (or on it).
+std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig& cfg);
+
+// The end test the rules share: left_behind(d_ofs) or way_clear.
+bool common_end(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
+
+// A new situation of rule `tag` with `other` (start time, CPA at start).
+Situation make_situation(const char* tag, const WorldView& world, const ShipSnapshot& other, Role role,
+                         const Encounter& e);
+
+// Role helper of the start tests: a stopped other ship cannot keep out of
+// the way, so "stand on" becomes "give way" when other.speed < v_stopped.
+Role role_against(bool own_gives_way, const ShipSnapshot& other, const SituationConfig& cfg);
+
+// --- Processing building blocks (all sources carry origin = tag, other_ship).
+
+// SPEC give-way: a movable repulsive line of length c l_other laid over the
+// other ship along its heading, moving with its speed, heading, turn rate.
+PotentialSource give_way_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
+                              const SituationConfig& cfg);
+// Repulsive line from `from` to own position + d_side to port (rule 14's
+// line, alg. 7 case 6): pushes own to starboard of the line.
+PotentialSource port_side_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
+                               const Vec2& from_m, const SituationConfig& cfg);
+// Stand-on (rule 17 keep course): attractive directed line from own
+// position along own heading.
+PotentialSource stand_on_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
+                              const SituationConfig& cfg);
+
+// The give-way processing of rules 12, 13, 18: give_way_line, plus the
+// starboard-bias port_side_line from the other ship when it is forward of
+// own's beam and cfg.starboard_bias is set.
+void add_give_way(const char* tag, const WorldView& world, const ShipSnapshot& other,
+                  const SituationConfig& cfg, BehaviorData& data);
+// The stand-on processing: stand_on_line.
+void add_stand_on(const char* tag, const WorldView& world, const ShipSnapshot& other,
+                  const SituationConfig& cfg, BehaviorData& data);
+
+// One encounter rule (12, 13, 14, 15, 17, 18): the three steps of
+// ch. 4.2.4.3 for own ship and one other ship. Implementations keep no state
+// between calls; what a situation must remember goes into Situation::memory.
+class EncounterRule {
+ public:
+  virtual ~EncounterRule() = default;
+  // "rule14": file, class and log tag carry the rule number.
+  virtual const char* tag() const = 0;
+  // Situationsbeginn: the new situation (role fixed for its whole life) when
+  // the rule applies to `other` now, else none.
+  virtual std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const = 0;
+  // Situationsende for a situation this rule started.
+  virtual bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const = 0;
+  // Verarbeitung: add this cycle's sources (and limits) for the situation.
+  virtual void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
+                       BehaviorData& data) const = 0;
+};
+
+}  // namespace helmsman

@@ -1,0 +1,149 @@
+#include "autonomy_process/local_planner/rules/rule09_narrow_channel.h"
+
+#include "autonomy_process/local_planner/cpa.h"
+#include "common/planner_params.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace helmsman {
+
+Rule09Config Rule09Config::from_params(const std::map<std::string, double>& p) {
+  Rule09Config c;
+  c.gate_max_lengths = planner_param(p, "rule09.gate_max_lengths");
+  c.poly_max_lengths = planner_param(p, "rule09.poly_max_lengths");
+  c.strength_width_ratio = planner_param(p, "rule09.strength_width_ratio");
+  return c;
+}
+
+std::optional<std::pair<Vec2, Vec2>> polygon_chord(const Polygon& poly, const Vec2& p_m, const Vec2& dir) {
+  if (poly.size() < 3 || dir.norm() <= 0.0) return std::nullopt;
+  const Vec2 d = dir.normalized();
+  double t_min = std::numeric_limits<double>::infinity();
+  double t_max = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Vec2& a = poly[i];
+    const Vec2& b = poly[(i + 1) % poly.size()];
+    double t = 0.0, u = 0.0;
+    if (!line_intersection(p_m, d, a, b - a, &t, &u)) continue;
+    if (u < -1e-9 || u > 1.0 + 1e-9) continue;
+    t_min = std::min(t_min, t);
+    t_max = std::max(t_max, t);
+  }
+  if (!(t_max > t_min)) return std::nullopt;
+  return std::make_pair(p_m + t_min * d, p_m + t_max * d);
+}
+
+double polygon_width_across(const Polygon& poly, const Vec2& from_m, const Vec2& to_m) {
+  const Vec2 x = to_m - from_m;
+  if (poly.size() < 3 || x.norm() <= 0.0) return 0.0;
+  const Vec2 u = x.normalized();
+  const Vec2 across(-u.y(), u.x());  // to the left of x_out
+  size_t left = 0, right = 0;
+  for (size_t i = 1; i < poly.size(); ++i) {
+    if (cross(u, poly[i] - from_m) > cross(u, poly[left] - from_m)) left = i;
+    if (cross(u, poly[i] - from_m) < cross(u, poly[right] - from_m)) right = i;
+  }
+  double w = 0.0;
+  for (size_t v : {left, right}) {
+    const auto c = polygon_chord(poly, poly[v], across);
+    if (c) w = std::max(w, (c->second - c->first).norm());
+  }
+  return w;
+}
+
+namespace {
+
+// Stand-in for a missing gate: the chord through p perpendicular to the
+// direction of travel `travel`; left end = the one to port of travel.
+bool chord_gate(const Polygon& poly, const Vec2& p, const Vec2& travel, Vec2* left, Vec2* center,
+                double* width) {
+  if (travel.norm() <= 1e-9) return false;
+  const Vec2 u = travel.normalized();
+  const auto c = polygon_chord(poly, p, Vec2(-u.y(), u.x()));  // ordered right -> left
+  if (!c) return false;
+  *left = c->second;
+  *center = 0.5 * (c->first + c->second);
+  *width = (c->second - c->first).norm();
+  return true;
+}
+
+}  // namespace
+
+std::vector<ChannelSection> channel_sections(const NavMesh& mesh, const Route& route, const Vec2& own_m,
+                                             double own_length_m, const Rule09Config& cfg) {
+  std::vector<ChannelSection> out;
+  if (!route.valid || route.polygons.empty()) return out;
+  const int n = static_cast<int>(route.polygons.size());
+  const double gate_max = cfg.gate_max_lengths * own_length_m;
+  const double poly_max = cfg.poly_max_lengths * own_length_m;
+  for (int i = 0; i < n; ++i) {
+    const int pi = route.polygons[i];
+    if (pi < 0 || pi >= static_cast<int>(mesh.polygons().size())) continue;
+    const Polygon& poly = mesh.polygons()[pi];
+    ChannelSection s;
+    s.route_index = i;
+    bool ok = true;
+    if (i < n - 1 && i < static_cast<int>(route.gates.size())) {
+      const Gate& g = route.gates[i];
+      s.out_left_m = g.a_m;
+      s.out_center_m = g.midpoint();
+      s.out_width_m = g.width_m();
+    }
+    if (i > 0 && i - 1 < static_cast<int>(route.gates.size())) {
+      const Gate& g = route.gates[i - 1];
+      s.in_left_m = g.a_m;
+      s.in_center_m = g.midpoint();
+      s.in_width_m = g.width_m();
+    }
+    const bool has_in = i > 0, has_out = i < n - 1;
+    // Missing gates: the chord through own position (first polygon) and
+    // through the goal (last polygon), across the direction of travel.
+    if (!has_in) {
+      const Vec2 far = has_out ? s.out_center_m : route.goal_m;
+      ok = chord_gate(poly, own_m, far - own_m, &s.in_left_m, &s.in_center_m, &s.in_width_m);
+    }
+    if (ok && !has_out)
+      ok = chord_gate(poly, route.goal_m, route.goal_m - s.in_center_m, &s.out_left_m, &s.out_center_m,
+                      &s.out_width_m);
+    if (ok) {
+      s.width_m = polygon_width_across(poly, s.in_center_m, s.out_center_m);
+      s.narrow = s.in_width_m < gate_max && s.out_width_m < gate_max && s.width_m > 0.0 &&
+                 s.width_m < poly_max;
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+bool in_narrow_channel(const WorldView& world, const Rule09Config& cfg) {
+  if (!world.navmesh || !world.route || !world.route->valid) return false;
+  const std::vector<ChannelSection> secs =
+      channel_sections(*world.navmesh, *world.route, world.own.position_m, world.own.length_m, cfg);
+  for (const ChannelSection& s : secs) {
+    const Polygon& poly = world.navmesh->polygons()[world.route->polygons[s.route_index]];
+    if (point_in_polygon(world.own.position_m, poly)) return s.narrow;
+  }
+  return false;
+}
+
+void Rule09NarrowChannel::process(const WorldView& world, BehaviorData& data) {
+  if (!world.navmesh || !world.route || !world.route->valid) return;
+  for (const ChannelSection& s :
+       channel_sections(*world.navmesh, *world.route, world.own.position_m, world.own.length_m, cfg_)) {
+    if (!s.narrow) continue;
+    const double c = cfg_.strength_width_ratio * 0.5 * (s.in_width_m + s.out_width_m);
+    if (c <= 0.0) continue;
+    PotentialSource src;
+    src.kind = SourceKind::line;
+    src.origin = tag();
+    src.strength_m = c;
+    // Halfway between the left end and the centre of each gate: a quarter
+    // of the width in from the port-side limit (fig. 4.21).
+    src.points_m = {0.5 * (s.in_left_m + s.in_center_m), 0.5 * (s.out_left_m + s.out_center_m)};
+    data.add(src);
+  }
+}
+
+}  // namespace helmsman

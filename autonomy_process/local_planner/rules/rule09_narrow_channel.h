@@ -1,0 +1,89 @@
+// Rule 9 (narrow channels), thesis ch. 4.2.4.3 "Regel 9", fig. 4.21.
+//
+// Rule text (COLREG 9(a)): a vessel proceeding along the course of a narrow
+// channel or fairway keeps as near to the outer limit of the channel which
+// lies on her starboard side as is safe and practicable. (9(b)-(d): sailing
+// vessels, vessels under 20 m and fishing vessels shall not impede vessels
+// that can navigate only inside the channel; see rule 18's lane_priority.)
+//
+// A general module. The route's polygons are tested one by one (navmesh
+// polygons are assumed drawn as large as the water allows): a polygon is a
+// narrow channel when its in-gate and its out-gate are narrower than
+// b_gate,max and its width is below b_poly,max. The width is measured across
+// x_out, the vector from the in-gate centre to the out-gate centre: the
+// chords perpendicular to x_out through the leftmost and through the
+// rightmost vertex (relative to x_out) are L_left and L_right; width =
+// max(|L_left|, |L_right|). The first route polygon has no in-gate: the
+// chord through own position perpendicular to x_out stands in for it; the
+// last has no out-gate: the chord through the goal.
+// For a narrow polygon a repulsive line joins the points halfway between
+// each gate's left end (seen along travel) and its centre, so the ship is
+// pushed into the starboard half; its range is strength_width_ratio x the
+// mean gate width (fading at the middle of the starboard half).
+//
+// Config (keys "rule09.*"):
+//   gate_max_lengths [ship lengths] [0, 1000]: b_gate,max = k l_own; 15.
+//   poly_max_lengths [ship lengths] [0, 1000]: b_poly,max = k l_own; 20.
+//   strength_width_ratio [-] [0, 2]: range of the line; 0.5.
+#pragma once
+
+#include "autonomy_process/local_planner/module.h"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace helmsman {
+
+struct Rule09Config {
+  double gate_max_lengths = 15.0;      // [ship lengths] [0, 1000]
+  double poly_max_lengths = 20.0;      // [ship lengths] [0, 1000]
+  double strength_width_ratio = 0.5;   // [-] [0, 2]
+
+  static Rule09Config from_params(const std::map<std::string, double>& params);
+};
+
+// One route polygon as rule 9 sees it.
+struct ChannelSection {
+  int route_index = -1;  // index into Route::polygons
+  Vec2 in_left_m = Vec2::Zero();    // left end of the in-gate (or stand-in chord)
+  Vec2 in_center_m = Vec2::Zero();
+  double in_width_m = 0.0;
+  Vec2 out_left_m = Vec2::Zero();
+  Vec2 out_center_m = Vec2::Zero();
+  double out_width_m = 0.0;
+  double width_m = 0.0;  // polygon width across in-centre -> out-centre
+  bool narrow = false;
+};
+
+// End points of the chord of the convex polygon on the line p + t dir
+// (ordered along dir); none when the line misses the polygon.
+std::optional<std::pair<Vec2, Vec2>> polygon_chord(const Polygon& poly, const Vec2& p_m, const Vec2& dir);
+
+// Width of a convex polygon across the direction from -> to, as described
+// above (max of the chords through the leftmost and rightmost vertex).
+double polygon_width_across(const Polygon& poly, const Vec2& from_m, const Vec2& to_m);
+
+// Sections of every route polygon, in route order; `own_m` stands in for the
+// missing in-gate of the first polygon. Empty for an invalid route.
+std::vector<ChannelSection> channel_sections(const NavMesh& mesh, const Route& route, const Vec2& own_m,
+                                             double own_length_m, const Rule09Config& cfg);
+
+// True when own ship is inside a route polygon that is a narrow channel.
+bool in_narrow_channel(const WorldView& world, const Rule09Config& cfg);
+
+class Rule09NarrowChannel : public Module {
+ public:
+  explicit Rule09NarrowChannel(Rule09Config cfg = {}) : cfg_(cfg) {}
+  const char* tag() const override { return "rule09"; }
+  // One repulsive line per narrow route polygon.
+  void process(const WorldView& world, BehaviorData& data) override;
+  const Rule09Config& config() const { return cfg_; }
+
+ private:
+  Rule09Config cfg_;
+};
+
+}  // namespace helmsman

@@ -1,0 +1,127 @@
+// Rule 10 (traffic separation schemes), thesis ch. 4.2.4.3 "Regel 10",
+// alg. 6, fig. 4.22-4.23.
+//
+// Rule text (COLREG 10): a vessel using a TSA proceeds in the traffic lane in
+// the general direction of traffic flow for that lane, keeps clear of the
+// separation zone, joins or leaves at the end of the lane or from the side at
+// as small an angle as practicable (10(b)); avoids crossing lanes, but when
+// obliged to cross does so on a heading as nearly as practicable at right
+// angles to the general direction of traffic flow (10(c)); a vessel not
+// using a TSA keeps as wide a margin from it as practicable (10(h)).
+//
+// A general module. Lanes (scenario.h Tsa): lane 1 lies to the right of the
+// centre line seen along angle_rad and carries traffic along angle_rad,
+// lane 2 the other side, traffic along angle_rad + pi; the separation zone of
+// separation_width_m lies between them.
+// Per TSA, against the route polygons (ch. 4.2.4.3):
+//  - outside the route: ignored;
+//  - partly inside: a block (repulsive lines on its four sides);
+//  - inside: the signed distance of alg. 6 (0 with own inside; negative when
+//    the TSA lies behind the ship relative to its next target -> block).
+// A TSA own ship is inside always counts as inside (never blocked round it).
+// Only the nearest TSA of distance >= 0 is processed:
+//  - through passage (intended direction, own -> goal, within
+//    through_max_angle of a lane's direction): attractive directed lines own
+//    -> lane entry -> lane exit on the lane's centre line; once own is past
+//    the entry (alongside or inside) a helper point on the centre line ahead
+//    of it, reached at join_angle, replaces the entry; a repulsive multi-line
+//    round the forbidden part (separation zone + opposite lane, unless own is
+//    in it) keeps it in its lane.
+//  - crossing: where own -> goal meets the TSA axis; when that is near or
+//    beyond the ends, or going round is at most go_round_ratio x as long, go
+//    round (block); else directed lines own -> a point approach_radii turning
+//    radii outside the near edge -> straight across to the far edge, so the
+//    ship is lined up at right angles before it enters (the thesis turned in
+//    late and crossed at an angle, ch. 5.1.6). Inside or close to the edge:
+//    straight across from where it is.
+//
+// Config (keys "rule10.*"): through_max_angle_rad (45 deg), join_angle_rad
+// (30 deg), go_round_ratio (1.25), attract_strength_lengths (5 l_own),
+// repulse_lane_ratio (0.5 lane width), block_strength_lengths (2 l_own),
+// approach_radii (1), end_margin_lengths (2 l_own); see the registry.
+#pragma once
+
+#include "autonomy_process/local_planner/module.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace helmsman {
+
+struct Rule10Config {
+  double through_max_angle_rad = 0.7854;  // [rad] [0, 1.5708]
+  double join_angle_rad = 0.5236;         // [rad] [0.05, 1.5]
+  double go_round_ratio = 1.25;           // [-] [1, 10]
+  double attract_strength_lengths = 5.0;  // [ship lengths] [0, 100]
+  double repulse_lane_ratio = 0.5;        // [-] [0, 2]
+  double block_strength_lengths = 2.0;    // [ship lengths] [0, 100]
+  double approach_radii = 1.0;            // [turning radii] [0, 20]
+  double end_margin_lengths = 2.0;        // [ship lengths] [0, 100]
+
+  static Rule10Config from_params(const std::map<std::string, double>& params);
+};
+
+// A TSA in its own frame: s along angle_rad from the centre, l to the left.
+struct TsaFrame {
+  explicit TsaFrame(const Tsa& tsa);
+  Vec2 center = Vec2::Zero();
+  Vec2 u = Vec2::UnitX();  // along angle_rad
+  Vec2 n = Vec2::UnitY();  // left of u
+  double half_length_m = 0.0, half_width_m = 0.0, half_separation_m = 0.0;
+  double lane_width_m = 0.0;
+
+  Vec2 local(const Vec2& p) const { return {(p - center).dot(u), (p - center).dot(n)}; }
+  Vec2 world(double s, double l) const { return center + s * u + l * n; }
+  bool inside(const Vec2& p) const;
+  // 1 or 2 for a lane, 0 for the separation zone, -1 outside.
+  int lane_of(const Vec2& p) const;
+  // Direction of traffic in lane 1 or 2.
+  Vec2 lane_direction(int lane) const { return lane == 2 ? Vec2(-u) : u; }
+};
+
+enum class TsaRelation : int8_t { outside = 0, partly_inside = 1, inside = 2 };
+const char* to_string(TsaRelation r);
+// The TSA rectangle against the union of the route polygons.
+TsaRelation tsa_route_relation(const Tsa& tsa, const NavMesh& mesh, const Route& route);
+
+// Alg. 6: 0 with own inside; negative when the TSA ends lie behind own
+// relative to the direction to its next target; else the distance to it.
+double tsa_distance(const Vec2& own_m, const Vec2& target_m, const Tsa& tsa);
+
+// True when own ship is in a lane of a TSA heading within max_angle_rad of
+// that lane's direction of traffic (rule 18 lane priority).
+bool following_tsa_lane(const WorldView& world, double max_angle_rad);
+
+enum class TsaAction : int8_t { ignore = 0, block = 1, through = 2, cross = 3, go_round = 4 };
+const char* to_string(TsaAction a);
+
+struct TsaDecision {
+  int tsa_index = -1;  // into Scenario::tsas
+  TsaRelation relation = TsaRelation::outside;
+  double distance_m = 0.0;  // alg. 6 (inside TSAs only)
+  TsaAction action = TsaAction::ignore;
+  int lane = 0;  // through passage: 1 or 2
+};
+
+class Rule10Tsa : public Module {
+ public:
+  explicit Rule10Tsa(Rule10Config cfg = {}) : cfg_(cfg) {}
+  const char* tag() const override { return "rule10"; }
+  void process(const WorldView& world, BehaviorData& data) override;
+  // What the last process() decided per TSA (debug view, tests).
+  const std::vector<TsaDecision>& decisions() const { return decisions_; }
+  const Rule10Config& config() const { return cfg_; }
+
+ private:
+  void add_block(const WorldView& world, const Tsa& tsa, BehaviorData& data) const;
+  void add_through(const WorldView& world, const Tsa& tsa, int lane, BehaviorData& data) const;
+  // False when the intended track does not cross the TSA at all.
+  bool add_crossing(const WorldView& world, const Tsa& tsa, const Vec2& goal, BehaviorData& data,
+                    TsaAction* action) const;
+
+  Rule10Config cfg_;
+  std::vector<TsaDecision> decisions_;
+};
+
+}  // namespace helmsman

@@ -1,0 +1,55 @@
+#include "autonomy_process/local_planner/rules/rule13_overtaking.h"
+
+#include "common/planner_params.h"
+
+namespace helmsman {
+
+Rule13Config Rule13Config::from_params(const std::map<std::string, double>& p) {
+  Rule13Config c;
+  c.situation = SituationConfig::from_params(p);
+  c.abaft_beam_rad = planner_param(p, "rule13.abaft_beam_rad");
+  return c;
+}
+
+bool is_overtaking(const ShipSnapshot& overtaker, const ShipSnapshot& overtaken, double abaft_beam_rad) {
+  // Thesis: v_own > v_other; COLREG: the bearing of the overtaker seen from
+  // the overtaken ship's heading.
+  return overtaker.speed_mps > overtaken.speed_mps &&
+         is_abaft_beam(relative_bearing_rad(overtaken, overtaker), abaft_beam_rad);
+}
+
+std::optional<Situation> Rule13Overtaking::start(const WorldView& world, const ShipSnapshot& other) const {
+  const Encounter e = assess_encounter(world, other, cfg_.situation);
+  if (!e.risk()) return std::nullopt;
+  if (is_overtaking(world.own, other, cfg_.abaft_beam_rad))
+    return make_situation(tag(), world, other, Role::give_way, e);
+  if (is_overtaking(other, world.own, cfg_.abaft_beam_rad))
+    return make_situation(tag(), world, other, Role::stand_on, e);
+  return std::nullopt;
+}
+
+bool Rule13Overtaking::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
+  const SituationConfig& sc = cfg_.situation;
+  const ShipSnapshot& own = world.own;
+  if (common_end(world, other, sc)) return true;
+  const double d = (other.position_m - own.position_m).norm();
+  const bool approaching = is_approaching(own, other);
+  if (d > sc.d_max_m(own, other) && !approaching) return true;  // far apart
+  const double d_ofs = sc.d_ofs_m(own, other);
+  if (s.role == Role::give_way) {
+    // Own fell back: slower and d_ofs behind the other along its heading.
+    const double behind = (other.position_m - own.position_m).dot(heading_vector(other.heading_rad));
+    return own.speed_mps < other.speed_mps && behind >= d_ofs;
+  }
+  // Being overtaken: the overtaker is d_ofs ahead of own and drawing away.
+  const double ahead = (other.position_m - own.position_m).dot(heading_vector(own.heading_rad));
+  return ahead >= d_ofs && !approaching;
+}
+
+void Rule13Overtaking::process(const WorldView& world, const ShipSnapshot& other, Situation& s,
+                               BehaviorData& data) const {
+  if (s.role == Role::give_way) add_give_way(tag(), world, other, cfg_.situation, data);
+  else add_stand_on(tag(), world, other, cfg_.situation, data);
+}
+
+}  // namespace helmsman

@@ -1,0 +1,43 @@
+#include "autonomy_process/local_planner/rules/rule14_head_on.h"
+
+#include "common/planner_params.h"
+
+#include <cmath>
+
+namespace helmsman {
+
+Rule14Config Rule14Config::from_params(const std::map<std::string, double>& p) {
+  Rule14Config c;
+  c.situation = SituationConfig::from_params(p);
+  c.phi_threshold_rad = planner_param(p, "rule14.phi_threshold_rad");
+  return c;
+}
+
+bool is_head_on(double own_heading_rad, double other_heading_rad, double phi_threshold_rad) {
+  return std::abs(normalize_angle(own_heading_rad - normalize_angle(other_heading_rad + kPi))) <
+         phi_threshold_rad;
+}
+
+std::optional<Situation> Rule14HeadOn::start(const WorldView& world, const ShipSnapshot& other) const {
+  if (!power_driven_pair(world.own.type, other.type)) return std::nullopt;
+  // A stopped ship has a heading but no course to be reciprocal to.
+  if (std::abs(other.speed_mps) < cfg_.situation.v_stopped_mps) return std::nullopt;
+  if (!is_head_on(world.own.heading_rad, other.heading_rad, cfg_.phi_threshold_rad)) return std::nullopt;
+  const Encounter e = assess_encounter(world, other, cfg_.situation);
+  if (!e.risk()) return std::nullopt;
+  return make_situation(tag(), world, other, Role::give_way, e);
+}
+
+bool Rule14HeadOn::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
+  return common_end(world, other, cfg_.situation);
+}
+
+void Rule14HeadOn::process(const WorldView& world, const ShipSnapshot& other, Situation&,
+                           BehaviorData& data) const {
+  // Fig. 4.26: the line runs from the other ship to a point d_side to port
+  // of own ship, so its nearest part lies on own's port side and the force
+  // at and ahead of own points to starboard.
+  data.add(port_side_line(tag(), world.own, other, other.position_m, cfg_.situation));
+}
+
+}  // namespace helmsman

@@ -1,0 +1,48 @@
+// Rule 14 (head-on situation), thesis ch. 4.2.4.3 "Regel 14", fig. 4.26.
+//
+// Rule text (COLREG 14): when two power-driven vessels meet on reciprocal or
+// nearly reciprocal courses with risk of collision, each alters course to
+// starboard so that each passes on the port side of the other. In doubt a
+// vessel assumes a head-on situation.
+//
+// Applies to two power-driven vessels (or two of the same non-sailing type,
+// power_driven_pair()) when the other is under way (not stopped). Start:
+// |norm(psi_own - norm(psi_other + pi))| < phi_threshold, then the common
+// start (eq. 4.12-4.16). Role: always give way (both alter). End: common end.
+// Processing: a repulsive line from the other ship's position to own position
+// shifted d_side to port -> own turns to starboard and passes port to port.
+//
+// Config (keys "rule14.*" and "situation.*"):
+//   phi_threshold_rad [rad] [0, 1]: reciprocal cone; default 15 deg (lights
+//     nearly in line; in doubt head-on). The thesis case 5.1.9 meets at 8 deg.
+#pragma once
+
+#include "autonomy_process/local_planner/rule_module.h"
+
+namespace helmsman {
+
+struct Rule14Config {
+  SituationConfig situation;
+  double phi_threshold_rad = 0.2618;  // [rad] [0, 1] 15 deg
+
+  static Rule14Config from_params(const std::map<std::string, double>& params);
+};
+
+// Reciprocal within phi: |norm(psi_own - norm(psi_other + pi))| < phi.
+bool is_head_on(double own_heading_rad, double other_heading_rad, double phi_threshold_rad);
+
+class Rule14HeadOn : public EncounterRule {
+ public:
+  explicit Rule14HeadOn(Rule14Config cfg = {}) : cfg_(cfg) {}
+  const char* tag() const override { return "rule14"; }
+  std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
+  bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
+  void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
+               BehaviorData& data) const override;
+  const Rule14Config& config() const { return cfg_; }
+
+ private:
+  Rule14Config cfg_;
+};
+
+}  // namespace helmsman

@@ -1,0 +1,101 @@
+#include "autonomy_process/local_planner/rules/rule15_crossing.h"
+
+#include "autonomy_process/local_planner/rules/rule14_head_on.h"
+#include "common/planner_params.h"
+
+#include <cmath>
+
+namespace helmsman {
+
+Rule15Config Rule15Config::from_params(const std::map<std::string, double>& p) {
+  Rule15Config c;
+  c.situation = SituationConfig::from_params(p);
+  c.phi_threshold_rad = planner_param(p, "rule15.phi_threshold_rad");
+  c.abaft_beam_rad = planner_param(p, "rule13.abaft_beam_rad");
+  return c;
+}
+
+CrossingGeometry crossing_geometry(const ShipSnapshot& own, const ShipSnapshot& other,
+                                   double phi_threshold_rad, double abaft_beam_rad) {
+  CrossingGeometry g;
+  const double b_other = relative_bearing_rad(own, other);
+  const double b_own = relative_bearing_rad(other, own);
+  g.other_on_starboard = b_other <= 0.0;
+  g.own_on_others_starboard = b_own < 0.0;
+  g.crossing = !is_head_on(own.heading_rad, other.heading_rad, phi_threshold_rad) &&
+               !is_abaft_beam(b_other, abaft_beam_rad) && !is_abaft_beam(b_own, abaft_beam_rad);
+  return g;
+}
+
+std::optional<Vec2> crossing_helper_point(const ShipSnapshot& own, const ShipSnapshot& other,
+                                          double d_side_m) {
+  const Vec2 p_own = own.position_m + port_vector(own.heading_rad) * d_side_m;
+  double s_own = 0.0, s_other = 0.0;
+  const std::optional<Vec2> x = line_intersection(p_own, heading_vector(own.heading_rad), other.position_m,
+                                                  heading_vector(other.heading_rad), &s_own, &s_other);
+  if (!x || s_own <= 0.0 || s_other <= 0.0) return std::nullopt;
+  return x;
+}
+
+std::optional<Situation> Rule15Crossing::start(const WorldView& world, const ShipSnapshot& other) const {
+  if (!power_driven_pair(world.own.type, other.type)) return std::nullopt;
+  const CrossingGeometry g = crossing_geometry(world.own, other, cfg_.phi_threshold_rad, cfg_.abaft_beam_rad);
+  if (!g.crossing) return std::nullopt;
+  const Encounter e = assess_encounter(world, other, cfg_.situation);
+  if (!e.risk()) return std::nullopt;
+  const bool stopped = std::abs(other.speed_mps) < cfg_.situation.v_stopped_mps;
+  if (g.other_on_starboard && !stopped) {
+    Situation s = make_situation(tag(), world, other, Role::give_way, e);
+    s.memory = {kPassAstern};
+    return s;
+  }
+  if (!g.other_on_starboard && g.own_on_others_starboard && !stopped)
+    return make_situation(tag(), world, other, Role::stand_on, e);
+  Situation s = make_situation(tag(), world, other, Role::give_way, e);
+  s.memory = {kGeneric};
+  return s;
+}
+
+bool Rule15Crossing::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
+  const SituationConfig& sc = cfg_.situation;
+  if (left_behind(world, other, sc.d_ofs_m(world.own, other))) return true;
+  if (!way_clear(world, other, sc)) return false;
+  if (s.role != Role::give_way || s.memory.empty() || s.memory[0] != kPassAstern) return true;
+  // Rule 15: do not cross ahead. Steering for the target must not take own
+  // across the other's bow, so the early end waits until that course passes
+  // astern of it (at the CPA own is behind the other along its heading).
+  const std::optional<Vec2> v = reaim_velocity(world, sc);
+  if (!v) return true;
+  const Cpa c = compute_cpa(world.own.position_m, *v, other.position_m, other.velocity_mps());
+  if (c.t_cpa_s <= 0.0) return true;
+  return (c.own_at_cpa_m - c.other_at_cpa_m).dot(heading_vector(other.heading_rad)) < 0.0;
+}
+
+void Rule15Crossing::process(const WorldView& world, const ShipSnapshot& other, Situation& s,
+                             BehaviorData& data) const {
+  const SituationConfig& sc = cfg_.situation;
+  if (s.role == Role::stand_on) {
+    add_stand_on(tag(), world, other, sc, data);
+    return;
+  }
+  const bool pass_astern = !s.memory.empty() && s.memory[0] == kPassAstern;
+  const double d_side = sc.d_side_m(world.own, other);
+  const std::optional<Vec2> x_aux = pass_astern ? crossing_helper_point(world.own, other, d_side) : std::nullopt;
+  if (!x_aux) {
+    add_give_way(tag(), world, other, sc, data);
+    return;
+  }
+  // Fig. 4.27a: the first line keeps own off the water to port of its track
+  // up to where the other will cross, the second lies on the other's track
+  // ahead of it. Together they leave the way open only astern of the other.
+  data.add(port_side_line(tag(), world.own, other, *x_aux, sc));
+  PotentialSource track;
+  track.kind = SourceKind::line;
+  track.origin = tag();
+  track.other_ship = other.name;
+  track.strength_m = sc.give_way_range_m(world.own, other);
+  track.points_m = {other.position_m, *x_aux};
+  data.add(track);
+}
+
+}  // namespace helmsman

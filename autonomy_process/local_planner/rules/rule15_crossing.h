@@ -1,0 +1,75 @@
+// Rule 15 (crossing situation), thesis ch. 4.2.4.3 "Regel 15", fig. 4.27.
+//
+// Rule text (COLREG 15): when two power-driven vessels are crossing so as to
+// involve risk of collision, the vessel which has the other on her own
+// starboard side keeps out of the way and shall, if the circumstances admit,
+// avoid crossing ahead of the other vessel.
+//
+// Applies to two power-driven vessels (power_driven_pair()). Start: outside
+// the head-on cone (|norm(psi_own - norm(psi_other + pi))| >= phi_threshold),
+// neither ship more than 22.5 deg abaft the other's beam (that is rule 13's
+// sector), common start (eq. 4.12-4.16). Role, fixed for the situation:
+//  - other on own's starboard side (or dead ahead): give way, pass astern;
+//  - other on own's port side and own on the other's starboard side: stand on;
+//  - other on own's port side and own on its port side (neither has the other
+//    to starboard) or the other stopped: give way without a side (doubt).
+// End: common end; the early "past and clear" end of a give-way ship also
+// needs the course to the target to pass astern of the other.
+// Processing, give way: helper point x_aux = intersection of the other's
+// heading line with the line d_side to port of own along own heading; two
+// repulsive lines (own + port offset -> x_aux) and (other -> x_aux) fence off
+// the water ahead of the other, so own turns to starboard and passes astern.
+// When x_aux does not lie ahead of both ships the generic give-way is used.
+// Stand on: directed line along own heading.
+//
+// Config (keys "rule15.*", "rule13.abaft_beam_rad", "situation.*"):
+//   phi_threshold_rad [rad] [0, 1]: head-on cone excluded; default 15 deg,
+//     equal to rule 14's so that no geometry falls between the two.
+//   abaft_beam_rad [rad]: 22.5 deg, shared with rule 13.
+#pragma once
+
+#include "autonomy_process/local_planner/rule_module.h"
+
+namespace helmsman {
+
+struct Rule15Config {
+  SituationConfig situation;
+  double phi_threshold_rad = 0.2618;  // [rad] [0, 1]
+  double abaft_beam_rad = 0.3927;     // [rad] [0, 1.5708] (rule13.abaft_beam_rad)
+
+  static Rule15Config from_params(const std::map<std::string, double>& params);
+};
+
+// Crossing geometry of ch. 4.2.4.3 (no risk or type test).
+struct CrossingGeometry {
+  bool crossing = false;            // outside the head-on cone, neither abaft the other's beam
+  bool other_on_starboard = false;  // other's bearing from own bow <= 0
+  bool own_on_others_starboard = false;
+};
+CrossingGeometry crossing_geometry(const ShipSnapshot& own, const ShipSnapshot& other,
+                                   double phi_threshold_rad, double abaft_beam_rad);
+
+// x_aux of fig. 4.27: where the other's heading line meets the line d_side_m
+// to port of own along own heading; none unless it lies ahead of both ships.
+std::optional<Vec2> crossing_helper_point(const ShipSnapshot& own, const ShipSnapshot& other,
+                                          double d_side_m);
+
+class Rule15Crossing : public EncounterRule {
+ public:
+  // Situation::memory[0] of a give-way situation.
+  static constexpr double kPassAstern = 1.0;  // other on starboard: helper-point lines
+  static constexpr double kGeneric = 0.0;     // doubt: generic give-way
+
+  explicit Rule15Crossing(Rule15Config cfg = {}) : cfg_(cfg) {}
+  const char* tag() const override { return "rule15"; }
+  std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
+  bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
+  void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
+               BehaviorData& data) const override;
+  const Rule15Config& config() const { return cfg_; }
+
+ private:
+  Rule15Config cfg_;
+};
+
+}  // namespace helmsman

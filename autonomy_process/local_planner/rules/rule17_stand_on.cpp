@@ -1,0 +1,137 @@
+#include "autonomy_process/local_planner/rules/rule17_stand_on.h"
+
+#include "autonomy_process/local_planner/rules/rule15_crossing.h"
+#include "common/planner_params.h"
+
+#include <cmath>
+
+namespace helmsman {
+
+Rule17Config Rule17Config::from_params(const std::map<std::string, double>& p) {
+  Rule17Config c;
+  c.situation = SituationConfig::from_params(p);
+  c.d_safety_sizes = planner_param(p, "rule17.d_safety_sizes");
+  c.turn_time_factor = planner_param(p, "rule17.turn_time_factor");
+  c.phi_same_course_rad = planner_param(p, "rule17.phi_same_course_rad");
+  c.phi_head_on_rad = planner_param(p, "rule15.phi_threshold_rad");
+  c.abaft_beam_rad = planner_param(p, "rule13.abaft_beam_rad");
+  return c;
+}
+
+double rule17_d_cpa_limit_m(const ShipSnapshot& own, const ShipSnapshot& other, const Rule17Config& cfg) {
+  return ship_size_m(own) + ship_size_m(other) + cfg.d_safety_sizes * cfg.situation.sizes_m(own, other);
+}
+
+std::optional<Situation> Rule17StandOn::start(const WorldView& world, const ShipSnapshot& other) const {
+  const Encounter e = assess_encounter(world, other, cfg_.situation);
+  if (!(e.distance_m < e.d_max_m && e.approaching)) return std::nullopt;
+  if (!(e.cpa.d_cpa_m < rule17_d_cpa_limit_m(world.own, other, cfg_))) return std::nullopt;
+  // eq. 4.18-4.19 in time form (see header): within k radians of full-rudder
+  // turning the ships meet.
+  const double omega = std::max(own_class_or_default(world).omega_max_radps, 1e-6);
+  if (e.cpa.t_cpa_s > cfg_.turn_time_factor / omega) return std::nullopt;
+  return make_situation(tag(), world, other, Role::give_way, e);
+}
+
+bool Rule17StandOn::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
+  return !is_approaching(world.own, other) || common_end(world, other, cfg_.situation);
+}
+
+namespace {
+
+PotentialSource line(const char* tag, const ShipSnapshot& other, double strength, const Vec2& a,
+                     const Vec2& b) {
+  PotentialSource s;
+  s.kind = SourceKind::line;
+  s.origin = tag;
+  s.other_ship = other.name;
+  s.strength_m = strength;
+  s.points_m = {a, b};
+  return s;
+}
+
+// True when the repulsive segment [a, b] pushes own (at its position) to
+// port: the direction from the segment's closest point to own has a port
+// component. A segment through own's position pushes nowhere in particular.
+bool pushes_to_port(const ShipSnapshot& own, const Vec2& a, const Vec2& b) {
+  const Vec2 q = closest_point_on_segment(own.position_m, a, b);
+  const Vec2 f = own.position_m - q;
+  if (f.norm() < 1e-9) return false;
+  return f.normalized().dot(port_vector(own.heading_rad)) > 1e-6;
+}
+
+}  // namespace
+
+void Rule17StandOn::process(const WorldView& world, const ShipSnapshot& other, Situation& s,
+                            BehaviorData& data) const {
+  const ShipSnapshot& own = world.own;
+  const SituationConfig& sc = cfg_.situation;
+  const double c = sc.give_way_range_m(own, other);
+  const double d_side = sc.d_side_m(own, other);
+  const Cpa cpa = compute_cpa(own, other);
+  const double t_cpa = std::max(cpa.t_cpa_s, 0.0);
+  const Vec2 h_own = heading_vector(own.heading_rad);
+  const Vec2 h_other = heading_vector(other.heading_rad);
+  // The other's track as far as its CPA position plus one of its lengths
+  // (at least the give-way line length, so a slow ship still has one).
+  const double track_len = std::max(std::abs(other.speed_mps) * t_cpa + other.length_m,
+                                    sc.give_way_line_factor * other.length_m);
+
+  std::vector<PotentialSource> out;
+  int kase = 0;
+  if (power_driven_pair(own.type, other.type) &&
+      crossing_geometry(own, other, cfg_.phi_head_on_rad, cfg_.abaft_beam_rad).crossing) {
+    if (h_own.dot(h_other) >= 0.0) {
+      kase = 1;  // same general direction: keep off the other's track
+      out.push_back(line(tag(), other, c, other.position_m, other.position_m + h_other * track_len));
+    } else {
+      kase = 2;  // opposite: a wall across the other's bow, moving with it;
+      // its force points along the other's heading (away from own's bow and
+      // to the side the other is heading for).
+      const Vec2 half = port_vector(other.heading_rad) * (0.5 * sc.give_way_line_factor * other.length_m);
+      PotentialSource w = line(tag(), other, c, other.position_m - half, other.position_m + half);
+      w.kind = SourceKind::movable_line;
+      w.speed_mps = other.speed_mps;
+      w.heading_rad = other.heading_rad;
+      w.turn_rate_radps = other.turn_rate_radps;
+      out.push_back(w);
+    }
+  } else {
+    const double b = relative_bearing_rad(own, other);
+    const double dphi = normalize_angle(other.heading_rad - own.heading_rad);
+    const bool moves_away = (b > 0.0 && std::sin(dphi) > 0.0) || (b < 0.0 && std::sin(dphi) < 0.0);
+    double s_own = 0.0;
+    const std::optional<Vec2> x_aux = line_intersection(own.position_m + port_vector(own.heading_rad) * d_side,
+                                                        h_own, other.position_m, h_other, &s_own);
+    if (moves_away) {
+      kase = 3;
+      out.push_back(give_way_line(tag(), own, other, sc));
+    } else if (std::abs(dphi) < cfg_.phi_same_course_rad) {
+      kase = 4;
+      out.push_back(line(tag(), other, c, other.position_m, other.position_m + h_other * track_len));
+    } else if (x_aux && s_own > 0.0) {
+      kase = 5;
+      out.push_back(port_side_line(tag(), own, other, *x_aux, sc));
+      out.push_back(line(tag(), other, c, *x_aux, other.position_m));
+    } else {
+      kase = 6;
+      out.push_back(port_side_line(tag(), own, other, other.position_m, sc));
+    }
+  }
+
+  // 17(c): never to port for a vessel on own's port side.
+  if (relative_bearing_rad(own, other) > 0.0) {
+    bool bad = false;
+    for (const PotentialSource& p : out)
+      if (p.points_m.size() >= 2 && pushes_to_port(own, p.points_m[0], p.points_m[1])) bad = true;
+    if (bad) {
+      const Vec2 p0 = own.position_m + port_vector(own.heading_rad) * d_side;
+      const double len = std::max(std::abs(own.speed_mps) * t_cpa, own.length_m) + own.length_m;
+      out = {line(tag(), other, c, p0, p0 + h_own * len)};
+    }
+  }
+  s.memory = {static_cast<double>(kase)};
+  for (PotentialSource& p : out) data.add(std::move(p));
+}
+
+}  // namespace helmsman

@@ -1,0 +1,77 @@
+// Rule 17 (action by the stand-on vessel; the last-moment manoeuvre),
+// thesis ch. 4.2.4.3 "Regel 17", alg. 7, eq. 4.17-4.19, fig. 4.28.
+//
+// Rule text (COLREG 17): the stand-on vessel keeps her course and speed
+// (17(a)(i), done by the stand-on processing of rules 12-15 and 18). She may
+// act as soon as the give-way vessel is apparently not taking appropriate
+// action, and shall act when collision cannot be avoided by the give-way
+// vessel alone (17(a)(ii), (b)). In a crossing situation she shall not alter
+// course to port for a vessel on her own port side (17(c)).
+//
+// A layer on top of the encounter situations, for any vessel types and
+// regardless of right of way (the tracker runs it for every other ship with
+// which own is not already giving way). Start: d < d_max (eq. 4.12),
+// approaching, and
+//   d_cpa < max(l_own, w_own) + max(l_other, w_other) + d_safety  (eq. 4.17)
+//   |x_cpa,own - x_own| <= k r,  r = v_own / omega_max            (eq. 4.18-4.19)
+// The second test is v_own t_cpa <= k v_own / omega_max, i.e. t_cpa <= k /
+// omega_max; that form is used so that a stopped own ship is covered too.
+// The role of the situation is give way (own acts).
+// End: common end, or the range opens (the closest point has passed).
+// Processing, alg. 7 (all repulsive lines, strength = give-way range):
+//  both power-driven and crossing (rule 15 geometry):
+//   1 same general direction: line along the other's heading (its track);
+//   2 opposite: movable line across the other's heading through its bow;
+//  else:
+//   3 the other moves away (port and heading to port, or starboard and to
+//     starboard): movable line over the other ship;
+//   4 courses within phi_same_course: line along the other's track;
+//   5 x_aux (other's heading line meets the line d_side to port of own)
+//     ahead of own: lines own + port offset -> x_aux -> other;
+//   6 otherwise: line from own + port offset to the other ship.
+// 17(c) guard: for another ship on own's port side no line may push own to
+// port at its position; such a line is replaced by a wall d_side to port of
+// own along its heading (pushes to starboard only).
+//
+// Config (keys "rule17.*", "rule15.phi_threshold_rad",
+// "rule13.abaft_beam_rad", "situation.*"):
+//   d_safety_sizes [sizes] [0, 20]: d_safety of eq. 4.17; default 1.
+//   turn_time_factor [-] [0.1, 20]: k of eq. 4.19; default 2 (thesis 1 passed
+//     too close, ch. 5.1.11).
+//   phi_same_course_rad [rad] [0, pi/2]: alg. 7 case 4; default 15 deg.
+#pragma once
+
+#include "autonomy_process/local_planner/rule_module.h"
+
+namespace helmsman {
+
+struct Rule17Config {
+  SituationConfig situation;
+  double d_safety_sizes = 1.0;         // [sizes] [0, 20]
+  double turn_time_factor = 2.0;       // [-] [0.1, 20]
+  double phi_same_course_rad = 0.2618; // [rad] [0, 1.5708]
+  double phi_head_on_rad = 0.2618;     // [rad] rule15.phi_threshold_rad
+  double abaft_beam_rad = 0.3927;      // [rad] rule13.abaft_beam_rad
+
+  static Rule17Config from_params(const std::map<std::string, double>& params);
+};
+
+// [m] eq. 4.17 threshold: max(l_own, w_own) + max(l_other, w_other) + d_safety.
+double rule17_d_cpa_limit_m(const ShipSnapshot& own, const ShipSnapshot& other, const Rule17Config& cfg);
+
+class Rule17StandOn : public EncounterRule {
+ public:
+  explicit Rule17StandOn(Rule17Config cfg = {}) : cfg_(cfg) {}
+  const char* tag() const override { return "rule17"; }
+  std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
+  bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
+  // Situation::memory[0] receives the alg. 7 case (1..6) used this cycle.
+  void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
+               BehaviorData& data) const override;
+  const Rule17Config& config() const { return cfg_; }
+
+ private:
+  Rule17Config cfg_;
+};
+
+}  // namespace helmsman

@@ -1,0 +1,60 @@
+// Rule 18 (responsibilities between vessels), thesis ch. 4.2.4.3
+// "Regel 18", table 2.1, fig. 4.25.
+//
+// Rule text (COLREG 18): except where rules 9, 10 and 13 otherwise require,
+// a power-driven vessel keeps out of the way of a vessel not under command,
+// one restricted in her ability to manoeuvre, one engaged in fishing and a
+// sailing vessel; a sailing vessel keeps out of the way of NUC, restricted
+// and fishing vessels; a fishing vessel of NUC and restricted ones (table
+// 2.1). Any vessel other than NUC or restricted avoids impeding a vessel
+// constrained by her draught (18(d)), which itself is power-driven.
+//
+// Applies when the two types differ. Start: common start (eq. 4.12-4.16);
+// role from gives_way_to() (table 2.1 plus the draught row); a pair the table
+// does not order (restricted vs not under command) gives way (doubt).
+// Rules 9 and 10 "otherwise require": with lane_priority, a power-driven own
+// ship in a narrow channel (rule 9 test) or following a TSA lane stands on
+// against sailing and fishing vessels, which shall not impede it (9(b,c),
+// 10(i,j)). Rule 13 precedes this rule in the tracker.
+// End: common end. Processing as rule 12: give way -> movable line over the
+// other (+ starboard bias); stand on -> directed line along own heading.
+//
+// Config (keys "rule18.*", "rule09.*" for the channel test, "situation.*"):
+//   lane_priority [0/1]: default 1.
+//   lane_angle_rad [rad] [0, pi/2]: following a lane = heading within this of
+//     the lane direction; default 45 deg.
+#pragma once
+
+#include "autonomy_process/local_planner/rule_module.h"
+#include "autonomy_process/local_planner/rules/rule09_narrow_channel.h"
+
+namespace helmsman {
+
+struct Rule18Config {
+  SituationConfig situation;
+  Rule09Config narrow;          // narrow-channel test of rule 9
+  bool lane_priority = true;    // [0/1]
+  double lane_angle_rad = 0.7854;  // [rad] [0, 1.5708]
+
+  static Rule18Config from_params(const std::map<std::string, double>& params);
+};
+
+// Table 2.1 (+ rule 18(d)): true when a vessel of type `a` keeps out of the
+// way of one of type `b`. False for equal types.
+bool gives_way_to(VesselType a, VesselType b);
+
+class Rule18Responsibilities : public EncounterRule {
+ public:
+  explicit Rule18Responsibilities(Rule18Config cfg = {}) : cfg_(cfg) {}
+  const char* tag() const override { return "rule18"; }
+  std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
+  bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
+  void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
+               BehaviorData& data) const override;
+  const Rule18Config& config() const { return cfg_; }
+
+ private:
+  Rule18Config cfg_;
+};
+
+}  // namespace helmsman

@@ -1,0 +1,161 @@
+#include "autonomy_process/local_planner/situation_tracker.h"
+
+#include "autonomy_process/local_planner/rules/rule12_sailing.h"
+#include "autonomy_process/local_planner/rules/rule13_overtaking.h"
+#include "autonomy_process/local_planner/rules/rule14_head_on.h"
+#include "autonomy_process/local_planner/rules/rule15_crossing.h"
+#include "autonomy_process/local_planner/rules/rule17_stand_on.h"
+#include "autonomy_process/local_planner/rules/rule18_responsibilities.h"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace helmsman {
+
+namespace {
+
+std::vector<std::unique_ptr<EncounterRule>> standard_rules(const std::map<std::string, double>& p) {
+  std::vector<std::unique_ptr<EncounterRule>> r;
+  r.push_back(std::make_unique<Rule13Overtaking>(Rule13Config::from_params(p)));
+  r.push_back(std::make_unique<Rule18Responsibilities>(Rule18Config::from_params(p)));
+  r.push_back(std::make_unique<Rule12Sailing>(Rule12Config::from_params(p)));
+  r.push_back(std::make_unique<Rule14HeadOn>(Rule14Config::from_params(p)));
+  r.push_back(std::make_unique<Rule15Crossing>(Rule15Config::from_params(p)));
+  return r;
+}
+
+const char* describe(const Situation& s) {
+  const std::string& r = s.rule;
+  if (r == "rule12") return "sailing vessels";
+  if (r == "rule13") return s.role == Role::stand_on ? "being overtaken by" : "overtaking";
+  if (r == "rule14") return "head-on with";
+  if (r == "rule15") return "crossing with";
+  if (r == "rule17") return "last-moment action for";
+  if (r == "rule18") return "responsibilities towards";
+  return "situation with";
+}
+
+}  // namespace
+
+SituationTracker::SituationTracker(const std::map<std::string, double>& params)
+    : SituationTracker(standard_rules(params), std::make_unique<Rule17StandOn>(Rule17Config::from_params(params))) {}
+
+SituationTracker::SituationTracker(std::vector<std::unique_ptr<EncounterRule>> encounter_rules,
+                                   std::unique_ptr<EncounterRule> last_moment_rule)
+    : rules_(std::move(encounter_rules)), last_moment_(std::move(last_moment_rule)) {}
+
+const EncounterRule* SituationTracker::rule_by_tag(const std::string& tag) const {
+  for (const auto& r : rules_)
+    if (tag == r->tag()) return r.get();
+  return nullptr;
+}
+
+void SituationTracker::emit(SituationEvent::Kind kind, const Situation& s, double t_s, const std::string& why) {
+  SituationEvent e;
+  e.kind = kind;
+  e.rule = s.rule;
+  e.other_ship = s.other_ship;
+  e.role = s.role;
+  e.t_s = t_s;
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(0);
+  os << s.rule << ' ' << describe(s) << ' ' << s.other_ship << ": ";
+  if (kind == SituationEvent::Kind::start)
+    os << to_string(s.role) << ", d_cpa " << s.d_cpa_m << " m in " << s.t_cpa_s << " s";
+  else
+    os << "ended (" << why << ")";
+  e.text = os.str();
+  events_.push_back(std::move(e));
+}
+
+void SituationTracker::process(const WorldView& world, BehaviorData& data) {
+  // Ships that left the world end their situations.
+  std::set<std::string> present;
+  for (const ShipSnapshot& o : world.others) present.insert(o.name);
+  for (auto it = entries_.begin(); it != entries_.end();) {
+    if (present.count(it->first)) {
+      ++it;
+      continue;
+    }
+    if (it->second.encounter) emit(SituationEvent::Kind::end, *it->second.encounter, world.t_s, "ship gone");
+    if (it->second.last_moment) emit(SituationEvent::Kind::end, *it->second.last_moment, world.t_s, "ship gone");
+    it = entries_.erase(it);
+  }
+
+  for (const ShipSnapshot& other : world.others) {
+    if (other.name == world.own.name) continue;
+    Entry& e = entries_[other.name];
+
+    // Alg. 4 for the one encounter situation with this ship.
+    bool process_encounter = false;
+    if (e.encounter) {
+      const EncounterRule* r = rule_by_tag(e.encounter->rule);
+      if (!r || r->end(world, other, *e.encounter)) {
+        emit(SituationEvent::Kind::end, *e.encounter, world.t_s, r ? "passed and clear" : "rule removed");
+        e.encounter.reset();
+      } else {
+        process_encounter = true;
+      }
+    } else {
+      for (const auto& r : rules_) {
+        if (std::optional<Situation> s = r->start(world, other)) {
+          e.encounter = std::move(s);
+          emit(SituationEvent::Kind::start, *e.encounter, world.t_s, "");
+          process_encounter = true;
+          break;
+        }
+      }
+    }
+
+    // The rule-17 layer, only while own is not the give-way ship.
+    const bool may_act = !e.encounter || e.encounter->role != Role::give_way;
+    if (last_moment_) {
+      if (e.last_moment) {
+        if (!may_act || last_moment_->end(world, other, *e.last_moment)) {
+          emit(SituationEvent::Kind::end, *e.last_moment, world.t_s,
+               may_act ? "danger passed" : "own gives way");
+          e.last_moment.reset();
+        }
+      } else if (may_act) {
+        if (std::optional<Situation> s = last_moment_->start(world, other)) {
+          e.last_moment = std::move(s);
+          emit(SituationEvent::Kind::start, *e.last_moment, world.t_s, "");
+        }
+      }
+    }
+
+    if (e.last_moment) last_moment_->process(world, other, *e.last_moment, data);
+    if (process_encounter && e.encounter && !(e.last_moment && e.encounter->role == Role::stand_on))
+      rule_by_tag(e.encounter->rule)->process(world, other, *e.encounter, data);
+    if (!e.encounter && !e.last_moment) entries_.erase(other.name);
+  }
+}
+
+std::vector<SituationEvent> SituationTracker::take_events() {
+  std::vector<SituationEvent> out;
+  out.swap(events_);
+  return out;
+}
+
+std::vector<Situation> SituationTracker::active_situations() const {
+  std::vector<Situation> out;
+  for (const auto& [name, e] : entries_) {
+    if (e.encounter) out.push_back(*e.encounter);
+    if (e.last_moment) out.push_back(*e.last_moment);
+  }
+  return out;
+}
+
+const Situation* SituationTracker::encounter_with(const std::string& other_ship) const {
+  const auto it = entries_.find(other_ship);
+  return it != entries_.end() && it->second.encounter ? &*it->second.encounter : nullptr;
+}
+
+const Situation* SituationTracker::last_moment_with(const std::string& other_ship) const {
+  const auto it = entries_.find(other_ship);
+  return it != entries_.end() && it->second.last_moment ? &*it->second.last_moment : nullptr;
+}
+
+}  // namespace helmsman

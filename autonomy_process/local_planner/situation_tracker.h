@@ -1,0 +1,90 @@
+// The state machine of the encounter rules (thesis ch. 4.2.4.3, alg. 4; SPEC
+// section 3), run as one general module of the local planner.
+//
+// Per other ship it owns at most ONE encounter situation, owned by one rule
+// for its whole life: a rule-14 evasion that turns the geometry into a
+// crossing stays rule 14 until rule 14 says it has ended (the thesis let it
+// flip into rule 15, ch. 6.1). Each cycle, for every other ship (alg. 4):
+//   in a situation:  rule.end ? remove : rule.process
+//   else:            the first rule whose start test fires, in this priority
+//                    order, adds a situation (role fixed) and processes it:
+//     1. rule 13 overtaking / being overtaken (any types; "notwithstanding
+//        rules 4-18", and rule 18 yields to it);
+//     2. rule 18 responsibilities (the types differ, table 2.1);
+//     3. rule 12 sailing vessels (both sailing);
+//     4. rule 14 head-on, then 5. rule 15 crossing (both power-driven).
+//   The type preconditions make 2-5 mutually exclusive; 13 before 14/15
+//   keeps an overtaking ship from being taken for a crossing one.
+// On top, per other ship, the rule-17 layer (last-moment action): tried and
+// kept only while own is not giving way to that ship (it is stand-on or has
+// no situation with it); while it is active the stand-on processing of the
+// encounter (keep course) is suspended, since the two would fight.
+// A ship that disappeared from the world ends its situations. Every start
+// and end is reported once as a SituationEvent (the autonomy process turns
+// them into event_t KIND_SITUATION_START / _END).
+//
+// Deterministic: situations are kept in a map ordered by ship name; ships
+// are visited in the order of world.others.
+#pragma once
+
+#include "autonomy_process/local_planner/module.h"
+#include "autonomy_process/local_planner/rule_module.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace helmsman {
+
+struct SituationEvent {
+  enum class Kind : int8_t { start = 0, end = 1 };
+  Kind kind = Kind::start;
+  std::string rule;        // "rule14"
+  std::string other_ship;
+  Role role = Role::none;
+  std::string text;        // human-readable, e.g. "rule14 head-on with bravo: give_way, d_cpa 12 m in 34 s"
+  double t_s = 0.0;        // sim time
+};
+
+class SituationTracker : public Module {
+ public:
+  // The standard rule set (13, 18, 12, 14, 15 and the rule-17 layer),
+  // configured from a vessel class's params with planner_param().
+  explicit SituationTracker(const std::map<std::string, double>& params = {});
+  // Any rule set: encounter rules in priority order, plus the optional
+  // last-moment layer (may be null).
+  SituationTracker(std::vector<std::unique_ptr<EncounterRule>> encounter_rules,
+                   std::unique_ptr<EncounterRule> last_moment_rule);
+
+  const char* tag() const override { return "situations"; }
+  // Alg. 4 for all other ships; adds the situations' sources to `data` and
+  // queues start / end events.
+  void process(const WorldView& world, BehaviorData& data) override;
+
+  // Events since the last call, in the order they happened.
+  std::vector<SituationEvent> take_events();
+  // All active situations (debug view, situation_t): ordered by other ship,
+  // the encounter before its rule-17 layer.
+  std::vector<Situation> active_situations() const;
+  const Situation* encounter_with(const std::string& other_ship) const;
+  const Situation* last_moment_with(const std::string& other_ship) const;
+  // Forgets every situation without events (e.g. the run restarted).
+  void clear() { entries_.clear(); events_.clear(); }
+
+ private:
+  struct Entry {
+    std::optional<Situation> encounter;
+    std::optional<Situation> last_moment;
+  };
+  const EncounterRule* rule_by_tag(const std::string& tag) const;
+  void emit(SituationEvent::Kind kind, const Situation& s, double t_s, const std::string& why);
+
+  std::vector<std::unique_ptr<EncounterRule>> rules_;
+  std::unique_ptr<EncounterRule> last_moment_;
+  std::map<std::string, Entry> entries_;
+  std::vector<SituationEvent> events_;
+};
+
+}  // namespace helmsman
