@@ -1,0 +1,74 @@
+// Navigation mesh generation from coastlines with CGAL (issue 5; the thesis,
+// ch. 4.1.1.4 and 6, names it future work: "automatic generation from land
+// polygons with ship-specific margins").
+//
+// Water = area shrunk by the clearance minus the land grown by the
+// clearance; it is triangulated (constrained Delaunay) and the triangles are
+// merged into convex polygons (Hertel-Mehlhorn). The result passes NavMesh
+// validation: convex counter-clockwise polygons that share exact vertices
+// along their gates, no T-junctions, no overlaps.
+//
+// Implemented in common/cgal_navmesh_generate.cpp (library
+// helmsman_navmesh_gen); only that translation unit includes CGAL.
+#pragma once
+
+#include "common/geometry.h"
+#include "common/scenario.h"
+
+#include <cstddef>
+#include <stdexcept>
+#include <vector>
+
+namespace helmsman {
+
+struct NavMeshGenError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct NavMeshGenConfig {
+  // [m] >= 0: every point of the mesh keeps at least this distance from land
+  // and from the edge of the area. Per vessel class: clearance_for() below.
+  double clearance_m = 0.0;
+  // [-] 0 (no cap) or >= 3: largest vertex count of a merged polygon.
+  int max_polygon_vertices = 0;
+  // [-] in (0, 0.5]: the disc the land is grown by is a regular polygon
+  // circumscribing the clearance circle (so the clearance always holds); its
+  // corners overshoot the clearance by at most this fraction. 0.02 -> 16
+  // corners. Smaller values give rounder, finer coastlines and more polygons.
+  double disc_overshoot_ratio = 0.02;
+  // [-] > 0, relative to the diagonal of the area: after the exact boolean
+  // operations are rounded to double, boundary vertices closer than this to
+  // their predecessor or to the line through their neighbours are dropped
+  // (rounding noise that would make sliver triangles). 1e-8 of a 10 km sea
+  // is 0.1 mm; it must stay above NavMesh::kRelativeTolerance.
+  double cleanup_ratio = 1e-8;
+};
+
+// What generate_navmesh did (optional output; for tools and benchmarks).
+struct NavMeshGenStats {
+  std::size_t boundary_vertices = 0;  // vertices of the water boundary
+  std::size_t triangles = 0;          // water triangles before merging
+  std::size_t polygons = 0;           // convex polygons after merging
+  double water_area_m2 = 0.0;         // area of the water region (exact sum, rounded)
+};
+
+// Clearance of a vessel class: half its beam plus its margin (issue 5), so a
+// large ship gets a narrower mesh than a small one.
+inline double clearance_for(const VesselClass& c) { return 0.5 * c.beam_m + c.clearance_margin_m; }
+
+// The disc polygon the land is grown by: counter-clockwise, centred on the
+// origin, circumscribing the circle of radius r (its edges touch the
+// circle), symmetric to both axes and both diagonals; the corner count is a
+// multiple of 8 chosen from cfg.disc_overshoot_ratio.
+Polygon clearance_disc(double r_m, const NavMeshGenConfig& cfg);
+
+// Convex polygons covering the water of `area` (a simple polygon, any
+// orientation) minus `land` (simple polygons, any orientation, may overlap
+// each other and the area's edge), both grown/shrunk by cfg.clearance_m.
+// Deterministic. An empty result means no water is left. Throws
+// NavMeshGenError on invalid input (area with < 3 points, negative
+// clearance, bad config).
+std::vector<Polygon> generate_navmesh(const Polygon& area, const std::vector<Polygon>& land,
+                                      const NavMeshGenConfig& cfg, NavMeshGenStats* stats = nullptr);
+
+}  // namespace helmsman

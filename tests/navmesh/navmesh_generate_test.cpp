@@ -1,0 +1,247 @@
+// Navmesh generation with CGAL (issue 5, navmesh_generator.h): convexity,
+// coverage, clearance, validation by NavMesh and routes on generated meshes.
+#include "common/navmesh.h"
+#include "common/navmesh_generator.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+using namespace helmsman;
+
+namespace {
+
+Polygon rect(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+double total_area(const std::vector<Polygon>& mesh) {
+  double a = 0.0;
+  for (const Polygon& p : mesh) a += signed_area(p);
+  return a;
+}
+
+// A star-shaped, non-convex island: `spikes` points at radius r_out, valleys at r_in.
+Polygon star(const Vec2& c, double r_out, double r_in, int spikes) {
+  Polygon p;
+  for (int k = 0; k < 2 * spikes; ++k) {
+    const double r = k % 2 == 0 ? r_out : r_in;
+    p.push_back(c + r * heading_vector(k * kPi / spikes));
+  }
+  return p;
+}
+
+double segment_distance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  if (segments_intersect(a, b, c, d)) return 0.0;
+  return std::min({distance_point_segment(a, c, d), distance_point_segment(b, c, d),
+                   distance_point_segment(c, a, b), distance_point_segment(d, a, b)});
+}
+
+// Smallest distance between the mesh and a land polygon (0 when they touch
+// or a mesh vertex lies inside the land).
+double mesh_land_distance(const std::vector<Polygon>& mesh, const Polygon& land) {
+  double dmin = std::numeric_limits<double>::infinity();
+  for (const Polygon& p : mesh) {
+    for (const Vec2& v : p)
+      if (point_in_polygon(v, land)) return 0.0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      for (size_t j = 0; j < land.size(); ++j) {
+        dmin = std::min(dmin, segment_distance(p[i], p[(i + 1) % p.size()], land[j], land[(j + 1) % land.size()]));
+      }
+    }
+  }
+  return dmin;
+}
+
+double path_land_distance(const std::vector<Vec2>& path, const Polygon& land) {
+  double dmin = std::numeric_limits<double>::infinity();
+  for (size_t i = 1; i < path.size(); ++i)
+    for (size_t j = 0; j < land.size(); ++j)
+      dmin = std::min(dmin, segment_distance(path[i - 1], path[i], land[j], land[(j + 1) % land.size()]));
+  return dmin;
+}
+
+}  // namespace
+
+TEST_CASE("clearance disc circumscribes the circle", "[navmesh_gen]") {
+  NavMeshGenConfig cfg;
+  const Polygon d = clearance_disc(10.0, cfg);
+  REQUIRE(d.size() == 16);  // overshoot 0.02 -> 16 corners
+  CHECK(signed_area(d) == Approx(16 * 100.0 * std::tan(kPi / 16)));
+  CHECK(is_convex(d));
+  for (const Vec2& p : d) CHECK(p.norm() == Approx(10.0 / std::cos(kPi / 16)));
+  // Edges touch the circle: the apothem along the axes is exactly r.
+  double x_max = 0.0;
+  for (const Vec2& p : d) x_max = std::max(x_max, p.x());
+  CHECK(x_max == Approx(10.0));
+  cfg.disc_overshoot_ratio = 0.005;
+  CHECK(clearance_disc(10.0, cfg).size() == 32);
+}
+
+TEST_CASE("generated navmesh covers the water with convex polygons", "[navmesh_gen]") {
+  NavMeshGenConfig cfg;
+  NavMeshGenStats stats;
+  SECTION("open water is one polygon") {
+    const auto mesh = generate_navmesh(rect(-50, -50, 50, 50), {}, cfg, &stats);
+    REQUIRE(mesh.size() == 1);
+    CHECK(total_area(mesh) == Approx(10000.0));
+    CHECK(stats.triangles == 2);
+  }
+  SECTION("square island, no clearance") {
+    const auto mesh = generate_navmesh(rect(-500, -500, 500, 500), {rect(-100, -100, 100, 100)}, cfg, &stats);
+    CHECK(total_area(mesh) == Approx(1e6 - 4e4).epsilon(1e-12));
+    CHECK(stats.water_area_m2 == Approx(1e6 - 4e4).epsilon(1e-12));
+    for (const Polygon& p : mesh) CHECK(is_convex(p));
+    CHECK_NOTHROW(NavMesh(mesh));
+    // A square ring needs at least 4 convex pieces; HM is at most 4x optimal.
+    CHECK(mesh.size() >= 4);
+    CHECK(mesh.size() <= 16);
+  }
+  SECTION("square island grown by the clearance") {
+    const double r = 20.0;
+    cfg.clearance_m = r;
+    const auto mesh = generate_navmesh(rect(-500, -500, 500, 500), {rect(-100, -100, 100, 100)}, cfg, &stats);
+    // Area shrunk by r: 960^2. Island grown by the disc (apothem r along the
+    // axes): 200^2 + 4 * 200 * r + area of the 16-gon.
+    const double disc = 16 * r * r * std::tan(kPi / 16);
+    const double expected = 960.0 * 960.0 - (200.0 * 200.0 + 4 * 200.0 * r + disc);
+    CHECK(stats.water_area_m2 == Approx(expected).epsilon(1e-12));
+    CHECK(total_area(mesh) == Approx(expected).epsilon(1e-9));
+    for (const Polygon& p : mesh) CHECK(is_convex(p));
+    CHECK_NOTHROW(NavMesh(mesh));
+  }
+  SECTION("overlapping islands are united") {
+    // Two 200 x 200 squares overlapping in a 100 x 100 square: union 70000.
+    const auto mesh = generate_navmesh(rect(-500, -500, 500, 500),
+                                       {rect(-100, -100, 100, 100), rect(0, 0, 200, 200)}, cfg, &stats);
+    CHECK(total_area(mesh) == Approx(1e6 - 7e4).epsilon(1e-12));
+    CHECK_NOTHROW(NavMesh(mesh));
+  }
+  SECTION("land reaching out of the area is clipped") {
+    const auto mesh = generate_navmesh(rect(0, 0, 100, 100), {rect(-50, -50, 50, 50)}, cfg, &stats);
+    CHECK(total_area(mesh) == Approx(10000.0 - 2500.0));
+  }
+  SECTION("non-convex area shrinks by the clearance") {
+    // L of [0,200]x[0,100] and [0,100]x[100,200]; shrunk by r = 10 it is
+    // [10,190]x[10,90] and [10,90]x[10,190] (14400 + 8000) plus, at the
+    // re-entrant corner (100, 100), the part of the square [90,100]^2 that
+    // the disc around the corner does not reach: r^2 minus a quarter disc.
+    const double r = 10.0;
+    cfg.clearance_m = r;
+    const Polygon l = {{0, 0}, {200, 0}, {200, 100}, {100, 100}, {100, 200}, {0, 200}};
+    const auto mesh = generate_navmesh(l, {}, cfg, &stats);
+    const double quarter_disc = 0.25 * 16 * r * r * std::tan(kPi / 16);
+    CHECK(total_area(mesh) == Approx(22400.0 + r * r - quarter_disc).epsilon(1e-12));
+    CHECK_NOTHROW(NavMesh(mesh));
+  }
+  SECTION("clockwise input is accepted") {
+    Polygon area = rect(-500, -500, 500, 500), island = rect(-100, -100, 100, 100);
+    std::reverse(area.begin(), area.end());
+    std::reverse(island.begin(), island.end());
+    CHECK(total_area(generate_navmesh(area, {island}, cfg)) == Approx(1e6 - 4e4));
+  }
+  SECTION("no water left") {
+    CHECK(generate_navmesh(rect(0, 0, 10, 10), {rect(-1, -1, 11, 11)}, cfg).empty());
+    cfg.clearance_m = 6.0;  // the 10 m area shrinks to nothing
+    CHECK(generate_navmesh(rect(0, 0, 10, 10), {}, cfg).empty());
+  }
+}
+
+TEST_CASE("generated navmesh keeps the clearance from land", "[navmesh_gen]") {
+  const Polygon area = rect(-1000, -1000, 1000, 1000);
+  const std::vector<Polygon> land = {star({-300, 0}, 250, 120, 7), star({300, 100}, 200, 60, 5),
+                                     rect(-100, 500, 150, 700)};
+  for (double r : {0.0, 5.0, 25.0}) {
+    NavMeshGenConfig cfg;
+    cfg.clearance_m = r;
+    const auto mesh = generate_navmesh(area, land, cfg);
+    REQUIRE_NOTHROW(NavMesh(mesh));
+    for (const Polygon& p : mesh) CHECK(is_convex(p));
+    for (const Polygon& l : land) {
+      const double d = mesh_land_distance(mesh, l);
+      // Never closer than r (up to the rounding cleanup, 1e-8 of the area).
+      CHECK(d >= r - 1e-4);
+      // But not much farther either: the disc overshoots by at most 2 %.
+      CHECK(d <= r * (1.0 + cfg.disc_overshoot_ratio) + 1e-4);
+    }
+    // Distance from the area's edge.
+    for (const Polygon& p : mesh)
+      for (const Vec2& v : p) {
+        CHECK(std::abs(v.x()) <= 1000.0 - r + 1e-6);
+        CHECK(std::abs(v.y()) <= 1000.0 - r + 1e-6);
+      }
+  }
+}
+
+TEST_CASE("generated navmesh options", "[navmesh_gen]") {
+  const Polygon area = rect(-1000, -1000, 1000, 1000);
+  const std::vector<Polygon> land = {star({0, 0}, 300, 150, 9)};
+  NavMeshGenConfig cfg;
+  cfg.clearance_m = 10.0;
+  const auto free_mesh = generate_navmesh(area, land, cfg);
+  SECTION("vertex cap") {
+    cfg.max_polygon_vertices = 4;
+    const auto capped = generate_navmesh(area, land, cfg);
+    for (const Polygon& p : capped) CHECK(p.size() <= 4);
+    CHECK(capped.size() >= free_mesh.size());
+    CHECK(total_area(capped) == Approx(total_area(free_mesh)).epsilon(1e-9));
+    CHECK_NOTHROW(NavMesh(capped));
+  }
+  SECTION("deterministic") {
+    const auto again = generate_navmesh(area, land, cfg);
+    CHECK(again == free_mesh);
+  }
+  SECTION("invalid input") {
+    NavMeshGenConfig bad;
+    bad.clearance_m = -1.0;
+    CHECK_THROWS_AS(generate_navmesh(area, land, bad), NavMeshGenError);
+    bad = NavMeshGenConfig{};
+    bad.max_polygon_vertices = 2;
+    CHECK_THROWS_AS(generate_navmesh(area, land, bad), NavMeshGenError);
+    CHECK_THROWS_AS(generate_navmesh({{0, 0}, {1, 0}}, {}, NavMeshGenConfig{}), NavMeshGenError);
+    // A bow tie is not simple.
+    CHECK_THROWS_WITH(generate_navmesh(area, {{{0, 0}, {10, 10}, {10, 0}, {0, 10}}}, NavMeshGenConfig{}),
+                      Catch::Contains("land polygon 0") && Catch::Contains("not simple"));
+  }
+}
+
+TEST_CASE("routes on a generated navmesh go round the island with clearance", "[navmesh_gen]") {
+  const Polygon island = rect(-100, -100, 100, 100);
+  NavMeshGenConfig cfg;
+  cfg.clearance_m = 20.0;
+  const NavMesh mesh(generate_navmesh(rect(-500, -500, 500, 500), {island}, cfg));
+  const Route r = mesh.plan({-400, 0}, {400, 0});
+  REQUIRE(r.valid);
+  // Longer than the shortest way round the bare island (over its corners),
+  // shorter than the way over the corners of its 20 m bounding square.
+  CHECK(r.length_m() > 2.0 * std::hypot(300.0, 100.0) + 200.0);
+  CHECK(r.length_m() < 2.0 * std::hypot(280.0, 120.0) + 240.0);
+  CHECK(path_land_distance(r.path_m, island) >= 20.0 - 1e-4);
+  CHECK(r.length_m() <= [&] {
+    double l = 0.0;
+    for (size_t i = 1; i < r.midpoint_path_m.size(); ++i) l += (r.midpoint_path_m[i] - r.midpoint_path_m[i - 1]).norm();
+    return l;
+  }() + 1e-9);
+  CHECK(mesh.locate({0, 0}) == -1);   // on land
+  CHECK(mesh.locate({0, 115}) == -1);  // within the clearance
+  CHECK(mesh.locate({0, 125}) >= 0);
+}
+
+TEST_CASE("a larger clearance closes a narrow channel", "[navmesh_gen]") {
+  // A wall across the sea with a 30 m gap at x in [-15, 15].
+  const Polygon area = rect(-500, -500, 500, 500);
+  const std::vector<Polygon> wall = {rect(-600, -20, -15, 20), rect(15, -20, 600, 20)};
+  NavMeshGenConfig small, large;
+  small.clearance_m = 10.0;  // 10 m of the gap stay open
+  large.clearance_m = 16.0;  // grown walls overlap
+  const NavMesh open(generate_navmesh(area, wall, small));
+  const Route through = open.plan({0, -300}, {0, 300});
+  REQUIRE(through.valid);
+  CHECK(through.length_m() == Approx(600.0).epsilon(1e-9));
+  const NavMesh closed(generate_navmesh(area, wall, large));
+  const Route blocked = closed.plan({0, -300}, {0, 300});
+  CHECK_FALSE(blocked.valid);
+  CHECK(blocked.reason.find("not reachable") != std::string::npos);
+}
