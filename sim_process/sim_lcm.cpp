@@ -16,12 +16,34 @@ void LcmSimBus::publish(const world_state_t& msg) { lcm_.publish(sim_channels::k
 void LcmSimBus::publish(const event_t& msg) { lcm_.publish(sim_channels::kEvents, &msg); }
 void LcmSimBus::publish(const heartbeat_t& msg) { lcm_.publish(sim_channels::kHeartbeat, &msg); }
 
+namespace {
+// Free functions with a context pointer (subscribeFunction) rather than
+// member-function subscriptions: LCM 1.3's member-pointer trampoline
+// misbehaves under GCC's -fsanitize=vptr (the sanitizer build), this one does not.
+void on_command(const lcm::ReceiveBuffer*, const std::string&, const command_t* m, Simulator* sim) {
+  sim->on_command(*m);
+}
+void on_sim_control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* m, Simulator* sim) {
+  sim->on_sim_control(*m);
+}
+void on_handover(const lcm::ReceiveBuffer*, const std::string&, const control_handover_t* m, Simulator* sim) {
+  sim->on_handover(*m);
+}
+void on_heartbeat(const lcm::ReceiveBuffer*, const std::string&, const heartbeat_t* m, Simulator* sim) {
+  sim->on_heartbeat(*m);
+}
+void on_event(const lcm::ReceiveBuffer*, const std::string&, const event_t* m, Simulator* sim) {
+  sim->on_event(*m);
+}
+}  // namespace
+
 SimLcmInputs::SimLcmInputs(lcm::LCM& lcm, Simulator& sim) : lcm_(lcm), sim_(sim) {
-  subs_.push_back(lcm_.subscribe(sim_channels::kCommandPattern, &SimLcmInputs::on_command, this));
-  subs_.push_back(lcm_.subscribe(sim_channels::kSimControl, &SimLcmInputs::on_sim_control, this));
-  subs_.push_back(lcm_.subscribe(sim_channels::kControlHandover, &SimLcmInputs::on_handover, this));
-  subs_.push_back(lcm_.subscribe(sim_channels::kHeartbeat, &SimLcmInputs::on_heartbeat, this));
-  subs_.push_back(lcm_.subscribe(sim_channels::kEvents, &SimLcmInputs::on_event, this));
+  Simulator* s = &sim_;
+  subs_.push_back(lcm_.subscribeFunction(sim_channels::kCommandPattern, &on_command, s));
+  subs_.push_back(lcm_.subscribeFunction(sim_channels::kSimControl, &on_sim_control, s));
+  subs_.push_back(lcm_.subscribeFunction(sim_channels::kControlHandover, &on_handover, s));
+  subs_.push_back(lcm_.subscribeFunction(sim_channels::kHeartbeat, &on_heartbeat, s));
+  subs_.push_back(lcm_.subscribeFunction(sim_channels::kEvents, &on_event, s));
   for (lcm::Subscription* s : subs_)
     if (s) s->setQueueCapacity(kQueueCapacity);
 }

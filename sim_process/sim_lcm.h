@@ -38,16 +38,6 @@ class SimLcmInputs {
   SimLcmInputs& operator=(const SimLcmInputs&) = delete;
 
  private:
-  void on_command(const lcm::ReceiveBuffer*, const std::string&, const command_t* m) { sim_.on_command(*m); }
-  void on_sim_control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* m) {
-    sim_.on_sim_control(*m);
-  }
-  void on_handover(const lcm::ReceiveBuffer*, const std::string&, const control_handover_t* m) {
-    sim_.on_handover(*m);
-  }
-  void on_heartbeat(const lcm::ReceiveBuffer*, const std::string&, const heartbeat_t* m) { sim_.on_heartbeat(*m); }
-  void on_event(const lcm::ReceiveBuffer*, const std::string&, const event_t* m) { sim_.on_event(*m); }
-
   lcm::LCM& lcm_;
   Simulator& sim_;
   std::vector<lcm::Subscription*> subs_;

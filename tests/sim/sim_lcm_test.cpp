@@ -85,9 +85,23 @@ TEST_CASE("sim over LCM: lock-step with an autonomy, same states as direct stepp
   SimLcmInputs inputs(sim_lcm, sim);
 
   FakeAutonomy fake(auto_lcm);
-  auto_lcm.subscribe(sim_channels::kWorldState, &FakeAutonomy::on_state, &fake);
-  auto_lcm.subscribe(sim_channels::kEvents, &FakeAutonomy::on_event, &fake);
-  auto_lcm.subscribe(sim_channels::kScenario, &FakeAutonomy::on_scenario, &fake);
+  // subscribeFunction: see sim_lcm.cpp on member subscriptions under -fsanitize=vptr.
+  auto_lcm.subscribeFunction(
+      sim_channels::kWorldState,
+      +[](const lcm::ReceiveBuffer* b, const std::string& c, const world_state_t* m, FakeAutonomy* f) {
+        f->on_state(b, c, m);
+      },
+      &fake);
+  auto_lcm.subscribeFunction(
+      sim_channels::kEvents,
+      +[](const lcm::ReceiveBuffer* b, const std::string& c, const event_t* m, FakeAutonomy* f) { f->on_event(b, c, m); },
+      &fake);
+  auto_lcm.subscribeFunction(
+      sim_channels::kScenario,
+      +[](const lcm::ReceiveBuffer* b, const std::string& c, const scenario_t* m, FakeAutonomy* f) {
+        f->on_scenario(b, c, m);
+      },
+      &fake);
 
   std::atomic<bool> abort{false};
   std::thread sim_thread([&] { run_sim_loop(sim_lcm, sim, [&] { return abort.load(); }); });
