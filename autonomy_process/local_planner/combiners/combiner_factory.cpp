@@ -1,0 +1,35 @@
+// Combiner selection by name (combiner.h). A new combiner adds one line to
+// each table below; no static self-registration, which a static library
+// would silently drop.
+#include "autonomy_process/local_planner/combiner.h"
+
+#include "autonomy_process/local_planner/combiners/potential_field_combiner.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace helmsman {
+
+// Alg. 8 ("Geschwindigkeitslimit L"): the highest lower bound and the lowest
+// upper bound of all modules, then the class's kinematic range. Conflicting
+// limits (lower > upper) resolve to the upper one: going slower is the safe
+// side of every speed rule (rule 6).
+SpeedLimits combined_speed_limits(const BehaviorData& data, const VesselClass& cls) {
+  SpeedLimits l;
+  const double lo = std::isnan(data.v_lower_mps) ? cls.v_min_mps : data.v_lower_mps;
+  const double hi = std::isnan(data.v_upper_mps) ? cls.v_max_mps : data.v_upper_mps;
+  l.upper_mps = std::clamp(hi, cls.v_min_mps, cls.v_max_mps);
+  l.lower_mps = std::clamp(lo, cls.v_min_mps, cls.v_max_mps);
+  if (l.lower_mps > l.upper_mps) l.lower_mps = l.upper_mps;
+  return l;
+}
+
+std::vector<std::string> combiner_names() { return {"potential_field"}; }
+
+std::unique_ptr<Combiner> make_combiner(const std::string& name, const std::map<std::string, double>& params) {
+  if (name == "potential_field")
+    return std::make_unique<PotentialFieldCombiner>(PotentialFieldConfig::from_params(params));
+  return nullptr;
+}
+
+}  // namespace helmsman

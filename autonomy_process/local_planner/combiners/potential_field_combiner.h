@@ -1,0 +1,131 @@
+// Combiner "potential_field" (thesis ch. 4.1.1.5 "Kombinationsansatz:
+// Potentialfeld", ch. 4.2.4.4, alg. 8; SPEC section 4).
+//
+// Every cycle it plans from the current state in steps of dt up to t_max:
+//  1. target-directed step: aim at the next not yet reached corner of the
+//     route's funnel path (offset into the water along its gate), or the
+//     goal; target ahead (< ahead_angle) -> upper speed limit, at the side
+//     (< side_angle) -> keep speed, else slow to the turn-in speed; brake so
+//     the goal is not overshot (v^2 = 2 |a_min| d) and so a sharp corner is
+//     taken at a speed whose turning circle fits its gate;
+//  2. step the kinematics (the simulator's model, eq. 2.14-2.19, with drift);
+//  3. improveByPotential: move the new state along the field force
+//     F((i+1) dt, x) within the turn-rate and acceleration limits, iterating
+//     until n_max, |F| < F_ignore or both limits saturate;
+//  4. the new state is invalid when the ship's hull leaves the route
+//     polygons or the summed repulsive strength exceeds the threshold
+//     (unless it is lower than at the parent: escaping is allowed);
+//  5. backtracking: when a successor fails, the mirrored alternative
+//     (-dpsi, -dv relative to the target-directed step) is tried; when both
+//     fail the node is invalid and its parent tries its own alternative.
+// A leaf at t_max, or near the goal (distance < d_nearTgt, speed ~ 0), ends
+// the plan; the command is the plan's first step. Without a valid plan the
+// command slows to zero (or the lower limit) and turns away from the
+// strongest repulsive force (PlanDebug::plan_valid = false).
+//
+// Extension (SPEC section 5: the thesis's manoeuvres start late and stall):
+// alg. 8 only reacts inside a source's range, and its first valid plan is the
+// one that swerves last. So the plan is searched for a few target-directed
+// course offsets as well (0 first, then 15, 30, ... deg, starboard before
+// port), and the first plan that is "clear" wins: one that never gets
+// deeper into a repulsive source's range (other than the route bounds, which
+// the hull check guards) than the ship is now. Without a clear plan the
+// valid plan with the smallest peak repulsion wins. The effect is early,
+// substantial course changes (rule 8, 16) that end as soon as the plain
+// course is clear again.
+//
+// Stateful only in one respect: it remembers which path corner the ship has
+// reached, so the aim does not jump back when the ship swings wide of it.
+#pragma once
+
+#include "autonomy_process/local_planner/combiner.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace helmsman {
+
+// Keys "combiner.*" (the target-directed behaviour, meant to be shared with
+// other combiners) and "potential_field.*" (alg. 8 itself); defaults for
+// ships of tens of metres at ~10 m/s, expressed in ship lengths, turn
+// angles and seconds so they scale.
+struct PotentialFieldConfig {
+  // --- target-directed step (combiner.*) ---
+  double ahead_angle_rad = 0.5236;   // [rad] (0, pi]: target "ahead" below this (30 deg, alg. 8)
+  double side_angle_rad = 1.0472;    // [rad] [ahead, pi]: "at the side" below this (60 deg)
+  // [-] [0, 1]: speed for turning in to a target far to the side or behind,
+  // as a fraction of v_max, clipped to the limits (thesis: the lower limit;
+  // 0.3 keeps steerage way, turning circle 30 m at 0.1 rad/s for v_max 10).
+  double turn_in_speed_frac = 0.3;
+  // [ship lengths] > 0: d_nearTgt; a stopping plan ends within this distance
+  // of the goal at speed ~ 0 (= task.arrival_radius_lengths).
+  double near_target_lengths = 0.25;
+  // [-] (0, 1]: "speed ~ 0" below this fraction of v_max (0.2 m/s at 10 m/s).
+  double stopped_speed_frac = 0.02;
+  // [ship lengths] >= 0: aim this far from a path corner into the water,
+  // along its gate (at most half the gate), not at the coast's vertex.
+  double corner_clearance_lengths = 1.5;
+  // [ship lengths] > 0: a corner counts as reached within this distance
+  // (or once the ship is past its gate); a pass-through goal likewise.
+  double corner_reach_lengths = 1.0;
+  // [-] > 0: a corner turning through angle theta is taken no faster than
+  // omega_max * r with r (1 - cos theta) = frac * gate width, i.e. the turn
+  // drifts out by at most frac of the gate (half of it by default).
+  double corner_width_frac = 0.5;
+  // [ship lengths] >= 0: aim to stop this much short of the goal (braking margin).
+  double stop_margin_lengths = 0.05;
+  // [-] [0, 1]: plans may go astern down to frac * v_min (0: never astern;
+  // the thesis's case C reversed, a defect).
+  double astern_speed_frac = 0.0;
+  // [rad] [0, pi/2]: drift (wind, current) is compensated by a crab angle up to this.
+  double max_crab_rad = 0.7854;
+  // Course offsets (extension of alg. 8, see the class comment): besides the
+  // plain plan, plans whose target-directed course is offset by k * step,
+  // k = 1..offset_count, starboard before port. 15 deg steps up to 60 deg;
+  // offset_count 0 is alg. 8 alone.
+  double offset_step_rad = 0.2618;  // [rad] (0, pi/2]
+  int offset_count = 4;             // [-] [0, 12]
+
+  // --- alg. 8 (potential_field.*) ---
+  // [rad] > 0: plan step dt = dt_turn_rad / omega_max (2 s at 0.1 rad/s;
+  // 10 s for a 150 m ship at 0.02 rad/s), so one step turns about 11 deg.
+  double dt_turn_rad = 0.2;
+  double dt_min_s = 0.5;              // [s] > 0: ... but at least
+  double dt_max_s = 10.0;             // [s] >= dt_min_s: ... and at most
+  int horizon_steps = 30;             // [-] >= 1: t_max = horizon_steps * dt (60 s, 600 m at 10 m/s)
+  double integration_step_s = 0.25;   // [s] > 0: sub-step of the kinematics within dt
+  int n_max = 5;                      // [-] >= 0: improveByPotential iterations
+  // [-] (0, 2): the state moves by gain * F per iteration (F is in metres).
+  double potential_gain = 0.5;
+  // [ship lengths] >= 0: |F_ignore|; weaker fields do not move the state (1 m for 20 m).
+  double f_ignore_lengths = 0.05;
+  // [ship lengths] > 0: F_threshold on the summed repulsive strength (sum of
+  // |F| of all repulsive sources); above it a state is invalid. 2.5 L = 50 m:
+  // deeper than 50 m inside a source's range. The route bounds alone (0.5 B
+  // + 1.5 L) never reach it; the hull check guards the route.
+  double force_threshold_lengths = 2.5;
+  // [rad] [0, pi/2]: a field pushing within this angle of straight against
+  // the motion is deflected to starboard by at least this angle (the thesis's
+  // "force against the heading only brakes" defect; rule 8/14/17: starboard).
+  double head_on_cone_rad = 0.2618;
+  int max_nodes = 4000;               // [-] >= 1: search budget per cycle (nodes created)
+
+  static PotentialFieldConfig from_params(const std::map<std::string, double>& params);
+};
+
+class PotentialFieldCombiner : public Combiner {
+ public:
+  explicit PotentialFieldCombiner(PotentialFieldConfig cfg = {}) : cfg_(cfg) {}
+  const char* name() const override { return "potential_field"; }
+  Command combine(const WorldView& world, const BehaviorData& data, PlanDebug* debug) override;
+  const PotentialFieldConfig& config() const { return cfg_; }
+
+ private:
+  PotentialFieldConfig cfg_;
+  // Corner memory: index of the aim point reached along this path.
+  std::vector<Vec2> memo_path_m_;
+  int memo_aim_ = 0;
+};
+
+}  // namespace helmsman

@@ -1,0 +1,403 @@
+// Combiner (thesis ch. 4.2.4.4, alg. 8; SPEC section 4): interface and
+// factory, speed limits, single-cycle decisions, and closed loops that step
+// a simple kinematic ship (SPEC section 1, written here, not the simulator's)
+// at 10 Hz.
+#include "autonomy_process/local_planner/combiner.h"
+#include "autonomy_process/local_planner/combiners/potential_field_combiner.h"
+#include "autonomy_process/local_planner/modules/route_bounds.h"
+#include "autonomy_process/local_planner/modules/target.h"
+
+#include "common/planner_params.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+using namespace helmsman;
+
+namespace {
+
+Polygon rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+struct TestShip {
+  Vec2 pos = Vec2::Zero();
+  double psi = 0.0;
+  double v = 0.0;
+};
+
+// SPEC section 1 (eq. 2.14-2.19): speed towards v_target at |a| (capped by
+// a_max / |a_min|), heading towards psi_target the short way at |omega|,
+// no overshoot; position with the step means plus drift.
+TestShip step(const TestShip& s, const Command& u, const VesselClass& c, const Environment& env, double dt) {
+  TestShip n = s;
+  const double vt = std::clamp(u.v_target_mps, c.v_min_mps, c.v_max_mps);
+  const double acc = vt > s.v ? std::min(u.a_mps2, c.a_max_mps2) : std::min(u.a_mps2, -c.a_min_mps2);
+  n.v = vt > s.v ? std::min(vt, s.v + acc * dt) : std::max(vt, s.v - acc * dt);
+  const double dpsi_max = std::min(u.omega_radps, c.omega_max_radps) * dt;
+  const double dpsi = std::clamp(normalize_angle(u.psi_target_rad - s.psi), -dpsi_max, dpsi_max);
+  const double psi_mean = s.psi + 0.5 * dpsi;
+  n.pos = s.pos + (heading_vector(psi_mean) * 0.5 * (s.v + n.v) + env.wind_mps * c.tau_wind +
+                   env.current_mps * c.tau_current) *
+                      dt;
+  n.psi = normalize_angle(s.psi + dpsi);
+  return n;
+}
+
+bool finite(const Command& u) {
+  return std::isfinite(u.v_target_mps) && std::isfinite(u.a_mps2) && std::isfinite(u.psi_target_rad) &&
+         std::isfinite(u.omega_radps);
+}
+
+bool hull_in_mesh(const NavMesh& mesh, const TestShip& s, const VesselClass& c) {
+  const OrientedRect hull{s.pos, s.psi, c.length_m, c.beam_m};
+  if (mesh.locate(s.pos) < 0) return false;
+  for (const Vec2& q : hull.corners())
+    if (mesh.locate(q) < 0) return false;
+  return true;
+}
+
+// One autonomy cycle as the process runs it: global planner (replan when
+// the polygon changes), general modules, combiner.
+struct Loop {
+  const NavMesh& mesh;
+  VesselClass cls;
+  Environment env;
+  Vec2 goal;
+  bool use_modules = true;
+  PotentialFieldCombiner combiner;
+  Route route;
+  int route_polygon = -2;
+  int invalid_plans = 0;
+  bool left_mesh = false;
+  bool nan = false;
+  double max_speed = 0.0;
+
+  Loop(const NavMesh& m, Vec2 g) : mesh(m), goal(g) {}
+
+  TestShip run(TestShip s, int ticks, double dt = 0.1) {
+    for (int k = 0; k < ticks; ++k) {
+      const int poly = mesh.locate(s.pos);
+      if (poly != route_polygon) {
+        route = mesh.plan(s.pos, goal);
+        route_polygon = poly;
+      }
+      WorldView w;
+      w.t_s = k * dt;
+      w.own_class = &cls;
+      w.navmesh = &mesh;
+      w.route = &route;
+      w.goal_m = goal;
+      w.own.length_m = cls.length_m;
+      w.own.beam_m = cls.beam_m;
+      w.own.position_m = s.pos;
+      w.own.heading_rad = s.psi;
+      w.own.speed_mps = s.v;
+      w.environment = env;
+      BehaviorData data;
+      if (use_modules) {
+        RouteBoundsModule().process(w, data);
+        TargetModule().process(w, data);
+      }
+      PlanDebug dbg;
+      const Command u = combiner.combine(w, data, &dbg);
+      if (!finite(u)) nan = true;
+      if (!dbg.plan_valid) ++invalid_plans;
+      s = step(s, u, cls, env, dt);
+      if (!hull_in_mesh(mesh, s, cls)) left_mesh = true;
+      max_speed = std::max(max_speed, s.v);
+    }
+    return s;
+  }
+};
+
+WorldView single_view(const NavMesh* mesh, const Route* route, const VesselClass& cls, Vec2 pos, double psi,
+                      double v, std::optional<Vec2> goal) {
+  WorldView w;
+  w.own_class = &cls;
+  w.navmesh = mesh;
+  w.route = route;
+  w.goal_m = goal;
+  w.own.length_m = cls.length_m;
+  w.own.beam_m = cls.beam_m;
+  w.own.position_m = pos;
+  w.own.heading_rad = psi;
+  w.own.speed_mps = v;
+  return w;
+}
+
+PotentialSource point_source(double c, Vec2 p) {
+  PotentialSource s;
+  s.kind = SourceKind::point;
+  s.strength_m = c;
+  s.points_m = {p};
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("combined speed limits: max of lowers, min of uppers, within the class", "[combiner]") {
+  VesselClass cls;  // v in [-2, 10]
+  SECTION("no limits: the class's range") {
+    const SpeedLimits l = combined_speed_limits(BehaviorData{}, cls);
+    CHECK(l.lower_mps == -2.0);
+    CHECK(l.upper_mps == 10.0);
+  }
+  SECTION("several modules") {
+    BehaviorData d;
+    d.limit_speed(1.0, 8.0);
+    d.limit_speed(2.0, 12.0);
+    d.limit_speed(-5.0, 7.5);
+    const SpeedLimits l = combined_speed_limits(d, cls);
+    CHECK(l.lower_mps == 2.0);
+    CHECK(l.upper_mps == 7.5);
+  }
+  SECTION("conflicting limits resolve to the slower one") {
+    BehaviorData d;
+    d.limit_speed(9.0, 5.0);
+    const SpeedLimits l = combined_speed_limits(d, cls);
+    CHECK(l.lower_mps == 5.0);
+    CHECK(l.upper_mps == 5.0);
+  }
+}
+
+TEST_CASE("combiner factory by name", "[combiner]") {
+  const auto names = combiner_names();
+  REQUIRE(std::find(names.begin(), names.end(), "potential_field") != names.end());
+  auto c = make_combiner("potential_field", {});
+  REQUIRE(c);
+  CHECK(std::string(c->name()) == "potential_field");
+  CHECK_FALSE(make_combiner("no_such_combiner", {}));
+  for (const auto& n : names) CHECK(make_combiner(n, {}));
+}
+
+TEST_CASE("potential-field config comes from the registry", "[combiner]") {
+  const PotentialFieldConfig d, r = PotentialFieldConfig::from_params({});
+  CHECK(r.ahead_angle_rad == d.ahead_angle_rad);
+  CHECK(r.side_angle_rad == d.side_angle_rad);
+  CHECK(r.turn_in_speed_frac == d.turn_in_speed_frac);
+  CHECK(r.near_target_lengths == d.near_target_lengths);
+  CHECK(r.stopped_speed_frac == d.stopped_speed_frac);
+  CHECK(r.corner_clearance_lengths == d.corner_clearance_lengths);
+  CHECK(r.corner_reach_lengths == d.corner_reach_lengths);
+  CHECK(r.corner_width_frac == d.corner_width_frac);
+  CHECK(r.stop_margin_lengths == d.stop_margin_lengths);
+  CHECK(r.astern_speed_frac == d.astern_speed_frac);
+  CHECK(r.max_crab_rad == d.max_crab_rad);
+  CHECK(r.offset_step_rad == d.offset_step_rad);
+  CHECK(r.offset_count == d.offset_count);
+  CHECK(r.dt_turn_rad == d.dt_turn_rad);
+  CHECK(r.dt_min_s == d.dt_min_s);
+  CHECK(r.dt_max_s == d.dt_max_s);
+  CHECK(r.horizon_steps == d.horizon_steps);
+  CHECK(r.integration_step_s == d.integration_step_s);
+  CHECK(r.n_max == d.n_max);
+  CHECK(r.potential_gain == d.potential_gain);
+  CHECK(r.f_ignore_lengths == d.f_ignore_lengths);
+  CHECK(r.force_threshold_lengths == d.force_threshold_lengths);
+  CHECK(r.head_on_cone_rad == d.head_on_cone_rad);
+  CHECK(r.max_nodes == d.max_nodes);
+  const auto c = PotentialFieldConfig::from_params({{"potential_field.horizon_steps", 12.0}, {"combiner.ahead_angle_rad", 0.3}});
+  CHECK(c.horizon_steps == 12);
+  CHECK(c.ahead_angle_rad == 0.3);
+}
+
+TEST_CASE("single cycle decisions in open water", "[combiner]") {
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  VesselClass cls;  // 20 x 5 m, v_max 10, a 0.5 / -0.5, omega 0.1
+  PotentialFieldCombiner comb;
+
+  SECTION("target ahead: upper speed limit, plan reaches the horizon") {
+    const Route route = mesh.plan({0, 0}, {800, 0});
+    BehaviorData data;
+    data.limit_speed(-10.0, 7.0);
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 5.0, Vec2(800, 0)), data, &dbg);
+    CHECK(dbg.plan_valid);
+    CHECK(dbg.combiner == "potential_field");
+    CHECK(dbg.v_upper_mps == 7.0);
+    CHECK(u.v_target_mps == Approx(6.0));  // 5 + a_max * dt(2 s), towards the limit 7
+    CHECK(u.a_mps2 == Approx(0.5));
+    CHECK(u.psi_target_rad == Approx(0.0).margin(1e-9));
+    CHECK(u.omega_radps == Approx(0.1));
+    // The chosen chain runs from the root to t_max = 30 steps of 2 s.
+    REQUIRE(!dbg.nodes.empty());
+    CHECK(dbg.nodes[0].parent == -1);
+    double t_last = 0.0;
+    int chosen = 0;
+    for (const auto& n : dbg.nodes)
+      if (n.chosen) {
+        ++chosen;
+        t_last = std::max(t_last, n.t_s);
+      }
+    CHECK(chosen == 31);
+    CHECK(t_last == Approx(60.0));
+  }
+  SECTION("target at the side (45 deg): keep speed, turn in") {
+    const Route route = mesh.plan({0, 0}, {500, 500});
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 6.0, Vec2(500, 500)), {}, &dbg);
+    CHECK(u.v_target_mps == Approx(6.0));
+    CHECK(u.psi_target_rad == Approx(0.2));  // omega_max * dt, to port
+  }
+  SECTION("target behind: slow to the turn-in speed (0.3 v_max) and turn") {
+    const Route route = mesh.plan({0, 0}, {-500, 10});
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 8.0, Vec2(-500, 10)), {}, &dbg);
+    CHECK(u.v_target_mps == Approx(7.0));  // 8 - |a_min| * 2 s, on the way to 3
+    CHECK(u.a_mps2 == Approx(0.5));
+    CHECK(u.psi_target_rad == Approx(0.2));  // the goal is slightly to port
+  }
+  SECTION("goal close ahead: brake so it is not overshot") {
+    const Route route = mesh.plan({0, 0}, {60, 0});
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 8.0, Vec2(60, 0)), {}, &dbg);
+    CHECK(u.v_target_mps == Approx(7.0));  // braking distance 64 m > 60 m: full braking
+    CHECK(u.a_mps2 == Approx(0.5));
+  }
+  SECTION("at the goal and stopped: hold") {
+    const Route route = mesh.plan({0, 0}, {2, 0});
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.5, 0.0, Vec2(2, 0)), {}, &dbg);
+    CHECK(dbg.plan_valid);
+    CHECK(u.v_target_mps == 0.0);
+    CHECK(u.psi_target_rad == Approx(0.5));
+  }
+  SECTION("no goal: stop, keep the heading") {
+    Route none;
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &none, cls, {0, 0}, 1.0, 5.0, std::nullopt), {}, &dbg);
+    CHECK(u.v_target_mps == Approx(4.0));  // towards 0 at |a_min|
+    CHECK(u.psi_target_rad == Approx(1.0));
+  }
+  SECTION("current: crab into it") {
+    const Route route = mesh.plan({0, 0}, {800, 0});
+    WorldView w = single_view(&mesh, &route, cls, {0, 0}, 0.0, 5.0, Vec2(800, 0));
+    w.environment.current_mps = Vec2(0, 0.5);  // sets north; tau_current 1
+    PlanDebug dbg;
+    const Command u = comb.combine(w, {}, &dbg);
+    CHECK(u.psi_target_rad == Approx(-std::asin(0.5 / 5.0)).margin(1e-6));
+  }
+  SECTION("a repulsive source to port: the field turns the step to starboard") {
+    const Route route = mesh.plan({0, 0}, {800, 0});
+    BehaviorData data;
+    PotentialSource wall;
+    wall.kind = SourceKind::line;
+    wall.strength_m = 40.0;
+    wall.points_m = {{0, 15}, {300, 15}};
+    data.add(wall);
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 8.0, Vec2(800, 0)), data, &dbg);
+    CHECK(dbg.plan_valid);
+    CHECK(u.psi_target_rad < -0.05);
+  }
+  SECTION("deterministic: the same input gives the same plan") {
+    const Route route = mesh.plan({0, 0}, {300, 400});
+    BehaviorData data;
+    data.add(point_source(60.0, {100, 120}));
+    PotentialFieldCombiner a, b;
+    PlanDebug da, db;
+    const auto w = single_view(&mesh, &route, cls, {0, 0}, 0.3, 6.0, Vec2(300, 400));
+    const Command ua = a.combine(w, data, &da), ub = b.combine(w, data, &db);
+    CHECK(ua.v_target_mps == ub.v_target_mps);
+    CHECK(ua.psi_target_rad == ub.psi_target_rad);
+    REQUIRE(da.nodes.size() == db.nodes.size());
+    for (size_t i = 0; i < da.nodes.size(); ++i) {
+      CHECK(da.nodes[i].x_m == db.nodes[i].x_m);
+      CHECK(da.nodes[i].chosen == db.nodes[i].chosen);
+    }
+  }
+}
+
+TEST_CASE("backtracking takes the mirrored alternative when the improved step fails", "[combiner]") {
+  // A strip whose north edge is 4 m from the ship's centre line (half beam
+  // 2.5 m): a source to the south-west pushes the step to port, where the
+  // bow leaves the route; the mirrored step turns to starboard instead.
+  const NavMesh mesh({rect(-500, -200, 2000, 4)});
+  VesselClass cls;
+  const Route route = mesh.plan({0, 0}, {1500, 0});
+  REQUIRE(route.valid);
+  BehaviorData data;
+  data.add(point_source(30.0, {5, -10}));
+  PotentialFieldCombiner comb;
+  PlanDebug dbg;
+  const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 5.0, Vec2(1500, 0)), data, &dbg);
+  CHECK(dbg.plan_valid);
+  CHECK(u.psi_target_rad < -0.01);  // starboard: the mirror of the field's port correction
+  // The first child of the root was rejected, the second one chosen.
+  std::vector<int> children;
+  for (size_t i = 0; i < dbg.nodes.size(); ++i)
+    if (dbg.nodes[i].parent == 0) children.push_back(static_cast<int>(i));
+  REQUIRE(children.size() == 2);
+  CHECK(dbg.nodes[children[0]].invalid);
+  CHECK_FALSE(dbg.nodes[children[0]].chosen);
+  CHECK(dbg.nodes[children[1]].chosen);
+  CHECK(dbg.nodes[children[0]].heading_rad > 0.0);
+  CHECK(dbg.nodes[children[1]].heading_rad < 0.0);
+}
+
+TEST_CASE("no valid plan: slow down and turn away from the strongest repulsion", "[combiner]") {
+  // A pool barely larger than the hull: every step at 6 m/s leaves it.
+  const NavMesh mesh({rect(-11, -3, 11, 3), rect(11, -3, 40, 3)});
+  VesselClass cls;
+  const Route route = mesh.plan({0, 0}, {30, 0});
+  REQUIRE(route.valid);
+  Route stay = route;  // only the pool
+  stay.polygons = {route.polygons[0]};
+  stay.gates.clear();
+  stay.path_m = {{0, 0}, {10, 0}};
+  BehaviorData data;
+  data.add(point_source(50.0, {0, 20}));  // pushes south
+  data.add(point_source(10.0, {-5, 0}));  // weaker, pushes east
+  PotentialFieldCombiner comb;
+  PlanDebug dbg;
+  const Command u = comb.combine(single_view(&mesh, &stay, cls, {0, 0}, 0.0, 6.0, Vec2(10, 0)), data, &dbg);
+  CHECK_FALSE(dbg.plan_valid);
+  CHECK(finite(u));
+  CHECK(u.v_target_mps == 0.0);
+  CHECK(u.a_mps2 == Approx(0.5));
+  CHECK(u.psi_target_rad == Approx(-kPi / 2));
+  CHECK(u.omega_radps == Approx(0.1));
+  CHECK_FALSE(dbg.reason.empty());
+}
+
+TEST_CASE("closed loop: approach without rule sources (case 5.1.2)", "[combiner][closed_loop]") {
+  // Evaluation map (open water), own ship (0, -300, -1.57), v 0, goal (100, 200).
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  const Vec2 goal(100, 200);
+  for (const bool modules : {true, false}) {
+    DYNAMIC_SECTION((modules ? "with route bounds and target" : "no sources at all")) {
+      Loop loop(mesh, goal);
+      loop.use_modules = modules;
+      TestShip s;
+      s.pos = {0, -300};
+      s.psi = -1.57;
+      const TestShip end = loop.run(s, 1800);  // 180 s
+      INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") v " << end.v << " psi " << end.psi);
+      CHECK((end.pos - goal).norm() < 5.0);
+      CHECK(std::abs(end.v) < 0.25);
+      CHECK_FALSE(loop.left_mesh);
+      CHECK_FALSE(loop.nan);
+      CHECK(loop.invalid_plans == 0);
+      CHECK(loop.max_speed > 9.0);  // it did go at full speed on the way
+    }
+  }
+}
+
+TEST_CASE("closed loop: an L-shaped corridor of three polygons", "[combiner][closed_loop]") {
+  // 100 m wide: east along y in [0, 100], round the corner at (0, 100), north.
+  const NavMesh mesh({rect(-400, 0, 0, 100), rect(0, 0, 100, 100), rect(0, 100, 100, 500)});
+  const Vec2 goal(50, 450);
+  Loop loop(mesh, goal);
+  TestShip s;
+  s.pos = {-350, 50};
+  s.psi = 0.0;
+  s.v = 5.0;
+  const TestShip end = loop.run(s, 2000);
+  INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") v " << end.v);
+  CHECK((end.pos - goal).norm() < 5.0);
+  CHECK(std::abs(end.v) < 0.25);
+  CHECK_FALSE(loop.left_mesh);
+  CHECK_FALSE(loop.nan);
+}
