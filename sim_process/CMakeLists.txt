@@ -15,3 +15,8 @@ if(sim_sources)
     endif()
   endif()
 endif()
+
+if(HELMSMAN_BUILD_BENCHMARKS AND TARGET helmsman_sim)
+  add_executable(bench_sim_step bench/sim_step_bench.cpp)
+  target_link_libraries(bench_sim_step PRIVATE helmsman_sim)
+endif()

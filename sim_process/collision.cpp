@@ -22,47 +22,71 @@ LandModel::LandModel(double area_length_m, double area_width_m, const std::vecto
     if (poly.size() < 2) continue;
     const std::size_t poly_index = polygons_.size();
     polygons_.push_back(poly);
-    Aabb poly_box = box_of(poly[0], poly[0]);
+    const std::size_t first_chunk = chunks_.size();
     const std::size_t n = poly.size();
     for (std::size_t k = 0; k < n; k += kEdgesPerChunk) {
-      Chunk chunk;
+      Range chunk;
       chunk.first = edges_.size();
-      const std::size_t end = std::min(n, k + kEdgesPerChunk);
-      chunk.box = box_of(poly[k], poly[(k + 1) % n]);
-      for (std::size_t e = k; e < end; ++e) {
+      chunk.box = box_of(poly[k], poly[k]);
+      for (std::size_t e = k; e < std::min(n, k + kEdgesPerChunk); ++e) {
         const Vec2& a = poly[e];
-        const Vec2& b = poly[(e + 1) % n];
+        const Vec2& b = poly[(e + 1) % n];  // the closing edge too
         edges_.push_back({a, b});
         chunk.box = merge(chunk.box, box_of(a, b));
       }
       chunk.count = edges_.size() - chunk.first;
-      poly_box = merge(poly_box, chunk.box);
       chunks_.push_back(chunk);
+    }
+    // Groups never span two polygons, so a group box stays tight.
+    Aabb poly_box = chunks_[first_chunk].box;
+    for (std::size_t c = first_chunk; c < chunks_.size(); c += kChunksPerGroup) {
+      Range group;
+      group.first = c;
+      group.count = std::min(kChunksPerGroup, chunks_.size() - c);
+      group.box = chunks_[c].box;
+      for (std::size_t i = c; i < c + group.count; ++i) group.box = merge(group.box, chunks_[i].box);
+      poly_box = merge(poly_box, group.box);
+      groups_.push_back(group);
     }
     land_boxes_.push_back({poly_box, poly_index});
   }
 }
 
-bool LandModel::hits_land(const OrientedRect& r) const {
-  const Aabb ship_box = bounding_box(r);
-  for (const Chunk& chunk : chunks_) {
-    if (!chunk.box.overlaps(ship_box)) continue;
-    for (std::size_t e = chunk.first; e < chunk.first + chunk.count; ++e) {
-      const Edge& edge = edges_[e];
-      if (!box_of(edge.a_m, edge.b_m).overlaps(ship_box)) continue;
-      if (segment_intersects_rect(edge.a_m, edge.b_m, r)) return true;
+bool LandModel::edge_hit(const OrientedRect& r, const Vec2* path_from) const {
+  Aabb query = bounding_box(r);
+  if (path_from) query = merge(query, box_of(*path_from, r.center_m));
+  for (const Range& group : groups_) {
+    if (!group.box.overlaps(query)) continue;
+    for (std::size_t c = group.first; c < group.first + group.count; ++c) {
+      const Range& chunk = chunks_[c];
+      if (!chunk.box.overlaps(query)) continue;
+      for (std::size_t e = chunk.first; e < chunk.first + chunk.count; ++e) {
+        const Edge& edge = edges_[e];
+        if (!box_of(edge.a_m, edge.b_m).overlaps(query)) continue;
+        if (segment_intersects_rect(edge.a_m, edge.b_m, r)) return true;
+        if (path_from && segments_intersect(*path_from, r.center_m, edge.a_m, edge.b_m)) return true;
+      }
     }
   }
+  return false;
+}
+
+bool LandModel::hits_land(const OrientedRect& r) const {
+  if (edge_hit(r, nullptr)) return true;
   // No edge touches the hull: it is either wholly in water or wholly inside
   // one polygon; the centre decides.
+  const Vec2& c = r.center_m;
   for (const LandPolygon& lp : land_boxes_) {
-    const Vec2& c = r.center_m;
     if (c.x() < lp.box.min_m.x() || c.x() > lp.box.max_m.x() || c.y() < lp.box.min_m.y() ||
         c.y() > lp.box.max_m.y())
       continue;
     if (point_in_polygon(c, polygons_[lp.poly_index])) return true;
   }
   return false;
+}
+
+bool LandModel::hits_land_moving(const OrientedRect& r, const Vec2& prev_center_m) const {
+  return edge_hit(r, &prev_center_m);
 }
 
 bool LandModel::leaves_area(const OrientedRect& r) const {

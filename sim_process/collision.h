@@ -27,13 +27,14 @@ struct Aabb {
 Aabb bounding_box(const OrientedRect& r);
 
 // Static land and area border, prepared once for fast queries. Each land
-// polygon is split into chunks of consecutive edges with their bounding box;
-// a coastline is spatially coherent, so one box test discards a whole chunk
-// and a query costs O(edges / chunk + edges near the ship).
+// polygon is split into chunks of consecutive edges, and chunks into groups,
+// each with its bounding box: a coastline is spatially coherent, so one box
+// test discards a whole group or chunk, and a query costs about
+// O(edges / (edges per group) + edges near the ship).
 class LandModel {
  public:
-  // [edges] >= 1: edges per chunk.
-  static constexpr std::size_t kEdgesPerChunk = 16;
+  static constexpr std::size_t kEdgesPerChunk = 16;   // [edges] >= 1
+  static constexpr std::size_t kChunksPerGroup = 16;  // [chunks] >= 1
 
   LandModel() = default;
   // area_length_m x area_width_m: water area centred on the origin (> 0; a
@@ -42,7 +43,14 @@ class LandModel {
 
   // True when the rectangle touches or crosses a land edge, or its centre
   // lies inside a land polygon (a hull wholly on land, e.g. placed there).
+  // The interior test costs O(edges of the polygon): for initial placement.
   bool hits_land(const OrientedRect& r) const;
+  // For a ship that moved since the last check (its centre was at
+  // prev_center_m): true when the rectangle touches or crosses a land edge or
+  // the centre's path crossed one (a small fast ship cannot tunnel through a
+  // thin spit between ticks). No interior test: a hull that was in water
+  // cannot get inside land without meeting the coast.
+  bool hits_land_moving(const OrientedRect& r, const Vec2& prev_center_m) const;
   // True when a corner of the rectangle lies outside the water area (on the
   // border counts as outside: the hull touches the border).
   bool leaves_area(const OrientedRect& r) const;
@@ -53,19 +61,22 @@ class LandModel {
   struct Edge {
     Vec2 a_m, b_m;
   };
-  struct Chunk {
+  struct Range {
     Aabb box;
-    std::size_t first = 0, count = 0;  // into edges_
+    std::size_t first = 0, count = 0;  // chunks: into edges_; groups: into chunks_
   };
   struct LandPolygon {
     Aabb box;
     std::size_t poly_index = 0;  // into polygons_
   };
+  bool edge_hit(const OrientedRect& r, const Vec2* path_from) const;
+
   double half_length_m_ = 0.0, half_width_m_ = 0.0;
   std::vector<Polygon> polygons_;
   std::vector<LandPolygon> land_boxes_;
   std::vector<Edge> edges_;
-  std::vector<Chunk> chunks_;
+  std::vector<Range> chunks_;
+  std::vector<Range> groups_;
 };
 
 // A ship-ship contact: indices into the rectangle list, i < j.

@@ -470,9 +470,11 @@ void Simulator::step() {
 void Simulator::phase_commands(TickContext& ctx) {
   ctx.commands.resize(ships_.size());
   ctx.moving.resize(ships_.size());
+  ctx.prev_position_m.resize(ships_.size());
   for (std::size_t i = 0; i < ships_.size(); ++i) {
     const SimShip& s = ships_[i];
     ctx.moving[i] = !s.collided;
+    ctx.prev_position_m[i] = s.kin.position_m;
     ctx.commands[i] = autonomy_drives(s) && s.last_command ? *s.last_command : s.held;
   }
 }
@@ -501,7 +503,12 @@ void Simulator::phase_collisions(TickContext& ctx) {
     if (!ctx.moving[i]) continue;  // a stopped ship cannot newly touch static land
     const SimShip& s = ships_[i];
     const bool left_area = land_.leaves_area(rects[i]);
-    if (!left_area && !land_.hits_land(rects[i])) continue;
+    // Tick 0: the full test (a ship may be placed on land); later the
+    // cheaper moving test (edges and the path since the last tick).
+    const bool aground = !left_area && (ctx.prev_position_m.empty()
+                                            ? land_.hits_land(rects[i])
+                                            : land_.hits_land_moving(rects[i], ctx.prev_position_m[i]));
+    if (!left_area && !aground) continue;
     hit[i] = 1;
     if (reported_collisions_.insert({s.name, "land"}).second)
       ctx.events.push_back(make_event(event_t::KIND_COLLISION, s.name, "land",

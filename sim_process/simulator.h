@@ -110,6 +110,7 @@ struct TickContext {
   Environment environment;             // environment the dynamics use (that of the previous tick)
   std::vector<ShipCommand> commands;   // effective command per ship (commands phase)
   std::vector<char> moving;            // per ship: dynamics active (not collided)
+  std::vector<Vec2> prev_position_m;   // per ship: [m] centre before the dynamics; empty at tick 0
   std::vector<event_t> events;         // published after the world state (publish phase)
 };
 

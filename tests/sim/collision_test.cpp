@@ -79,6 +79,17 @@ TEST_CASE("land model: coastline edges, land interior, area border", "[sim][coll
     const LandModel rock(1000.0, 600.0, {{{-1, -1}, {1, -1}, {0, 1}}});
     CHECK(rock.hits_land(hull({0, 0}, 0.0)));
   }
+  SECTION("moving test: a small fast hull cannot tunnel through a thin spit between ticks") {
+    // A 1 m wide spit at x in [300, 301]; a 2 m x 1 m hull jumps 10 m per tick
+    // from x = 296 to 306: neither hull touches the spit, the path crosses it.
+    const LandModel spit(1000.0, 600.0, {{{300, -50}, {301, -50}, {301, 50}, {300, 50}}});
+    const OrientedRect after = hull({306, 0}, 0.0, 2.0, 1.0);
+    CHECK_FALSE(spit.hits_land(after));
+    CHECK_FALSE(spit.hits_land(hull({296, 0}, 0.0, 2.0, 1.0)));
+    CHECK(spit.hits_land_moving(after, {296, 0}));
+    CHECK_FALSE(spit.hits_land_moving(after, {304, 0}));  // moved 2 m, clear of the spit
+    CHECK(spit.hits_land_moving(hull({300.5, 0}, 0.0, 2.0, 1.0), {299, 0}));  // on it
+  }
   SECTION("leaving the area: bow beyond the border, touching it, inside") {
     // Area x in [-500, 500], y in [-300, 300]; hull 20 m long heading east.
     CHECK_FALSE(land.leaves_area(hull({489.9, 0}, 0.0)));
@@ -90,27 +101,42 @@ TEST_CASE("land model: coastline edges, land interior, area border", "[sim][coll
 }
 
 TEST_CASE("land model chunks agree with testing every edge", "[sim][collision]") {
-  // A 720-edge wavy coastline (45 chunks): a spatially coherent polygon like a
-  // real coast. Every hull on a grid must get the brute-force answer.
+  // A 720-edge wavy coastline (45 chunks in 3 groups), a spatially coherent
+  // polygon like a real coast, and a 5-edge islet inside its bay. Every hull
+  // on a grid must get the brute-force answer.
   Polygon coast;
   for (int i = 0; i < 720; ++i) {
     const double phi = 2.0 * kPi * i / 720.0;
     const double rad = 300.0 + 20.0 * std::sin(12.0 * phi);
     coast.emplace_back(rad * std::cos(phi), rad * std::sin(phi));
   }
-  const LandModel land(2000.0, 2000.0, {coast});
-  REQUIRE(land.num_edges() == 720);
-  int hits = 0, misses = 0;
+  const Polygon islet{{350, 0}, {380, 10}, {390, 40}, {360, 50}, {345, 30}};
+  const std::vector<Polygon> polys{coast, islet};
+  const LandModel land(2000.0, 2000.0, polys);
+  REQUIRE(land.num_edges() == 725);
+  int hits = 0, misses = 0, moving_hits = 0;
   for (double x = -400; x <= 400; x += 13.7) {
     for (double y = -400; y <= 400; y += 17.3) {
       const OrientedRect r = hull({x, y}, 0.01 * x);
-      bool brute = point_in_polygon(r.center_m, coast);
-      for (std::size_t e = 0; e < coast.size() && !brute; ++e)
-        brute = segment_intersects_rect(coast[e], coast[(e + 1) % coast.size()], r);
+      const Vec2 from = r.center_m - Vec2(30.0, 0.0);  // moving test: from 30 m further west
+      bool brute = false, brute_moving = false;
+      for (const Polygon& p : polys) {
+        brute = brute || point_in_polygon(r.center_m, p);
+        for (std::size_t e = 0; e < p.size(); ++e) {
+          const Vec2& a = p[e];
+          const Vec2& b = p[(e + 1) % p.size()];
+          const bool touch = segment_intersects_rect(a, b, r);
+          brute = brute || touch;
+          brute_moving = brute_moving || touch || segments_intersect(from, r.center_m, a, b);
+        }
+      }
       REQUIRE(land.hits_land(r) == brute);
+      REQUIRE(land.hits_land_moving(r, from) == brute_moving);
       (brute ? hits : misses) += 1;
+      moving_hits += brute_moving ? 1 : 0;
     }
   }
   CHECK(hits > 100);  // both outcomes exercised
   CHECK(misses > 100);
+  CHECK(moving_hits > hits / 10);
 }
