@@ -225,11 +225,11 @@ void Simulator::on_handover(const control_handover_t& m) {
     publish_event(event_t::KIND_WARNING, s->name, "", "handover: unknown mode " + std::to_string(m.mode));
     return;
   }
-  if (m.mode == ship_state_t::CONTROL_MANUAL && !(std::isfinite(m.course_rad) && std::isfinite(m.speed_mps))) {
-    publish_event(event_t::KIND_WARNING, s->name, "", "handover: non-finite manual course or speed");
-    return;
-  }
-  set_control(*s, static_cast<ControlMode>(m.mode), m.course_rad, m.speed_mps);
+  // Manual without an ordered course or speed (NaN, as `helmsman_ctl handover
+  // SHIP manual` sends): keep the current one.
+  const double course = std::isfinite(m.course_rad) ? m.course_rad : s->kin.heading_rad;
+  const double speed = std::isfinite(m.speed_mps) ? m.speed_mps : s->kin.speed_mps;
+  set_control(*s, static_cast<ControlMode>(m.mode), course, speed);
 }
 
 void Simulator::set_control(SimShip& s, ControlMode mode, double course_rad, double speed_mps) {

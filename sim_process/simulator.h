@@ -21,6 +21,21 @@
 //             HEARTBEAT    heartbeat_t         autonomy readiness (field ship, READY or RUNNING)
 //             EVENTS       event_t             KIND_TASK_DONE marks a ship's task done
 // Every message with another run_id is ignored.
+//
+// Behaviour in detail:
+//  - Startup (both clocks): tick 0 is published once every ship under
+//    autonomous control has a READY/RUNNING heartbeat from its autonomy, or
+//    after run.startup_timeout_s (a WARNING names the missing ones).
+//  - Lock-step: tick k+1 is computed when every autonomous, not collided ship
+//    has answered tick k (the first command for a tick counts). A ship silent
+//    for run.command_timeout_s gets a WARNING and is no longer waited for
+//    (it keeps its last command) until it sends a command again, so one dead
+//    autonomy process costs one timeout, not one per tick.
+//  - Paused: WORLD_STATE of the current tick with paused = true at once and
+//    every paused_republish_s. ACTION_STEP N (also while running) runs N more
+//    ticks and pauses; states produced by a step carry paused = false so that
+//    autonomies answer them as usual.
+//  - Collided ships stay where they are with speed 0 (no drift either).
 #pragma once
 
 #include "common/scenario.h"
@@ -126,6 +141,8 @@ class Simulator {
   // ---- inputs (any order, between ticks) ----
   void on_command(const command_t& msg);
   void on_sim_control(const sim_control_t& msg);
+  // MANUAL: steer to course_rad / speed_mps (speed clamped to the class
+  // limits); a non-finite course or speed keeps the current one.
   void on_handover(const control_handover_t& msg);
   void on_heartbeat(const heartbeat_t& msg);
   void on_event(const event_t& msg);

@@ -212,6 +212,21 @@ TEST_CASE("control handover: manual, course keeping, back to autonomous", "[sim]
     CHECK(bus.states.back().ships[0].heading_rad == Approx(1.0));
     CHECK(bus.states.back().ships[0].speed_mps == Approx(10.0));
   }
+  SECTION("manual without an ordered course or speed (NaN) keeps the current ones") {
+    h.mode = ship_state_t::CONTROL_MANUAL;
+    h.course_rad = std::nan("");
+    h.speed_mps = 7.0;
+    sim.on_handover(h);
+    for (int k = 0; k < 10; ++k) sim.step();
+    CHECK(bus.states.back().ships[0].heading_rad == 0.0);
+    CHECK(bus.states.back().ships[0].speed_mps == Approx(5.5));
+    h.course_rad = -0.5;
+    h.speed_mps = std::nan("");
+    sim.on_handover(h);
+    sim.step();
+    CHECK(bus.states.back().ships[0].heading_rad == Approx(-0.01));
+    CHECK(bus.states.back().ships[0].speed_mps == Approx(5.5));
+  }
   SECTION("course keeping holds the course and speed of the moment") {
     sim.on_command(make_command("alpha", 0, 10.0, 0.5, 1.0, 0.1));
     for (int k = 0; k < 10; ++k) sim.step();  // turns and speeds up for 1 s (then keeps the last command)
