@@ -1,6 +1,8 @@
 #include "logger/bus_logger.h"
 
 #include "helmsman/event_t.hpp"
+#include "helmsman/heartbeat_t.hpp"
+#include "helmsman/world_state_t.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -31,6 +33,16 @@ void BusLogger::close() {
   }
 }
 
+void BusLogger::publish_heartbeat(int8_t state) {
+  if (ack_run_id_.empty()) return;
+  heartbeat_t h{};
+  h.run_id = ack_run_id_;
+  h.process = "logger";
+  h.state = state;
+  h.tick = last_tick_;
+  lcm_.publish("HEARTBEAT", &h);
+}
+
 void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   if (!log_) return;
   lcm_eventlog_event_t ev{};
@@ -44,6 +56,13 @@ void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& ch
   fflush(log_->f);  // a killed logger still leaves every completed event
   ++events_;
   ++counts_[channel];
+  if (!ack_run_id_.empty() && channel == "WORLD_STATE") {
+    world_state_t ws;
+    if (ws.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && ws.run_id == ack_run_id_) {
+      last_tick_ = ws.tick;
+      publish_heartbeat(heartbeat_t::STATE_RUNNING);
+    }
+  }
   if (channel == "EVENTS") {
     event_t e;
     if (e.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && e.kind == event_t::KIND_RUN_END)

@@ -19,6 +19,13 @@ class BusLogger {
   // Opens `path` for writing (throws std::runtime_error naming the file).
   // Subscribes to `channel_regex` (default: everything).
   BusLogger(lcm::LCM& lcm, const std::string& path, const std::string& channel_regex = ".*");
+
+  // Flow control for lock-step runs: after logging each WORLD_STATE of
+  // `run_id`, publish a HEARTBEAT (process "logger", tick = that tick) so the
+  // simulator never runs further ahead than the logger can record. Without
+  // it a simulator running as fast as it can floods LCM's receive queue.
+  void enable_acks(const std::string& run_id) { ack_run_id_ = run_id; }
+  void publish_heartbeat(int8_t state);
   ~BusLogger();
   BusLogger(const BusLogger&) = delete;
   BusLogger& operator=(const BusLogger&) = delete;
@@ -39,6 +46,8 @@ class BusLogger {
   int64_t events_ = 0;
   std::map<std::string, int64_t> counts_;
   bool run_ended_ = false;
+  std::string ack_run_id_;     // empty: no acks
+  int64_t last_tick_ = -1;     // last WORLD_STATE tick of ack_run_id_ logged
 };
 
 }  // namespace helmsman

@@ -2,6 +2,9 @@
 #include "common/cli.h"
 #include "logger/bus_logger.h"
 
+#include "helmsman/heartbeat_t.hpp"
+
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -18,8 +21,11 @@ usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX]
   --stop-on-run-end   exit after the simulator's RUN_END event (plus 0.5 s for late messages)
   --exit-with-parent  exit when the starting process dies (the launcher uses it)
   --ready-file PATH   create PATH once subscribed (the launcher waits for it)
+  --ack-run-id ID     flow control for lock-step runs: after each WORLD_STATE of run ID
+                      publish a HEARTBEAT (process "logger", tick) and one every second;
+                      sim_process --wait-for-logger then never outruns the log
 
-reads: every channel; writes: nothing on the bus.
+reads: every channel; writes: HEARTBEAT (only with --ack-run-id).
 Stops cleanly on SIGINT / SIGTERM; every event is flushed as it is written.
 example: helmsman_logger --output runs/x/run.lcmlog --lcm-url 'udpm://239.255.76.67:24001?ttl=0'
 )HELP";
@@ -28,7 +34,7 @@ example: helmsman_logger --output runs/x/run.lcmlog --lcm-url 'udpm://239.255.76
 int main(int argc, char** argv) {
   using namespace helmsman;
   try {
-    CliArgs args(argc, argv, {"--output", "--lcm-url", "--channels", "--ready-file"},
+    CliArgs args(argc, argv, {"--output", "--lcm-url", "--channels", "--ready-file", "--ack-run-id"},
                  {"--help", "--stop-on-run-end", "--exit-with-parent", "--quiet"});
     if (args.flag("--help")) {
       std::cout << kHelp;
@@ -46,9 +52,18 @@ int main(int argc, char** argv) {
       std::ofstream ready(args.get("--ready-file", ""));
       if (!ready) throw std::runtime_error("--ready-file: cannot create " + args.get("--ready-file", ""));
     }
+    if (args.has("--ack-run-id")) {
+      logger.enable_acks(args.get("--ack-run-id", ""));
+      logger.publish_heartbeat(heartbeat_t::STATE_READY);
+    }
     double grace_s = -1.0;
+    auto next_heartbeat = std::chrono::steady_clock::now() + std::chrono::seconds(1);
     while (!stop_requested()) {
       lcm.handleTimeout(100);
+      if (std::chrono::steady_clock::now() >= next_heartbeat) {  // wall time: liveness only
+        logger.publish_heartbeat(heartbeat_t::STATE_RUNNING);
+        next_heartbeat = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+      }
       if (args.flag("--stop-on-run-end") && logger.run_ended()) {
         if (grace_s < 0.0) grace_s = 0.0;
         grace_s += 0.1;
