@@ -1,4 +1,4 @@
-# Catch2 tests, one executable per source folder (tests/<area>/*_test.cpp),
+# Catch2 tests, one executable per source folder (tests/<area>/**/*.cpp),
 # each test case registered with ctest. Integration tests start the real
 # processes from ${HELMSMAN_BIN_DIR} on a loopback LCM URL of their own.
 find_package(Catch2 2 REQUIRED)
@@ -15,7 +15,8 @@ set(area_libs_navmesh helmsman_navmesh_gen)
 set(area_libs_integration helmsman_tools)
 
 foreach(area common sim autonomy tools navmesh integration)
-  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
+  # *_test.cpp plus support files (fixtures, the process harness) of the folder
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(NOT srcs)
     continue()
   endif()

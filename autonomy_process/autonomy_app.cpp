@@ -1,0 +1,101 @@
+#include "autonomy_process/autonomy_app.h"
+
+#include <chrono>
+#include <iostream>
+
+namespace helmsman {
+
+AutonomyApp::AutonomyApp(lcm::LCM& lcm, AutonomyAppOptions options)
+    : lcm_(lcm), opt_(std::move(options)), core_(opt_.ship, opt_.run_id) {
+  lcm_.subscribe("SCENARIO", &AutonomyApp::on_scenario, this);
+  lcm_.subscribe("WORLD_STATE", &AutonomyApp::on_world_state, this);
+  lcm_.subscribe("TASK_" + opt_.ship, &AutonomyApp::on_task, this);
+  lcm_.subscribe("EVENTS", &AutonomyApp::on_event, this);
+  lcm_.subscribe("SIM_CONTROL", &AutonomyApp::on_sim_control, this);
+}
+
+void AutonomyApp::fail(const std::string& what) {
+  std::cerr << "autonomy_process/" << opt_.ship << ": " << what << "\n";
+  event_t e{};
+  e.run_id = opt_.run_id;
+  e.kind = event_t::KIND_ERROR;
+  e.source = "autonomy_process/" + opt_.ship;
+  e.ship = opt_.ship;
+  e.text = what;
+  lcm_.publish("EVENTS", &e);
+  done_ = true;
+  exit_code_ = 1;
+}
+
+void AutonomyApp::on_scenario(const lcm::ReceiveBuffer*, const std::string&, const scenario_t* msg) {
+  if (msg->run_id != opt_.run_id || core_.ready() || done_) return;
+  try {
+    core_.on_scenario(*msg);
+  } catch (const std::exception& e) {
+    fail(e.what());
+    return;
+  }
+  std::cerr << "autonomy_process/" << opt_.ship << ": scenario '" << msg->name << "' received, combiner "
+            << core_.combiner_name() << "\n";
+  publish_heartbeat(heartbeat_t::STATE_READY);
+}
+
+void AutonomyApp::on_world_state(const lcm::ReceiveBuffer*, const std::string&, const world_state_t* msg) {
+  if (msg->run_id != opt_.run_id || !core_.ready() || done_) return;
+  AutonomyOutputs out;
+  try {
+    out = core_.on_world_state(*msg);
+  } catch (const std::exception& e) {
+    fail(std::string("planning failed at tick ") + std::to_string(msg->tick) + ": " + e.what());
+    return;
+  }
+  for (const event_t& e : out.events) lcm_.publish("EVENTS", &e);
+  if (out.route) lcm_.publish("ROUTE_" + opt_.ship, &*out.route);
+  if (out.debug && opt_.publish_debug) lcm_.publish("PLANNER_DEBUG_" + opt_.ship, &*out.debug);
+  if (out.command) lcm_.publish("COMMAND_" + opt_.ship, &*out.command);
+  if (state_ != heartbeat_t::STATE_RUNNING) publish_heartbeat(heartbeat_t::STATE_RUNNING);
+  if (out.own_ship_gone) done_ = true;
+}
+
+void AutonomyApp::on_task(const lcm::ReceiveBuffer*, const std::string&, const task_t* msg) {
+  if (msg->run_id != opt_.run_id || msg->ship != opt_.ship || !core_.ready()) return;
+  core_.on_task(*msg);
+}
+
+void AutonomyApp::on_event(const lcm::ReceiveBuffer*, const std::string&, const event_t* msg) {
+  if (msg->run_id == opt_.run_id && msg->kind == event_t::KIND_RUN_END) done_ = true;
+}
+
+void AutonomyApp::on_sim_control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* msg) {
+  if (msg->run_id != opt_.run_id) return;
+  if (msg->action == sim_control_t::ACTION_STOP) done_ = true;
+  if (msg->action == sim_control_t::ACTION_REMOVE_SHIP && msg->ship == opt_.ship) done_ = true;
+}
+
+void AutonomyApp::publish_heartbeat(int8_t state) {
+  state_ = state;
+  heartbeat_t h{};
+  h.run_id = opt_.run_id;
+  h.process = "autonomy_process";
+  h.ship = opt_.ship;
+  h.state = state;
+  h.tick = core_.last_tick();
+  lcm_.publish("HEARTBEAT", &h);
+}
+
+int AutonomyApp::run(const std::function<bool()>& should_stop) {
+  using clock = std::chrono::steady_clock;  // wall time only paces heartbeats
+  publish_heartbeat(heartbeat_t::STATE_STARTING);
+  auto next_heartbeat = clock::now() + std::chrono::seconds(1);
+  while (!done_ && !should_stop()) {
+    lcm_.handleTimeout(100);
+    if (clock::now() >= next_heartbeat) {
+      publish_heartbeat(state_);
+      next_heartbeat = clock::now() + std::chrono::seconds(1);
+    }
+  }
+  publish_heartbeat(heartbeat_t::STATE_STOPPING);
+  return exit_code_;
+}
+
+}  // namespace helmsman

@@ -1,0 +1,56 @@
+// The autonomy process's LCM side: subscribes SCENARIO, WORLD_STATE,
+// TASK_<ship>, EVENTS and SIM_CONTROL; publishes COMMAND_<ship> (one per
+// world state), ROUTE_<ship> (when it changes), PLANNER_DEBUG_<ship> (every
+// tick), EVENTS and HEARTBEAT (every second and on state changes). Messages of
+// other runs are ignored. Ends on the simulator's RUN_END event, a stop
+// command, removal of its ship, or SIGINT / SIGTERM.
+#pragma once
+
+#include "autonomy_process/autonomy_core.h"
+
+#include "helmsman/event_t.hpp"
+#include "helmsman/heartbeat_t.hpp"
+#include "helmsman/scenario_t.hpp"
+#include "helmsman/sim_control_t.hpp"
+#include "helmsman/task_t.hpp"
+#include "helmsman/world_state_t.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <functional>
+#include <string>
+
+namespace helmsman {
+
+struct AutonomyAppOptions {
+  std::string ship;
+  std::string run_id;
+  bool publish_debug = true;  // PLANNER_DEBUG_<ship> every tick
+};
+
+class AutonomyApp {
+ public:
+  AutonomyApp(lcm::LCM& lcm, AutonomyAppOptions options);
+  // Handles messages until the run ends or should_stop() says so. Returns the
+  // process exit code: 0 after a normal end, 1 after an error (reported as an
+  // ERROR event first).
+  int run(const std::function<bool()>& should_stop);
+
+ private:
+  void on_scenario(const lcm::ReceiveBuffer*, const std::string&, const scenario_t* msg);
+  void on_world_state(const lcm::ReceiveBuffer*, const std::string&, const world_state_t* msg);
+  void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_t* msg);
+  void on_event(const lcm::ReceiveBuffer*, const std::string&, const event_t* msg);
+  void on_sim_control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* msg);
+  void publish_heartbeat(int8_t state);
+  void fail(const std::string& what);
+
+  lcm::LCM& lcm_;
+  AutonomyAppOptions opt_;
+  AutonomyCore core_;
+  int8_t state_ = heartbeat_t::STATE_STARTING;
+  bool done_ = false;
+  int exit_code_ = 0;
+};
+
+}  // namespace helmsman

@@ -1,0 +1,86 @@
+// The autonomy of one ship, without LCM (thesis ch. 4.1.1, fig. 4.2): every
+// world state runs task planner -> global planner -> local planner and gives
+// the command for that tick, the route when it changed, the local planner's
+// debug view and events. It knows the world only from messages (scenario_t,
+// world_state_t, task_t), so it can run on another host.
+//
+// Deterministic: the same sequence of messages gives the same commands, bit
+// for bit. A world state of a tick already handled (the simulator resends
+// while it waits) returns the cached command without planning again.
+#pragma once
+
+#include "autonomy_process/global_planner.h"
+#include "autonomy_process/local_planner/local_planner.h"
+#include "autonomy_process/task_planner/task_planner.h"
+#include "common/navmesh.h"
+#include "common/scenario.h"
+
+#include "helmsman/command_t.hpp"
+#include "helmsman/event_t.hpp"
+#include "helmsman/planner_debug_t.hpp"
+#include "helmsman/route_t.hpp"
+#include "helmsman/scenario_t.hpp"
+#include "helmsman/task_t.hpp"
+#include "helmsman/world_state_t.hpp"
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace helmsman {
+
+// The scenario cannot be used by this ship (unknown ship, bad navmesh, ...).
+struct AutonomyError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct AutonomyOutputs {
+  std::optional<command_t> command;    // none when the ship is not under autonomous control
+  std::optional<route_t> route;        // when the route changed
+  std::optional<planner_debug_t> debug;
+  std::vector<event_t> events;
+  bool own_ship_gone = false;          // removed from the world: the process should end
+};
+
+class AutonomyCore {
+ public:
+  AutonomyCore(std::string ship, std::string run_id);
+
+  // The first scenario_t configures everything (throws AutonomyError);
+  // republished copies are ignored.
+  void on_scenario(const scenario_t& msg);
+  bool ready() const { return scenario_ != nullptr; }
+
+  // Replaces the task (task_t on TASK_<ship>).
+  void on_task(const task_t& msg);
+
+  // One cycle for the world state's tick.
+  AutonomyOutputs on_world_state(const world_state_t& msg);
+
+  const std::string& ship() const { return ship_; }
+  int64_t last_tick() const { return last_tick_; }
+  // Name of the combiner in use (vessel class parameter `combiner.kind`).
+  std::string combiner_name() const;
+
+ private:
+  event_t make_event(int8_t kind, int64_t utime, const std::string& text) const;
+  route_t route_message(const Route& r, int64_t utime) const;
+
+  std::string ship_;
+  std::string run_id_;
+  std::unique_ptr<Scenario> scenario_;
+  const VesselClass* own_class_ = nullptr;
+  std::unique_ptr<NavMesh> navmesh_;
+  std::unique_ptr<GlobalPlanner> global_planner_;
+  std::unique_ptr<LocalPlanner> local_planner_;
+  TaskPlanner task_planner_;
+  bool task_done_reported_ = false;
+  bool last_plan_valid_ = true;
+  bool last_route_valid_ = true;
+  int64_t last_tick_ = -1;
+  std::optional<command_t> last_command_;
+};
+
+}  // namespace helmsman

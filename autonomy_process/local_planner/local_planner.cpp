@@ -1,0 +1,110 @@
+#include "autonomy_process/local_planner/local_planner.h"
+
+#include "autonomy_process/local_planner/modules/route_bounds.h"
+#include "autonomy_process/local_planner/modules/target.h"
+#include "autonomy_process/local_planner/rules/rule06_safe_speed.h"
+#include "autonomy_process/local_planner/rules/rule09_narrow_channel.h"
+#include "autonomy_process/local_planner/rules/rule10_tsa.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace helmsman {
+
+LocalPlanner::LocalPlanner(const VesselClass& cls) : situations_(cls.params) {
+  const auto& p = cls.params;
+  modules_.push_back(std::make_unique<RouteBoundsModule>(RouteBoundsConfig::from_params(p)));
+  modules_.push_back(std::make_unique<TargetModule>(TargetConfig::from_params(p)));
+  modules_.push_back(std::make_unique<Rule06SafeSpeed>(Rule06Config::from_params(p)));
+  modules_.push_back(std::make_unique<Rule09NarrowChannel>(Rule09Config::from_params(p)));
+  modules_.push_back(std::make_unique<Rule10Tsa>(Rule10Config::from_params(p)));
+  combiner_ = make_combiner(cls.combiner, p);
+  if (!combiner_) {
+    std::string names;
+    for (const std::string& n : combiner_names()) names += (names.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("vessel class '" + cls.name + "': unknown combiner '" + cls.combiner +
+                                "' (available: " + names + ")");
+  }
+}
+
+LocalPlanResult LocalPlanner::plan(const WorldView& world) {
+  LocalPlanResult r;
+  for (auto& m : modules_) m->process(world, r.behavior);
+  situations_.process(world, r.behavior);
+  // The framework drops NaN or zero-strength output (MOOS-IvP style): a
+  // broken source must not poison the field.
+  auto& src = r.behavior.sources;
+  src.erase(std::remove_if(src.begin(), src.end(),
+                           [](const PotentialSource& s) {
+                             if (!std::isfinite(s.strength_m) || s.strength_m == 0.0 || s.points_m.empty())
+                               return true;
+                             for (const Vec2& p : s.points_m)
+                               if (!p.allFinite()) return true;
+                             return !std::isfinite(s.speed_mps) || !std::isfinite(s.heading_rad) ||
+                                    !std::isfinite(s.turn_rate_radps) || !std::isfinite(s.accel_mps2);
+                           }),
+            src.end());
+  r.command = combiner_->combine(world, r.behavior, &r.debug);
+  r.situations = situations_.active_situations();
+  for (const SituationEvent& e : situations_.take_events())
+    r.changes.push_back({e.kind == SituationEvent::Kind::start, e.rule, e.other_ship, e.role, e.text});
+  return r;
+}
+
+planner_debug_t to_message(const LocalPlanResult& r, const std::string& ship, const std::string& run_id,
+                           int64_t utime, int64_t tick) {
+  planner_debug_t m{};
+  m.utime = utime;
+  m.run_id = run_id;
+  m.ship = ship;
+  m.tick = tick;
+  m.v_lower_mps = r.debug.v_lower_mps;
+  m.v_upper_mps = r.debug.v_upper_mps;
+  m.combiner = r.debug.combiner;
+  m.plan_valid = r.debug.plan_valid;
+  for (const PotentialSource& s : r.behavior.sources) {
+    potential_source_t ps{};
+    ps.kind = static_cast<int8_t>(s.kind);
+    ps.origin = s.origin;
+    ps.other_ship = s.other_ship;
+    ps.strength = s.strength_m;
+    for (const Vec2& p : s.points_m) {
+      ps.x_m.push_back(p.x());
+      ps.y_m.push_back(p.y());
+    }
+    ps.num_points = static_cast<int32_t>(ps.x_m.size());
+    ps.speed_mps = s.speed_mps;
+    ps.accel_mps2 = s.accel_mps2;
+    ps.heading_rad = s.heading_rad;
+    ps.turn_rate_radps = s.turn_rate_radps;
+    m.sources.push_back(ps);
+  }
+  m.num_sources = static_cast<int32_t>(m.sources.size());
+  for (const PlanNode& n : r.debug.nodes) {
+    plan_node_t pn{};
+    pn.parent = n.parent;
+    pn.t_s = n.t_s;
+    pn.x_m = n.x_m;
+    pn.y_m = n.y_m;
+    pn.heading_rad = n.heading_rad;
+    pn.speed_mps = n.speed_mps;
+    pn.chosen = n.chosen;
+    pn.invalid = n.invalid;
+    m.nodes.push_back(pn);
+  }
+  m.num_nodes = static_cast<int32_t>(m.nodes.size());
+  for (const Situation& s : r.situations) {
+    situation_t st{};
+    st.rule = s.rule;
+    st.other_ship = s.other_ship;
+    st.role = static_cast<int8_t>(s.role);
+    st.t_cpa_s = s.t_cpa_s;
+    st.d_cpa_m = s.d_cpa_m;
+    m.situations.push_back(st);
+  }
+  m.num_situations = static_cast<int32_t>(m.situations.size());
+  return m;
+}
+
+}  // namespace helmsman

@@ -1,0 +1,64 @@
+// The local planner (thesis ch. 4.1.1.5, 4.2.4): its modules run in a fixed
+// order each cycle and write behaviour data that lives for that cycle only;
+// the combiner runs last and alone produces the command.
+//
+// Module order (documented here, nowhere else):
+//   1. route_bounds  route polygons' non-gate edges as repulsive multi-lines
+//   2. target        weak attraction to the goal
+//   3. rule06        safe speed: visibility and traffic density (eq. 4.11, alg. 5)
+//   4. rule09        narrow channels: keep to starboard
+//   5. rule10        traffic separation areas (alg. 6)
+//   6. situations    alg. 4 over rules 13, 18, 12, 14, 15 and the rule-17 layer
+//   7. combiner      vessel class's `combiner` (potential_field: alg. 8)
+#pragma once
+
+#include "autonomy_process/local_planner/behavior.h"
+#include "autonomy_process/local_planner/combiner.h"
+#include "autonomy_process/local_planner/module.h"
+#include "autonomy_process/local_planner/situation_tracker.h"
+#include "autonomy_process/local_planner/world_view.h"
+
+#include "helmsman/planner_debug_t.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace helmsman {
+
+// A situation started or ended this cycle.
+struct SituationChange {
+  bool started = true;
+  std::string rule;
+  std::string other_ship;
+  Role role = Role::none;
+  std::string text;
+};
+
+struct LocalPlanResult {
+  Command command;
+  PlanDebug debug;
+  BehaviorData behavior;
+  std::vector<Situation> situations;      // active after this cycle
+  std::vector<SituationChange> changes;   // starts and ends this cycle
+};
+
+class LocalPlanner {
+ public:
+  // Modules and combiner configured from the class's params; throws
+  // std::invalid_argument for an unknown combiner name.
+  explicit LocalPlanner(const VesselClass& own_class);
+  LocalPlanResult plan(const WorldView& world);
+  std::string combiner_name() const { return combiner_->name(); }
+
+ private:
+  std::vector<std::unique_ptr<Module>> modules_;  // 1-5 above
+  SituationTracker situations_;                   // 6
+  std::unique_ptr<Combiner> combiner_;            // 7
+};
+
+// The debug view on PLANNER_DEBUG_<ship>.
+planner_debug_t to_message(const LocalPlanResult& r, const std::string& ship, const std::string& run_id,
+                           int64_t utime, int64_t tick);
+
+}  // namespace helmsman

@@ -1,0 +1,59 @@
+// autonomy_process: the helmsman of one ship. Wiring only (options, LCM,
+// loop); the logic is in autonomy_app.h / autonomy_core.h.
+#include "autonomy_process/autonomy_app.h"
+#include "common/cli.h"
+
+#include <iostream>
+
+namespace {
+const char* kHelp = R"HELP(autonomy_process: the COLREG-obeying helmsman of one ship.
+
+usage: autonomy_process --ship NAME --run-id ID [--lcm-url URL] [--no-debug] [--exit-with-parent]
+
+  --ship NAME         the ship to steer (as named in the scenario)
+  --run-id ID         the run to take part in; messages of other runs are ignored
+  --lcm-url URL       LCM URL (default $LCM_DEFAULT_URL)
+  --no-debug          do not publish PLANNER_DEBUG_<ship>
+  --exit-with-parent  exit when the starting process dies (the launcher uses it)
+
+reads:  SCENARIO (scenario_t), WORLD_STATE (world_state_t), TASK_<ship> (task_t),
+        EVENTS (event_t: RUN_END ends the process), SIM_CONTROL (sim_control_t: stop, remove)
+writes: COMMAND_<ship> (command_t, one per world state), ROUTE_<ship> (route_t, on change),
+        PLANNER_DEBUG_<ship> (planner_debug_t, every tick), EVENTS (situations, goals,
+        route failures, errors), HEARTBEAT (heartbeat_t, every second)
+The world is learnt from the bus only, so the process may run on another host.
+All tunables come from the scenario's vessel class (`autonomy:`; see scenarios/FORMAT.md).
+example: autonomy_process --ship alpha --run-id default-20261213-120000 \
+           --lcm-url 'udpm://239.255.76.67:24001?ttl=0'
+)HELP";
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace helmsman;
+  try {
+    CliArgs args(argc, argv, {"--ship", "--run-id", "--lcm-url"}, {"--help", "--no-debug", "--exit-with-parent"});
+    if (args.flag("--help")) {
+      std::cout << kHelp;
+      return 0;
+    }
+    AutonomyAppOptions opt;
+    opt.ship = args.require("--ship");
+    opt.run_id = args.require("--run-id");
+    opt.publish_debug = !args.flag("--no-debug");
+    if (!args.positional().empty()) throw UsageError(args.positional()[0] + ": unexpected argument");
+    install_stop_handlers(args.flag("--exit-with-parent"));
+    lcm::LCM lcm(lcm_url_from(args));
+    if (!lcm.good()) {
+      std::cerr << "autonomy_process: --lcm-url: cannot open LCM at '" << lcm_url_from(args) << "'\n";
+      return 2;
+    }
+    AutonomyApp app(lcm, opt);
+    return app.run([] { return stop_requested(); });
+  } catch (const UsageError& e) {
+    std::cerr << "autonomy_process: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "autonomy_process: " << e.what() << "\n";
+    return 1;
+  }
+}
