@@ -99,7 +99,10 @@ void Rule17StandOn::process(const WorldView& world, const ShipSnapshot& other, S
   } else {
     const double b = relative_bearing_rad(own, other);
     const double dphi = normalize_angle(other.heading_rad - own.heading_rad);
-    const bool moves_away = (b > 0.0 && std::sin(dphi) > 0.0) || (b < 0.0 && std::sin(dphi) < 0.0);
+    // Moving to the side it is on, by more than the same-course tolerance
+    // (a reciprocal course has no side).
+    const double side = std::sin(cfg_.phi_same_course_rad);
+    const bool moves_away = (b > 0.0 && std::sin(dphi) > side) || (b < 0.0 && std::sin(dphi) < -side);
     double s_own = 0.0;
     const std::optional<Vec2> x_aux = line_intersection(own.position_m + port_vector(own.heading_rad) * d_side,
                                                         h_own, other.position_m, h_other, &s_own);

@@ -1,0 +1,212 @@
+#include "autonomy_process/local_planner/rules/rule10_tsa.h"
+#include "rule_test_world.h"
+
+#include <catch2/catch.hpp>
+
+using namespace helmsman;
+using namespace helmsman::test;
+
+namespace {
+// TSA along x at the origin: 1000 m long, 300 m wide, separation zone 60 m.
+// Lane 1 (eastbound) at y in [-150, -30], lane 2 (westbound) in [30, 150].
+Tsa test_tsa(double length = 1000.0) {
+  Tsa t;
+  t.name = "tsa";
+  t.center_m = {0, 0};
+  t.angle_rad = 0.0;
+  t.length_m = length;
+  t.width_m = 300.0;
+  t.separation_width_m = 60.0;
+  return t;
+}
+
+NavMesh open_water() { return NavMesh({{{-2000, -2000}, {2000, -2000}, {2000, 2000}, {-2000, 2000}}}); }
+
+struct TsaWorld {
+  NavMesh mesh = open_water();
+  Route route;
+  TestWorld w;
+  TsaWorld(const ShipSnapshot& own, const Vec2& goal, double tsa_length = 1000.0) : w(own) {
+    w.scenario.tsas = {test_tsa(tsa_length)};
+    route = mesh.plan(own.position_m, goal);
+    w.view.navmesh = &mesh;
+    w.view.route = &route;
+    w.goal(goal.x(), goal.y());
+  }
+};
+
+int count_kind(const BehaviorData& d, SourceKind k) {
+  int n = 0;
+  for (const auto& s : d.sources) n += s.kind == k;
+  return n;
+}
+}  // namespace
+
+TEST_CASE("Rule 10 TSA frame and lanes (scenario.h: lane 1 right of the centre line, along angle)", "[rule10]") {
+  const TsaFrame f(test_tsa());
+  CHECK(f.lane_width_m == Approx(120.0));
+  CHECK(f.lane_of({0, -90}) == 1);
+  CHECK(f.lane_of({0, 90}) == 2);
+  CHECK(f.lane_of({0, 0}) == 0);
+  CHECK(f.lane_of({0, 200}) == -1);
+  CHECK(f.lane_direction(1).x() == Approx(1.0));
+  CHECK(f.lane_direction(2).x() == Approx(-1.0));
+  SECTION("rotated TSA: lane 1 still to the right seen along the angle") {
+    Tsa t = test_tsa();
+    t.angle_rad = 0.5 * kPi;  // along north: lane 1 is the eastern half
+    const TsaFrame g(t);
+    CHECK(g.lane_of({90, 0}) == 1);
+    CHECK(g.lane_of({-90, 0}) == 2);
+  }
+}
+
+TEST_CASE("Rule 10 relation to the route and alg. 6 distance", "[rule10]") {
+  const Tsa t = test_tsa();
+  const NavMesh big = open_water();
+  SECTION("inside / partly / outside") {
+    const Route r = big.plan({-1500, 0}, {1500, 0});
+    CHECK(tsa_route_relation(t, big, r) == TsaRelation::inside);
+    const NavMesh west({{{-2000, -2000}, {0, -2000}, {0, 2000}, {-2000, 2000}}});
+    const Route rw = west.plan({-1500, 0}, {-100, 0});
+    CHECK(tsa_route_relation(t, west, rw) == TsaRelation::partly_inside);
+    const NavMesh far({{{-2000, 500}, {2000, 500}, {2000, 2000}, {-2000, 2000}}});
+    const Route rf = far.plan({-1500, 1000}, {1500, 1000});
+    CHECK(tsa_route_relation(t, far, rf) == TsaRelation::outside);
+  }
+  SECTION("alg. 6: inside 0; ahead the distance; behind negative") {
+    CHECK(tsa_distance({0, -90}, {1500, 0}, t) == 0.0);
+    CHECK(tsa_distance({-900, -90}, {1500, 0}, t) == Approx(400.0));
+    // Both ends behind on the way to the target: the nearer end's x.
+    CHECK(tsa_distance({900, 0}, {1500, 0}, t) == Approx(-1400.0));
+    // One end behind, mean behind: the mean.
+    CHECK(tsa_distance({300, 400}, {300, 1500}, t) < 0.0);
+  }
+}
+
+TEST_CASE("Rule 10 through passage uses the correct lane", "[rule10]") {
+  Rule10Tsa m;
+  SECTION("eastbound from the west: lane 1, entry -> exit on the lane centre line") {
+    TsaWorld tw(ship("own", -900, -90, 0.0, 5.0), {900, -90});
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    REQUIRE(m.decisions().size() == 1);
+    CHECK(m.decisions()[0].action == TsaAction::through);
+    CHECK(m.decisions()[0].lane == 1);
+    CHECK(count_kind(d, SourceKind::directed_line) == 2);
+    CHECK(count_kind(d, SourceKind::multi_line) == 1);  // round the zone + westbound lane
+    // In the lane the pull runs east, along the lane.
+    const Vec2 f = field_force(d.sources, {0, -90}, 0.0);
+    CHECK(f.x() > 0.0);
+    CHECK(std::abs(f.y()) < 1e-9);
+    // Next to the separation zone the force pushes away from it.
+    CHECK(field_force(d.sources, {0, -35}, 0.0).y() < 0.0);
+  }
+  SECTION("westbound: lane 2") {
+    TsaWorld tw(ship("own", 900, 90, kPi, 5.0), {-900, 90});
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    CHECK(m.decisions()[0].lane == 2);
+    CHECK(field_force(d.sources, {0, 90}, 0.0).x() < 0.0);
+  }
+  SECTION("eastbound but starting north of the TSA: still lane 1, fenced off from the wrong lane") {
+    TsaWorld tw(ship("own", -900, 300, 0.0, 5.0), {900, 300});
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    CHECK(m.decisions()[0].lane == 1);
+    // Just north of the TSA: kept out of the westbound lane.
+    CHECK(field_force(d.sources, {0, 170}, 0.0).y() > 0.0);
+  }
+  SECTION("alongside the lane: a helper point ahead, joined at 30 deg, instead of turning back") {
+    TsaWorld tw(ship("own", 0, -250, 0.0, 5.0), {900, -90});
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    REQUIRE(m.decisions()[0].action == TsaAction::through);
+    const PotentialSource* first = nullptr;
+    for (const auto& s : d.sources)
+      if (s.kind == SourceKind::directed_line) {
+        first = &s;
+        break;
+      }
+    REQUIRE(first);
+    CHECK(first->points_m[1].y() == Approx(-90.0));
+    CHECK(first->points_m[1].x() == Approx(160.0 / std::tan(deg(30.0))));  // 277 m ahead
+  }
+}
+
+TEST_CASE("Rule 10 crossing at right angles or going round", "[rule10]") {
+  Rule10Tsa m;
+  SECTION("crossing in the middle: lined up perpendicular before the edge") {
+    TsaWorld tw(ship("own", 100, -600, 0.5 * kPi, 5.0), {-200, 600});
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    REQUIRE(m.decisions()[0].action == TsaAction::cross);
+    REQUIRE(d.sources.size() == 2);
+    const PotentialSource& across = d.sources[1];
+    // Both ends at the same x: perpendicular to the traffic flow.
+    CHECK(across.points_m[0].x() == Approx(across.points_m[1].x()));
+    CHECK(across.points_m[1].y() == Approx(150.0));
+    CHECK(across.points_m[0].y() == Approx(-150.0 - 50.0));  // one turning radius (5 / 0.1) outside
+    // Inside the TSA the pull is straight across.
+    const Vec2 f = field_force(d.sources, {across.points_m[0].x(), 0.0}, 0.0);
+    CHECK(f.y() > 0.0);
+    CHECK(std::abs(f.x()) < 1e-9);
+  }
+  SECTION("own inside while crossing: straight across from where it is") {
+    TsaWorld tw(ship("own", 50, -100, 0.5 * kPi, 5.0), {-200, 600});
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    REQUIRE(d.sources.size() == 1);
+    CHECK(d.sources[0].points_m[1].x() == Approx(50.0));
+    CHECK(d.sources[0].points_m[1].y() == Approx(150.0));
+  }
+  SECTION("track crosses near the end: go round (block)") {
+    TsaWorld tw(ship("own", 480, -600, 0.5 * kPi, 5.0), {480, 600});
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    CHECK(m.decisions()[0].action == TsaAction::go_round);
+    CHECK(count_kind(d, SourceKind::multi_line) == 1);
+    CHECK(count_kind(d, SourceKind::directed_line) == 0);
+  }
+  SECTION("a short TSA: going round is at most 1.25 x the crossing path") {
+    TsaWorld tw(ship("own", 0, -600, 0.5 * kPi, 5.0), {0, 600}, 200.0);
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    CHECK(m.decisions()[0].action == TsaAction::go_round);
+  }
+}
+
+TEST_CASE("Rule 10 blocks", "[rule10]") {
+  Rule10Tsa m;
+  SECTION("a TSA behind the ship is blocked") {
+    TsaWorld tw(ship("own", 900, 0, 0.0, 5.0), {1500, 0});
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    CHECK(m.decisions()[0].action == TsaAction::block);
+    REQUIRE(d.sources.size() == 1);
+    CHECK(d.sources[0].strength_m == Approx(40.0));  // 2 ship lengths
+    CHECK(d.sources[0].points_m.size() == 5);        // closed rectangle
+  }
+  SECTION("partly inside the route: block") {
+    TestWorld w(ship("own", -1500, 0, 0.0, 5.0));
+    w.scenario.tsas = {test_tsa()};
+    const NavMesh west({{{-2000, -2000}, {0, -2000}, {0, 2000}, {-2000, 2000}}});
+    const Route r = west.plan({-1500, 0}, {-100, 300});
+    w.view.navmesh = &west;
+    w.view.route = &r;
+    w.goal(-100, 300);
+    BehaviorData d;
+    m.process(w.view, d);
+    CHECK(m.decisions()[0].relation == TsaRelation::partly_inside);
+    CHECK(m.decisions()[0].action == TsaAction::block);
+  }
+}
+
+TEST_CASE("Rule 10 lane following test for rule 18", "[rule10]") {
+  TestWorld w(ship("own", 0, -90, deg(30.0), 5.0));
+  w.scenario.tsas = {test_tsa()};
+  CHECK(following_tsa_lane(w.view, deg(45.0)));
+  w.view.own.heading_rad = kPi;  // against the lane
+  CHECK_FALSE(following_tsa_lane(w.view, deg(45.0)));
+  w.view.own.position_m = {0, 90};  // westbound lane
+  CHECK(following_tsa_lane(w.view, deg(45.0)));
+}

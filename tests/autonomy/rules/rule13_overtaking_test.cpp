@@ -1,0 +1,114 @@
+#include "autonomy_process/local_planner/rules/rule13_overtaking.h"
+#include "rule_test_world.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace helmsman;
+using namespace helmsman::test;
+
+namespace {
+// Own ship 300 m from the other (at the origin, heading east at 3 m/s), at
+// `bearing` from the other's heading, steering straight at it at 10 m/s.
+ShipSnapshot own_at_bearing(double bearing_rad) {
+  const Vec2 p = heading_vector(bearing_rad) * 300.0;
+  return ship("own", p.x(), p.y(), std::atan2(-p.y(), -p.x()), 10.0);
+}
+}  // namespace
+
+TEST_CASE("Rule 13 start: 22.5 deg abaft the beam", "[rule13]") {
+  const Rule13Overtaking r;
+  const ShipSnapshot slow = ship("slow", 0, 0, 0.0, 3.0);
+  SECTION("112.6 deg: just inside, own overtakes and gives way") {
+    TestWorld w(own_at_bearing(deg(112.6)), {slow});
+    const auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->rule == "rule13");
+    CHECK(s->role == Role::give_way);
+    CHECK(s->other_ship == "slow");
+  }
+  SECTION("112.4 deg: just outside, not overtaking") {
+    TestWorld w(own_at_bearing(deg(112.4)), {slow});
+    CHECK_FALSE(r.start(w.view, w.other()));
+  }
+  SECTION("247.4 deg (-112.6): just inside on the other side") {
+    TestWorld w(own_at_bearing(deg(-112.6)), {slow});
+    REQUIRE(r.start(w.view, w.other()));
+  }
+  SECTION("247.6 deg (-112.4): just outside") {
+    TestWorld w(own_at_bearing(deg(-112.4)), {slow});
+    CHECK_FALSE(r.start(w.view, w.other()));
+  }
+  SECTION("own slower than the other: no overtaking (thesis: v_own > v_other)") {
+    ShipSnapshot own = own_at_bearing(deg(180.0));
+    own.speed_mps = 2.0;
+    TestWorld w(own, {slow});
+    CHECK_FALSE(r.start(w.view, w.other()));
+  }
+  SECTION("any vessel types: a power-driven ship overtaking a sailing vessel") {
+    ShipSnapshot sail = slow;
+    sail.type = VesselType::sailing;
+    TestWorld w(own_at_bearing(deg(170.0)), {sail});
+    REQUIRE(r.start(w.view, w.other()));
+  }
+  SECTION("scenario 5.1.8 once own runs faster than the other") {
+    TestWorld w(ship("own", -400, 0, 0.0, 6.0), {ship("other", -100, 25, 0.1, 3.0)});
+    const auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::give_way);
+  }
+}
+
+TEST_CASE("Rule 13 start: own ship being overtaken stands on", "[rule13]") {
+  const Rule13Overtaking r;
+  TestWorld w(ship("own", 0, 0, 0.0, 3.0), {ship("fast", -300, 20, 0.0, 10.0)});
+  const auto s = r.start(w.view, w.other());
+  REQUIRE(s);
+  CHECK(s->role == Role::stand_on);
+  CHECK(s->d_cpa_m == Approx(20.0));
+  SECTION("stand-on processing keeps the course: force along own heading") {
+    BehaviorData d;
+    Situation sit = *s;
+    r.process(w.view, w.other(), sit, d);
+    REQUIRE(d.sources.size() == 1);
+    CHECK(d.sources[0].kind == SourceKind::directed_line);
+    const Vec2 f = body_force(d.sources, w.view.own, w.view.own.position_m);
+    CHECK(f.x() > 0.0);
+    CHECK(f.y() == Approx(0.0).margin(1e-9));
+  }
+}
+
+TEST_CASE("Rule 13 end conditions", "[rule13]") {
+  const Rule13Overtaking r;
+  Situation give_way;
+  give_way.rule = "rule13";
+  give_way.role = Role::give_way;
+  const ShipSnapshot slow = ship("slow", 0, 0, 0.0, 3.0);
+  SECTION("alongside: not ended") {
+    TestWorld w(ship("own", -20, 30, 0.0, 10.0), {slow});
+    w.goal(1000, 0);
+    CHECK_FALSE(r.end(w.view, w.other(), give_way));
+  }
+  SECTION("own has left the other behind by d_ofs (40 m) along heading and target") {
+    TestWorld w(ship("own", 100, 30, 0.0, 10.0), {slow});
+    w.goal(1000, 0);
+    CHECK(r.end(w.view, w.other(), give_way));
+  }
+  SECTION("own became slower and lies d_ofs behind: gave up") {
+    TestWorld w(ship("own", -50, 0, 0.0, 2.0), {slow});
+    w.goal(1000, 0);
+    CHECK(r.end(w.view, w.other(), give_way));
+    w.view.own.speed_mps = 4.0;
+    CHECK_FALSE(r.end(w.view, w.other(), give_way));
+  }
+  SECTION("being overtaken: ends once the overtaker is d_ofs ahead and drawing away") {
+    Situation stand_on = give_way;
+    stand_on.role = Role::stand_on;
+    TestWorld w(ship("own", 0, 0, 0.0, 3.0), {ship("fast", 50, 20, 0.0, 10.0)});
+    w.goal(1000, 0);
+    CHECK(r.end(w.view, w.other(), stand_on));
+    w.view.others[0].position_m = {-10, 20};
+    CHECK_FALSE(r.end(w.view, w.other(), stand_on));
+  }
+}

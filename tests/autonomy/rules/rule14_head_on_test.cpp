@@ -1,0 +1,90 @@
+#include "autonomy_process/local_planner/rules/rule14_head_on.h"
+#include "rule_test_world.h"
+
+#include <catch2/catch.hpp>
+
+using namespace helmsman;
+using namespace helmsman::test;
+
+TEST_CASE("Rule 14 start: the head-on cone", "[rule14]") {
+  const Rule14HeadOn r;
+  REQUIRE(r.config().phi_threshold_rad == Approx(0.2618));
+  const ShipSnapshot own = ship("own", 0, 0, 0.0, 10.0);
+  SECTION("reciprocal within the cone (0.25 rad off): head-on, give way") {
+    TestWorld w(own, {ship("other", 600, 0, kPi - 0.25, 10.0)});
+    const auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::give_way);
+    CHECK(s->t_cpa_s == Approx(30.0).margin(0.5));
+  }
+  SECTION("just outside the cone (0.28 rad off): not head-on") {
+    TestWorld w(own, {ship("other", 600, 0, kPi - 0.28, 10.0)});
+    CHECK_FALSE(r.start(w.view, w.other()));
+  }
+  SECTION("cone edge on the other side") {
+    TestWorld w1(own, {ship("other", 600, 0, -kPi + 0.25, 10.0)});
+    CHECK(r.start(w1.view, w1.other()));
+    TestWorld w2(own, {ship("other", 600, 0, -kPi + 0.28, 10.0)});
+    CHECK_FALSE(r.start(w2.view, w2.other()));
+  }
+  SECTION("is_head_on is the thesis formula") {
+    CHECK(is_head_on(0.0, 3.0, 0.2618));        // scenario 5.1.9: 8.1 deg
+    CHECK(is_head_on(0.1, -3.1, 0.2618));
+    CHECK_FALSE(is_head_on(0.0, 2.0, 0.2618));  // 5.1.10: crossing
+  }
+  SECTION("only two power-driven vessels") {
+    TestWorld w(own, {ship("other", 600, 0, kPi, 10.0, VesselType::sailing)});
+    CHECK_FALSE(r.start(w.view, w.other()));
+  }
+  SECTION("a stopped ship has no course") {
+    TestWorld w(own, {ship("other", 600, 0, kPi, 0.0)});
+    CHECK_FALSE(r.start(w.view, w.other()));
+  }
+  SECTION("no risk: reciprocal courses 300 m apart sideways (d_cpa_max 240 m)") {
+    TestWorld w(own, {ship("other", 600, 300, kPi, 10.0)});
+    CHECK_FALSE(r.start(w.view, w.other()));
+  }
+  SECTION("diverging: not approaching") {
+    TestWorld w(own, {ship("other", -600, 0, kPi, 10.0)});
+    CHECK_FALSE(r.start(w.view, w.other()));
+  }
+}
+
+TEST_CASE("Rule 14 processing: turn to starboard, pass port to port", "[rule14]") {
+  const Rule14HeadOn r;
+  // Scenario 5.1.9 (own under way).
+  TestWorld w(ship("own", -450, 0, 0.0, 5.0), {ship("other", 200, 0, 3.0, 10.0)});
+  auto s = r.start(w.view, w.other());
+  REQUIRE(s);
+  BehaviorData d;
+  r.process(w.view, w.other(), *s, d);
+  REQUIRE(d.sources.size() == 1);
+  const PotentialSource& line = d.sources[0];
+  CHECK(line.kind == SourceKind::line);
+  CHECK(line.strength_m == Approx(240.0));  // 6 sizes of 2 x 20 m
+  CHECK(line.points_m[0].x() == Approx(200.0));
+  CHECK(line.points_m[1].x() == Approx(-450.0));
+  CHECK(line.points_m[1].y() == Approx(40.0));  // d_side = 1 size sum to port
+  for (double ahead : {0.0, 10.0, 50.0, 150.0}) {
+    const Vec2 f = body_force(d.sources, w.view.own, ahead_of(w.view.own, ahead));
+    INFO("ahead " << ahead);
+    CHECK(f.y() < 0.0);  // starboard component
+  }
+}
+
+TEST_CASE("Rule 14 end after passing", "[rule14]") {
+  const Rule14HeadOn r;
+  Situation s;
+  s.rule = "rule14";
+  s.role = Role::give_way;
+  SECTION("still approaching: continues") {
+    TestWorld w(ship("own", -100, -60, 0.0, 10.0), {ship("other", 100, 0, kPi, 10.0)});
+    w.goal(500, 0);
+    CHECK_FALSE(r.end(w.view, w.other(), s));
+  }
+  SECTION("left behind by d_ofs along heading and towards the goal") {
+    TestWorld w(ship("own", 100, -60, 0.0, 10.0), {ship("other", 0, 0, kPi, 10.0)});
+    w.goal(500, 0);
+    CHECK(r.end(w.view, w.other(), s));
+  }
+}

@@ -1,0 +1,126 @@
+#include "autonomy_process/local_planner/rules/rule15_crossing.h"
+#include "rule_test_world.h"
+
+#include <catch2/catch.hpp>
+
+using namespace helmsman;
+using namespace helmsman::test;
+
+TEST_CASE("Rule 15 start and roles", "[rule15]") {
+  const Rule15Crossing r;
+  SECTION("scenario 5.1.10: other on the starboard side -> give way, pass astern") {
+    TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 100, -300, 2.0, 10.0)});
+    const auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::give_way);
+    REQUIRE(s->memory.size() == 1);
+    CHECK(s->memory[0] == Rule15Crossing::kPassAstern);
+    CHECK(s->t_cpa_s == Approx(34.63).margin(0.01));
+  }
+  SECTION("scenario 5.1.11: other on the port side, own on its starboard -> stand on") {
+    TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 100, 300, -2.0, 10.0)});
+    const auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::stand_on);
+  }
+  SECTION("head-on cone edge: 0.25 rad off reciprocal is rule 14's, 0.28 rad is crossing") {
+    TestWorld w1(ship("own", 0, 0, 0.0, 10.0), {ship("other", 600, 0, kPi - 0.25, 10.0)});
+    CHECK_FALSE(r.start(w1.view, w1.other()));
+    TestWorld w2(ship("own", 0, 0, 0.0, 10.0), {ship("other", 600, 0, kPi - 0.28, 10.0)});
+    const auto s = r.start(w2.view, w2.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::give_way);  // dead ahead counts as starboard
+  }
+  SECTION("neither has the other to starboard: give way without a side (doubt)") {
+    TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 300, 100, deg(150.0), 5.0)});
+    const auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::give_way);
+    CHECK(s->memory[0] == Rule15Crossing::kGeneric);
+  }
+  SECTION("a stopped ship on the port side: own gives way") {
+    TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 0, 20, -2.5, 0.0)});
+    const auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::give_way);
+  }
+  SECTION("only power-driven pairs") {
+    TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 100, -300, 2.0, 10.0, VesselType::fishing)});
+    CHECK_FALSE(r.start(w.view, w.other()));
+  }
+  SECTION("the other in own's astern sector is not a crossing") {
+    const CrossingGeometry g = crossing_geometry(ship("own", 0, 0, 0.0, 10.0), ship("other", -100, -200, 1.0, 12.0),
+                                                 0.2618, deg(22.5));
+    CHECK_FALSE(g.crossing);
+  }
+}
+
+TEST_CASE("Rule 15 give-way processing pushes astern of the other", "[rule15]") {
+  const Rule15Crossing r;
+  TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 100, -300, 2.0, 10.0)});
+  SECTION("helper point: other's heading line meets the line 40 m to port") {
+    const auto x = crossing_helper_point(w.view.own, w.other(), 40.0);
+    REQUIRE(x);
+    CHECK(x->y() == Approx(40.0));
+    CHECK(x->x() == Approx(100.0 + std::cos(2.0) * 340.0 / std::sin(2.0)));  // -55.6
+  }
+  auto s = r.start(w.view, w.other());
+  REQUIRE(s);
+  BehaviorData d;
+  r.process(w.view, w.other(), *s, d);
+  REQUIRE(d.sources.size() == 2);
+  const Vec2 h_other = heading_vector(2.0);
+  for (double ahead : {10.0, 100.0, 200.0}) {
+    const Vec2 p = ahead_of(w.view.own, ahead);
+    const Vec2 fb = body_force(d.sources, w.view.own, p);
+    const Vec2 fw = field_force(d.sources, p, 0.0);
+    INFO("ahead " << ahead);
+    CHECK(fb.y() < 0.0);               // to starboard
+    CHECK(fw.dot(h_other) < 0.0);      // against the other's heading: towards its stern
+  }
+  SECTION("near the other's track ahead of it the force keeps own off its bow") {
+    // A point on the other's track 100 m ahead of it: pushed to the side own
+    // came from (left of the track, where own is), not across it.
+    const Vec2 p = w.other().position_m + h_other * 100.0 + Vec2(-5.0, -2.0);
+    const Vec2 f = field_force(d.sources, p, 0.0);
+    CHECK(cross(h_other, f) > 0.0);
+  }
+}
+
+TEST_CASE("Rule 15 stand-on processing keeps the course", "[rule15]") {
+  const Rule15Crossing r;
+  TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 100, 300, -2.0, 10.0)});
+  auto s = r.start(w.view, w.other());
+  REQUIRE(s);
+  BehaviorData d;
+  r.process(w.view, w.other(), *s, d);
+  REQUIRE(d.sources.size() == 1);
+  CHECK(d.sources[0].kind == SourceKind::directed_line);
+  CHECK(d.sources[0].strength_m == Approx(-80.0));
+  CHECK((d.sources[0].points_m[1] - d.sources[0].points_m[0]).norm() == Approx(600.0));  // 60 s at 10 m/s
+  const Vec2 f = body_force(d.sources, w.view.own, w.view.own.position_m);
+  CHECK(f.x() == Approx(80.0));
+  CHECK(f.y() == Approx(0.0).margin(1e-9));
+}
+
+TEST_CASE("Rule 15 end: the early end must not cross ahead", "[rule15]") {
+  const Rule15Crossing r;
+  Situation s;
+  s.rule = "rule15";
+  s.role = Role::give_way;
+  s.memory = {Rule15Crossing::kPassAstern};
+  // Own has turned south past the other's track side; the other heads north.
+  // Present course: clear (CPA 600 m). Course to the goal: clear as well.
+  TestWorld w(ship("own", -600, 200, -0.5 * kPi, 10.0), {ship("other", 0, 0, 0.5 * kPi, 5.0)});
+  SECTION("goal course would cross 346 m ahead of the other: not ended") {
+    w.goal(600, 1400);
+    CHECK_FALSE(r.end(w.view, w.other(), s));
+    Situation generic = s;
+    generic.memory = {Rule15Crossing::kGeneric};
+    CHECK(r.end(w.view, w.other(), generic));  // no side prescribed: may end
+  }
+  SECTION("goal course passes astern of the other: ended") {
+    w.goal(600, -1400);
+    CHECK(r.end(w.view, w.other(), s));
+  }
+}

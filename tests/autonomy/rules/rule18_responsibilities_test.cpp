@@ -1,0 +1,134 @@
+#include "autonomy_process/local_planner/rules/rule18_responsibilities.h"
+#include "rule_test_world.h"
+
+#include <catch2/catch.hpp>
+
+using namespace helmsman;
+using namespace helmsman::test;
+
+TEST_CASE("Rule 18 table 2.1", "[rule18]") {
+  using T = VesselType;
+  SECTION("row power-driven: gives way to sailing, fishing, restricted, NUC") {
+    CHECK(gives_way_to(T::power_driven, T::sailing));
+    CHECK(gives_way_to(T::power_driven, T::fishing));
+    CHECK(gives_way_to(T::power_driven, T::restricted));
+    CHECK(gives_way_to(T::power_driven, T::not_under_command));
+    CHECK_FALSE(gives_way_to(T::power_driven, T::power_driven));
+  }
+  SECTION("row sailing: gives way to fishing, restricted, NUC, not to power") {
+    CHECK_FALSE(gives_way_to(T::sailing, T::power_driven));
+    CHECK(gives_way_to(T::sailing, T::fishing));
+    CHECK(gives_way_to(T::sailing, T::restricted));
+    CHECK(gives_way_to(T::sailing, T::not_under_command));
+    CHECK_FALSE(gives_way_to(T::sailing, T::sailing));
+  }
+  SECTION("row fishing: gives way to restricted and NUC only") {
+    CHECK_FALSE(gives_way_to(T::fishing, T::power_driven));
+    CHECK_FALSE(gives_way_to(T::fishing, T::sailing));
+    CHECK(gives_way_to(T::fishing, T::restricted));
+    CHECK(gives_way_to(T::fishing, T::not_under_command));
+  }
+  SECTION("restricted and NUC give way to nobody") {
+    for (T t : {T::power_driven, T::sailing, T::fishing, T::restricted, T::not_under_command,
+                T::constrained_by_draught}) {
+      CHECK_FALSE(gives_way_to(T::restricted, t));
+      CHECK_FALSE(gives_way_to(T::not_under_command, t));
+    }
+  }
+  SECTION("18(d): others avoid impeding a vessel constrained by her draught, which yields to NUC and restricted") {
+    CHECK(gives_way_to(T::power_driven, T::constrained_by_draught));
+    CHECK(gives_way_to(T::sailing, T::constrained_by_draught));
+    CHECK(gives_way_to(T::fishing, T::constrained_by_draught));
+    CHECK(gives_way_to(T::constrained_by_draught, T::restricted));
+    CHECK(gives_way_to(T::constrained_by_draught, T::not_under_command));
+    CHECK_FALSE(gives_way_to(T::constrained_by_draught, T::sailing));
+  }
+}
+
+TEST_CASE("Rule 18 start", "[rule18]") {
+  const Rule18Responsibilities r;
+  SECTION("scenario 5.1.12: power-driven own gives way to a fishing vessel") {
+    TestWorld w(ship("own", -400, 0, 0.0, 5.0), {ship("fisher", 100, 150, -2.3, 5.0, VesselType::fishing)});
+    const auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::give_way);
+  }
+  SECTION("a sailing own ship stands on against a power-driven one") {
+    TestWorld w(ship("own", -400, 0, 0.0, 5.0, VesselType::sailing), {ship("motor", 100, 150, -2.3, 5.0)});
+    const auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::stand_on);
+  }
+  SECTION("... but gives way when the power-driven ship is stopped") {
+    TestWorld w(ship("own", -400, 0, 0.0, 5.0, VesselType::sailing), {ship("motor", 0, 10, -2.3, 0.0)});
+    const auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::give_way);
+  }
+  SECTION("restricted vs NUC: not ordered by the table, own gives way") {
+    TestWorld w(ship("own", -400, 0, 0.0, 5.0, VesselType::restricted),
+                {ship("nuc", 100, 150, -2.3, 5.0, VesselType::not_under_command)});
+    const auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::give_way);
+  }
+  SECTION("same types: not rule 18") {
+    TestWorld w(ship("own", -400, 0, 0.0, 5.0), {ship("motor", 100, 150, -2.3, 5.0)});
+    CHECK_FALSE(r.start(w.view, w.other()));
+  }
+  SECTION("rule 10 otherwise requires: following a TSA lane, own stands on against sailing") {
+    TestWorld w(ship("own", -100, -90, 0.0, 8.0), {ship("yacht", 200, 0, -2.0, 4.0, VesselType::sailing)});
+    Tsa t;
+    t.center_m = {0, 0};
+    t.angle_rad = 0.0;
+    t.length_m = 1000;
+    t.width_m = 300;
+    t.separation_width_m = 60;
+    w.scenario.tsas = {t};
+    auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::stand_on);
+    Rule18Config cfg;
+    cfg.lane_priority = false;
+    s = Rule18Responsibilities(cfg).start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->role == Role::give_way);
+  }
+}
+
+TEST_CASE("Rule 18 give-way processing alters to starboard", "[rule18]") {
+  const Rule18Responsibilities r;
+  SECTION("case C (5.1.16): a stopped sailing vessel dead ahead across the track") {
+    TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("yacht", 0, 0, 0.5 * kPi, 0.0, VesselType::sailing)});
+    auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    REQUIRE(s->role == Role::give_way);
+    BehaviorData d;
+    r.process(w.view, w.other(), *s, d);
+    REQUIRE(d.sources.size() == 2);
+    CHECK(d.sources[0].kind == SourceKind::movable_line);
+    CHECK((d.sources[0].points_m[1] - d.sources[0].points_m[0]).norm() == Approx(60.0));  // 3 x 20 m
+    for (double ahead : {10.0, 150.0, 300.0}) {
+      INFO("ahead " << ahead);
+      CHECK(body_force(d.sources, w.view.own, ahead_of(w.view.own, ahead)).y() < 0.0);
+    }
+    SECTION("without the starboard bias (thesis) the force at 300 m only brakes") {
+      Rule18Config cfg;
+      cfg.situation.starboard_bias = false;
+      BehaviorData d0;
+      Rule18Responsibilities(cfg).process(w.view, w.other(), *s, d0);
+      REQUIRE(d0.sources.size() == 1);
+      const Vec2 f = body_force(d0.sources, w.view.own, ahead_of(w.view.own, 300.0));
+      CHECK(f.x() < 0.0);
+      CHECK(f.y() == Approx(0.0).margin(1e-9));
+    }
+  }
+  SECTION("5.1.12: the fishing vessel from the port bow") {
+    TestWorld w(ship("own", -400, 0, 0.0, 5.0), {ship("fisher", 100, 150, -2.3, 5.0, VesselType::fishing)});
+    auto s = r.start(w.view, w.other());
+    REQUIRE(s);
+    BehaviorData d;
+    r.process(w.view, w.other(), *s, d);
+    CHECK(body_force(d.sources, w.view.own, ahead_of(w.view.own, 10.0)).y() < 0.0);
+  }
+}
