@@ -102,7 +102,7 @@ Usage: sim_process --scenario FILE --run-id ID [options]
   --help                 this text
 
 Example:
-  sim_process --scenario scenarios/rule14_head_on.yaml --run-id r1 \
+  sim_process --scenario scenarios/default.yaml --run-id r1 \
       --lcm-url 'udpm://239.255.76.67:24567?ttl=0' --clock lockstep
 
 Clock: lockstep computes tick k+1 once every autonomous ship has sent its command
