@@ -66,6 +66,7 @@ struct Loop {
   Environment env;
   Vec2 goal;
   bool use_modules = true;
+  std::vector<PotentialSource> extra;  // e.g. a rule's source, added every cycle
   PotentialFieldCombiner combiner;
   Route route;
   int route_polygon = -2;
@@ -73,6 +74,10 @@ struct Loop {
   bool left_mesh = false;
   bool nan = false;
   double max_speed = 0.0;
+  double min_speed_moving = 1e9;   // lowest speed while farther than 100 m from the goal
+  Vec2 probe = Vec2::Zero();
+  double min_probe_distance = 1e9;  // closest approach to `probe`
+  double y_at_probe_x = 0.0;        // y where the track crosses x = probe.x
 
   Loop(const NavMesh& m, Vec2 g) : mesh(m), goal(g) {}
 
@@ -100,13 +105,19 @@ struct Loop {
         RouteBoundsModule().process(w, data);
         TargetModule().process(w, data);
       }
+      for (const auto& e : extra) data.add(e);
       PlanDebug dbg;
       const Command u = combiner.combine(w, data, &dbg);
       if (!finite(u)) nan = true;
       if (!dbg.plan_valid) ++invalid_plans;
+      const TestShip before = s;
       s = step(s, u, cls, env, dt);
       if (!hull_in_mesh(mesh, s, cls)) left_mesh = true;
       max_speed = std::max(max_speed, s.v);
+      if (k > 0 && (s.pos - goal).norm() > 100.0) min_speed_moving = std::min(min_speed_moving, s.v);
+      min_probe_distance = std::min(min_probe_distance, (s.pos - probe).norm());
+      if ((before.pos.x() - probe.x()) * (s.pos.x() - probe.x()) <= 0.0 && before.pos.x() != s.pos.x())
+        y_at_probe_x = s.pos.y();
     }
     return s;
   }
@@ -195,7 +206,9 @@ TEST_CASE("potential-field config comes from the registry", "[combiner]") {
   CHECK(r.n_max == d.n_max);
   CHECK(r.potential_gain == d.potential_gain);
   CHECK(r.f_ignore_lengths == d.f_ignore_lengths);
-  CHECK(r.force_threshold_lengths == d.force_threshold_lengths);
+  CHECK(r.force_threshold == d.force_threshold);
+  CHECK(r.clear_margin == d.clear_margin);
+  CHECK(r.progress_slack == d.progress_slack);
   CHECK(r.head_on_cone_rad == d.head_on_cone_rad);
   CHECK(r.max_nodes == d.max_nodes);
   const auto c = PotentialFieldConfig::from_params({{"potential_field.horizon_steps", 12.0}, {"combiner.ahead_angle_rad", 0.3}});
@@ -220,7 +233,7 @@ TEST_CASE("single cycle decisions in open water", "[combiner]") {
     CHECK(u.v_target_mps == Approx(6.0));  // 5 + a_max * dt(2 s), towards the limit 7
     CHECK(u.a_mps2 == Approx(0.5));
     CHECK(u.psi_target_rad == Approx(0.0).margin(1e-9));
-    CHECK(u.omega_radps == Approx(0.1));
+    CHECK(u.omega_radps == 0.0);           // no turn in the first step: rate |dpsi| / dt
     // The chosen chain runs from the root to t_max = 30 steps of 2 s.
     REQUIRE(!dbg.nodes.empty());
     CHECK(dbg.nodes[0].parent == -1);
@@ -400,4 +413,32 @@ TEST_CASE("closed loop: an L-shaped corridor of three polygons", "[combiner][clo
   CHECK(std::abs(end.v) < 0.25);
   CHECK_FALSE(loop.left_mesh);
   CHECK_FALSE(loop.nan);
+}
+
+TEST_CASE("closed loop: an obstacle dead ahead is passed early to starboard at speed", "[combiner][closed_loop]") {
+  // Case 5.1.16 in miniature: a stationary repulsive point (what a rule lays
+  // on a stationary vessel) on the track (-400, 0) -> (400, 0). The thesis
+  // braked and reversed; alg. 8 alone swerves at the range's edge. The
+  // course offsets turn early, to starboard (south), keep the speed and
+  // keep out of the range.
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  for (const double c : {100.0, 240.0}) {
+    DYNAMIC_SECTION("range " << c << " m") {
+      Loop loop(mesh, {400, 0});
+      loop.extra = {point_source(c, {0, 0})};
+      loop.probe = Vec2(0, 0);
+      TestShip s;
+      s.pos = {-400, 0};
+      s.v = 10.0;
+      const TestShip end = loop.run(s, 2000);
+      INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") min d " << loop.min_probe_distance << " min v "
+                   << loop.min_speed_moving << " y at x=0 " << loop.y_at_probe_x);
+      CHECK((end.pos - Vec2(400, 0)).norm() < 5.0);
+      CHECK(loop.y_at_probe_x < -0.9 * c);              // south of it: a starboard pass
+      CHECK(loop.min_probe_distance > 0.9 * c);         // kept (nearly) out of its range
+      CHECK(loop.min_speed_moving > 0.7 * 10.0);        // a course change, not a stop
+      CHECK(loop.invalid_plans == 0);
+      CHECK_FALSE(loop.nan);
+    }
+  }
 }

@@ -64,7 +64,9 @@ PotentialFieldConfig PotentialFieldConfig::from_params(const std::map<std::strin
   c.n_max = static_cast<int>(std::lround(p("potential_field.n_max")));
   c.potential_gain = p("potential_field.potential_gain");
   c.f_ignore_lengths = p("potential_field.f_ignore_lengths");
-  c.force_threshold_lengths = p("potential_field.force_threshold_lengths");
+  c.force_threshold = p("potential_field.force_threshold");
+  c.clear_margin = p("potential_field.clear_margin");
+  c.progress_slack = p("potential_field.progress_slack");
   c.head_on_cone_rad = p("potential_field.head_on_cone_rad");
   c.max_nodes = static_cast<int>(std::lround(p("potential_field.max_nodes")));
   return c;
@@ -73,11 +75,6 @@ PotentialFieldConfig PotentialFieldConfig::from_params(const std::map<std::strin
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double move_towards(double x, double target, double max_step) {
-  if (target > x) return std::min(target, x + max_step);
-  return std::max(target, x - max_step);
-}
 
 // A point to steer at: a path corner (offset into the water) or the goal.
 struct Aim {
@@ -103,16 +100,14 @@ struct Node {
   int aim = 0;
   int route_index = -1;          // largest route polygon index containing the centre
   Step step;                     // from the parent
-  double repulsive_sum = 0.0;    // sum of |F| of the repulsive sources here
-  double clear_sum = 0.0;        // the same without the route bounds
-  double peak = 0.0;             // max clear_sum from the root to here
+  double penetration = 0.0;      // summed |F_i| / |c_i| of the repulsive sources (not route bounds)
+  double peak = 0.0;             // max penetration from the root to here
   bool invalid = false;
 };
 
 struct FieldSample {
   Vec2 force = Vec2::Zero();
-  double repulsive_sum = 0.0;
-  double clear_sum = 0.0;
+  double penetration = 0.0;
   Vec2 strongest = Vec2::Zero();  // largest single repulsive force
 };
 
@@ -140,7 +135,7 @@ class Planner {
     reach_ = cfg.corner_reach_lengths * length_m_;
     margin_ = cfg.stop_margin_lengths * length_m_;
     f_ignore_ = cfg.f_ignore_lengths * length_m_;
-    f_threshold_ = cfg.force_threshold_lengths * length_m_;
+    f_threshold_ = cfg.force_threshold;
     if (w.route && w.route->valid && w.navmesh) {
       for (int p : w.route->polygons)
         if (p >= 0 && p < static_cast<int>(w.navmesh->polygons().size()))
@@ -151,7 +146,6 @@ class Planner {
 
   double dt() const { return dt_; }
   double hold_speed() const { return std::clamp(0.0, v_lo_, v_hi_); }
-  double clear_tolerance() const { return f_ignore_; }
   const std::vector<Aim>& aims() const { return aims_; }
   std::vector<Node>& nodes() { return nodes_; }
   int expanded() const { return expanded_; }
@@ -179,9 +173,8 @@ class Planner {
     if (mode_ == Validity::mesh_centre && !centre_in_mesh(r.pos_m)) mode_ = Validity::none;
     r.aim = advance(std::min(memo_aim, std::max(0, static_cast<int>(aims_.size()) - 1)), r.pos_m, r.route_index);
     const FieldSample f = field(r.pos_m, 0.0);
-    r.repulsive_sum = f.repulsive_sum;
-    r.clear_sum = f.clear_sum;
-    r.peak = f.clear_sum;
+    r.penetration = f.penetration;
+    r.peak = f.penetration;
     root_heading_ = r.psi_rad;
     return r;
   }
@@ -246,10 +239,9 @@ class Planner {
     x.route_index = route_index_of(x.pos_m);
     x.aim = advance(p.aim, x.pos_m, x.route_index);
     const FieldSample f = field(x.pos_m, x.t_s);
-    x.repulsive_sum = f.repulsive_sum;
-    x.clear_sum = f.clear_sum;
-    x.peak = std::max(p.peak, f.clear_sum);
-    const bool force_ok = x.repulsive_sum <= f_threshold_ || x.repulsive_sum < p.repulsive_sum - 1e-9;
+    x.penetration = f.penetration;
+    x.peak = std::max(p.peak, f.penetration);
+    const bool force_ok = x.penetration <= f_threshold_ || x.penetration < p.penetration - 1e-9;
     x.invalid = !(force_ok && valid(x));
     nodes_.push_back(x);
     const int c = static_cast<int>(nodes_.size()) - 1;
@@ -351,11 +343,15 @@ class Planner {
     return std::max(k, 0);
   }
 
+  // Path distance from n to the goal via the remaining aims (infinite without a goal).
+ public:
   double goal_distance(const Node& n) const {
     if (aims_.empty()) return kInf;
     const Aim& a = aims_[n.aim];
     return (a.p_m - n.pos_m).norm() + a.rest_m;
   }
+
+ private:
 
   bool near_target(const Node& n) const {
     if (aims_.empty()) return std::abs(n.v_mps) < v_stop_;  // holding: done once stopped
@@ -405,13 +401,19 @@ class Planner {
     const double course = (d_aim > 1e-9 ? std::atan2(to.y(), to.x()) : n.psi_rad) + offset_;
     const double psi_des = crab(course, n.v_mps);
     const double rel = std::abs(normalize_angle(psi_des - n.psi_rad));
+    // Keep speed at the side, but not below the turn-in speed: a ship slowed
+    // by the field at the edge of a range would otherwise creep for ever.
+    const double v_turn = std::clamp(cfg_.turn_in_speed_frac * cls_.v_max_mps, v_lo_, v_hi_);
     double v_des;
     if (rel < cfg_.ahead_angle_rad) {
       v_des = v_hi_;
-    } else if (rel < cfg_.side_angle_rad) {
-      v_des = std::clamp(n.v_mps, v_lo_, v_hi_);
+    } else if (rel < cfg_.side_angle_rad || n.penetration > 0.0) {
+      // (Also far to the side while inside a source's range: the field holds
+      // the ship off and it goes round; slowing to turn in would not help
+      // and is the thesis's "speed drops where a course change would do".)
+      v_des = std::clamp(std::max(n.v_mps, v_turn), v_lo_, v_hi_);
     } else {
-      v_des = std::clamp(cfg_.turn_in_speed_frac * cls_.v_max_mps, v_lo_, v_hi_);
+      v_des = v_turn;
     }
     // Corners ahead: arrive at each no faster than its corner speed.
     double along = d_aim;
@@ -436,17 +438,19 @@ class Planner {
     return clamp_step(n, dpsi, v_des);
   }
 
-  // The simulator's kinematics (eq. 2.14-2.19) for one plan step.
+  // The simulator's kinematics (eq. 2.14-2.19) for one plan step, commanded
+  // as the combiner commands the ship: speed and heading ramp linearly over
+  // dt (a = dv / dt, omega = dpsi / dt, both within the limits by
+  // clamp_step), so the plan is what the ship does between two replans.
   Node integrate(const Node& n, const Step& s) const {
     Node x = n;
     const double h = dt_ / substeps_;
-    const double psi_target = n.psi_rad + s.dpsi_rad;
     double psi = n.psi_rad;  // unwrapped within the step
-    for (int k = 0; k < substeps_; ++k) {
+    for (int k = 1; k <= substeps_; ++k) {
+      const double f = static_cast<double>(k) / substeps_;
       const double v0 = x.v_mps;
-      const double rate = s.v_end_mps > v0 ? a_up_ : a_down_;
-      const double v1 = move_towards(v0, s.v_end_mps, rate * h);
-      const double psi1 = move_towards(psi, psi_target, omega_ * h);
+      const double v1 = n.v_mps + (s.v_end_mps - n.v_mps) * f;
+      const double psi1 = n.psi_rad + s.dpsi_rad * f;
       x.pos_m += (heading_vector(0.5 * (psi + psi1)) * (0.5 * (v0 + v1)) + drift_) * h;
       x.v_mps = v1;
       psi = psi1;
@@ -466,8 +470,7 @@ class Planner {
       f.force += fi;
       if (s.strength_m > 0.0) {
         const double m = fi.norm();
-        f.repulsive_sum += m;
-        if (s.origin != "route_bounds") f.clear_sum += m;
+        if (s.origin != "route_bounds") f.penetration += m / s.strength_m;
         if (m > best) {
           best = m;
           f.strongest = fi;
@@ -562,19 +565,47 @@ Command PotentialFieldCombiner::combine(const WorldView& world, const BehaviorDa
       offsets.push_back(k * cfg_.offset_step_rad);
     }
     const int budget = std::max(1, cfg_.max_nodes / static_cast<int>(offsets.size()));
-    double best_peak = kInf;
-    double best_offset = 0.0;
+    // Every candidate is planned; the choice (see the header): among the
+    // clear plans (never deeper in a source's range than now) the first in
+    // offset order whose progress towards the goal is within progress_slack
+    // of the best clear one; without a clear plan the smallest peak.
+    struct Candidate {
+      double offset;
+      int leaf;
+      double peak;
+      double progress;
+    };
+    std::vector<Candidate> found;
+    const double d0 = planner.goal_distance(root);
     for (double off : offsets) {
       const int l = planner.search(root, off, budget);
       if (l < 0) continue;
-      const double peak = planner.nodes()[l].peak;
-      if (peak < best_peak - 1e-9) {
-        best_peak = peak;
-        leaf = l;
-        best_offset = off;
+      const Node& n = planner.nodes()[l];
+      const double progress = std::isfinite(d0) ? d0 - planner.goal_distance(n) : 0.0;
+      found.push_back({off, l, n.peak, progress});
+    }
+    double best_progress = -kInf;
+    for (const Candidate& c : found)
+      if (c.peak <= root.penetration + cfg_.clear_margin) best_progress = std::max(best_progress, c.progress);
+    double best_offset = 0.0;
+    if (std::isfinite(best_progress)) {
+      const double need = best_progress - cfg_.progress_slack * std::max(0.0, best_progress);
+      for (const Candidate& c : found) {
+        if (c.peak <= root.penetration + cfg_.clear_margin && c.progress >= need - 1e-9) {
+          leaf = c.leaf;
+          best_offset = c.offset;
+          break;
+        }
       }
-      // Clear: never deeper in a (non-route) source's range than now.
-      if (peak <= root.clear_sum + planner.clear_tolerance()) break;
+    } else {
+      double best_peak = kInf;
+      for (const Candidate& c : found) {
+        if (c.peak < best_peak - 1e-9) {
+          best_peak = c.peak;
+          leaf = c.leaf;
+          best_offset = c.offset;
+        }
+      }
     }
     if (leaf >= 0) {
       valid = true;
@@ -609,11 +640,16 @@ Command PotentialFieldCombiner::combine(const WorldView& world, const BehaviorDa
       nodes[k].invalid = false;  // on the plan (a partial plan's ancestors were marked on backtracking)
       first = k;
     }
+    // The first step at its own rates (see integrate()): a plan that eases
+    // off by 0.03 m/s over dt must not brake at |a_min| every 0.1 s tick.
     const Node& n1 = nodes[first];
     cmd.v_target_mps = n1.step.v_end_mps;
     cmd.psi_target_rad = normalize_angle(w.own.heading_rad + n1.step.dpsi_rad);
+    cmd.a_mps2 = std::abs(n1.step.v_end_mps - w.own.speed_mps) / planner.dt();
+    cmd.omega_radps = std::abs(n1.step.dpsi_rad) / planner.dt();
+  } else {
+    cmd.a_mps2 = cmd.v_target_mps > w.own.speed_mps ? cls.a_max_mps2 : std::abs(cls.a_min_mps2);
   }
-  cmd.a_mps2 = cmd.v_target_mps > w.own.speed_mps ? cls.a_max_mps2 : std::abs(cls.a_min_mps2);
   if (!std::isfinite(cmd.v_target_mps)) cmd.v_target_mps = 0.0;
   if (!std::isfinite(cmd.psi_target_rad)) cmd.psi_target_rad = std::isfinite(w.own.heading_rad) ? w.own.heading_rad : 0.0;
 

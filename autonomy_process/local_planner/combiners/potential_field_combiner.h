@@ -5,21 +5,25 @@
 //  1. target-directed step: aim at the next not yet reached corner of the
 //     route's funnel path (offset into the water along its gate), or the
 //     goal; target ahead (< ahead_angle) -> upper speed limit, at the side
-//     (< side_angle) -> keep speed, else slow to the turn-in speed; brake so
-//     the goal is not overshot (v^2 = 2 |a_min| d) and so a sharp corner is
-//     taken at a speed whose turning circle fits its gate;
+//     (< side_angle) -> keep speed (at least the turn-in speed), else slow to
+//     the turn-in speed; brake so the goal is not overshot (v^2 = 2 |a_min|
+//     d) and so a sharp corner is taken at a speed whose turning circle fits
+//     its gate;
 //  2. step the kinematics (the simulator's model, eq. 2.14-2.19, with drift);
 //  3. improveByPotential: move the new state along the field force
 //     F((i+1) dt, x) within the turn-rate and acceleration limits, iterating
 //     until n_max, |F| < F_ignore or both limits saturate;
 //  4. the new state is invalid when the ship's hull leaves the route
-//     polygons or the summed repulsive strength exceeds the threshold
-//     (unless it is lower than at the parent: escaping is allowed);
+//     polygons or the summed (normalised) repulsive strength exceeds the
+//     threshold (unless it is lower than at the parent: escaping is allowed);
 //  5. backtracking: when a successor fails, the mirrored alternative
 //     (-dpsi, -dv relative to the target-directed step) is tried; when both
 //     fail the node is invalid and its parent tries its own alternative.
 // A leaf at t_max, or near the goal (distance < d_nearTgt, speed ~ 0), ends
-// the plan; the command is the plan's first step. Without a valid plan the
+// the plan; the command is the plan's first step, at the step's own rates
+// (a = |dv| / dt, omega = |dpsi| / dt: what the plan assumed, so replanning
+// every 0.1 s does not turn small corrections into full-rate manoeuvres).
+// Without a valid plan the
 // command slows to zero (or the lower limit) and turns away from the
 // strongest repulsive force (PlanDebug::plan_valid = false).
 //
@@ -27,10 +31,13 @@
 // alg. 8 only reacts inside a source's range, and its first valid plan is the
 // one that swerves last. So the plan is searched for a few target-directed
 // course offsets as well (0 first, then 15, 30, ... deg, starboard before
-// port), and the first plan that is "clear" wins: one that never gets
-// deeper into a repulsive source's range (other than the route bounds, which
-// the hull check guards) than the ship is now. Without a clear plan the
-// valid plan with the smallest peak repulsion wins. The effect is early,
+// port). A plan is "clear" when it never gets deeper into a repulsive
+// source's range (other than the route bounds, which the hull check guards)
+// than the ship is now (within clear_margin). Of the clear plans the first
+// in that order wins whose progress towards the goal is within
+// progress_slack of the best clear plan's (so that a plan stalling at the
+// edge of a range loses). Without a clear plan the valid plan with the
+// smallest peak repulsion wins. The effect is early,
 // substantial course changes (rule 8, 16) that end as soon as the plain
 // course is clear again.
 //
@@ -100,11 +107,22 @@ struct PotentialFieldConfig {
   double potential_gain = 0.5;
   // [ship lengths] >= 0: |F_ignore|; weaker fields do not move the state (1 m for 20 m).
   double f_ignore_lengths = 0.05;
-  // [ship lengths] > 0: F_threshold on the summed repulsive strength (sum of
-  // |F| of all repulsive sources); above it a state is invalid. 2.5 L = 50 m:
-  // deeper than 50 m inside a source's range. The route bounds alone (0.5 B
-  // + 1.5 L) never reach it; the hull check guards the route.
-  double force_threshold_lengths = 2.5;
+  // [-] > 0: F_threshold on the summed strength of the repulsive sources,
+  // each normalised by its own strength, sum |F_i| / |c_i| (0 at the edge of
+  // a source's range, 1 on the source); above it a state is invalid (unless
+  // it is lower than at the parent: escaping is allowed). Normalised so that
+  // modules may choose any range: 0.8 = the inner fifth of a range, 48 m of
+  // a give-way line of range 240 m. The route bounds are left out: the hull
+  // check guards the route, and a ship near a bank is not in danger.
+  double force_threshold = 0.8;
+  // [-] >= 0: a plan is "clear" (see the class comment) when its peak
+  // normalised repulsion exceeds the ship's present one by at most this.
+  double clear_margin = 0.05;
+  // [-] [0, 1]: among clear plans the first in offset order (0, starboard,
+  // port, growing) wins whose progress towards the goal over the horizon is
+  // at least (1 - slack) of the best clear plan's: small offsets are
+  // preferred, but a plan that stalls at a range's edge is not "clear enough".
+  double progress_slack = 0.2;
   // [rad] [0, pi/2]: a field pushing within this angle of straight against
   // the motion is deflected to starboard by at least this angle (the thesis's
   // "force against the heading only brakes" defect; rule 8/14/17: starboard).
