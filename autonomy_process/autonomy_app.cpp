@@ -5,13 +5,30 @@
 
 namespace helmsman {
 
+namespace {
+// Free functions with a context pointer (subscribeFunction): LCM 1.3's
+// member-pointer trampoline misbehaves under GCC's -fsanitize=vptr.
+template <typename Msg, void (AutonomyApp::*Handler)(const Msg&)>
+void dispatch(const lcm::ReceiveBuffer*, const std::string&, const Msg* m, AutonomyApp* app) {
+  (app->*Handler)(*m);
+}
+constexpr int kQueueCapacity = 1000;  // LCM's default of 30 drops bursts
+}  // namespace
+
 AutonomyApp::AutonomyApp(lcm::LCM& lcm, AutonomyAppOptions options)
     : lcm_(lcm), opt_(std::move(options)), core_(opt_.ship, opt_.run_id) {
-  lcm_.subscribe("SCENARIO", &AutonomyApp::on_scenario, this);
-  lcm_.subscribe("WORLD_STATE", &AutonomyApp::on_world_state, this);
-  lcm_.subscribe("TASK_" + opt_.ship, &AutonomyApp::on_task, this);
-  lcm_.subscribe("EVENTS", &AutonomyApp::on_event, this);
-  lcm_.subscribe("SIM_CONTROL", &AutonomyApp::on_sim_control, this);
+  subs_.push_back(lcm_.subscribeFunction("SCENARIO", &dispatch<scenario_t, &AutonomyApp::on_scenario>, this));
+  subs_.push_back(
+      lcm_.subscribeFunction("WORLD_STATE", &dispatch<world_state_t, &AutonomyApp::on_world_state>, this));
+  subs_.push_back(lcm_.subscribeFunction("TASK_" + opt_.ship, &dispatch<task_t, &AutonomyApp::on_task>, this));
+  subs_.push_back(lcm_.subscribeFunction("EVENTS", &dispatch<event_t, &AutonomyApp::on_event>, this));
+  subs_.push_back(
+      lcm_.subscribeFunction("SIM_CONTROL", &dispatch<sim_control_t, &AutonomyApp::on_sim_control>, this));
+  for (lcm::Subscription* s : subs_) s->setQueueCapacity(kQueueCapacity);
+}
+
+AutonomyApp::~AutonomyApp() {
+  for (lcm::Subscription* s : subs_) lcm_.unsubscribe(s);
 }
 
 void AutonomyApp::fail(const std::string& what) {
@@ -27,7 +44,8 @@ void AutonomyApp::fail(const std::string& what) {
   exit_code_ = 1;
 }
 
-void AutonomyApp::on_scenario(const lcm::ReceiveBuffer*, const std::string&, const scenario_t* msg) {
+void AutonomyApp::on_scenario(const scenario_t& m) {
+  const scenario_t* msg = &m;
   if (msg->run_id != opt_.run_id || core_.ready() || done_) return;
   try {
     core_.on_scenario(*msg);
@@ -40,7 +58,8 @@ void AutonomyApp::on_scenario(const lcm::ReceiveBuffer*, const std::string&, con
   publish_heartbeat(heartbeat_t::STATE_READY);
 }
 
-void AutonomyApp::on_world_state(const lcm::ReceiveBuffer*, const std::string&, const world_state_t* msg) {
+void AutonomyApp::on_world_state(const world_state_t& m) {
+  const world_state_t* msg = &m;
   if (msg->run_id != opt_.run_id || !core_.ready() || done_) return;
   AutonomyOutputs out;
   try {
@@ -57,16 +76,19 @@ void AutonomyApp::on_world_state(const lcm::ReceiveBuffer*, const std::string&, 
   if (out.own_ship_gone) done_ = true;
 }
 
-void AutonomyApp::on_task(const lcm::ReceiveBuffer*, const std::string&, const task_t* msg) {
+void AutonomyApp::on_task(const task_t& m) {
+  const task_t* msg = &m;
   if (msg->run_id != opt_.run_id || msg->ship != opt_.ship || !core_.ready()) return;
   core_.on_task(*msg);
 }
 
-void AutonomyApp::on_event(const lcm::ReceiveBuffer*, const std::string&, const event_t* msg) {
+void AutonomyApp::on_event(const event_t& m) {
+  const event_t* msg = &m;
   if (msg->run_id == opt_.run_id && msg->kind == event_t::KIND_RUN_END) done_ = true;
 }
 
-void AutonomyApp::on_sim_control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* msg) {
+void AutonomyApp::on_sim_control(const sim_control_t& m) {
+  const sim_control_t* msg = &m;
   if (msg->run_id != opt_.run_id) return;
   if (msg->action == sim_control_t::ACTION_STOP) done_ = true;
   if (msg->action == sim_control_t::ACTION_REMOVE_SHIP && msg->ship == opt_.ship) done_ = true;

@@ -19,6 +19,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace helmsman {
 
@@ -31,21 +32,28 @@ struct AutonomyAppOptions {
 class AutonomyApp {
  public:
   AutonomyApp(lcm::LCM& lcm, AutonomyAppOptions options);
+  ~AutonomyApp();
+  AutonomyApp(const AutonomyApp&) = delete;
+  AutonomyApp& operator=(const AutonomyApp&) = delete;
+
+  // Message handlers (called by the subscriptions).
+  void on_scenario(const scenario_t& msg);
+  void on_world_state(const world_state_t& msg);
+  void on_task(const task_t& msg);
+  void on_event(const event_t& msg);
+  void on_sim_control(const sim_control_t& msg);
+
   // Handles messages until the run ends or should_stop() says so. Returns the
   // process exit code: 0 after a normal end, 1 after an error (reported as an
   // ERROR event first).
   int run(const std::function<bool()>& should_stop);
 
  private:
-  void on_scenario(const lcm::ReceiveBuffer*, const std::string&, const scenario_t* msg);
-  void on_world_state(const lcm::ReceiveBuffer*, const std::string&, const world_state_t* msg);
-  void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_t* msg);
-  void on_event(const lcm::ReceiveBuffer*, const std::string&, const event_t* msg);
-  void on_sim_control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* msg);
   void publish_heartbeat(int8_t state);
   void fail(const std::string& what);
 
   lcm::LCM& lcm_;
+  std::vector<lcm::Subscription*> subs_;
   AutonomyAppOptions opt_;
   AutonomyCore core_;
   int8_t state_ = heartbeat_t::STATE_STARTING;

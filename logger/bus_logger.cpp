@@ -11,11 +11,23 @@
 
 namespace helmsman {
 
+namespace {
+// A free function with a context pointer (subscribeFunction): LCM 1.3's
+// member-pointer trampoline misbehaves under GCC's -fsanitize=vptr.
+void on_raw_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel, BusLogger* logger) {
+  logger->on_message(rbuf, channel);
+}
+// LCM queues 30 messages per subscription by default and drops the rest of
+// a burst; the logger must keep everything.
+constexpr int kQueueCapacity = 100000;
+}  // namespace
+
 BusLogger::BusLogger(lcm::LCM& lcm, const std::string& path, const std::string& channel_regex)
     : lcm_(lcm), path_(path) {
   log_ = lcm_eventlog_create(path.c_str(), "w");
   if (!log_) throw std::runtime_error(path + ": cannot open the log file for writing: " + std::strerror(errno));
-  sub_ = lcm_.subscribe(channel_regex, &BusLogger::on_message, this);
+  sub_ = lcm_.subscribeFunction(channel_regex, &on_raw_message, this);
+  sub_->setQueueCapacity(kQueueCapacity);
 }
 
 BusLogger::~BusLogger() { close(); }

@@ -35,9 +35,10 @@ class BusLogger {
   // Set when an EVENTS message of kind RUN_END was logged.
   bool run_ended() const { return run_ended_; }
   void close();
+  // Writes one received message (called by the subscription).
+  void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
 
  private:
-  void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
 
   lcm::LCM& lcm_;
   lcm::Subscription* sub_ = nullptr;

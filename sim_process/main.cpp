@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   SimConfig config;
   config.run_id = opt.run_id;
   config.no_autonomy = opt.no_autonomy;
+  config.wait_for_logger = opt.wait_for_logger;
 
   lcm::LCM lcm(opt.lcm_url);
   if (!lcm.good()) {

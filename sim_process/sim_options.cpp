@@ -44,14 +44,14 @@ SimCliParse parse_sim_options(const std::vector<std::string>& args, const char* 
       r.help = true;
       return r;
     }
-    const bool is_flag = name == "--no-autonomy" || name == "--exit-with-parent";
+    const bool is_flag = name == "--no-autonomy" || name == "--exit-with-parent" || name == "--wait-for-logger";
     const bool known = is_flag || name == "--scenario" || name == "--lcm-url" || name == "--run-id" ||
                        name == "--clock" || name == "--speed-factor" || name == "--duration-s";
     if (!known) return fail("unknown option '" + name + "' (see --help)");
     if (!seen.insert(name).second) return fail(name + ": given more than once");
     if (is_flag) {
       if (value) return fail(name + ": takes no value, got '" + *value + "'");
-      (name == "--no-autonomy" ? o.no_autonomy : o.exit_with_parent) = true;
+      (name == "--no-autonomy" ? o.no_autonomy : name == "--wait-for-logger" ? o.wait_for_logger : o.exit_with_parent) = true;
       continue;
     }
     if (!value) {
@@ -98,6 +98,8 @@ Usage: sim_process --scenario FILE --run-id ID [options]
   --clock MODE           lockstep | realtime (overrides run.clock)
   --speed-factor X       sim seconds per wall second in realtime mode, > 0 (overrides run.speed_factor)
   --duration-s S         run length in sim seconds, > 0 (overrides run.duration_s)
+  --wait-for-logger      lock-step: never run more than 20 ticks ahead of the logger's acks
+                         (helmsman_logger --ack-run-id), so the log is complete
   --exit-with-parent     stop (as on SIGTERM) when the starting process dies (the launcher uses it)
   --help                 this text
 

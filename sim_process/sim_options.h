@@ -16,6 +16,7 @@ struct SimCliOptions {
   std::string lcm_url;                     // --lcm-url URL; default $LCM_DEFAULT_URL, empty = LCM's default
   std::string run_id;                      // --run-id ID (required, non-empty)
   bool no_autonomy = false;                // --no-autonomy
+  bool wait_for_logger = false;            // --wait-for-logger: lock-step never outruns the logger
   bool exit_with_parent = false;           // --exit-with-parent: SIGTERM when the launcher dies
   std::optional<ClockMode> clock;          // --clock lockstep|realtime (overrides run.clock)
   std::optional<double> speed_factor;      // --speed-factor X, > 0 (overrides run.speed_factor)

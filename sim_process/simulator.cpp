@@ -267,6 +267,11 @@ void Simulator::set_control(SimShip& s, ControlMode mode, double course_rad, dou
 }
 
 void Simulator::on_heartbeat(const heartbeat_t& m) {
+  if (m.run_id == config_.run_id && m.process == "logger") {
+    logger_ready_ = true;
+    logger_tick_ = std::max(logger_tick_, m.tick);
+    return;
+  }
   if (m.run_id != config_.run_id || m.ship.empty() || m.process == sim_channels::kProcessName) return;
   if (m.state != heartbeat_t::STATE_READY && m.state != heartbeat_t::STATE_RUNNING) return;
   if (SimShip* s = find_ship_mut(m.ship)) s->autonomy_ready = true;
@@ -296,6 +301,14 @@ double Simulator::poll(double now_s) {
   if (now_s >= next_heartbeat_s_) publish_heartbeat(heartbeat_state_);  // also reschedules
 
   if (phase_ == Phase::starting) {
+    if (config_.wait_for_logger && !logger_ready_) {
+      if (now_s - startup_begin_s_ < scenario_.run.startup_timeout_s)
+        return std::min({next_scenario_s_, next_heartbeat_s_, startup_begin_s_ + scenario_.run.startup_timeout_s});
+      logger_lost_ = true;
+      publish_event(event_t::KIND_WARNING, "", "logger",
+                    "startup: no READY heartbeat from the logger within " +
+                        format_number(scenario_.run.startup_timeout_s) + " s; not waiting for it");
+    }
     const std::vector<std::string> missing = not_ready_ships();
     if (!missing.empty()) {
       if (now_s - startup_begin_s_ < scenario_.run.startup_timeout_s)
@@ -349,6 +362,7 @@ double Simulator::poll_lockstep(double now_s) {
     }
     due = true;
   }
+  if (due && logger_behind(now_s)) return now_s + 0.001;
   if (due && now_s < last_step_s_ + config_.lockstep_min_tick_interval_s)
     return last_step_s_ + config_.lockstep_min_tick_interval_s;
   if (!due) {
@@ -363,6 +377,19 @@ double Simulator::poll_lockstep(double now_s) {
   wait_begin_s_ = now_s;
   if (paused_ && pending_steps_ > 0 && --pending_steps_ == 0) next_paused_publish_s_ = now_s;
   return now_s + config_.lockstep_min_tick_interval_s;
+}
+
+bool Simulator::logger_behind(double now_s) {
+  if (!config_.wait_for_logger || logger_lost_ || tick_ - logger_tick_ <= config_.logger_window_ticks) {
+    logger_wait_begin_s_ = now_s;
+    return false;
+  }
+  if (now_s - logger_wait_begin_s_ < config_.logger_timeout_s) return true;
+  logger_lost_ = true;
+  publish_event(event_t::KIND_WARNING, "", "logger",
+                "the logger acknowledged no world state after tick " + std::to_string(logger_tick_) + " within " +
+                    format_number(config_.logger_timeout_s) + " s; no longer waiting for it");
+  return false;
 }
 
 double Simulator::poll_realtime(double now_s) {
@@ -571,9 +598,10 @@ std::optional<std::string> Simulator::end_condition() const {
     for (const SimShip& s : ships_) {
       if (!autonomy_drives(s)) continue;
       any = true;
-      all_done = all_done && s.task_done;
+      // A collided ship will never finish its task: it does not hold the run open.
+      all_done = all_done && (s.task_done || s.collided);
     }
-    if (any && all_done) return std::string("every autonomous ship reported its task done");
+    if (any && all_done) return std::string("every autonomous ship finished its task (or collided)");
   }
   return std::nullopt;
 }

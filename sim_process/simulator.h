@@ -86,6 +86,16 @@ struct SimConfig {
   // bursts thousands of states into the loggers' receive queues, which drop
   // them. Never changes what is computed.
   double lockstep_min_tick_interval_s = 0.0005;
+  // Lock-step flow control with the logger (sim_process --wait-for-logger,
+  // helmsman_logger --ack-run-id): tick 0 waits for the logger's READY
+  // heartbeat (within run.startup_timeout_s), and no tick is computed more
+  // than logger_window_ticks ahead of the last WORLD_STATE the logger
+  // acknowledged, so the log is complete however fast the run goes. A
+  // logger silent for logger_timeout_s [s] wall is no longer waited for
+  // (WARNING). Never changes what is computed.
+  bool wait_for_logger = false;
+  int64_t logger_window_ticks = 20;  // [ticks] >= 0
+  double logger_timeout_s = 5.0;     // [s] wall, > 0
 };
 
 // A bad scenario or configuration for the simulator (main: message, exit 2).
@@ -216,9 +226,14 @@ class Simulator {
   void end_run(const std::string& reason);
   double poll_lockstep(double now_s);
   double poll_realtime(double now_s);
+  bool logger_behind(double now_s);
 
   Scenario scenario_;
   SimConfig config_;
+  bool logger_ready_ = false;       // READY/RUNNING heartbeat from the logger seen
+  bool logger_lost_ = false;        // timed out: no longer waited for
+  int64_t logger_tick_ = -1;        // last WORLD_STATE tick the logger acknowledged
+  double logger_wait_begin_s_ = 0;  // [s] wall: since when the logger gate is closed
   SimBus& bus_;
   LandModel land_;
   std::vector<SimShip> ships_;

@@ -111,7 +111,7 @@ RunResult run_scenario(const std::string& scenario_path, const std::string& name
   const std::string ready = r.dir + "/logger_ready";
 
   ChildProcess logger({bin("helmsman_logger"), "--output", r.log_file, "--lcm-url", url, "--stop-on-run-end",
-                       "--ready-file", ready, "--quiet"},
+                       "--ack-run-id", run_id, "--ready-file", ready, "--quiet"},
                       r.dir + "/logger.log");
   for (int i = 0; i < 500 && access(ready.c_str(), F_OK) != 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -125,7 +125,7 @@ RunResult run_scenario(const std::string& scenario_path, const std::string& name
           r.dir + "/autonomy_" + ship + ".log");
 
   std::vector<std::string> sim_argv{bin("sim_process"), "--scenario", scenario_path, "--run-id", run_id,
-                                    "--lcm-url", url};
+                                    "--lcm-url", url, "--wait-for-logger"};
   if (!opt.autonomy) sim_argv.push_back("--no-autonomy");
   sim_argv.insert(sim_argv.end(), opt.sim_args.begin(), opt.sim_args.end());
   ChildProcess sim(sim_argv, r.dir + "/sim.log");

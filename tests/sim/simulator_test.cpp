@@ -324,7 +324,7 @@ TEST_CASE("the run ends at the duration or when every autonomous ship is done", 
     CHECK_FALSE(sim.end_condition());
     sim.on_event(done);
     REQUIRE(sim.end_condition());
-    CHECK(sim.end_condition()->find("task done") != std::string::npos);
+    CHECK(sim.end_condition()->find("finished its task") != std::string::npos);
   }
   SECTION("not when stop_when_goals_reached is off") {
     sc.run.duration_s = 100.0;
