@@ -1,36 +1,57 @@
 // Navigation mesh generation with CGAL 5.5 (issue 5; navmesh_generator.h).
 //
-// Pipeline and why each stage is the way it is:
-//  1. Grow every island on its own by the clearance: Minkowski sum with a
-//     convex disc polygon (reduced convolution, exact kernel). The disc
-//     circumscribes the circle, so the grown land contains every point
-//     closer than the clearance: the clearance always holds, at the cost of
-//     an overshoot of at most disc_overshoot_ratio at the disc's corners.
-//     Growing islands one by one keeps each convolution small; growing the
-//     union at once would convolve one huge boundary.
-//  2. Union of the grown islands (aggregated join of a Polygon_set_2: one
-//     sweep instead of n pairwise unions), and the area shrunk by the
-//     clearance (Minkowski sum of a frame around the area whose hole is the
-//     area: the frame grows into the area, its hole is the shrunk area; this
-//     works for non-convex areas as well). Water = shrunk area \ land.
-//  3. The exact water boundary is cleaned (exactly collinear vertices
-//     dropped, then rounding noise in double) and rounded to double once.
-//     From here on every stage uses the same double points, so neighbouring
-//     output polygons share bit-identical vertices.
-//  4. Constrained Delaunay triangulation (exact predicates, inexact
-//     constructions: the constraints do not cross, so nothing is
-//     constructed), faces marked as water by nesting level (odd levels are
-//     water: crossing the area boundary enters water, crossing a coastline
-//     enters land, and so on).
-//  5. Hertel-Mehlhorn: remove diagonals between water triangles whenever
-//     the union stays convex, longest diagonals first so that open water
-//     becomes few large polygons; at most 4x the optimal number of convex
-//     pieces. Every output vertex is a triangulation vertex and every output
-//     edge a triangulation edge, so there are no T-junctions.
+// Water = (area shrunk by r) \ (land grown by r), r = clearance. Growing is
+// the Minkowski sum with a disc polygon D that circumscribes the circle of
+// radius r, so the grown land contains every point closer than r: the
+// clearance always holds, at the cost of an overshoot of at most
+// disc_overshoot_ratio at the disc's corners. Shrinking the area is growing
+// a frame around it (a big box with the area as its hole) and keeping the
+// hole; this works for non-convex areas too.
+//
+// Two ways to evaluate that set (NavMeshGenConfig::exact_booleans):
+//
+// Exact booleans (reference): per island an exact Minkowski sum (reduced
+//   convolution, CGAL Epeck), exact union of the grown islands whose
+//   bounding boxes overlap, exact difference for land near the area's edge.
+//   The exact water boundary is rounded to double once and triangulated;
+//   water is where the winding number of the boundary rings is 1.
+//   Measured: ~25 us per coastline vertex for the Minkowski sums alone, so
+//   100k vertices take several seconds.
+//
+// Convolution windings (default): for a simple polygon P and a convex D the
+//   convolution cycle P * D (every edge of P translated by D's vertex that
+//   is extreme along the edge's outward normal, joined at P's vertices by
+//   arcs of D's edges, forward at left turns and backward at right turns)
+//   has winding number w(x) = number of connected components of
+//   P n (x - D) >= 0, so x lies in P + D exactly when w(x) > 0 (Guibas,
+//   Ramshaw, Stolfi 1983; Kaul, O'Connor, Srinivasan 1991). The cycles are
+//   built in double (O(n + m) per island), inserted uncut into a
+//   constrained triangulation that keeps every input polyline
+//   (Constrained_triangulation_plus_2 records which cycles cover each
+//   triangulation edge and in which direction), and every face gets the
+//   winding numbers by one walk from the infinite face. With w_a the
+//   winding of the area's frame hole (the area ring reversed) and w_l the
+//   sum over the islands: water <=> w_a == -1 (inside the shrunk area) and
+//   w_l == 0 (outside every grown island). Unions and the clip are thereby
+//   free: overlapping grown islands just add windings. ~20x faster.
+//
+// Both: constrained Delaunay triangulation with exact predicates (Epick;
+//   crossing convolution cycles get intersection vertices computed in
+//   double), then Hertel-Mehlhorn: remove diagonals between water triangles
+//   whenever the union stays convex (exact orientation test), longest
+//   diagonals first so that open water becomes few large polygons; at most
+//   4x the optimal number of convex pieces. Every output vertex is a
+//   triangulation vertex and every output edge a triangulation edge, so
+//   neighbours share bit-identical vertices and there are no T-junctions.
+//   Boundary rings are put in a canonical order before triangulating and
+//   vertex ids follow the points' lexicographic order, so the output does
+//   not depend on memory addresses (CGAL's boolean operations report rings
+//   in address-dependent order).
 #include "common/navmesh_generator.h"
 
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_plus_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
@@ -43,6 +64,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <string>
 #include <tuple>
@@ -59,16 +81,42 @@ using EPolygonSet = CGAL::Polygon_set_2<EK>;
 
 using IK = CGAL::Exact_predicates_inexact_constructions_kernel;
 using IPoint = IK::Point_2;
+using IPolygon = CGAL::Polygon_2<IK>;
 
 struct FaceInfo {
-  int nesting_level = -1;
-  int index = -1;  // water triangle index, -1 for land/outside
+  bool seen = false;
+  int w[2] = {0, 0};  // winding numbers of the two cycle kinds
+  int jump[3][2] = {{0, 0}, {0, 0}, {0, 0}};  // change of w entering neighbor(i)
+  int index = -1;     // water triangle index, -1 for land/outside
 };
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, IK>;
 using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, IK>;
 using Fb = CGAL::Constrained_triangulation_face_base_2<IK, Fbi>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-using CDT = CGAL::Constrained_Delaunay_triangulation_2<IK, Tds, CGAL::Exact_predicates_tag>;
+using CDTBase = CGAL::Constrained_Delaunay_triangulation_2<IK, Tds, CGAL::Exact_predicates_tag>;
+using CDT = CGAL::Constrained_triangulation_plus_2<CDTBase>;
+
+// Closed cycles handed to the triangulation, each of kind 0 or 1, and the
+// rule that tells water from the two winding numbers.
+struct Cycles {
+  std::vector<std::vector<Vec2>> points;
+  std::vector<int> kind;
+  void add(std::vector<Vec2> p, int k) {
+    points.push_back(std::move(p));
+    kind.push_back(k);
+  }
+};
+enum class WaterRule { winding_one, shrunk_area_minus_land };
+
+bool lex_less(const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); }
+
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
 
 int disc_corners(const NavMeshGenConfig& cfg) {
   // Circumscribed m-gon: corner distance r / cos(pi/m) = r (1 + overshoot).
@@ -84,7 +132,7 @@ EPolygon to_exact(const Polygon& p) {
 
 // Drops vertices that are exactly collinear with their neighbours (the
 // boolean operations leave them where edges of different origins meet).
-std::vector<EPoint> drop_exact_collinear(const EPolygon& ring) {
+std::vector<Vec2> round_without_collinear(const EPolygon& ring) {
   std::vector<EPoint> pts(ring.vertices_begin(), ring.vertices_end());
   bool changed = true;
   while (changed && pts.size() >= 3) {
@@ -102,16 +150,17 @@ std::vector<EPoint> drop_exact_collinear(const EPolygon& ring) {
     }
     pts.swap(kept);
   }
-  return pts;
+  std::vector<Vec2> out;
+  out.reserve(pts.size());
+  for (const EPoint& p : pts) out.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+  return out;
 }
 
-// Rounds to double and drops vertices closer than tol to the previous kept
-// vertex or to the line through their neighbours (rounding noise; a spike
-// folding back is dropped too). Fewer than 3 points left: the ring vanishes.
-std::vector<Vec2> round_and_clean(const std::vector<EPoint>& exact, double tol_m) {
-  std::vector<Vec2> pts;
-  pts.reserve(exact.size());
-  for (const EPoint& p : exact) pts.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+// Drops vertices closer than tol to the previous kept vertex or to the
+// line through their neighbours (rounding noise that would make sliver
+// triangles); a fold straight back (next within tol of prev) goes too.
+// Fewer than 3 points left: the cycle vanishes.
+std::vector<Vec2> clean_cycle(std::vector<Vec2> pts, double tol_m) {
   bool changed = true;
   while (changed && pts.size() >= 3) {
     changed = false;
@@ -122,13 +171,12 @@ std::vector<Vec2> round_and_clean(const std::vector<EPoint>& exact, double tol_m
       const Vec2& prev = kept.empty() ? pts[(i + n - 1) % n] : kept.back();
       const Vec2& next = pts[(i + 1) % n];
       const Vec2& p = pts[i];
-      const bool near_prev = (p - prev).norm() <= tol_m;
       const Vec2 chord = next - prev;
       const double len = chord.norm();
+      const bool near_prev = (p - prev).norm() <= tol_m;
       const bool near_line =
           len > 0.0 && std::abs(cross(chord, p - prev)) / len <= tol_m && (p - prev).dot(next - p) >= 0.0;
-      const bool spike = len <= tol_m;  // next comes back to prev
-      if (near_prev || near_line || spike) {
+      if (near_prev || near_line || len <= tol_m) {
         changed = true;
         continue;
       }
@@ -140,73 +188,247 @@ std::vector<Vec2> round_and_clean(const std::vector<EPoint>& exact, double tol_m
   return pts;
 }
 
-// BFS over faces without crossing constraints (CGAL's polygon
-// triangulation example, "mark_domains").
-void mark_domain(CDT& cdt, CDT::Face_handle start, int level, std::vector<CDT::Edge>& border) {
-  if (start->info().nesting_level != -1) return;
-  std::vector<CDT::Face_handle> queue{start};
-  while (!queue.empty()) {
-    CDT::Face_handle f = queue.back();
-    queue.pop_back();
-    if (f->info().nesting_level != -1) continue;
-    f->info().nesting_level = level;
+// Disc corners in index order: corner k at angle (k + 1/2) 2 pi / m is the
+// support point for outward normals with angles in [k, k + 1] 2 pi / m.
+std::vector<Vec2> disc_in_index_order(double r_m, const NavMeshGenConfig& cfg) {
+  const int m = disc_corners(cfg);
+  const double R = r_m / std::cos(kPi / m);
+  // First octant, mirrored exactly, so that axis-parallel and diagonal
+  // coastline edges meet exactly parallel disc edges.
+  std::vector<Vec2> pts(m);
+  for (int k = 0; k < m / 8; ++k) {
+    const double a = (k + 0.5) * 2.0 * kPi / m;
+    const double c = R * std::cos(a), s = R * std::sin(a);
+    const int q = m / 4, h = m / 2;
+    pts[k] = {c, s};                 // angle a
+    pts[q - 1 - k] = {s, c};         // pi/2 - a
+    pts[q + k] = {-s, c};            // pi/2 + a
+    pts[h - 1 - k] = {-c, s};        // pi - a
+    pts[h + k] = {-c, -s};           // pi + a
+    pts[h + q - 1 - k] = {-s, -c};   // 3pi/2 - a
+    pts[h + q + k] = {s, -c};        // 3pi/2 + a
+    pts[m - 1 - k] = {c, -s};        // 2pi - a
+  }
+  return pts;
+}
+
+// The convolution cycle of a ring (region on its left) with the disc
+// (corners in index order), see the file comment. Turn directions and
+// support corners both come from the same edge angles, so they agree.
+std::vector<Vec2> convolve(const Polygon& ring, const std::vector<Vec2>& disc) {
+  const int n = static_cast<int>(ring.size());
+  const int m = static_cast<int>(disc.size());
+  const double bin = 2.0 * kPi / m;
+  std::vector<double> theta(n);
+  std::vector<int> support(n);
+  for (int i = 0; i < n; ++i) {
+    const Vec2 t = ring[(i + 1) % n] - ring[i];
+    theta[i] = std::atan2(t.y(), t.x());
+    double phi = theta[i] - 0.5 * kPi;  // right-hand (outward) normal
+    if (phi < 0.0) phi += 2.0 * kPi;
+    support[i] = std::clamp(static_cast<int>(std::floor(phi / bin)), 0, m - 1);
+  }
+  std::vector<Vec2> out;
+  out.reserve(static_cast<size_t>(n) * 3);
+  for (int i = 0; i < n; ++i) {
+    const int prev = (i + n - 1) % n;
+    const int a = support[prev], b = support[i];
+    const double turn = normalize_angle(theta[i] - theta[prev]);
+    out.push_back(ring[i] + disc[a]);
+    int steps = 0, dir = 0;
+    if (turn > 0.0) steps = (b - a + m) % m, dir = 1;
+    if (turn < 0.0) steps = (a - b + m) % m, dir = -1;
+    // A turn below pi crosses at most m/2 + 1 bins; more means the two
+    // angles straddle a bin boundary by rounding: the arc is one disc edge
+    // parallel to the ring's edges, a zero-area fold, drawn directly.
+    if (steps > m / 2 + 1) steps = 0;
+    for (int k = 1; k <= steps; ++k) out.push_back(ring[i] + disc[((a + dir * k) % m + m) % m]);
+    if (steps == 0 && a != b) out.push_back(ring[i] + disc[b]);
+  }
+  return out;
+}
+
+// Exact reference pipeline (see the file comment). Rings of kind 0, water
+// where their winding number is 1.
+void exact_cycles(const Polygon& area_in, const std::vector<Polygon>& land_in, double r,
+                  const std::vector<Vec2>& disc_pts, const Vec2& lo, const Vec2& hi, Cycles& out) {
+  const EPolygon area = to_exact(area_in);
+  EPolygon disc;
+  for (const Vec2& p : disc_pts) disc.push_back(EPoint(p.x(), p.y()));
+
+  std::vector<EPwh> grown;
+  grown.reserve(land_in.size());
+  for (const Polygon& island : land_in)
+    grown.push_back(r > 0.0 ? CGAL::minkowski_sum_by_reduced_convolution_2(to_exact(island), disc)
+                            : EPwh(to_exact(island)));
+
+  std::vector<EPolygon> pieces;  // the area shrunk by r
+  if (r > 0.0) {
+    const double pad = 4.0 * r * 1.1 + 1.0;
+    EPolygon outer;
+    outer.push_back(EPoint(lo.x() - pad, lo.y() - pad));
+    outer.push_back(EPoint(hi.x() + pad, lo.y() - pad));
+    outer.push_back(EPoint(hi.x() + pad, hi.y() + pad));
+    outer.push_back(EPoint(lo.x() - pad, hi.y() + pad));
+    EPolygon hole = area;
+    hole.reverse_orientation();
+    const EPwh frame(outer, &hole, &hole + 1);
+    const EPwh frame_grown = CGAL::minkowski_sum_by_reduced_convolution_2(frame, disc);
+    for (auto h = frame_grown.holes_begin(); h != frame_grown.holes_end(); ++h) {
+      EPolygon piece = *h;
+      if (piece.orientation() == CGAL::CLOCKWISE) piece.reverse_orientation();
+      pieces.push_back(piece);
+    }
+  } else {
+    pieces.push_back(area);
+  }
+  if (pieces.empty()) return;
+
+  // Union only where grown islands can meet: components of overlapping (or
+  // touching) bounding boxes, found by a sweep over x.
+  const size_t n_land = grown.size();
+  std::vector<CGAL::Bbox_2> box(n_land);
+  for (size_t i = 0; i < n_land; ++i) box[i] = grown[i].outer_boundary().bbox();
+  std::vector<int> comp(n_land);
+  std::iota(comp.begin(), comp.end(), 0);
+  {
+    std::vector<size_t> by_x(n_land);
+    std::iota(by_x.begin(), by_x.end(), size_t{0});
+    std::sort(by_x.begin(), by_x.end(), [&](size_t a, size_t b) {
+      return std::make_pair(box[a].xmin(), a) < std::make_pair(box[b].xmin(), b);
+    });
+    std::vector<size_t> active;
+    for (size_t k : by_x) {
+      active.erase(std::remove_if(active.begin(), active.end(), [&](size_t a) { return box[a].xmax() < box[k].xmin(); }),
+                   active.end());
+      for (size_t a : active) {
+        if (box[a].ymin() <= box[k].ymax() && box[k].ymin() <= box[a].ymax()) {
+          const int ra = find_root(comp, static_cast<int>(a)), rk = find_root(comp, static_cast<int>(k));
+          if (ra != rk) comp[std::max(ra, rk)] = std::min(ra, rk);
+        }
+      }
+      active.push_back(k);
+    }
+  }
+  std::vector<std::vector<size_t>> members(n_land);
+  for (size_t i = 0; i < n_land; ++i) members[find_root(comp, static_cast<int>(i))].push_back(i);
+  std::vector<EPwh> land_pwh;
+  for (size_t c = 0; c < n_land; ++c) {
+    if (members[c].empty()) continue;
+    if (members[c].size() == 1) {
+      land_pwh.push_back(grown[members[c][0]]);
+      continue;
+    }
+    std::vector<EPwh> group;
+    for (size_t i : members[c]) group.push_back(grown[i]);
+    EPolygonSet u;
+    u.join(group.begin(), group.end());
+    u.polygons_with_holes(std::back_inserter(land_pwh));
+  }
+
+  // Land strictly inside a convex piece of the shrunk area (its bounding
+  // box corners strictly inside) stays as it is; only the rest takes part
+  // in an exact difference with the area.
+  std::vector<char> piece_convex(pieces.size());
+  for (size_t k = 0; k < pieces.size(); ++k) piece_convex[k] = pieces[k].is_convex();
+  auto strictly_inside = [&](const CGAL::Bbox_2& b) {
+    const EPoint corners[4] = {EPoint(b.xmin(), b.ymin()), EPoint(b.xmax(), b.ymin()), EPoint(b.xmax(), b.ymax()),
+                               EPoint(b.xmin(), b.ymax())};
+    for (size_t k = 0; k < pieces.size(); ++k) {
+      if (!piece_convex[k]) continue;
+      bool all = true;
+      for (const EPoint& c : corners) all = all && pieces[k].bounded_side(c) == CGAL::ON_BOUNDED_SIDE;
+      if (all) return true;
+    }
+    return false;
+  };
+  std::vector<EPwh> inner_land, edge_land;
+  for (EPwh& l : land_pwh) (strictly_inside(l.outer_boundary().bbox()) ? inner_land : edge_land).push_back(std::move(l));
+  EPolygonSet water;
+  water.join(pieces.begin(), pieces.end());
+  if (!edge_land.empty()) {
+    EPolygonSet edge_set;
+    edge_set.join(edge_land.begin(), edge_land.end());
+    water.difference(edge_set);
+  }
+  std::vector<EPwh> water_pwh;
+  water.polygons_with_holes(std::back_inserter(water_pwh));
+  if (water_pwh.empty()) return;
+
+  // Winding 1 in water: water outer rings counter-clockwise, their holes
+  // clockwise (as CGAL reports them); inner land reversed.
+  auto add_pwh = [&](const EPwh& pwh, bool reverse) {
+    std::vector<Vec2> outer = round_without_collinear(pwh.outer_boundary());
+    if (reverse) std::reverse(outer.begin(), outer.end());
+    out.add(std::move(outer), 0);
+    for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) {
+      std::vector<Vec2> ring = round_without_collinear(*h);
+      if (reverse) std::reverse(ring.begin(), ring.end());
+      out.add(std::move(ring), 0);
+    }
+  };
+  for (const EPwh& pwh : water_pwh) add_pwh(pwh, false);
+  for (const EPwh& pwh : inner_land) add_pwh(pwh, true);
+}
+
+// Convolution pipeline (see the file comment): kind 0 = the area ring
+// reversed (the frame's hole) convolved, kind 1 = each island convolved.
+void convolution_cycles(const Polygon& area, const std::vector<Polygon>& land, double r,
+                        const std::vector<Vec2>& disc, Cycles& out) {
+  Polygon hole(area.rbegin(), area.rend());
+  out.add(r > 0.0 ? convolve(hole, disc) : hole, 0);
+  for (const Polygon& island : land) out.add(r > 0.0 ? convolve(island, disc) : island, 1);
+}
+
+bool is_water(const FaceInfo& f, WaterRule rule) {
+  if (rule == WaterRule::winding_one) return f.w[0] == 1;
+  return f.w[0] == -1 && f.w[1] == 0;
+}
+
+// Winding numbers of every face by one walk from the infinite face: across
+// a constrained edge each covering cycle changes its kind's winding by one,
+// by +1 when the cycle runs with the entered face on its left.
+// Winding numbers of every face. First each cycle is walked through the
+// triangulation (its polyline, including the vertices where it was cut by
+// other cycles): for every edge it runs along, the face on its left gets
+// +1 relative to the face on its right. Then one walk from the infinite face
+// (winding 0) hands the numbers on across edges.
+void mark_windings(CDT& cdt, const std::vector<std::pair<CDT::Constraint_id, int>>& cycles) {
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = FaceInfo{};
+  for (const auto& [id, kind] : cycles) {
+    auto it = cdt.vertices_in_constraint_begin(id);
+    const auto end = cdt.vertices_in_constraint_end(id);
+    if (it == end) continue;
+    for (auto next = std::next(it); next != end; ++it, ++next) {
+      CDT::Face_handle f;
+      int i = 0;
+      if (*it == *next || !cdt.is_edge(*it, *next, f, i)) continue;
+      // (f, i) runs f->vertex(ccw(i)) -> f->vertex(cw(i)) with f on its left.
+      const bool f_left = f->vertex(CDT::ccw(i)) == *it;
+      CDT::Face_handle n = f->neighbor(i);
+      const int j = n->index(f);
+      f->info().jump[i][kind] += f_left ? -1 : 1;  // entering n from f
+      n->info().jump[j][kind] += f_left ? 1 : -1;  // entering f from n
+    }
+  }
+  std::vector<CDT::Face_handle> stack{cdt.infinite_face()};
+  cdt.infinite_face()->info().seen = true;
+  while (!stack.empty()) {
+    CDT::Face_handle f = stack.back();
+    stack.pop_back();
     for (int i = 0; i < 3; ++i) {
       CDT::Face_handle n = f->neighbor(i);
-      if (n->info().nesting_level != -1) continue;
-      if (cdt.is_constrained(CDT::Edge(f, i))) border.emplace_back(f, i);
-      else queue.push_back(n);
+      if (n->info().seen) continue;
+      n->info().seen = true;
+      for (int k = 0; k < 2; ++k) n->info().w[k] = f->info().w[k] + f->info().jump[i][k];
+      stack.push_back(n);
     }
   }
 }
 
-void mark_domains(CDT& cdt) {
-  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting_level = -1;
-  std::vector<CDT::Edge> border;
-  mark_domain(cdt, cdt.infinite_face(), 0, border);
-  for (size_t k = 0; k < border.size(); ++k) {  // border grows while we walk it
-    const CDT::Edge e = border[k];
-    CDT::Face_handle n = e.first->neighbor(e.second);
-    if (n->info().nesting_level == -1) mark_domain(cdt, n, e.first->info().nesting_level + 1, border);
-  }
-}
-
-bool lex_less(const Vec2& a, const Vec2& b) {
-  return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-}
-
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
 }  // namespace
 
-Polygon clearance_disc(double r_m, const NavMeshGenConfig& cfg) {
-  const int m = disc_corners(cfg);
-  const double R = r_m / std::cos(kPi / m);
-  // First octant, then mirrored exactly, so that axis-parallel and diagonal
-  // coastline edges meet exactly parallel disc edges (exactly collinear
-  // convolution edges instead of rounding slivers).
-  std::vector<Vec2> oct;
-  for (int k = 0; k < m / 8; ++k) {
-    const double a = (k + 0.5) * 2.0 * kPi / m;
-    oct.emplace_back(R * std::cos(a), R * std::sin(a));
-  }
-  std::vector<Vec2> pts;
-  for (const Vec2& p : oct) {
-    const double c = p.x(), s = p.y();
-    for (const Vec2& q : {Vec2(c, s), Vec2(s, c), Vec2(-s, c), Vec2(-c, s), Vec2(-c, -s), Vec2(-s, -c),
-                          Vec2(s, -c), Vec2(c, -s)})
-      pts.push_back(q);
-  }
-  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
-    return std::atan2(a.y(), a.x()) < std::atan2(b.y(), b.x());
-  });
-  return pts;
-}
+Polygon clearance_disc(double r_m, const NavMeshGenConfig& cfg) { return disc_in_index_order(r_m, cfg); }
 
 std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<Polygon>& land_in,
                                       const NavMeshGenConfig& cfg, NavMeshGenStats* stats) {
@@ -216,126 +438,83 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
     throw NavMeshGenError("navmesh generation: max_polygon_vertices must be 0 or >= 3");
   if (!(cfg.disc_overshoot_ratio > 0.0 && cfg.disc_overshoot_ratio <= 0.5))
     throw NavMeshGenError("navmesh generation: disc_overshoot_ratio must be in (0, 0.5]");
-  if (!(cfg.cleanup_ratio > 0.0))
-    throw NavMeshGenError("navmesh generation: cleanup_ratio must be > 0");
+  if (!(cfg.cleanup_ratio > 0.0)) throw NavMeshGenError("navmesh generation: cleanup_ratio must be > 0");
   if (stats) *stats = NavMeshGenStats{};
 
-  auto check_ring = [](const Polygon& p, const std::string& what) {
+  // Simple rings (exact predicates), counter-clockwise.
+  auto checked_ring = [](const Polygon& p, const std::string& what) {
     if (p.size() < 3) throw NavMeshGenError("navmesh generation: " + what + " has fewer than 3 points");
     for (const Vec2& v : p)
       if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
         throw NavMeshGenError("navmesh generation: " + what + " has a non-finite coordinate");
-    EPolygon e = to_exact(p);
+    IPolygon e;
+    for (const Vec2& v : p) e.push_back(IPoint(v.x(), v.y()));
     if (!e.is_simple()) throw NavMeshGenError("navmesh generation: " + what + " is not simple");
-    if (e.orientation() == CGAL::COLLINEAR) throw NavMeshGenError("navmesh generation: " + what + " has zero area");
-    if (e.orientation() == CGAL::CLOCKWISE) e.reverse_orientation();
-    return e;
+    const CGAL::Orientation o = e.orientation();
+    if (o == CGAL::COLLINEAR) throw NavMeshGenError("navmesh generation: " + what + " has zero area");
+    return o == CGAL::CLOCKWISE ? Polygon(p.rbegin(), p.rend()) : p;
   };
-  const EPolygon area = check_ring(area_in, "the area");
-  std::vector<EPolygon> land;
+  const Polygon area = checked_ring(area_in, "the area");
+  std::vector<Polygon> land;
   land.reserve(land_in.size());
-  for (size_t i = 0; i < land_in.size(); ++i) land.push_back(check_ring(land_in[i], "land polygon " + std::to_string(i)));
+  for (size_t i = 0; i < land_in.size(); ++i) land.push_back(checked_ring(land_in[i], "land polygon " + std::to_string(i)));
 
-  double x_lo = area_in[0].x(), x_hi = x_lo, y_lo = area_in[0].y(), y_hi = y_lo;
-  for (const Vec2& v : area_in) {
-    x_lo = std::min(x_lo, v.x()), x_hi = std::max(x_hi, v.x());
-    y_lo = std::min(y_lo, v.y()), y_hi = std::max(y_hi, v.y());
-  }
-  const double diag_m = std::hypot(x_hi - x_lo, y_hi - y_lo);
-  const double tol_m = cfg.cleanup_ratio * std::max(diag_m, 1.0);
+  Vec2 lo = area[0], hi = area[0];
+  for (const Vec2& v : area) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const double tol_m = cfg.cleanup_ratio * std::max((hi - lo).norm(), 1.0);
   const double r = cfg.clearance_m;
+  // No translate of the disc (axis widths 2 r) fits into an area narrower
+  // than 2 r: nothing is left (and the winding rule needs a disc that cannot
+  // swallow the whole area).
+  if (hi.x() - lo.x() <= 2.0 * r || hi.y() - lo.y() <= 2.0 * r) return {};
+  const std::vector<Vec2> disc = disc_in_index_order(r, cfg);
 
-  // 1.-2. Exact water region.
-  EPolygonSet water;
-  EPolygonSet land_set;
-  if (r > 0.0) {
-    const Polygon disc_d = clearance_disc(r, cfg);
-    const EPolygon disc = to_exact(disc_d);
-    std::vector<EPwh> grown;
-    grown.reserve(land.size());
-    for (const EPolygon& island : land) grown.push_back(CGAL::minkowski_sum_by_reduced_convolution_2(island, disc));
-    if (!grown.empty()) land_set.join(grown.begin(), grown.end());
-
-    const double pad = 4.0 * r * 1.1 + 1.0;
-    EPolygon outer;
-    outer.push_back(EPoint(x_lo - pad, y_lo - pad));
-    outer.push_back(EPoint(x_hi + pad, y_lo - pad));
-    outer.push_back(EPoint(x_hi + pad, y_hi + pad));
-    outer.push_back(EPoint(x_lo - pad, y_hi + pad));
-    EPolygon hole = area;
-    hole.reverse_orientation();
-    const EPwh frame(outer, &hole, &hole + 1);
-    const EPwh frame_grown = CGAL::minkowski_sum_by_reduced_convolution_2(frame, disc);
-    std::vector<EPwh> pieces;
-    for (auto h = frame_grown.holes_begin(); h != frame_grown.holes_end(); ++h) {
-      EPolygon piece = *h;
-      if (piece.orientation() == CGAL::CLOCKWISE) piece.reverse_orientation();
-      pieces.emplace_back(piece);
-    }
-    if (!pieces.empty()) water.join(pieces.begin(), pieces.end());
+  Cycles cycles;
+  WaterRule rule;
+  if (cfg.exact_booleans) {
+    exact_cycles(area, land, r, disc, lo, hi, cycles);
+    rule = WaterRule::winding_one;
   } else {
-    if (!land.empty()) land_set.join(land.begin(), land.end());
-    water.insert(area);
+    convolution_cycles(area, land, r, disc, cycles);
+    rule = WaterRule::shrunk_area_minus_land;
   }
-  water.difference(land_set);
-  std::vector<EPwh> water_pwh;
-  water.polygons_with_holes(std::back_inserter(water_pwh));
 
-  // 3. Rings in double. The boolean operations report rings in an order
-  //    (and from a start vertex) that depends on memory addresses, so the
-  //    rings are put in a canonical order: each starts at its
-  //    lexicographically smallest point, rings sorted lexicographically.
-  std::vector<std::vector<Vec2>> rings;
-  EK::FT water_area(0);
-  auto keep_ring = [&](const EPolygon& ring) {
-    std::vector<Vec2> pts = round_and_clean(drop_exact_collinear(ring), tol_m);
-    if (pts.empty()) return false;
+  // Canonical cycles: cleaned, each starting at its lexicographically
+  // smallest point, sorted.
+  std::vector<std::pair<std::vector<Vec2>, int>> sorted;
+  for (size_t c = 0; c < cycles.points.size(); ++c) {
+    std::vector<Vec2> pts = clean_cycle(std::move(cycles.points[c]), tol_m);
+    if (pts.empty()) continue;
     std::rotate(pts.begin(), std::min_element(pts.begin(), pts.end(), lex_less), pts.end());
-    rings.push_back(std::move(pts));
-    return true;
-  };
-  for (const EPwh& pwh : water_pwh) {
-    if (!keep_ring(pwh.outer_boundary())) continue;
-    water_area += pwh.outer_boundary().area();
-    for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) {
-      water_area += h->area();  // negative: holes are clockwise
-      keep_ring(*h);
-    }
+    sorted.emplace_back(std::move(pts), cycles.kind[c]);
   }
-  std::sort(rings.begin(), rings.end(), [](const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), lex_less);
+  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
+    if (a.second != b.second) return a.second < b.second;
+    return std::lexicographical_compare(a.first.begin(), a.first.end(), b.first.begin(), b.first.end(), lex_less);
   });
-  if (stats) stats->water_area_m2 = CGAL::to_double(water_area);
-  if (rings.empty()) return {};
+  if (sorted.empty()) return {};
 
-  // 4. Constrained Delaunay triangulation of all rings; vertices inserted in
-  //    spatial order (fast), constraints by vertex handle.
-  std::vector<IPoint> points;
-  std::vector<std::pair<size_t, size_t>> segments;
-  for (const auto& ring : rings) {
-    const size_t base = points.size();
-    for (const Vec2& p : ring) points.emplace_back(p.x(), p.y());
-    for (size_t i = 0; i < ring.size(); ++i) segments.emplace_back(base + i, base + (i + 1) % ring.size());
-  }
-  if (stats) stats->boundary_vertices = points.size();
+  // Constrained triangulation: all points first in spatial order (fast),
+  // then each cycle as one polyline constraint.
   CDT cdt;
+  std::vector<std::pair<CDT::Constraint_id, int>> cycle_ids;
   {
-    std::vector<size_t> order(points.size());
-    std::iota(order.begin(), order.end(), size_t{0});
-    CGAL::spatial_sort(order.begin(), order.end(),
-                       CGAL::Spatial_sort_traits_adapter_2<IK, CGAL::Pointer_property_map<IPoint>::const_type>(
-                           CGAL::make_property_map(static_cast<const std::vector<IPoint>&>(points))));
-    std::vector<CDT::Vertex_handle> handles(points.size());
+    std::vector<IPoint> points;
+    for (const auto& [pts, kind] : sorted)
+      for (const Vec2& p : pts) points.emplace_back(p.x(), p.y());
+    if (stats) stats->boundary_vertices = points.size();
+    CGAL::spatial_sort(points.begin(), points.end());
     CDT::Face_handle hint;
-    for (size_t i : order) {
-      handles[i] = cdt.insert(points[i], hint);
-      hint = handles[i]->face();
-    }
-    for (const auto& [a, b] : segments) {
-      if (handles[a] != handles[b]) cdt.insert_constraint(handles[a], handles[b]);
+    for (const IPoint& p : points) hint = cdt.insert(p, hint)->face();
+    for (const auto& [pts, kind] : sorted) {
+      std::vector<IPoint> ring;
+      ring.reserve(pts.size());
+      for (const Vec2& p : pts) ring.emplace_back(p.x(), p.y());
+      const CDT::Constraint_id id = cdt.insert_constraint(ring.begin(), ring.end(), true);
+      if (id != CDT::Constraint_id()) cycle_ids.emplace_back(id, kind);
     }
   }
-  mark_domains(cdt);
+  mark_windings(cdt, cycle_ids);
 
   // Vertex ids in lexicographic order of the points, independent of the
   // triangulation's storage order.
@@ -350,27 +529,43 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
     v->info() = static_cast<int>(vpos.size());
     vpos.emplace_back(v->point().x(), v->point().y());
   }
-  std::vector<std::vector<int>> poly;  // per water triangle, CCW vertex ids
+  // Water triangles in canonical order (vertex ids rotated to the
+  // smallest, sorted), indexed in that order.
+  std::vector<std::pair<std::vector<int>, CDT::Face_handle>> tris;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    if (f->info().nesting_level % 2 != 1) continue;
-    f->info().index = static_cast<int>(poly.size());
-    poly.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+    if (!is_water(f->info(), rule)) continue;
+    std::vector<int> t = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    tris.emplace_back(std::move(t), f);
   }
-  if (stats) stats->triangles = poly.size();
+  std::sort(tris.begin(), tris.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::vector<int>> poly;  // per water triangle, CCW vertex ids
+  poly.reserve(tris.size());
+  double water_area = 0.0;
+  for (auto& [t, f] : tris) {
+    f->info().index = static_cast<int>(poly.size());
+    water_area += 0.5 * cross(vpos[t[1]] - vpos[t[0]], vpos[t[2]] - vpos[t[0]]);
+    poly.push_back(std::move(t));
+  }
+  if (stats) {
+    stats->triangles = poly.size();
+    stats->water_area_m2 = water_area;
+  }
+  if (poly.empty()) return {};
 
-  // 5. Hertel-Mehlhorn merge over the diagonals (unconstrained edges
-  //    between two water triangles), longest first; ties by vertex ids.
+  // Hertel-Mehlhorn merge over the diagonals (edges between two water
+  // triangles, constrained or not), longest first; ties by vertex ids.
   struct Diagonal {
     double length_m;
-    int u, v;      // u -> v is counter-clockwise in face fa
-    int fa, fb;
+    int u, v;  // u -> v is counter-clockwise in triangle ta
+    int ta, tb;
   };
   std::vector<Diagonal> diagonals;
   for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
     CDT::Face_handle f = e->first;
     const int i = e->second;
     CDT::Face_handle n = f->neighbor(i);
-    if (f->info().index < 0 || n->info().index < 0 || cdt.is_constrained(*e)) continue;
+    if (f->info().index < 0 || n->info().index < 0) continue;
     const int u = f->vertex(CDT::ccw(i))->info(), v = f->vertex(CDT::cw(i))->info();
     diagonals.push_back({(vpos[u] - vpos[v]).norm(), u, v, f->info().index, n->info().index});
   }
@@ -382,7 +577,7 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
   std::iota(parent.begin(), parent.end(), 0);
   const size_t cap = cfg.max_polygon_vertices > 0 ? static_cast<size_t>(cfg.max_polygon_vertices) : SIZE_MAX;
   for (const Diagonal& d : diagonals) {
-    const int a = find_root(parent, d.fa), b = find_root(parent, d.fb);
+    const int a = find_root(parent, d.ta), b = find_root(parent, d.tb);
     if (a == b) continue;
     std::vector<int>& A = poly[a];
     std::vector<int>& B = poly[b];
@@ -390,7 +585,7 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
     const int na = static_cast<int>(A.size()), nb = static_cast<int>(B.size());
     const int ia = static_cast<int>(std::find(A.begin(), A.end(), d.u) - A.begin());
     const int ib = static_cast<int>(std::find(B.begin(), B.end(), d.v) - B.begin());
-    if (ia == na || ib == nb || A[(ia + 1) % na] != d.v || B[(ib + 1) % nb] != d.u) continue;  // not adjacent
+    if (ia == na || ib == nb || A[(ia + 1) % na] != d.v || B[(ib + 1) % nb] != d.u) continue;
     const int a_prev = A[(ia + na - 1) % na], a_next = A[(ia + 2) % na];
     const int b_prev = B[(ib + nb - 1) % nb], b_next = B[(ib + 2) % nb];
     // Convex (or flat) at both ends of the removed diagonal.

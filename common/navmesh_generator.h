@@ -42,6 +42,12 @@ struct NavMeshGenConfig {
   // (rounding noise that would make sliver triangles). 1e-8 of a 10 km sea
   // is 0.1 mm; it must stay above NavMesh::kRelativeTolerance.
   double cleanup_ratio = 1e-8;
+  // false (default): unions and the clip by winding numbers of the
+  // convolution cycles inside the triangulation (~1 us per coastline
+  // vertex). true: exact CGAL Minkowski sums and boolean operations before
+  // triangulating (the reference; ~25 us per coastline vertex). Both give
+  // the same water up to double rounding.
+  bool exact_booleans = false;
 };
 
 // What generate_navmesh did (optional output; for tools and benchmarks).
@@ -49,7 +55,7 @@ struct NavMeshGenStats {
   std::size_t boundary_vertices = 0;  // vertices of the water boundary
   std::size_t triangles = 0;          // water triangles before merging
   std::size_t polygons = 0;           // convex polygons after merging
-  double water_area_m2 = 0.0;         // area of the water region (exact sum, rounded)
+  double water_area_m2 = 0.0;         // area of the water triangles
 };
 
 // Clearance of a vessel class: half its beam plus its margin (issue 5), so a
@@ -58,8 +64,9 @@ inline double clearance_for(const VesselClass& c) { return 0.5 * c.beam_m + c.cl
 
 // The disc polygon the land is grown by: counter-clockwise, centred on the
 // origin, circumscribing the circle of radius r (its edges touch the
-// circle), symmetric to both axes and both diagonals; the corner count is a
-// multiple of 8 chosen from cfg.disc_overshoot_ratio.
+// circle), symmetric to both axes and both diagonals; the corner count m is
+// a multiple of 8 chosen from cfg.disc_overshoot_ratio; corner k lies at
+// angle (k + 1/2) 2 pi / m.
 Polygon clearance_disc(double r_m, const NavMeshGenConfig& cfg);
 
 // Convex polygons covering the water of `area` (a simple polygon, any

@@ -1,0 +1,154 @@
+// helmsman_bench_navmesh: navmesh generation and route query benchmark
+// (issue 5 targets: 100k coastline vertices meshed with clearance in < 2 s,
+// a route query in < 1 ms). Never run by the tests.
+//
+// Synthetic seas: star-shaped islands of 100 vertices each (radius a sum of
+// a few harmonics plus jitter, seeded deterministically) on a jittered grid
+// with 1 km spacing, so neighbouring islands sometimes overlap and merge.
+// For 1k, 10k and 100k coastline vertices, without and with clearance:
+// generation time, polygon count, NavMesh construction (validation + grid)
+// time and the median / 95th percentile of plan() (locate + A* + funnel)
+// over random start/goal pairs in the water.
+//
+//   helmsman_bench_navmesh [--queries N] [--sizes 1000,10000,100000] [--clearance M]
+#include "common/navmesh.h"
+#include "common/navmesh_generator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace helmsman;
+
+namespace {
+
+// SplitMix64: a fixed-seed generator, so every run builds the same sea.
+struct Rng {
+  uint64_t s;
+  uint64_t next() {
+    uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * (next() >> 11) * (1.0 / 9007199254740992.0); }
+};
+
+struct Sea {
+  Polygon area;
+  std::vector<Polygon> land;
+};
+
+constexpr int kVerticesPerIsland = 100;
+constexpr double kSpacing_m = 1000.0;
+
+Sea make_sea(int total_vertices, uint64_t seed) {
+  Rng rng{seed};
+  const int islands = std::max(1, total_vertices / kVerticesPerIsland);
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(islands))));
+  Sea sea;
+  const double half = 0.5 * side * kSpacing_m;
+  sea.area = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
+  for (int k = 0; k < islands; ++k) {
+    const int gx = k % side, gy = k / side;
+    const Vec2 c(-half + (gx + 0.5) * kSpacing_m + rng.uniform(-150, 150),
+                 -half + (gy + 0.5) * kSpacing_m + rng.uniform(-150, 150));
+    const double r0 = rng.uniform(150, 320);
+    double amp[3], phase[3];
+    for (int h = 0; h < 3; ++h) {
+      amp[h] = rng.uniform(0.0, 0.18);
+      phase[h] = rng.uniform(0.0, 2.0 * kPi);
+    }
+    Polygon p;
+    for (int i = 0; i < kVerticesPerIsland; ++i) {
+      const double a = 2.0 * kPi * i / kVerticesPerIsland;
+      double f = 1.0 + amp[0] * std::sin(2 * a + phase[0]) + amp[1] * std::sin(5 * a + phase[1]) +
+                 amp[2] * std::sin(11 * a + phase[2]);
+      f *= rng.uniform(0.93, 1.0);  // ragged coast
+      p.push_back(c + r0 * f * heading_vector(a));
+    }
+    sea.land.push_back(std::move(p));
+  }
+  return sea;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(q * (v.size() - 1))];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int queries = 2000;
+  std::vector<int> sizes = {1000, 10000, 100000};
+  double clearance_m = 15.0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--queries" && i + 1 < argc) {
+      queries = std::atoi(argv[++i]);
+    } else if (a == "--clearance" && i + 1 < argc) {
+      clearance_m = std::atof(argv[++i]);
+    } else if (a == "--sizes" && i + 1 < argc) {
+      sizes.clear();
+      std::stringstream ss(argv[++i]);
+      std::string item;
+      while (std::getline(ss, item, ',')) sizes.push_back(std::atoi(item.c_str()));
+    } else {
+      std::printf("usage: %s [--queries N] [--sizes 1000,10000,100000] [--clearance M]\n", argv[0]);
+      return a == "--help" || a == "-h" ? 0 : 2;
+    }
+  }
+
+  std::printf("%9s %6s %7s %9s %9s %9s %8s %9s %10s %10s %7s\n", "coast_v", "clr_m", "islands", "gen_s",
+              "bound_v", "triangles", "polygons", "mesh_s", "route_med", "route_p95", "valid");
+  for (int n : sizes) {
+    const Sea sea = make_sea(n, 0x5EA5EED0ULL + static_cast<uint64_t>(n));
+    for (double clr : {0.0, clearance_m}) {
+      NavMeshGenConfig cfg;
+      cfg.clearance_m = clr;
+      NavMeshGenStats st;
+      auto t0 = std::chrono::steady_clock::now();
+      std::vector<Polygon> polys = generate_navmesh(sea.area, sea.land, cfg, &st);
+      const double gen_s = seconds_since(t0);
+      t0 = std::chrono::steady_clock::now();
+      const NavMesh mesh(std::move(polys));
+      const double mesh_s = seconds_since(t0);
+
+      Rng rng{42};
+      const double half = 0.5 * (sea.area[1].x() - sea.area[0].x());
+      auto water_point = [&]() {
+        for (int tries = 0; tries < 1000; ++tries) {
+          const Vec2 p(rng.uniform(-half, half), rng.uniform(-half, half));
+          if (mesh.locate(p) >= 0) return p;
+        }
+        return Vec2(Vec2::Zero());
+      };
+      std::vector<double> times_us;
+      int valid = 0;
+      for (int q = 0; q < queries; ++q) {
+        const Vec2 s = water_point(), g = water_point();
+        t0 = std::chrono::steady_clock::now();
+        const Route r = mesh.plan(s, g);
+        times_us.push_back(seconds_since(t0) * 1e6);
+        valid += r.valid ? 1 : 0;
+      }
+      std::printf("%9d %6.1f %7zu %9.3f %9zu %9zu %8zu %9.3f %8.1fus %8.1fus %6.1f%%\n", n, clr,
+                  sea.land.size(), gen_s, st.boundary_vertices, st.triangles, st.polygons, mesh_s,
+                  percentile(times_us, 0.5), percentile(times_us, 0.95), 100.0 * valid / std::max(queries, 1));
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
