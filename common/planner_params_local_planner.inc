@@ -17,6 +17,8 @@
  "d_nearTgt: a stopping plan ends within this distance of the goal at speed ~0 (= task.arrival_radius_lengths)"},
 {"combiner.offset_count", 4.0, 0.0, 12.0, "offsets per side",
  "course offsets tried besides the plain plan (0: alg. 8 alone), starboard first"},
+{"combiner.offset_min_goal_lengths", 10.0, 0.0, 1000.0, "ship lengths",
+ "no course offsets within this distance of a stopping goal (they would only lead past it)"},
 {"combiner.offset_step_rad", 0.2618, 0.01, 1.5708, "rad", "step between course offsets (15 deg)"},
 {"combiner.side_angle_rad", 1.0472, 0.0, 3.1416, "rad",
  "target within this angle (and beyond ahead_angle) is at the side: keep speed while turning in (60 deg)"},

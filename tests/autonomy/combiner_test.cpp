@@ -198,6 +198,7 @@ TEST_CASE("potential-field config comes from the registry", "[combiner]") {
   CHECK(r.max_crab_rad == d.max_crab_rad);
   CHECK(r.offset_step_rad == d.offset_step_rad);
   CHECK(r.offset_count == d.offset_count);
+  CHECK(r.offset_min_goal_lengths == d.offset_min_goal_lengths);
   CHECK(r.dt_turn_rad == d.dt_turn_rad);
   CHECK(r.dt_min_s == d.dt_min_s);
   CHECK(r.dt_max_s == d.dt_max_s);
@@ -441,4 +442,21 @@ TEST_CASE("closed loop: an obstacle dead ahead is passed early to starboard at s
       CHECK_FALSE(loop.nan);
     }
   }
+}
+
+TEST_CASE("closed loop: a goal too close to the route's edge for the hull: stop short, inside", "[combiner][closed_loop]") {
+  // The goal lies 4 m from the north edge; a 20 m ship arriving bow-on
+  // would stick out 6 m (into the coast, if the edge is one). The hull
+  // check keeps it inside (it ends up stopped short of it, turned across).
+  const NavMesh mesh({rect(-500, -500, 500, 100)});
+  Loop loop(mesh, {0, 96});
+  TestShip s;
+  s.pos = {0, -300};
+  s.psi = kPi / 2;
+  const TestShip end = loop.run(s, 1500);
+  INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") v " << end.v);
+  CHECK_FALSE(loop.left_mesh);
+  CHECK_FALSE(loop.nan);
+  CHECK(std::abs(end.v) < 0.25);
+  CHECK((end.pos - Vec2(0, 96)).norm() < 0.75 * 20.0);  // within about half a length and a margin
 }

@@ -56,6 +56,7 @@ PotentialFieldConfig PotentialFieldConfig::from_params(const std::map<std::strin
   c.max_crab_rad = p("combiner.max_crab_rad");
   c.offset_step_rad = p("combiner.offset_step_rad");
   c.offset_count = static_cast<int>(std::lround(p("combiner.offset_count")));
+  c.offset_min_goal_lengths = p("combiner.offset_min_goal_lengths");
   c.dt_turn_rad = p("potential_field.dt_turn_rad");
   c.dt_min_s = p("potential_field.dt_min_s");
   c.dt_max_s = std::max(c.dt_min_s, p("potential_field.dt_max_s"));
@@ -145,6 +146,7 @@ class Planner {
   }
 
   double dt() const { return dt_; }
+  double length_m() const { return length_m_; }
   double hold_speed() const { return std::clamp(0.0, v_lo_, v_hi_); }
   const std::vector<Aim>& aims() const { return aims_; }
   std::vector<Node>& nodes() { return nodes_; }
@@ -559,8 +561,11 @@ Command PotentialFieldCombiner::combine(const WorldView& world, const BehaviorDa
     cmd.v_target_mps = planner.hold_speed();
   } else {
     // Course offsets: 0 (alg. 8 itself), then starboard before port, growing.
+    // Not close to a stopping goal: an offset course would only lead past it
+    // (there is no room left to come back to the track).
     std::vector<double> offsets = {0.0};
-    for (int k = 1; k <= cfg_.offset_count; ++k) {
+    const bool room = !w.stop_at_goal || !(planner.goal_distance(root) < cfg_.offset_min_goal_lengths * planner.length_m());
+    for (int k = 1; room && k <= cfg_.offset_count; ++k) {
       offsets.push_back(-k * cfg_.offset_step_rad);
       offsets.push_back(k * cfg_.offset_step_rad);
     }

@@ -93,6 +93,9 @@ struct PotentialFieldConfig {
   // offset_count 0 is alg. 8 alone.
   double offset_step_rad = 0.2618;  // [rad] (0, pi/2]
   int offset_count = 4;             // [-] [0, 12]
+  // [ship lengths] >= 0: no offsets within this distance of a stopping goal
+  // (an offset course would only lead past it): 10 L = 200 m for 20 m.
+  double offset_min_goal_lengths = 10.0;
 
   // --- alg. 8 (potential_field.*) ---
   // [rad] > 0: plan step dt = dt_turn_rad / omega_max (2 s at 0.1 rad/s;
