@@ -78,6 +78,7 @@ struct Loop {
   Vec2 probe = Vec2::Zero();
   double min_probe_distance = 1e9;  // closest approach to `probe`
   double y_at_probe_x = 0.0;        // y where the track crosses x = probe.x
+  double arrived_t = -1.0;          // first time within 5 m of the goal and stopped
 
   Loop(const NavMesh& m, Vec2 g) : mesh(m), goal(g) {}
 
@@ -116,6 +117,7 @@ struct Loop {
       max_speed = std::max(max_speed, s.v);
       if (k > 0 && (s.pos - goal).norm() > 100.0) min_speed_moving = std::min(min_speed_moving, s.v);
       min_probe_distance = std::min(min_probe_distance, (s.pos - probe).norm());
+      if (arrived_t < 0.0 && (s.pos - goal).norm() < 5.0 && std::abs(s.v) < 0.25) arrived_t = (k + 1) * dt;
       if ((before.pos.x() - probe.x()) * (s.pos.x() - probe.x()) <= 0.0 && before.pos.x() != s.pos.x())
         y_at_probe_x = s.pos.y();
     }
@@ -397,6 +399,23 @@ TEST_CASE("closed loop: approach without rule sources (case 5.1.2)", "[combiner]
       CHECK(loop.max_speed > 9.0);  // it did go at full speed on the way
     }
   }
+}
+
+TEST_CASE("closed loop: approach across a current (crab angle, drift in the plan)", "[combiner][closed_loop]") {
+  // Case 5.1.2 in a 0.58 m/s current setting east-north-east (tau_current 1).
+  // A stopped ship drifts off the goal again (the task planner's arrival
+  // test catches the first arrival); here the first arrival is checked.
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  Loop loop(mesh, {100, 200});
+  loop.env.current_mps = Vec2(0.5, 0.3);
+  TestShip s;
+  s.pos = {0, -300};
+  s.psi = -1.57;
+  loop.run(s, 1800);
+  CHECK(loop.arrived_t > 0.0);
+  CHECK(loop.arrived_t < 150.0);
+  CHECK_FALSE(loop.left_mesh);
+  CHECK(loop.invalid_plans == 0);
 }
 
 TEST_CASE("closed loop: an L-shaped corridor of three polygons", "[combiner][closed_loop]") {

@@ -9,9 +9,11 @@
 //   (psi + dpsi, v_end) in the simulator's semantics.
 // - improveByPotential (thesis fig. 4.12) shifts the candidate state by
 //   gain * F (the force is in metres) and re-derives the step from the
-//   shift: its part across the chord turns (the chord of a turn has half the
-//   turn's angle, hence 2 atan), its part along the chord changes the mean
-//   speed. Re-stepping the kinematics keeps every state reachable.
+//   shift: its part across the step's mean heading turns (the chord of a
+//   turn has half the turn's angle, hence 2 atan), its part along it changes
+//   the mean speed. The heading frame, not the chord, because drift moves the
+//   chord but not what the helm controls. Re-stepping the kinematics keeps
+//   every state reachable.
 // - Validity is checked after the improvement, not before (alg. 8 checks the
 //   raw target-directed state first): a target-directed step that grazes
 //   the route edge is exactly what the route bounds' force corrects.
@@ -487,9 +489,10 @@ class Planner {
     for (int j = 0; j < cfg_.n_max; ++j) {
       const Vec2 force = field(x.pos_m, x.t_s).force;
       if (force.norm() < f_ignore_) return;
-      const Vec2 chord = x.pos_m - n.pos_m;
-      const double len = chord.norm();
-      const Vec2 u = len > 1e-6 ? Vec2(chord / len) : heading_vector(x.psi_rad);
+      // In the frame of what is steered: the step's mean heading and its
+      // length through the water (drift moves the chord, not the control).
+      const Vec2 u = heading_vector(n.psi_rad + 0.5 * st.dpsi_rad);
+      const double len = std::abs(0.5 * (n.v_mps + st.v_end_mps)) * dt_;
       Vec2 f = force * cfg_.potential_gain;
       const double cap = std::max(len, 0.5 * length_m_);
       if (f.norm() > cap) f *= cap / f.norm();
