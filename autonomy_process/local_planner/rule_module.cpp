@@ -103,7 +103,7 @@ bool common_end(const WorldView& world, const ShipSnapshot& other, const Situati
 }
 
 Situation make_situation(const char* tag, const WorldView& world, const ShipSnapshot& other, Role role,
-                         const Encounter& e) {
+                         const Encounter& e, const SituationConfig& cfg) {
   Situation s;
   s.rule = tag;
   s.other_ship = other.name;
@@ -111,7 +111,32 @@ Situation make_situation(const char* tag, const WorldView& world, const ShipSnap
   s.start_t_s = world.t_s;
   s.t_cpa_s = e.cpa.t_cpa_s;
   s.d_cpa_m = e.cpa.d_cpa_m;
+  const Vec2 a = world.own.position_m + port_vector(world.own.heading_rad) * cfg.d_side_m(world.own, other);
+  s.memory = {a.x(), a.y(), world.own.heading_rad};
   return s;
+}
+
+Vec2 side_anchor(const Situation& s, const ShipSnapshot& own, const ShipSnapshot& other,
+                 const SituationConfig& cfg) {
+  if (s.memory.size() > kMemAnchorY && std::isfinite(s.memory[kMemAnchorX]) && std::isfinite(s.memory[kMemAnchorY]))
+    return {s.memory[kMemAnchorX], s.memory[kMemAnchorY]};
+  return own.position_m + port_vector(own.heading_rad) * cfg.d_side_m(own, other);
+}
+
+double start_heading(const Situation& s, const ShipSnapshot& own) {
+  return s.memory.size() > kMemHeading0 && std::isfinite(s.memory[kMemHeading0]) ? s.memory[kMemHeading0]
+                                                                                  : own.heading_rad;
+}
+
+double rule_memory(const Situation& s, size_t i, double fallback) {
+  return s.memory.size() > kMemRule + i ? s.memory[kMemRule + i] : fallback;
+}
+
+void set_rule_memory(Situation& s, size_t i, double value) {
+  // Shared slots a hand-made situation lacks stay NaN = unset, so
+  // side_anchor() and start_heading() fall back to the present pose.
+  if (s.memory.size() <= kMemRule + i) s.memory.resize(kMemRule + i + 1, std::nan(""));
+  s.memory[kMemRule + i] = value;
 }
 
 Role role_against(bool own_gives_way, const ShipSnapshot& other, const SituationConfig& cfg) {
@@ -135,19 +160,19 @@ PotentialSource give_way_line(const char* tag, const ShipSnapshot& own, const Sh
   return s;
 }
 
-PotentialSource port_side_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
-                               const Vec2& from_m, const SituationConfig& cfg) {
+PotentialSource side_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
+                          const Vec2& from_m, const Vec2& anchor_m, const SituationConfig& cfg) {
   PotentialSource s;
   s.kind = SourceKind::line;
   s.origin = tag;
   s.other_ship = other.name;
   s.strength_m = cfg.give_way_range_m(own, other);
-  s.points_m = {from_m, own.position_m + port_vector(own.heading_rad) * cfg.d_side_m(own, other)};
+  s.points_m = {from_m, anchor_m};
   return s;
 }
 
 PotentialSource stand_on_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
-                              const SituationConfig& cfg) {
+                              double course_rad, const SituationConfig& cfg) {
   PotentialSource s;
   s.kind = SourceKind::directed_line;
   s.origin = tag;
@@ -155,11 +180,11 @@ PotentialSource stand_on_line(const char* tag, const ShipSnapshot& own, const Sh
   s.strength_m = -cfg.stand_on_strength_sizes * cfg.sizes_m(own, other);
   const double len = std::max(std::abs(own.speed_mps) * cfg.stand_on_line_s,
                               cfg.stand_on_line_min_lengths * own.length_m);
-  s.points_m = {own.position_m, own.position_m + heading_vector(own.heading_rad) * len};
+  s.points_m = {own.position_m, own.position_m + heading_vector(course_rad) * len};
   return s;
 }
 
-void add_give_way(const char* tag, const WorldView& world, const ShipSnapshot& other,
+void add_give_way(const char* tag, const WorldView& world, const ShipSnapshot& other, const Situation& s,
                   const SituationConfig& cfg, BehaviorData& data) {
   data.add(give_way_line(tag, world.own, other, cfg));
   // Without a prescribed side a lone line over the other ship can sit
@@ -169,13 +194,13 @@ void add_give_way(const char* tag, const WorldView& world, const ShipSnapshot& o
   // ship to own's port side says exactly that. Only for ships forward of the
   // beam: one abaft the beam is not in the way ahead.
   if (cfg.starboard_bias && std::abs(relative_bearing_rad(world.own, other)) < 0.5 * kPi)
-    data.add(port_side_line(tag, world.own, other, other.position_m, cfg));
+    data.add(side_line(tag, world.own, other, other.position_m, side_anchor(s, world.own, other, cfg), cfg));
 }
 
-void add_stand_on(const char* tag, const WorldView& world, const ShipSnapshot& other,
+void add_stand_on(const char* tag, const WorldView& world, const ShipSnapshot& other, const Situation& s,
                   const SituationConfig& cfg, BehaviorData& data) {
   if (cfg.stand_on_strength_sizes <= 0.0) return;
-  data.add(stand_on_line(tag, world.own, other, cfg));
+  data.add(stand_on_line(tag, world.own, other, start_heading(s, world.own), cfg));
 }
 
 }  // namespace helmsman

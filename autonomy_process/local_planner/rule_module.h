@@ -46,9 +46,10 @@ struct SituationConfig {
   // 10 m/s craft every encounter of the thesis's 2 km maps is seen at once.
   double t_max_s = 900.0;
   // [sizes] [0.5, 50] risk of collision when d_cpa < d_cpa_max = k (size_own
-  // + size_other): two 20 m craft 240 m, two 150 m ships 1800 m (~1 NM, the
-  // usual open-sea CPA limit).
-  double d_cpa_max_sizes = 6.0;
+  // + size_other): two 20 m craft 160 m (8 lengths), two 150 m ships 1200 m
+  // (0.65 NM, a coastal CPA limit; 6-8 for the open ocean). 6 (240 m) kept
+  // the thesis's 20 m ships from goals that lie near another's track (5.1.8).
+  double d_cpa_max_sizes = 4.0;
   // [sizes] [0, 20] fig. 4.24 end: own has left the other behind by d_ofs =
   // k (size_own + size_other) along its heading and towards its next target
   // (about two ship lengths clear).
@@ -71,15 +72,15 @@ struct SituationConfig {
   // covers the other's hull and one of its lengths ahead and astern.
   double give_way_line_factor = 3.0;
   // [sizes] [0.5, 50] strength = range of the give-way sources, k (size_own +
-  // size_other): the field reaches out to the safe passing distance.
-  double give_way_range_sizes = 6.0;
+  // size_other): the field reaches out to the safe passing distance d_cpa_max.
+  double give_way_range_sizes = 4.0;
   // [0/1] 1: a give-way without a prescribed side (rules 12, 13, 18) also
   // lays a line from the other ship to own's port side, so that own alters
   // to starboard (rule 8 practice) and a field straight against the heading
   // cannot stall it (thesis case C); 0: only the movable line (thesis).
   bool starboard_bias = true;
-  // [s] [1, 1800] stand-on (rule 17 keep course): directed line along own
-  // heading of length max(v_own t, min_lengths l_own)...
+  // [s] [1, 1800] stand-on (rule 17 keep course): directed line along the
+  // course at the start, of length max(v_own t, min_lengths l_own)...
   double stand_on_line_s = 60.0;
   // [ship lengths] [0, 100] ... at least this long.
   double stand_on_line_min_lengths = 2.0;
@@ -145,9 +146,29 @@ std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig
 // The end test the rules share: left_behind(d_ofs) or way_clear.
 bool common_end(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
 
-// A new situation of rule `tag` with `other` (start time, CPA at start).
+// Situation::memory layout shared by the encounter rules: the side anchor
+// and own heading at the start, then rule-specific values from kMemRule on.
+constexpr size_t kMemAnchorX = 0;
+constexpr size_t kMemAnchorY = 1;
+constexpr size_t kMemHeading0 = 2;
+constexpr size_t kMemRule = 3;
+
+// A new situation of rule `tag` with `other` (start time, CPA at start,
+// side anchor = own position + d_side to port of own heading, and that
+// heading, fixed in the world for the situation's life).
 Situation make_situation(const char* tag, const WorldView& world, const ShipSnapshot& other, Role role,
-                         const Encounter& e);
+                         const Encounter& e, const SituationConfig& cfg);
+
+// The side anchor of `s` (computed from own's present pose when `s` has
+// none, e.g. a hand-made situation).
+Vec2 side_anchor(const Situation& s, const ShipSnapshot& own, const ShipSnapshot& other,
+                 const SituationConfig& cfg);
+// Own heading at the start of `s` (present heading when it has none).
+double start_heading(const Situation& s, const ShipSnapshot& own);
+// Rule-specific memory value i (memory[kMemRule + i]), or `fallback`.
+double rule_memory(const Situation& s, size_t i, double fallback);
+// Sets it; missing shared slots are filled with NaN (= unset).
+void set_rule_memory(Situation& s, size_t i, double value);
 
 // Role helper of the start tests: a stopped other ship cannot keep out of
 // the way, so "stand on" becomes "give way" when other.speed < v_stopped.
@@ -159,22 +180,28 @@ Role role_against(bool own_gives_way, const ShipSnapshot& other, const Situation
 // other ship along its heading, moving with its speed, heading, turn rate.
 PotentialSource give_way_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
                               const SituationConfig& cfg);
-// Repulsive line from `from` to own position + d_side to port (rule 14's
-// line, alg. 7 case 6): pushes own to starboard of the line.
-PotentialSource port_side_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
-                               const Vec2& from_m, const SituationConfig& cfg);
+// Repulsive line from `from` to the situation's side anchor (rule 14's line
+// of fig. 4.26, alg. 7 case 6): lies on own's port side and pushes own to
+// starboard of it. The thesis drew it to own's present position + d_side
+// to port; rebuilt every cycle that end rides along with own and turns with
+// its heading, so the push to starboard never fades and the ship goes round
+// in circles (measured in closed loop, scenario 5.1.9). Anchored in the
+// world at the start, the push fades once own is the line's range away.
+PotentialSource side_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
+                          const Vec2& from_m, const Vec2& anchor_m, const SituationConfig& cfg);
 // Stand-on (rule 17 keep course): attractive directed line from own
-// position along own heading.
+// position along `course_rad`, the heading own had when the situation
+// started (keep THAT course; after a last-moment action it leads back).
 PotentialSource stand_on_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
-                              const SituationConfig& cfg);
+                              double course_rad, const SituationConfig& cfg);
 
 // The give-way processing of rules 12, 13, 18: give_way_line, plus the
-// starboard-bias port_side_line from the other ship when it is forward of
-// own's beam and cfg.starboard_bias is set.
-void add_give_way(const char* tag, const WorldView& world, const ShipSnapshot& other,
+// starboard-bias side_line from the other ship to the side anchor while the
+// other is forward of own's beam and cfg.starboard_bias is set.
+void add_give_way(const char* tag, const WorldView& world, const ShipSnapshot& other, const Situation& s,
                   const SituationConfig& cfg, BehaviorData& data);
-// The stand-on processing: stand_on_line.
-void add_stand_on(const char* tag, const WorldView& world, const ShipSnapshot& other,
+// The stand-on processing: stand_on_line along start_heading(s).
+void add_stand_on(const char* tag, const WorldView& world, const ShipSnapshot& other, const Situation& s,
                   const SituationConfig& cfg, BehaviorData& data);
 
 // One encounter rule (12, 13, 14, 15, 17, 18): the three steps of

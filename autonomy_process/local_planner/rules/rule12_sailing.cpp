@@ -54,9 +54,9 @@ std::optional<Situation> Rule12Sailing::start(const WorldView& world, const Ship
   const Encounter e = assess_encounter(world, other, cfg_.situation);
   if (!e.risk()) return std::nullopt;
   const bool give_way = rule12_own_gives_way(world.own, other, world.environment.wind_mps, cfg_);
-  Situation s = make_situation(tag(), world, other, role_against(give_way, other, cfg_.situation), e);
-  s.memory = {static_cast<double>(tack_of(world.own.heading_rad, world.environment.wind_mps, cfg_)),
-              static_cast<double>(tack_of(other.heading_rad, world.environment.wind_mps, cfg_))};
+  Situation s = make_situation(tag(), world, other, role_against(give_way, other, cfg_.situation), e, cfg_.situation);
+  set_rule_memory(s, 0, static_cast<double>(tack_of(world.own.heading_rad, world.environment.wind_mps, cfg_)));
+  set_rule_memory(s, 1, static_cast<double>(tack_of(other.heading_rad, world.environment.wind_mps, cfg_)));
   return s;
 }
 
@@ -66,8 +66,8 @@ bool Rule12Sailing::end(const WorldView& world, const ShipSnapshot& other, const
 
 void Rule12Sailing::process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                             BehaviorData& data) const {
-  if (s.role == Role::give_way) add_give_way(tag(), world, other, cfg_.situation, data);
-  else add_stand_on(tag(), world, other, cfg_.situation, data);
+  if (s.role == Role::give_way) add_give_way(tag(), world, other, s, cfg_.situation, data);
+  else add_stand_on(tag(), world, other, s, cfg_.situation, data);
 }
 
 }  // namespace helmsman

@@ -22,9 +22,9 @@ std::optional<Situation> Rule13Overtaking::start(const WorldView& world, const S
   const Encounter e = assess_encounter(world, other, cfg_.situation);
   if (!e.risk()) return std::nullopt;
   if (is_overtaking(world.own, other, cfg_.abaft_beam_rad))
-    return make_situation(tag(), world, other, Role::give_way, e);
+    return make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
   if (is_overtaking(other, world.own, cfg_.abaft_beam_rad))
-    return make_situation(tag(), world, other, Role::stand_on, e);
+    return make_situation(tag(), world, other, Role::stand_on, e, cfg_.situation);
   return std::nullopt;
 }
 
@@ -37,9 +37,15 @@ bool Rule13Overtaking::end(const WorldView& world, const ShipSnapshot& other, co
   if (d > sc.d_max_m(own, other) && !approaching) return true;  // far apart
   const double d_ofs = sc.d_ofs_m(own, other);
   if (s.role == Role::give_way) {
+    const double ahead = (own.position_m - other.position_m).dot(heading_vector(other.heading_rad));
     // Own fell back: slower and d_ofs behind the other along its heading.
-    const double behind = (other.position_m - own.position_m).dot(heading_vector(other.heading_rad));
-    return own.speed_mps < other.speed_mps && behind >= d_ofs;
+    if (own.speed_mps < other.speed_mps && -ahead >= d_ofs) return true;
+    // "Finally past and clear" (13(d)): d_ofs ahead of the other's bow,
+    // farther than d_cpa_max away and still the faster ship. Fig. 4.24 alone
+    // waits for the target direction too, which never comes when the target
+    // lies beside the other's track (scenario 5.1.8); any new risk from here
+    // on is a crossing, judged afresh.
+    return ahead >= d_ofs && d >= sc.d_cpa_max_m(own, other) && own.speed_mps > other.speed_mps;
   }
   // Being overtaken: the overtaker is d_ofs ahead of own and drawing away.
   const double ahead = (other.position_m - own.position_m).dot(heading_vector(own.heading_rad));
@@ -48,8 +54,8 @@ bool Rule13Overtaking::end(const WorldView& world, const ShipSnapshot& other, co
 
 void Rule13Overtaking::process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                                BehaviorData& data) const {
-  if (s.role == Role::give_way) add_give_way(tag(), world, other, cfg_.situation, data);
-  else add_stand_on(tag(), world, other, cfg_.situation, data);
+  if (s.role == Role::give_way) add_give_way(tag(), world, other, s, cfg_.situation, data);
+  else add_stand_on(tag(), world, other, s, cfg_.situation, data);
 }
 
 }  // namespace helmsman

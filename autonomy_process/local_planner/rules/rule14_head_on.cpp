@@ -25,19 +25,21 @@ std::optional<Situation> Rule14HeadOn::start(const WorldView& world, const ShipS
   if (!is_head_on(world.own.heading_rad, other.heading_rad, cfg_.phi_threshold_rad)) return std::nullopt;
   const Encounter e = assess_encounter(world, other, cfg_.situation);
   if (!e.risk()) return std::nullopt;
-  return make_situation(tag(), world, other, Role::give_way, e);
+  return make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
 }
 
 bool Rule14HeadOn::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
   return common_end(world, other, cfg_.situation);
 }
 
-void Rule14HeadOn::process(const WorldView& world, const ShipSnapshot& other, Situation&,
+void Rule14HeadOn::process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                            BehaviorData& data) const {
   // Fig. 4.26: the line runs from the other ship to a point d_side to port
-  // of own ship, so its nearest part lies on own's port side and the force
-  // at and ahead of own points to starboard.
-  data.add(port_side_line(tag(), world.own, other, other.position_m, cfg_.situation));
+  // of own ship (anchored where own was at the start, see side_line()), so
+  // it lies on own's port side and the force at and ahead of own points to
+  // starboard until own is its range away.
+  data.add(side_line(tag(), world.own, other, other.position_m, side_anchor(s, world.own, other, cfg_.situation),
+                     cfg_.situation));
 }
 
 }  // namespace helmsman

@@ -11,6 +11,8 @@
 // start (eq. 4.12-4.16). Role: always give way (both alter). End: common end.
 // Processing: a repulsive line from the other ship's position to own position
 // shifted d_side to port -> own turns to starboard and passes port to port.
+// The shifted point is fixed in the world when the situation starts
+// (side_line(): rebuilt from own's present pose it makes the ship circle).
 //
 // Config (keys "rule14.*" and "situation.*"):
 //   phi_threshold_rad [rad] [0, 1]: reciprocal cone; default 15 deg (lights

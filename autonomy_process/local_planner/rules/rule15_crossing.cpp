@@ -28,12 +28,12 @@ CrossingGeometry crossing_geometry(const ShipSnapshot& own, const ShipSnapshot& 
 }
 
 std::optional<Vec2> crossing_helper_point(const ShipSnapshot& own, const ShipSnapshot& other,
-                                          double d_side_m) {
-  const Vec2 p_own = own.position_m + port_vector(own.heading_rad) * d_side_m;
-  double s_own = 0.0, s_other = 0.0;
-  const std::optional<Vec2> x = line_intersection(p_own, heading_vector(own.heading_rad), other.position_m,
-                                                  heading_vector(other.heading_rad), &s_own, &s_other);
-  if (!x || s_own <= 0.0 || s_other <= 0.0) return std::nullopt;
+                                          const Vec2& anchor_m, double heading0_rad) {
+  const Vec2 h0 = heading_vector(heading0_rad);
+  double s_other = 0.0;
+  const std::optional<Vec2> x =
+      line_intersection(anchor_m, h0, other.position_m, heading_vector(other.heading_rad), nullptr, &s_other);
+  if (!x || s_other <= 0.0 || (*x - own.position_m).dot(h0) <= 0.0) return std::nullopt;
   return x;
 }
 
@@ -44,15 +44,10 @@ std::optional<Situation> Rule15Crossing::start(const WorldView& world, const Shi
   const Encounter e = assess_encounter(world, other, cfg_.situation);
   if (!e.risk()) return std::nullopt;
   const bool stopped = std::abs(other.speed_mps) < cfg_.situation.v_stopped_mps;
-  if (g.other_on_starboard && !stopped) {
-    Situation s = make_situation(tag(), world, other, Role::give_way, e);
-    s.memory = {kPassAstern};
-    return s;
-  }
   if (!g.other_on_starboard && g.own_on_others_starboard && !stopped)
-    return make_situation(tag(), world, other, Role::stand_on, e);
-  Situation s = make_situation(tag(), world, other, Role::give_way, e);
-  s.memory = {kGeneric};
+    return make_situation(tag(), world, other, Role::stand_on, e, cfg_.situation);
+  Situation s = make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
+  set_rule_memory(s, 0, g.other_on_starboard && !stopped ? kPassAstern : kGeneric);
   return s;
 }
 
@@ -60,7 +55,7 @@ bool Rule15Crossing::end(const WorldView& world, const ShipSnapshot& other, cons
   const SituationConfig& sc = cfg_.situation;
   if (left_behind(world, other, sc.d_ofs_m(world.own, other))) return true;
   if (!way_clear(world, other, sc)) return false;
-  if (s.role != Role::give_way || s.memory.empty() || s.memory[0] != kPassAstern) return true;
+  if (s.role != Role::give_way || rule_memory(s, 0, kGeneric) != kPassAstern) return true;
   // Rule 15: do not cross ahead. Steering for the target must not take own
   // across the other's bow, so the early end waits until that course passes
   // astern of it (at the CPA own is behind the other along its heading).
@@ -75,20 +70,21 @@ void Rule15Crossing::process(const WorldView& world, const ShipSnapshot& other, 
                              BehaviorData& data) const {
   const SituationConfig& sc = cfg_.situation;
   if (s.role == Role::stand_on) {
-    add_stand_on(tag(), world, other, sc, data);
+    add_stand_on(tag(), world, other, s, sc, data);
     return;
   }
-  const bool pass_astern = !s.memory.empty() && s.memory[0] == kPassAstern;
-  const double d_side = sc.d_side_m(world.own, other);
-  const std::optional<Vec2> x_aux = pass_astern ? crossing_helper_point(world.own, other, d_side) : std::nullopt;
+  const bool pass_astern = rule_memory(s, 0, kGeneric) == kPassAstern;
+  const Vec2 anchor = side_anchor(s, world.own, other, sc);
+  const std::optional<Vec2> x_aux =
+      pass_astern ? crossing_helper_point(world.own, other, anchor, start_heading(s, world.own)) : std::nullopt;
   if (!x_aux) {
-    add_give_way(tag(), world, other, sc, data);
+    add_give_way(tag(), world, other, s, sc, data);
     return;
   }
   // Fig. 4.27a: the first line keeps own off the water to port of its track
   // up to where the other will cross, the second lies on the other's track
   // ahead of it. Together they leave the way open only astern of the other.
-  data.add(port_side_line(tag(), world.own, other, *x_aux, sc));
+  data.add(side_line(tag(), world.own, other, *x_aux, anchor, sc));
   PotentialSource track;
   track.kind = SourceKind::line;
   track.origin = tag();

@@ -19,7 +19,10 @@
 // heading line with the line d_side to port of own along own heading; two
 // repulsive lines (own + port offset -> x_aux) and (other -> x_aux) fence off
 // the water ahead of the other, so own turns to starboard and passes astern.
-// When x_aux does not lie ahead of both ships the generic give-way is used.
+// The port-offset line is the one at the situation's start (side anchor and
+// start heading), fixed in the world: drawn from own's present pose it turns
+// with own and keeps pushing it round. When x_aux does not lie ahead of both
+// ships the generic give-way is used.
 // Stand on: directed line along own heading.
 //
 // Config (keys "rule15.*", "rule13.abaft_beam_rad", "situation.*"):
@@ -49,14 +52,16 @@ struct CrossingGeometry {
 CrossingGeometry crossing_geometry(const ShipSnapshot& own, const ShipSnapshot& other,
                                    double phi_threshold_rad, double abaft_beam_rad);
 
-// x_aux of fig. 4.27: where the other's heading line meets the line d_side_m
-// to port of own along own heading; none unless it lies ahead of both ships.
+// x_aux of fig. 4.27: where the other's heading line meets the line through
+// `anchor_m` along `heading0_rad` (own's port offset line at the start);
+// none unless it lies ahead of own's present position along that line and
+// ahead of the other ship.
 std::optional<Vec2> crossing_helper_point(const ShipSnapshot& own, const ShipSnapshot& other,
-                                          double d_side_m);
+                                          const Vec2& anchor_m, double heading0_rad);
 
 class Rule15Crossing : public EncounterRule {
  public:
-  // Situation::memory[0] of a give-way situation.
+  // rule_memory(s, 0) of a give-way situation.
   static constexpr double kPassAstern = 1.0;  // other on starboard: helper-point lines
   static constexpr double kGeneric = 0.0;     // doubt: generic give-way
 

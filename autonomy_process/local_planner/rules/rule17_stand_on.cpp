@@ -13,6 +13,7 @@ Rule17Config Rule17Config::from_params(const std::map<std::string, double>& p) {
   c.d_safety_sizes = planner_param(p, "rule17.d_safety_sizes");
   c.turn_time_factor = planner_param(p, "rule17.turn_time_factor");
   c.phi_same_course_rad = planner_param(p, "rule17.phi_same_course_rad");
+  c.range_distance_ratio = planner_param(p, "rule17.range_distance_ratio");
   c.phi_head_on_rad = planner_param(p, "rule15.phi_threshold_rad");
   c.abaft_beam_rad = planner_param(p, "rule13.abaft_beam_rad");
   return c;
@@ -30,7 +31,7 @@ std::optional<Situation> Rule17StandOn::start(const WorldView& world, const Ship
   // turning the ships meet.
   const double omega = std::max(own_class_or_default(world).omega_max_radps, 1e-6);
   if (e.cpa.t_cpa_s > cfg_.turn_time_factor / omega) return std::nullopt;
-  return make_situation(tag(), world, other, Role::give_way, e);
+  return make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
 }
 
 bool Rule17StandOn::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
@@ -66,8 +67,10 @@ void Rule17StandOn::process(const WorldView& world, const ShipSnapshot& other, S
                             BehaviorData& data) const {
   const ShipSnapshot& own = world.own;
   const SituationConfig& sc = cfg_.situation;
-  const double c = sc.give_way_range_m(own, other);
-  const double d_side = sc.d_side_m(own, other);
+  const double c = std::max(sc.give_way_range_m(own, other),
+                            cfg_.range_distance_ratio * (other.position_m - own.position_m).norm());
+  const Vec2 anchor = side_anchor(s, own, other, sc);
+  const Vec2 h0 = heading_vector(start_heading(s, own));
   const Cpa cpa = compute_cpa(own, other);
   const double t_cpa = std::max(cpa.t_cpa_s, 0.0);
   const Vec2 h_own = heading_vector(own.heading_rad);
@@ -103,22 +106,20 @@ void Rule17StandOn::process(const WorldView& world, const ShipSnapshot& other, S
     // (a reciprocal course has no side).
     const double side = std::sin(cfg_.phi_same_course_rad);
     const bool moves_away = (b > 0.0 && std::sin(dphi) > side) || (b < 0.0 && std::sin(dphi) < -side);
-    double s_own = 0.0;
-    const std::optional<Vec2> x_aux = line_intersection(own.position_m + port_vector(own.heading_rad) * d_side,
-                                                        h_own, other.position_m, h_other, &s_own);
+    const std::optional<Vec2> x_aux = line_intersection(anchor, h0, other.position_m, h_other);
     if (moves_away) {
       kase = 3;
       out.push_back(give_way_line(tag(), own, other, sc));
     } else if (std::abs(dphi) < cfg_.phi_same_course_rad) {
       kase = 4;
       out.push_back(line(tag(), other, c, other.position_m, other.position_m + h_other * track_len));
-    } else if (x_aux && s_own > 0.0) {
+    } else if (x_aux && (*x_aux - own.position_m).dot(h0) > 0.0) {
       kase = 5;
-      out.push_back(port_side_line(tag(), own, other, *x_aux, sc));
+      out.push_back(side_line(tag(), own, other, *x_aux, anchor, sc));
       out.push_back(line(tag(), other, c, *x_aux, other.position_m));
     } else {
       kase = 6;
-      out.push_back(port_side_line(tag(), own, other, other.position_m, sc));
+      out.push_back(side_line(tag(), own, other, other.position_m, anchor, sc));
     }
   }
 
@@ -128,12 +129,12 @@ void Rule17StandOn::process(const WorldView& world, const ShipSnapshot& other, S
     for (const PotentialSource& p : out)
       if (p.points_m.size() >= 2 && pushes_to_port(own, p.points_m[0], p.points_m[1])) bad = true;
     if (bad) {
-      const Vec2 p0 = own.position_m + port_vector(own.heading_rad) * d_side;
-      const double len = std::max(std::abs(own.speed_mps) * t_cpa, own.length_m) + own.length_m;
-      out = {line(tag(), other, c, p0, p0 + h_own * len)};
+      // From the side anchor along the start heading, past the CPA point.
+      const double len = std::max((cpa.own_at_cpa_m - anchor).dot(h0), 0.0) + 2.0 * own.length_m;
+      out = {line(tag(), other, c, anchor, anchor + h0 * len)};
     }
   }
-  s.memory = {static_cast<double>(kase)};
+  set_rule_memory(s, 0, static_cast<double>(kase));
   for (PotentialSource& p : out) data.add(std::move(p));
 }
 

@@ -18,7 +18,8 @@
 // omega_max; that form is used so that a stopped own ship is covered too.
 // The role of the situation is give way (own acts).
 // End: common end, or the range opens (the closest point has passed).
-// Processing, alg. 7 (all repulsive lines, strength = give-way range):
+// Processing, alg. 7 (all repulsive lines, strength = max(give-way range,
+// range_distance_ratio x distance)):
 //  both power-driven and crossing (rule 15 geometry):
 //   1 same general direction: line along the other's heading (its track);
 //   2 opposite: movable line across the other's heading through its bow;
@@ -39,6 +40,7 @@
 //   turn_time_factor [-] [0.1, 20]: k of eq. 4.19; default 2 (thesis 1 passed
 //     too close, ch. 5.1.11).
 //   phi_same_course_rad [rad] [0, pi/2]: alg. 7 case 4; default 15 deg.
+//   range_distance_ratio [-] [1, 10]: line range vs distance; default 1.5.
 #pragma once
 
 #include "autonomy_process/local_planner/rule_module.h"
@@ -50,6 +52,11 @@ struct Rule17Config {
   double d_safety_sizes = 1.0;         // [sizes] [0, 20]
   double turn_time_factor = 2.0;       // [-] [0.1, 20]
   double phi_same_course_rad = 0.2618; // [rad] [0, 1.5708]
+  // [-] [1, 10] strength = range of the alg. 7 lines: max(give-way range,
+  // ratio x present distance), so that they reach own at once however
+  // late the action starts (at t_cpa = 20 s two 10 m/s ships are 340 m
+  // apart, beyond the give-way range).
+  double range_distance_ratio = 1.5;
   double phi_head_on_rad = 0.2618;     // [rad] rule15.phi_threshold_rad
   double abaft_beam_rad = 0.3927;      // [rad] rule13.abaft_beam_rad
 
@@ -65,7 +72,7 @@ class Rule17StandOn : public EncounterRule {
   const char* tag() const override { return "rule17"; }
   std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
-  // Situation::memory[0] receives the alg. 7 case (1..6) used this cycle.
+  // rule_memory(s, 0) receives the alg. 7 case (1..6) used this cycle.
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                BehaviorData& data) const override;
   const Rule17Config& config() const { return cfg_; }

@@ -44,7 +44,8 @@ std::optional<Situation> Rule18Responsibilities::start(const WorldView& world, c
       (other.type == VesselType::sailing || other.type == VesselType::fishing) &&
       (in_narrow_channel(world, cfg_.narrow) || following_tsa_lane(world, cfg_.lane_angle_rad)))
     own_gives_way = false;
-  return make_situation(tag(), world, other, role_against(own_gives_way, other, cfg_.situation), e);
+  return make_situation(tag(), world, other, role_against(own_gives_way, other, cfg_.situation), e,
+                        cfg_.situation);
 }
 
 bool Rule18Responsibilities::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
@@ -53,8 +54,8 @@ bool Rule18Responsibilities::end(const WorldView& world, const ShipSnapshot& oth
 
 void Rule18Responsibilities::process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                                      BehaviorData& data) const {
-  if (s.role == Role::give_way) add_give_way(tag(), world, other, cfg_.situation, data);
-  else add_stand_on(tag(), world, other, cfg_.situation, data);
+  if (s.role == Role::give_way) add_give_way(tag(), world, other, s, cfg_.situation, data);
+  else add_stand_on(tag(), world, other, s, cfg_.situation, data);
 }
 
 }  // namespace helmsman

@@ -102,6 +102,13 @@ TEST_CASE("Rule 13 end conditions", "[rule13]") {
     w.view.own.speed_mps = 4.0;
     CHECK_FALSE(r.end(w.view, w.other(), give_way));
   }
+  SECTION("past and clear: d_ofs ahead of the other's bow and beyond d_cpa_max (160 m)") {
+    TestWorld w(ship("own", 100, -170, 0.7, 10.0), {slow});
+    w.goal(400, 0);  // beside the other's track: fig. 4.24 alone would not end it
+    CHECK(r.end(w.view, w.other(), give_way));
+    w.view.own.position_m = {100, -100};  // 141 m: past, not yet clear
+    CHECK_FALSE(r.end(w.view, w.other(), give_way));
+  }
   SECTION("being overtaken: ends once the overtaker is d_ofs ahead and drawing away") {
     Situation stand_on = give_way;
     stand_on.role = Role::stand_on;

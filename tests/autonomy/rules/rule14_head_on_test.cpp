@@ -40,7 +40,7 @@ TEST_CASE("Rule 14 start: the head-on cone", "[rule14]") {
     TestWorld w(own, {ship("other", 600, 0, kPi, 0.0)});
     CHECK_FALSE(r.start(w.view, w.other()));
   }
-  SECTION("no risk: reciprocal courses 300 m apart sideways (d_cpa_max 240 m)") {
+  SECTION("no risk: reciprocal courses 300 m apart sideways (d_cpa_max 160 m)") {
     TestWorld w(own, {ship("other", 600, 300, kPi, 10.0)});
     CHECK_FALSE(r.start(w.view, w.other()));
   }
@@ -61,7 +61,7 @@ TEST_CASE("Rule 14 processing: turn to starboard, pass port to port", "[rule14]"
   REQUIRE(d.sources.size() == 1);
   const PotentialSource& line = d.sources[0];
   CHECK(line.kind == SourceKind::line);
-  CHECK(line.strength_m == Approx(240.0));  // 6 sizes of 2 x 20 m
+  CHECK(line.strength_m == Approx(160.0));  // 4 sizes of 2 x 20 m
   CHECK(line.points_m[0].x() == Approx(200.0));
   CHECK(line.points_m[1].x() == Approx(-450.0));
   CHECK(line.points_m[1].y() == Approx(40.0));  // d_side = 1 size sum to port
@@ -70,6 +70,24 @@ TEST_CASE("Rule 14 processing: turn to starboard, pass port to port", "[rule14]"
     INFO("ahead " << ahead);
     CHECK(f.y() < 0.0);  // starboard component
   }
+}
+
+TEST_CASE("Rule 14 line is anchored in the world, not to own's present pose", "[rule14]") {
+  const Rule14HeadOn r;
+  TestWorld w(ship("own", -450, 0, 0.0, 5.0), {ship("other", 200, 0, 3.0, 10.0)});
+  auto s = r.start(w.view, w.other());
+  REQUIRE(s);
+  // Own has turned 57 deg to starboard and run off to the south-east.
+  w.view.own.position_m = {-300, -200};
+  w.view.own.heading_rad = -1.0;
+  w.view.others[0].position_m = {100, 14};
+  BehaviorData d;
+  r.process(w.view, w.other(), *s, d);
+  REQUIRE(d.sources.size() == 1);
+  CHECK(d.sources[0].points_m[1].x() == Approx(-450.0));
+  CHECK(d.sources[0].points_m[1].y() == Approx(40.0));
+  // Beyond the line's range (160 m) the push has faded: own may steer back.
+  CHECK(field_force(d.sources, w.view.own.position_m, 0.0).norm() == Approx(0.0).margin(1e-9));
 }
 
 TEST_CASE("Rule 14 end after passing", "[rule14]") {

@@ -13,8 +13,10 @@ TEST_CASE("Rule 15 start and roles", "[rule15]") {
     const auto s = r.start(w.view, w.other());
     REQUIRE(s);
     CHECK(s->role == Role::give_way);
-    REQUIRE(s->memory.size() == 1);
-    CHECK(s->memory[0] == Rule15Crossing::kPassAstern);
+    CHECK(rule_memory(*s, 0, -1.0) == Rule15Crossing::kPassAstern);
+    // Side anchor: own position + 40 m to port at the start, and its heading.
+    CHECK(side_anchor(*s, w.view.own, w.other(), r.config().situation).y() == Approx(40.0));
+    CHECK(start_heading(*s, w.view.own) == 0.0);
     CHECK(s->t_cpa_s == Approx(34.63).margin(0.01));
   }
   SECTION("scenario 5.1.11: other on the port side, own on its starboard -> stand on") {
@@ -36,7 +38,7 @@ TEST_CASE("Rule 15 start and roles", "[rule15]") {
     const auto s = r.start(w.view, w.other());
     REQUIRE(s);
     CHECK(s->role == Role::give_way);
-    CHECK(s->memory[0] == Rule15Crossing::kGeneric);
+    CHECK(rule_memory(*s, 0, -1.0) == Rule15Crossing::kGeneric);
   }
   SECTION("a stopped ship on the port side: own gives way") {
     TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 0, 20, -2.5, 0.0)});
@@ -59,7 +61,7 @@ TEST_CASE("Rule 15 give-way processing pushes astern of the other", "[rule15]") 
   const Rule15Crossing r;
   TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 100, -300, 2.0, 10.0)});
   SECTION("helper point: other's heading line meets the line 40 m to port") {
-    const auto x = crossing_helper_point(w.view.own, w.other(), 40.0);
+    const auto x = crossing_helper_point(w.view.own, w.other(), Vec2(-400, 40), 0.0);
     REQUIRE(x);
     CHECK(x->y() == Approx(40.0));
     CHECK(x->x() == Approx(100.0 + std::cos(2.0) * 340.0 / std::sin(2.0)));  // -55.6
@@ -101,6 +103,15 @@ TEST_CASE("Rule 15 stand-on processing keeps the course", "[rule15]") {
   const Vec2 f = body_force(d.sources, w.view.own, w.view.own.position_m);
   CHECK(f.x() == Approx(80.0));
   CHECK(f.y() == Approx(0.0).margin(1e-9));
+  SECTION("keeps the course of the start, also after own has turned away") {
+    w.view.own.heading_rad = -1.2;
+    BehaviorData d2;
+    r.process(w.view, w.other(), *s, d2);
+    REQUIRE(d2.sources.size() == 1);
+    const Vec2 dir = d2.sources[0].points_m[1] - d2.sources[0].points_m[0];
+    CHECK(dir.y() == Approx(0.0).margin(1e-9));
+    CHECK(dir.x() > 0.0);
+  }
 }
 
 TEST_CASE("Rule 15 end: the early end must not cross ahead", "[rule15]") {
@@ -108,7 +119,7 @@ TEST_CASE("Rule 15 end: the early end must not cross ahead", "[rule15]") {
   Situation s;
   s.rule = "rule15";
   s.role = Role::give_way;
-  s.memory = {Rule15Crossing::kPassAstern};
+  set_rule_memory(s, 0, Rule15Crossing::kPassAstern);
   // Own has turned south past the other's track side; the other heads north.
   // Present course: clear (CPA 600 m). Course to the goal: clear as well.
   TestWorld w(ship("own", -600, 200, -0.5 * kPi, 10.0), {ship("other", 0, 0, 0.5 * kPi, 5.0)});
@@ -116,7 +127,7 @@ TEST_CASE("Rule 15 end: the early end must not cross ahead", "[rule15]") {
     w.goal(600, 1400);
     CHECK_FALSE(r.end(w.view, w.other(), s));
     Situation generic = s;
-    generic.memory = {Rule15Crossing::kGeneric};
+    set_rule_memory(generic, 0, Rule15Crossing::kGeneric);
     CHECK(r.end(w.view, w.other(), generic));  // no side prescribed: may end
   }
   SECTION("goal course passes astern of the other: ended") {

@@ -60,7 +60,7 @@ TEST_CASE("Rule 17 processing: never to port for a crossing vessel on the port s
     REQUIRE(s);
     BehaviorData d;
     r.process(w.view, w.other(), *s, d);
-    CHECK(s->memory.at(0) == 2.0);
+    CHECK(rule_memory(*s, 0, -1.0) == 2.0);
     REQUIRE_FALSE(d.sources.empty());
     for (double ahead : {0.0, 10.0, 50.0, 100.0}) {
       const Vec2 f = body_force(d.sources, w.view.own, ahead_of(w.view.own, ahead));
@@ -79,7 +79,7 @@ TEST_CASE("Rule 17 processing: never to port for a crossing vessel on the port s
     s.rule = "rule17";
     BehaviorData d;
     r.process(w.view, w.other(), s, d);
-    CHECK(s.memory.at(0) == 1.0);
+    CHECK(rule_memory(s, 0, -1.0) == 1.0);
     REQUIRE(d.sources.size() == 1);
     CHECK(d.sources[0].points_m[0].y() == Approx(40.0));  // d_side to port, along the heading
     CHECK(d.sources[0].points_m[1].y() == Approx(40.0));
@@ -91,7 +91,7 @@ TEST_CASE("Rule 17 processing: never to port for a crossing vessel on the port s
     Situation s;
     BehaviorData d;
     r.process(w.view, w.other(), s, d);
-    CHECK(s.memory.at(0) == 4.0);
+    CHECK(rule_memory(s, 0, -1.0) == 4.0);
     const Vec2 f = body_force(d.sources, w.view.own, w.view.own.position_m);
     CHECK(f.y() < 0.0);  // overtaker to port: away to starboard
   }
@@ -100,7 +100,7 @@ TEST_CASE("Rule 17 processing: never to port for a crossing vessel on the port s
     Situation s;
     BehaviorData d;
     r.process(w.view, w.other(), s, d);
-    CHECK(s.memory.at(0) == 6.0);
+    CHECK(rule_memory(s, 0, -1.0) == 6.0);
     CHECK(body_force(d.sources, w.view.own, ahead_of(w.view.own, 10.0)).y() < 0.0);
   }
 }

@@ -74,6 +74,7 @@ TEST_CASE("Rule config defaults equal the registry", "[rules][config]") {
     CHECK(a17.d_safety_sizes == b17.d_safety_sizes);
     CHECK(a17.turn_time_factor == b17.turn_time_factor);
     CHECK(a17.phi_same_course_rad == b17.phi_same_course_rad);
+    CHECK(a17.range_distance_ratio == b17.range_distance_ratio);
     CHECK(a17.phi_head_on_rad == b17.phi_head_on_rad);
     CHECK(a17.abaft_beam_rad == b17.abaft_beam_rad);
     const Rule18Config a18, b18 = Rule18Config::from_params(none);
@@ -104,5 +105,5 @@ TEST_CASE("Rule registry entries are well-formed", "[rules][config]") {
     CHECK(std::strlen(s.doc) > 20);
     CHECK(std::strlen(s.unit) > 0);
   }
-  CHECK(n == 39);
+  CHECK(n == 40);
 }
