@@ -463,6 +463,27 @@ TEST_CASE("closed loop: an obstacle dead ahead is passed early to starboard at s
   }
 }
 
+TEST_CASE("closed loop: alg. 8 alone (no course offsets) swerves late, inside the range", "[combiner][closed_loop]") {
+  // The same obstacle with offset_count = 0: the field and the backtracking
+  // alone still avoid it, but only once inside its range (the thesis's
+  // "manoeuvres start late").
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  PotentialFieldConfig cfg;
+  cfg.offset_count = 0;
+  Loop loop(mesh, {400, 0});
+  loop.combiner = PotentialFieldCombiner(cfg);
+  loop.extra = {point_source(100.0, {0, 0})};
+  loop.probe = Vec2(0, 0);
+  TestShip s;
+  s.pos = {-400, 0};
+  s.v = 10.0;
+  const TestShip end = loop.run(s, 2000);
+  INFO("min d " << loop.min_probe_distance);
+  CHECK((end.pos - Vec2(400, 0)).norm() < 5.0);
+  CHECK(loop.min_probe_distance > 0.2 * 100.0);  // outside the threshold's inner fifth
+  CHECK(loop.min_probe_distance < 0.9 * 100.0);  // but well inside the range
+}
+
 TEST_CASE("closed loop: a goal too close to the route's edge for the hull: stop short, inside", "[combiner][closed_loop]") {
   // The goal lies 4 m from the north edge; a 20 m ship arriving bow-on
   // would stick out 6 m (into the coast, if the edge is one). The hull

@@ -23,23 +23,29 @@
 // the plan; the command is the plan's first step, at the step's own rates
 // (a = |dv| / dt, omega = |dpsi| / dt: what the plan assumed, so replanning
 // every 0.1 s does not turn small corrections into full-rate manoeuvres).
-// Without a valid plan the
-// command slows to zero (or the lower limit) and turns away from the
-// strongest repulsive force (PlanDebug::plan_valid = false).
+// Without a complete plan, the deepest valid branch is still taken when it
+// lasts longer than the time to stop plus two steps; otherwise the command
+// slows to zero (or the lower limit) at full deceleration and turns away from
+// the strongest repulsive force (PlanDebug::plan_valid = false).
 //
 // Extension (SPEC section 5: the thesis's manoeuvres start late and stall):
 // alg. 8 only reacts inside a source's range, and its first valid plan is the
 // one that swerves last. So the plan is searched for a few target-directed
 // course offsets as well (0 first, then 15, 30, ... deg, starboard before
-// port). A plan is "clear" when it never gets deeper into a repulsive
-// source's range (other than the route bounds, which the hull check guards)
-// than the ship is now (within clear_margin). Of the clear plans the first
-// in that order wins whose progress towards the goal is within
-// progress_slack of the best clear plan's (so that a plan stalling at the
-// edge of a range loses). Without a clear plan the valid plan with the
-// smallest peak repulsion wins. The effect is early,
-// substantial course changes (rule 8, 16) that end as soon as the plain
-// course is clear again.
+// port; not within offset_min_goal_lengths of a stopping goal). A plan is
+// "clear" when it never gets deeper into a repulsive source's range (other
+// than the route bounds, which the hull check guards) than the ship is now
+// (within clear_margin). Of the clear plans the first in that order wins
+// whose progress towards the goal is within progress_slack of the best
+// clear plan's (so that a plan stalling at the edge of a range loses).
+// Without a clear plan the valid plan with the smallest peak repulsion wins.
+// The effect is early, substantial course changes (rule 8, 16) that end as
+// soon as the plain course is clear again. offset_count = 0 is alg. 8 alone.
+//
+// Also beyond the thesis, for its other defects: inside a source's range the
+// "target far to the side" case keeps speed instead of slowing (it is going
+// round, not turning in), and a field straight against the heading is
+// deflected to starboard (head_on_cone_rad) instead of only braking.
 //
 // Stateful only in one respect: it remembers which path corner the ship has
 // reached, so the aim does not jump back when the ship swings wide of it.
