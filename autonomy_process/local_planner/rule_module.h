@@ -12,6 +12,14 @@
 // ships' sizes max(length, beam) (the form of eq. 4.17), so that the same
 // configuration fits 20 m craft and 150 m ships; times are in seconds, so
 // that distances derived from speeds grow with speed.
+//
+// World anchoring: what a situation draws "to own's port side" or "along
+// own's course" uses own's pose when the situation STARTED (kept in
+// Situation::memory), not its present pose. Rebuilt every cycle from the
+// present pose (as the thesis describes) such a source rides along with the
+// ship and turns with it, so its push never fades: in closed loop the
+// head-on case 5.1.9 made a full round turn and a stand-on ship kept the
+// course of its last-moment evasion.
 #pragma once
 
 #include "autonomy_process/local_planner/behavior.h"
