@@ -33,6 +33,7 @@
 //   to the safe command.
 #include "autonomy_process/local_planner/combiners/potential_field_combiner.h"
 
+#include "autonomy_process/local_planner/combiners/plan_support.h"
 #include "common/planner_params.h"
 
 #include <algorithm>
@@ -77,22 +78,28 @@ PotentialFieldConfig PotentialFieldConfig::from_params(const std::map<std::strin
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using plan::kInf;
+using plan::Step;
 
-// A point to steer at: a path corner (offset into the water) or the goal.
-struct Aim {
-  Vec2 p_m = Vec2::Zero();
-  bool is_goal = false;
-  int gate = -1;                 // route gate the corner belongs to (last one with it as an end)
-  double rest_m = 0.0;           // path length from p_m to the goal
-  double corner_speed_mps = kInf;  // speed limit at this corner
-};
+plan::TargetParams target_params(const PotentialFieldConfig& c) {
+  plan::TargetParams t;
+  t.ahead_angle_rad = c.ahead_angle_rad;
+  t.side_angle_rad = c.side_angle_rad;
+  t.turn_in_speed_frac = c.turn_in_speed_frac;
+  t.near_target_lengths = c.near_target_lengths;
+  t.stopped_speed_frac = c.stopped_speed_frac;
+  t.corner_clearance_lengths = c.corner_clearance_lengths;
+  t.corner_reach_lengths = c.corner_reach_lengths;
+  t.corner_width_frac = c.corner_width_frac;
+  t.stop_margin_lengths = c.stop_margin_lengths;
+  t.astern_speed_frac = c.astern_speed_frac;
+  t.max_crab_rad = c.max_crab_rad;
+  return t;
+}
 
-// What a step achieves over dt (see the file comment).
-struct Step {
-  double dpsi_rad = 0.0;
-  double v_end_mps = 0.0;
-};
+double plan_dt(const PotentialFieldConfig& cfg, const VesselClass& cls) {
+  return std::clamp(cfg.dt_turn_rad / std::max(cls.omega_max_radps, 1e-9), cfg.dt_min_s, cfg.dt_max_s);
+}
 
 struct Node {
   int parent = -1;
@@ -108,75 +115,43 @@ struct Node {
   bool invalid = false;
 };
 
-struct FieldSample {
-  Vec2 force = Vec2::Zero();
-  double penetration = 0.0;
-  Vec2 strongest = Vec2::Zero();  // largest single repulsive force
-};
-
-enum class Validity { none, mesh_centre, route_hull };
-
-// One planning cycle: a forest of alg. 8 trees, one per course offset.
+// One planning cycle: a forest of alg. 8 trees, one per course offset. The
+// ship model, route, aims and target-directed step are plan::PlanContext's.
 class Planner {
  public:
   Planner(const PotentialFieldConfig& cfg, const WorldView& w, const BehaviorData& d, const SpeedLimits& lim)
-      : cfg_(cfg), world_(w), data_(d), cls_(*w.own_class) {
-    length_m_ = w.own.length_m > 0.0 ? w.own.length_m : cls_.length_m;
-    beam_m_ = w.own.beam_m > 0.0 ? w.own.beam_m : cls_.beam_m;
-    omega_ = cls_.omega_max_radps;
-    a_up_ = cls_.a_max_mps2;
-    a_down_ = std::abs(cls_.a_min_mps2);
-    dt_ = std::clamp(cfg.dt_turn_rad / std::max(omega_, 1e-9), cfg.dt_min_s, cfg.dt_max_s);
+      : cfg_(cfg),
+        world_(w),
+        data_(d),
+        ctx_(w, lim, target_params(cfg), plan_dt(cfg, *w.own_class), cfg.integration_step_s) {
+    dt_ = ctx_.dt_s();
     t_max_ = std::max(1, cfg.horizon_steps) * dt_;
-    substeps_ = std::max(1, static_cast<int>(std::ceil(dt_ / std::max(cfg.integration_step_s, 1e-3) - 1e-9)));
-    v_hi_ = lim.upper_mps;
-    v_lo_ = std::max(lim.lower_mps, cfg.astern_speed_frac * std::min(0.0, cls_.v_min_mps));
-    if (v_lo_ > v_hi_) v_lo_ = v_hi_;
-    drift_ = w.environment.wind_mps * cls_.tau_wind + w.environment.current_mps * cls_.tau_current;
-    d_near_ = cfg.near_target_lengths * length_m_;
-    v_stop_ = cfg.stopped_speed_frac * cls_.v_max_mps;
-    reach_ = cfg.corner_reach_lengths * length_m_;
-    margin_ = cfg.stop_margin_lengths * length_m_;
-    f_ignore_ = cfg.f_ignore_lengths * length_m_;
+    f_ignore_ = cfg.f_ignore_lengths * ctx_.length_m();
     f_threshold_ = cfg.force_threshold;
-    if (w.route && w.route->valid && w.navmesh) {
-      for (int p : w.route->polygons)
-        if (p >= 0 && p < static_cast<int>(w.navmesh->polygons().size()))
-          route_polys_.push_back(&w.navmesh->polygons()[p]);
-    }
-    build_aims();
   }
 
   double dt() const { return dt_; }
-  double length_m() const { return length_m_; }
-  double hold_speed() const { return std::clamp(0.0, v_lo_, v_hi_); }
-  const std::vector<Aim>& aims() const { return aims_; }
+  double length_m() const { return ctx_.length_m(); }
+  double hold_speed() const { return ctx_.hold_speed(); }
+  const std::vector<plan::Aim>& aims() const { return ctx_.aims(); }
   std::vector<Node>& nodes() { return nodes_; }
   int expanded() const { return expanded_; }
   bool exhausted() const { return exhausted_; }
   int deepest() const { return deepest_; }
-  double stop_time_s(double v) const { return std::abs(v) / std::max(a_down_, 1e-9) + 2.0 * dt_; }
+  double stop_time_s(double v) const { return ctx_.stop_time_s(v); }
 
   // The root from the current state; `memo_aim` is the corner already
-  // reached. Also fixes the validity mode: the hull in the route; relaxed
-  // when the ship already violates it (else every successor would fail and
-  // it could never return) to the centre in the mesh, or to nothing when it
-  // is off the mesh.
+  // reached. Also fixes the validity mode (plan::PlanContext::choose_validity).
   Node make_root(int memo_aim) {
     Node r;
     r.pos_m = world_.own.position_m;
     r.psi_rad = world_.own.heading_rad;
     r.v_mps = world_.own.speed_mps;
-    r.route_index = route_index_of(r.pos_m);
-    if (!route_polys_.empty()) {
-      mode_ = Validity::route_hull;
-      if (!hull_in_route(r.pos_m, r.psi_rad)) mode_ = Validity::mesh_centre;
-    } else if (world_.navmesh && !world_.navmesh->empty()) {
-      mode_ = Validity::mesh_centre;
-    }
-    if (mode_ == Validity::mesh_centre && !centre_in_mesh(r.pos_m)) mode_ = Validity::none;
-    r.aim = advance(std::min(memo_aim, std::max(0, static_cast<int>(aims_.size()) - 1)), r.pos_m, r.route_index);
-    const FieldSample f = field(r.pos_m, 0.0);
+    r.route_index = ctx_.route_index_of(r.pos_m);
+    ctx_.choose_validity(r.pos_m, r.psi_rad);
+    r.aim = ctx_.advance(std::min(memo_aim, std::max(0, static_cast<int>(ctx_.aims().size()) - 1)), r.pos_m,
+                         r.route_index);
+    const plan::FieldSample f = field(r.pos_m, 0.0);
     r.penetration = f.penetration;
     r.peak = f.penetration;
     root_heading_ = r.psi_rad;
@@ -201,6 +176,9 @@ class Planner {
 
   // Safe command ingredients: the strongest repulsive force at the ship now.
   Vec2 strongest_repulsion() const { return field(world_.own.position_m, 0.0).strongest; }
+
+  // Path distance from n to the goal via the remaining aims (infinite without a goal).
+  double goal_distance(const Node& n) const { return ctx_.goal_distance(n.aim, n.pos_m); }
 
  private:
   // Alg. 8, expand(): depth first, the improved target-directed successor
@@ -231,7 +209,7 @@ class Planner {
       exhausted_ = true;
       return false;
     }
-    Step alt = clamp_step(n, td.dpsi_rad - dpsi, td.v_end_mps - dv);
+    Step alt = ctx_.clamp_step(n.v_mps, td.dpsi_rad - dpsi, td.v_end_mps - dv);
     if (approaching) alt.v_end_mps = std::min(alt.v_end_mps, td.v_end_mps);  // never overshoot the goal
     return try_child(i, integrate(n, alt));
   }
@@ -240,13 +218,13 @@ class Planner {
   bool try_child(int parent, Node x) {
     const Node& p = nodes_[parent];
     x.parent = parent;
-    x.route_index = route_index_of(x.pos_m);
-    x.aim = advance(p.aim, x.pos_m, x.route_index);
-    const FieldSample f = field(x.pos_m, x.t_s);
+    x.route_index = ctx_.route_index_of(x.pos_m);
+    x.aim = ctx_.advance(p.aim, x.pos_m, x.route_index);
+    const plan::FieldSample f = field(x.pos_m, x.t_s);
     x.penetration = f.penetration;
     x.peak = std::max(p.peak, f.penetration);
     const bool force_ok = x.penetration <= f_threshold_ || x.penetration < p.penetration - 1e-9;
-    x.invalid = !(force_ok && valid(x));
+    x.invalid = !(force_ok && ctx_.valid(x.pos_m, x.psi_rad));
     nodes_.push_back(x);
     const int c = static_cast<int>(nodes_.size()) - 1;
     if (x.invalid) return false;
@@ -256,233 +234,29 @@ class Planner {
     return false;
   }
 
-  // Route corners (funnel path) and goal; SPEC section 4: "aim inside the
-  // gate's sector" becomes: aim at the corner moved into the gate.
-  void build_aims() {
-    const Route* r = world_.route;
-    std::vector<Vec2> path;
-    if (r && r->valid) {
-      path = r->path_m.size() >= 2 ? r->path_m : r->midpoint_path_m;
-      if (path.size() < 2) path = {world_.own.position_m, r->goal_m};
-    } else if (world_.goal_m && (!world_.navmesh || world_.navmesh->empty())) {
-      path = {world_.own.position_m, *world_.goal_m};  // no mesh at all: open water
-    }
-    if (path.size() < 2) return;  // no goal or no route: hold
-    const double tol = std::max(1e-6, world_.navmesh ? 1e3 * world_.navmesh->tolerance_m() : 0.0);
-    for (size_t i = 1; i + 1 < path.size(); ++i) {
-      Aim a;
-      const Vec2 c = path[i];
-      a.p_m = c;
-      double width = kInf;
-      for (size_t g = 0; r && g < r->gates.size(); ++g) {
-        const Gate& gate = r->gates[g];
-        const bool at_a = (gate.a_m - c).norm() <= tol, at_b = (gate.b_m - c).norm() <= tol;
-        if (!at_a && !at_b) continue;
-        a.gate = static_cast<int>(g);
-        width = gate.width_m();
-        const Vec2 other = at_a ? gate.b_m : gate.a_m;
-        const double off = std::min(cfg_.corner_clearance_lengths * length_m_, 0.5 * width);
-        a.p_m = width > 0.0 ? Vec2(c + (other - c) / width * off) : c;
-      }
-      const Vec2 in = c - path[i - 1], out = path[i + 1] - c;
-      const double theta = std::abs(normalize_angle(std::atan2(out.y(), out.x()) - std::atan2(in.y(), in.x())));
-      const double bend = 1.0 - std::cos(theta);
-      if (std::isfinite(width) && bend > 1e-9) a.corner_speed_mps = omega_ * cfg_.corner_width_frac * width / bend;
-      aims_.push_back(a);
-    }
-    Aim goal;
-    goal.p_m = path.back();
-    goal.is_goal = true;
-    aims_.push_back(goal);
-    for (int k = static_cast<int>(aims_.size()) - 2; k >= 0; --k)
-      aims_[k].rest_m = aims_[k + 1].rest_m + (aims_[k + 1].p_m - aims_[k].p_m).norm();
-  }
+  bool near_target(const Node& n) const { return ctx_.near_target(n.aim, n.pos_m, n.v_mps); }
 
-  int route_index_of(const Vec2& p) const {
-    for (int k = static_cast<int>(route_polys_.size()) - 1; k >= 0; --k)
-      if (point_in_polygon(p, *route_polys_[k])) return k;
-    return -1;
-  }
-
-  bool in_route(const Vec2& p) const {
-    for (const Polygon* poly : route_polys_)
-      if (point_in_polygon(p, *poly)) return true;
-    return false;
-  }
-
-  bool hull_in_route(const Vec2& c, double psi) const {
-    if (!in_route(c)) return false;
-    OrientedRect hull{c, psi, length_m_, beam_m_};
-    for (const Vec2& q : hull.corners())
-      if (!in_route(q)) return false;
-    return true;
-  }
-
-  bool centre_in_mesh(const Vec2& p) const {
-    if (in_route(p)) return true;
-    return world_.navmesh && !world_.navmesh->empty() && world_.navmesh->locate(p) >= 0;
-  }
-
-  bool valid(const Node& x) const {
-    switch (mode_) {
-      case Validity::none: return true;
-      case Validity::mesh_centre: return centre_in_mesh(x.pos_m);
-      case Validity::route_hull: return hull_in_route(x.pos_m, x.psi_rad);
-    }
-    return true;
-  }
-
-  // Next aim not yet reached: within reach, or past its gate (or, for a
-  // corner without gate, past the perpendicular towards the next aim).
-  int advance(int k, const Vec2& pos, int route_index) const {
-    const int last = static_cast<int>(aims_.size()) - 1;
-    while (k < last) {
-      const Aim& a = aims_[k];
-      bool reached = (pos - a.p_m).norm() < reach_;
-      if (!reached && a.gate >= 0) reached = route_index > a.gate;
-      if (!reached && a.gate < 0) reached = (pos - a.p_m).dot(aims_[k + 1].p_m - a.p_m) > 0.0;
-      if (!reached) break;
-      ++k;
-    }
-    return std::max(k, 0);
-  }
-
-  // Path distance from n to the goal via the remaining aims (infinite without a goal).
- public:
-  double goal_distance(const Node& n) const {
-    if (aims_.empty()) return kInf;
-    const Aim& a = aims_[n.aim];
-    return (a.p_m - n.pos_m).norm() + a.rest_m;
-  }
-
- private:
-
-  bool near_target(const Node& n) const {
-    if (aims_.empty()) return std::abs(n.v_mps) < v_stop_;  // holding: done once stopped
-    if (!aims_[n.aim].is_goal) return false;
-    const double d = goal_distance(n);
-    if (world_.stop_at_goal) return d < d_near_ && std::abs(n.v_mps) < v_stop_;
-    return d < reach_;
-  }
-
-  Step clamp_step(const Node& n, double dpsi, double v) const {
-    Step s;
-    s.dpsi_rad = std::clamp(dpsi, -omega_ * dt_, omega_ * dt_);
-    s.v_end_mps = std::clamp(std::clamp(v, v_lo_, v_hi_), n.v_mps - a_down_ * dt_, n.v_mps + a_up_ * dt_);
-    return s;
-  }
-
-  // End speed of one step of dt from speed v0 such that the end state lies
-  // on the braking curve v^2 = 2 |a_min| (d - travelled), travelled = (v0 +
-  // v) dt / 2 (linear ramp): v^2 + b dt v + (b dt v0 - 2 b d) = 0.
-  double braking_speed(double v0, double d) const {
-    const double b = std::max(a_down_, 1e-9);
-    if (d <= 0.0) return 0.0;
-    const double q = b * dt_ * v0 - 2.0 * b * d;
-    const double disc = b * b * dt_ * dt_ - 4.0 * q;
-    if (disc <= 0.0) return 0.0;
-    return std::max(0.0, 0.5 * (-b * dt_ + std::sqrt(disc)));
-  }
-
-  // Heading whose ground track (with drift) points along `course`.
-  double crab(double course, double v) const {
-    if (drift_.norm() < 1e-9 || v <= 1e-6) return course;
-    const double w_left = cross(heading_vector(course), drift_);
-    const double s = std::clamp(-w_left / v, -std::sin(cfg_.max_crab_rad), std::sin(cfg_.max_crab_rad));
-    return course + std::asin(s);
-  }
+  static plan::PlanState state(const Node& n) { return {n.pos_m, n.psi_rad, n.v_mps}; }
 
   // Alg. 8: targetAhead / targetAtSide / else, adjustSpeedToApproachingTarget,
   // isApproachingTarget, angleToTarget.
   Step target_step(const Node& n, bool& approaching) const {
-    if (aims_.empty()) {  // hold: stop, keep the heading (or the offset one)
-      approaching = true;
-      return clamp_step(n, normalize_angle(root_heading_ + offset_ - n.psi_rad), hold_speed());
-    }
-    const Aim& a = aims_[n.aim];
-    const Vec2 to = a.p_m - n.pos_m;
-    const double d_aim = to.norm();
-    const double course = (d_aim > 1e-9 ? std::atan2(to.y(), to.x()) : n.psi_rad) + offset_;
-    const double psi_des = crab(course, n.v_mps);
-    const double rel = std::abs(normalize_angle(psi_des - n.psi_rad));
-    // Keep speed at the side, but not below the turn-in speed: a ship slowed
-    // by the field at the edge of a range would otherwise creep for ever.
-    const double v_turn = std::clamp(cfg_.turn_in_speed_frac * cls_.v_max_mps, v_lo_, v_hi_);
-    double v_des;
-    if (rel < cfg_.ahead_angle_rad) {
-      v_des = v_hi_;
-    } else if (rel < cfg_.side_angle_rad || n.penetration > 0.0) {
-      // (Also far to the side while inside a source's range: the field holds
-      // the ship off and it goes round; slowing to turn in would not help
-      // and is the thesis's "speed drops where a course change would do".)
-      v_des = std::clamp(std::max(n.v_mps, v_turn), v_lo_, v_hi_);
-    } else {
-      v_des = v_turn;
-    }
-    // Corners ahead: arrive at each no faster than its corner speed.
-    double along = d_aim;
-    const double b = std::max(a_down_, 1e-9);
-    for (size_t k = n.aim; k + 1 < aims_.size(); ++k) {
-      if (k > static_cast<size_t>(n.aim)) along += (aims_[k].p_m - aims_[k - 1].p_m).norm();
-      const double vc = aims_[k].corner_speed_mps;
-      if (std::isfinite(vc)) v_des = std::min(v_des, std::sqrt(vc * vc + 2.0 * b * std::max(0.0, along - reach_)));
-    }
-    double dpsi = normalize_angle(psi_des - n.psi_rad);
-    approaching = false;
-    if (world_.stop_at_goal) {
-      const double d_goal = d_aim + a.rest_m - margin_;
-      v_des = std::min(v_des, braking_speed(std::max(0.0, n.v_mps), d_goal));
-      approaching = d_goal <= n.v_mps * n.v_mps / (2.0 * b) + std::abs(n.v_mps) * dt_;
-      // At the goal but it is not ahead (overshot, drifted): stop, don't circle.
-      if (a.is_goal && d_aim < d_near_ && rel >= cfg_.ahead_angle_rad) {
-        v_des = 0.0;
-        dpsi = 0.0;
-      }
-    }
-    return clamp_step(n, dpsi, v_des);
+    return ctx_.target_step(state(n), n.aim, n.penetration > 0.0, offset_, root_heading_ + offset_, approaching);
   }
 
-  // The simulator's kinematics (eq. 2.14-2.19) for one plan step, commanded
-  // as the combiner commands the ship: speed and heading ramp linearly over
-  // dt (a = dv / dt, omega = dpsi / dt, both within the limits by
-  // clamp_step), so the plan is what the ship does between two replans.
+  // One plan step of the simulator's kinematics (plan::PlanContext::integrate).
   Node integrate(const Node& n, const Step& s) const {
     Node x = n;
-    const double h = dt_ / substeps_;
-    double psi = n.psi_rad;  // unwrapped within the step
-    for (int k = 1; k <= substeps_; ++k) {
-      const double f = static_cast<double>(k) / substeps_;
-      const double v0 = x.v_mps;
-      const double v1 = n.v_mps + (s.v_end_mps - n.v_mps) * f;
-      const double psi1 = n.psi_rad + s.dpsi_rad * f;
-      x.pos_m += (heading_vector(0.5 * (psi + psi1)) * (0.5 * (v0 + v1)) + drift_) * h;
-      x.v_mps = v1;
-      psi = psi1;
-    }
-    x.psi_rad = normalize_angle(psi);
+    const plan::PlanState e = ctx_.integrate(state(n), s);
+    x.pos_m = e.pos_m;
+    x.psi_rad = e.psi_rad;
+    x.v_mps = e.v_mps;
     x.t_s = n.t_s + dt_;
     x.step = s;
     return x;
   }
 
-  FieldSample field(const Vec2& p, double t) const {
-    FieldSample f;
-    double best = 0.0;
-    for (const PotentialSource& s : data_.sources) {
-      const Vec2 fi = source_force(s, p, t);
-      if (!std::isfinite(fi.x()) || !std::isfinite(fi.y())) continue;  // a broken source is ignored
-      f.force += fi;
-      if (s.strength_m > 0.0) {
-        const double m = fi.norm();
-        if (s.origin != "route_bounds") f.penetration += m / s.strength_m;
-        if (m > best) {
-          best = m;
-          f.strongest = fi;
-        }
-      }
-    }
-    return f;
-  }
+  plan::FieldSample field(const Vec2& p, double t) const { return plan::sample_field(data_.sources, p, t); }
 
   // improveByPotential (ch. 4.2.4.4, fig. 4.12).
   void improve(const Node& n, const Step& td, bool approaching, Step& st, Node& x) const {
@@ -494,13 +268,14 @@ class Planner {
       const Vec2 u = heading_vector(n.psi_rad + 0.5 * st.dpsi_rad);
       const double len = std::abs(0.5 * (n.v_mps + st.v_end_mps)) * dt_;
       Vec2 f = force * cfg_.potential_gain;
-      const double cap = std::max(len, 0.5 * length_m_);
+      const double half_length = 0.5 * ctx_.length_m();
+      const double cap = std::max(len, half_length);
       if (f.norm() > cap) f *= cap / f.norm();
       double lat = cross(u, f), lon = u.dot(f);
       // Pushed (nearly) straight back: deflect to starboard (negative = right).
       if (lon < 0.0 && std::abs(lat) < -lon * std::tan(cfg_.head_on_cone_rad)) lat = lon * std::tan(cfg_.head_on_cone_rad);
-      Step next = clamp_step(n, st.dpsi_rad + 2.0 * std::atan2(lat, std::max(len, 0.5 * length_m_)),
-                             st.v_end_mps + 2.0 * lon / dt_);
+      Step next = ctx_.clamp_step(n.v_mps, st.dpsi_rad + 2.0 * std::atan2(lat, std::max(len, half_length)),
+                                  st.v_end_mps + 2.0 * lon / dt_);
       if (approaching) next.v_end_mps = std::min(next.v_end_mps, std::max(td.v_end_mps, st.v_end_mps));
       if (std::abs(next.dpsi_rad - st.dpsi_rad) < 1e-6 && std::abs(next.v_end_mps - st.v_end_mps) < 1e-6)
         return;  // both limits saturated: the turn rate cannot follow the force
@@ -512,16 +287,9 @@ class Planner {
   const PotentialFieldConfig& cfg_;
   const WorldView& world_;
   const BehaviorData& data_;
-  const VesselClass& cls_;
-  double length_m_ = 0, beam_m_ = 0, omega_ = 0, a_up_ = 0, a_down_ = 0;
+  plan::PlanContext ctx_;
   double dt_ = 1, t_max_ = 1;
-  int substeps_ = 1;
-  double v_lo_ = 0, v_hi_ = 0;
-  Vec2 drift_ = Vec2::Zero();
-  double d_near_ = 0, v_stop_ = 0, reach_ = 0, margin_ = 0, f_ignore_ = 0, f_threshold_ = 0;
-  std::vector<const Polygon*> route_polys_;
-  std::vector<Aim> aims_;
-  Validity mode_ = Validity::none;
+  double f_ignore_ = 0, f_threshold_ = 0;
   std::vector<Node> nodes_;
   double root_heading_ = 0.0;
   double offset_ = 0.0;
