@@ -13,4 +13,9 @@ if(cgal_sources)
   add_library(helmsman_navmesh_gen STATIC ${cgal_sources})
   target_link_libraries(helmsman_navmesh_gen PUBLIC helmsman_common CGAL::CGAL)
   target_compile_definitions(helmsman_navmesh_gen PRIVATE CGAL_DISABLE_ROUNDING_MATH_CHECK)
+  if(HELMSMAN_SANITIZE)
+    # CGAL's arrangement iterators static_cast DCEL faces to their derived
+    # type, which UBSan's vptr check reports (CGAL issues #5241, #9140).
+    target_compile_options(helmsman_navmesh_gen PRIVATE -fno-sanitize=vptr)
+  endif()
 endif()

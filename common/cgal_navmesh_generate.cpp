@@ -49,6 +49,11 @@
 //   in address-dependent order).
 #include "common/navmesh_generator.h"
 
+// GCC 12 reports -Wmaybe-uninitialized inside CGAL's Epic_converter when the
+// TU is built with -fsanitize=address,undefined (std::pair of a kernel
+// object and a flag); CGAL initialises the object before it is read.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_plus_2.h>

@@ -27,7 +27,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <limits>
 #include <sstream>
@@ -288,43 +287,8 @@ NavMesh::NavMesh(std::vector<Polygon> polygons) : polygons_(std::move(polygons))
     }
   }
 
-  // 4. Pairs that share a grid cell: overlap (SAT) and T-junctions (a vertex
-  //    of one polygon strictly inside an edge of the other).
-  std::vector<std::pair<int, int>> pairs;
-  for (const std::vector<int>& cell : grid_) {
-    for (size_t a = 0; a < cell.size(); ++a) {
-      for (size_t b = a + 1; b < cell.size(); ++b) pairs.emplace_back(cell[a], cell[b]);
-    }
-  }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  for (const auto& [i, j] : pairs) {
-    if (convex_interiors_overlap(polygons_[i], polygons_[j], eps_m_)) {
-      throw NavMeshError(i, pair_error(i, j, " overlap"));
-    }
-    auto check_t = [&](int p, int q) {
-      const Polygon& pv = polygons_[p];
-      const Polygon& qe = polygons_[q];
-      const int nq = static_cast<int>(qe.size());
-      for (int v = 0; v < static_cast<int>(pv.size()); ++v) {
-        for (int e = 0; e < nq; ++e) {
-          const int e1 = (e + 1) % nq;
-          if (vid[p][v] == vid[q][e] || vid[p][v] == vid[q][e1]) continue;
-          if (distance_point_segment(pv[v], qe[e], qe[e1]) > eps_m_) continue;
-          if ((pv[v] - qe[e]).norm() <= eps_m_ || (pv[v] - qe[e1]).norm() <= eps_m_) continue;
-          std::ostringstream os;
-          os << ": vertex " << orig_index(p, v) << " of polygon " << p << " lies inside edge "
-             << orig_index(q, e) << "-" << orig_index(q, e1) << " of polygon " << q
-             << " (T-junction: neighbours must share whole edges)";
-          throw NavMeshError(std::min(p, q), pair_error(i, j, os.str()));
-        }
-      }
-    };
-    check_t(i, j);
-    check_t(j, i);
-  }
-
-  // 5. Gates: an undirected edge used by two polygons in opposite directions.
+  // 4. Shared edges: an undirected edge used by two polygons in opposite
+  //    directions (more uses, or the same direction, is an overlap).
   struct EdgeUse {
     int lo, hi, polygon, edge;
     bool operator<(const EdgeUse& o) const {
@@ -358,6 +322,59 @@ NavMesh::NavMesh(std::vector<Polygon> polygons) : polygons_(std::move(polygons))
     }
     k = m;
   }
+  // 5. Pairs that share a grid cell: overlap (SAT) and T-junctions (a vertex
+  //    of one polygon strictly inside an edge of the other). Two convex
+  //    polygons that share an edge in opposite directions lie on the two
+  //    sides of its line and cannot overlap; bounding boxes reject most of
+  //    the rest cheaply.
+  std::vector<std::pair<int, int>> neighbours;
+  for (const auto& sh : shared) neighbours.push_back(sh.first);
+  std::sort(neighbours.begin(), neighbours.end());
+  std::vector<Vec2> box_lo(n_poly), box_hi(n_poly);
+  for (int i = 0; i < n_poly; ++i) {
+    box_lo[i] = box_hi[i] = polygons_[i][0];
+    for (const Vec2& p : polygons_[i]) box_lo[i] = box_lo[i].cwiseMin(p), box_hi[i] = box_hi[i].cwiseMax(p);
+  }
+  std::vector<std::pair<int, int>> pairs;
+  for (const std::vector<int>& cell : grid_) {
+    for (size_t a = 0; a < cell.size(); ++a) {
+      for (size_t b = a + 1; b < cell.size(); ++b) pairs.emplace_back(cell[a], cell[b]);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  for (const auto& [i, j] : pairs) {
+    const bool boxes_overlap = box_lo[i].x() < box_hi[j].x() - eps_m_ && box_lo[j].x() < box_hi[i].x() - eps_m_ &&
+                               box_lo[i].y() < box_hi[j].y() - eps_m_ && box_lo[j].y() < box_hi[i].y() - eps_m_;
+    if (boxes_overlap && !std::binary_search(neighbours.begin(), neighbours.end(), std::make_pair(i, j)) &&
+        convex_interiors_overlap(polygons_[i], polygons_[j], eps_m_)) {
+      throw NavMeshError(i, pair_error(i, j, " overlap"));
+    }
+    auto check_t = [&](int p, int q) {
+      const Polygon& pv = polygons_[p];
+      const Polygon& qe = polygons_[q];
+      const int nq = static_cast<int>(qe.size());
+      const Vec2 qlo = box_lo[q] - Vec2::Constant(eps_m_), qhi = box_hi[q] + Vec2::Constant(eps_m_);
+      for (int v = 0; v < static_cast<int>(pv.size()); ++v) {
+        if (pv[v].x() < qlo.x() || pv[v].y() < qlo.y() || pv[v].x() > qhi.x() || pv[v].y() > qhi.y()) continue;
+        for (int e = 0; e < nq; ++e) {
+          const int e1 = (e + 1) % nq;
+          if (vid[p][v] == vid[q][e] || vid[p][v] == vid[q][e1]) continue;
+          if (distance_point_segment(pv[v], qe[e], qe[e1]) > eps_m_) continue;
+          if ((pv[v] - qe[e]).norm() <= eps_m_ || (pv[v] - qe[e1]).norm() <= eps_m_) continue;
+          std::ostringstream os;
+          os << ": vertex " << orig_index(p, v) << " of polygon " << p << " lies inside edge "
+             << orig_index(q, e) << "-" << orig_index(q, e1) << " of polygon " << q
+             << " (T-junction: neighbours must share whole edges)";
+          throw NavMeshError(std::min(p, q), pair_error(i, j, os.str()));
+        }
+      }
+    };
+    check_t(i, j);
+    check_t(j, i);
+  }
+
+  // 6. Gates, one per neighbour pair.
   std::sort(shared.begin(), shared.end());
   for (size_t k = 0; k < shared.size();) {
     size_t m = k;
@@ -388,6 +405,22 @@ NavMesh::NavMesh(std::vector<Polygon> polygons) : polygons_(std::move(polygons))
     gates_of_[g.polygon_b].push_back(gi);
     k = m;
   }
+
+  // 7. Gate graph (alg. 3's edges between the gates of one polygon).
+  const int n_gates = static_cast<int>(gates_.size());
+  gate_mid_m_.resize(n_gates);
+  for (int g = 0; g < n_gates; ++g) gate_mid_m_[g] = gates_[g].midpoint();
+  adj_begin_.assign(n_gates + 1, 0);
+  for (int g = 0; g < n_gates; ++g) {
+    adj_begin_[g + 1] = adj_begin_[g];
+    for (int p : {gates_[g].polygon_a, gates_[g].polygon_b})
+      for (int h : gates_of_[p])
+        if (h != g) {
+          adj_gate_.push_back(h);
+          adj_len_m_.push_back((gate_mid_m_[h] - gate_mid_m_[g]).norm());
+          ++adj_begin_[g + 1];
+        }
+  }
 }
 
 int NavMesh::locate(const Vec2& p) const {
@@ -416,16 +449,21 @@ struct QueryEdge {
 };
 
 struct QueryState {
-  const std::vector<Polygon>* polygons = nullptr;
   const std::vector<Gate>* gates = nullptr;
   const std::vector<std::vector<int>>* gates_of = nullptr;
+  const std::vector<Vec2>* gate_mid = nullptr;
+  const std::vector<int>* adj_begin = nullptr;
+  const std::vector<int>* adj_gate = nullptr;
+  const std::vector<double>* adj_len = nullptr;
   int start_polygon = -1, goal_polygon = -1;
   Vec2 start_m, goal_m;
-  std::unordered_map<int, int> local_of;  // global -> local (lookups only)
+  std::vector<int> local_of;  // global -> local, -1 until discovered
   std::vector<int> global_of;
   std::vector<Vec2> position;
-  std::deque<std::vector<QueryEdge>> out;  // deque: growth keeps iterators valid
-  std::vector<char> expanded;
+  // Out-edges of the vertex being expanded. Boost's breadth_first_visit
+  // walks one vertex's out-edges completely before asking for the next
+  // vertex's, so one buffer suffices.
+  std::vector<QueryEdge> scratch;
   // A* state, one entry per local vertex.
   std::vector<double> distance, cost;
   std::vector<int> predecessor;
@@ -435,16 +473,13 @@ struct QueryState {
   int goal_global() const { return static_cast<int>(gates->size()) + 1; }
 
   int local(int global) {
-    auto it = local_of.find(global);
-    if (it != local_of.end()) return it->second;
-    const int id = static_cast<int>(global_of.size());
-    local_of.emplace(global, id);
+    int& id = local_of[global];
+    if (id >= 0) return id;
+    id = static_cast<int>(global_of.size());
     global_of.push_back(global);
     position.push_back(global == start_global()  ? start_m
                        : global == goal_global() ? goal_m
-                                                 : (*gates)[global].midpoint());
-    out.emplace_back();
-    expanded.push_back(0);
+                                                 : (*gate_mid)[global]);
     distance.push_back(std::numeric_limits<double>::infinity());
     cost.push_back(std::numeric_limits<double>::infinity());
     predecessor.push_back(id);
@@ -452,28 +487,26 @@ struct QueryState {
     return id;
   }
 
-  // Edges = node pairs within one polygon (a gate belongs to two).
+  // Edges = node pairs within one polygon (a gate belongs to two); the
+  // gate-to-gate part is precomputed in the mesh.
   const std::vector<QueryEdge>& out_edges(int u) {
-    if (expanded[u]) return out[u];
-    expanded[u] = 1;
+    scratch.clear();
     const int g = global_of[u];
-    std::vector<int> polys;
-    if (g == start_global()) polys = {start_polygon};
-    else if (g != goal_global()) polys = {(*gates)[g].polygon_a, (*gates)[g].polygon_b};
-    std::vector<QueryEdge> edges;
-    for (int p : polys) {
-      for (int h : (*gates_of)[p]) {
-        if (h == g) continue;
+    if (g == start_global()) {
+      for (int h : (*gates_of)[start_polygon]) {
         const int v = local(h);
-        edges.push_back({u, v, (position[v] - position[u]).norm()});
+        scratch.push_back({u, v, (position[v] - position[u]).norm()});
       }
-      if (p == goal_polygon) {
+    } else if (g != goal_global()) {
+      for (int k = (*adj_begin)[g]; k < (*adj_begin)[g + 1]; ++k)
+        scratch.push_back({u, local((*adj_gate)[k]), (*adj_len)[k]});
+      const Gate& gate = (*gates)[g];
+      if (gate.polygon_a == goal_polygon || gate.polygon_b == goal_polygon) {
         const int v = local(goal_global());
-        edges.push_back({u, v, (position[v] - position[u]).norm()});
+        scratch.push_back({u, v, (position[v] - position[u]).norm()});
       }
     }
-    out[u] = std::move(edges);
-    return out[u];
+    return scratch;
   }
 };
 
@@ -646,9 +679,13 @@ Route NavMesh::plan(const Vec2& start_m, const Vec2& goal_m) const {
   }
 
   QueryState st;
-  st.polygons = &polygons_;
   st.gates = &gates_;
   st.gates_of = &gates_of_;
+  st.gate_mid = &gate_mid_m_;
+  st.adj_begin = &adj_begin_;
+  st.adj_gate = &adj_gate_;
+  st.adj_len = &adj_len_m_;
+  st.local_of.assign(gates_.size() + 2, -1);
   st.start_polygon = ps;
   st.goal_polygon = pg;
   st.start_m = start_m;
@@ -678,7 +715,7 @@ Route NavMesh::plan(const Vec2& start_m, const Vec2& goal_m) const {
 
   // Node chain start .. goal from the predecessor tree.
   std::vector<int> chain;
-  for (int v = st.local_of.at(st.goal_global());; v = st.predecessor[v]) {
+  for (int v = st.local_of[st.goal_global()];; v = st.predecessor[v]) {
     chain.push_back(v);
     if (v == s) break;
   }

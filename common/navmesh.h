@@ -98,6 +98,13 @@ class NavMesh {
   int grid_nx_ = 0, grid_ny_ = 0;
   std::vector<std::vector<int>> grid_;
   double eps_m_ = 0.0;
+  // Gate graph for A*: per gate the other gates of its two polygons and the
+  // distances between the midpoints (compressed rows: adj_begin_[g] ..
+  // adj_begin_[g + 1] index adj_gate_ / adj_len_m_).
+  std::vector<Vec2> gate_mid_m_;
+  std::vector<int> adj_begin_;
+  std::vector<int> adj_gate_;
+  std::vector<double> adj_len_m_;
 };
 
 }  // namespace helmsman

@@ -1,12 +1,13 @@
-// Navigation mesh generation from coastlines with CGAL (issue 5; the thesis,
-// ch. 4.1.1.4 and 6, names it future work: "automatic generation from land
-// polygons with ship-specific margins").
+// Navigation mesh generation from coastlines with CGAL (issue 5; the thesis
+// draws meshes by hand and names automatic, ship-specific generation as
+// future work in ch. 4.1.1.4, 4.3 and 6).
 //
 // Water = area shrunk by the clearance minus the land grown by the
-// clearance; it is triangulated (constrained Delaunay) and the triangles are
-// merged into convex polygons (Hertel-Mehlhorn). The result passes NavMesh
-// validation: convex counter-clockwise polygons that share exact vertices
-// along their gates, no T-junctions, no overlaps.
+// clearance (Minkowski sums with a disc polygon); it is triangulated
+// (constrained Delaunay, exact predicates) and the triangles are merged into
+// convex polygons (Hertel-Mehlhorn). The result passes NavMesh validation:
+// convex counter-clockwise polygons that share bit-identical vertices along
+// their gates, no T-junctions, no overlaps. Deterministic.
 //
 // Implemented in common/cgal_navmesh_generate.cpp (library
 // helmsman_navmesh_gen); only that translation unit includes CGAL.

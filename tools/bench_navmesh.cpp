@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -82,6 +83,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// CPU time of this thread [s]: the machine is shared, so wall time mostly
+// measures the neighbours; both are printed.
+double cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -111,8 +120,10 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("%9s %6s %7s %9s %9s %9s %8s %9s %10s %10s %7s\n", "coast_v", "clr_m", "islands", "gen_s",
-              "bound_v", "triangles", "polygons", "mesh_s", "route_med", "route_p95", "valid");
+  std::printf("%8s %6s %7s %7s %7s %8s %9s %8s %7s %10s %10s %6s\n", "coast_v", "clr_m", "islands", "gen_s",
+              "gen_cpu", "bound_v", "triangles", "polygons", "mesh_s", "route_med", "route_p95", "valid");
+  std::printf("%8s %6s %7s %7s %7s %8s %9s %8s %7s %10s %10s %6s\n", "", "", "", "wall", "cpu", "", "", "",
+              "cpu", "cpu", "cpu", "");
   for (int n : sizes) {
     const Sea sea = make_sea(n, 0x5EA5EED0ULL + static_cast<uint64_t>(n));
     for (double clr : {0.0, clearance_m}) {
@@ -120,11 +131,12 @@ int main(int argc, char** argv) {
       cfg.clearance_m = clr;
       NavMeshGenStats st;
       auto t0 = std::chrono::steady_clock::now();
+      double c0 = cpu_s();
       std::vector<Polygon> polys = generate_navmesh(sea.area, sea.land, cfg, &st);
-      const double gen_s = seconds_since(t0);
-      t0 = std::chrono::steady_clock::now();
+      const double gen_s = seconds_since(t0), gen_cpu_s = cpu_s() - c0;
+      c0 = cpu_s();
       const NavMesh mesh(std::move(polys));
-      const double mesh_s = seconds_since(t0);
+      const double mesh_s = cpu_s() - c0;
 
       Rng rng{42};
       const double half = 0.5 * (sea.area[1].x() - sea.area[0].x());
@@ -139,13 +151,13 @@ int main(int argc, char** argv) {
       int valid = 0;
       for (int q = 0; q < queries; ++q) {
         const Vec2 s = water_point(), g = water_point();
-        t0 = std::chrono::steady_clock::now();
+        const double q0 = cpu_s();
         const Route r = mesh.plan(s, g);
-        times_us.push_back(seconds_since(t0) * 1e6);
+        times_us.push_back((cpu_s() - q0) * 1e6);
         valid += r.valid ? 1 : 0;
       }
-      std::printf("%9d %6.1f %7zu %9.3f %9zu %9zu %8zu %9.3f %8.1fus %8.1fus %6.1f%%\n", n, clr,
-                  sea.land.size(), gen_s, st.boundary_vertices, st.triangles, st.polygons, mesh_s,
+      std::printf("%8d %6.1f %7zu %7.3f %7.3f %8zu %9zu %8zu %7.3f %8.1fus %8.1fus %5.1f%%\n", n, clr,
+                  sea.land.size(), gen_s, gen_cpu_s, st.boundary_vertices, st.triangles, st.polygons, mesh_s,
                   percentile(times_us, 0.5), percentile(times_us, 0.95), 100.0 * valid / std::max(queries, 1));
       std::fflush(stdout);
     }

@@ -245,3 +245,28 @@ TEST_CASE("a larger clearance closes a narrow channel", "[navmesh_gen]") {
   CHECK_FALSE(blocked.valid);
   CHECK(blocked.reason.find("not reachable") != std::string::npos);
 }
+
+TEST_CASE("exact booleans and convolution windings give the same water", "[navmesh_gen]") {
+  // Overlapping non-convex islands, one reaching over the area's edge, one
+  // with a deep bay that the clearance closes off into a lagoon.
+  const Polygon area = {{-1000, -800}, {900, -1000}, {1000, 900}, {-300, 700}, {-900, 1000}};  // non-convex
+  const Polygon bay = {{200, 200}, {600, 200}, {600, 600}, {420, 600}, {420, 300}, {380, 300}, {380, 600}, {200, 600}};
+  const std::vector<Polygon> land = {star({-300, -200}, 250, 120, 7), star({-100, -100}, 200, 90, 5),
+                                     rect(800, -200, 1200, 100), bay};
+  for (double r : {0.0, 12.0, 30.0}) {
+    NavMeshGenConfig fast, exact;
+    fast.clearance_m = exact.clearance_m = r;
+    exact.exact_booleans = true;
+    NavMeshGenStats sf, se;
+    const auto mf = generate_navmesh(area, land, fast, &sf);
+    const auto me = generate_navmesh(area, land, exact, &se);
+    CHECK(sf.water_area_m2 == Approx(se.water_area_m2).epsilon(1e-9));
+    CHECK(total_area(mf) == Approx(total_area(me)).epsilon(1e-9));
+    CHECK_NOTHROW(NavMesh(mf));
+    CHECK_NOTHROW(NavMesh(me));
+    for (const Polygon& l : land) {
+      CHECK(mesh_land_distance(mf, l) >= r - 1e-4);
+      CHECK(mesh_land_distance(me, l) >= r - 1e-4);
+    }
+  }
+}
