@@ -4,6 +4,7 @@
 #include "autonomy_process/local_planner/combiner.h"
 
 #include "autonomy_process/local_planner/combiners/potential_field_combiner.h"
+#include "autonomy_process/local_planner/combiners/search_tree_combiner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,11 +25,12 @@ SpeedLimits combined_speed_limits(const BehaviorData& data, const VesselClass& c
   return l;
 }
 
-std::vector<std::string> combiner_names() { return {"potential_field"}; }
+std::vector<std::string> combiner_names() { return {"potential_field", "search_tree"}; }
 
 std::unique_ptr<Combiner> make_combiner(const std::string& name, const std::map<std::string, double>& params) {
   if (name == "potential_field")
     return std::make_unique<PotentialFieldCombiner>(PotentialFieldConfig::from_params(params));
+  if (name == "search_tree") return std::make_unique<SearchTreeCombiner>(SearchTreeConfig::from_params(params));
   return nullptr;
 }
 

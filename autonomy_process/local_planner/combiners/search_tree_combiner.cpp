@@ -1,0 +1,900 @@
+// Search-tree combiner (thesis ch. 4.1.1.5 "Kombinationsansatz: Suchbaum",
+// eq. 4.6, ch. 6.1-6.2; SPEC section 4).
+//
+// Why it is built the way it is:
+// - The thesis built all 9^5 nodes, then scored them, and needed ~10 s.
+//   Scoring while building turns the tree into a shortest-path problem:
+//   every cost is >= 0 and accrues node by node, so a best-first search
+//   with an optimistic estimate of the distance still to go (what full
+//   acceleration straight at the goal could still remove) finds the same
+//   optimum while expanding only nodes that could still beat it (branch
+//   and bound). The thesis's "priorisierter Aufbau" is exactly this.
+// - Distance to go (eq. 4.6): the thesis sums the distances to the
+//   next-but-one gate's midpoint and along the following gate midpoints.
+//   The route's funnel path is the shortest path through the same gates, so
+//   the remaining funnel length (from the next corner not yet reached) is
+//   the better estimate: midpoints of wide gates lie far off any sensible
+//   track and would reward detours towards them. Corners are moved into
+//   their gates as for the potential-field combiner (plan_support.h).
+// - Costs are in metres, weights in full-speed steps (v_max dt), so that
+//   "crossing ahead costs ten steps of detour" means the same for a 20 m
+//   craft and a 150 m ship.
+// - The field only scores: the tree never moves a state along a force, so
+//   a force straight against the heading cannot stall the ship (thesis
+//   ch. 6.1) and conflicting sources cannot trap it; the alternatives are
+//   all in the tree.
+// - Passing side and crossing ahead are judged where they happen: at the
+//   closest point of approach within a step (relative motion linear over
+//   the step) and where own crosses the other's heading line. What lies
+//   beyond the horizon is judged on the leaf's course (both straight on),
+//   so that a plan cannot hide a wrong-side passing behind its horizon.
+// - Clearance is the hulls' separation along the line of centres (support
+//   distances of the two rectangles), a lower bound of the true distance:
+//   cheap and on the safe side. A ship already closer than the hard limit
+//   may still plan, as long as it does not get much closer (escape).
+// - Attractive sources score only when the ship is in their range now
+//   (a stand-on line along its course, a lane it follows): leaving them
+//   costs; sources it has not reached yet add the same to every plan.
+// - Warm start: the previous plan, re-simulated from the present state,
+//   was the best plan 0.1 s ago; as first incumbent it prunes nearly every
+//   node that cannot beat it, and the plan does not flip between nearly
+//   equal alternatives (no snaking) unless the new one is really better.
+// - The target-directed branch (alg. 8's step without the field) lets the
+//   tree stop exactly at a goal and take corners at their speeds, which
+//   full-rate steps of 5 s cannot; in open water it is the plain plan.
+#include "autonomy_process/local_planner/combiners/search_tree_combiner.h"
+
+#include "common/planner_params.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <optional>
+#include <thread>
+#include <unordered_map>
+
+namespace helmsman {
+
+SearchTreeConfig SearchTreeConfig::from_params(const std::map<std::string, double>& params) {
+  SearchTreeConfig c;
+  c.target = plan::TargetParams::from_params(params);
+  auto p = [&params](const char* key) { return planner_param(params, key); };
+  auto i = [&p](const char* key) { return static_cast<int>(std::lround(p(key))); };
+  c.dt_turn_rad = p("search_tree.dt_turn_rad");
+  c.dt_min_s = p("search_tree.dt_min_s");
+  c.dt_max_s = std::max(c.dt_min_s, p("search_tree.dt_max_s"));
+  c.horizon_steps = i("search_tree.horizon_steps");
+  c.integration_step_s = p("search_tree.integration_step_s");
+  c.target_branch = p("search_tree.target_branch") != 0.0;
+  c.skip_saturated = p("search_tree.skip_saturated") != 0.0;
+  c.search = i("search_tree.search");
+  c.max_nodes = i("search_tree.max_nodes");
+  c.heuristic_weight = p("search_tree.heuristic_weight");
+  c.dedup_cell_frac = p("search_tree.dedup_cell_frac");
+  c.dedup_heading_rad = p("search_tree.dedup_heading_rad");
+  c.dedup_speed_frac = p("search_tree.dedup_speed_frac");
+  c.warm_start = p("search_tree.warm_start") != 0.0;
+  c.threads = i("search_tree.threads");
+  c.debug_nodes = i("search_tree.debug_nodes");
+  c.w_field = p("search_tree.w_field");
+  c.w_route_bounds = p("search_tree.w_route_bounds");
+  c.w_attract = p("search_tree.w_attract");
+  c.force_threshold = p("search_tree.force_threshold");
+  c.w_speed_loss = p("search_tree.w_speed_loss");
+  c.w_clearance = p("search_tree.w_clearance");
+  c.clearance_hard_lengths = p("search_tree.clearance_hard_lengths");
+  c.clearance_soft_lengths = std::max(c.clearance_hard_lengths, p("search_tree.clearance_soft_lengths"));
+  c.w_wrong_side = p("search_tree.w_wrong_side");
+  c.passing_range_sizes = p("search_tree.passing_range_sizes");
+  c.w_cross_ahead = p("search_tree.w_cross_ahead");
+  c.cross_ahead_time_s = p("search_tree.cross_ahead_time_s");
+  c.cross_ahead_min_sizes = p("search_tree.cross_ahead_min_sizes");
+  c.w_port_turn = p("search_tree.w_port_turn");
+  c.port_turn_bias = p("search_tree.port_turn_bias");
+  c.restricted_visibility = p("search_tree.restricted_visibility");
+  c.w_overshoot = p("search_tree.w_overshoot");
+  c.extrapolate_s = p("search_tree.extrapolate_s");
+  return c;
+}
+
+namespace {
+
+using plan::kInf;
+using plan::PlanState;
+using plan::Step;
+
+// Branches: 0..8 = acceleration index ia * 3 + turn index iw, 9 = the
+// target-directed step. Order of expansion: target-directed first (the
+// plain plan), then keep speed / accelerate / decelerate, each straight,
+// starboard, port: ties go to the earlier one.
+constexpr int kBranchTarget = 9;
+constexpr int kBranches = 10;
+constexpr double kTurnSign[3] = {0.0, -1.0, 1.0};  // straight, starboard, port
+constexpr double kAccelSign[3] = {0.0, 1.0, -1.0};  // keep, a_max, a_min
+constexpr int kMaxBits = 64;
+
+struct Node {
+  int parent = -1;
+  int depth = 0;
+  int action = -1;          // branch from the parent
+  bool leaf = false;
+  bool invalid = false;     // a hard constraint failed
+  bool pruned = false;      // not expanded: cannot beat the incumbent, or a better node in its cell
+  PlanState s;
+  Step step;
+  int aim = 0;
+  int route_index = -1;
+  double penetration = 0.0;  // normalised repulsion (escape rule)
+  double g = 0.0;            // [m] costs from the root
+  double f = 0.0;            // [m] g + estimate; the score J for a leaf
+  double dtg = 0.0;          // [m] distance to go
+  uint64_t passed = 0;       // ships whose closest approach lies behind
+  uint64_t crossed = 0;      // ships whose heading line own has crossed
+};
+
+// Another ship as the plan sees it, predicted on its speed and turn rate.
+struct Other {
+  double length_m = 0.0, beam_m = 0.0;
+  double speed_mps = 0.0;
+  std::vector<Vec2> pos_m;      // at t_k = k dt, k = 0..depth
+  std::vector<double> psi_rad;  // unwrapped
+  double reach_m = 0.0;         // half diagonals of both hulls: clearance test cut-off
+  double soft_m = 0.0, hard_m = 0.0;
+  double pass_m = 0.0;          // passing-side relevance range
+  double ahead_m = 0.0;         // crossing-ahead relevance range
+  bool port_side = false;       // must pass with it on own's port side (rules 14, 15 give-way)
+  bool no_cross_ahead = false;  // must not cross its track ahead (rule 15 give-way)
+  bool no_port_turn = false;    // no port turn while it is ahead and not passed
+  uint64_t bit = 0;             // its bit in Node::passed / crossed (0: beyond kMaxBits)
+};
+
+enum class Role { repulse, bounds, attract };
+
+// A source with the bounding boxes of its range per depth (culling).
+struct Src {
+  const PotentialSource* s = nullptr;
+  Role role = Role::repulse;
+  double range_m = 0.0;
+  std::vector<std::array<double, 4>> box;  // min x, min y, max x, max y; one for a static source
+};
+
+// Separation of two oriented hulls along the line of centres (support
+// distances), a lower bound of their distance; negative when they overlap
+// along it.
+double hull_gap(const Vec2& p, double psi, double l, double b, const Vec2& q, double phi, double lo, double bo) {
+  const Vec2 r = q - p;
+  const double d = r.norm();
+  if (d < 1e-9) return -0.5 * (std::min(l, b) + std::min(lo, bo));
+  const Vec2 u = r / d;
+  const Vec2 h = heading_vector(psi), ho = heading_vector(phi);
+  const double e_own = 0.5 * l * std::abs(u.dot(h)) + 0.5 * b * std::abs(cross(h, u));
+  const double e_other = 0.5 * lo * std::abs(u.dot(ho)) + 0.5 * bo * std::abs(cross(ho, u));
+  return d - e_own - e_other;
+}
+
+// Largest distance coverable in tau from speed v, accelerating at a up to
+// v_top, plus drift: the plan cannot do better (admissible estimate).
+double reach_bound(double v, double tau, double a, double v_top, double drift) {
+  if (tau <= 0.0) return 0.0;
+  double s;
+  if (v >= v_top || a <= 0.0) {
+    s = std::max(v, v_top) * tau;
+  } else {
+    const double t_acc = (v_top - v) / a;
+    s = tau <= t_acc ? v * tau + 0.5 * a * tau * tau : v * t_acc + 0.5 * a * t_acc * t_acc + v_top * (tau - t_acc);
+  }
+  return s + drift * tau;
+}
+
+double fade(double x, double range) { return range > 0.0 ? std::clamp(2.0 - x / range, 0.0, 1.0) : 0.0; }
+
+// One planning cycle.
+class Tree {
+ public:
+  Tree(const SearchTreeConfig& cfg, const WorldView& w, const BehaviorData& d, const SpeedLimits& lim, double dt)
+      : cfg_(cfg), world_(w), data_(d), ctx_(w, lim, cfg.target, dt, cfg.integration_step_s) {
+    dt_ = ctx_.dt_s();
+    depth_ = std::max(1, cfg.horizon_steps);
+    t_max_ = depth_ * dt_;
+    const VesselClass& cls = *w.own_class;
+    unit_m_ = std::max(cls.v_max_mps, 1e-3) * dt_;
+    v_top_ = std::max(ctx_.v_hi_mps(), 0.0);
+    drift_ = ctx_.drift_mps().norm();
+    restricted_ = w.environment.sight_ratio < cfg.restricted_visibility;
+  }
+
+  const plan::PlanContext& ctx() const { return ctx_; }
+  double dt() const { return dt_; }
+  int depth() const { return depth_; }
+
+  // The root from the present state (`memo_aim`: the corner already
+  // reached), and what every node shares: the sources' boxes per depth,
+  // the other ships' predictions and roles.
+  Node make_root(int memo_aim) {
+    Node r;
+    r.s = {world_.own.position_m, world_.own.heading_rad, world_.own.speed_mps};
+    r.route_index = ctx_.route_index_of(r.s.pos_m);
+    ctx_.choose_validity(r.s.pos_m, r.s.psi_rad);
+    const int n_aims = static_cast<int>(ctx_.aims().size());
+    r.aim = ctx_.advance(std::min(memo_aim, std::max(0, n_aims - 1)), r.s.pos_m, r.route_index);
+    r.dtg = ctx_.aims().empty() ? 0.0 : ctx_.goal_distance(r.aim, r.s.pos_m);
+    root_psi_ = r.s.psi_rad;
+    prepare_sources(r.s.pos_m);
+    prepare_others(r);
+    double pen = 0.0, dummy_b = 0.0, dummy_a = 0.0;
+    field(r.s.pos_m, 0, pen, dummy_b, dummy_a);
+    r.penetration = pen;
+    r.f = estimate(r);
+    return r;
+  }
+
+  bool root_is_leaf(const Node& r) const { return ctx_.near_target(r.aim, r.s.pos_m, r.s.v_mps); }
+
+  // Child of p along `branch`; false when the branch does not exist here
+  // (saturated speed, or the target-directed step equals a full-rate one).
+  bool child(const Node& p, int branch, Node& c) const {
+    Step st;
+    if (branch == kBranchTarget) {
+      bool approaching = false;
+      st = ctx_.target_step(p.s, p.aim, p.penetration > 0.0, 0.0, root_psi_, approaching);
+      if (cfg_.skip_saturated) {
+        for (int b = 0; b < 9; ++b) {
+          const Step o = discrete_step(p, b);
+          if (std::abs(o.dpsi_rad - st.dpsi_rad) < 1e-9 && std::abs(o.v_end_mps - st.v_end_mps) < 1e-9) return false;
+        }
+      }
+    } else {
+      st = discrete_step(p, branch);
+      if (cfg_.skip_saturated && branch / 3 != 0) {
+        const Step keep = discrete_step(p, branch % 3);
+        if (std::abs(st.v_end_mps - keep.v_end_mps) < 1e-9) return false;
+      }
+    }
+    c = Node{};
+    c.depth = p.depth + 1;
+    c.action = branch;
+    c.step = st;
+    c.s = ctx_.integrate(p.s, st);
+    c.passed = p.passed;
+    c.crossed = p.crossed;
+    const int k = c.depth;
+
+    // Hard: the route (hull at the node, centre halfway along the chord).
+    c.route_index = ctx_.route_index_of(c.s.pos_m);
+    bool ok = ctx_.valid(c.s.pos_m, c.s.psi_rad);
+    if (ok && ctx_.validity() == plan::Validity::route_hull) ok = ctx_.in_route(0.5 * (p.s.pos_m + c.s.pos_m));
+
+    // The time-variant field at the node.
+    double pen = 0.0, pen_bounds = 0.0, attract = 0.0;
+    field(c.s.pos_m, k, pen, pen_bounds, attract);
+    c.penetration = pen;
+    if (!(pen <= cfg_.force_threshold || pen < p.penetration - 1e-9)) ok = false;
+    double cost = unit_m_ * (cfg_.w_field * pen + cfg_.w_route_bounds * pen_bounds + cfg_.w_attract * attract);
+
+    // Speed loss (rule 8): below what the step could reach within the
+    // limit, the corners ahead and a stopping goal.
+    if (ctx_.aims().empty()) {
+      cost += cfg_.w_speed_loss * std::abs(c.s.v_mps - ctx_.hold_speed()) * dt_;
+    } else {
+      const double v_ref = std::min({ctx_.v_hi_mps(), ctx_.approach_speed_cap(p.aim, c.s.pos_m),
+                                     p.s.v_mps + ctx_.a_up_mps2() * dt_});
+      cost += cfg_.w_speed_loss * std::max(0.0, v_ref - c.s.v_mps) * dt_;
+    }
+
+    // Other ships: clearance, passing side, crossing ahead, port turns.
+    const Vec2 p0 = p.s.pos_m, p1 = c.s.pos_m;
+    const Vec2 h0 = heading_vector(p.s.psi_rad);
+    bool port_restricted = false;
+    for (const Other& o : others_) {
+      const Vec2& q0 = o.pos_m[k - 1];
+      const Vec2& q1 = o.pos_m[k];
+      const Vec2 r0 = q0 - p0;
+      const Vec2 dr = (q1 - q0) - (p1 - p0);
+      const double dd = dr.squaredNorm();
+      const double tau_u = dd > 1e-12 ? -r0.dot(dr) / dd : 0.0;  // closest approach within the step
+      const double tau = std::clamp(tau_u, 0.0, 1.0);
+      const Vec2 rt = r0 + tau * dr;
+      const double dist = rt.norm();
+      if (dist - o.reach_m < o.soft_m) {
+        const double psi_t = p.s.psi_rad + tau * st.dpsi_rad;
+        const double phi_t = o.psi_rad[k - 1] + tau * (o.psi_rad[k] - o.psi_rad[k - 1]);
+        const double gap =
+            std::min(hull_gap(p0 + tau * (p1 - p0), psi_t, ctx_.length_m(), ctx_.beam_m(), q0 + tau * (q1 - q0), phi_t,
+                              o.length_m, o.beam_m),
+                     hull_gap(p1, c.s.psi_rad, ctx_.length_m(), ctx_.beam_m(), q1, o.psi_rad[k], o.length_m, o.beam_m));
+        if (gap < o.hard_m) ok = false;
+        if (o.soft_m > o.hard_m)
+          cost += unit_m_ * cfg_.w_clearance * std::clamp((o.soft_m - gap) / (o.soft_m - o.hard_m), 0.0, 1.0);
+      }
+      if (!o.bit) continue;
+      if (o.no_port_turn && !(p.passed & o.bit) && r0.dot(h0) > 0.0) port_restricted = true;
+      if (!(c.passed & o.bit) && tau_u < 1.0) {
+        c.passed |= o.bit;
+        if (o.port_side && tau_u >= 0.0 && cross(heading_vector(p.s.psi_rad + tau * st.dpsi_rad), rt) < 0.0)
+          cost += unit_m_ * cfg_.w_wrong_side * fade(dist, o.pass_m);
+      }
+      if (o.no_cross_ahead && !(c.crossed & o.bit)) {
+        const Vec2 g0 = heading_vector(o.psi_rad[k - 1]), g1 = heading_vector(o.psi_rad[k]);
+        const double y0 = cross(g0, p0 - q0), y1 = cross(g1, p1 - q1);
+        if ((y0 > 0.0) != (y1 > 0.0) && y0 != y1) {
+          c.crossed |= o.bit;
+          const double lam = y0 / (y0 - y1);
+          const Vec2 x = p0 + lam * (p1 - p0), q = q0 + lam * (q1 - q0);
+          const double ahead = (x - q).dot(heading_vector(o.psi_rad[k - 1] + lam * (o.psi_rad[k] - o.psi_rad[k - 1])));
+          if (ahead > 0.0) cost += unit_m_ * cfg_.w_cross_ahead * fade(ahead, o.ahead_m);
+        }
+      }
+    }
+    if (st.dpsi_rad > 0.0) {
+      const double full = std::max(ctx_.omega_radps() * dt_, 1e-12);
+      cost += unit_m_ * st.dpsi_rad / full * (port_restricted ? cfg_.w_port_turn : 0.0);
+      // The bias only for turning away to port: a turn back towards the aim
+      // (returning after a starboard evasion) is free, else it would make
+      // the port evasion, which returns by starboard turns, the cheaper one.
+      double to_aim = 0.0;
+      if (!ctx_.aims().empty()) {
+        const Vec2 d = ctx_.aims()[p.aim].p_m - p0;
+        if (d.norm() > 1e-9) to_aim = std::max(0.0, normalize_angle(std::atan2(d.y(), d.x()) - p.s.psi_rad));
+      }
+      cost += unit_m_ * std::max(0.0, st.dpsi_rad - to_aim) / full * cfg_.port_turn_bias;
+    }
+
+    c.invalid = !ok;
+    c.g = p.g + cost;
+    c.aim = ctx_.advance(p.aim, c.s.pos_m, c.route_index);
+    c.dtg = ctx_.aims().empty() ? 0.0 : ctx_.goal_distance(c.aim, c.s.pos_m);
+    c.leaf = k >= depth_ || ctx_.near_target(c.aim, c.s.pos_m, c.s.v_mps);
+    c.f = c.leaf ? c.g + leaf_cost(c, k) : c.g + estimate(c);
+    return true;
+  }
+
+  // The strongest repulsive force at the ship now (safe command), else
+  // away from the nearest other ship within the soft clearance.
+  std::optional<double> escape_heading() const {
+    const Vec2 away = plan::sample_field(data_.sources, world_.own.position_m, 0.0).strongest;
+    if (away.norm() > 1e-9) return std::atan2(away.y(), away.x());
+    double best = kInf;
+    std::optional<double> h;
+    for (const Other& o : others_) {
+      const Vec2 r = world_.own.position_m - o.pos_m[0];
+      const double gap = r.norm() - o.reach_m;
+      if (gap < o.soft_m && gap < best && r.norm() > 1e-9) {
+        best = gap;
+        h = std::atan2(r.y(), r.x());
+      }
+    }
+    return h;
+  }
+
+ private:
+  Step discrete_step(const Node& p, int b) const {
+    const double a = kAccelSign[b / 3] > 0.0 ? ctx_.a_up_mps2() : kAccelSign[b / 3] < 0.0 ? -ctx_.a_down_mps2() : 0.0;
+    return ctx_.clamp_step(p.s.v_mps, kTurnSign[b % 3] * ctx_.omega_radps() * dt_, p.s.v_mps + a * dt_);
+  }
+
+  // Optimistic distance to go at the horizon (see reach_bound).
+  double estimate(const Node& n) const {
+    const double rest = t_max_ - n.depth * dt_;
+    const double h = std::max(0.0, n.dtg - reach_bound(std::max(0.0, n.s.v_mps), rest, ctx_.a_up_mps2(), v_top_, drift_));
+    return cfg_.heuristic_weight * h;
+  }
+
+  // Leaf: distance to go, speed that cannot be stopped before a stopping
+  // goal, and what the leaf's course leads to beyond the horizon.
+  double leaf_cost(const Node& c, int k) const {
+    double j = c.dtg;
+    if (world_.stop_at_goal && !ctx_.aims().empty()) {
+      const double stop = c.s.v_mps * c.s.v_mps / (2.0 * std::max(ctx_.a_down_mps2(), 1e-9));
+      j += cfg_.w_overshoot * std::max(0.0, stop - std::max(0.0, c.dtg - ctx_.margin_m()));
+    }
+    if (cfg_.extrapolate_s <= 0.0) return j;
+    const Vec2 hp = heading_vector(c.s.psi_rad);
+    const Vec2 vp = hp * c.s.v_mps + ctx_.drift_mps();
+    for (const Other& o : others_) {
+      if (!o.bit) continue;
+      const bool side = o.port_side && !(c.passed & o.bit);
+      const bool ahead = o.no_cross_ahead && !(c.crossed & o.bit);
+      if (!side && !ahead) continue;
+      const Vec2 ho = heading_vector(o.psi_rad[k]);
+      const Vec2 vo = ho * o.speed_mps;
+      const Vec2 r = o.pos_m[k] - c.s.pos_m;
+      const Vec2 dv = vo - vp;
+      if (side && dv.squaredNorm() > 1e-12) {
+        const double tc = -r.dot(dv) / dv.squaredNorm();
+        if (tc > 0.0 && tc <= cfg_.extrapolate_s) {
+          const Vec2 rc = r + tc * dv;
+          if (cross(hp, rc) < 0.0) j += unit_m_ * cfg_.w_wrong_side * fade(rc.norm(), o.pass_m);
+        }
+      }
+      if (ahead) {
+        const double y0 = cross(ho, -r);
+        const double y1 = cross(ho, vp);  // d/dt of own's offset from the other's line
+        if (std::abs(y1) > 1e-9) {
+          const double tc = -y0 / y1;
+          if (tc > 0.0 && tc <= cfg_.extrapolate_s) {
+            const double m = (-r - tc * dv).dot(ho);
+            if (m > 0.0) j += unit_m_ * cfg_.w_cross_ahead * fade(m, o.ahead_m);
+          }
+        }
+      }
+    }
+    return j;
+  }
+
+  // Normalised repulsion (sources but the route bounds), the route bounds'
+  // and the attractive cost at p, depth k.
+  void field(const Vec2& p, int k, double& pen, double& pen_bounds, double& attract) const {
+    const double t = k * dt_;
+    for (const Src& src : srcs_) {
+      const auto& b = src.box[src.box.size() == 1 ? 0 : k];
+      if (p.x() < b[0] || p.y() < b[1] || p.x() > b[2] || p.y() > b[3]) {
+        if (src.role == Role::attract) attract += 1.0;
+        continue;
+      }
+      const Vec2 f = source_force(*src.s, p, t);
+      if (!std::isfinite(f.x()) || !std::isfinite(f.y())) continue;
+      const double m = f.norm() / src.range_m;
+      switch (src.role) {
+        case Role::repulse: pen += m; break;
+        case Role::bounds: pen_bounds += m; break;
+        case Role::attract:
+          // No pull: out of range (1), or past a directed line's end or on
+          // the source (arrived: 0).
+          if (m > 0.0) attract += 1.0 - std::min(m, 1.0);
+          else attract += source_distance(*src.s, p, t) < src.range_m ? 0.0 : 1.0;
+          break;
+      }
+    }
+  }
+
+  void prepare_sources(const Vec2& root) {
+    srcs_.clear();
+    for (const PotentialSource& s : data_.sources) {
+      if (!(std::abs(s.strength_m) > 0.0) || !std::isfinite(s.strength_m) || s.points_m.empty()) continue;
+      Src src;
+      src.s = &s;
+      src.range_m = std::abs(s.strength_m);
+      if (s.origin == "route_bounds") src.role = Role::bounds;
+      else if (s.strength_m > 0.0) src.role = Role::repulse;
+      else {
+        src.role = Role::attract;
+        // Only a source the ship is in now (see the file comment).
+        if (!(source_force(s, root, 0.0).norm() > 0.0)) continue;
+      }
+      const bool movable = s.kind == SourceKind::movable_point || s.kind == SourceKind::movable_line;
+      for (int k = 0; k <= (movable ? depth_ : 0); ++k) {
+        const std::vector<Vec2> pts = source_points_at(s, k * dt_);
+        std::array<double, 4> b = {kInf, kInf, -kInf, -kInf};
+        for (const Vec2& q : pts) {
+          b[0] = std::min(b[0], q.x());
+          b[1] = std::min(b[1], q.y());
+          b[2] = std::max(b[2], q.x());
+          b[3] = std::max(b[3], q.y());
+        }
+        b[0] -= src.range_m;
+        b[1] -= src.range_m;
+        b[2] += src.range_m;
+        b[3] += src.range_m;
+        src.box.push_back(b);
+      }
+      srcs_.push_back(std::move(src));
+    }
+  }
+
+  void prepare_others(Node& root) {
+    others_.clear();
+    const ShipSnapshot& own = world_.own;
+    const double size_own = std::max(ctx_.length_m(), ctx_.beam_m());
+    int bits = 0;
+    for (const ShipSnapshot& s : world_.others) {
+      if (s.name == own.name && !s.name.empty()) continue;
+      Other o;
+      o.length_m = s.length_m;
+      o.beam_m = s.beam_m;
+      o.speed_mps = s.speed_mps;
+      // Straight on with the present speed and turn rate (the closed form
+      // of a movable source, potential.h).
+      PotentialSource track;
+      track.kind = SourceKind::movable_point;
+      track.points_m = {s.position_m};
+      track.speed_mps = s.speed_mps;
+      track.heading_rad = s.heading_rad;
+      track.turn_rate_radps = s.collided ? 0.0 : s.turn_rate_radps;
+      if (s.collided) track.speed_mps = 0.0;
+      for (int k = 0; k <= depth_; ++k) {
+        o.pos_m.push_back(source_points_at(track, k * dt_)[0]);
+        o.psi_rad.push_back(source_heading_at(track, k * dt_));
+      }
+      if (s.collided) o.speed_mps = 0.0;
+      o.reach_m = 0.5 * std::hypot(ctx_.length_m(), ctx_.beam_m()) + 0.5 * std::hypot(s.length_m, s.beam_m);
+      const double longer = std::max(ctx_.length_m(), s.length_m);
+      o.soft_m = cfg_.clearance_soft_lengths * longer;
+      o.hard_m = cfg_.clearance_hard_lengths * longer;
+      const double gap0 = hull_gap(own.position_m, own.heading_rad, ctx_.length_m(), ctx_.beam_m(), s.position_m,
+                                   s.heading_rad, s.length_m, s.beam_m);
+      // Already too close: the plan may not get much closer (escape).
+      if (gap0 < o.hard_m) o.hard_m = gap0 > 0.0 ? 0.8 * gap0 : -kInf;
+      const double sizes = size_own + std::max(s.length_m, s.beam_m);
+      o.pass_m = cfg_.passing_range_sizes * sizes;
+      o.ahead_m = std::max(cfg_.cross_ahead_min_sizes * sizes, std::abs(s.speed_mps) * cfg_.cross_ahead_time_s);
+      const bool moving = std::abs(o.speed_mps) >= ctx_.stopped_mps();
+      bool in_situation = false;
+      for (const PotentialSource& src : data_.sources) {
+        if (src.other_ship != s.name || s.name.empty()) continue;
+        in_situation = true;
+        if (!(src.strength_m > 0.0)) continue;  // stand-on (attractive) lines carry no role here
+        if (src.origin == "rule14") o.port_side = o.no_port_turn = true;
+        if (src.origin == "rule15" && moving) o.port_side = o.no_cross_ahead = true;
+        if (src.origin == "rule17" && relative_bearing(own, s.position_m) > 0.0) o.no_port_turn = true;
+      }
+      if (restricted_ && in_situation) o.no_port_turn = true;
+      if (bits < kMaxBits) {
+        o.bit = uint64_t{1} << bits;
+        ++bits;
+        // Range opening now: its closest approach lies behind.
+        const Vec2 dv = s.velocity_mps() - own.velocity_mps();
+        if ((s.position_m - own.position_m).dot(dv) >= 0.0) root.passed |= o.bit;
+      }
+      others_.push_back(std::move(o));
+    }
+  }
+
+  static double relative_bearing(const ShipSnapshot& own, const Vec2& p) {
+    const Vec2 r = p - own.position_m;
+    if (r.norm() < 1e-9) return 0.0;
+    return normalize_angle(std::atan2(r.y(), r.x()) - own.heading_rad);
+  }
+
+  const SearchTreeConfig& cfg_;
+  const WorldView& world_;
+  const BehaviorData& data_;
+  plan::PlanContext ctx_;
+  double dt_ = 1.0, t_max_ = 1.0, unit_m_ = 1.0, v_top_ = 0.0, drift_ = 0.0;
+  int depth_ = 1;
+  bool restricted_ = false;
+  double root_psi_ = 0.0;
+  std::vector<Src> srcs_;
+  std::vector<Other> others_;
+};
+
+// Best-first branch and bound over the tree (see the header).
+struct Search {
+  const SearchTreeConfig& cfg;
+  const Tree& tree;
+  std::vector<Node> nodes;
+  int best = -1;         // best leaf
+  int deepest = -1;      // deepest valid node (partial plan)
+  int expanded = 0;
+  bool exhausted = false;
+
+  Search(const SearchTreeConfig& c, const Tree& t) : cfg(c), tree(t) {}
+
+  void consider(int i) {
+    const Node& n = nodes[i];
+    if (n.invalid) return;
+    if (n.leaf && (best < 0 || n.f < nodes[best].f - 1e-9)) best = i;
+    if (deepest < 0 || n.depth > nodes[deepest].depth ||
+        (n.depth == nodes[deepest].depth && n.f < nodes[deepest].f - 1e-9))
+      deepest = i;
+  }
+
+  // A branch sequence from the root (warm start); missing branches are
+  // replaced by keeping speed on the same turn, a short sequence is
+  // continued with `fill` (fill < 0: not continued). Stops at a leaf or an
+  // invalid node.
+  void seed(const std::vector<int8_t>& actions, int fill) {
+    int at = 0;
+    for (size_t i = 0; !nodes[at].leaf; ++i) {
+      if (i >= actions.size() && fill < 0) return;
+      int b = i < actions.size() ? actions[i] : fill;
+      Node c;
+      if (!tree.child(nodes[at], b, c)) {
+        b = b == kBranchTarget ? 0 : b % 3;
+        if (!tree.child(nodes[at], b, c)) return;
+      }
+      c.parent = at;
+      c.pruned = true;  // not expanded from here: the search creates its own copies
+      nodes.push_back(c);
+      at = static_cast<int>(nodes.size()) - 1;
+      consider(at);
+      if (c.invalid) return;
+    }
+  }
+
+  uint64_t cell(const Node& n) const {
+    const double cell_m = cfg.dedup_cell_frac * tree.ctx().world().own_class->v_max_mps * tree.dt();
+    const Vec2 d = n.s.pos_m - nodes[0].s.pos_m;
+    auto q = [](double v, double step, int bits) {
+      const long m = 1L << (bits - 1);
+      return static_cast<uint64_t>(std::clamp(static_cast<long>(std::floor(v / step)), -m, m - 1) + m);
+    };
+    const double vbin = std::max(1e-6, cfg.dedup_speed_frac * tree.ctx().a_up_mps2() * tree.dt());
+    const double hbin = std::max(1e-6, cfg.dedup_heading_rad);
+    const double psi = normalize_angle(n.s.psi_rad) + kPi;
+    return (static_cast<uint64_t>(n.depth & 0xff) << 56) | (q(d.x(), cell_m, 16) << 40) | (q(d.y(), cell_m, 16) << 24) |
+           (q(psi, hbin, 12) << 12) | q(n.s.v_mps, vbin, 12);
+  }
+
+  void run() {
+    const bool dedup = cfg.dedup_cell_frac > 0.0;
+    std::unordered_map<uint64_t, int> cells;
+    if (dedup) cells.reserve(static_cast<size_t>(cfg.max_nodes));
+    // Min-heap on (f, index): ties to the node created first.
+    auto worse = [this](int a, int b) {
+      return nodes[a].f > nodes[b].f || (nodes[a].f == nodes[b].f && a > b);
+    };
+    std::vector<int> open = {0};
+    while (!open.empty()) {
+      std::pop_heap(open.begin(), open.end(), worse);
+      const int top = open.back();
+      open.pop_back();
+      if (nodes[top].pruned) continue;
+      if (best >= 0 && nodes[top].f >= nodes[best].f - 1e-9) break;  // nothing left can beat it
+      if (static_cast<int>(nodes.size()) + kBranches > std::max(cfg.max_nodes, kBranches + 1)) {
+        exhausted = true;
+        break;
+      }
+      ++expanded;
+      for (int b = 0; b < kBranches; ++b) {
+        const int branch = b == 0 ? kBranchTarget : b - 1;
+        if (branch == kBranchTarget && !cfg.target_branch) continue;
+        Node c;
+        if (!tree.child(nodes[top], branch, c)) continue;
+        c.parent = top;
+        const int id = static_cast<int>(nodes.size());
+        if (!c.invalid && !c.leaf) {
+          if (best >= 0 && c.f >= nodes[best].f - 1e-9) {
+            c.pruned = true;
+          } else if (dedup) {
+            const uint64_t key = cell(c);
+            auto it = cells.find(key);
+            if (it == cells.end()) {
+              cells.emplace(key, id);
+            } else if (nodes[it->second].f <= c.f) {
+              c.pruned = true;
+            } else {
+              nodes[it->second].pruned = true;  // (when still open; an expanded one keeps its children)
+              it->second = id;
+            }
+          }
+        }
+        nodes.push_back(c);
+        consider(id);
+        if (!c.invalid && !c.leaf && !c.pruned) {
+          open.push_back(id);
+          std::push_heap(open.begin(), open.end(), worse);
+        }
+      }
+    }
+  }
+};
+
+// Exhaustive tree (search = 1): depth first over every branch, no bound.
+struct Exhaustive {
+  Exhaustive(const SearchTreeConfig& c, const Tree& t) : cfg(c), tree(t) {}
+  const SearchTreeConfig& cfg;
+  const Tree& tree;
+  long evaluated = 0;
+  double best_f = kInf;
+  std::vector<int8_t> best_path;
+  int deep_depth = -1;
+  double deep_f = kInf;
+  std::vector<int8_t> deep_path;
+  std::vector<int8_t> path;
+
+  void dfs(const Node& n) {
+    for (int b = 0; b < kBranches; ++b) {
+      const int branch = b == 0 ? kBranchTarget : b - 1;
+      if (branch == kBranchTarget && !cfg.target_branch) continue;
+      Node c;
+      if (!tree.child(n, branch, c)) continue;
+      ++evaluated;
+      if (c.invalid) continue;
+      path.push_back(static_cast<int8_t>(branch));
+      if (c.depth > deep_depth || (c.depth == deep_depth && c.f < deep_f - 1e-9)) {
+        deep_depth = c.depth;
+        deep_f = c.f;
+        deep_path = path;
+      }
+      if (c.leaf) {
+        if (c.f < best_f - 1e-9) {
+          best_f = c.f;
+          best_path = path;
+        }
+      } else {
+        dfs(c);
+      }
+      path.pop_back();
+    }
+  }
+};
+
+}  // namespace
+
+Command SearchTreeCombiner::combine(const WorldView& world, const BehaviorData& data, PlanDebug* debug) {
+  const VesselClass fallback_class;
+  WorldView w = world;
+  if (!w.own_class) w.own_class = &fallback_class;  // contract violation: plan with defaults, never crash
+  const VesselClass& cls = *w.own_class;
+  const SpeedLimits lim = combined_speed_limits(data, cls);
+  const double dt =
+      std::clamp(cfg_.dt_turn_rad / std::max(cls.omega_max_radps, 1e-9), cfg_.dt_min_s, cfg_.dt_max_s);
+
+  Tree tree(cfg_, w, data, lim, dt);
+  const std::vector<Vec2> path = (w.route && w.route->valid) ? w.route->path_m : std::vector<Vec2>{};
+  if (path != memo_path_m_) {
+    memo_path_m_ = path;
+    memo_aim_ = 0;
+  }
+  Search search(cfg_, tree);
+  search.nodes.reserve(static_cast<size_t>(std::max(cfg_.max_nodes, 1)) + 4 * (tree.depth() + 1));
+  search.nodes.push_back(tree.make_root(memo_aim_));
+  const Node& root = search.nodes[0];
+  memo_aim_ = root.aim;
+
+  Command cmd;
+  cmd.omega_radps = cls.omega_max_radps;
+  cmd.psi_target_rad = w.own.heading_rad;
+  std::string reason;
+  bool valid = false;
+  int leaf = -1;
+  long evaluated = 0;
+  char buf[160];
+
+  if (tree.root_is_leaf(root)) {
+    valid = true;
+    reason = tree.ctx().aims().empty() ? "no goal: holding" : "at the goal";
+    cmd.v_target_mps = tree.ctx().hold_speed();
+    memo_actions_.clear();
+  } else {
+    if (cfg_.search == 1) {
+      // Exhaustive: the root's branches over the threads, merged in branch order.
+      std::vector<int> branches;
+      for (int b = 0; b < kBranches; ++b) {
+        const int branch = b == 0 ? kBranchTarget : b - 1;
+        if (branch != kBranchTarget || cfg_.target_branch) branches.push_back(branch);
+      }
+      std::vector<Exhaustive> parts(branches.size(), Exhaustive(cfg_, tree));
+      auto work = [&](size_t i) {
+        Node c;
+        Exhaustive& e = parts[i];
+        if (!tree.child(root, branches[i], c)) return;
+        ++e.evaluated;
+        if (c.invalid) return;
+        e.path = {static_cast<int8_t>(branches[i])};
+        e.deep_depth = c.depth;
+        e.deep_f = c.f;
+        e.deep_path = e.path;
+        if (c.leaf) {
+          e.best_f = c.f;
+          e.best_path = e.path;
+        } else {
+          e.dfs(c);
+        }
+      };
+      const int threads = std::clamp(cfg_.threads, 1, 64);
+      if (threads == 1) {
+        for (size_t i = 0; i < parts.size(); ++i) work(i);
+      } else {
+        std::vector<std::thread> pool;
+        for (int t = 0; t < threads; ++t)
+          pool.emplace_back([&, t] {
+            for (size_t i = static_cast<size_t>(t); i < parts.size(); i += static_cast<size_t>(threads)) work(i);
+          });
+        for (auto& th : pool) th.join();
+      }
+      const Exhaustive* best = nullptr;
+      const Exhaustive* deep = nullptr;
+      for (const Exhaustive& e : parts) {
+        evaluated += e.evaluated;
+        if (!e.best_path.empty() && (!best || e.best_f < best->best_f - 1e-9)) best = &e;
+        if (!e.deep_path.empty() &&
+            (!deep || e.deep_depth > deep->deep_depth || (e.deep_depth == deep->deep_depth && e.deep_f < deep->deep_f - 1e-9)))
+          deep = &e;
+      }
+      // Re-simulate the chosen path into the node list (debug, command).
+      const std::vector<int8_t>* chosen = best ? &best->best_path : deep ? &deep->deep_path : nullptr;
+      if (chosen) search.seed(*chosen, -1);
+      search.expanded = static_cast<int>(std::min<long>(evaluated, 2147483647L));
+      if (best) {
+        leaf = search.best;
+      }
+    } else {
+      // Warm start: the previous plan as it is and shifted by one step,
+      // and the plain target-directed chain.
+      const int fill = cfg_.target_branch ? kBranchTarget : 0;
+      const bool memo_ok = cfg_.warm_start && !memo_actions_.empty() && memo_dt_s_ == tree.dt() &&
+                           w.t_s >= memo_t_s_ && w.t_s - memo_t_s_ <= tree.dt() * tree.depth();
+      if (memo_ok) {
+        search.seed(memo_actions_, fill);
+        search.seed(std::vector<int8_t>(memo_actions_.begin() + 1, memo_actions_.end()), fill);
+      }
+      if (cfg_.target_branch) search.seed({}, kBranchTarget);
+      search.run();
+      leaf = search.best;
+      evaluated = static_cast<long>(search.nodes.size()) - 1;
+    }
+    if (leaf >= 0) {
+      valid = true;
+      std::snprintf(buf, sizeof buf, "search tree: J %.1f m, %ld nodes%s", search.nodes[leaf].f, evaluated,
+                    search.exhausted ? " (budget exhausted)" : "");
+      reason = buf;
+    } else {
+      const int deep = search.deepest;
+      if (deep > 0 && search.nodes[deep].depth * tree.dt() >= tree.ctx().stop_time_s(w.own.speed_mps)) {
+        valid = true;
+        leaf = deep;
+        std::snprintf(buf, sizeof buf, "partial plan, valid for %.1f s%s", search.nodes[deep].depth * tree.dt(),
+                      search.exhausted ? " (node budget exhausted)" : "");
+        reason = buf;
+      } else {
+        // No usable plan: slow down, turn away from the strongest repulsion.
+        reason = search.exhausted ? "no valid plan (node budget exhausted)" : "no valid plan";
+        cmd.v_target_mps = tree.ctx().hold_speed();
+        if (const auto away = tree.escape_heading()) cmd.psi_target_rad = *away;
+      }
+    }
+  }
+
+  std::vector<Node>& nodes = search.nodes;
+  std::vector<int> chain;  // root .. leaf
+  for (int k = leaf; k >= 0; k = nodes[k].parent) chain.push_back(k);
+  std::reverse(chain.begin(), chain.end());
+  if (chain.size() >= 2) {
+    // The first step at its own rates: the simulator approaches the step's
+    // end heading and speed at what the plan assumed.
+    const Node& n1 = nodes[chain[1]];
+    cmd.v_target_mps = n1.step.v_end_mps;
+    cmd.psi_target_rad = normalize_angle(w.own.heading_rad + n1.step.dpsi_rad);
+    cmd.a_mps2 = std::abs(n1.step.v_end_mps - w.own.speed_mps) / tree.dt();
+    cmd.omega_radps = std::abs(n1.step.dpsi_rad) / tree.dt();
+    memo_actions_.clear();
+    for (size_t i = 1; i < chain.size(); ++i) memo_actions_.push_back(static_cast<int8_t>(nodes[chain[i]].action));
+    memo_t_s_ = w.t_s;
+    memo_dt_s_ = tree.dt();
+  } else {
+    cmd.a_mps2 = cmd.v_target_mps > w.own.speed_mps ? cls.a_max_mps2 : std::abs(cls.a_min_mps2);
+    if (!valid || leaf < 0) memo_actions_.clear();
+  }
+  if (!std::isfinite(cmd.v_target_mps)) cmd.v_target_mps = 0.0;
+  if (!std::isfinite(cmd.a_mps2)) cmd.a_mps2 = 0.0;
+  if (!std::isfinite(cmd.omega_radps)) cmd.omega_radps = 0.0;
+  if (!std::isfinite(cmd.psi_target_rad)) cmd.psi_target_rad = std::isfinite(w.own.heading_rad) ? w.own.heading_rad : 0.0;
+
+  if (debug) {
+    debug->combiner = name();
+    debug->plan_valid = valid;
+    debug->reason = reason;
+    debug->v_lower_mps = lim.lower_mps;
+    debug->v_upper_mps = lim.upper_mps;
+    debug->nodes_expanded = cfg_.search == 1 ? static_cast<int>(std::min<long>(evaluated, 2147483647L)) : search.expanded;
+    debug->nodes.clear();
+    // The plan first (root at [0]), then a bounded sample of the explored
+    // nodes in creation order, each after its parent.
+    std::vector<int> map(nodes.size(), -1);
+    auto add = [&](int i, bool chosen) {
+      map[i] = static_cast<int>(debug->nodes.size());
+      const Node& n = nodes[i];
+      PlanNode p;
+      p.parent = n.parent >= 0 ? map[n.parent] : -1;
+      p.t_s = n.depth * tree.dt();
+      p.x_m = n.s.pos_m.x();
+      p.y_m = n.s.pos_m.y();
+      p.heading_rad = n.s.psi_rad;
+      p.speed_mps = n.s.v_mps;
+      p.chosen = chosen;
+      p.invalid = n.invalid;
+      debug->nodes.push_back(p);
+    };
+    if (chain.empty()) chain.push_back(0);
+    for (int i : chain) add(i, true);
+    const size_t cap = debug->nodes.size() + static_cast<size_t>(std::max(0, cfg_.debug_nodes));
+    for (size_t i = 1; i < nodes.size() && debug->nodes.size() < cap; ++i)
+      if (map[i] < 0 && map[nodes[i].parent] >= 0) add(static_cast<int>(i), false);
+  }
+  return cmd;
+}
+
+}  // namespace helmsman

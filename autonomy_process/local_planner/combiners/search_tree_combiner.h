@@ -1,0 +1,193 @@
+// Combiner "search_tree" (thesis ch. 4.1.1.5 "Kombinationsansatz:
+// Suchbaum (verworfen)", ch. 6.1-6.2; SPEC section 4), the approach the
+// thesis designed, dropped for its run time (~10 s for 9^5 nodes) and
+// recommended as future work.
+//
+// From the current state the tree branches every dt over the nine commands
+// a in {a_min, 0, a_max} x omega in {-omega_max, 0, +omega_max} (b = 9),
+// held for one step; dt = dt_turn_rad / omega_max, so that one step turns
+// about 30 deg (5.2 s at 0.1 rad/s; 26 s for a 150 m ship at 0.02 rad/s).
+// Branches that cannot change the speed any more (at a limit) are dropped,
+// as in the thesis. A tenth branch, the alg. 8 target-directed step
+// (plan_support.h: aim at the next funnel corner or the goal, brake for the
+// goal and the corners) gives the tree the exact approach and stop that
+// full-rate steps cannot (target_branch; off for the thesis's tree).
+//
+// A plan's score J [m] (lower is better) is
+//   the route-aware distance to go at its leaf (eq. 4.6, on the funnel path)
+//   + at every node: the time-variant field F(t_k, x_k) of the behaviour
+//     data (normalised repulsion, the route bounds, leaving an attractive
+//     source the ship is in now), hull-to-hull clearance to the other ships
+//     predicted on their present speed and turn rate, speed loss (rule 8:
+//     course changes before speed changes), port turns where COLREG forbids
+//     them (rule 14 head-on, rule 17(c), rule 19(d) restricted visibility),
+//   + once per other ship: passing it on the wrong side (give-way in rule
+//     14 / 15: the other must pass on own's port side) and crossing ahead of
+//     a stand-on vessel (give-way in rule 15), along the plan and, beyond the
+//     horizon, on the leaf's course;
+//   + at the leaf: speed that cannot be stopped before a stopping goal.
+// Every cost is in metres (a weight times the length of a full-speed step
+// v_max dt), so the weights read as "worth so many steps of detour".
+// Hard constraints (a node is invalid): the hull leaves the route polygons
+// (plan_support.h), the normalised repulsion exceeds force_threshold, or a
+// hull comes closer to another's than clearance_hard_lengths (both unless
+// the plan escapes: less than at the parent / than now).
+// Roles come from the behaviour data (rule_module.h): a repulsive source of
+// origin "rule14" about ship X makes own the give-way vessel in a head-on
+// situation with X, one of "rule15" in a crossing; "rule17" with X on own's
+// port side forbids port turns for X (17(c)).
+//
+// Search (search = 0, default): best-first branch and bound. Nodes are
+// expanded in order of g + h, h = the distance to go that even full speed
+// straight at the goal cannot remove (admissible: every cost is >= 0), so
+// the first time no open node can beat the best leaf found, that leaf is
+// the tree's optimum. Pruning: children that cannot beat the incumbent are
+// dropped, and of children in the same cell of (depth, position, heading,
+// speed) only the better one is kept (dedup_*). Warm start: before the
+// search, the previous cycle's best plan (re-simulated from the present
+// state, as it is and shifted by one step) and the plain target-directed
+// chain are scored; the best of them is the first incumbent. A node budget
+// (max_nodes) bounds the cycle; on exhaustion the best leaf found is used.
+// search = 1: the exhaustive tree (every branch to the horizon, no bound,
+// no dedup), optionally in parallel over the root's branches (threads);
+// the thesis's 9^5 benchmark and the test oracle of the best-first search.
+//
+// The command is the first step of the best plan: v_target = its end speed
+// at a = |dv| / dt, psi_target = the heading at its end at omega = |dpsi| /
+// dt (the simulator approaches both at those rates). Without a complete
+// plan the deepest valid branch is taken when it lasts longer than the time
+// to stop plus two steps; otherwise the command slows down at full
+// deceleration and turns away from the strongest repulsion (or the nearest
+// ship), PlanDebug::plan_valid = false. Never NaN.
+//
+// Deterministic: fixed branch order (target-directed, then straight,
+// starboard, port; keep, accelerate, decelerate), ties broken by creation
+// order, the parallel search merged in branch order. State kept between
+// cycles: the previous best plan (warm start) and the path corner reached.
+#pragma once
+
+#include "autonomy_process/local_planner/combiner.h"
+#include "autonomy_process/local_planner/combiners/plan_support.h"
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace helmsman {
+
+// Keys "search_tree.*" (and "combiner.*" for the target-directed step,
+// shared with the potential-field combiner). Defaults for ships of tens of
+// metres at ~10 m/s, in steps, ship lengths, sizes (size_own + size_other,
+// size = max(length, beam), as rule_module.h) and seconds so they scale.
+struct SearchTreeConfig {
+  plan::TargetParams target;  // combiner.*
+
+  // --- tree ---
+  // [rad] (0, pi]: dt = dt_turn_rad / omega_max: one step turns ~30 deg at
+  // full rate (thesis ch. 4.1.1.5); 5.2 s at 0.1 rad/s.
+  double dt_turn_rad = 0.52;
+  double dt_min_s = 0.5;              // [s] > 0: ... but at least
+  double dt_max_s = 30.0;             // [s] >= dt_min_s: ... and at most
+  // [-] [1, 20]: t_max = horizon_steps dt; 8 steps = 41.6 s, 420 m at 10 m/s:
+  // two 10 m/s ships closing head-on from 830 m meet within the horizon.
+  int horizon_steps = 8;
+  double integration_step_s = 1.0;    // [s] > 0: kinematic sub-step inside dt
+  bool target_branch = true;          // [0/1] the alg. 8 target-directed step as a 10th branch
+  // [0/1] drop the accelerate / decelerate branch when the speed limit
+  // makes it equal to keeping speed (thesis); 0: the full b^d tree.
+  bool skip_saturated = true;
+  int search = 0;                     // [-] 0 best-first branch and bound, 1 exhaustive
+  int max_nodes = 6000;               // [-] >= 1: best-first budget per cycle (nodes created)
+  // [-] [1, 5]: f = g + w h; 1 keeps the bound admissible (the optimum of
+  // the tree), larger finds a good plan with fewer nodes.
+  double heuristic_weight = 1.0;
+  // [-] [0, 10]: dedup cell size as a fraction of a full-speed step v_max dt
+  // (0 switches dedup off); heading bin [rad] (0, pi]; speed bin as a
+  // fraction of a_max dt (0, 10].
+  double dedup_cell_frac = 0.2;
+  double dedup_heading_rad = 0.15;
+  double dedup_speed_frac = 0.5;
+  bool warm_start = true;             // [0/1] score the previous plan first (incumbent)
+  int threads = 1;                    // [-] [1, 64]: exhaustive search: threads over the root's branches
+  int debug_nodes = 400;              // [-] >= 0: explored nodes sampled into PlanDebug (besides the plan)
+
+  // --- scores (weights in full-speed steps v_max dt per unit) ---
+  // [-] >= 0 per node x sum |F_i| / |c_i| of the repulsive sources but the
+  // route bounds: 3 = crossing a point source's range through its centre
+  // costs about 3 ranges of detour.
+  double w_field = 3.0;
+  double w_route_bounds = 1.0;        // [-] >= 0 per node x the route bounds' sum |F_i| / |c_i|
+  // [-] >= 0 per node x d / |c| for each attractive source the ship is in
+  // now (a stand-on line, a lane): leaving it costs this much per step.
+  double w_attract = 0.5;
+  // [-] > 0: hard limit on the normalised repulsion (as alg. 8's
+  // F_threshold): above it a node is invalid unless lower than its parent's.
+  double force_threshold = 0.8;
+  // [-] >= 0 per metre of progress lost below the reference speed (upper
+  // limit, or what the corners and a stopping goal allow): on top of the
+  // distance to go, so that a course change is cheaper than slowing (rule 8).
+  double w_speed_loss = 0.5;
+  // Hull-to-hull clearance to every other ship (predicted on its present
+  // speed and turn rate): cost w_clearance per node, linear from 0 at
+  // clearance_soft_lengths to w at clearance_hard_lengths x the longer
+  // ship's length; closer is invalid unless it is closer now already.
+  double w_clearance = 4.0;               // [-] >= 0
+  double clearance_soft_lengths = 3.0;    // [ship lengths] >= hard
+  double clearance_hard_lengths = 1.0;    // [ship lengths] >= 0
+  // [-] >= 0 once per ship, for passing a give-way rule 14 / 15 ship on
+  // own's starboard side (CPA within passing_range_sizes sizes, fading out
+  // to twice that).
+  double w_wrong_side = 10.0;
+  double passing_range_sizes = 4.0;       // [sizes] > 0 (= situation.d_cpa_max_sizes)
+  // [-] >= 0 once per ship, for crossing a rule-15 stand-on vessel's track
+  // ahead of it, by less than max(cross_ahead_min_sizes sizes, its speed x
+  // cross_ahead_time_s), fading out to twice that.
+  double w_cross_ahead = 10.0;
+  double cross_ahead_time_s = 60.0;       // [s] >= 0
+  double cross_ahead_min_sizes = 4.0;     // [sizes] >= 0
+  // [-] >= 0 per node x (dpsi / omega_max dt) turned to port while a
+  // head-on give-way ship (rule 14), a rule-17 ship on own's port side
+  // (17(c)) or, in restricted visibility, any ship in a situation is still
+  // ahead of own's beam and not passed.
+  double w_port_turn = 1.0;
+  // [-] >= 0 per node x (dpsi / omega_max dt) to port, always: breaks
+  // symmetric ties to starboard (rules 8, 14, 17 practice).
+  double port_turn_bias = 0.05;
+  // [-] [0, 1]: sight_ratio below this is restricted visibility (rule 19).
+  double restricted_visibility = 0.5;
+  // [-] >= 0 per metre that the leaf's speed cannot be stopped before a
+  // stopping goal (v^2 / 2 |a_min| beyond the distance to go).
+  double w_overshoot = 1.0;
+  // [s] >= 0: passing side and crossing ahead are also judged on the leaf's
+  // course (both ships straight on) up to this long after the horizon.
+  double extrapolate_s = 120.0;
+
+  static SearchTreeConfig from_params(const std::map<std::string, double>& params);
+};
+
+class SearchTreeCombiner : public Combiner {
+ public:
+  explicit SearchTreeCombiner(SearchTreeConfig cfg = {}) : cfg_(cfg) {}
+  const char* name() const override { return "search_tree"; }
+  Command combine(const WorldView& world, const BehaviorData& data, PlanDebug* debug) override;
+  const SearchTreeConfig& config() const { return cfg_; }
+  // Forgets the previous plan and the corner reached (e.g. a new run).
+  void reset() {
+    memo_actions_.clear();
+    memo_path_m_.clear();
+    memo_aim_ = 0;
+  }
+
+ private:
+  SearchTreeConfig cfg_;
+  // Warm start: the previous cycle's best plan as branch indices, when made.
+  std::vector<int8_t> memo_actions_;
+  double memo_t_s_ = 0.0;
+  double memo_dt_s_ = 0.0;
+  // Corner memory: index of the aim point reached along this path.
+  std::vector<Vec2> memo_path_m_;
+  int memo_aim_ = 0;
+};
+
+}  // namespace helmsman

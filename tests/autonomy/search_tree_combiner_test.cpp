@@ -1,0 +1,553 @@
+// Search-tree combiner (SPEC section 4, thesis ch. 4.1.1.5 "Suchbaum",
+// ch. 6.1-6.2): config and factory, single-cycle decisions, the best-first
+// search against the exhaustive tree, determinism, and closed loops that
+// step a simple kinematic ship (SPEC section 1, written here, not the
+// simulator's) at 10 Hz, alone and with the full local planner.
+#include "autonomy_process/local_planner/combiner.h"
+#include "autonomy_process/local_planner/combiners/search_tree_combiner.h"
+#include "autonomy_process/local_planner/local_planner.h"
+#include "autonomy_process/local_planner/modules/route_bounds.h"
+#include "autonomy_process/local_planner/modules/target.h"
+
+#include "common/planner_params.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+using namespace helmsman;
+
+namespace {
+
+Polygon rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+struct TestShip {
+  Vec2 pos = Vec2::Zero();
+  double psi = 0.0;
+  double v = 0.0;
+};
+
+// SPEC section 1 (eq. 2.14-2.19): speed towards v_target at |a| (capped by
+// a_max / |a_min|), heading towards psi_target the short way at |omega|,
+// no overshoot; position with the step means plus drift.
+TestShip step(const TestShip& s, const Command& u, const VesselClass& c, double dt) {
+  TestShip n = s;
+  const double vt = std::clamp(u.v_target_mps, c.v_min_mps, c.v_max_mps);
+  const double acc = vt > s.v ? std::min(u.a_mps2, c.a_max_mps2) : std::min(u.a_mps2, -c.a_min_mps2);
+  n.v = vt > s.v ? std::min(vt, s.v + acc * dt) : std::max(vt, s.v - acc * dt);
+  const double dpsi_max = std::min(u.omega_radps, c.omega_max_radps) * dt;
+  const double dpsi = std::clamp(normalize_angle(u.psi_target_rad - s.psi), -dpsi_max, dpsi_max);
+  n.pos = s.pos + heading_vector(s.psi + 0.5 * dpsi) * 0.5 * (s.v + n.v) * dt;
+  n.psi = normalize_angle(s.psi + dpsi);
+  return n;
+}
+
+bool finite(const Command& u) {
+  return std::isfinite(u.v_target_mps) && std::isfinite(u.a_mps2) && std::isfinite(u.psi_target_rad) &&
+         std::isfinite(u.omega_radps);
+}
+
+bool hull_in_mesh(const NavMesh& mesh, const TestShip& s, const VesselClass& c) {
+  const OrientedRect hull{s.pos, s.psi, c.length_m, c.beam_m};
+  if (mesh.locate(s.pos) < 0) return false;
+  for (const Vec2& q : hull.corners())
+    if (mesh.locate(q) < 0) return false;
+  return true;
+}
+
+PotentialSource point_source(double c, Vec2 p) {
+  PotentialSource s;
+  s.kind = SourceKind::point;
+  s.strength_m = c;
+  s.points_m = {p};
+  return s;
+}
+
+// A ship on a fixed course and speed (SPEC section 5: the others do not evade).
+struct Traffic {
+  std::string name = "other";
+  Vec2 pos = Vec2::Zero();
+  double psi = 0.0;
+  double v = 0.0;
+  double length = 20.0, beam = 5.0;
+  ShipSnapshot snapshot() const {
+    ShipSnapshot s;
+    s.name = name;
+    s.length_m = length;
+    s.beam_m = beam;
+    s.position_m = pos;
+    s.heading_rad = psi;
+    s.speed_mps = v;
+    return s;
+  }
+};
+
+// One autonomy cycle as the process runs it: global planner (replan when
+// the polygon changes), then either the general modules and the combiner
+// alone, or the whole local planner (rule modules included) with the
+// search-tree combiner.
+struct Loop {
+  const NavMesh& mesh;
+  VesselClass cls;
+  Vec2 goal;
+  bool use_modules = true;
+  bool full_planner = false;
+  std::vector<PotentialSource> extra;  // added every cycle
+  std::vector<Traffic> traffic;
+  SearchTreeCombiner combiner;
+  std::unique_ptr<LocalPlanner> planner;
+  Route route;
+  int route_polygon = -2;
+  int invalid_plans = 0;
+  bool left_mesh = false;
+  bool nan = false;
+  double max_speed = 0.0;
+  double min_speed_moving = 1e9;   // lowest speed while farther than 100 m from the goal
+  Vec2 probe = Vec2::Zero();
+  double min_probe_distance = 1e9;
+  double y_at_probe_x = 0.0;       // y where the track crosses x = probe.x
+  double arrived_t = -1.0;         // first time within 5 m of the goal and stopped
+  // Against traffic[0]: closest hull-to-hull (rectangle corners vs rectangle)
+  // and centre distance, and its side (own body frame y, > 0 port) when it
+  // comes abeam (its x in own's frame changes sign from + to -).
+  double min_centre_distance = 1e9;
+  double abeam_y = 0.0;
+  bool abeam_seen = false;
+  double first_turn = 0.0;         // sign of the first heading change larger than 5 deg
+  std::vector<Command> commands;
+
+  Loop(const NavMesh& m, Vec2 g) : mesh(m), goal(g) {}
+
+  TestShip run(TestShip s, int ticks, double dt = 0.1) {
+    if (full_planner) {
+      VesselClass c = cls;
+      c.combiner = "search_tree";
+      planner = std::make_unique<LocalPlanner>(c);
+    }
+    const double psi0 = s.psi;
+    for (int k = 0; k < ticks; ++k) {
+      const int poly = mesh.locate(s.pos);
+      if (poly != route_polygon) {
+        route = mesh.plan(s.pos, goal);
+        route_polygon = poly;
+      }
+      WorldView w;
+      w.t_s = k * dt;
+      w.own_class = &cls;
+      w.navmesh = &mesh;
+      w.route = &route;
+      w.goal_m = goal;
+      w.own.name = "own";
+      w.own.length_m = cls.length_m;
+      w.own.beam_m = cls.beam_m;
+      w.own.position_m = s.pos;
+      w.own.heading_rad = s.psi;
+      w.own.speed_mps = s.v;
+      for (const Traffic& t : traffic) w.others.push_back(t.snapshot());
+      PlanDebug dbg;
+      Command u;
+      if (full_planner) {
+        LocalPlanResult r = planner->plan(w);
+        u = r.command;
+        dbg = r.debug;
+      } else {
+        BehaviorData data;
+        if (use_modules) {
+          RouteBoundsModule().process(w, data);
+          TargetModule().process(w, data);
+        }
+        for (const auto& e : extra) data.add(e);
+        u = combiner.combine(w, data, &dbg);
+      }
+      commands.push_back(u);
+      if (!finite(u)) nan = true;
+      if (!dbg.plan_valid) ++invalid_plans;
+      const TestShip before = s;
+      s = step(s, u, cls, dt);
+      for (Traffic& t : traffic) t.pos += heading_vector(t.psi) * t.v * dt;
+      if (!hull_in_mesh(mesh, s, cls)) left_mesh = true;
+      max_speed = std::max(max_speed, s.v);
+      if (k > 0 && (s.pos - goal).norm() > 100.0) min_speed_moving = std::min(min_speed_moving, s.v);
+      min_probe_distance = std::min(min_probe_distance, (s.pos - probe).norm());
+      if (arrived_t < 0.0 && (s.pos - goal).norm() < 5.0 && std::abs(s.v) < 0.25) arrived_t = (k + 1) * dt;
+      if ((before.pos.x() - probe.x()) * (s.pos.x() - probe.x()) <= 0.0 && before.pos.x() != s.pos.x())
+        y_at_probe_x = s.pos.y();
+      if (first_turn == 0.0 && std::abs(normalize_angle(s.psi - psi0)) > 0.0873)
+        first_turn = normalize_angle(s.psi - psi0) > 0.0 ? 1.0 : -1.0;
+      if (!traffic.empty()) {
+        const Traffic& t = traffic[0];
+        min_centre_distance = std::min(min_centre_distance, (t.pos - s.pos).norm());
+        const Vec2 r = t.pos - s.pos;
+        const double x = r.dot(heading_vector(s.psi));
+        if (!abeam_seen && x < 0.0 && r.norm() < 400.0) {
+          abeam_seen = true;
+          abeam_y = cross(heading_vector(s.psi), r);
+        }
+      }
+    }
+    return s;
+  }
+};
+
+WorldView single_view(const NavMesh* mesh, const Route* route, const VesselClass& cls, Vec2 pos, double psi,
+                      double v, std::optional<Vec2> goal) {
+  WorldView w;
+  w.own_class = &cls;
+  w.navmesh = mesh;
+  w.route = route;
+  w.goal_m = goal;
+  w.own.name = "own";
+  w.own.length_m = cls.length_m;
+  w.own.beam_m = cls.beam_m;
+  w.own.position_m = pos;
+  w.own.heading_rad = psi;
+  w.own.speed_mps = v;
+  return w;
+}
+
+std::vector<const PlanNode*> chosen_path(const PlanDebug& d) {
+  std::vector<const PlanNode*> out;
+  for (const PlanNode& n : d.nodes)
+    if (n.chosen) out.push_back(&n);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("search-tree config comes from the registry, the factory knows it", "[search_tree]") {
+  const SearchTreeConfig d, r = SearchTreeConfig::from_params({});
+  CHECK(r.dt_turn_rad == d.dt_turn_rad);
+  CHECK(r.dt_min_s == d.dt_min_s);
+  CHECK(r.dt_max_s == d.dt_max_s);
+  CHECK(r.horizon_steps == d.horizon_steps);
+  CHECK(r.integration_step_s == d.integration_step_s);
+  CHECK(r.target_branch == d.target_branch);
+  CHECK(r.skip_saturated == d.skip_saturated);
+  CHECK(r.search == d.search);
+  CHECK(r.max_nodes == d.max_nodes);
+  CHECK(r.heuristic_weight == d.heuristic_weight);
+  CHECK(r.dedup_cell_frac == d.dedup_cell_frac);
+  CHECK(r.dedup_heading_rad == d.dedup_heading_rad);
+  CHECK(r.dedup_speed_frac == d.dedup_speed_frac);
+  CHECK(r.warm_start == d.warm_start);
+  CHECK(r.threads == d.threads);
+  CHECK(r.debug_nodes == d.debug_nodes);
+  CHECK(r.w_field == d.w_field);
+  CHECK(r.w_route_bounds == d.w_route_bounds);
+  CHECK(r.w_attract == d.w_attract);
+  CHECK(r.force_threshold == d.force_threshold);
+  CHECK(r.w_speed_loss == d.w_speed_loss);
+  CHECK(r.w_clearance == d.w_clearance);
+  CHECK(r.clearance_soft_lengths == d.clearance_soft_lengths);
+  CHECK(r.clearance_hard_lengths == d.clearance_hard_lengths);
+  CHECK(r.w_wrong_side == d.w_wrong_side);
+  CHECK(r.passing_range_sizes == d.passing_range_sizes);
+  CHECK(r.w_cross_ahead == d.w_cross_ahead);
+  CHECK(r.cross_ahead_time_s == d.cross_ahead_time_s);
+  CHECK(r.cross_ahead_min_sizes == d.cross_ahead_min_sizes);
+  CHECK(r.w_port_turn == d.w_port_turn);
+  CHECK(r.port_turn_bias == d.port_turn_bias);
+  CHECK(r.restricted_visibility == d.restricted_visibility);
+  CHECK(r.w_overshoot == d.w_overshoot);
+  CHECK(r.extrapolate_s == d.extrapolate_s);
+  CHECK(r.target.ahead_angle_rad == d.target.ahead_angle_rad);
+  CHECK(r.target.max_crab_rad == d.target.max_crab_rad);
+  const auto c = SearchTreeConfig::from_params({{"search_tree.horizon_steps", 5.0}, {"combiner.ahead_angle_rad", 0.3}});
+  CHECK(c.horizon_steps == 5);
+  CHECK(c.target.ahead_angle_rad == 0.3);
+
+  const auto names = combiner_names();
+  CHECK(std::find(names.begin(), names.end(), "search_tree") != names.end());
+  auto comb = make_combiner("search_tree", {});
+  REQUIRE(comb);
+  CHECK(std::string(comb->name()) == "search_tree");
+}
+
+TEST_CASE("search tree: single cycle decisions in open water", "[search_tree]") {
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  VesselClass cls;  // 20 x 5 m, v_max 10, a 0.5 / -0.5, omega 0.1 -> dt 5.2 s
+
+  SECTION("target ahead: accelerate straight on; the plan spans 8 steps of 5.2 s") {
+    SearchTreeCombiner comb;
+    const Route route = mesh.plan({0, 0}, {900, 0});
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 5.0, Vec2(900, 0)), {}, &dbg);
+    CHECK(dbg.plan_valid);
+    CHECK(dbg.combiner == "search_tree");
+    CHECK(u.v_target_mps == Approx(7.6));  // 5 + a_max * 5.2 s
+    CHECK(u.a_mps2 == Approx(0.5));
+    CHECK(u.psi_target_rad == Approx(0.0).margin(1e-9));
+    CHECK(u.omega_radps == 0.0);
+    const auto path = chosen_path(dbg);
+    REQUIRE(path.size() == 9);
+    CHECK(dbg.nodes[0].parent == -1);
+    CHECK(path.back()->t_s == Approx(8 * 5.2));
+  }
+  SECTION("a point source dead ahead: the plan goes round it, to starboard, at speed") {
+    SearchTreeCombiner comb;
+    const Route route = mesh.plan({0, 0}, {900, 0});
+    BehaviorData data;
+    data.add(point_source(100.0, {250, 0}));
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 10.0, Vec2(900, 0)), data, &dbg);
+    CHECK(dbg.plan_valid);
+    CHECK(u.psi_target_rad < -0.1);      // starboard
+    CHECK(u.v_target_mps >= 9.0);        // a course change, not a stop
+    for (const PlanNode* n : chosen_path(dbg)) CHECK((Vec2(n->x_m, n->y_m) - Vec2(250, 0)).norm() > 60.0);
+  }
+  SECTION("a head-on give-way source (rule 14 line on own's port side): turn to starboard") {
+    SearchTreeCombiner comb;
+    const Route route = mesh.plan({-450, 0}, {500, 0});
+    WorldView w = single_view(&mesh, &route, cls, {-450, 0}, 0.0, 10.0, Vec2(500, 0));
+    Traffic other;
+    other.pos = {200, 0};
+    other.psi = kPi;
+    other.v = 10.0;
+    w.others = {other.snapshot()};
+    BehaviorData data;
+    PotentialSource line;  // rule_module.h side_line(): other -> own + d_side to port
+    line.kind = SourceKind::line;
+    line.origin = "rule14";
+    line.other_ship = "other";
+    line.strength_m = 160.0;
+    line.points_m = {{200, 0}, {-450, 40}};
+    data.add(line);
+    PlanDebug dbg;
+    const Command u = comb.combine(w, data, &dbg);
+    CHECK(dbg.plan_valid);
+    CHECK(u.psi_target_rad < -0.1);
+  }
+  SECTION("no goal: stop, keep the heading") {
+    SearchTreeCombiner comb;
+    Route none;
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &none, cls, {0, 0}, 1.0, 5.0, std::nullopt), {}, &dbg);
+    CHECK(finite(u));
+    CHECK(u.v_target_mps < 5.0);
+    CHECK(u.psi_target_rad == Approx(1.0));
+  }
+  SECTION("at the goal and stopped: hold") {
+    SearchTreeCombiner comb;
+    const Route route = mesh.plan({0, 0}, {2, 0});
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.5, 0.0, Vec2(2, 0)), {}, &dbg);
+    CHECK(dbg.plan_valid);
+    CHECK(u.v_target_mps == 0.0);
+    CHECK(u.psi_target_rad == Approx(0.5));
+  }
+}
+
+TEST_CASE("search tree: the best-first search finds the exhaustive tree's optimum", "[search_tree]") {
+  // Without dedup and with an optimistic estimate (heuristic_weight 1) the
+  // branch and bound must return the plan the full tree scores best.
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  VesselClass cls;
+  const Route route = mesh.plan({0, 0}, {700, 200});
+  BehaviorData data;
+  data.add(point_source(120.0, {200, 30}));
+  WorldView w = single_view(&mesh, &route, cls, {0, 0}, 0.2, 6.0, Vec2(700, 200));
+  Traffic other;
+  other.pos = {450, -150};
+  other.psi = 2.2;
+  other.v = 6.0;
+  w.others = {other.snapshot()};
+  for (const bool target : {false, true}) {
+    DYNAMIC_SECTION((target ? "with" : "without") << " the target-directed branch") {
+      SearchTreeConfig ex;
+      ex.horizon_steps = 4;
+      ex.target_branch = target;
+      ex.search = 1;
+      SearchTreeConfig bf = ex;
+      bf.search = 0;
+      bf.dedup_cell_frac = 0.0;
+      bf.max_nodes = 1000000;
+      bf.warm_start = false;
+      SearchTreeCombiner a(ex), b(bf);
+      PlanDebug da, db;
+      const Command ua = a.combine(w, data, &da), ub = b.combine(w, data, &db);
+      REQUIRE(da.plan_valid);
+      REQUIRE(db.plan_valid);
+      CHECK(ua.psi_target_rad == Approx(ub.psi_target_rad));
+      CHECK(ua.v_target_mps == Approx(ub.v_target_mps));
+      const auto pa = chosen_path(da), pb = chosen_path(db);
+      REQUIRE(pa.size() == pb.size());
+      for (size_t i = 0; i < pa.size(); ++i) {
+        CHECK(pa[i]->x_m == Approx(pb[i]->x_m));
+        CHECK(pa[i]->y_m == Approx(pb[i]->y_m));
+      }
+      // The bound pays: far fewer nodes than 9^4 + 9^3 + ... (or 10^k).
+      CHECK(db.nodes_expanded < da.nodes_expanded / 4);
+      // The parallel exhaustive tree gives the same plan.
+      SearchTreeConfig par = ex;
+      par.threads = 3;
+      SearchTreeCombiner c(par);
+      PlanDebug dc;
+      const Command uc = c.combine(w, data, &dc);
+      CHECK(uc.psi_target_rad == ua.psi_target_rad);
+      CHECK(uc.v_target_mps == ua.v_target_mps);
+      CHECK(dc.nodes_expanded == da.nodes_expanded);
+    }
+  }
+}
+
+TEST_CASE("search tree: deterministic", "[search_tree]") {
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  VesselClass cls;
+  SECTION("the same input gives the same plan") {
+    const Route route = mesh.plan({0, 0}, {300, 400});
+    BehaviorData data;
+    data.add(point_source(60.0, {100, 120}));
+    SearchTreeCombiner a, b;
+    PlanDebug da, db;
+    const auto w = single_view(&mesh, &route, cls, {0, 0}, 0.3, 6.0, Vec2(300, 400));
+    const Command ua = a.combine(w, data, &da), ub = b.combine(w, data, &db);
+    CHECK(ua.v_target_mps == ub.v_target_mps);
+    CHECK(ua.psi_target_rad == ub.psi_target_rad);
+    CHECK(ua.omega_radps == ub.omega_radps);
+    REQUIRE(da.nodes.size() == db.nodes.size());
+    for (size_t i = 0; i < da.nodes.size(); ++i) {
+      CHECK(da.nodes[i].x_m == db.nodes[i].x_m);
+      CHECK(da.nodes[i].chosen == db.nodes[i].chosen);
+    }
+  }
+  SECTION("the same closed loop twice gives the same track") {
+    auto run = [&mesh, &cls] {
+      Loop loop(mesh, {400, 0});
+      loop.cls = cls;
+      loop.extra = {point_source(100.0, {0, 0})};
+      TestShip s;
+      s.pos = {-400, 0};
+      s.v = 8.0;
+      loop.run(s, 300);
+      return loop.commands;
+    };
+    const auto a = run(), b = run();
+    REQUIRE(a.size() == b.size());
+    bool same = true;
+    for (size_t i = 0; i < a.size(); ++i)
+      same = same && a[i].v_target_mps == b[i].v_target_mps && a[i].psi_target_rad == b[i].psi_target_rad &&
+             a[i].a_mps2 == b[i].a_mps2 && a[i].omega_radps == b[i].omega_radps;
+    CHECK(same);
+  }
+}
+
+TEST_CASE("search tree: no valid plan: slow down and turn away from the strongest repulsion", "[search_tree]") {
+  // A pool barely larger than the hull: every step at 6 m/s leaves it.
+  const NavMesh mesh({rect(-11, -3, 11, 3), rect(11, -3, 40, 3)});
+  VesselClass cls;
+  const Route route = mesh.plan({0, 0}, {30, 0});
+  REQUIRE(route.valid);
+  Route stay = route;  // only the pool
+  stay.polygons = {route.polygons[0]};
+  stay.gates.clear();
+  stay.path_m = {{0, 0}, {10, 0}};
+  BehaviorData data;
+  data.add(point_source(50.0, {0, 20}));  // pushes south
+  data.add(point_source(10.0, {-5, 0}));  // weaker, pushes east
+  SearchTreeCombiner comb;
+  PlanDebug dbg;
+  const Command u = comb.combine(single_view(&mesh, &stay, cls, {0, 0}, 0.0, 6.0, Vec2(10, 0)), data, &dbg);
+  CHECK_FALSE(dbg.plan_valid);
+  CHECK(finite(u));
+  CHECK(u.v_target_mps == 0.0);
+  CHECK(u.a_mps2 == Approx(0.5));
+  CHECK(u.psi_target_rad == Approx(-kPi / 2));
+  CHECK(u.omega_radps == Approx(0.1));
+  CHECK_FALSE(dbg.reason.empty());
+}
+
+TEST_CASE("search tree, closed loop: approach, turn round and stop at the goal (case 5.1.2)", "[search_tree][closed_loop]") {
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  const Vec2 goal(100, 200);
+  for (const bool modules : {true, false}) {
+    DYNAMIC_SECTION((modules ? "with route bounds and target" : "no sources at all")) {
+      Loop loop(mesh, goal);
+      loop.use_modules = modules;
+      TestShip s;
+      s.pos = {0, -300};
+      s.psi = -1.57;
+      const TestShip end = loop.run(s, 1800);  // 180 s
+      INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") v " << end.v << " psi " << end.psi);
+      CHECK((end.pos - goal).norm() < 5.0);
+      CHECK(std::abs(end.v) < 0.25);
+      CHECK_FALSE(loop.left_mesh);
+      CHECK_FALSE(loop.nan);
+      CHECK(loop.invalid_plans == 0);
+      CHECK(loop.max_speed > 9.0);
+    }
+  }
+}
+
+TEST_CASE("search tree, closed loop: an L-shaped corridor of three polygons", "[search_tree][closed_loop]") {
+  // 100 m wide: east along y in [0, 100], round the corner at (0, 100), north.
+  const NavMesh mesh({rect(-400, 0, 0, 100), rect(0, 0, 100, 100), rect(0, 100, 100, 500)});
+  const Vec2 goal(50, 450);
+  Loop loop(mesh, goal);
+  TestShip s;
+  s.pos = {-350, 50};
+  s.v = 5.0;
+  const TestShip end = loop.run(s, 2000);
+  INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") v " << end.v);
+  CHECK((end.pos - goal).norm() < 5.0);
+  CHECK(std::abs(end.v) < 0.25);
+  CHECK_FALSE(loop.left_mesh);
+  CHECK_FALSE(loop.nan);
+}
+
+TEST_CASE("search tree, closed loop: an obstacle dead ahead is passed early to starboard at speed", "[search_tree][closed_loop]") {
+  // Case 5.1.16 in miniature: a stationary repulsive point on the track
+  // (-400, 0) -> (400, 0); the thesis braked and reversed.
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  for (const double c : {100.0, 240.0}) {
+    DYNAMIC_SECTION("range " << c << " m") {
+      Loop loop(mesh, {400, 0});
+      loop.extra = {point_source(c, {0, 0})};
+      loop.probe = Vec2(0, 0);
+      TestShip s;
+      s.pos = {-400, 0};
+      s.v = 10.0;
+      const TestShip end = loop.run(s, 2000);
+      INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") min d " << loop.min_probe_distance << " min v "
+                   << loop.min_speed_moving << " y at x=0 " << loop.y_at_probe_x);
+      CHECK((end.pos - Vec2(400, 0)).norm() < 5.0);
+      CHECK(loop.y_at_probe_x < -0.8 * c);         // south of it: a starboard pass
+      CHECK(loop.min_probe_distance > 0.7 * c);    // kept mostly out of its range
+      CHECK(loop.min_speed_moving > 0.7 * 10.0);   // a course change, not a stop
+      CHECK(loop.invalid_plans == 0);
+      CHECK_FALSE(loop.nan);
+    }
+  }
+}
+
+TEST_CASE("search tree, closed loop with the rule modules: head-on (case 5.1.9) passes port to port", "[search_tree][closed_loop]") {
+  // Own at rest at (-450, 0) heading east, goal (500, 0); a power-driven
+  // vessel at (200, 0) heading 3.0 rad at 10 m/s, 0.14 rad off reciprocal
+  // (it would pass 0 m ... its track crosses own's). Rule 14: own alters to
+  // starboard and passes with the other on its port side.
+  const NavMesh mesh({rect(-3000, -2000, 3000, 2000)});
+  Loop loop(mesh, {500, 0});
+  loop.full_planner = true;
+  loop.cls.length_m = 30.0;
+  loop.cls.beam_m = 8.0;
+  loop.cls.a_min_mps2 = -1.0;
+  Traffic other;
+  other.pos = {200, 0};
+  other.psi = 3.0;
+  other.v = 10.0;
+  other.length = 30.0;
+  other.beam = 8.0;
+  loop.traffic = {other};
+  TestShip s;
+  s.pos = {-450, 0};
+  const TestShip end = loop.run(s, 2400);
+  INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") min centre d " << loop.min_centre_distance << " abeam y "
+               << loop.abeam_y << " first turn " << loop.first_turn);
+  REQUIRE(loop.abeam_seen);
+  CHECK(loop.abeam_y > 0.0);                          // the other passes on own's port side
+  CHECK(loop.first_turn < 0.0);                       // the first alteration is to starboard
+  CHECK(loop.min_centre_distance > 2.0 * 30.0 + 30.0);  // two lengths between hulls (plus a length, centres)
+  CHECK((end.pos - Vec2(500, 0)).norm() < 10.0);
+  CHECK_FALSE(loop.nan);
+}
