@@ -9,8 +9,10 @@
 namespace {
 struct Echo {
   int received = 0;
-  void on(const lcm::ReceiveBuffer*, const std::string&) { ++received; }
 };
+// A free function (subscribeFunction): LCM 1.3's member-pointer trampoline
+// misbehaves under GCC's -fsanitize=vptr.
+void on_echo(const lcm::ReceiveBuffer*, const std::string&, Echo* echo) { ++echo->received; }
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -27,7 +29,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     Echo echo;
-    lcm.subscribe("HELMSMAN_LCM_CHECK", &Echo::on, &echo);
+    lcm.subscribeFunction("HELMSMAN_LCM_CHECK", &on_echo, &echo);
     const char payload[8] = {'h', 'e', 'l', 'm', 's', 'm', 'a', 'n'};
     for (int attempt = 0; attempt < 10 && echo.received == 0; ++attempt) {
       lcm.publish("HELMSMAN_LCM_CHECK", payload, sizeof payload);
