@@ -64,7 +64,7 @@
 {"search_tree.dt_min_s", 0.5, 0.01, 600.0, "s", "lower bound of the plan step dt"},
 {"search_tree.dt_max_s", 30.0, 0.01, 600.0, "s", "upper bound of the plan step dt"},
 {"search_tree.horizon_steps", 8.0, 1.0, 20.0, "steps", "t_max = horizon_steps * dt (41.6 s at dt 5.2 s)"},
-{"search_tree.integration_step_s", 1.0, 0.001, 60.0, "s", "sub-step of the kinematics inside one plan step"},
+{"search_tree.substeps", 2.0, 1.0, 100.0, "sub-steps", "kinematic sub-steps per plan step (2: each turns at most 15 deg)"},
 {"search_tree.target_branch", 1.0, 0.0, 1.0, "0/1",
  "the alg. 8 target-directed step as a 10th branch (exact stop at the goal, corner speeds); 0: the thesis's b = 9"},
 {"search_tree.skip_saturated", 1.0, 0.0, 1.0, "0/1",

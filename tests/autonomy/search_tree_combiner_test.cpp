@@ -222,7 +222,7 @@ TEST_CASE("search-tree config comes from the registry, the factory knows it", "[
   CHECK(r.dt_min_s == d.dt_min_s);
   CHECK(r.dt_max_s == d.dt_max_s);
   CHECK(r.horizon_steps == d.horizon_steps);
-  CHECK(r.integration_step_s == d.integration_step_s);
+  CHECK(r.substeps == d.substeps);
   CHECK(r.target_branch == d.target_branch);
   CHECK(r.skip_saturated == d.skip_saturated);
   CHECK(r.search == d.search);

@@ -139,6 +139,22 @@ bool PlanContext::in_route(const Vec2& p) const {
 }
 
 bool PlanContext::hull_in_route(const Vec2& c, double psi) const {
+  // Fast path (a sufficient condition, so the result is the corner test's):
+  // navmesh polygons are convex and counter-clockwise, so a centre at least
+  // half the hull's diagonal inside every edge of one of them has the whole
+  // hull inside it.
+  const double half_diag = 0.5 * std::hypot(length_m_, beam_m_);
+  for (const Polygon* poly : route_polys_) {
+    const size_t n = poly->size();
+    bool deep = n >= 3;
+    for (size_t i = 0; deep && i < n; ++i) {
+      const Vec2& a = (*poly)[i];
+      const Vec2 e = (*poly)[(i + 1) % n] - a;
+      const double len = e.norm();
+      deep = len > 0.0 && cross(e, c - a) >= half_diag * len;
+    }
+    if (deep) return true;
+  }
   if (!in_route(c)) return false;
   OrientedRect hull{c, psi, length_m_, beam_m_};
   for (const Vec2& q : hull.corners())

@@ -66,7 +66,7 @@ SearchTreeConfig SearchTreeConfig::from_params(const std::map<std::string, doubl
   c.dt_min_s = p("search_tree.dt_min_s");
   c.dt_max_s = std::max(c.dt_min_s, p("search_tree.dt_max_s"));
   c.horizon_steps = i("search_tree.horizon_steps");
-  c.integration_step_s = p("search_tree.integration_step_s");
+  c.substeps = i("search_tree.substeps");
   c.target_branch = p("search_tree.target_branch") != 0.0;
   c.skip_saturated = p("search_tree.skip_saturated") != 0.0;
   c.search = i("search_tree.search");
@@ -140,6 +140,7 @@ struct Other {
   double speed_mps = 0.0;
   std::vector<Vec2> pos_m;      // at t_k = k dt, k = 0..depth
   std::vector<double> psi_rad;  // unwrapped
+  std::vector<Vec2> dir;        // heading_vector(psi_rad[k])
   double reach_m = 0.0;         // half diagonals of both hulls: clearance test cut-off
   double soft_m = 0.0, hard_m = 0.0;
   double pass_m = 0.0;          // passing-side relevance range
@@ -152,23 +153,31 @@ struct Other {
 
 enum class Role { repulse, bounds, attract };
 
-// A source with the bounding boxes of its range per depth (culling).
+// A source with the bounding boxes of its range per depth (culling) and,
+// for a movable one, a static copy of it at every depth (the magnitudes
+// are the same; it saves moving it again at every probe).
 struct Src {
   const PotentialSource* s = nullptr;
   Role role = Role::repulse;
   double range_m = 0.0;
   std::vector<std::array<double, 4>> box;  // min x, min y, max x, max y; one for a static source
+  std::vector<PotentialSource> at;         // movable: the source frozen at t_k (kind line / point)
+  std::vector<std::array<double, 4>> seg;  // static polyline: the box of each segment's range
 };
+
+bool in_box(const std::array<double, 4>& b, const Vec2& p) {
+  return p.x() >= b[0] && p.y() >= b[1] && p.x() <= b[2] && p.y() <= b[3];
+}
 
 // Separation of two oriented hulls along the line of centres (support
 // distances), a lower bound of their distance; negative when they overlap
 // along it.
-double hull_gap(const Vec2& p, double psi, double l, double b, const Vec2& q, double phi, double lo, double bo) {
+// h, ho: unit heading vectors.
+double hull_gap(const Vec2& p, const Vec2& h, double l, double b, const Vec2& q, const Vec2& ho, double lo, double bo) {
   const Vec2 r = q - p;
   const double d = r.norm();
   if (d < 1e-9) return -0.5 * (std::min(l, b) + std::min(lo, bo));
   const Vec2 u = r / d;
-  const Vec2 h = heading_vector(psi), ho = heading_vector(phi);
   const double e_own = 0.5 * l * std::abs(u.dot(h)) + 0.5 * b * std::abs(cross(h, u));
   const double e_other = 0.5 * lo * std::abs(u.dot(ho)) + 0.5 * bo * std::abs(cross(ho, u));
   return d - e_own - e_other;
@@ -194,7 +203,7 @@ double fade(double x, double range) { return range > 0.0 ? std::clamp(2.0 - x / 
 class Tree {
  public:
   Tree(const SearchTreeConfig& cfg, const WorldView& w, const BehaviorData& d, const SpeedLimits& lim, double dt)
-      : cfg_(cfg), world_(w), data_(d), ctx_(w, lim, cfg.target, dt, cfg.integration_step_s) {
+      : cfg_(cfg), world_(w), data_(d), ctx_(w, lim, cfg.target, dt, dt / std::max(1, cfg.substeps)) {
     dt_ = ctx_.dt_s();
     depth_ = std::max(1, cfg.horizon_steps);
     t_max_ = depth_ * dt_;
@@ -285,7 +294,7 @@ class Tree {
 
     // Other ships: clearance, passing side, crossing ahead, port turns.
     const Vec2 p0 = p.s.pos_m, p1 = c.s.pos_m;
-    const Vec2 h0 = heading_vector(p.s.psi_rad);
+    const Vec2 h0 = heading_vector(p.s.psi_rad), h1 = heading_vector(c.s.psi_rad);
     bool port_restricted = false;
     for (const Other& o : others_) {
       const Vec2& q0 = o.pos_m[k - 1];
@@ -296,14 +305,16 @@ class Tree {
       const double tau_u = dd > 1e-12 ? -r0.dot(dr) / dd : 0.0;  // closest approach within the step
       const double tau = std::clamp(tau_u, 0.0, 1.0);
       const Vec2 rt = r0 + tau * dr;
-      const double dist = rt.norm();
-      if (dist - o.reach_m < o.soft_m) {
-        const double psi_t = p.s.psi_rad + tau * st.dpsi_rad;
-        const double phi_t = o.psi_rad[k - 1] + tau * (o.psi_rad[k] - o.psi_rad[k - 1]);
+      const double dist2 = rt.squaredNorm();
+      if (dist2 < (o.soft_m + o.reach_m) * (o.soft_m + o.reach_m)) {
+        // Headings at tau interpolated between the unit vectors (turns of
+        // at most omega_max dt ~ 30 deg: close enough, and no trigonometry).
+        const Vec2 h_t = (h0 + tau * (h1 - h0)).normalized();
+        const Vec2 g_t = (o.dir[k - 1] + tau * (o.dir[k] - o.dir[k - 1])).normalized();
         const double gap =
-            std::min(hull_gap(p0 + tau * (p1 - p0), psi_t, ctx_.length_m(), ctx_.beam_m(), q0 + tau * (q1 - q0), phi_t,
+            std::min(hull_gap(p0 + tau * (p1 - p0), h_t, ctx_.length_m(), ctx_.beam_m(), q0 + tau * (q1 - q0), g_t,
                               o.length_m, o.beam_m),
-                     hull_gap(p1, c.s.psi_rad, ctx_.length_m(), ctx_.beam_m(), q1, o.psi_rad[k], o.length_m, o.beam_m));
+                     hull_gap(p1, h1, ctx_.length_m(), ctx_.beam_m(), q1, o.dir[k], o.length_m, o.beam_m));
         if (gap < o.hard_m) ok = false;
         if (o.soft_m > o.hard_m)
           cost += unit_m_ * cfg_.w_clearance * std::clamp((o.soft_m - gap) / (o.soft_m - o.hard_m), 0.0, 1.0);
@@ -313,16 +324,17 @@ class Tree {
       if (!(c.passed & o.bit) && tau_u < 1.0) {
         c.passed |= o.bit;
         if (o.port_side && tau_u >= 0.0 && cross(heading_vector(p.s.psi_rad + tau * st.dpsi_rad), rt) < 0.0)
-          cost += unit_m_ * cfg_.w_wrong_side * fade(dist, o.pass_m);
+          cost += unit_m_ * cfg_.w_wrong_side * fade(std::sqrt(dist2), o.pass_m);
       }
       if (o.no_cross_ahead && !(c.crossed & o.bit)) {
-        const Vec2 g0 = heading_vector(o.psi_rad[k - 1]), g1 = heading_vector(o.psi_rad[k]);
+        const Vec2& g0 = o.dir[k - 1];
+        const Vec2& g1 = o.dir[k];
         const double y0 = cross(g0, p0 - q0), y1 = cross(g1, p1 - q1);
         if ((y0 > 0.0) != (y1 > 0.0) && y0 != y1) {
           c.crossed |= o.bit;
           const double lam = y0 / (y0 - y1);
           const Vec2 x = p0 + lam * (p1 - p0), q = q0 + lam * (q1 - q0);
-          const double ahead = (x - q).dot(heading_vector(o.psi_rad[k - 1] + lam * (o.psi_rad[k] - o.psi_rad[k - 1])));
+          const double ahead = (x - q).dot((g0 + lam * (g1 - g0)).normalized());
           if (ahead > 0.0) cost += unit_m_ * cfg_.w_cross_ahead * fade(ahead, o.ahead_m);
         }
       }
@@ -397,7 +409,7 @@ class Tree {
       const bool side = o.port_side && !(c.passed & o.bit);
       const bool ahead = o.no_cross_ahead && !(c.crossed & o.bit);
       if (!side && !ahead) continue;
-      const Vec2 ho = heading_vector(o.psi_rad[k]);
+      const Vec2& ho = o.dir[k];
       const Vec2 vo = ho * o.speed_mps;
       const Vec2 r = o.pos_m[k] - c.s.pos_m;
       const Vec2 dv = vo - vp;
@@ -428,12 +440,16 @@ class Tree {
   void field(const Vec2& p, int k, double& pen, double& pen_bounds, double& attract) const {
     const double t = k * dt_;
     for (const Src& src : srcs_) {
-      const auto& b = src.box[src.box.size() == 1 ? 0 : k];
-      if (p.x() < b[0] || p.y() < b[1] || p.x() > b[2] || p.y() > b[3]) {
+      bool near = in_box(src.box[src.box.size() == 1 ? 0 : k], p);
+      if (near && !src.seg.empty())
+        near = std::any_of(src.seg.begin(), src.seg.end(), [&p](const std::array<double, 4>& b) { return in_box(b, p); });
+      if (!near) {
         if (src.role == Role::attract) attract += 1.0;
         continue;
       }
-      const Vec2 f = source_force(*src.s, p, t);
+      const PotentialSource& at = src.at.empty() ? *src.s : src.at[k];
+      const double ta = src.at.empty() ? t : 0.0;
+      const Vec2 f = source_force(at, p, ta);
       if (!std::isfinite(f.x()) || !std::isfinite(f.y())) continue;
       const double m = f.norm() / src.range_m;
       switch (src.role) {
@@ -443,7 +459,7 @@ class Tree {
           // No pull: out of range (1), or past a directed line's end or on
           // the source (arrived: 0).
           if (m > 0.0) attract += 1.0 - std::min(m, 1.0);
-          else attract += source_distance(*src.s, p, t) < src.range_m ? 0.0 : 1.0;
+          else attract += source_distance(at, p, ta) < src.range_m ? 0.0 : 1.0;
           break;
       }
     }
@@ -464,6 +480,14 @@ class Tree {
         if (!(source_force(s, root, 0.0).norm() > 0.0)) continue;
       }
       const bool movable = s.kind == SourceKind::movable_point || s.kind == SourceKind::movable_line;
+      if (!movable && s.points_m.size() >= 3) {
+        for (size_t i = 0; i + 1 < s.points_m.size(); ++i) {
+          const Vec2& a = s.points_m[i];
+          const Vec2& b = s.points_m[i + 1];
+          src.seg.push_back({std::min(a.x(), b.x()) - src.range_m, std::min(a.y(), b.y()) - src.range_m,
+                             std::max(a.x(), b.x()) + src.range_m, std::max(a.y(), b.y()) + src.range_m});
+        }
+      }
       for (int k = 0; k <= (movable ? depth_ : 0); ++k) {
         const std::vector<Vec2> pts = source_points_at(s, k * dt_);
         std::array<double, 4> b = {kInf, kInf, -kInf, -kInf};
@@ -478,6 +502,15 @@ class Tree {
         b[2] += src.range_m;
         b[3] += src.range_m;
         src.box.push_back(b);
+        if (movable) {
+          PotentialSource frozen = s;
+          frozen.kind = s.kind == SourceKind::movable_point ? SourceKind::point : SourceKind::multi_line;
+          if (frozen.kind == SourceKind::multi_line && pts.size() == 2) frozen.kind = SourceKind::line;
+          frozen.points_m = pts;
+          frozen.speed_mps = frozen.accel_mps2 = frozen.turn_rate_radps = 0.0;
+          frozen.heading_rad = source_heading_at(s, k * dt_);
+          src.at.push_back(std::move(frozen));
+        }
       }
       srcs_.push_back(std::move(src));
     }
@@ -506,14 +539,15 @@ class Tree {
       for (int k = 0; k <= depth_; ++k) {
         o.pos_m.push_back(source_points_at(track, k * dt_)[0]);
         o.psi_rad.push_back(source_heading_at(track, k * dt_));
+        o.dir.push_back(heading_vector(o.psi_rad.back()));
       }
       if (s.collided) o.speed_mps = 0.0;
       o.reach_m = 0.5 * std::hypot(ctx_.length_m(), ctx_.beam_m()) + 0.5 * std::hypot(s.length_m, s.beam_m);
       const double longer = std::max(ctx_.length_m(), s.length_m);
       o.soft_m = cfg_.clearance_soft_lengths * longer;
       o.hard_m = cfg_.clearance_hard_lengths * longer;
-      const double gap0 = hull_gap(own.position_m, own.heading_rad, ctx_.length_m(), ctx_.beam_m(), s.position_m,
-                                   s.heading_rad, s.length_m, s.beam_m);
+      const double gap0 = hull_gap(own.position_m, heading_vector(own.heading_rad), ctx_.length_m(), ctx_.beam_m(),
+                                   s.position_m, o.dir[0], s.length_m, s.beam_m);
       // Already too close: the plan may not get much closer (escape).
       if (gap0 < o.hard_m) o.hard_m = gap0 > 0.0 ? 0.8 * gap0 : -kInf;
       const double sizes = size_own + std::max(s.length_m, s.beam_m);

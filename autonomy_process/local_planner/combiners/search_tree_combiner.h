@@ -92,7 +92,9 @@ struct SearchTreeConfig {
   // [-] [1, 20]: t_max = horizon_steps dt; 8 steps = 41.6 s, 420 m at 10 m/s:
   // two 10 m/s ships closing head-on from 830 m meet within the horizon.
   int horizon_steps = 8;
-  double integration_step_s = 1.0;    // [s] > 0: kinematic sub-step inside dt
+  // [-] [1, 100]: kinematic sub-steps per plan step; 2: each turns at most
+  // 15 deg, the chord of a full-rate step is then 0.3 % (0.15 m of 52 m) short.
+  int substeps = 2;
   bool target_branch = true;          // [0/1] the alg. 8 target-directed step as a 10th branch
   // [0/1] drop the accelerate / decelerate branch when the speed limit
   // makes it equal to keeping speed (thesis); 0: the full b^d tree.
