@@ -3,6 +3,7 @@
 #include "common/planner_params.h"
 
 #include <cmath>
+#include <limits>
 
 namespace helmsman {
 
@@ -15,6 +16,8 @@ SituationConfig SituationConfig::from_params(const std::map<std::string, double>
   SituationConfig c;
   c.t_max_s = planner_param(p, "situation.t_max_s");
   c.d_cpa_max_sizes = planner_param(p, "situation.d_cpa_max_sizes");
+  c.act_alteration_rad = planner_param(p, "situation.act_alteration_rad");
+  c.act_time_factor = planner_param(p, "situation.act_time_factor");
   c.d_ofs_sizes = planner_param(p, "situation.d_ofs_sizes");
   c.end_clear_ratio = planner_param(p, "situation.end_clear_ratio");
   c.reaim_speed_ratio = planner_param(p, "situation.reaim_speed_ratio");
@@ -29,6 +32,18 @@ SituationConfig SituationConfig::from_params(const std::map<std::string, double>
   return c;
 }
 
+double SituationConfig::act_time_s(const ShipSnapshot& own, const ShipSnapshot& other,
+                                   const VesselClass& cls) const {
+  // The time own needs to manoeuvre (rule 8(a), 16): turn through the
+  // readily apparent alteration at full rate, then open d_cpa_max sideways
+  // at that alteration. A ship at rest or slowed down will come up to
+  // speed, so at least reaim_speed_ratio v_max counts.
+  const double v = std::max(std::abs(own.speed_mps), reaim_speed_ratio * cls.v_max_mps);
+  const double s = std::sin(act_alteration_rad);
+  if (!(v > 1e-6) || !(cls.omega_max_radps > 1e-9) || !(s > 1e-6)) return std::numeric_limits<double>::infinity();
+  return act_time_factor * (act_alteration_rad / cls.omega_max_radps + d_cpa_max_m(own, other) / (v * s));
+}
+
 Encounter assess_encounter(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
   const ShipSnapshot& own = world.own;
   Encounter e;
@@ -37,17 +52,47 @@ Encounter assess_encounter(const WorldView& world, const ShipSnapshot& other, co
   e.approaching = is_approaching(own, other);
   e.cpa = compute_cpa(own, other);
   e.d_cpa_max_m = cfg.d_cpa_max_m(own, other);
+  e.act_time_s = cfg.act_time_s(own, other, own_class_or_default(world));
   e.bearing_rad = relative_bearing_rad(own, other);
   e.own_bearing_rad = relative_bearing_rad(other, own);
   return e;
 }
 
+std::vector<Vec2> intended_path(const WorldView& world) {
+  const Vec2 own = world.own.position_m;
+  std::vector<Vec2> out{own};
+  const Route* r = world.route;
+  // A route planned for another goal (the task changed) does not count.
+  const bool route_ok = r && r->valid && r->path_m.size() >= 2 &&
+                        (!world.goal_m || (r->goal_m - *world.goal_m).norm() <= 1e-3);
+  if (route_ok) {
+    const std::vector<Vec2>& p = r->path_m;
+    // The segment nearest own; on a tie (at a corner) the later one.
+    size_t best = 0;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i + 1 < p.size(); ++i) {
+      const double d = distance_point_segment(own, p[i], p[i + 1]);
+      if (d <= best_d) {
+        best_d = d;
+        best = i;
+      }
+    }
+    for (size_t i = best + 1; i < p.size(); ++i) out.push_back(p[i]);
+  } else if (world.goal_m) {
+    out.push_back(*world.goal_m);
+  } else if (r && r->valid) {
+    out.push_back(r->goal_m);
+  }
+  std::vector<Vec2> dedup;
+  for (const Vec2& q : out)
+    if (dedup.empty() || (q - dedup.back()).norm() > 1e-6) dedup.push_back(q);
+  return dedup;
+}
+
 std::optional<Vec2> next_target(const WorldView& world) {
-  if (world.route && world.route->valid && !world.route->gates.empty())
-    return world.route->gates.front().midpoint();
-  if (world.goal_m) return world.goal_m;
-  if (world.route && world.route->valid) return world.route->goal_m;
-  return std::nullopt;
+  const std::vector<Vec2> p = intended_path(world);
+  if (p.size() < 2) return std::nullopt;
+  return p[1];
 }
 
 bool left_behind(const WorldView& world, const ShipSnapshot& other, double d_ofs_m) {
@@ -87,10 +132,11 @@ std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig
   return to_tgt.normalized() * v;
 }
 
-bool way_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
+bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
   const ShipSnapshot& own = world.own;
-  const double limit = cfg.end_clear_ratio * cfg.d_cpa_max_m(own, other);
-  if (!clear_with(own, own.velocity_mps(), other, limit)) return false;
+  if (is_approaching(own, other)) return false;
+  const double limit = cfg.d_pass_m(own, other);
+  if ((other.position_m - own.position_m).norm() < limit) return false;
   // The combiner steers for the target once the situation is gone, at about
   // its cruise speed: that course must be clear as well, else the situation
   // would just start again.
@@ -99,7 +145,7 @@ bool way_clear(const WorldView& world, const ShipSnapshot& other, const Situatio
 }
 
 bool common_end(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
-  return left_behind(world, other, cfg.d_ofs_m(world.own, other)) || way_clear(world, other, cfg);
+  return left_behind(world, other, cfg.d_ofs_m(world.own, other)) || past_and_clear(world, other, cfg);
 }
 
 Situation make_situation(const char* tag, const WorldView& world, const ShipSnapshot& other, Role role,
@@ -166,7 +212,7 @@ PotentialSource side_line(const char* tag, const ShipSnapshot& own, const ShipSn
   s.kind = SourceKind::line;
   s.origin = tag;
   s.other_ship = other.name;
-  s.strength_m = cfg.give_way_range_m(own, other);
+  s.strength_m = cfg.d_side_m(own, other);
   s.points_m = {from_m, anchor_m};
   return s;
 }

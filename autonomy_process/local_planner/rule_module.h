@@ -30,6 +30,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace helmsman {
 
@@ -50,31 +51,49 @@ inline bool power_driven_pair(VesselType own, VesselType other) {
 // Shared tunables of the encounter rules, keys "situation.<field>".
 struct SituationConfig {
   // [s] [10, 7200] eq. 4.12: only ships closer than d_max = (v_own + v_other)
-  // t_max are considered. 15 min: two 10 kn ships are seen from 5 NM; for
-  // 10 m/s craft every encounter of the thesis's 2 km maps is seen at once.
-  double t_max_s = 900.0;
+  // t_max are considered. An outer bound only: when a situation starts is
+  // decided by the time own needs to manoeuvre (act_time_s). 30 min: two
+  // 10 kn ships are seen from 10 NM.
+  double t_max_s = 1800.0;
   // [sizes] [0.5, 50] risk of collision when d_cpa < d_cpa_max = k (size_own
   // + size_other): two 20 m craft 160 m (8 lengths), two 150 m ships 1200 m
-  // (0.65 NM, a coastal CPA limit; 6-8 for the open ocean). 6 (240 m) kept
-  // the thesis's 20 m ships from goals that lie near another's track (5.1.8).
+  // (0.65 NM, a coastal CPA limit; 6-8 for the open ocean).
   double d_cpa_max_sizes = 4.0;
+  // [rad] [0.05, 1.5] the smallest alteration of course that is readily
+  // apparent to another vessel (rule 8(b)): 30 deg. Sets the time own needs
+  // to manoeuvre (act_time_s) and the smallest alteration of a manoeuvre
+  // (rules/rule08_manoeuvre.h).
+  double act_alteration_rad = 0.5236;
+  // [-] [0.5, 10] a situation starts once t_cpa < act_time_factor x the time
+  // own needs to manoeuvre: turning through act_alteration at omega_max plus
+  // opening d_cpa_max sideways at that alteration, t = phi / omega_max +
+  // d_cpa_max / (v sin phi) (rule 8(a) "in ample time", rule 16 "early and
+  // substantial action"). Factor 2: ~1.8 min for two 30 m craft at 10 m/s,
+  // ~17 min for two 150 m ships at 10 kn.
+  double act_time_factor = 2.0;
   // [sizes] [0, 20] fig. 4.24 end: own has left the other behind by d_ofs =
   // k (size_own + size_other) along its heading and towards its next target
   // (about two ship lengths clear).
   double d_ofs_sizes = 1.0;
-  // [-] [1, 10] early end ("past and clear"): the range is opening beyond, or
-  // both the present course and the course straight to the next target pass
-  // at, ratio x d_cpa_max or more. Returns to track as soon as that is safe
-  // (the thesis returned late); 20 % hysteresis against a restart.
+  // [-] [1, 10] "past and clear" (rule 8(d)): the range is opening, the
+  // other is at least ratio x d_cpa_max away, and steering for the next
+  // target from here would not bring it closer than that again. Also the
+  // passing distance a manoeuvre aims at (rule 8(d) "safe distance"):
+  // 20 % above the start threshold, so that a finished manoeuvre does not
+  // start the situation again.
   double end_clear_ratio = 1.2;
-  // [-] [0, 1] speed assumed for the course to the target in that test:
-  // max(v_own, ratio x v_max) (a ship that slowed down will speed up again).
+  // [-] [0, 1] speed assumed for the course to the target in that test and
+  // for the manoeuvre time of a slow ship: max(v_own, ratio x v_max) (a ship
+  // that slowed down will speed up again).
   double reaim_speed_ratio = 0.5;
   // [m/s] [0, 5] another ship slower than this (0.5 kn) is stopped: it cannot
   // keep out of the way, so own gives way instead of standing on.
   double v_stopped_mps = 0.25;
   // [sizes] [0, 20] lateral offset of the lines laid to own's port side
   // (the d_offset of rules 14, 15 and alg. 7): k (size_own + size_other).
+  // The side lines of rules 12-15 and 18 reach exactly this far: they are a
+  // fence against passing on the wrong side, not a push (the size of the
+  // alteration is the manoeuvre's, rule 8).
   double d_side_sizes = 1.0;
   // [-] [0.5, 20] c of l_pot = c l_other (SPEC): the movable give-way line
   // covers the other's hull and one of its lengths ahead and astern.
@@ -108,6 +127,10 @@ struct SituationConfig {
   double d_cpa_max_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
     return d_cpa_max_sizes * sizes_m(own, other);
   }
+  // [m] the passing distance "past and clear" and a manoeuvre aim at.
+  double d_pass_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
+    return end_clear_ratio * d_cpa_max_m(own, other);
+  }
   double d_ofs_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
     return d_ofs_sizes * sizes_m(own, other);
   }
@@ -117,6 +140,10 @@ struct SituationConfig {
   double give_way_range_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
     return give_way_range_sizes * sizes_m(own, other);
   }
+  // [s] act_time_factor x (phi / omega_max + d_cpa_max / (v sin phi)),
+  // phi = act_alteration_rad, v = max(|v_own|, reaim_speed_ratio v_max) (see
+  // act_time_factor). Infinite when the ship cannot move or turn.
+  double act_time_s(const ShipSnapshot& own, const ShipSnapshot& other, const VesselClass& cls) const;
 };
 
 // The geometry every encounter start test needs (ch. 4.2.4.3, eq. 4.12-4.16).
@@ -126,32 +153,52 @@ struct Encounter {
   bool approaching = false;  // the range decreases
   Cpa cpa;                   // own = ship 1, other = ship 2
   double d_cpa_max_m = 0.0;
+  double act_time_s = 0.0;         // SituationConfig::act_time_s
   double bearing_rad = 0.0;        // of the other from own's bow (> 0 port)
   double own_bearing_rad = 0.0;    // of own from the other's bow
 
-  // Common start (eq. 4.12): d < d_max, approaching, d_cpa < d_cpa_max.
-  bool risk() const { return distance_m < d_max_m && approaching && cpa.d_cpa_m < d_cpa_max_m; }
+  // Common start (eq. 4.12): d < d_max, approaching, d_cpa < d_cpa_max,
+  // and no more time to the CPA than own needs to manoeuvre (act_time_s):
+  // earlier the situation is not yet "developing" and a manoeuvre would
+  // only take own far off its track.
+  bool risk() const {
+    return distance_m < d_max_m && approaching && cpa.d_cpa_m < d_cpa_max_m && cpa.t_cpa_s < act_time_s;
+  }
 };
 Encounter assess_encounter(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
 
-// The next target of own ship: the midpoint of the route's next gate, else
-// the goal; none without either (ch. 4.2.4.3, Situationsende).
+// The intended path of own ship from where it is now: own position, then
+// the route's funnel path (route.path_m: corners and goal) from the segment
+// nearest own onwards; own -> goal without a valid route for that goal; only
+// own position without a goal. Consecutive duplicates are dropped.
+std::vector<Vec2> intended_path(const WorldView& world);
+
+// The next target of own ship: the next point of its intended path (a
+// funnel corner or the goal); none without one. The thesis uses the next
+// gate's midpoint (ch. 4.2.4.3, Situationsende), which for the large
+// polygons of a generated mesh can lie far off the way the ship actually
+// goes (and then an end test "towards the target" looks in the wrong
+// direction); the funnel corner is where the combiner steers.
 std::optional<Vec2> next_target(const WorldView& world);
 
 // Fig. 4.24: own has left `other` behind by d_ofs_m along its heading and
 // along the direction to its next target (only the heading without one).
 bool left_behind(const WorldView& world, const ShipSnapshot& other, double d_ofs_m);
 
-// "Past and clear" (SituationConfig::end_clear_ratio): for own's present
-// velocity and for one aimed at the next target, either the range opens and
-// already exceeds ratio d_cpa_max, or the CPA in the future is at least that.
-bool way_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
+// "Past and clear" (SituationConfig::end_clear_ratio): the range is opening
+// (present velocities), the other is at least ratio d_cpa_max away, and a
+// velocity aimed at the next target would not bring own closer than that
+// in the future.
+bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
 
 // Velocity own would take to steer straight for its next target at
 // max(v_own, reaim_speed_ratio v_max); none without a target (or on it).
 std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig& cfg);
 
-// The end test the rules share: left_behind(d_ofs) or way_clear.
+// The end test the rules share: left_behind(d_ofs) or past_and_clear. Never
+// before the closest point of approach: a manoeuvre that ended early would
+// let both ships steer back for their tracks at once, into a new situation
+// (the thesis's snaking).
 bool common_end(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
 
 // Situation::memory layout shared by the encounter rules: the side anchor
@@ -195,6 +242,9 @@ PotentialSource give_way_line(const char* tag, const ShipSnapshot& own, const Sh
 // its heading, so the push to starboard never fades and the ship goes round
 // in circles (measured in closed loop, scenario 5.1.9). Anchored in the
 // world at the start, the push fades once own is the line's range away.
+// Its range is d_side (a fence: zero where own stood at the start, a push
+// back only when own strays to port of its start track); the size of the
+// alteration is the manoeuvre's (rule 8, rules/rule08_manoeuvre.h).
 PotentialSource side_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
                           const Vec2& from_m, const Vec2& anchor_m, const SituationConfig& cfg);
 // Stand-on (rule 17 keep course): attractive directed line from own
@@ -212,6 +262,21 @@ void add_give_way(const char* tag, const WorldView& world, const ShipSnapshot& o
 void add_stand_on(const char* tag, const WorldView& world, const ShipSnapshot& other, const Situation& s,
                   const SituationConfig& cfg, BehaviorData& data);
 
+// What a give-way situation asks of the manoeuvre that resolves it (rule 8,
+// rules/rule08_manoeuvre.h): on which side own may pass and whether it must
+// not cross ahead of the other.
+struct PassingDemand {
+  // Only alterations to starboard (rule 14; rule 15 with the other on the
+  // starboard side). Else both sides, starboard preferred.
+  bool starboard_only = false;
+  // Own must not cross the other's track ahead of it (rule 15(a)).
+  bool pass_astern = false;
+  // The other has to manoeuvre as well (rule 14) and will return to its
+  // course: own may only resume its own course when that would still pass
+  // clear of the other on the reciprocal of own's course.
+  bool mutual = false;
+};
+
 // One encounter rule (12, 13, 14, 15, 17, 18): the three steps of
 // ch. 4.2.4.3 for own ship and one other ship. Implementations keep no state
 // between calls; what a situation must remember goes into Situation::memory.
@@ -228,6 +293,15 @@ class EncounterRule {
   // Verarbeitung: add this cycle's sources (and limits) for the situation.
   virtual void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                        BehaviorData& data) const = 0;
+  // For a give-way situation: the passing it demands (default: either side,
+  // starboard preferred).
+  virtual PassingDemand passing_demand(const WorldView& world, const ShipSnapshot& other,
+                                       const Situation& s) const {
+    (void)world;
+    (void)other;
+    (void)s;
+    return {};
+  }
 };
 
 }  // namespace helmsman

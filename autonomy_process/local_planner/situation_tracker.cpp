@@ -39,11 +39,12 @@ const char* describe(const Situation& s) {
 }  // namespace
 
 SituationTracker::SituationTracker(const std::map<std::string, double>& params)
-    : SituationTracker(standard_rules(params), std::make_unique<Rule17StandOn>(Rule17Config::from_params(params))) {}
+    : SituationTracker(standard_rules(params), std::make_unique<Rule17StandOn>(Rule17Config::from_params(params)),
+                       Rule08Config::from_params(params)) {}
 
 SituationTracker::SituationTracker(std::vector<std::unique_ptr<EncounterRule>> encounter_rules,
-                                   std::unique_ptr<EncounterRule> last_moment_rule)
-    : rules_(std::move(encounter_rules)), last_moment_(std::move(last_moment_rule)) {}
+                                   std::unique_ptr<EncounterRule> last_moment_rule, Rule08Config manoeuvre)
+    : rules_(std::move(encounter_rules)), last_moment_(std::move(last_moment_rule)), manoeuvre_(manoeuvre) {}
 
 const EncounterRule* SituationTracker::rule_by_tag(const std::string& tag) const {
   for (const auto& r : rules_)
@@ -84,31 +85,25 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
     it = entries_.erase(it);
   }
 
+  // 1. Alg. 4 start / end for every ship, and the rule-17 layer's.
   for (const ShipSnapshot& other : world.others) {
     if (other.name == world.own.name) continue;
     Entry& e = entries_[other.name];
-
-    // Alg. 4 for the one encounter situation with this ship.
-    bool process_encounter = false;
     if (e.encounter) {
       const EncounterRule* r = rule_by_tag(e.encounter->rule);
       if (!r || r->end(world, other, *e.encounter)) {
         emit(SituationEvent::Kind::end, *e.encounter, world.t_s, r ? "passed and clear" : "rule removed");
         e.encounter.reset();
-      } else {
-        process_encounter = true;
       }
     } else {
       for (const auto& r : rules_) {
         if (std::optional<Situation> s = r->start(world, other)) {
           e.encounter = std::move(s);
           emit(SituationEvent::Kind::start, *e.encounter, world.t_s, "");
-          process_encounter = true;
           break;
         }
       }
     }
-
     // The rule-17 layer, only while own is not the give-way ship.
     const bool may_act = !e.encounter || e.encounter->role != Role::give_way;
     if (last_moment_) {
@@ -125,11 +120,35 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
         }
       }
     }
-
-    if (e.last_moment) last_moment_->process(world, other, *e.last_moment, data);
-    if (process_encounter && e.encounter && !(e.last_moment && e.encounter->role == Role::stand_on))
-      rule_by_tag(e.encounter->rule)->process(world, other, *e.encounter, data);
     if (!e.encounter && !e.last_moment) entries_.erase(other.name);
+  }
+
+  // 2. Rule 8: one manoeuvre for all give-way situations.
+  std::vector<ManoeuvreDemand> demands;
+  for (const ShipSnapshot& other : world.others) {
+    const auto it = entries_.find(other.name);
+    if (it == entries_.end() || !it->second.encounter || it->second.encounter->role != Role::give_way) continue;
+    const EncounterRule* r = rule_by_tag(it->second.encounter->rule);
+    ManoeuvreDemand d;
+    d.other = &other;
+    if (r) d.passing = r->passing_demand(world, other, *it->second.encounter);
+    demands.push_back(d);
+  }
+  manoeuvre_.process(world, demands, data);
+
+  // 3. Processing. A stand-on situation keeps its course (rule 17(a)(i))
+  // unless the last-moment layer acts for it, or own is manoeuvring for
+  // another ship (the manoeuvre keeps that one no closer than it would come
+  // anyway).
+  for (const ShipSnapshot& other : world.others) {
+    const auto it = entries_.find(other.name);
+    if (it == entries_.end()) continue;
+    Entry& e = it->second;
+    if (e.last_moment) last_moment_->process(world, other, *e.last_moment, data);
+    if (!e.encounter) continue;
+    const bool stand_on = e.encounter->role == Role::stand_on;
+    if (stand_on && (e.last_moment || manoeuvre_.active())) continue;
+    rule_by_tag(e.encounter->rule)->process(world, other, *e.encounter, data);
   }
 }
 

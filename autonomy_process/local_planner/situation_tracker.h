@@ -19,6 +19,13 @@
 // kept only while own is not giving way to that ship (it is stand-on or has
 // no situation with it); while it is active the stand-on processing of the
 // encounter (keep course) is suspended, since the two would fight.
+// The give-way situations together are resolved by ONE rule-8 manoeuvre
+// (rules/rule08_manoeuvre.h), fed with what each rule demands
+// (EncounterRule::passing_demand); while it is active, stand-on situations
+// do not lay their keep-course line either (the manoeuvre keeps those ships
+// no closer than they would come anyway).
+// Each cycle: (1) starts and ends of all situations, (2) the manoeuvre, (3)
+// the processing of every situation.
 // A ship that disappeared from the world ends its situations. Every start
 // and end is reported once as a SituationEvent (the autonomy process turns
 // them into event_t KIND_SITUATION_START / _END).
@@ -29,6 +36,7 @@
 
 #include "autonomy_process/local_planner/module.h"
 #include "autonomy_process/local_planner/rule_module.h"
+#include "autonomy_process/local_planner/rules/rule08_manoeuvre.h"
 
 #include <map>
 #include <memory>
@@ -54,9 +62,9 @@ class SituationTracker : public Module {
   // configured from a vessel class's params with planner_param().
   explicit SituationTracker(const std::map<std::string, double>& params = {});
   // Any rule set: encounter rules in priority order, plus the optional
-  // last-moment layer (may be null).
+  // last-moment layer (may be null), and the manoeuvre's configuration.
   SituationTracker(std::vector<std::unique_ptr<EncounterRule>> encounter_rules,
-                   std::unique_ptr<EncounterRule> last_moment_rule);
+                   std::unique_ptr<EncounterRule> last_moment_rule, Rule08Config manoeuvre = {});
 
   const char* tag() const override { return "situations"; }
   // Alg. 4 for all other ships; adds the situations' sources to `data` and
@@ -70,8 +78,14 @@ class SituationTracker : public Module {
   std::vector<Situation> active_situations() const;
   const Situation* encounter_with(const std::string& other_ship) const;
   const Situation* last_moment_with(const std::string& other_ship) const;
+  // The rule-8 manoeuvre (debug view, tests).
+  const Rule08Manoeuvre& manoeuvre() const { return manoeuvre_; }
   // Forgets every situation without events (e.g. the run restarted).
-  void clear() { entries_.clear(); events_.clear(); }
+  void clear() {
+    entries_.clear();
+    events_.clear();
+    manoeuvre_.clear();
+  }
 
  private:
   struct Entry {
@@ -85,6 +99,7 @@ class SituationTracker : public Module {
   std::unique_ptr<EncounterRule> last_moment_;
   std::map<std::string, Entry> entries_;
   std::vector<SituationEvent> events_;
+  Rule08Manoeuvre manoeuvre_;
 };
 
 }  // namespace helmsman

@@ -112,6 +112,7 @@ struct Node {
   Step step;                     // from the parent
   double penetration = 0.0;      // summed |F_i| / |c_i| of the repulsive sources (not route bounds)
   double peak = 0.0;             // max penetration from the root to here
+  bool held = false;             // an attractive source (a rule's course line) acts here
   bool invalid = false;
 };
 
@@ -154,6 +155,7 @@ class Planner {
     const plan::FieldSample f = field(r.pos_m, 0.0);
     r.penetration = f.penetration;
     r.peak = f.penetration;
+    r.held = held(r.pos_m, 0.0);
     root_heading_ = r.psi_rad;
     return r;
   }
@@ -223,6 +225,7 @@ class Planner {
     const plan::FieldSample f = field(x.pos_m, x.t_s);
     x.penetration = f.penetration;
     x.peak = std::max(p.peak, f.penetration);
+    x.held = held(x.pos_m, x.t_s);
     const bool force_ok = x.penetration <= f_threshold_ || x.penetration < p.penetration - 1e-9;
     x.invalid = !(force_ok && ctx_.valid(x.pos_m, x.psi_rad));
     nodes_.push_back(x);
@@ -241,7 +244,19 @@ class Planner {
   // Alg. 8: targetAhead / targetAtSide / else, adjustSpeedToApproachingTarget,
   // isApproachingTarget, angleToTarget.
   Step target_step(const Node& n, bool& approaching) const {
-    return ctx_.target_step(state(n), n.aim, n.penetration > 0.0, offset_, root_heading_ + offset_, approaching);
+    // Inside a repulsive range, or held on a course by a rule's attractive
+    // line (rule 8 manoeuvre, rule 10 lane, stand-on): keep speed even with
+    // the target far to the side, the ship is going round, not turning in.
+    return ctx_.target_step(state(n), n.aim, n.penetration > 0.0 || n.held, offset_, root_heading_ + offset_,
+                            approaching);
+  }
+
+  // True when an attractive source other than the weak goal point ("target",
+  // which only holds a ship near its goal) pulls at p.
+  bool held(const Vec2& p, double t) const {
+    for (const PotentialSource& s : data_.sources)
+      if (s.strength_m < 0.0 && s.origin != "target" && source_force(s, p, t).squaredNorm() > 1e-12) return true;
+    return false;
   }
 
   // One plan step of the simulator's kinematics (plan::PlanContext::integrate).

@@ -20,6 +20,8 @@ Rule10Config Rule10Config::from_params(const std::map<std::string, double>& p) {
   c.block_strength_lengths = planner_param(p, "rule10.block_strength_lengths");
   c.approach_radii = planner_param(p, "rule10.approach_radii");
   c.end_margin_lengths = planner_param(p, "rule10.end_margin_lengths");
+  c.margin_lengths = planner_param(p, "rule10.margin_lengths");
+  c.margin_radii = planner_param(p, "rule10.margin_radii");
   return c;
 }
 
@@ -131,6 +133,55 @@ TsaRelation tsa_route_relation(const Tsa& tsa, const NavMesh& mesh, const Route&
     }
   }
   return TsaRelation::outside;
+}
+
+std::optional<TsaPathClip> clip_path_to_tsa(const std::vector<Vec2>& path, const Tsa& tsa) {
+  const TsaFrame f(tsa);
+  std::optional<TsaPathClip> out;
+  const auto clip_segment = [&](const Vec2& a, const Vec2& b, double& t0, double& t1) {
+    // Liang-Barsky in the TSA frame (an axis-aligned rectangle there).
+    const Vec2 p = f.local(a), d = f.local(b) - p;
+    t0 = 0.0;
+    t1 = 1.0;
+    const double lo[2] = {-f.half_length_m, -f.half_width_m}, hi[2] = {f.half_length_m, f.half_width_m};
+    for (int k = 0; k < 2; ++k) {
+      const double pk = p[k], dk = d[k];
+      if (std::abs(dk) < 1e-12) {
+        if (pk < lo[k] || pk > hi[k]) return false;
+        continue;
+      }
+      double ta = (lo[k] - pk) / dk, tb = (hi[k] - pk) / dk;
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+      if (t0 > t1) return false;
+    }
+    return true;
+  };
+  if (path.size() == 1 && f.inside(path.front())) return TsaPathClip{path.front(), path.front(), 1};
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    double t0 = 0.0, t1 = 0.0;
+    if (!clip_segment(path[i], path[i + 1], t0, t1)) continue;
+    const Vec2 d = path[i + 1] - path[i];
+    if (!out) out = TsaPathClip{path[i] + d * t0, path[i] + d * t1, i + 1};
+    out->exit_m = path[i] + d * t1;
+    out->after_exit = i + 1;
+  }
+  return out;
+}
+
+double path_tsa_distance(const std::vector<Vec2>& path, const Tsa& tsa) {
+  if (path.empty()) return std::numeric_limits<double>::infinity();
+  if (clip_path_to_tsa(path, tsa)) return 0.0;
+  const Polygon rect = tsa.outline();
+  double d = distance_to_rect(path.front(), rect);
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    for (size_t k = 0; k < rect.size(); ++k) {
+      d = std::min(d, distance_point_segment(rect[k], path[i], path[i + 1]));
+      d = std::min(d, distance_point_segment(path[i + 1], rect[k], rect[(k + 1) % rect.size()]));
+    }
+  }
+  return d;
 }
 
 double tsa_distance(const Vec2& own_m, const Vec2& target_m, const Tsa& tsa) {
@@ -260,12 +311,21 @@ bool Rule10Tsa::add_crossing(const WorldView& world, const Tsa& tsa, const Vec2&
   return true;
 }
 
+double Rule10Tsa::margin_m(const WorldView& world) const {
+  const VesselClass& cls = own_class_or_default(world);
+  const double radius = cls.omega_max_radps > 1e-9 ? cls.v_max_mps / cls.omega_max_radps : 0.0;
+  return cfg_.margin_lengths * world.own.length_m + cfg_.margin_radii * radius;
+}
+
 void Rule10Tsa::process(const WorldView& world, BehaviorData& data) {
   decisions_.clear();
   if (!world.scenario || !world.navmesh || !world.route || !world.route->valid) return;
   const std::optional<Vec2> tgt = next_target(world);
   if (!tgt) return;
   const Vec2 goal = world.goal_m ? *world.goal_m : world.route->goal_m;
+  const std::vector<Vec2> path = intended_path(world);
+  const double margin = margin_m(world);
+  std::vector<std::optional<TsaPathClip>> clips;
   int best = -1;
   for (size_t i = 0; i < world.scenario->tsas.size(); ++i) {
     const Tsa& tsa = world.scenario->tsas[i];
@@ -273,9 +333,15 @@ void Rule10Tsa::process(const WorldView& world, BehaviorData& data) {
     d.tsa_index = static_cast<int>(i);
     d.relation = tsa_route_relation(tsa, *world.navmesh, *world.route);
     const bool own_inside = TsaFrame(tsa).inside(world.own.position_m);
+    clips.push_back(clip_path_to_tsa(path, tsa));
+    d.on_path = own_inside || clips.back().has_value();
+    d.path_distance_m = d.on_path ? 0.0 : path_tsa_distance(path, tsa);
     if (own_inside && d.relation == TsaRelation::outside) d.relation = TsaRelation::partly_inside;
     if (d.relation == TsaRelation::outside) {
       d.action = TsaAction::ignore;
+    } else if (!d.on_path) {
+      // Not on the way: of no concern, unless own passes close (10(h)).
+      d.action = d.path_distance_m <= margin ? TsaAction::block : TsaAction::ignore;
     } else if (d.relation == TsaRelation::partly_inside && !own_inside) {
       d.action = TsaAction::block;
     } else {
@@ -294,7 +360,15 @@ void Rule10Tsa::process(const WorldView& world, BehaviorData& data) {
   TsaDecision& d = decisions_[best];
   const Tsa& tsa = world.scenario->tsas[d.tsa_index];
   const TsaFrame f(tsa);
-  const Vec2 dir = goal - world.own.position_m;
+  // The intended direction through the TSA: where the path enters to where
+  // it leaves it (own -> goal when the path is only own inside it).
+  const std::optional<TsaPathClip>& clip = clips[d.tsa_index];
+  Vec2 dir = goal - world.own.position_m;
+  Vec2 beyond = goal;
+  if (clip && (clip->exit_m - clip->entry_m).norm() > 1e-6) {
+    dir = clip->exit_m - clip->entry_m;
+    if (clip->after_exit < path.size()) beyond = path[clip->after_exit];
+  }
   if (dir.norm() < 1e-6) return;
   const double c = dir.normalized().dot(f.u);
   if (std::abs(c) >= std::cos(cfg_.through_max_angle_rad)) {
@@ -304,7 +378,7 @@ void Rule10Tsa::process(const WorldView& world, BehaviorData& data) {
     return;
   }
   TsaAction a = TsaAction::ignore;
-  if (add_crossing(world, tsa, goal, data, &a)) d.action = a;
+  if (add_crossing(world, tsa, beyond, data, &a)) d.action = a;
 }
 
 }  // namespace helmsman

@@ -13,14 +13,26 @@
 // centre line seen along angle_rad and carries traffic along angle_rad,
 // lane 2 the other side, traffic along angle_rad + pi; the separation zone of
 // separation_width_m lies between them.
-// Per TSA, against the route polygons (ch. 4.2.4.3):
+// First, per TSA, whether it concerns own ship at all: its intended path
+// (intended_path(): own position, the funnel corners, the goal) enters or
+// crosses the TSA, or own is in it. The thesis asks only whether the route
+// POLYGONS contain the TSA; a generated mesh has a few huge polygons that
+// contain every TSA, and even the hand-drawn grid of the default scenario
+// drew a ship whose straight path ran 800 m north of a TSA down into its
+// lane and out south of it (a 1 km detour). A TSA that own's path does not
+// enter is ignored, unless own or its path comes within margin_m of it
+// (margin_lengths l_own + margin_radii turning radii v_max / omega_max):
+// then it is avoided as a block (rule 10(h): a vessel not using a TSA keeps
+// clear of it). Then, for a TSA on the path, against the route polygons
+// (ch. 4.2.4.3):
 //  - outside the route: ignored;
 //  - partly inside: a block (repulsive lines on its four sides);
 //  - inside: the signed distance of alg. 6 (0 with own inside; negative when
 //    the TSA lies behind the ship relative to its next target -> block).
 // A TSA own ship is inside always counts as inside (never blocked round it).
 // Only the nearest TSA of distance >= 0 is processed:
-//  - through passage (intended direction, own -> goal, within
+//  - through passage (intended direction: where the path enters -> leaves
+//    the TSA; own -> goal when it does not enter it; within
 //    through_max_angle of a lane's direction): attractive directed lines own
 //    -> lane entry -> lane exit on the lane's centre line; once own is past
 //    the entry (alongside or inside) a helper point on the centre line ahead
@@ -38,12 +50,14 @@
 // Config (keys "rule10.*"): through_max_angle_rad (45 deg), join_angle_rad
 // (30 deg), go_round_ratio (1.25), attract_strength_lengths (5 l_own),
 // repulse_lane_ratio (0.5 lane width), block_strength_lengths (2 l_own),
-// approach_radii (1), end_margin_lengths (2 l_own); see the registry.
+// approach_radii (1), end_margin_lengths (2 l_own), margin_lengths (2 l_own),
+// margin_radii (1 turning radius); see the registry.
 #pragma once
 
 #include "autonomy_process/local_planner/module.h"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +72,13 @@ struct Rule10Config {
   double block_strength_lengths = 2.0;    // [ship lengths] [0, 100]
   double approach_radii = 1.0;            // [turning radii] [0, 20]
   double end_margin_lengths = 2.0;        // [ship lengths] [0, 100]
+  // A TSA off own's path still counts (as a block) within margin_lengths
+  // l_own + margin_radii v_max / omega_max of own or its path: the room to
+  // turn away from it at full speed plus two lengths (250 m for a 40 m
+  // coaster at 10 m/s and 0.06 rad/s, 1.0 km for a 150 m ship at 7 m/s and
+  // 0.01 rad/s).
+  double margin_lengths = 2.0;            // [ship lengths] [0, 100]
+  double margin_radii = 1.0;              // [turning radii] [0, 20]
 
   static Rule10Config from_params(const std::map<std::string, double>& params);
 };
@@ -85,6 +106,19 @@ const char* to_string(TsaRelation r);
 // The TSA rectangle against the union of the route polygons.
 TsaRelation tsa_route_relation(const Tsa& tsa, const NavMesh& mesh, const Route& route);
 
+// The part of a path (polyline) inside a TSA rectangle: where it first
+// enters and where it last leaves, and the index of the path point that
+// follows the leaving segment. None when the path never touches it.
+struct TsaPathClip {
+  Vec2 entry_m = Vec2::Zero();
+  Vec2 exit_m = Vec2::Zero();
+  size_t after_exit = 0;
+};
+std::optional<TsaPathClip> clip_path_to_tsa(const std::vector<Vec2>& path, const Tsa& tsa);
+// [m] distance from a path (polyline; a single point counts) to the TSA
+// rectangle, 0 when it touches or enters it.
+double path_tsa_distance(const std::vector<Vec2>& path, const Tsa& tsa);
+
 // Alg. 6: 0 with own inside; negative when the TSA ends lie behind own
 // relative to the direction to its next target; else the distance to it.
 double tsa_distance(const Vec2& own_m, const Vec2& target_m, const Tsa& tsa);
@@ -98,6 +132,8 @@ const char* to_string(TsaAction a);
 
 struct TsaDecision {
   int tsa_index = -1;  // into Scenario::tsas
+  bool on_path = false;  // own's intended path enters it, or own is in it
+  double path_distance_m = 0.0;  // from own's intended path (0 on the path)
   TsaRelation relation = TsaRelation::outside;
   double distance_m = 0.0;  // alg. 6 (inside TSAs only)
   TsaAction action = TsaAction::ignore;
@@ -116,6 +152,8 @@ class Rule10Tsa : public Module {
  private:
   void add_block(const WorldView& world, const Tsa& tsa, BehaviorData& data) const;
   void add_through(const WorldView& world, const Tsa& tsa, int lane, BehaviorData& data) const;
+  // [m] see margin_lengths.
+  double margin_m(const WorldView& world) const;
   // False when the intended track does not cross the TSA at all.
   bool add_crossing(const WorldView& world, const Tsa& tsa, const Vec2& goal, BehaviorData& data,
                     TsaAction* action) const;

@@ -40,6 +40,14 @@ void Rule14HeadOn::process(const WorldView& world, const ShipSnapshot& other, Si
   // starboard until own is its range away.
   data.add(side_line(tag(), world.own, other, other.position_m, side_anchor(s, world.own, other, cfg_.situation),
                      cfg_.situation));
+  data.add(give_way_line(tag(), world.own, other, cfg_.situation));
+}
+
+PassingDemand Rule14HeadOn::passing_demand(const WorldView&, const ShipSnapshot&, const Situation&) const {
+  PassingDemand d;
+  d.starboard_only = true;  // 14(a): each alters to starboard
+  d.mutual = true;          // ... so the other does as well
+  return d;
 }
 
 }  // namespace helmsman

@@ -13,6 +13,13 @@
 // shifted d_side to port -> own turns to starboard and passes port to port.
 // The shifted point is fixed in the world when the situation starts
 // (side_line(): rebuilt from own's present pose it makes the ship circle).
+// The line reaches d_side, so it fences off the port side rather than
+// pushing (pushed by a line of range d_cpa_max the thesis's ships, and this
+// one, ran 60 deg and 600 m off track where 320 m of passing distance were
+// needed); the alteration itself is the rule-8 manoeuvre's
+// (rules/rule08_manoeuvre.h), demanded to starboard. A movable give-way line
+// over the other ship (range d_cpa_max) keeps own out of its way should the
+// other do something unexpected.
 //
 // Config (keys "rule14.*" and "situation.*"):
 //   phi_threshold_rad [rad] [0, 1]: reciprocal cone; default 15 deg (lights
@@ -41,6 +48,9 @@ class Rule14HeadOn : public EncounterRule {
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                BehaviorData& data) const override;
+  // Starboard only; mutual (the other alters as well).
+  PassingDemand passing_demand(const WorldView& world, const ShipSnapshot& other,
+                               const Situation& s) const override;
   const Rule14Config& config() const { return cfg_; }
 
  private:

@@ -54,16 +54,30 @@ std::optional<Situation> Rule15Crossing::start(const WorldView& world, const Shi
 bool Rule15Crossing::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
   const SituationConfig& sc = cfg_.situation;
   if (left_behind(world, other, sc.d_ofs_m(world.own, other))) return true;
-  if (!way_clear(world, other, sc)) return false;
+  if (!past_and_clear(world, other, sc)) return false;
   if (s.role != Role::give_way || rule_memory(s, 0, kGeneric) != kPassAstern) return true;
   // Rule 15: do not cross ahead. Steering for the target must not take own
-  // across the other's bow, so the early end waits until that course passes
-  // astern of it (at the CPA own is behind the other along its heading).
+  // across the other's track ahead of it: where the course to the target
+  // meets the other's track line, the other must already be past.
   const std::optional<Vec2> v = reaim_velocity(world, sc);
   if (!v) return true;
-  const Cpa c = compute_cpa(world.own.position_m, *v, other.position_m, other.velocity_mps());
-  if (c.t_cpa_s <= 0.0) return true;
-  return (c.own_at_cpa_m - c.other_at_cpa_m).dot(heading_vector(other.heading_rad)) < 0.0;
+  const Vec2 h = heading_vector(other.heading_rad);
+  const double den = cross(h, *v);
+  if (std::abs(den) < 1e-9) return true;  // parallel: never crosses
+  const Vec2 rel = world.own.position_m - other.position_m;
+  const double t = -cross(h, rel) / den;
+  return t <= 0.0 || (rel + (*v - other.velocity_mps()) * t).dot(h) < 0.0;
+}
+
+PassingDemand Rule15Crossing::passing_demand(const WorldView&, const ShipSnapshot&, const Situation& s) const {
+  PassingDemand d;
+  // The other on the starboard side: alter to starboard and pass astern of
+  // it (15(a)); a turn to port would cross ahead. In doubt, either side.
+  if (s.role == Role::give_way && rule_memory(s, 0, kGeneric) == kPassAstern) {
+    d.starboard_only = true;
+    d.pass_astern = true;
+  }
+  return d;
 }
 
 void Rule15Crossing::process(const WorldView& world, const ShipSnapshot& other, Situation& s,

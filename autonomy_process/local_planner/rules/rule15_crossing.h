@@ -71,6 +71,9 @@ class Rule15Crossing : public EncounterRule {
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                BehaviorData& data) const override;
+  // Pass astern (other on starboard): starboard only, never ahead of it.
+  PassingDemand passing_demand(const WorldView& world, const ShipSnapshot& other,
+                               const Situation& s) const override;
   const Rule15Config& config() const { return cfg_; }
 
  private:

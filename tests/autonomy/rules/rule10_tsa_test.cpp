@@ -108,16 +108,20 @@ TEST_CASE("Rule 10 through passage uses the correct lane", "[rule10]") {
     CHECK(m.decisions()[0].lane == 2);
     CHECK(field_force(d.sources, {0, 90}, 0.0).x() < 0.0);
   }
-  SECTION("eastbound but starting north of the TSA: still lane 1, fenced off from the wrong lane") {
-    TsaWorld tw(ship("own", -900, 300, 0.0, 5.0), {900, 300});
+  SECTION("eastbound from north of the TSA into its eastbound lane: lane 1, fenced off from the wrong lane") {
+    // The path runs from north of the TSA into lane 1 (goal at its east end).
+    TsaWorld tw(ship("own", -900, 300, 0.0, 5.0), {480, -90});
     BehaviorData d;
     m.process(tw.w.view, d);
+    REQUIRE(m.decisions()[0].on_path);
+    CHECK(m.decisions()[0].action == TsaAction::through);
     CHECK(m.decisions()[0].lane == 1);
     // Just north of the TSA: kept out of the westbound lane.
     CHECK(field_force(d.sources, {0, 170}, 0.0).y() > 0.0);
   }
   SECTION("alongside the lane: a helper point ahead, joined at 30 deg, instead of turning back") {
-    TsaWorld tw(ship("own", 0, -250, 0.0, 5.0), {900, -90});
+    // The path to a goal in the lane enters it from the side.
+    TsaWorld tw(ship("own", 0, -250, 0.0, 5.0), {400, -90});
     BehaviorData d;
     m.process(tw.w.view, d);
     REQUIRE(m.decisions()[0].action == TsaAction::through);
@@ -177,10 +181,13 @@ TEST_CASE("Rule 10 crossing at right angles or going round", "[rule10]") {
 
 TEST_CASE("Rule 10 blocks", "[rule10]") {
   Rule10Tsa m;
-  SECTION("a TSA behind the ship is blocked") {
-    TsaWorld tw(ship("own", 900, 0, 0.0, 5.0), {1500, 0});
+  SECTION("a TSA just behind the ship is blocked") {
+    // 60 m past its east end, within the margin (2 x 20 m + 10 / 0.1 m).
+    TsaWorld tw(ship("own", 560, 0, 0.0, 5.0), {1500, 0});
     BehaviorData d;
     m.process(tw.w.view, d);
+    CHECK_FALSE(m.decisions()[0].on_path);
+    CHECK(m.decisions()[0].path_distance_m == Approx(60.0));
     CHECK(m.decisions()[0].action == TsaAction::block);
     REQUIRE(d.sources.size() == 1);
     CHECK(d.sources[0].strength_m == Approx(40.0));  // 2 ship lengths
@@ -209,4 +216,70 @@ TEST_CASE("Rule 10 lane following test for rule 18", "[rule10]") {
   CHECK_FALSE(following_tsa_lane(w.view, deg(45.0)));
   w.view.own.position_m = {0, 90};  // westbound lane
   CHECK(following_tsa_lane(w.view, deg(45.0)));
+}
+
+TEST_CASE("Rule 10 concerns only a TSA on the intended path or close to it", "[rule10]") {
+  Rule10Tsa m;
+  // Margin: 2 x 20 m + 1 x 10 m/s / 0.1 rad/s = 140 m.
+  SECTION("margin from ship size and turning radius") {
+    TsaWorld tw(ship("own", -900, 800, 0.0, 5.0), {900, 800});
+    CHECK(m.config().margin_lengths == Approx(2.0));
+    CHECK(m.config().margin_radii == Approx(1.0));
+  }
+  SECTION("a path parallel to the TSA 650 m north of it: ignored, although the route polygon holds the TSA") {
+    TsaWorld tw(ship("own", -900, 800, 0.0, 5.0), {900, 800});
+    REQUIRE(tsa_route_relation(test_tsa(), tw.mesh, tw.route) == TsaRelation::inside);
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    CHECK_FALSE(m.decisions()[0].on_path);
+    CHECK(m.decisions()[0].path_distance_m == Approx(650.0));
+    CHECK(m.decisions()[0].action == TsaAction::ignore);
+    CHECK(d.sources.empty());
+  }
+  SECTION("a path 100 m north of the TSA, within the margin: kept clear of (block), not drawn into a lane") {
+    TsaWorld tw(ship("own", -900, 250, 0.0, 5.0), {900, 250});
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    CHECK(m.decisions()[0].path_distance_m == Approx(100.0));
+    CHECK(m.decisions()[0].action == TsaAction::block);
+    CHECK(count_kind(d, SourceKind::directed_line) == 0);
+  }
+  SECTION("the path through it (not own -> goal) decides: a route corner south of the TSA") {
+    // Funnel path own -> corner -> goal dips through the TSA; own -> goal
+    // alone would pass 350 m north of it.
+    TestWorld w(ship("own", -900, 500, 0.0, 5.0));
+    w.scenario.tsas = {test_tsa()};
+    NavMesh mesh = open_water();
+    Route r = mesh.plan({-900, 500}, {900, 500});
+    r.path_m = {{-900, 500}, {0, -300}, {900, 500}};
+    w.view.navmesh = &mesh;
+    w.view.route = &r;
+    w.goal(900, 500);
+    BehaviorData d;
+    m.process(w.view, d);
+    CHECK(m.decisions()[0].on_path);
+    CHECK(m.decisions()[0].action != TsaAction::ignore);
+  }
+}
+
+TEST_CASE("Rule 10 path helpers", "[rule10]") {
+  const Tsa t = test_tsa();  // x in [-500, 500], y in [-150, 150]
+  SECTION("clip: where the path first enters and last leaves") {
+    const auto c = clip_path_to_tsa({{-900, -90}, {0, -90}, {900, -90}}, t);
+    REQUIRE(c);
+    CHECK(c->entry_m.x() == Approx(-500.0));
+    CHECK(c->exit_m.x() == Approx(500.0));
+    CHECK(c->after_exit == 2);
+    CHECK_FALSE(clip_path_to_tsa({{-900, 300}, {900, 300}}, t));
+    const auto in = clip_path_to_tsa({{0, 0}, {0, 900}}, t);  // from inside, out to the north
+    REQUIRE(in);
+    CHECK(in->entry_m.y() == Approx(0.0));
+    CHECK(in->exit_m.y() == Approx(150.0));
+  }
+  SECTION("distance of a path to the rectangle") {
+    CHECK(path_tsa_distance({{-900, 300}, {900, 300}}, t) == Approx(150.0));
+    CHECK(path_tsa_distance({{800, 0}, {900, 0}}, t) == Approx(300.0));
+    CHECK(path_tsa_distance({{-900, -90}, {900, -90}}, t) == 0.0);
+    CHECK(path_tsa_distance({{600, 0}}, t) == Approx(100.0));
+  }
 }

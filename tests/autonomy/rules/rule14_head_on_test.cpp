@@ -40,6 +40,12 @@ TEST_CASE("Rule 14 start: the head-on cone", "[rule14]") {
     TestWorld w(own, {ship("other", 600, 0, kPi, 0.0)});
     CHECK_FALSE(r.start(w.view, w.other()));
   }
+  SECTION("too early: t_cpa 150 s > 2 x (0.52 / 0.1 + 160 / (10 sin 30 deg)) = 74.5 s") {
+    TestWorld w(own, {ship("other", 3000, 0, kPi, 10.0)});
+    CHECK_FALSE(r.start(w.view, w.other()));
+    TestWorld w2(own, {ship("other", 1480, 0, kPi, 10.0)});  // t_cpa 74 s
+    CHECK(r.start(w2.view, w2.other()));
+  }
   SECTION("no risk: reciprocal courses 300 m apart sideways (d_cpa_max 160 m)") {
     TestWorld w(own, {ship("other", 600, 300, kPi, 10.0)});
     CHECK_FALSE(r.start(w.view, w.other()));
@@ -50,7 +56,7 @@ TEST_CASE("Rule 14 start: the head-on cone", "[rule14]") {
   }
 }
 
-TEST_CASE("Rule 14 processing: turn to starboard, pass port to port", "[rule14]") {
+TEST_CASE("Rule 14 processing: a fence on the port side, a keep-out over the other, starboard demanded", "[rule14]") {
   const Rule14HeadOn r;
   // Scenario 5.1.9 (own under way).
   TestWorld w(ship("own", -450, 0, 0.0, 5.0), {ship("other", 200, 0, 3.0, 10.0)});
@@ -58,18 +64,30 @@ TEST_CASE("Rule 14 processing: turn to starboard, pass port to port", "[rule14]"
   REQUIRE(s);
   BehaviorData d;
   r.process(w.view, w.other(), *s, d);
-  REQUIRE(d.sources.size() == 1);
+  REQUIRE(d.sources.size() == 2);
   const PotentialSource& line = d.sources[0];
   CHECK(line.kind == SourceKind::line);
-  CHECK(line.strength_m == Approx(160.0));  // 4 sizes of 2 x 20 m
+  CHECK(line.strength_m == Approx(40.0));  // reaches d_side = 1 size sum
   CHECK(line.points_m[0].x() == Approx(200.0));
   CHECK(line.points_m[1].x() == Approx(-450.0));
-  CHECK(line.points_m[1].y() == Approx(40.0));  // d_side = 1 size sum to port
-  for (double ahead : {0.0, 10.0, 50.0, 150.0}) {
-    const Vec2 f = body_force(d.sources, w.view.own, ahead_of(w.view.own, ahead));
+  CHECK(line.points_m[1].y() == Approx(40.0));  // d_side to port
+  const PotentialSource& keep_out = d.sources[1];
+  CHECK(keep_out.kind == SourceKind::movable_line);
+  CHECK(keep_out.strength_m == Approx(160.0));  // d_cpa_max, 4 sizes
+  CHECK(keep_out.speed_mps == Approx(10.0));
+  // On own's track (almost) nothing pushes: less than F_ignore (1 m for
+  // 20 m); the size of the alteration is rule 8's.
+  CHECK(body_force(d.sources, w.view.own, w.view.own.position_m).norm() < 0.1);
+  // To port of the track the fence pushes back to starboard.
+  for (double ahead : {0.0, 50.0, 150.0}) {
+    const Vec2 p = ahead_of(w.view.own, ahead) + Vec2(0.0, 20.0);
     INFO("ahead " << ahead);
-    CHECK(f.y() < 0.0);  // starboard component
+    CHECK(body_force(d.sources, w.view.own, p).y() < 0.0);
   }
+  const PassingDemand pd = r.passing_demand(w.view, w.other(), *s);
+  CHECK(pd.starboard_only);
+  CHECK(pd.mutual);
+  CHECK_FALSE(pd.pass_astern);
 }
 
 TEST_CASE("Rule 14 line is anchored in the world, not to own's present pose", "[rule14]") {
@@ -83,10 +101,10 @@ TEST_CASE("Rule 14 line is anchored in the world, not to own's present pose", "[
   w.view.others[0].position_m = {100, 14};
   BehaviorData d;
   r.process(w.view, w.other(), *s, d);
-  REQUIRE(d.sources.size() == 1);
+  REQUIRE(d.sources.size() == 2);
   CHECK(d.sources[0].points_m[1].x() == Approx(-450.0));
   CHECK(d.sources[0].points_m[1].y() == Approx(40.0));
-  // Beyond the line's range (160 m) the push has faded: own may steer back.
+  // Out of both ranges: nothing holds own off its way back.
   CHECK(field_force(d.sources, w.view.own.position_m, 0.0).norm() == Approx(0.0).margin(1e-9));
 }
 

@@ -57,7 +57,7 @@ TEST_CASE("Rule 15 start and roles", "[rule15]") {
   }
 }
 
-TEST_CASE("Rule 15 give-way processing pushes astern of the other", "[rule15]") {
+TEST_CASE("Rule 15 give-way processing fences off the water ahead of the other", "[rule15]") {
   const Rule15Crossing r;
   TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 100, -300, 2.0, 10.0)});
   SECTION("helper point: other's heading line meets the line 40 m to port") {
@@ -72,13 +72,13 @@ TEST_CASE("Rule 15 give-way processing pushes astern of the other", "[rule15]") 
   r.process(w.view, w.other(), *s, d);
   REQUIRE(d.sources.size() == 2);
   const Vec2 h_other = heading_vector(2.0);
-  for (double ahead : {10.0, 100.0, 200.0}) {
-    const Vec2 p = ahead_of(w.view.own, ahead);
-    const Vec2 fb = body_force(d.sources, w.view.own, p);
-    const Vec2 fw = field_force(d.sources, p, 0.0);
-    INFO("ahead " << ahead);
-    CHECK(fb.y() < 0.0);               // to starboard
-    CHECK(fw.dot(h_other) < 0.0);      // against the other's heading: towards its stern
+  // The port-side fence reaches d_side (40 m): nothing at own's position.
+  CHECK(d.sources[0].strength_m == Approx(40.0));
+  CHECK(d.sources[1].strength_m == Approx(160.0));
+  CHECK(body_force({d.sources[0]}, w.view.own, w.view.own.position_m).norm() == Approx(0.0).margin(1e-9));
+  SECTION("to port of own's track the fence pushes to starboard") {
+    const Vec2 p = ahead_of(w.view.own, 100.0) + Vec2(0.0, 25.0);
+    CHECK(body_force({d.sources[0]}, w.view.own, p).y() < 0.0);
   }
   SECTION("near the other's track ahead of it the force keeps own off its bow") {
     // A point on the other's track 100 m ahead of it: pushed to the side own
@@ -86,6 +86,12 @@ TEST_CASE("Rule 15 give-way processing pushes astern of the other", "[rule15]") 
     const Vec2 p = w.other().position_m + h_other * 100.0 + Vec2(-5.0, -2.0);
     const Vec2 f = field_force(d.sources, p, 0.0);
     CHECK(cross(h_other, f) > 0.0);
+  }
+  SECTION("demand: starboard only, pass astern") {
+    const PassingDemand pd = r.passing_demand(w.view, w.other(), *s);
+    CHECK(pd.starboard_only);
+    CHECK(pd.pass_astern);
+    CHECK_FALSE(pd.mutual);
   }
 }
 
@@ -114,17 +120,21 @@ TEST_CASE("Rule 15 stand-on processing keeps the course", "[rule15]") {
   }
 }
 
-TEST_CASE("Rule 15 end: the early end must not cross ahead", "[rule15]") {
+TEST_CASE("Rule 15 end: past and clear must not cross ahead", "[rule15]") {
   const Rule15Crossing r;
   Situation s;
   s.rule = "rule15";
   s.role = Role::give_way;
   set_rule_memory(s, 0, Rule15Crossing::kPassAstern);
-  // Own has turned south past the other's track side; the other heads north.
-  // Present course: clear (CPA 600 m). Course to the goal: clear as well.
-  TestWorld w(ship("own", -600, 200, -0.5 * kPi, 10.0), {ship("other", 0, 0, 0.5 * kPi, 5.0)});
-  SECTION("goal course would cross 346 m ahead of the other: not ended") {
-    w.goal(600, 1400);
+  // Own heads south, away from the other, which heads north: the range
+  // opens (CPA in the past), 632 m apart (> 1.2 x 160 m).
+  TestWorld w(ship("own", -600, -200, -0.5 * kPi, 10.0), {ship("other", 0, 0, 0.5 * kPi, 5.0)});
+  REQUIRE_FALSE(is_approaching(w.view.own, w.other()));
+  SECTION("goal course would cross the other's track ahead of it: not ended") {
+    // Towards (600, 3000) at 10 m/s own passes 341 m from the other (clear),
+    // its CPA south-west of it, but crosses x = 0 after 171 s at y = 1400,
+    // when the other is at y = 855: ahead of it.
+    w.goal(600, 3000);
     CHECK_FALSE(r.end(w.view, w.other(), s));
     Situation generic = s;
     set_rule_memory(generic, 0, Rule15Crossing::kGeneric);
@@ -133,5 +143,11 @@ TEST_CASE("Rule 15 end: the early end must not cross ahead", "[rule15]") {
   SECTION("goal course passes astern of the other: ended") {
     w.goal(600, -1400);
     CHECK(r.end(w.view, w.other(), s));
+  }
+  SECTION("still approaching: never before the closest point") {
+    TestWorld w2(ship("own", -600, 200, 0.0, 10.0), {ship("other", 0, -600, 0.5 * kPi, 5.0)});
+    w2.goal(600, -1400);
+    REQUIRE(is_approaching(w2.view.own, w2.other()));
+    CHECK_FALSE(r.end(w2.view, w2.other(), s));
   }
 }

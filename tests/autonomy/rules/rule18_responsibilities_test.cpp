@@ -129,6 +129,13 @@ TEST_CASE("Rule 18 give-way processing alters to starboard", "[rule18]") {
     REQUIRE(s);
     BehaviorData d;
     r.process(w.view, w.other(), *s, d);
-    CHECK(body_force(d.sources, w.view.own, ahead_of(w.view.own, 10.0)).y() < 0.0);
+    // The bias line is a fence reaching d_side (40 m): it does not push on
+    // own's track (the alteration is rule 8's), only back from port of it.
+    CHECK(body_force(d.sources, w.view.own, ahead_of(w.view.own, 10.0)).norm() == Approx(0.0).margin(1e-9));
+    CHECK(body_force(d.sources, w.view.own, ahead_of(w.view.own, 10.0) + Vec2(0.0, 20.0)).y() < 0.0);
+    // No side prescribed: either side, starboard preferred.
+    const PassingDemand pd = r.passing_demand(w.view, w.other(), *s);
+    CHECK_FALSE(pd.starboard_only);
+    CHECK_FALSE(pd.pass_astern);
   }
 }

@@ -28,13 +28,16 @@ TEST_CASE("Tracker: one situation per ship, owned by one rule", "[tracker]") {
   CHECK(ev[0].other_ship == "bravo");
   CHECK(ev[0].role == Role::give_way);
   CHECK(ev[0].text.find("rule14 head-on with bravo: give_way") == 0);
-  CHECK(count_origin(d, "rule14") == 1);
+  CHECK(count_origin(d, "rule14") == 2);  // port-side fence, keep-out over bravo
+  CHECK(count_origin(d, "rule08") == 1);  // the manoeuvre's course line
+  REQUIRE(tr.manoeuvre().active());
+  CHECK(tr.manoeuvre().state().alteration_rad < 0.0);  // to starboard
 
   SECTION("the same world again: no new event") {
     BehaviorData d2;
     tr.process(w.view, d2);
     CHECK(tr.take_events().empty());
-    CHECK(count_origin(d2, "rule14") == 1);
+    CHECK(count_origin(d2, "rule14") == 2);
   }
   SECTION("evading to starboard turns the geometry into a crossing: still rule 14") {
     w.view.t_s = 10.0;
@@ -49,7 +52,7 @@ TEST_CASE("Tracker: one situation per ship, owned by one rule", "[tracker]") {
     REQUIRE(tr.encounter_with("bravo"));
     CHECK(tr.encounter_with("bravo")->rule == "rule14");
     CHECK(count_origin(d2, "rule15") == 0);
-    CHECK(count_origin(d2, "rule14") == 1);
+    CHECK(count_origin(d2, "rule14") == 2);
   }
   SECTION("past and clear: the end is reported once") {
     w.view.own.position_m = {400, -80};
@@ -62,6 +65,7 @@ TEST_CASE("Tracker: one situation per ship, owned by one rule", "[tracker]") {
     CHECK(ev[0].rule == "rule14");
     CHECK(d2.sources.empty());
     CHECK(tr.active_situations().empty());
+    CHECK_FALSE(tr.manoeuvre().active());
   }
   SECTION("a ship that disappeared ends its situation") {
     w.view.others.clear();

@@ -1,0 +1,405 @@
+#include "autonomy_process/local_planner/rules/rule08_manoeuvre.h"
+
+#include "common/planner_params.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace helmsman {
+
+Rule08Config Rule08Config::from_params(const std::map<std::string, double>& p) {
+  Rule08Config c;
+  c.situation = SituationConfig::from_params(p);
+  c.max_alteration_rad = planner_param(p, "rule08.max_alteration_rad");
+  c.alteration_step_rad = planner_param(p, "rule08.alteration_step_rad");
+  c.port_penalty = planner_param(p, "rule08.port_penalty");
+  c.slow_speed_ratio = planner_param(p, "rule08.slow_speed_ratio");
+  c.attract_strength_lengths = planner_param(p, "rule08.attract_strength_lengths");
+  return c;
+}
+
+const char* to_string(ManoeuvrePhase p) {
+  switch (p) {
+    case ManoeuvrePhase::none: return "none";
+    case ManoeuvrePhase::alter: return "alter";
+    case ManoeuvrePhase::resume: return "resume";
+  }
+  return "none";
+}
+
+namespace {
+
+// A ship as the prediction moves it: its give-way line (SPEC, l_pot = c
+// l_other) at constant velocity.
+struct Track {
+  Vec2 p0 = Vec2::Zero();
+  Vec2 vel = Vec2::Zero();
+  Vec2 dir = Vec2::UnitX();
+  double half_m = 0.0;
+  double required_m = 1.0;
+  int demand = -1;   // index into the demands, -1 for another ship
+  int other = -1;    // index into `others`
+  bool astern = false;
+};
+
+Track make_track(const ShipSnapshot& s, const Vec2& vel, double heading_rad, double required_m,
+                 const SituationConfig& sc) {
+  Track t;
+  t.p0 = s.position_m;
+  t.vel = vel;
+  t.dir = heading_vector(heading_rad);
+  t.half_m = 0.5 * sc.give_way_line_factor * s.length_m;
+  t.required_m = std::max(required_m, 1e-6);
+  return t;
+}
+
+bool hull_in(const std::vector<const Polygon*>& polys, const Vec2& c, double psi, double length, double beam) {
+  const OrientedRect hull{c, psi, length, beam};
+  for (const Vec2& q : hull.corners()) {
+    bool in = false;
+    for (const Polygon* p : polys)
+      if (point_in_polygon(q, *p)) {
+        in = true;
+        break;
+      }
+    if (!in) return false;
+  }
+  return true;
+}
+
+double course_to_target(const WorldView& world) {
+  const std::optional<Vec2> tgt = next_target(world);
+  if (!tgt) return world.own.heading_rad;
+  const Vec2 d = *tgt - world.own.position_m;
+  return d.norm() > 1e-6 ? std::atan2(d.y(), d.x()) : world.own.heading_rad;
+}
+
+// True when own at p, steering `course` at speed v from now on, passes the
+// tracks of every demand at resume_m and not ahead of those it must pass
+// astern of (straight lines, constant velocities: the CPA of eq. 4.13-4.16).
+bool course_passes(const Vec2& p, double course, double v, const std::vector<Track>& tracks, double t,
+                   const std::vector<double>& resume_m) {
+  const Vec2 v_own = heading_vector(course) * v;
+  for (const Track& tr : tracks) {
+    if (tr.demand < 0) continue;
+    const Vec2 q = tr.p0 + tr.vel * t;
+    // The distance to the give-way line is at least the CPA of the centres
+    // less half the line.
+    const Cpa c = compute_cpa(p, v_own, q, tr.vel);
+    const double d = c.t_cpa_s > 0.0 ? c.d_cpa_m : (p - q).norm();
+    if (d - tr.half_m < resume_m[tr.demand]) return false;
+    if (tr.astern) {
+      // Where own's new track crosses the other's track line: ahead of it?
+      const double den = cross(tr.dir, v_own);
+      if (std::abs(den) > 1e-9) {
+        const double s = -cross(tr.dir, p - q) / den;
+        if (s > 0.0 && (p + v_own * s - q - tr.vel * s).dot(tr.dir) > 0.0) return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& lq,
+                          const Rule08Config& cfg) {
+  const SituationConfig& sc = cfg.situation;
+  const ShipSnapshot& own = world.own;
+  const VesselClass& cls = own_class_or_default(world);
+  const double length = own.length_m > 0.0 ? own.length_m : cls.length_m;
+  const double beam = own.beam_m > 0.0 ? own.beam_m : cls.beam_m;
+  const double omega = std::max(cls.omega_max_radps, 1e-6);
+  const double a_up = std::max(cls.a_max_mps2, 1e-6);
+  const double a_down = std::max(std::abs(cls.a_min_mps2), 1e-6);
+  // Step: 0.1 rad of full-rate turn, 0.25 .. 2 s (1 s for 0.1 rad/s): a
+  // passing distance of hundreds of metres is sampled to a few metres.
+  const double dt = std::clamp(0.1 / omega, 0.25, 2.0);
+  const std::vector<const ShipSnapshot*> none;
+  const std::vector<const ShipSnapshot*>& others = lq.others ? *lq.others : none;
+
+  std::vector<Track> tracks;
+  for (size_t i = 0; i < demands.size(); ++i) {
+    const ShipSnapshot& o = *demands[i].other;
+    Track t = make_track(o, o.velocity_mps(), o.heading_rad, lq.required_m[i], sc);
+    t.demand = static_cast<int>(i);
+    t.astern = demands[i].passing.pass_astern;
+    tracks.push_back(t);
+    if (demands[i].passing.mutual) {
+      // The other back on its course: the reciprocal of own's base course.
+      const double psi = lq.base_course_rad + kPi;
+      Track r = make_track(o, heading_vector(psi) * std::abs(o.speed_mps), psi, lq.required_m[i], sc);
+      r.demand = t.demand;
+      r.astern = t.astern;
+      tracks.push_back(r);
+    }
+  }
+  for (size_t j = 0; j < others.size(); ++j) {
+    const ShipSnapshot& o = *others[j];
+    Track t = make_track(o, o.velocity_mps(), o.heading_rad, lq.others_required_m[j], sc);
+    t.other = static_cast<int>(j);
+    tracks.push_back(t);
+  }
+
+  std::vector<const Polygon*> route;
+  if (world.route && world.route->valid && world.navmesh)
+    for (int p : world.route->polygons)
+      if (p >= 0 && p < static_cast<int>(world.navmesh->polygons().size()))
+        route.push_back(&world.navmesh->polygons()[p]);
+  // A ship already outside its route (the combiner relaxes its test then)
+  // is not held to it either.
+  const bool check_route = !route.empty() && hull_in(route, own.position_m, own.heading_rad, length, beam);
+
+  LegPrediction out;
+  out.min_distance_m.assign(demands.size(), std::numeric_limits<double>::infinity());
+  out.crossed_ahead.assign(demands.size(), false);
+  out.others_min_distance_m.assign(others.size(), std::numeric_limits<double>::infinity());
+  std::vector<double> min_d(tracks.size(), std::numeric_limits<double>::infinity());
+  std::vector<double> side(tracks.size(), 0.0);
+  for (size_t k = 0; k < tracks.size(); ++k) side[k] = cross(tracks[k].dir, own.position_m - tracks[k].p0);
+
+  Vec2 pos = own.position_m;
+  double psi = own.heading_rad;
+  double v = own.speed_mps;
+  double course = lq.course_rad;
+  bool resumed = !lq.resume || std::abs(normalize_angle(lq.course_rad - lq.base_course_rad)) < 1e-9;
+  const double t_cap = sc.t_max_s;
+  double t_open = -1.0;
+  for (double t = dt; t <= t_cap + 1e-9; t += dt) {
+    const double turn = std::clamp(normalize_angle(course - psi), -omega * dt, omega * dt);
+    const double v1 = v + std::clamp(lq.v_cruise_mps - v, -a_down * dt, a_up * dt);
+    pos += heading_vector(psi + 0.5 * turn) * (0.5 * (v + v1) * dt);
+    psi = normalize_angle(psi + turn);
+    v = v1;
+    if (!resumed && course_passes(pos, lq.base_course_rad, std::max(v, lq.v_cruise_mps), tracks, t, lq.resume_m)) {
+      resumed = true;
+      course = lq.base_course_rad;
+      out.t_resume_s = t;
+    }
+    const Vec2 v_own = heading_vector(psi) * v;
+    const bool settled = resumed && std::abs(normalize_angle(course - psi)) < 1e-6 &&
+                         std::abs(v - lq.v_cruise_mps) < 1e-6;
+    bool all_open = true;
+    for (size_t k = 0; k < tracks.size(); ++k) {
+      const Track& tr = tracks[k];
+      const Vec2 q = tr.p0 + tr.vel * t;
+      const Vec2 rel = pos - q;
+      min_d[k] = std::min(min_d[k], distance_point_segment(pos, q - tr.dir * tr.half_m, q + tr.dir * tr.half_m));
+      const double sd = cross(tr.dir, rel);
+      // Own crossed the other's track line: ahead of it or astern?
+      if (tr.demand >= 0 && ((side[k] < 0.0 && sd >= 0.0) || (side[k] > 0.0 && sd <= 0.0)) && rel.dot(tr.dir) > 0.0)
+        out.crossed_ahead[tr.demand] = true;
+      if (sd != 0.0) side[k] = sd;
+      if (tr.demand >= 0 && rel.dot(v_own - tr.vel) < 0.0) all_open = false;
+    }
+    if (check_route && out.in_route && !hull_in(route, pos, psi, length, beam)) out.in_route = false;
+    if (t_open < 0.0 && settled && all_open) t_open = t;
+    // After the ranges open the distances only grow (constant velocities);
+    // the route is followed for stand_on_line_s more, the length of the leg
+    // beyond that point.
+    if (t_open >= 0.0 && t >= t_open + sc.stand_on_line_s) break;
+  }
+  out.t_open_s = t_open >= 0.0 ? t_open : t_cap;
+  for (size_t k = 0; k < tracks.size(); ++k) {
+    const Track& tr = tracks[k];
+    double ratio = min_d[k] / tr.required_m;
+    if (tr.demand >= 0) {
+      out.min_distance_m[tr.demand] = std::min(out.min_distance_m[tr.demand], min_d[k]);
+      if (tr.astern && out.crossed_ahead[tr.demand]) ratio = 0.0;
+    } else {
+      out.others_min_distance_m[tr.other] = min_d[k];
+    }
+    out.score = std::min(out.score, ratio);
+  }
+  return out;
+}
+
+std::vector<double> Rule08Manoeuvre::resume_distances(const WorldView& world,
+                                                       const std::vector<ManoeuvreDemand>& demands,
+                                                       double alteration_rad, double v_mps) const {
+  // Turning back through the alteration at full rate swings own r (1 -
+  // cos a) towards its old track (r = v / omega_max): the course back must
+  // pass that much wider than d_pass for the whole leg to pass at d_pass.
+  const VesselClass& cls = own_class_or_default(world);
+  const double r = std::abs(v_mps) / std::max(cls.omega_max_radps, 1e-6);
+  const double swing = r * (1.0 - std::cos(std::min(std::abs(alteration_rad), 0.5 * kPi)));
+  std::vector<double> out;
+  for (const ManoeuvreDemand& d : demands) out.push_back(cfg_.situation.d_pass_m(world.own, *d.other) + swing);
+  return out;
+}
+
+void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, double v_cruise) {
+  const SituationConfig& sc = cfg_.situation;
+  const ShipSnapshot& own = world.own;
+  const double base = state_.phase == ManoeuvrePhase::none ? course_to_target(world) : state_.base_course_rad;
+
+  std::vector<double> required;
+  bool port_ok = true;
+  for (const ManoeuvreDemand& d : demands) {
+    required.push_back(sc.d_pass_m(own, *d.other));
+    if (d.passing.starboard_only) port_ok = false;
+  }
+  // Other ships within eq. 4.12 range: a manoeuvre must not bring them
+  // closer than d_cpa_max, or than they come on the base course anyway.
+  std::vector<const ShipSnapshot*> others;
+  for (const ShipSnapshot& o : world.others) {
+    if (o.name == own.name) continue;
+    bool demanded = false;
+    for (const ManoeuvreDemand& d : demands) demanded = demanded || d.other->name == o.name;
+    if (demanded || (o.position_m - own.position_m).norm() > sc.d_max_m(own, o)) continue;
+    others.push_back(&o);
+  }
+  LegQuery q;
+  q.base_course_rad = base;
+  q.required_m = required;
+  q.others = &others;
+  q.others_required_m.assign(others.size(), 1.0);
+  if (!others.empty()) {
+    // How close each of them comes on the base course anyway.
+    q.course_rad = base;
+    q.v_cruise_mps = v_cruise;
+    const LegPrediction b = predict_leg(world, demands, q, cfg_);
+    for (size_t j = 0; j < others.size(); ++j)
+      q.others_required_m[j] = std::min(sc.d_cpa_max_m(own, *others[j]), 0.999 * b.others_min_distance_m[j]);
+  }
+
+  // Candidates by cost: 0, then act_alteration .. max_alteration to
+  // starboard (cost a) and, where allowed, to port (cost penalty x a).
+  struct Cand {
+    double alteration;
+    double cost;
+  };
+  std::vector<Cand> cands = {{0.0, 0.0}};
+  const double step = std::max(cfg_.alteration_step_rad, 1e-3);
+  for (double a = sc.act_alteration_rad; a <= cfg_.max_alteration_rad + 1e-9; a += step) {
+    cands.push_back({-a, a});
+    if (port_ok) cands.push_back({a, cfg_.port_penalty * a});
+  }
+  // Stable: equal costs keep starboard first.
+  std::stable_sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) { return x.cost < y.cost - 1e-9; });
+
+  struct Best {
+    bool found = false;
+    bool feasible = false;
+    double alteration = 0.0, speed = 0.0, score = -1.0, t_open = 0.0;
+  } best;
+  for (double ratio : {1.0, cfg_.slow_speed_ratio}) {
+    q.v_cruise_mps = v_cruise * ratio;
+    for (const Cand& c : cands) {
+      q.course_rad = base + c.alteration;
+      q.resume = true;
+      q.resume_m = resume_distances(world, demands, c.alteration, q.v_cruise_mps);
+      const LegPrediction p = predict_leg(world, demands, q, cfg_);
+      if (!p.in_route) continue;
+      if (p.score >= 1.0) {
+        best = {true, true, c.alteration, ratio, p.score, p.t_open_s};
+        break;
+      }
+      if (p.score > best.score + 1e-9) best = {true, false, c.alteration, ratio, p.score, p.t_open_s};
+    }
+    if (best.feasible || cfg_.slow_speed_ratio >= 1.0) break;
+  }
+  ManoeuvreState s;
+  s.base_course_rad = base;
+  s.anchor_m = own.position_m;
+  if (!best.found) {
+    // Every leg leaves the route: keep the base course, the combiner and
+    // the rules' fields deal with what is left.
+    s.phase = ManoeuvrePhase::resume;
+    s.course_rad = base;
+  } else {
+    s.alteration_rad = best.alteration;
+    s.phase = best.alteration == 0.0 ? ManoeuvrePhase::resume : ManoeuvrePhase::alter;
+    s.course_rad = normalize_angle(base + best.alteration);
+    if (best.speed < 1.0) s.speed_limit_mps = v_cruise * best.speed;
+    s.t_open_s = best.t_open;
+    s.score = best.score;
+  }
+  state_ = s;
+}
+
+void Rule08Manoeuvre::process(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
+                              BehaviorData& data) {
+  if (demands.empty()) {
+    state_ = {};
+    return;
+  }
+  const SituationConfig& sc = cfg_.situation;
+  const ShipSnapshot& own = world.own;
+  const VesselClass& cls = own_class_or_default(world);
+  const double v_cruise = std::max(0.0, std::min(cls.v_max_mps, data.v_upper_mps));
+
+  std::vector<std::string> names;
+  for (const ManoeuvreDemand& d : demands) names.push_back(d.other->name);
+  std::sort(names.begin(), names.end());
+  bool need_plan = state_.phase == ManoeuvrePhase::none;
+  for (const std::string& n : names)
+    need_plan = need_plan || !std::binary_search(state_.ships.begin(), state_.ships.end(), n);
+
+  if (!need_plan) {
+    // Rule 8(d): the effectiveness is checked until the others are past:
+    // the present leg must still keep every one at d_cpa_max.
+    std::vector<double> hold;
+    for (const ManoeuvreDemand& d : demands) hold.push_back(sc.d_cpa_max_m(own, *d.other));
+    LegQuery q;
+    q.course_rad = state_.course_rad;
+    q.base_course_rad = state_.base_course_rad;
+    q.v_cruise_mps = std::min(v_cruise, state_.speed_limit_mps);
+    q.required_m = hold;
+    q.resume = state_.phase == ManoeuvrePhase::alter;
+    q.resume_m = resume_distances(world, demands, state_.alteration_rad, q.v_cruise_mps);
+    const LegPrediction p = predict_leg(world, demands, q, cfg_);
+    if (!p.in_route || p.score < 1.0) {
+      need_plan = true;
+    } else {
+      state_.t_open_s = p.t_open_s;
+      state_.score = p.score;
+    }
+  }
+  if (need_plan) {
+    plan(world, demands, v_cruise);
+  } else if (state_.phase == ManoeuvrePhase::alter) {
+    // The offset that is needed is open once the base course from here
+    // passes every give-way ship at d_pass: steer it again.
+    std::vector<double> pass;
+    for (const ManoeuvreDemand& d : demands) pass.push_back(sc.d_pass_m(own, *d.other));
+    LegQuery q;
+    q.course_rad = state_.base_course_rad;
+    q.base_course_rad = state_.base_course_rad;
+    q.v_cruise_mps = v_cruise;
+    q.required_m = pass;
+    const LegPrediction p = predict_leg(world, demands, q, cfg_);
+    if (p.in_route && p.score >= 1.0) {
+      state_.phase = ManoeuvrePhase::resume;
+      state_.course_rad = state_.base_course_rad;
+      state_.alteration_rad = 0.0;
+      state_.speed_limit_mps = std::numeric_limits<double>::infinity();
+      state_.anchor_m = own.position_m;
+      state_.t_open_s = p.t_open_s;
+      state_.score = p.score;
+    }
+  }
+  state_.ships = names;
+
+  // The leg as an attractive directed line from its start along its course,
+  // to stand_on_line_s beyond the predicted opening of the ranges.
+  const double strength = cfg_.attract_strength_lengths * own.length_m;
+  if (strength > 0.0) {
+    const Vec2 dir = heading_vector(state_.course_rad);
+    const double along = std::max(0.0, (own.position_m - state_.anchor_m).dot(dir));
+    const double v_ref = std::max({std::abs(own.speed_mps), std::min(v_cruise, state_.speed_limit_mps),
+                                   sc.reaim_speed_ratio * cls.v_max_mps});
+    const double len = along + std::max(v_ref * (std::max(0.0, state_.t_open_s) + sc.stand_on_line_s),
+                                        sc.stand_on_line_min_lengths * own.length_m);
+    PotentialSource line;
+    line.kind = SourceKind::directed_line;
+    line.origin = "rule08";
+    line.other_ship = names.size() == 1 ? names.front() : std::string();
+    line.strength_m = -strength;
+    line.points_m = {state_.anchor_m, state_.anchor_m + dir * len};
+    data.add(line);
+  }
+  if (std::isfinite(state_.speed_limit_mps)) data.limit_speed(-std::numeric_limits<double>::infinity(), state_.speed_limit_mps);
+}
+
+}  // namespace helmsman

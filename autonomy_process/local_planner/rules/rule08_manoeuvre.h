@@ -1,0 +1,168 @@
+// Rule 8 (action to avoid collision): the manoeuvre of a give-way ship,
+// thesis ch. 2.1.2 "Regel 8" (the thesis has no module for it: rules 7, 8
+// and 16 are guidance the rule modules must follow; SPEC section 3). An
+// extension against the defects the thesis measured (ch. 5.2, 6.1):
+// manoeuvres started late, were sized by the reach of a potential (60 deg
+// and 600 m off track where 320 m of passing distance were needed),
+// returned late, and snaked.
+//
+// Rule text (COLREG 8): any action shall be taken in ample time (a); an
+// alteration of course and/or speed shall be large enough to be readily
+// apparent, a succession of small alterations should be avoided (b); with
+// sea room, alteration of course alone may be most effective (c); action
+// shall result in passing at a safe distance, its effectiveness checked
+// until the other is finally past and clear (d); if necessary, slacken
+// speed (e).
+//
+// One manoeuvre answers ALL give-way situations of own ship at once (case A
+// of the thesis gives way to two ships). It is a small state machine, kept
+// by the situation tracker:
+//   none   -> alter   when a give-way situation exists: own turns from its
+//             base course (the course to its next target when the manoeuvre
+//             began) by the smallest alteration that passes every give-way
+//             ship at d_pass (SituationConfig::d_pass_m) on the side its
+//             rule demands (PassingDemand), without crossing ahead where
+//             that is forbidden, without bringing any other ship closer than
+//             it would come anyway, and staying inside the route. The
+//             alteration is 0 (the base course is clear) or between
+//             act_alteration_rad (readily apparent, 8(b)) and
+//             max_alteration_rad, in alteration_step_rad; a port alteration
+//             of a costs as much as a starboard one of port_penalty x a
+//             (starboard is the practice of rules 14, 15 and 17(c)); at
+//             full speed first, then at slow_speed_ratio (8(e)).
+//   alter  -> resume  once the base course from here passes every give-way
+//             ship at d_pass (for a mutual situation, rule 14, also should
+//             the other return to its course): the offset that is needed
+//             has been opened, own steers its base course again, parallel to
+//             its track.
+//   alter / resume -> re-planned when the present leg would pass a give-way
+//             ship closer than d_cpa_max (the situation's start threshold:
+//             20 % hysteresis against d_pass), or a new give-way situation
+//             joins.
+//   any    -> none    when no give-way situation is left (the rules end
+//             them once past and clear, rule_module.h common_end()); the
+//             combiner then steers back for the route (return to track).
+// The prediction: own turns at omega_max to the course and accelerates at
+// a_max (or decelerates at |a_min|) to the cruise speed min(v_max, upper
+// speed limit of the other modules); other ships keep course and speed;
+// the distance is measured to the other's give-way line (SPEC: l_pot = c
+// l_other over the ship), so the movable line of the rules stays out of
+// range; simulated until the range to every give-way ship opens with own
+// steady on the leg (from then on the distances only grow), plus
+// stand_on_line_s (the leg's length beyond; the route is checked that far).
+// Output: an attractive directed line (origin "rule08") from where the leg
+// began along its course, reaching stand_on_line_s of travel beyond the
+// point where the ranges open, of strength attract_strength_lengths l_own;
+// plus the upper speed limit of a slow manoeuvre.
+//
+// Config (keys "rule08.*" and "situation.*"): see Rule08Config.
+#pragma once
+
+#include "autonomy_process/local_planner/rule_module.h"
+
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace helmsman {
+
+struct Rule08Config {
+  SituationConfig situation;
+  // [rad] [0.05, pi] largest alteration of course tried; 90 deg (beyond it
+  // slowing down is the better answer).
+  double max_alteration_rad = 1.5708;
+  // [rad] [0.01, 0.5] resolution of the alterations tried: 5 deg.
+  double alteration_step_rad = 0.0873;
+  // [-] [1, 10] a port alteration of a counts like a starboard one of
+  // penalty x a (rules 12, 13, 18 prescribe no side).
+  double port_penalty = 1.5;
+  // [-] [0, 1] rule 8(e): when no alteration suffices at full speed, the
+  // same at this fraction of the cruise speed; half speed.
+  double slow_speed_ratio = 0.5;
+  // [ship lengths] [0, 100] |c| of the directed line of the manoeuvre (as
+  // rule10.attract_strength_lengths): stronger than the target's pull over
+  // a plan step (200 m for a 40 m coaster).
+  double attract_strength_lengths = 5.0;
+
+  static Rule08Config from_params(const std::map<std::string, double>& params);
+};
+
+// One give-way situation the manoeuvre must resolve.
+struct ManoeuvreDemand {
+  const ShipSnapshot* other = nullptr;
+  PassingDemand passing;
+};
+
+enum class ManoeuvrePhase : int8_t { none = 0, alter = 1, resume = 2 };
+const char* to_string(ManoeuvrePhase p);
+
+struct ManoeuvreState {
+  ManoeuvrePhase phase = ManoeuvrePhase::none;
+  double base_course_rad = 0.0;  // course to the next target when the manoeuvre began
+  double course_rad = 0.0;       // of the present leg: base + alteration, or base when resumed
+  double alteration_rad = 0.0;   // signed: < 0 to starboard
+  double speed_limit_mps = std::numeric_limits<double>::infinity();  // finite for a slow manoeuvre
+  Vec2 anchor_m = Vec2::Zero();  // where the present leg began
+  double t_open_s = 0.0;         // predicted time to the opening of all ranges (from the last check)
+  double score = 0.0;            // predicted min distance / required distance of the present leg
+  std::vector<std::string> ships;  // give-way ships it answers, sorted
+};
+
+// What to predict: own turns to `course_rad` and runs at `v_cruise_mps`;
+// with `resume`, it turns back to `base_course_rad` as soon as that course
+// (straight, constant velocities) would pass every demand at resume_m[i]
+// and not cross ahead where that is forbidden, as the manoeuvre does.
+struct LegQuery {
+  double course_rad = 0.0;
+  double base_course_rad = 0.0;
+  double v_cruise_mps = 0.0;
+  std::vector<double> required_m;  // per demand: the distance the score measures against
+  bool resume = false;
+  std::vector<double> resume_m;    // per demand (with resume)
+  const std::vector<const ShipSnapshot*>* others = nullptr;  // ships that are no demand
+  std::vector<double> others_required_m;                    // per other ship
+};
+
+// Prediction of one manoeuvre leg.
+struct LegPrediction {
+  bool in_route = true;       // the hull stays inside the route polygons
+  double score = std::numeric_limits<double>::infinity();  // min over ships of distance / required
+  double t_open_s = 0.0;      // time until own is steady and every give-way range opens
+  double t_resume_s = -1.0;   // when it turned back to the base course (-1: not)
+  std::vector<double> min_distance_m;  // per demand, to the other's give-way line
+  std::vector<bool> crossed_ahead;     // per demand: own crossed its track ahead of it
+  std::vector<double> others_min_distance_m;  // per other ship
+};
+
+// Predicts a leg (see the file comment): own at omega_max, a_max / |a_min|;
+// the others at constant velocity, a mutual demand's other also as if on
+// the reciprocal of the base course (it may return to its course any time);
+// until own is steady and every demand's range opens, plus stand_on_line_s.
+LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& q,
+                          const Rule08Config& cfg);
+
+class Rule08Manoeuvre {
+ public:
+  explicit Rule08Manoeuvre(Rule08Config cfg = {}) : cfg_(cfg) {}
+  // One cycle: updates the manoeuvre for the give-way `demands` (empty:
+  // none) and adds its line and speed limit to `data`. data.v_upper_mps
+  // (the other modules' limit) sets the cruise speed of the prediction.
+  void process(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, BehaviorData& data);
+  const ManoeuvreState& state() const { return state_; }
+  bool active() const { return state_.phase != ManoeuvrePhase::none; }
+  const Rule08Config& config() const { return cfg_; }
+  void clear() { state_ = {}; }
+
+ private:
+  void plan(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, double v_cruise);
+  // Per demand: d_pass plus the swing of turning back through the
+  // alteration at speed v (where the prediction resumes the base course).
+  std::vector<double> resume_distances(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
+                                       double alteration_rad, double v_mps) const;
+
+  Rule08Config cfg_;
+  ManoeuvreState state_;
+};
+
+}  // namespace helmsman

@@ -1,0 +1,187 @@
+#include "autonomy_process/local_planner/rules/rule08_manoeuvre.h"
+#include "autonomy_process/local_planner/rules/rule14_head_on.h"
+#include "rule_test_world.h"
+
+#include <catch2/catch.hpp>
+
+using namespace helmsman;
+using namespace helmsman::test;
+
+// 20 m x 5 m ships (sizes 40 m): d_cpa_max 160 m, d_pass 192 m; omega_max
+// 0.1 rad/s, v_max 10 m/s, a_max 0.5 m/s^2 (the VesselClass defaults).
+
+namespace {
+ManoeuvreDemand demand(const ShipSnapshot& s, bool starboard_only = false, bool astern = false, bool mutual = false) {
+  ManoeuvreDemand d;
+  d.other = &s;
+  d.passing.starboard_only = starboard_only;
+  d.passing.pass_astern = astern;
+  d.passing.mutual = mutual;
+  return d;
+}
+
+int count_origin(const BehaviorData& d, const std::string& origin) {
+  int n = 0;
+  for (const auto& s : d.sources) n += s.origin == origin;
+  return n;
+}
+}  // namespace
+
+TEST_CASE("Rule 8 prediction of a leg", "[rule08]") {
+  const Rule08Config cfg;
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 2000, -100, kPi, 10.0)});
+  const std::vector<ManoeuvreDemand> ds = {demand(w.other())};
+  LegQuery q;
+  q.course_rad = 0.0;
+  q.base_course_rad = 0.0;
+  q.v_cruise_mps = 10.0;
+  q.required_m = {200.0};
+  SECTION("straight on: the distance to the other's give-way line is the lateral offset") {
+    const LegPrediction p = predict_leg(w.view, ds, q, cfg);
+    CHECK(p.min_distance_m[0] == Approx(100.0).margin(1.0));
+    CHECK(p.score == Approx(0.5).margin(0.01));
+    CHECK(p.t_open_s == Approx(100.0).margin(1.0));  // the ranges open at the CPA
+    CHECK(p.in_route);
+    CHECK_FALSE(p.crossed_ahead[0]);
+  }
+  SECTION("30 deg to port opens the distance; resuming the base course keeps it") {
+    q.course_rad = deg(30.0);
+    const LegPrediction held = predict_leg(w.view, ds, q, cfg);
+    q.resume = true;
+    q.resume_m = {250.0};
+    const LegPrediction resumed = predict_leg(w.view, ds, q, cfg);
+    REQUIRE(resumed.t_resume_s > 0.0);
+    // Resumed when the base course passes 250 m from the other's centre
+    // less half its line (30 m), i.e. own 180 m north of its start: the 5.2 s
+    // turn gains 100 (1 - cos 30 deg) = 13.4 m, then 5 m/s sideways.
+    CHECK(resumed.t_resume_s == Approx(5.2 + (180.0 - 13.4) / 5.0).margin(2.0));
+    CHECK(resumed.min_distance_m[0] >= 250.0 - 30.0 - 1.0);
+    CHECK(held.min_distance_m[0] > resumed.min_distance_m[0]);
+  }
+  SECTION("the route: a leg that leaves the route polygons is flagged") {
+    NavMesh mesh({{{-100, -50}, {3000, -50}, {3000, 3000}, {-100, 3000}}});
+    Route r = mesh.plan({0, 0}, {2500, 0});
+    REQUIRE(r.valid);
+    w.view.navmesh = &mesh;
+    w.view.route = &r;
+    q.course_rad = -deg(30.0);
+    CHECK_FALSE(predict_leg(w.view, ds, q, cfg).in_route);
+    q.course_rad = deg(30.0);
+    CHECK(predict_leg(w.view, ds, q, cfg).in_route);
+  }
+}
+
+TEST_CASE("Rule 8 head-on at long range: 30 deg to starboard, then back on the base course", "[rule08]") {
+  Rule08Manoeuvre m;
+  // t_cpa 74 s: the situation has just started (rule 14's start test).
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 1480, 0, kPi, 10.0)});
+  w.goal(5000, 0);
+  REQUIRE(Rule14HeadOn().start(w.view, w.other()));
+  BehaviorData d;
+  m.process(w.view, {demand(w.other(), true, false, true)}, d);
+  REQUIRE(m.active());
+  const ManoeuvreState& s = m.state();
+  CHECK(s.phase == ManoeuvrePhase::alter);
+  CHECK(s.base_course_rad == Approx(0.0));
+  // The smallest readily apparent alteration suffices (and port is not allowed).
+  CHECK(s.alteration_rad == Approx(-deg(30.0)));
+  CHECK(s.course_rad == Approx(-deg(30.0)));
+  CHECK(std::isinf(s.speed_limit_mps));
+  REQUIRE(count_origin(d, "rule08") == 1);
+  const PotentialSource& line = d.sources[0];
+  CHECK(line.kind == SourceKind::directed_line);
+  CHECK(line.strength_m == Approx(-100.0));  // 5 ship lengths
+  CHECK(line.points_m[0].x() == Approx(0.0));
+  const Vec2 dir = (line.points_m[1] - line.points_m[0]).normalized();
+  CHECK(std::atan2(dir.y(), dir.x()) == Approx(-deg(30.0)));
+  // It pulls own along the new course.
+  const Vec2 f = field_force(d.sources, w.view.own.position_m, 0.0);
+  CHECK(std::atan2(f.y(), f.x()) == Approx(-deg(30.0)));
+
+  SECTION("held while it still passes clear; resumed once the offset is open") {
+    // 10 s later, turned and 50 m off: still altering.
+    w.view.own.position_m = {90, -45};
+    w.view.own.heading_rad = -deg(30.0);
+    w.view.others[0].position_m = {1380, 0};
+    BehaviorData d2;
+    m.process(w.view, {demand(w.other(), true, false, true)}, d2);
+    CHECK(m.state().phase == ManoeuvrePhase::alter);
+    CHECK(m.state().anchor_m.x() == Approx(0.0));
+    // 250 m off the other's track (> 192 m + 30 m of its line): resume.
+    w.view.own.position_m = {450, -250};
+    w.view.others[0].position_m = {1000, 0};
+    BehaviorData d3;
+    m.process(w.view, {demand(w.other(), true, false, true)}, d3);
+    CHECK(m.state().phase == ManoeuvrePhase::resume);
+    CHECK(m.state().course_rad == Approx(0.0));
+    CHECK(m.state().anchor_m.x() == Approx(450.0));
+    const Vec2 f3 = field_force(d3.sources, w.view.own.position_m, 0.0);
+    CHECK(std::atan2(f3.y(), f3.x()) == Approx(0.0).margin(1e-9));
+  }
+  SECTION("no give-way situation left: the manoeuvre ends, no line") {
+    BehaviorData d2;
+    m.process(w.view, {}, d2);
+    CHECK_FALSE(m.active());
+    CHECK(d2.sources.empty());
+  }
+}
+
+TEST_CASE("Rule 8 crossing (5.1.10): to starboard and astern of the other", "[rule08]") {
+  Rule08Manoeuvre m;
+  // Other from the starboard bow, crossing to port ahead of own.
+  TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 100, -300, 2.0, 10.0)});
+  w.goal(400, 0);
+  const std::vector<ManoeuvreDemand> ds = {demand(w.other(), true, true)};
+  BehaviorData d;
+  m.process(w.view, ds, d);
+  REQUIRE(m.active());
+  CHECK(m.state().alteration_rad < 0.0);
+  // The leg chosen does not cross ahead and passes at d_pass; the base course
+  // does not.
+  LegQuery q;
+  q.base_course_rad = 0.0;
+  q.v_cruise_mps = 10.0;
+  q.required_m = {192.0};
+  q.course_rad = 0.0;
+  CHECK(predict_leg(w.view, ds, q, m.config()).score < 1.0);
+  q.course_rad = m.state().course_rad;
+  q.resume = true;
+  q.resume_m = {192.0 + 100.0 * (1.0 - std::cos(m.state().alteration_rad))};
+  const LegPrediction p = predict_leg(w.view, ds, q, m.config());
+  CHECK_FALSE(p.crossed_ahead[0]);
+  CHECK(p.score >= 1.0);
+}
+
+TEST_CASE("Rule 8 side and speed when the route is narrow to starboard", "[rule08]") {
+  // The route ends 60 m to starboard of own: no starboard alteration fits.
+  NavMesh mesh({{{-100, -60}, {3000, -60}, {3000, 1500}, {-100, 1500}}});
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 1480, 0, kPi, 10.0)});
+  Route r = mesh.plan({0, 0}, {2800, 0});
+  REQUIRE(r.valid);
+  w.view.navmesh = &mesh;
+  w.view.route = &r;
+  w.goal(2800, 0);
+  SECTION("no side prescribed: to port") {
+    Rule08Manoeuvre m;
+    BehaviorData d;
+    m.process(w.view, {demand(w.other())}, d);
+    CHECK(m.state().alteration_rad == Approx(deg(30.0)));
+    CHECK(std::isinf(m.state().speed_limit_mps));
+  }
+  SECTION("starboard demanded: the best it can do, at half speed (rule 8(e)) when that is best") {
+    Rule08Manoeuvre m;
+    BehaviorData d;
+    m.process(w.view, {demand(w.other(), true)}, d);
+    CHECK(m.state().alteration_rad <= 0.0);
+    CHECK(m.state().score < 1.0);
+  }
+}
+
+TEST_CASE("Rule 8 config from the registry", "[rule08][config]") {
+  const Rule08Config c = Rule08Config::from_params({{"rule08.port_penalty", 2.0}});
+  CHECK(c.port_penalty == 2.0);
+  CHECK(c.max_alteration_rad == Approx(kPi / 2));
+  CHECK(c.alteration_step_rad == Approx(deg(5.0)).margin(1e-4));
+  CHECK(c.slow_speed_ratio == 0.5);
+  CHECK(c.situation.act_alteration_rad == Approx(deg(30.0)).margin(1e-4));
+}
