@@ -227,6 +227,7 @@ TEST_CASE("search-tree config comes from the registry, the factory knows it", "[
   CHECK(r.skip_saturated == d.skip_saturated);
   CHECK(r.search == d.search);
   CHECK(r.max_nodes == d.max_nodes);
+  CHECK(r.beam_width == d.beam_width);
   CHECK(r.heuristic_weight == d.heuristic_weight);
   CHECK(r.dedup_cell_frac == d.dedup_cell_frac);
   CHECK(r.dedup_heading_rad == d.dedup_heading_rad);
@@ -360,7 +361,7 @@ TEST_CASE("search tree: the best-first search finds the exhaustive tree's optimu
       ex.target_branch = target;
       ex.search = 1;
       SearchTreeConfig bf = ex;
-      bf.search = 0;
+      bf.search = 2;
       bf.dedup_cell_frac = 0.0;
       bf.max_nodes = 1000000;
       bf.warm_start = false;

@@ -70,6 +70,7 @@ SearchTreeConfig SearchTreeConfig::from_params(const std::map<std::string, doubl
   c.target_branch = p("search_tree.target_branch") != 0.0;
   c.skip_saturated = p("search_tree.skip_saturated") != 0.0;
   c.search = i("search_tree.search");
+  c.beam_width = i("search_tree.beam_width");
   c.max_nodes = i("search_tree.max_nodes");
   c.heuristic_weight = p("search_tree.heuristic_weight");
   c.dedup_cell_frac = p("search_tree.dedup_cell_frac");
@@ -128,7 +129,8 @@ struct Node {
   int route_index = -1;
   double penetration = 0.0;  // normalised repulsion (escape rule)
   double g = 0.0;            // [m] costs from the root
-  double f = 0.0;            // [m] g + estimate; the score J for a leaf
+  double f = 0.0;            // [m] g + estimate (a lower bound of J below); the score J for a leaf
+  double key = 0.0;          // [m] g + w estimate: the order of expansion
   double dtg = 0.0;          // [m] distance to go
   uint64_t passed = 0;       // ships whose closest approach lies behind
   uint64_t crossed = 0;      // ships whose heading line own has crossed
@@ -236,6 +238,7 @@ class Tree {
     field(r.s.pos_m, 0, pen, dummy_b, dummy_a);
     r.penetration = pen;
     r.f = estimate(r);
+    r.key = cfg_.heuristic_weight * r.f;
     return r;
   }
 
@@ -358,7 +361,9 @@ class Tree {
     c.aim = ctx_.advance(p.aim, c.s.pos_m, c.route_index);
     c.dtg = ctx_.aims().empty() ? 0.0 : ctx_.goal_distance(c.aim, c.s.pos_m);
     c.leaf = k >= depth_ || ctx_.near_target(c.aim, c.s.pos_m, c.s.v_mps);
-    c.f = c.leaf ? c.g + leaf_cost(c, k) : c.g + estimate(c);
+    const double h = c.leaf ? leaf_cost(c, k) : estimate(c);
+    c.f = c.g + h;
+    c.key = c.leaf ? c.f : c.g + cfg_.heuristic_weight * h;
     return true;
   }
 
@@ -389,8 +394,7 @@ class Tree {
   // Optimistic distance to go at the horizon (see reach_bound).
   double estimate(const Node& n) const {
     const double rest = t_max_ - n.depth * dt_;
-    const double h = std::max(0.0, n.dtg - reach_bound(std::max(0.0, n.s.v_mps), rest, ctx_.a_up_mps2(), v_top_, drift_));
-    return cfg_.heuristic_weight * h;
+    return std::max(0.0, n.dtg - reach_bound(std::max(0.0, n.s.v_mps), rest, ctx_.a_up_mps2(), v_top_, drift_));
   }
 
   // Leaf: distance to go, speed that cannot be stopped before a stopping
@@ -629,11 +633,76 @@ struct Search {
         if (!tree.child(nodes[at], b, c)) return;
       }
       c.parent = at;
-      c.pruned = true;  // not expanded from here: the search creates its own copies
+      c.pruned = true;  // best-first: not expanded from here, the search creates its own copies
       nodes.push_back(c);
       at = static_cast<int>(nodes.size()) - 1;
       consider(at);
       if (c.invalid) return;
+      if (!c.leaf) seeded.push_back(at);
+    }
+  }
+  std::vector<int> seeded;  // valid inner nodes of the seeds (beam candidates)
+
+  // Expands node i: every branch's child is added; returns the children
+  // that may be expanded further (valid, not leaves, not beaten by the
+  // best leaf's score).
+  void expand(int i, std::vector<int>& out) {
+    ++expanded;
+    for (int b = 0; b < kBranches; ++b) {
+      const int branch = b == 0 ? kBranchTarget : b - 1;
+      if (branch == kBranchTarget && !cfg.target_branch) continue;
+      Node c;
+      if (!tree.child(nodes[i], branch, c)) continue;
+      c.parent = i;
+      const int id = static_cast<int>(nodes.size());
+      nodes.push_back(c);
+      consider(id);
+      if (!c.invalid && !c.leaf) out.push_back(id);
+    }
+  }
+
+  // Beam search (search = 0): level by level, the beam_width best nodes of
+  // each depth by (key, creation order), at most one per dedup cell, are
+  // expanded; every node costs the same, so a cycle's time is bounded by
+  // depth x beam_width x branches.
+  void beam() {
+    const bool dedup = cfg.dedup_cell_frac > 0.0;
+    const size_t width = static_cast<size_t>(std::max(1, cfg.beam_width));
+    std::vector<int> level = {0}, cand;
+    std::vector<uint64_t> seen;
+    for (int d = 0; d < tree.depth() && !level.empty(); ++d) {
+      cand.clear();
+      for (int i : level) {
+        if (static_cast<int>(nodes.size()) + kBranches > std::max(cfg.max_nodes, kBranches + 1)) {
+          exhausted = true;
+          break;
+        }
+        expand(i, cand);
+      }
+      for (int i : seeded)
+        if (nodes[i].depth == d + 1) cand.push_back(i);
+      std::sort(cand.begin(), cand.end(), [this](int a, int b) {
+        return nodes[a].key < nodes[b].key || (nodes[a].key == nodes[b].key && a < b);
+      });
+      level.clear();
+      seen.clear();
+      for (int i : cand) {
+        Node& n = nodes[i];
+        if (level.size() >= width || (best >= 0 && n.f >= nodes[best].f - 1e-9)) {
+          n.pruned = true;
+          continue;
+        }
+        if (dedup) {
+          const uint64_t k = cell(n);
+          if (std::find(seen.begin(), seen.end(), k) != seen.end()) {
+            n.pruned = true;
+            continue;
+          }
+          seen.push_back(k);
+        }
+        n.pruned = false;
+        level.push_back(i);
+      }
     }
   }
 
@@ -655,9 +724,14 @@ struct Search {
     const bool dedup = cfg.dedup_cell_frac > 0.0;
     std::unordered_map<uint64_t, int> cells;
     if (dedup) cells.reserve(static_cast<size_t>(cfg.max_nodes));
-    // Min-heap on (f, index): ties to the node created first.
+    // Min-heap on (key, index): ties to the node created first. With
+    // heuristic_weight 1 the key is the bound f, and the first node that
+    // cannot beat the best leaf ends the search (the optimum); with a larger
+    // weight the search dives deeper first and goes on until the budget,
+    // pruning by the bound f.
+    const bool exact = cfg.heuristic_weight <= 1.0;
     auto worse = [this](int a, int b) {
-      return nodes[a].f > nodes[b].f || (nodes[a].f == nodes[b].f && a > b);
+      return nodes[a].key > nodes[b].key || (nodes[a].key == nodes[b].key && a > b);
     };
     std::vector<int> open = {0};
     while (!open.empty()) {
@@ -665,7 +739,10 @@ struct Search {
       const int top = open.back();
       open.pop_back();
       if (nodes[top].pruned) continue;
-      if (best >= 0 && nodes[top].f >= nodes[best].f - 1e-9) break;  // nothing left can beat it
+      if (best >= 0 && nodes[top].f >= nodes[best].f - 1e-9) {
+        if (exact) break;  // nothing left can beat it
+        continue;
+      }
       if (static_cast<int>(nodes.size()) + kBranches > std::max(cfg.max_nodes, kBranches + 1)) {
         exhausted = true;
         break;
@@ -846,7 +923,8 @@ Command SearchTreeCombiner::combine(const WorldView& world, const BehaviorData& 
         search.seed(std::vector<int8_t>(memo_actions_.begin() + 1, memo_actions_.end()), fill);
       }
       if (cfg_.target_branch) search.seed({}, kBranchTarget);
-      search.run();
+      if (cfg_.search == 2) search.run();
+      else search.beam();
       leaf = search.best;
       evaluated = static_cast<long>(search.nodes.size()) - 1;
     }

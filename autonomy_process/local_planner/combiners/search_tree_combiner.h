@@ -99,8 +99,11 @@ struct SearchTreeConfig {
   // [0/1] drop the accelerate / decelerate branch when the speed limit
   // makes it equal to keeping speed (thesis); 0: the full b^d tree.
   bool skip_saturated = true;
-  int search = 0;                     // [-] 0 best-first branch and bound, 1 exhaustive
-  int max_nodes = 6000;               // [-] >= 1: best-first budget per cycle (nodes created)
+  int search = 0;                     // [-] 0 beam, 1 exhaustive, 2 best-first branch and bound
+  // [-] [1, 10000]: beam search: nodes kept per depth. 48 x 8 steps x ~9.5
+  // branches ~ 3700 nodes per cycle.
+  int beam_width = 48;
+  int max_nodes = 20000;              // [-] >= 11: budget per cycle (nodes created), beam and best-first
   // [-] [1, 5]: f = g + w h; 1 keeps the bound admissible (the optimum of
   // the tree), larger finds a good plan with fewer nodes.
   double heuristic_weight = 1.0;
