@@ -31,5 +31,8 @@ run:
   duration_s: 300
   stop_when_goals_reached: true
 expectations:
-  - {kind: no_collision}
-  - {kind: goal_reached, ship: own, within_s: 240, reason: "600 m at up to 10 m/s plus a turn round and a stop"}
+  - {kind: expected_path, points: [[0, -300], [-20, -360], [-80, -370], [-100, -300], [-40, -120], [100, 200]]}
+  - {kind: no_collision, reason: "open water: nothing to hit"}
+  - {kind: goal_reached, within_s: 240, reason: "600 m at up to 10 m/s plus a turn round and a stop"}
+  - {kind: no_astern, reason: "in open water a ship turns round ahead; sternway is neither needed nor seamanlike"}
+  - {kind: no_snaking, max_reversals: 1, reason: "one turn round, at most one steadying onto the goal; more is snaking"}

@@ -37,8 +37,15 @@ run:
   duration_s: 300
   stop_when_goals_reached: true
 expectations:
-  - {kind: no_collision}
-  - {kind: passes, ship: own, other: other, side: port, reason: "rule 14: each alters to starboard, passing port to port"}
-  - {kind: first_turn, ship: own, direction: starboard, reason: "rule 14: alteration to starboard"}
-  - {kind: min_hull_distance, ship: own, other: other, min_lengths: 2, reason: "open water: at least two ship lengths between hulls"}
-  - {kind: goal_reached, ship: own, within_s: 240, reason: "950 m with a detour"}
+  - {kind: expected_path, points: [[-450, 0], [-280, 0], [-130, -80], [60, -100], [250, -60], [500, 0]]}
+  - {kind: no_collision, reason: "rule 8: the manoeuvre must avoid collision"}
+  - {kind: passes, other: other, side: port, reason: "rule 14(a): each alters to starboard, passing port to port"}
+  - {kind: first_turn, direction: starboard, reason: "rule 14(a): the alteration is to starboard"}
+  - {kind: early_action, other: other, min_change_deg: 20, min_tcpa_s: 25,
+     reason: "rules 8(b), 16: a 20° alteration begun at t_cpa >= 25 s is apparent before the last-moment phase (20 s)"}
+  - {kind: min_hull_distance, other: other, min_lengths: 2, reason: "open water: at least two ship lengths between hulls"}
+  - {kind: speed_kept, min_frac: 0.5, reason: "rule 8(e): with sea room a course change suffices; no slowing below half speed"}
+  - {kind: no_astern, reason: "rule 8: going astern is neither needed in open water nor apparent to the other"}
+  - {kind: returns_to_goal, within_s: 30, max_deg: 10, reason: "rule 8(d): once past and clear (300 m astern in 30 s) resume the passage"}
+  - {kind: no_snaking, max_reversals: 2, reason: "one alteration out and one back (2 reversals); more is the thesis's snaking"}
+  - {kind: goal_reached, within_s: 200, reason: "950 m at 10 m/s is 95 s; x1.5 for the detour, +60 s to speed up and stop"}

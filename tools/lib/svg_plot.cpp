@@ -136,6 +136,7 @@ class Plotter {
       land();
     }
     routes();
+    overlays();
     tracks();
     plans();
     markers();
@@ -210,12 +211,33 @@ class Plotter {
 
   void layout() {
     Bounds b;
-    if (log_.scenario) {
+    if (log_.scenario && !opt_.fit_to_tracks) {
       for (const Vec2& p : log_.scenario->area_polygon()) b.add(p);
     }
     for (const ShipInfo& s : ships_) {
       for (const Vec2& p : s.track) b.add(p);
       for (const Vec2& p : s.goals) b.add(p);
+    }
+    for (const PlotOverlay& o : opt_.overlays)
+      for (const Vec2& p : o.points_m) b.add(p);
+    if (opt_.fit_to_tracks && log_.scenario) {
+      // A TSA a track runs through is shown whole (its lanes explain the track).
+      for (const Tsa& t : log_.scenario->tsas) {
+        const Polygon outline = t.outline();
+        const bool used = std::any_of(ships_.begin(), ships_.end(), [&](const ShipInfo& s) {
+          return std::any_of(s.track.begin(), s.track.end(), [&](const Vec2& p) { return point_in_polygon(p, outline); });
+        });
+        if (used)
+          for (const Vec2& p : outline) b.add(p);
+      }
+    }
+    if (opt_.fit_to_tracks && b.valid()) {
+      // Room around the tracks: a tenth of the extent, at least four hull
+      // lengths of the longest ship.
+      double margin_m = 0.1 * std::max(b.x1 - b.x0, b.y1 - b.y0);
+      for (const ShipInfo& s : ships_) margin_m = std::max(margin_m, 4.0 * s.length_m);
+      b.add(Vec2(b.x0 - margin_m, b.y0 - margin_m));
+      b.add(Vec2(b.x1 + margin_m, b.y1 + margin_m));
     }
     if (!b.valid()) throw std::invalid_argument(log_.file + ": nothing to plot (no scenario, no ship)");
     // A degenerate extent (one ship standing still, no area) still needs a
@@ -244,7 +266,7 @@ class Plotter {
 
   double legend_height() const {
     const double lines = 2.0 + 2.0 * static_cast<double>(ships_.size()) + 12.0 +
-                         (opt_.plan_times_s.empty() ? 0.0 : 1.0);
+                         (opt_.plan_times_s.empty() ? 0.0 : 1.0) + static_cast<double>(overlay_labels().size());
     return lines * kLegendLinePx + 20.0;
   }
 
@@ -404,6 +426,31 @@ class Plotter {
       polyline(path,
                "stroke=\"" + s.colour + "\" stroke-width=\"1.5\" stroke-dasharray=\"7 5\" stroke-opacity=\"0.9\"");
     }
+    out_ << "</g>\n";
+  }
+
+  std::string overlay_colour(const PlotOverlay& o) const {
+    const ShipInfo* s = ship(o.ship);
+    return s ? s->colour : std::string("#777777");
+  }
+
+  std::vector<std::pair<std::string, std::string>> overlay_labels() const {  // (label, colour)
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const PlotOverlay& o : opt_.overlays) {
+      const std::pair<std::string, std::string> l(o.label.empty() ? std::string("expected path") : o.label,
+                                                  overlay_colour(o));
+      if (std::find(out.begin(), out.end(), l) == out.end()) out.push_back(l);
+    }
+    return out;
+  }
+
+  void overlays() {
+    if (opt_.overlays.empty()) return;
+    out_ << "<g id=\"overlays\">\n";
+    for (const PlotOverlay& o : opt_.overlays)
+      polyline(o.points_m, "stroke=\"" + overlay_colour(o) +
+                               "\" stroke-width=\"9\" stroke-opacity=\"0.22\" stroke-linejoin=\"round\" "
+                               "stroke-linecap=\"round\"");
     out_ << "</g>\n";
   }
 
@@ -628,6 +675,11 @@ class Plotter {
     out_ << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + 26) << "\" y2=\""
          << num(y) << "\" stroke=\"" << grey << "\" stroke-width=\"1.5\" stroke-dasharray=\"7 5\"/>\n";
     row("latest route (global planner)");
+    for (const auto& [label, colour] : overlay_labels()) {
+      out_ << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + 26) << "\" y2=\"" << num(y)
+           << "\" stroke=\"" << colour << "\" stroke-width=\"9\" stroke-opacity=\"0.22\" stroke-linecap=\"round\"/>\n";
+      row(label);
+    }
     if (!opt_.plan_times_s.empty()) {
       out_ << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + 26) << "\" y2=\""
            << num(y) << "\" stroke=\"" << grey << "\" stroke-width=\"2.6\" stroke-dasharray=\"1.5 3\" "

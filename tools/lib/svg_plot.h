@@ -14,6 +14,14 @@
 
 namespace helmsman {
 
+// A polyline drawn under the tracks, wide and pale: e.g. the path a COLREG
+// expert expects (thesis ch. 5, the evaluation's expected_path).
+struct PlotOverlay {
+  std::string ship;  // its colour; empty or unknown: grey
+  std::vector<Vec2> points_m;
+  std::string label;  // legend text; empty: "expected path"
+};
+
 struct PlotOptions {
   // [s] sim times at which to draw each ship's chosen local plan (the plan of
   // the tick nearest each time); empty: none. Needs RunLog::plans.
@@ -28,6 +36,11 @@ struct PlotOptions {
   double tiny_hull_px = 4.0;
   // Title; empty: the scenario name (or "run <run_id>" without a scenario).
   std::string title;
+  // Overlays, in order; the legend gets one row per distinct label.
+  std::vector<PlotOverlay> overlays;
+  // true: the map shows the tracks, goals and overlays with a margin rather
+  // than the whole area (a 1 km manoeuvre in a 6 km area stays readable).
+  bool fit_to_tracks = false;
 };
 
 // Scale-bar length: the largest 1, 2 or 5 x 10^k not above max_value (> 0).

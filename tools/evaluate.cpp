@@ -1,0 +1,232 @@
+// helmsman_evaluate: the thesis's evaluation (ch. 5.1) as one command. Runs
+// each scenario end to end with the real processes (lock-step, via
+// tools/helmsman-run), checks its `expectations:` from the log
+// (tools/lib/expectations.h), redraws the run's plot with the expected path
+// and the local planner's plans, and prints one table.
+#include "common/cli.h"
+#include "common/scenario_loader.h"
+#include "common/scenario_options.h"
+#include "tools/lib/expectations.h"
+#include "tools/lib/run_log.h"
+#include "tools/lib/svg_plot.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kHelp = R"HELP(helmsman_evaluate: run scenarios and check their expectations (thesis ch. 5.1).
+
+usage: helmsman_evaluate [SCENARIO.yaml | FOLDER | RUN_FOLDER]... [options]
+
+Each SCENARIO.yaml (a FOLDER: its *.yaml files, by name; nothing: the
+checkout's scenarios/evaluation/) is run end to end by tools/helmsman-run
+(logger, simulator, one autonomy process per autonomous ship; lock-step, as
+fast as the processes allow). Its `expectations:` are checked from the log,
+the run folder gets plot.svg (zoomed to the tracks, with the expected path and
+the local plans at the plot_at times, or around each closest approach) and
+evaluation.txt, and one table is printed:
+
+  case  expectation  measured  result
+
+A RUN_FOLDER (one holding run.lcmlog and scenario.yaml) is checked again
+without running.
+
+options:
+  --build-dir DIR    binaries from DIR/bin (default: the build this binary is in)
+  --runs-dir DIR     where run folders go (default: runs/ in the checkout)
+  --run-script FILE  the launcher (default: tools/helmsman-run of the checkout)
+  --reasons          print each expectation's reason under its row
+  --markdown         print the table as Markdown (for the README)
+  --kinds            list the expectation kinds and their fields, then exit
+  -h, --help         this text
+
+exit codes: 0 every expectation passed, 1 something failed (or a run failed),
+2 a bad scenario, expectation or option (one line naming file, line and field).
+
+Example: tools/helmsman-evaluate scenarios/evaluation/
+)HELP";
+
+// The checkout and build this binary belongs to: <root>/<build>/bin/helmsman_evaluate.
+fs::path self_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::current_path() : exe.parent_path();
+}
+
+fs::path find_root() {
+  for (fs::path p = self_dir(); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p / "tools" / "helmsman-run")) return p;
+    if (p == p.root_path()) break;
+  }
+  return fs::current_path();
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string o = "'";
+  for (char c : s) o += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return o + "'";
+}
+
+struct Case {
+  fs::path scenario;       // the scenario file (for a run folder: its scenario.yaml)
+  fs::path existing_run;   // set: check this run folder, do not run
+};
+
+// Runs the launcher; returns its exit code and the run folder it printed last.
+int launch(const std::string& command, std::string& run_dir) {
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return 1;
+  std::array<char, 4096> buf{};
+  std::string out;
+  while (std::fgets(buf.data(), static_cast<int>(buf.size()), pipe)) out += buf.data();
+  const int status = ::pclose(pipe);
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  const size_t nl = out.rfind('\n');
+  run_dir = nl == std::string::npos ? out : out.substr(nl + 1);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+std::string markdown_table(const std::vector<helmsman::CaseResult>& cases) {
+  std::string o = "| case | expectation | measured | result |\n|---|---|---|---|\n";
+  size_t passed = 0, total = 0;
+  for (const auto& c : cases) {
+    if (!c.error.empty()) o += "| " + c.name + " | (run) | " + c.error + " | **FAIL** |\n";
+    for (const auto& r : c.results) {
+      ++total;
+      passed += r.pass ? 1 : 0;
+      o += "| " + c.name + " | " + r.description + " | " + r.measured + " | " + (r.pass ? "pass" : "**FAIL**") +
+           " |\n";
+    }
+  }
+  o += "\n" + std::to_string(passed) + " of " + std::to_string(total) + " expectations passed.\n";
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace helmsman;
+  std::vector<Case> cases;
+  fs::path root, build_dir, runs_dir, run_script;
+  bool reasons = false, markdown = false;
+  try {
+    CliArgs args(argc, argv, {"--build-dir", "--runs-dir", "--run-script"},
+                 {"--help", "--reasons", "--markdown", "--kinds"});
+    const auto& pos = args.positional();
+    if (args.flag("--help") || std::find(pos.begin(), pos.end(), "-h") != pos.end()) {
+      std::cout << kHelp;
+      return 0;
+    }
+    if (args.flag("--kinds")) {
+      std::cout << describe_expectation_kinds();
+      return 0;
+    }
+    reasons = args.flag("--reasons");
+    markdown = args.flag("--markdown");
+    root = find_root();
+    build_dir = args.has("--build-dir") ? fs::path(args.get("--build-dir", "")) : self_dir().parent_path();
+    runs_dir = args.has("--runs-dir") ? fs::path(args.get("--runs-dir", "")) : root / "runs";
+    run_script = args.has("--run-script") ? fs::path(args.get("--run-script", "")) : root / "tools" / "helmsman-run";
+    std::vector<std::string> inputs = args.positional();
+    if (inputs.empty()) inputs.push_back((root / "scenarios" / "evaluation").string());
+    for (const std::string& in : inputs) {
+      const fs::path p(in);
+      if (fs::is_directory(p) && fs::exists(p / "run.lcmlog")) {
+        if (!fs::exists(p / "scenario.yaml")) throw UsageError(in + ": a run folder without scenario.yaml");
+        cases.push_back({p / "scenario.yaml", p});
+      } else if (fs::is_directory(p)) {
+        std::vector<fs::path> files;
+        for (const auto& entry : fs::directory_iterator(p))
+          if (entry.is_regular_file() && entry.path().extension() == ".yaml") files.push_back(entry.path());
+        std::sort(files.begin(), files.end());
+        if (files.empty()) throw UsageError(in + ": no *.yaml scenario in the folder");
+        for (const fs::path& f : files) cases.push_back({f, {}});
+      } else if (fs::is_regular_file(p)) {
+        cases.push_back({p, {}});
+      } else {
+        throw UsageError(in + ": no such scenario file or folder");
+      }
+    }
+    if (!fs::exists(run_script)) throw UsageError(run_script.string() + ": launcher not found (--run-script)");
+  } catch (const UsageError& e) {
+    std::cerr << "helmsman_evaluate: " << e.what() << "\n";
+    return 2;
+  }
+
+  // Every scenario and its expectations are checked before anything runs.
+  struct Prepared {
+    Case c;
+    Scenario scenario;
+    std::vector<Expectation> expectations;
+  };
+  std::vector<Prepared> prepared;
+  try {
+    for (const Case& c : cases) {
+      Prepared p{c, load_scenario(c.scenario.string(), scenario_load_options()), load_expectations(c.scenario.string())};
+      validate_expectations(p.expectations, p.scenario);
+      if (p.expectations.empty())
+        throw ExpectationError(c.scenario.string() + ": no expectations: nothing to evaluate");
+      prepared.push_back(std::move(p));
+    }
+  } catch (const std::exception& e) {  // ScenarioError, ExpectationError
+    std::cerr << "helmsman_evaluate: " << e.what() << "\n";
+    return 2;
+  }
+
+  std::vector<CaseResult> results;
+  for (const Prepared& p : prepared) {
+    CaseResult cr;
+    cr.name = p.scenario.name;
+    const auto t0 = std::chrono::steady_clock::now();  // progress only; results do not depend on it
+    std::cerr << "helmsman_evaluate: " << cr.name << " ... " << std::flush;
+    std::string run_dir = p.c.existing_run.string();
+    if (p.c.existing_run.empty()) {
+      const std::string cmd = shell_quote(run_script.string()) + " --no-build --quiet --build-dir " +
+                              shell_quote(build_dir.string()) + " --runs-dir " + shell_quote(runs_dir.string()) +
+                              " " + shell_quote(p.c.scenario.string());
+      const int rc = launch(cmd, run_dir);
+      if (rc != 0) cr.error = "helmsman-run exited with " + std::to_string(rc);
+    }
+    cr.run_dir = run_dir;
+    const fs::path log_file = fs::path(run_dir) / "run.lcmlog";
+    if (run_dir.empty() || !fs::exists(log_file)) {
+      if (cr.error.empty()) cr.error = "no run folder";
+    } else {
+      try {
+        const RunLog log = read_run_log(log_file.string());
+        cr.results = check_expectations(log, p.expectations);
+        PlotOptions plot;
+        plot.fit_to_tracks = true;
+        plot.plan_times_s = plan_plot_times(p.expectations, log);
+        std::string own;
+        for (const Ship& s : p.scenario.ships)
+          if (s.control == ControlMode::autonomous && own.empty()) own = s.name;
+        for (const ExpectedPath& e : expected_paths(p.expectations))
+          plot.overlays.push_back({e.ship.empty() ? own : e.ship, e.points_m, e.label});
+        std::ofstream(fs::path(run_dir) / "plot.svg") << render_svg(log, plot);
+        std::ofstream(fs::path(run_dir) / "evaluation.txt") << format_results_table({cr}, true);
+      } catch (const std::exception& e) {
+        cr.error += (cr.error.empty() ? "" : "; ") + std::string(e.what());
+      }
+    }
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cerr << (cr.pass() ? "pass" : "FAIL") << " (" << static_cast<int>(wall_s + 0.5) << " s wall) " << run_dir
+              << "\n";
+    results.push_back(std::move(cr));
+  }
+  std::cout << (markdown ? markdown_table(results) : format_results_table(results, reasons));
+  const bool all = std::all_of(results.begin(), results.end(), [](const CaseResult& c) { return c.pass(); });
+  return all ? 0 : 1;
+}
