@@ -1,0 +1,129 @@
+// The thesis's evaluation (ch. 5.1, SPEC section 5) as tests: each case of
+// scenarios/evaluation/ runs over loopback with the real processes (logger,
+// simulator, one autonomy process per autonomous ship, lock-step) and every
+// expectation in its scenario file must pass (tools/lib/expectations.h), with
+// the default combiner of its vessel classes. One TEST_CASE per case, so that
+// ctest runs them in parallel; a failure prints the case's table with the
+// measured values and the run folder (plots: tools/helmsman-evaluate).
+#include "process_harness.h"
+
+#include "tools/lib/expectations.h"
+#include "tools/lib/run_log.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+
+using namespace helmsman;
+using namespace helmsman::test;
+
+namespace {
+
+// Every case file, in order; the test below checks the folder holds no other.
+const std::vector<std::string> kCases = {
+    "case_5_1_01_global_planner.yaml", "case_5_1_02_approach.yaml",       "case_5_1_03_rule6.yaml",
+    "case_5_1_04_rule9.yaml",          "case_5_1_05_rule10_through.yaml", "case_5_1_06_rule10_crossing.yaml",
+    "case_5_1_07_rule12.yaml",         "case_5_1_08_rule13.yaml",         "case_5_1_09_rule14.yaml",
+    "case_5_1_10_rule15.yaml",         "case_5_1_11_rule17.yaml",         "case_5_1_12_rule18.yaml",
+    "case_5_1_13_backtracking.yaml",   "case_5_1_14_case_a.yaml",         "case_5_1_15_case_b.yaml",
+    "case_5_1_16_case_c.yaml",
+};
+
+// The autonomous ships of a scenario (the harness starts one autonomy process
+// each). Read with yaml-cpp: loading the scenario would generate its navmesh.
+std::vector<std::string> autonomous_ships(const std::string& path) {
+  std::vector<std::string> out;
+  for (const YAML::Node& s : YAML::LoadFile(path)["ships"]) {
+    const YAML::Node control = s["control"];
+    if (!control || control.as<std::string>() == "autonomous") out.push_back(s["name"].as<std::string>());
+  }
+  return out;
+}
+
+void evaluate_case(const std::string& file) {
+  const std::string path = source("scenarios/evaluation/" + file);
+  const std::vector<Expectation> expectations = load_expectations(path);
+  REQUIRE_FALSE(expectations.empty());
+  RunOptions options;
+  options.autonomous_ships = autonomous_ships(path);
+  options.timeout = std::chrono::seconds(300);
+  const std::string name = std::filesystem::path(file).stem().string();
+  const RunResult run = run_scenario(path, name, options);
+  INFO("run folder: " << run.dir);
+  REQUIRE(run.sim_exit == 0);
+  const RunLog log = read_run_log(run.log_file);
+  CaseResult c;
+  c.name = name;
+  c.run_dir = run.dir;
+  c.results = check_expectations(log, expectations);
+  // Every result (one line each: the console wraps a wide table) with each
+  // failing CHECK, so one failure shows the whole case.
+  std::string all;
+  for (const ExpectationResult& r : c.results)
+    all += std::string(r.pass ? "pass" : "FAIL") + "  " + r.description + ": " + r.measured + "\n";
+  INFO(all);
+  for (const ExpectationResult& r : c.results) {
+    INFO(r.description << ": " << r.measured << "\n  why: " << r.reason);
+    CHECK(r.pass);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("evaluation: every case file of scenarios/evaluation/ has a test case", "[integration][evaluation]") {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(source("scenarios/evaluation")))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  CHECK(files == kCases);
+  for (const std::string& f : kCases) {
+    INFO(f);
+    CHECK_NOTHROW(load_expectations(source("scenarios/evaluation/" + f)));
+  }
+}
+
+TEST_CASE("evaluation 5.1.1: the global planner routes 45 km through two TSAs", "[integration][evaluation]") {
+  evaluate_case(kCases[0]);
+}
+TEST_CASE("evaluation 5.1.2: approach, turn round and stop at the goal", "[integration][evaluation]") {
+  evaluate_case(kCases[1]);
+}
+TEST_CASE("evaluation 5.1.3: rule 6, safe speed in reduced visibility", "[integration][evaluation]") {
+  evaluate_case(kCases[2]);
+}
+TEST_CASE("evaluation 5.1.4: rule 9, narrow channel with traffic both ways", "[integration][evaluation]") {
+  evaluate_case(kCases[3]);
+}
+TEST_CASE("evaluation 5.1.5: rule 10, through the TSA in the correct lane", "[integration][evaluation]") {
+  evaluate_case(kCases[4]);
+}
+TEST_CASE("evaluation 5.1.6: rule 10, crossing the TSA at right angles", "[integration][evaluation]") {
+  evaluate_case(kCases[5]);
+}
+TEST_CASE("evaluation 5.1.7: rule 12, sailing vessels", "[integration][evaluation]") { evaluate_case(kCases[6]); }
+TEST_CASE("evaluation 5.1.8: rule 13, overtaking", "[integration][evaluation]") { evaluate_case(kCases[7]); }
+TEST_CASE("evaluation 5.1.9: rule 14, head-on", "[integration][evaluation]") { evaluate_case(kCases[8]); }
+TEST_CASE("evaluation 5.1.10: rule 15, crossing, give way astern", "[integration][evaluation]") {
+  evaluate_case(kCases[9]);
+}
+TEST_CASE("evaluation 5.1.11: rule 17, stand on, then last-moment action", "[integration][evaluation]") {
+  evaluate_case(kCases[10]);
+}
+TEST_CASE("evaluation 5.1.12: rule 18, keep out of the way of a fishing vessel", "[integration][evaluation]") {
+  evaluate_case(kCases[11]);
+}
+TEST_CASE("evaluation 5.1.13: backtracking past a blocked TSA entry", "[integration][evaluation]") {
+  evaluate_case(kCases[12]);
+}
+TEST_CASE("evaluation 5.1.14: case A, crossing and another vessel type", "[integration][evaluation]") {
+  evaluate_case(kCases[13]);
+}
+TEST_CASE("evaluation 5.1.15: case B, overtaking and head-on", "[integration][evaluation]") {
+  evaluate_case(kCases[14]);
+}
+TEST_CASE("evaluation 5.1.16: case C, a stopped vessel on the track", "[integration][evaluation]") {
+  evaluate_case(kCases[15]);
+}
