@@ -92,6 +92,8 @@
  "hard limit on the normalised repulsion of a node (as alg. 8's F_threshold), unless lower than at its parent"},
 {"search_tree.w_speed_loss", 0.5, 0.0, 1000.0, "-",
  "per metre of progress lost below the reachable reference speed, on top of the distance to go (rule 8)"},
+{"search_tree.w_deviation", 0.1, 0.0, 1000.0, "steps",
+ "per node x the step's deviation from the plain target-directed step (full-rate turn = 1): manoeuvres must be worth it"},
 {"search_tree.w_clearance", 4.0, 0.0, 1000.0, "steps",
  "per node, linear from 0 at the soft to this at the hard hull-to-hull clearance to a predicted other ship"},
 {"search_tree.clearance_soft_lengths", 3.0, 0.0, 100.0, "ship lengths", "soft hull-to-hull clearance (longer ship's length)"},

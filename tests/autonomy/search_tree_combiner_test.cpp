@@ -240,6 +240,7 @@ TEST_CASE("search-tree config comes from the registry, the factory knows it", "[
   CHECK(r.w_attract == d.w_attract);
   CHECK(r.force_threshold == d.force_threshold);
   CHECK(r.w_speed_loss == d.w_speed_loss);
+  CHECK(r.w_deviation == d.w_deviation);
   CHECK(r.w_clearance == d.w_clearance);
   CHECK(r.clearance_soft_lengths == d.clearance_soft_lengths);
   CHECK(r.clearance_hard_lengths == d.clearance_hard_lengths);

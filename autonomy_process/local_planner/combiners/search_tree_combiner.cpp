@@ -84,6 +84,7 @@ SearchTreeConfig SearchTreeConfig::from_params(const std::map<std::string, doubl
   c.w_attract = p("search_tree.w_attract");
   c.force_threshold = p("search_tree.force_threshold");
   c.w_speed_loss = p("search_tree.w_speed_loss");
+  c.w_deviation = p("search_tree.w_deviation");
   c.w_clearance = p("search_tree.w_clearance");
   c.clearance_hard_lengths = p("search_tree.clearance_hard_lengths");
   c.clearance_soft_lengths = std::max(c.clearance_hard_lengths, p("search_tree.clearance_soft_lengths"));
@@ -125,6 +126,7 @@ struct Node {
   bool pruned = false;      // not expanded: cannot beat the incumbent, or a better node in its cell
   PlanState s;
   Step step;
+  Step plain;                // the target-directed step from here (branch kBranchTarget)
   int aim = 0;
   int route_index = -1;
   double penetration = 0.0;  // normalised repulsion (escape rule)
@@ -239,6 +241,7 @@ class Tree {
     r.penetration = pen;
     r.f = estimate(r);
     r.key = cfg_.heuristic_weight * r.f;
+    r.plain = plain_step(r);
     return r;
   }
 
@@ -249,8 +252,7 @@ class Tree {
   bool child(const Node& p, int branch, Node& c) const {
     Step st;
     if (branch == kBranchTarget) {
-      bool approaching = false;
-      st = ctx_.target_step(p.s, p.aim, p.penetration > 0.0, 0.0, root_psi_, approaching);
+      st = p.plain;
       if (cfg_.skip_saturated) {
         for (int b = 0; b < 9; ++b) {
           const Step o = discrete_step(p, b);
@@ -284,6 +286,17 @@ class Tree {
     c.penetration = pen;
     if (!(pen <= cfg_.force_threshold || pen < p.penetration - 1e-9)) ok = false;
     double cost = unit_m_ * (cfg_.w_field * pen + cfg_.w_route_bounds * pen_bounds + cfg_.w_attract * attract);
+
+    // Deviation from the plain (target-directed) step: a manoeuvre must be
+    // worth it, so that near-equal alternatives do not win by noise (no
+    // snaking, rule 8 "readily apparent" rather than a string of small ones).
+    if (branch != kBranchTarget) {
+      const double turn = std::abs(normalize_angle(st.dpsi_rad - p.plain.dpsi_rad)) /
+                          std::max(ctx_.omega_radps() * dt_, 1e-12);
+      const double speed = std::abs(st.v_end_mps - p.plain.v_end_mps) /
+                           std::max(0.5 * (ctx_.a_up_mps2() + ctx_.a_down_mps2()) * dt_, 1e-12);
+      cost += unit_m_ * cfg_.w_deviation * std::max(turn, speed);
+    }
 
     // Speed loss (rule 8): below what the step could reach within the
     // limit, the corners ahead and a stopping goal.
@@ -361,6 +374,7 @@ class Tree {
     c.aim = ctx_.advance(p.aim, c.s.pos_m, c.route_index);
     c.dtg = ctx_.aims().empty() ? 0.0 : ctx_.goal_distance(c.aim, c.s.pos_m);
     c.leaf = k >= depth_ || ctx_.near_target(c.aim, c.s.pos_m, c.s.v_mps);
+    if (!c.leaf && ok) c.plain = plain_step(c);
     const double h = c.leaf ? leaf_cost(c, k) : estimate(c);
     c.f = c.g + h;
     c.key = c.leaf ? c.f : c.g + cfg_.heuristic_weight * h;
@@ -386,6 +400,11 @@ class Tree {
   }
 
  private:
+  Step plain_step(const Node& n) const {
+    bool approaching = false;
+    return ctx_.target_step(n.s, n.aim, n.penetration > 0.0, 0.0, root_psi_, approaching);
+  }
+
   Step discrete_step(const Node& p, int b) const {
     const double a = kAccelSign[b / 3] > 0.0 ? ctx_.a_up_mps2() : kAccelSign[b / 3] < 0.0 ? -ctx_.a_down_mps2() : 0.0;
     return ctx_.clamp_step(p.s.v_mps, kTurnSign[b % 3] * ctx_.omega_radps() * dt_, p.s.v_mps + a * dt_);
@@ -962,6 +981,13 @@ Command SearchTreeCombiner::combine(const WorldView& world, const BehaviorData& 
     cmd.psi_target_rad = normalize_angle(w.own.heading_rad + n1.step.dpsi_rad);
     cmd.a_mps2 = std::abs(n1.step.v_end_mps - w.own.speed_mps) / tree.dt();
     cmd.omega_radps = std::abs(n1.step.dpsi_rad) / tree.dt();
+    // Outside the speed limits (a rule 6 limit just dropped): get inside at
+    // full rate. At the step's own rate, replanned every tick, the speed
+    // would only approach the limit exponentially (time constant dt).
+    if (w.own.speed_mps > lim.upper_mps + 1e-6 && cmd.v_target_mps < w.own.speed_mps)
+      cmd.a_mps2 = std::max(cmd.a_mps2, std::abs(cls.a_min_mps2));
+    if (w.own.speed_mps < lim.lower_mps - 1e-6 && cmd.v_target_mps > w.own.speed_mps)
+      cmd.a_mps2 = std::max(cmd.a_mps2, cls.a_max_mps2);
     memo_actions_.clear();
     for (size_t i = 1; i < chain.size(); ++i) memo_actions_.push_back(static_cast<int8_t>(nodes[chain[i]].action));
     memo_t_s_ = w.t_s;

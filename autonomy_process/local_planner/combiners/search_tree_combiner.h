@@ -54,7 +54,9 @@
 //
 // The command is the first step of the best plan: v_target = its end speed
 // at a = |dv| / dt, psi_target = the heading at its end at omega = |dpsi| /
-// dt (the simulator approaches both at those rates). Without a complete
+// dt (the simulator approaches both at those rates); a ship faster than the
+// upper speed limit (or slower than the lower one) changes speed at the full
+// rate instead. Without a complete
 // plan the deepest valid branch is taken when it lasts longer than the time
 // to stop plus two steps; otherwise the command slows down at full
 // deceleration and turns away from the strongest repulsion (or the nearest
@@ -133,6 +135,12 @@ struct SearchTreeConfig {
   // limit, or what the corners and a stopping goal allow): on top of the
   // distance to go, so that a course change is cheaper than slowing (rule 8).
   double w_speed_loss = 0.5;
+  // [-] >= 0 per node x the step's deviation from the plain target-directed
+  // step (the larger of turn / full-rate turn and speed change / full-rate
+  // change, in [0, 2]): a manoeuvre must be worth more than this, so that
+  // nearly equal plans do not alternate (snaking) and the plain plan wins
+  // where nothing is in the way.
+  double w_deviation = 0.1;
   // Hull-to-hull clearance to every other ship (predicted on its present
   // speed and turn rate): cost w_clearance per node, linear from 0 at
   // clearance_soft_lengths to w at clearance_hard_lengths x the longer
