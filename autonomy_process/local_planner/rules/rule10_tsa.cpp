@@ -22,6 +22,8 @@ Rule10Config Rule10Config::from_params(const std::map<std::string, double>& p) {
   c.end_margin_lengths = planner_param(p, "rule10.end_margin_lengths");
   c.margin_lengths = planner_param(p, "rule10.margin_lengths");
   c.margin_radii = planner_param(p, "rule10.margin_radii");
+  c.obstruction_sizes = planner_param(p, "rule10.obstruction_sizes");
+  c.stopped_mps = planner_param(p, "situation.v_stopped_mps");
   return c;
 }
 
@@ -104,35 +106,52 @@ PotentialSource closed_multi_line(const char* tag, double strength, const Polygo
 
 }  // namespace
 
-TsaRelation tsa_route_relation(const Tsa& tsa, const NavMesh& mesh, const Route& route) {
-  if (!route.valid) return TsaRelation::outside;
+namespace {
+
+// The TSA rectangle against a region given by a point test and its convex
+// polygons: outline samples (corners and 15 points per side) all in ->
+// inside. The union of convex polygons can be concave, so a sample test is
+// the honest form; the spacing is 1/16 of a side. No sample in: a polygon
+// may still lie inside the TSA or cut through it between samples.
+template <typename In>
+TsaRelation relation_to(const Tsa& tsa, const In& in_region, const std::vector<const Polygon*>& polys) {
   const Polygon rect = tsa.outline();
-  // Sample the outline (corners and 15 points per side): all in the route
-  // polygons -> inside. The union of convex polygons can be concave, so a
-  // sample test is the honest form; the spacing is 1/16 of a side.
   constexpr int kSamples = 16;
   int in = 0, total = 0;
   for (size_t i = 0; i < rect.size(); ++i) {
     const Vec2& a = rect[i];
     const Vec2& b = rect[(i + 1) % rect.size()];
     for (int k = 0; k < kSamples; ++k, ++total)
-      if (in_route(a + (b - a) * (static_cast<double>(k) / kSamples), mesh, route)) ++in;
+      if (in_region(a + (b - a) * (static_cast<double>(k) / kSamples))) ++in;
   }
   if (in == total) return TsaRelation::inside;
   if (in > 0) return TsaRelation::partly_inside;
-  // No outline point in the route: a route polygon may still lie inside the
-  // TSA or cut through it between samples.
-  for (int pi : route.polygons) {
-    if (pi < 0 || pi >= static_cast<int>(mesh.polygons().size())) continue;
-    const Polygon& poly = mesh.polygons()[pi];
-    for (size_t j = 0; j < poly.size(); ++j) {
-      if (point_in_polygon(poly[j], rect)) return TsaRelation::partly_inside;
+  for (const Polygon* poly : polys) {
+    for (size_t j = 0; j < poly->size(); ++j) {
+      if (point_in_polygon((*poly)[j], rect)) return TsaRelation::partly_inside;
       for (size_t i = 0; i < rect.size(); ++i)
-        if (segments_intersect(poly[j], poly[(j + 1) % poly.size()], rect[i], rect[(i + 1) % rect.size()]))
+        if (segments_intersect((*poly)[j], (*poly)[(j + 1) % poly->size()], rect[i], rect[(i + 1) % rect.size()]))
           return TsaRelation::partly_inside;
     }
   }
   return TsaRelation::outside;
+}
+
+}  // namespace
+
+TsaRelation tsa_route_relation(const Tsa& tsa, const NavMesh& mesh, const Route& route) {
+  if (!route.valid) return TsaRelation::outside;
+  std::vector<const Polygon*> polys;
+  for (int pi : route.polygons)
+    if (pi >= 0 && pi < static_cast<int>(mesh.polygons().size())) polys.push_back(&mesh.polygons()[pi]);
+  return relation_to(tsa, [&](const Vec2& p) { return in_route(p, mesh, route); }, polys);
+}
+
+TsaRelation tsa_mesh_relation(const Tsa& tsa, const NavMesh& mesh) {
+  if (mesh.empty()) return TsaRelation::outside;
+  std::vector<const Polygon*> polys;
+  for (const Polygon& p : mesh.polygons()) polys.push_back(&p);
+  return relation_to(tsa, [&](const Vec2& p) { return mesh.locate(p) >= 0; }, polys);
 }
 
 std::optional<TsaPathClip> clip_path_to_tsa(const std::vector<Vec2>& path, const Tsa& tsa) {
@@ -222,7 +241,8 @@ void Rule10Tsa::add_block(const WorldView& world, const Tsa& tsa, BehaviorData& 
   data.add(closed_multi_line(tag(), c, tsa.outline()));
 }
 
-void Rule10Tsa::add_through(const WorldView& world, const Tsa& tsa, int lane, BehaviorData& data) const {
+Rule10Tsa::ThroughLegs Rule10Tsa::through_legs(const WorldView& world, const Tsa& tsa, int lane,
+                                               const Vec2& beyond) const {
   const TsaFrame f(tsa);
   const Vec2 own = world.own.position_m;
   // The lane's own frame: sL from its entry (0) to its exit (2 half_length)
@@ -233,20 +253,74 @@ void Rule10Tsa::add_through(const WorldView& world, const Tsa& tsa, int lane, Be
   const double len = 2.0 * f.half_length_m;
   const double l_c = -(f.half_separation_m + 0.5 * f.lane_width_m);
   auto at = [&](double s, double l) { return f.center + (s - f.half_length_m) * uL + l * nL; };
-  const double s_own = (own - f.center).dot(uL) + f.half_length_m;
-  const double l_own = (own - f.center).dot(nL);
-  const Vec2 entry = at(0.0, l_c), exit = at(len, l_c);
-  const double attract = cfg_.attract_strength_lengths * world.own.length_m;
-  if (attract > 0.0) {
-    Vec2 join = entry;
-    if (s_own > 0.0) {
-      // Alongside or inside: join the centre line ahead at join_angle
-      // (rule 10(b)(iii)) instead of turning back to the entry.
-      const double s_h = std::min(len, s_own + std::abs(l_own - l_c) / std::tan(cfg_.join_angle_rad));
-      join = at(s_h, l_c);
+  auto s_of = [&](const Vec2& p) { return (p - f.center).dot(uL) + f.half_length_m; };
+  auto l_of = [&](const Vec2& p) { return (p - f.center).dot(nL); };
+  const double tan_join = std::tan(cfg_.join_angle_rad);
+  const double s_own = s_of(own);
+  ThroughLegs legs;
+  // Alongside or inside: join the centre line ahead at join_angle (rule
+  // 10(b)(iii)) instead of turning back to the entry.
+  // Leave at the end, or, for a target beside the lane, from the side at
+  // join_angle so as to reach it (10(b)(iii)), not past it to the end.
+  // The turn out takes r tan(join_angle / 2) before the leg's start (the
+  // tangent of its fillet), r the turning radius at full speed.
+  const VesselClass& cls = own_class_or_default(world);
+  const double r = cfg_.approach_radii *
+                   std::max(cls.omega_max_radps > 1e-9 ? cls.v_max_mps / cls.omega_max_radps : 0.0, world.own.length_m);
+  double s_exit = len;
+  const double s_b = s_of(beyond);
+  if (s_b < len)
+    s_exit = std::clamp(s_b - std::abs(l_of(beyond) - l_c) / tan_join - r * std::tan(0.5 * cfg_.join_angle_rad), 0.0,
+                        len);
+  // Past that point own is leaving (towards the target): no pull back.
+  legs.leaving = s_own >= s_exit;
+  const double dl_own = l_of(own) - l_c;
+  double s_join = 0.0;
+  if (s_own > 0.0) {
+    s_join = s_own + std::abs(dl_own) / tan_join;
+  } else {
+    // Before the entry: joined at the end, in line with the lane. From far
+    // off to the side the last leg comes in at join_angle through a point
+    // one turning radius (at full speed) before the entry, so that the ship
+    // is lined up within join_angle when it enters (a direct line to the
+    // entry would enter at the angle of approach).
+    const Vec2 to_entry = at(0.0, l_c) - own;
+    const double n = to_entry.norm();
+    if (n > 1e-6 && to_entry.dot(uL) < n * std::cos(cfg_.join_angle_rad)) {
+      const double side = dl_own >= 0.0 ? 1.0 : -1.0;
+      const Vec2 pre = at(0.0, l_c) - (uL * std::cos(cfg_.join_angle_rad) + nL * (side * std::sin(cfg_.join_angle_rad))) * r;
+      if (s_of(pre) > s_own + 1e-6) {
+        legs.pre_m = pre;
+      } else {
+        // Beside the entry already: join from the side at join_angle.
+        s_join = std::max(0.0, s_own + std::abs(dl_own) / tan_join);
+      }
     }
-    if ((join - own).norm() > 1e-6) data.add(directed(tag(), attract, own, join));
-    if ((exit - join).norm() > 1e-6) data.add(directed(tag(), attract, join, exit));
+  }
+  s_join = std::min(s_exit, s_join);
+  legs.join_m = at(s_join, l_c);
+  legs.exit_m = at(std::max(s_exit, s_join), l_c);
+  return legs;
+}
+
+void Rule10Tsa::add_through(const WorldView& world, const Tsa& tsa, int lane, const Vec2& beyond,
+                            BehaviorData& data) const {
+  const TsaFrame f(tsa);
+  const Vec2 own = world.own.position_m;
+  const Vec2 uL = f.lane_direction(lane);
+  const Vec2 nL(-uL.y(), uL.x());
+  const double len = 2.0 * f.half_length_m;
+  auto at = [&](double s, double l) { return f.center + (s - f.half_length_m) * uL + l * nL; };
+  const ThroughLegs legs = through_legs(world, tsa, lane, beyond);
+  const double attract = cfg_.attract_strength_lengths * world.own.length_m;
+  if (attract > 0.0 && !legs.leaving) {
+    Vec2 from = own;
+    if (legs.pre_m) {
+      data.add(directed(tag(), attract, own, *legs.pre_m));
+      from = *legs.pre_m;
+    }
+    if ((legs.join_m - from).norm() > 1e-6) data.add(directed(tag(), attract, from, legs.join_m));
+    if ((legs.exit_m - legs.join_m).norm() > 1e-6) data.add(directed(tag(), attract, legs.join_m, legs.exit_m));
   }
   // Forbidden: separation zone and opposite lane, lL in [-half_sep, half_width].
   const Polygon forbidden = {at(0.0, -f.half_separation_m), at(len, -f.half_separation_m),
@@ -255,6 +329,27 @@ void Rule10Tsa::add_through(const WorldView& world, const Tsa& tsa, int lane, Be
   // Inside it a ring of repulsive lines would push deeper in: then only the
   // attraction towards the lane acts.
   if (c > 0.0 && !point_in_polygon(own, forbidden)) data.add(closed_multi_line(tag(), c, forbidden));
+}
+
+bool Rule10Tsa::obstructed(const WorldView& world, const Tsa& tsa, int lane, const ThroughLegs& legs) const {
+  const TsaFrame f(tsa);
+  const Vec2 uL = f.lane_direction(lane);
+  const ShipSnapshot& own = world.own;
+  for (const ShipSnapshot& o : world.others) {
+    if (o.name == own.name) continue;
+    // Traffic proceeding in the lane's direction is not in the way (it is
+    // followed, rule 13 if overtaken); anything else near the way in is.
+    const bool with_flow = std::abs(o.speed_mps) >= cfg_.stopped_mps &&
+                           heading_vector(o.heading_rad).dot(uL) >= std::cos(cfg_.through_max_angle_rad);
+    if (with_flow) continue;
+    const double limit = cfg_.obstruction_sizes * (ship_size_m(own) + ship_size_m(o));
+    const Vec2 from = legs.pre_m ? *legs.pre_m : own.position_m;
+    double d = std::min(distance_point_segment(o.position_m, from, legs.join_m),
+                        distance_point_segment(o.position_m, legs.join_m, legs.exit_m));
+    if (legs.pre_m) d = std::min(d, distance_point_segment(o.position_m, own.position_m, *legs.pre_m));
+    if (d < limit) return true;
+  }
+  return false;
 }
 
 bool Rule10Tsa::add_crossing(const WorldView& world, const Tsa& tsa, const Vec2& goal, BehaviorData& data,
@@ -331,23 +426,25 @@ void Rule10Tsa::process(const WorldView& world, BehaviorData& data) {
     const Tsa& tsa = world.scenario->tsas[i];
     TsaDecision d;
     d.tsa_index = static_cast<int>(i);
-    d.relation = tsa_route_relation(tsa, *world.navmesh, *world.route);
+    // Navigable water, not only the route's polygons: a generated mesh
+    // splits a TSA among polygons the route does not visit.
+    d.relation = tsa_mesh_relation(tsa, *world.navmesh);
     const bool own_inside = TsaFrame(tsa).inside(world.own.position_m);
     clips.push_back(clip_path_to_tsa(path, tsa));
     d.on_path = own_inside || clips.back().has_value();
     d.path_distance_m = d.on_path ? 0.0 : path_tsa_distance(path, tsa);
     if (own_inside && d.relation == TsaRelation::outside) d.relation = TsaRelation::partly_inside;
-    if (d.relation == TsaRelation::outside) {
-      d.action = TsaAction::ignore;
-    } else if (!d.on_path) {
-      // Not on the way: of no concern, unless own passes close (10(h)).
-      d.action = d.path_distance_m <= margin ? TsaAction::block : TsaAction::ignore;
+    if (d.relation == TsaRelation::outside || d.path_distance_m > margin) {
+      d.action = TsaAction::ignore;  // not in the water, or not on the way
     } else if (d.relation == TsaRelation::partly_inside && !own_inside) {
       d.action = TsaAction::block;
     } else {
       d.distance_m = own_inside ? 0.0 : tsa_distance(world.own.position_m, *tgt, tsa);
       if (d.distance_m < 0.0) {
-        d.action = TsaAction::block;
+        // Behind the ship: blocked when the path would lead back into it;
+        // one only close by (e.g. just left) is of no concern, and a block
+        // would push the ship off a goal beside it.
+        d.action = d.on_path ? TsaAction::block : TsaAction::ignore;
       } else if (best < 0 || d.distance_m < decisions_[best].distance_m) {
         best = static_cast<int>(decisions_.size());
       }
@@ -361,7 +458,7 @@ void Rule10Tsa::process(const WorldView& world, BehaviorData& data) {
   const Tsa& tsa = world.scenario->tsas[d.tsa_index];
   const TsaFrame f(tsa);
   // The intended direction through the TSA: where the path enters to where
-  // it leaves it (own -> goal when the path is only own inside it).
+  // it leaves it; own -> goal when the path only passes close by.
   const std::optional<TsaPathClip>& clip = clips[d.tsa_index];
   Vec2 dir = goal - world.own.position_m;
   Vec2 beyond = goal;
@@ -372,13 +469,29 @@ void Rule10Tsa::process(const WorldView& world, BehaviorData& data) {
   if (dir.norm() < 1e-6) return;
   const double c = dir.normalized().dot(f.u);
   if (std::abs(c) >= std::cos(cfg_.through_max_angle_rad)) {
+    const int lane = c > 0.0 ? 1 : 2;
+    // A lane that is only close to the path is joined by choice (the thesis
+    // prefers using a TSA to passing it); not when its way in is obstructed:
+    // then it is passed, keeping clear (10(h)), which the thesis found by
+    // backtracking (ch. 5.1.13).
+    if (!d.on_path && obstructed(world, tsa, lane, through_legs(world, tsa, lane, beyond))) {
+      d.action = TsaAction::block;
+      add_block(world, tsa, data);
+      return;
+    }
     d.action = TsaAction::through;
-    d.lane = c > 0.0 ? 1 : 2;
-    add_through(world, tsa, d.lane, data);
+    d.lane = lane;
+    add_through(world, tsa, d.lane, beyond, data);
     return;
   }
   TsaAction a = TsaAction::ignore;
-  if (add_crossing(world, tsa, beyond, data, &a)) d.action = a;
+  if (add_crossing(world, tsa, beyond, data, &a)) {
+    d.action = a;
+  } else if (!d.on_path) {
+    // Passing close by at an angle without crossing: keep clear (10(h)).
+    d.action = TsaAction::block;
+    add_block(world, tsa, data);
+  }
 }
 
 }  // namespace helmsman

@@ -21,11 +21,14 @@
 // drew a ship whose straight path ran 800 m north of a TSA down into its
 // lane and out south of it (a 1 km detour). A TSA that own's path does not
 // enter is ignored, unless own or its path comes within margin_m of it
-// (margin_lengths l_own + margin_radii turning radii v_max / omega_max):
-// then it is avoided as a block (rule 10(h): a vessel not using a TSA keeps
-// clear of it). Then, for a TSA on the path, against the route polygons
+// (margin_lengths l_own + margin_radii turning radii v_max / omega_max);
+// such a TSA close by is used by choice (the thesis prefers using a TSA to
+// passing it): joined when the path runs along it and the way in is not
+// obstructed by a ship that does not proceed with its flow, else kept clear
+// of as a block (rule 10(h)). Then, against the navigable water (the
+// navmesh; the thesis: the route polygons, which a generated mesh splits)
 // (ch. 4.2.4.3):
-//  - outside the route: ignored;
+//  - outside: ignored;
 //  - partly inside: a block (repulsive lines on its four sides);
 //  - inside: the signed distance of alg. 6 (0 with own inside; negative when
 //    the TSA lies behind the ship relative to its next target -> block).
@@ -34,9 +37,15 @@
 //  - through passage (intended direction: where the path enters -> leaves
 //    the TSA; own -> goal when it does not enter it; within
 //    through_max_angle of a lane's direction): attractive directed lines own
-//    -> lane entry -> lane exit on the lane's centre line; once own is past
+//    -> lane entry -> lane exit on the lane's centre line; coming from far
+//    off to the side (the entry more than join_angle off the lane's
+//    direction) via a lead-in point approach_radii turning radii (v_max /
+//    omega_max) before the entry on a leg at join_angle, so the ship enters
+//    lined up; once own is past
 //    the entry (alongside or inside) a helper point on the centre line ahead
-//    of it, reached at join_angle, replaces the entry; a repulsive multi-line
+//    of it, reached at join_angle, replaces the entry; for a target beside
+//    the lane (not beyond its end) the exit is where a leg at join_angle from
+//    the centre line reaches the target; a repulsive multi-line
 //    round the forbidden part (separation zone + opposite lane, unless own is
 //    in it) keeps it in its lane.
 //  - crossing: where own -> goal meets the TSA axis; when that is near or
@@ -79,6 +88,13 @@ struct Rule10Config {
   // 0.01 rad/s).
   double margin_lengths = 2.0;            // [ship lengths] [0, 100]
   double margin_radii = 1.0;              // [turning radii] [0, 20]
+  // A lane close to (not on) the path is not joined when a ship that is not
+  // proceeding with its flow lies within obstruction_sizes (size_own +
+  // size_other) of the way in (own -> join point -> exit): d_cpa_max.
+  double obstruction_sizes = 4.0;         // [sizes] [0, 50]
+  // [m/s] a ship slower than this does not proceed with the flow
+  // (situation.v_stopped_mps).
+  double stopped_mps = 0.25;
 
   static Rule10Config from_params(const std::map<std::string, double>& params);
 };
@@ -105,6 +121,10 @@ enum class TsaRelation : int8_t { outside = 0, partly_inside = 1, inside = 2 };
 const char* to_string(TsaRelation r);
 // The TSA rectangle against the union of the route polygons.
 TsaRelation tsa_route_relation(const Tsa& tsa, const NavMesh& mesh, const Route& route);
+// The same against the whole navmesh (the class's navigable water): what
+// process() uses, since a generated mesh splits a TSA among polygons the
+// route does not visit.
+TsaRelation tsa_mesh_relation(const Tsa& tsa, const NavMesh& mesh);
 
 // The part of a path (polyline) inside a TSA rectangle: where it first
 // enters and where it last leaves, and the index of the path point that
@@ -151,7 +171,19 @@ class Rule10Tsa : public Module {
 
  private:
   void add_block(const WorldView& world, const Tsa& tsa, BehaviorData& data) const;
-  void add_through(const WorldView& world, const Tsa& tsa, int lane, BehaviorData& data) const;
+  // Where a through passage joins the lane's centre line and leaves it
+  // (`beyond`: the path point after the TSA, or the goal); leaving: own is
+  // past the exit.
+  struct ThroughLegs {
+    std::optional<Vec2> pre_m;  // lead-in point before the entry (from far off to the side)
+    Vec2 join_m = Vec2::Zero();
+    Vec2 exit_m = Vec2::Zero();
+    bool leaving = false;
+  };
+  ThroughLegs through_legs(const WorldView& world, const Tsa& tsa, int lane, const Vec2& beyond) const;
+  void add_through(const WorldView& world, const Tsa& tsa, int lane, const Vec2& beyond, BehaviorData& data) const;
+  // Another ship not proceeding with the lane's flow near the way in.
+  bool obstructed(const WorldView& world, const Tsa& tsa, int lane, const ThroughLegs& legs) const;
   // [m] see margin_lengths.
   double margin_m(const WorldView& world) const;
   // False when the intended track does not cross the TSA at all.

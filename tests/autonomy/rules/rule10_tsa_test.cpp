@@ -72,6 +72,14 @@ TEST_CASE("Rule 10 relation to the route and alg. 6 distance", "[rule10]") {
     const NavMesh far({{{-2000, 500}, {2000, 500}, {2000, 2000}, {-2000, 2000}}});
     const Route rf = far.plan({-1500, 1000}, {1500, 1000});
     CHECK(tsa_route_relation(t, far, rf) == TsaRelation::outside);
+    // Against the whole mesh: a route through one polygon of a mesh that
+    // holds the whole TSA in two.
+    const NavMesh two({{{-2000, -2000}, {0, -2000}, {0, 2000}, {-2000, 2000}},
+                       {{0, -2000}, {2000, -2000}, {2000, 2000}, {0, 2000}}});
+    const Route r2 = two.plan({-1500, 0}, {-100, 300});
+    CHECK(tsa_route_relation(t, two, r2) == TsaRelation::partly_inside);
+    CHECK(tsa_mesh_relation(t, two) == TsaRelation::inside);
+    CHECK(tsa_mesh_relation(t, west) == TsaRelation::partly_inside);
   }
   SECTION("alg. 6: inside 0; ahead the distance; behind negative") {
     CHECK(tsa_distance({0, -90}, {1500, 0}, t) == 0.0);
@@ -181,13 +189,32 @@ TEST_CASE("Rule 10 crossing at right angles or going round", "[rule10]") {
 
 TEST_CASE("Rule 10 blocks", "[rule10]") {
   Rule10Tsa m;
-  SECTION("a TSA just behind the ship is blocked") {
+  SECTION("a TSA just behind the ship, off its path, is of no concern") {
     // 60 m past its east end, within the margin (2 x 20 m + 10 / 0.1 m).
     TsaWorld tw(ship("own", 560, 0, 0.0, 5.0), {1500, 0});
     BehaviorData d;
     m.process(tw.w.view, d);
     CHECK_FALSE(m.decisions()[0].on_path);
     CHECK(m.decisions()[0].path_distance_m == Approx(60.0));
+    CHECK(m.decisions()[0].distance_m < 0.0);
+    CHECK(m.decisions()[0].action == TsaAction::ignore);
+    CHECK(d.sources.empty());
+  }
+  SECTION("a TSA behind the ship that its path leads back into is blocked") {
+    // Path own -> (1000, 300) -> (-900, 0): the next target lies ahead
+    // (north-east), the TSA behind, and the path's last leg runs back
+    // through it (entering at x = 50).
+    TestWorld w(ship("own", 600, 0, 0.0, 5.0));
+    w.scenario.tsas = {test_tsa()};
+    NavMesh mesh = open_water();
+    Route r = mesh.plan({600, 0}, {-900, 0});
+    r.path_m = {{600, 0}, {1000, 300}, {-900, 0}};
+    w.view.navmesh = &mesh;
+    w.view.route = &r;
+    w.goal(-900, 0);
+    BehaviorData d;
+    m.process(w.view, d);
+    CHECK(m.decisions()[0].on_path);
     CHECK(m.decisions()[0].action == TsaAction::block);
     REQUIRE(d.sources.size() == 1);
     CHECK(d.sources[0].strength_m == Approx(40.0));  // 2 ship lengths
@@ -236,13 +263,42 @@ TEST_CASE("Rule 10 concerns only a TSA on the intended path or close to it", "[r
     CHECK(m.decisions()[0].action == TsaAction::ignore);
     CHECK(d.sources.empty());
   }
-  SECTION("a path 100 m north of the TSA, within the margin: kept clear of (block), not drawn into a lane") {
+  SECTION("a path 100 m north of the TSA, within the margin: the lane is used by choice") {
     TsaWorld tw(ship("own", -900, 250, 0.0, 5.0), {900, 250});
     BehaviorData d;
     m.process(tw.w.view, d);
     CHECK(m.decisions()[0].path_distance_m == Approx(100.0));
-    CHECK(m.decisions()[0].action == TsaAction::block);
-    CHECK(count_kind(d, SourceKind::directed_line) == 0);
+    CHECK(m.decisions()[0].action == TsaAction::through);
+    CHECK(m.decisions()[0].lane == 1);
+    SECTION("... unless its way in is obstructed by a ship not proceeding with the flow: kept clear of") {
+      // A stopped sailing vessel (size 15 m) at the lane entry: within
+      // 4 x (20 + 15) m of the way in.
+      tw.w.view.others = {ship("yacht", -500, -90, 0.0, 0.0, VesselType::sailing, 15.0, 4.0)};
+      BehaviorData d2;
+      m.process(tw.w.view, d2);
+      CHECK(m.decisions()[0].action == TsaAction::block);
+      CHECK(count_kind(d2, SourceKind::directed_line) == 0);
+      // A ship under way in the lane with its flow is no obstruction.
+      tw.w.view.others = {ship("coaster", -500, -90, 0.0, 5.0)};
+      BehaviorData d3;
+      m.process(tw.w.view, d3);
+      CHECK(m.decisions()[0].action == TsaAction::through);
+    }
+  }
+  SECTION("a path along the lane to a goal beside it leaves from the side at 30 deg, not at the end") {
+    TsaWorld tw(ship("own", -900, -90, 0.0, 5.0), {200, -290});
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    REQUIRE(m.decisions()[0].action == TsaAction::through);
+    const PotentialSource* last = nullptr;
+    for (const auto& s : d.sources)
+      if (s.kind == SourceKind::directed_line) last = &s;
+    REQUIRE(last);
+    // Exit where a 30 deg leg from the centre line (y = -90) reaches the
+    // goal 200 m south of it, x = 200 - 200 / tan(30 deg) = -146, less the
+    // fillet of the turn out, r tan(15 deg) with r = 10 / 0.1 = 100 m.
+    CHECK(last->points_m[1].x() == Approx(200.0 - 200.0 / std::tan(deg(30.0)) - 100.0 * std::tan(deg(15.0))));
+    CHECK(last->points_m[1].y() == Approx(-90.0));
   }
   SECTION("the path through it (not own -> goal) decides: a route corner south of the TSA") {
     // Funnel path own -> corner -> goal dips through the TSA; own -> goal
