@@ -167,6 +167,7 @@ struct Src {
   std::vector<std::array<double, 4>> box;  // min x, min y, max x, max y; one for a static source
   std::vector<PotentialSource> at;         // movable: the source frozen at t_k (kind line / point)
   std::vector<std::array<double, 4>> seg;  // static polyline: the box of each segment's range
+  bool line = false;                       // a line or polyline (crossing test)
 };
 
 bool in_box(const std::array<double, 4>& b, const Vec2& p) {
@@ -234,10 +235,10 @@ class Tree {
     r.aim = ctx_.advance(std::min(memo_aim, std::max(0, n_aims - 1)), r.s.pos_m, r.route_index);
     r.dtg = ctx_.aims().empty() ? 0.0 : ctx_.goal_distance(r.aim, r.s.pos_m);
     root_psi_ = r.s.psi_rad;
-    prepare_sources(r.s.pos_m);
+    prepare_sources();
     prepare_others(r);
-    double pen = 0.0, dummy_b = 0.0, dummy_a = 0.0;
-    field(r.s.pos_m, 0, pen, dummy_b, dummy_a);
+    double pen = 0.0, dummy_2 = 0.0, dummy_b = 0.0, dummy_a = 0.0;
+    field(r.s.pos_m, 0, pen, dummy_2, dummy_b, dummy_a);
     r.penetration = pen;
     r.f = estimate(r);
     r.key = cfg_.heuristic_weight * r.f;
@@ -281,8 +282,14 @@ class Tree {
     if (ok && ctx_.validity() == plan::Validity::route_hull) ok = ctx_.in_route(0.5 * (p.s.pos_m + c.s.pos_m));
 
     // The time-variant field at the node.
-    double pen = 0.0, pen_bounds = 0.0, attract = 0.0;
-    field(c.s.pos_m, k, pen, pen_bounds, attract);
+    double pen = 0.0, pen2 = 0.0, pen_bounds = 0.0, attract = 0.0;
+    field(c.s.pos_m, k, pen, pen2, pen_bounds, attract);
+    // A repulsive line crossed between the nodes counts as being on it:
+    // 52 m steps would otherwise hop over a thin line (a TSA's block, a
+    // side line) unseen.
+    const double crossed = crossings(p.s.pos_m, c.s.pos_m, k);
+    pen += crossed;
+    pen2 += crossed;
     c.penetration = pen;
     if (!(pen <= cfg_.force_threshold || pen < p.penetration - 1e-9)) ok = false;
     double cost = unit_m_ * (cfg_.w_field * pen + cfg_.w_route_bounds * pen_bounds + cfg_.w_attract * attract);
@@ -458,9 +465,30 @@ class Tree {
     return j;
   }
 
-  // Normalised repulsion (sources but the route bounds), the route bounds'
-  // and the attractive cost at p, depth k.
-  void field(const Vec2& p, int k, double& pen, double& pen_bounds, double& attract) const {
+  // Repulsive line sources (not the route bounds: the hull test guards
+  // them) whose segments the chord a -> b crosses, at depth k.
+  double crossings(const Vec2& a, const Vec2& b, int k) const {
+    const std::array<double, 4> chord = {std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.x(), b.x()),
+                                         std::max(a.y(), b.y())};
+    double n = 0.0;
+    for (const Src& src : srcs_) {
+      if (src.role != Role::repulse || !src.line) continue;
+      const auto& bx = src.box[src.box.size() == 1 ? 0 : k];
+      // The box holds the range around the points; the chord must touch it.
+      if (chord[2] < bx[0] || chord[3] < bx[1] || chord[0] > bx[2] || chord[1] > bx[3]) continue;
+      const std::vector<Vec2>& pts = src.at.empty() ? src.s->points_m : src.at[k].points_m;
+      for (size_t i = 0; i + 1 < pts.size(); ++i)
+        if (segments_intersect(a, b, pts[i], pts[i + 1])) {
+          n += 1.0;
+          break;
+        }
+    }
+    return n;
+  }
+
+  // Normalised repulsion (sources but the route bounds: linear and
+  // squared), the route bounds' and the attractive cost at p, depth k.
+  void field(const Vec2& p, int k, double& pen, double& pen2, double& pen_bounds, double& attract) const {
     const double t = k * dt_;
     for (const Src& src : srcs_) {
       bool near = in_box(src.box[src.box.size() == 1 ? 0 : k], p);
@@ -476,7 +504,10 @@ class Tree {
       if (!std::isfinite(f.x()) || !std::isfinite(f.y())) continue;
       const double m = f.norm() / src.range_m;
       switch (src.role) {
-        case Role::repulse: pen += m; break;
+        case Role::repulse:
+          pen += m;
+          pen2 += m * m;
+          break;
         case Role::bounds: pen_bounds += m; break;
         case Role::attract:
           // No pull: out of range (1), or past a directed line's end or on
@@ -488,7 +519,7 @@ class Tree {
     }
   }
 
-  void prepare_sources(const Vec2& root) {
+  void prepare_sources() {
     srcs_.clear();
     for (const PotentialSource& s : data_.sources) {
       if (!(std::abs(s.strength_m) > 0.0) || !std::isfinite(s.strength_m) || s.points_m.empty()) continue;
@@ -497,11 +528,9 @@ class Tree {
       src.range_m = std::abs(s.strength_m);
       if (s.origin == "route_bounds") src.role = Role::bounds;
       else if (s.strength_m > 0.0) src.role = Role::repulse;
-      else {
-        src.role = Role::attract;
-        // Only a source the ship is in now (see the file comment).
-        if (!(source_force(s, root, 0.0).norm() > 0.0)) continue;
-      }
+      else src.role = Role::attract;
+      src.line = s.points_m.size() >= 2 && s.kind != SourceKind::point && s.kind != SourceKind::movable_point &&
+                 s.kind != SourceKind::directed_line;
       const bool movable = s.kind == SourceKind::movable_point || s.kind == SourceKind::movable_line;
       if (!movable && s.points_m.size() >= 3) {
         for (size_t i = 0; i + 1 < s.points_m.size(); ++i) {
@@ -577,16 +606,31 @@ class Tree {
       o.pass_m = cfg_.passing_range_sizes * sizes;
       o.ahead_m = std::max(cfg_.cross_ahead_min_sizes * sizes, std::abs(s.speed_mps) * cfg_.cross_ahead_time_s);
       const bool moving = std::abs(o.speed_mps) >= ctx_.stopped_mps();
-      bool in_situation = false;
+      bool in_situation = false, keep_course = false, give_way = false, last_moment = false;
+      const bool on_port = relative_bearing(own, s.position_m) > 0.0;
       for (const PotentialSource& src : data_.sources) {
         if (src.other_ship != s.name || s.name.empty()) continue;
         in_situation = true;
-        if (!(src.strength_m > 0.0)) continue;  // stand-on (attractive) lines carry no role here
+        const bool encounter = src.origin == "rule12" || src.origin == "rule13" || src.origin == "rule14" ||
+                               src.origin == "rule15" || src.origin == "rule18";
+        if (src.origin == "rule17") last_moment = true;
+        if (!(src.strength_m > 0.0)) {
+          // The stand-on processing of an encounter rule: keep course.
+          if (encounter && src.kind == SourceKind::directed_line) keep_course = true;
+          continue;
+        }
+        if (encounter) give_way = true;
         if (src.origin == "rule14") o.port_side = o.no_port_turn = true;
         if (src.origin == "rule15" && moving) o.port_side = o.no_cross_ahead = true;
-        if (src.origin == "rule17" && relative_bearing(own, s.position_m) > 0.0) o.no_port_turn = true;
       }
+      const bool stand_on = keep_course && !give_way;
       if (restricted_ && in_situation) o.no_port_turn = true;
+      // Stand-on (rule 17(a)(i)): keep course and speed, so the predicted
+      // clearance does not make it act early (only the hard limit holds);
+      // the last-moment layer (rule17 sources) decides when it acts. Never
+      // to port for a vessel on its own port side (17(c)).
+      if (stand_on && !last_moment) o.soft_m = o.hard_m;
+      if ((stand_on || last_moment) && on_port) o.no_port_turn = true;
       if (bits < kMaxBits) {
         o.bit = uint64_t{1} << bits;
         ++bits;
