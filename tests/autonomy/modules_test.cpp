@@ -112,6 +112,19 @@ TEST_CASE("route_boundary: non-gate edges chained into the corridor outline", "[
   }
 }
 
+TEST_CASE("route_boundary: an edge to a mesh polygon off the route is water, no wall", "[modules]") {
+  // Two squares side by side; the route stays in the western one.
+  const NavMesh mesh({{{-100, 0}, {0, 0}, {0, 100}, {-100, 100}}, {{0, 0}, {100, 0}, {100, 100}, {0, 100}}});
+  const Route route = mesh.plan({-80, 50}, {-20, 50});
+  REQUIRE(route.valid);
+  REQUIRE(route.polygons.size() == 1);
+  const auto chains = route_boundary(mesh, route);
+  REQUIRE(chains.size() == 1);
+  // West, south and north sides only: 100 + 100 + 100.
+  CHECK(length_of(chains[0]) == Approx(300.0));
+  CHECK_FALSE(has_segment_on_gate(chains[0], {0, 0}, {0, 100}));
+}
+
 TEST_CASE("distance_to_polygon", "[modules]") {
   const Polygon sq = rect(0, 0, 10, 10);
   CHECK(distance_to_polygon({5, 5}, sq) == 0.0);

@@ -83,9 +83,17 @@ std::vector<std::vector<Vec2>> route_boundary(const NavMesh& mesh, const Route& 
     const int poly_index = route.polygons[k];
     if (poly_index < 0 || poly_index >= static_cast<int>(mesh.polygons().size())) continue;
     const Polygon& poly = mesh.polygons()[poly_index];
+    // Every edge shared with another mesh polygon is water on both sides,
+    // not only the route's own gates: a wall on an edge to a polygon off
+    // the route would push the ship each time the route is planned afresh
+    // from the polygon it has just entered (the edge behind it is then no
+    // gate of the new route; measured in case 5.1.13). The combiner keeps
+    // the plan inside the route polygons anyway.
     std::vector<const Gate*> gates;
     if (k > 0 && k - 1 < static_cast<int>(route.gates.size())) gates.push_back(&route.gates[k - 1]);
     if (k < static_cast<int>(route.gates.size())) gates.push_back(&route.gates[k]);
+    for (int g : mesh.gates_of(poly_index))
+      if (g >= 0 && g < static_cast<int>(mesh.gates().size())) gates.push_back(&mesh.gates()[g]);
     for (size_t i = 0; i < poly.size(); ++i) subtract_gates(poly[i], poly[(i + 1) % poly.size()], gates, tol, pieces);
   }
 

@@ -1,6 +1,8 @@
 // General module "Routengrenzen" (route bounds, thesis ch. 4.2.4.2,
-// fig. 4.20): the edges of the route polygons that are not gates of the
-// route repel the ship, as one multi-line per connected stretch of boundary
+// fig. 4.20): the edges of the route polygons that are not gates repel the
+// ship (gates of the route, and every other edge shared with a mesh
+// polygon: water on both sides; the thesis: gates of the route), as one
+// multi-line per connected stretch of boundary
 // (one in the usual case: the outline of the route corridor). Only polygons
 // within lookahead_s x current speed (at least min_distance_lengths ship
 // lengths) of the ship are used, so long routes stay cheap.

@@ -274,6 +274,7 @@ Rule10Tsa::ThroughLegs Rule10Tsa::through_legs(const WorldView& world, const Tsa
                         len);
   // Past that point own is leaving (towards the target): no pull back.
   legs.leaving = s_own >= s_exit;
+  legs.before_entry = s_own <= 0.0;
   const double dl_own = l_of(own) - l_c;
   double s_join = 0.0;
   if (s_own > 0.0) {
@@ -471,12 +472,15 @@ void Rule10Tsa::process(const WorldView& world, BehaviorData& data) {
   if (std::abs(c) >= std::cos(cfg_.through_max_angle_rad)) {
     const int lane = c > 0.0 ? 1 : 2;
     // A lane that is only close to the path is joined by choice (the thesis
-    // prefers using a TSA to passing it); not when its way in is obstructed:
-    // then it is passed, keeping clear (10(h)), which the thesis found by
-    // backtracking (ch. 5.1.13).
-    if (!d.on_path && obstructed(world, tsa, lane, through_legs(world, tsa, lane, beyond))) {
-      d.action = TsaAction::block;
-      add_block(world, tsa, data);
+    // prefers using a TSA to passing it), at its entry: not when its way in
+    // is obstructed, and not by a ship already alongside it. Then it is
+    // passed on the path, which keeps clear of it (10(h)); the thesis found
+    // that by backtracking (ch. 5.1.13).
+    const ThroughLegs legs = through_legs(world, tsa, lane, beyond);
+    if (!d.on_path && (!legs.before_entry || obstructed(world, tsa, lane, legs))) {
+      // Own's path keeps clear of it already (10(h)); a block's field would
+      // only push the ship off its path (and off a goal beside the TSA).
+      d.action = TsaAction::ignore;
       return;
     }
     d.action = TsaAction::through;
@@ -485,13 +489,8 @@ void Rule10Tsa::process(const WorldView& world, BehaviorData& data) {
     return;
   }
   TsaAction a = TsaAction::ignore;
-  if (add_crossing(world, tsa, beyond, data, &a)) {
-    d.action = a;
-  } else if (!d.on_path) {
-    // Passing close by at an angle without crossing: keep clear (10(h)).
-    d.action = TsaAction::block;
-    add_block(world, tsa, data);
-  }
+  // Passing close by at an angle without crossing: the path keeps clear.
+  if (add_crossing(world, tsa, beyond, data, &a)) d.action = a;
 }
 
 }  // namespace helmsman

@@ -23,9 +23,11 @@
 // enter is ignored, unless own or its path comes within margin_m of it
 // (margin_lengths l_own + margin_radii turning radii v_max / omega_max);
 // such a TSA close by is used by choice (the thesis prefers using a TSA to
-// passing it): joined when the path runs along it and the way in is not
-// obstructed by a ship that does not proceed with its flow, else kept clear
-// of as a block (rule 10(h)). Then, against the navigable water (the
+// passing it): joined at its entry when the path runs along it, own has not
+// come alongside it yet and the way in is not obstructed by a ship that does
+// not proceed with its flow; else own's path, which does not enter it, keeps
+// clear of it (rule 10(h)) and it is ignored (a block's field would only
+// push the ship off its path, or off a goal beside the TSA). Then, against the navigable water (the
 // navmesh; the thesis: the route polygons, which a generated mesh splits)
 // (ch. 4.2.4.3):
 //  - outside: ignored;
@@ -179,6 +181,7 @@ class Rule10Tsa : public Module {
     Vec2 join_m = Vec2::Zero();
     Vec2 exit_m = Vec2::Zero();
     bool leaving = false;
+    bool before_entry = false;  // own has not come alongside the lane yet
   };
   ThroughLegs through_legs(const WorldView& world, const Tsa& tsa, int lane, const Vec2& beyond) const;
   void add_through(const WorldView& world, const Tsa& tsa, int lane, const Vec2& beyond, BehaviorData& data) const;

@@ -270,20 +270,28 @@ TEST_CASE("Rule 10 concerns only a TSA on the intended path or close to it", "[r
     CHECK(m.decisions()[0].path_distance_m == Approx(100.0));
     CHECK(m.decisions()[0].action == TsaAction::through);
     CHECK(m.decisions()[0].lane == 1);
-    SECTION("... unless its way in is obstructed by a ship not proceeding with the flow: kept clear of") {
+    SECTION("... unless its way in is obstructed by a ship not proceeding with the flow: passed on the path") {
       // A stopped sailing vessel (size 15 m) at the lane entry: within
       // 4 x (20 + 15) m of the way in.
       tw.w.view.others = {ship("yacht", -500, -90, 0.0, 0.0, VesselType::sailing, 15.0, 4.0)};
       BehaviorData d2;
       m.process(tw.w.view, d2);
-      CHECK(m.decisions()[0].action == TsaAction::block);
-      CHECK(count_kind(d2, SourceKind::directed_line) == 0);
+      CHECK(m.decisions()[0].action == TsaAction::ignore);
+      CHECK(d2.sources.empty());
       // A ship under way in the lane with its flow is no obstruction.
       tw.w.view.others = {ship("coaster", -500, -90, 0.0, 5.0)};
       BehaviorData d3;
       m.process(tw.w.view, d3);
       CHECK(m.decisions()[0].action == TsaAction::through);
     }
+  }
+  SECTION("a ship already alongside a lane its path does not enter stays on its path") {
+    TsaWorld tw(ship("own", 0, -250, 0.0, 5.0), {900, -250});
+    BehaviorData d;
+    m.process(tw.w.view, d);
+    CHECK(m.decisions()[0].path_distance_m == Approx(100.0));
+    CHECK(m.decisions()[0].action == TsaAction::ignore);
+    CHECK(d.sources.empty());
   }
   SECTION("a path along the lane to a goal beside it leaves from the side at 30 deg, not at the end") {
     TsaWorld tw(ship("own", -900, -90, 0.0, 5.0), {200, -290});
