@@ -1,6 +1,8 @@
 #include "autonomy_process/autonomy_app.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 
 namespace helmsman {
@@ -63,7 +65,12 @@ void AutonomyApp::on_world_state(const world_state_t& m) {
   if (msg->run_id != opt_.run_id || !core_.ready() || done_) return;
   AutonomyOutputs out;
   try {
+    // Wall time is measured for the report only; planning never reads it.
+    const auto t0 = std::chrono::steady_clock::now();
+    const int64_t tick_before = core_.last_tick();
     out = core_.on_world_state(*msg);
+    if (core_.last_tick() != tick_before)  // a planned cycle, not a resend
+      cycle_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   } catch (const std::exception& e) {
     fail(std::string("planning failed at tick ") + std::to_string(msg->tick) + ": " + e.what());
     return;
@@ -74,6 +81,7 @@ void AutonomyApp::on_world_state(const world_state_t& m) {
   if (out.command) lcm_.publish("COMMAND_" + opt_.ship, &*out.command);
   if (state_ != heartbeat_t::STATE_RUNNING) publish_heartbeat(heartbeat_t::STATE_RUNNING);
   if (out.own_ship_gone) done_ = true;
+  others_seen_ = std::max(others_seen_, msg->ships.size() > 0 ? msg->ships.size() - 1 : std::size_t{0});
 }
 
 void AutonomyApp::on_task(const task_t& m) {
@@ -117,6 +125,13 @@ int AutonomyApp::run(const std::function<bool()>& should_stop) {
     }
   }
   publish_heartbeat(heartbeat_t::STATE_STOPPING);
+  if (!cycle_ms_.empty()) {
+    std::vector<double> s = cycle_ms_;
+    std::sort(s.begin(), s.end());
+    std::fprintf(stderr, "autonomy_process/%s: %zu cycles, %zu other ships, cycle wall time median %.3f ms, p99 %.3f ms, worst %.3f ms\n",
+                 opt_.ship.c_str(), s.size(), others_seen_, s[s.size() / 2], s[std::min(s.size() - 1, s.size() * 99 / 100)],
+                 s.back());
+  }
   return exit_code_;
 }
 

@@ -58,6 +58,8 @@ class AutonomyApp {
   AutonomyCore core_;
   int8_t state_ = heartbeat_t::STATE_STARTING;
   bool done_ = false;
+  std::vector<double> cycle_ms_;   // [ms] wall time of each planned cycle (report at exit)
+  std::size_t others_seen_ = 0;    // most other ships in one world state
   int exit_code_ = 0;
 };
 
