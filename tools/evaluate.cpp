@@ -10,6 +10,8 @@
 #include "tools/lib/run_log.h"
 #include "tools/lib/svg_plot.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -46,6 +48,9 @@ options:
   --build-dir DIR    binaries from DIR/bin (default: the build this binary is in)
   --runs-dir DIR     where run folders go (default: runs/ in the checkout)
   --run-script FILE  the launcher (default: tools/helmsman-run of the checkout)
+  --combiner NAME    run every vessel class with this local-planner combiner
+                     (potential_field or search_tree) instead of the scenario's;
+                     the run uses a copy of the scenario in the runs folder
   --reasons          print each expectation's reason under its row
   --markdown         print the table as Markdown (for the README)
   --kinds            list the expectation kinds and their fields, then exit
@@ -97,6 +102,20 @@ int launch(const std::string& command, std::string& run_dir) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
 
+// A copy of the scenario with `combiner: name` in every vessel class, written
+// next to the runs; returns its path.
+fs::path with_combiner(const fs::path& scenario, const std::string& name, const fs::path& dir) {
+  YAML::Node root = YAML::LoadFile(scenario.string());
+  for (auto kv : root["vessel_classes"]) kv.second["combiner"] = name;
+  fs::create_directories(dir);
+  const fs::path out = dir / (".evaluate-" + scenario.stem().string() + "-" + name + ".yaml");
+  YAML::Emitter e;
+  e << root;
+  std::ofstream(out) << "# " << scenario.string() << " with combiner " << name << " (helmsman_evaluate --combiner)\n"
+                     << e.c_str() << "\n";
+  return out;
+}
+
 std::string markdown_table(const std::vector<helmsman::CaseResult>& cases) {
   std::string o = "| case | expectation | measured | result |\n|---|---|---|---|\n";
   size_t passed = 0, total = 0;
@@ -120,8 +139,9 @@ int main(int argc, char** argv) {
   std::vector<Case> cases;
   fs::path root, build_dir, runs_dir, run_script;
   bool reasons = false, markdown = false;
+  std::string combiner;
   try {
-    CliArgs args(argc, argv, {"--build-dir", "--runs-dir", "--run-script"},
+    CliArgs args(argc, argv, {"--build-dir", "--runs-dir", "--run-script", "--combiner"},
                  {"--help", "--reasons", "--markdown", "--kinds"});
     const auto& pos = args.positional();
     if (args.flag("--help") || std::find(pos.begin(), pos.end(), "-h") != pos.end()) {
@@ -133,6 +153,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     reasons = args.flag("--reasons");
+    combiner = args.get("--combiner", "");
+    if (!combiner.empty() && combiner != "potential_field" && combiner != "search_tree")
+      throw UsageError("--combiner: expected potential_field or search_tree, got '" + combiner + "'");
     markdown = args.flag("--markdown");
     root = find_root();
     build_dir = args.has("--build-dir") ? fs::path(args.get("--build-dir", "")) : self_dir().parent_path();
@@ -187,14 +210,16 @@ int main(int argc, char** argv) {
   std::vector<CaseResult> results;
   for (const Prepared& p : prepared) {
     CaseResult cr;
-    cr.name = p.scenario.name;
+    cr.name = p.scenario.name + (combiner.empty() ? std::string() : " [" + combiner + "]");
     const auto t0 = std::chrono::steady_clock::now();  // progress only; results do not depend on it
     std::cerr << "helmsman_evaluate: " << cr.name << " ... " << std::flush;
     std::string run_dir = p.c.existing_run.string();
     if (p.c.existing_run.empty()) {
+      fs::path scenario = p.c.scenario;
+      if (!combiner.empty()) scenario = with_combiner(scenario, combiner, runs_dir);
       const std::string cmd = shell_quote(run_script.string()) + " --no-build --quiet --build-dir " +
                               shell_quote(build_dir.string()) + " --runs-dir " + shell_quote(runs_dir.string()) +
-                              " " + shell_quote(p.c.scenario.string());
+                              " " + shell_quote(scenario.string());
       const int rc = launch(cmd, run_dir);
       if (rc != 0) cr.error = "helmsman-run exited with " + std::to_string(rc);
     }
