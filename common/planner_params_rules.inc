@@ -18,6 +18,7 @@
 {"situation.stand_on_line_s", 60.0, 1.0, 1800.0, "s", "stand-on directed line along the course at the start is v_own t long: one minute of keeping course ahead"},
 {"situation.stand_on_line_min_lengths", 2.0, 0.0, 100.0, "ship lengths", "minimum length of the stand-on line (slow or stopped own ship)"},
 {"situation.stand_on_strength_sizes", 2.0, 0.0, 50.0, "sizes", "|c| of the stand-on line: holds course against weak fields, yields to give-way-sized ones; 0 disables it"},
+{"situation.channel_pass_ratio", 0.4, 0.05, 1.0, "-", "in a narrow channel (rule 9) the passing distance (and the reach of the encounter fields) is at most this fraction of its width: each in her starboard half is no risk"},
 {"rule08.max_alteration_rad", 1.5708, 0.05, 3.1416, "rad", "largest alteration of course a manoeuvre tries (beyond it, slow down)"},
 {"rule08.alteration_step_rad", 0.0873, 0.01, 0.5, "rad", "resolution of the alterations tried (5 deg)"},
 {"rule08.port_penalty", 1.5, 1.0, 10.0, "-", "a port alteration of a counts like a starboard one of penalty x a (rules 12, 13, 18 prescribe no side)"},

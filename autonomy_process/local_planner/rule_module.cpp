@@ -29,11 +29,12 @@ SituationConfig SituationConfig::from_params(const std::map<std::string, double>
   c.stand_on_line_s = planner_param(p, "situation.stand_on_line_s");
   c.stand_on_line_min_lengths = planner_param(p, "situation.stand_on_line_min_lengths");
   c.stand_on_strength_sizes = planner_param(p, "situation.stand_on_strength_sizes");
+  c.channel_pass_ratio = planner_param(p, "situation.channel_pass_ratio");
+  c.narrow = Rule09Config::from_params(p);
   return c;
 }
 
-double SituationConfig::act_time_s(const ShipSnapshot& own, const ShipSnapshot& other,
-                                   const VesselClass& cls) const {
+double SituationConfig::act_time_s(const ShipSnapshot& own, double d_cpa_max, const VesselClass& cls) const {
   // The time own needs to manoeuvre (rule 8(a), 16): turn through the
   // readily apparent alteration at full rate, then open d_cpa_max sideways
   // at that alteration. A ship at rest or slowed down will come up to
@@ -41,7 +42,22 @@ double SituationConfig::act_time_s(const ShipSnapshot& own, const ShipSnapshot& 
   const double v = std::max(std::abs(own.speed_mps), reaim_speed_ratio * cls.v_max_mps);
   const double s = std::sin(act_alteration_rad);
   if (!(v > 1e-6) || !(cls.omega_max_radps > 1e-9) || !(s > 1e-6)) return std::numeric_limits<double>::infinity();
-  return act_time_factor * (act_alteration_rad / cls.omega_max_radps + d_cpa_max_m(own, other) / (v * s));
+  return act_time_factor * (act_alteration_rad / cls.omega_max_radps + d_cpa_max / (v * s));
+}
+
+double SituationConfig::sea_room_m(const WorldView& world, const ShipSnapshot& other) const {
+  double room = std::numeric_limits<double>::infinity();
+  if (!world.navmesh || !world.route || !world.route->valid) return room;
+  const auto& polys = world.navmesh->polygons();
+  for (const ChannelSection& c :
+       channel_sections(*world.navmesh, *world.route, world.own.position_m, world.own.length_m, narrow)) {
+    if (!c.narrow || c.route_index < 0 || c.route_index >= static_cast<int>(world.route->polygons.size())) continue;
+    const int p = world.route->polygons[c.route_index];
+    if (p < 0 || p >= static_cast<int>(polys.size())) continue;
+    if (point_in_polygon(world.own.position_m, polys[p]) || point_in_polygon(other.position_m, polys[p]))
+      room = std::min(room, channel_pass_ratio * c.width_m);
+  }
+  return room;
 }
 
 Encounter assess_encounter(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
@@ -51,8 +67,8 @@ Encounter assess_encounter(const WorldView& world, const ShipSnapshot& other, co
   e.d_max_m = cfg.d_max_m(own, other);
   e.approaching = is_approaching(own, other);
   e.cpa = compute_cpa(own, other);
-  e.d_cpa_max_m = cfg.d_cpa_max_m(own, other);
-  e.act_time_s = cfg.act_time_s(own, other, own_class_or_default(world));
+  e.d_cpa_max_m = cfg.d_cpa_max_m(world, other);
+  e.act_time_s = cfg.act_time_s(own, e.d_cpa_max_m, own_class_or_default(world));
   e.bearing_rad = relative_bearing_rad(own, other);
   e.own_bearing_rad = relative_bearing_rad(other, own);
   return e;
@@ -135,7 +151,7 @@ std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig
 bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
   const ShipSnapshot& own = world.own;
   if (is_approaching(own, other)) return false;
-  const double limit = cfg.d_pass_m(own, other);
+  const double limit = cfg.d_pass_m(world, other);
   if ((other.position_m - own.position_m).norm() < limit) return false;
   // The combiner steers for the target once the situation is gone, at about
   // its cruise speed: that course must be clear as well, else the situation
@@ -190,13 +206,13 @@ Role role_against(bool own_gives_way, const ShipSnapshot& other, const Situation
   return std::abs(other.speed_mps) < cfg.v_stopped_mps ? Role::give_way : Role::stand_on;
 }
 
-PotentialSource give_way_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
+PotentialSource give_way_line(const char* tag, const WorldView& world, const ShipSnapshot& other,
                               const SituationConfig& cfg) {
   PotentialSource s;
   s.kind = SourceKind::movable_line;
   s.origin = tag;
   s.other_ship = other.name;
-  s.strength_m = cfg.give_way_range_m(own, other);
+  s.strength_m = cfg.give_way_range_m(world, other);
   const Vec2 half = heading_vector(other.heading_rad) * (0.5 * cfg.give_way_line_factor * other.length_m);
   s.points_m = {other.position_m - half, other.position_m + half};
   s.speed_mps = other.speed_mps;
@@ -206,13 +222,13 @@ PotentialSource give_way_line(const char* tag, const ShipSnapshot& own, const Sh
   return s;
 }
 
-PotentialSource side_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
+PotentialSource side_line(const char* tag, const WorldView& world, const ShipSnapshot& other,
                           const Vec2& from_m, const Vec2& anchor_m, const SituationConfig& cfg) {
   PotentialSource s;
   s.kind = SourceKind::line;
   s.origin = tag;
   s.other_ship = other.name;
-  s.strength_m = cfg.d_side_m(own, other);
+  s.strength_m = std::min(cfg.d_side_m(world.own, other), cfg.sea_room_m(world, other));
   s.points_m = {from_m, anchor_m};
   return s;
 }
@@ -232,7 +248,7 @@ PotentialSource stand_on_line(const char* tag, const ShipSnapshot& own, const Sh
 
 void add_give_way(const char* tag, const WorldView& world, const ShipSnapshot& other, const Situation& s,
                   const SituationConfig& cfg, BehaviorData& data) {
-  data.add(give_way_line(tag, world.own, other, cfg));
+  data.add(give_way_line(tag, world, other, cfg));
   // Without a prescribed side a lone line over the other ship can sit
   // straight across own's track: its force then only brakes (thesis case C,
   // ch. 5.1.16). Seamanship resolves the doubt by altering to starboard and
@@ -240,7 +256,7 @@ void add_give_way(const char* tag, const WorldView& world, const ShipSnapshot& o
   // ship to own's port side says exactly that. Only for ships forward of the
   // beam: one abaft the beam is not in the way ahead.
   if (cfg.starboard_bias && std::abs(relative_bearing_rad(world.own, other)) < 0.5 * kPi)
-    data.add(side_line(tag, world.own, other, other.position_m, side_anchor(s, world.own, other, cfg), cfg));
+    data.add(side_line(tag, world, other, other.position_m, side_anchor(s, world.own, other, cfg), cfg));
 }
 
 void add_stand_on(const char* tag, const WorldView& world, const ShipSnapshot& other, const Situation& s,

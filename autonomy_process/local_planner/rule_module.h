@@ -24,6 +24,7 @@
 
 #include "autonomy_process/local_planner/behavior.h"
 #include "autonomy_process/local_planner/cpa.h"
+#include "autonomy_process/local_planner/rules/rule09_narrow_channel.h"
 #include "autonomy_process/local_planner/world_view.h"
 
 #include <algorithm>
@@ -114,6 +115,15 @@ struct SituationConfig {
   // [sizes] [0, 50] |c| of that attractive line, k (size_own + size_other):
   // holds the course against weak fields; yields to give-way-sized ones.
   double stand_on_strength_sizes = 2.0;
+  // [-] [0.05, 1] rule 8(c), 9(a): in a narrow channel (rule 9's test, on a
+  // polygon of own's route holding own or the other ship) there is no sea
+  // room for d_cpa_max; the passing distance of the encounter rules (and the
+  // reach of their fields) is then at most this fraction of the channel's
+  // width. 0.4: two ships each in the middle of her starboard half pass
+  // half the width apart, no risk; one in the middle of the channel is.
+  double channel_pass_ratio = 0.4;
+  // Which polygons are narrow (rule09.*).
+  Rule09Config narrow;
 
   static SituationConfig from_params(const std::map<std::string, double>& params);
 
@@ -140,13 +150,29 @@ struct SituationConfig {
   double give_way_range_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
     return give_way_range_sizes * sizes_m(own, other);
   }
+  // [m] the sea room of an encounter: channel_pass_ratio x the width of the
+  // narrowest narrow-channel polygon of own's route that holds own or the
+  // other ship; infinite in open water.
+  double sea_room_m(const WorldView& world, const ShipSnapshot& other) const;
+  // The same distances, limited by the sea room (what the rules use).
+  double d_cpa_max_m(const WorldView& world, const ShipSnapshot& other) const {
+    return std::min(d_cpa_max_m(world.own, other), sea_room_m(world, other));
+  }
+  double d_pass_m(const WorldView& world, const ShipSnapshot& other) const {
+    return end_clear_ratio * d_cpa_max_m(world, other);
+  }
+  double give_way_range_m(const WorldView& world, const ShipSnapshot& other) const {
+    return std::min(give_way_range_m(world.own, other), sea_room_m(world, other));
+  }
   // [s] act_time_factor x (phi / omega_max + d_cpa_max / (v sin phi)),
   // phi = act_alteration_rad, v = max(|v_own|, reaim_speed_ratio v_max) (see
   // act_time_factor). Infinite when the ship cannot move or turn.
-  double act_time_s(const ShipSnapshot& own, const ShipSnapshot& other, const VesselClass& cls) const;
+  // d_cpa_max_m: the encounter's (limited by the sea room).
+  double act_time_s(const ShipSnapshot& own, double d_cpa_max_m, const VesselClass& cls) const;
 };
 
 // The geometry every encounter start test needs (ch. 4.2.4.3, eq. 4.12-4.16).
+// d_cpa_max_m is limited by the sea room (SituationConfig::sea_room_m).
 struct Encounter {
   double distance_m = 0.0;
   double d_max_m = 0.0;      // eq. 4.12
@@ -233,7 +259,7 @@ Role role_against(bool own_gives_way, const ShipSnapshot& other, const Situation
 
 // SPEC give-way: a movable repulsive line of length c l_other laid over the
 // other ship along its heading, moving with its speed, heading, turn rate.
-PotentialSource give_way_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
+PotentialSource give_way_line(const char* tag, const WorldView& world, const ShipSnapshot& other,
                               const SituationConfig& cfg);
 // Repulsive line from `from` to the situation's side anchor (rule 14's line
 // of fig. 4.26, alg. 7 case 6): lies on own's port side and pushes own to
@@ -245,7 +271,7 @@ PotentialSource give_way_line(const char* tag, const ShipSnapshot& own, const Sh
 // Its range is d_side (a fence: zero where own stood at the start, a push
 // back only when own strays to port of its start track); the size of the
 // alteration is the manoeuvre's (rule 8, rules/rule08_manoeuvre.h).
-PotentialSource side_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
+PotentialSource side_line(const char* tag, const WorldView& world, const ShipSnapshot& other,
                           const Vec2& from_m, const Vec2& anchor_m, const SituationConfig& cfg);
 // Stand-on (rule 17 keep course): attractive directed line from own
 // position along `course_rad`, the heading own had when the situation

@@ -224,7 +224,7 @@ std::vector<double> Rule08Manoeuvre::resume_distances(const WorldView& world,
   const double r = std::abs(v_mps) / std::max(cls.omega_max_radps, 1e-6);
   const double swing = r * (1.0 - std::cos(std::min(std::abs(alteration_rad), 0.5 * kPi)));
   std::vector<double> out;
-  for (const ManoeuvreDemand& d : demands) out.push_back(cfg_.situation.d_pass_m(world.own, *d.other) + swing);
+  for (const ManoeuvreDemand& d : demands) out.push_back(cfg_.situation.d_pass_m(world, *d.other) + swing);
   return out;
 }
 
@@ -236,7 +236,7 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
   std::vector<double> required;
   bool port_ok = true;
   for (const ManoeuvreDemand& d : demands) {
-    required.push_back(sc.d_pass_m(own, *d.other));
+    required.push_back(sc.d_pass_m(world, *d.other));
     if (d.passing.starboard_only) port_ok = false;
   }
   // Other ships within eq. 4.12 range: a manoeuvre must not bring them
@@ -260,7 +260,7 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
     q.v_cruise_mps = v_cruise;
     const LegPrediction b = predict_leg(world, demands, q, cfg_);
     for (size_t j = 0; j < others.size(); ++j)
-      q.others_required_m[j] = std::min(sc.d_cpa_max_m(own, *others[j]), 0.999 * b.others_min_distance_m[j]);
+      q.others_required_m[j] = std::min(sc.d_cpa_max_m(world, *others[j]), 0.999 * b.others_min_distance_m[j]);
   }
 
   // Candidates by cost: 0, then act_alteration .. max_alteration to
@@ -299,9 +299,26 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
     }
     if (best.feasible || cfg_.slow_speed_ratio >= 1.0) break;
   }
+  if (state_.phase != ManoeuvrePhase::none && !best.feasible) {
+    // Nothing passes at d_pass (narrow water, several ships): keep the leg
+    // in hand unless another is clearly better (0.1 of d_pass), rather than
+    // a new "best" every cycle (rule 8(b): no succession of alterations).
+    LegQuery qi = q;
+    qi.course_rad = state_.course_rad;
+    qi.v_cruise_mps = std::min(v_cruise, state_.speed_limit_mps);
+    qi.resume = state_.phase == ManoeuvrePhase::alter;
+    qi.resume_m = resume_distances(world, demands, state_.alteration_rad, qi.v_cruise_mps);
+    const LegPrediction inc = predict_leg(world, demands, qi, cfg_);
+    if (inc.in_route && !(best.found && best.score > inc.score + 0.1)) {
+      state_.t_open_s = inc.t_open_s;
+      state_.score = inc.score;
+      return;
+    }
+  }
   ManoeuvreState s;
   s.base_course_rad = base;
   s.anchor_m = own.position_m;
+  s.altered = state_.altered;
   if (!best.found) {
     // Every leg leaves the route: keep the base course, the combiner and
     // the rules' fields deal with what is left.
@@ -310,6 +327,7 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
   } else {
     s.alteration_rad = best.alteration;
     s.phase = best.alteration == 0.0 ? ManoeuvrePhase::resume : ManoeuvrePhase::alter;
+    s.altered = s.altered || best.alteration != 0.0 || best.speed < 1.0;
     s.course_rad = normalize_angle(base + best.alteration);
     if (best.speed < 1.0) s.speed_limit_mps = v_cruise * best.speed;
     s.t_open_s = best.t_open;
@@ -340,7 +358,7 @@ void Rule08Manoeuvre::process(const WorldView& world, const std::vector<Manoeuvr
     // Rule 8(d): the effectiveness is checked until the others are past:
     // the present leg must still keep every one at d_cpa_max.
     std::vector<double> hold;
-    for (const ManoeuvreDemand& d : demands) hold.push_back(sc.d_cpa_max_m(own, *d.other));
+    for (const ManoeuvreDemand& d : demands) hold.push_back(sc.d_cpa_max_m(world, *d.other));
     LegQuery q;
     q.course_rad = state_.course_rad;
     q.base_course_rad = state_.base_course_rad;
@@ -362,7 +380,7 @@ void Rule08Manoeuvre::process(const WorldView& world, const std::vector<Manoeuvr
     // The offset that is needed is open once the base course from here
     // passes every give-way ship at d_pass: steer it again.
     std::vector<double> pass;
-    for (const ManoeuvreDemand& d : demands) pass.push_back(sc.d_pass_m(own, *d.other));
+    for (const ManoeuvreDemand& d : demands) pass.push_back(sc.d_pass_m(world, *d.other));
     LegQuery q;
     q.course_rad = state_.base_course_rad;
     q.base_course_rad = state_.base_course_rad;
@@ -383,8 +401,12 @@ void Rule08Manoeuvre::process(const WorldView& world, const std::vector<Manoeuvr
 
   // The leg as an attractive directed line from its start along its course,
   // to stand_on_line_s beyond the predicted opening of the ranges.
+  // No line while nothing has been altered (the base course is clear): the
+  // ship steers as without the manoeuvre (rule 9's side of a channel, the
+  // route's corners). Once altered, the base course line holds the parallel
+  // course until the situations end.
   const double strength = cfg_.attract_strength_lengths * own.length_m;
-  if (strength > 0.0) {
+  if (strength > 0.0 && state_.altered) {
     const Vec2 dir = heading_vector(state_.course_rad);
     const double along = std::max(0.0, (own.position_m - state_.anchor_m).dot(dir));
     const double v_ref = std::max({std::abs(own.speed_mps), std::min(v_cruise, state_.speed_limit_mps),

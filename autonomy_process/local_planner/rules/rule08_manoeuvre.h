@@ -50,7 +50,11 @@
 // range; simulated until the range to every give-way ship opens with own
 // steady on the leg (from then on the distances only grow), plus
 // stand_on_line_s (the leg's length beyond; the route is checked that far).
-// Output: an attractive directed line (origin "rule08") from where the leg
+// When no leg passes at d_pass (narrow water, several ships) the leg in
+// hand is kept unless another is better by 0.1 of d_pass (8(b): no
+// succession of alterations).
+// Output, once course or speed has been altered (a clear base course needs
+// nothing): an attractive directed line (origin "rule08") from where the leg
 // began along its course, reaching stand_on_line_s of travel beyond the
 // point where the ranges open, of strength attract_strength_lengths l_own;
 // plus the upper speed limit of a slow manoeuvre.
@@ -106,6 +110,7 @@ struct ManoeuvreState {
   Vec2 anchor_m = Vec2::Zero();  // where the present leg began
   double t_open_s = 0.0;         // predicted time to the opening of all ranges (from the last check)
   double score = 0.0;            // predicted min distance / required distance of the present leg
+  bool altered = false;          // course or speed has been altered in this manoeuvre
   std::vector<std::string> ships;  // give-way ships it answers, sorted
 };
 

@@ -101,8 +101,16 @@ std::vector<ChannelSection> channel_sections(const NavMesh& mesh, const Route& r
     // Missing gates: the chord through own position (first polygon) and
     // through the goal (last polygon), across the direction of travel.
     if (!has_in) {
-      const Vec2 far = has_out ? s.out_center_m : route.goal_m;
-      ok = chord_gate(poly, own_m, far - own_m, &s.in_left_m, &s.in_center_m, &s.in_width_m);
+      // Across the out-gate's forward normal (a_m is its left end seen along
+      // travel): own -> out-gate centre would tilt the chord ever more as
+      // own nears the gate, and with it the line and its range (measured
+      // at the end of the channel of case 5.1.4).
+      Vec2 travel = route.goal_m - own_m;
+      if (has_out) {
+        const Vec2 right = route.gates[i].b_m - route.gates[i].a_m;
+        travel = Vec2(-right.y(), right.x());
+      }
+      ok = chord_gate(poly, own_m, travel, &s.in_left_m, &s.in_center_m, &s.in_width_m);
     }
     if (ok && !has_out)
       ok = chord_gate(poly, route.goal_m, route.goal_m - s.in_center_m, &s.out_left_m, &s.out_center_m,

@@ -14,8 +14,9 @@
 // chords perpendicular to x_out through the leftmost and through the
 // rightmost vertex (relative to x_out) are L_left and L_right; width =
 // max(|L_left|, |L_right|). The first route polygon has no in-gate: the
-// chord through own position perpendicular to x_out stands in for it; the
-// last has no out-gate: the chord through the goal.
+// chord through own position perpendicular to its out-gate's normal (the
+// thesis: to x_out, which tilts as own nears the gate) stands in for it;
+// the last has no out-gate: the chord through the goal.
 // For a narrow polygon a repulsive line joins the points halfway between
 // each gate's left end (seen along travel) and its centre, so the ship is
 // pushed into the starboard half; its range is strength_width_ratio x the

@@ -45,7 +45,7 @@ bool Rule13Overtaking::end(const WorldView& world, const ShipSnapshot& other, co
     // waits for the target direction too, which never comes when the target
     // lies beside the other's track (scenario 5.1.8); any new risk from here
     // on is a crossing, judged afresh.
-    return ahead >= d_ofs && d >= sc.d_cpa_max_m(own, other) && own.speed_mps > other.speed_mps;
+    return ahead >= d_ofs && d >= sc.d_cpa_max_m(world, other) && own.speed_mps > other.speed_mps;
   }
   // Being overtaken: the overtaker is d_ofs ahead of own and drawing away.
   const double ahead = (other.position_m - own.position_m).dot(heading_vector(own.heading_rad));

@@ -38,9 +38,9 @@ void Rule14HeadOn::process(const WorldView& world, const ShipSnapshot& other, Si
   // of own ship (anchored where own was at the start, see side_line()), so
   // it lies on own's port side and the force at and ahead of own points to
   // starboard until own is its range away.
-  data.add(side_line(tag(), world.own, other, other.position_m, side_anchor(s, world.own, other, cfg_.situation),
+  data.add(side_line(tag(), world, other, other.position_m, side_anchor(s, world.own, other, cfg_.situation),
                      cfg_.situation));
-  data.add(give_way_line(tag(), world.own, other, cfg_.situation));
+  data.add(give_way_line(tag(), world, other, cfg_.situation));
 }
 
 PassingDemand Rule14HeadOn::passing_demand(const WorldView&, const ShipSnapshot&, const Situation&) const {

@@ -98,12 +98,12 @@ void Rule15Crossing::process(const WorldView& world, const ShipSnapshot& other, 
   // Fig. 4.27a: the first line keeps own off the water to port of its track
   // up to where the other will cross, the second lies on the other's track
   // ahead of it. Together they leave the way open only astern of the other.
-  data.add(side_line(tag(), world.own, other, *x_aux, anchor, sc));
+  data.add(side_line(tag(), world, other, *x_aux, anchor, sc));
   PotentialSource track;
   track.kind = SourceKind::line;
   track.origin = tag();
   track.other_ship = other.name;
-  track.strength_m = sc.give_way_range_m(world.own, other);
+  track.strength_m = sc.give_way_range_m(world, other);
   track.points_m = {other.position_m, *x_aux};
   data.add(track);
 }

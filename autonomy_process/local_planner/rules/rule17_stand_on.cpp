@@ -26,7 +26,10 @@ double rule17_d_cpa_limit_m(const ShipSnapshot& own, const ShipSnapshot& other, 
 std::optional<Situation> Rule17StandOn::start(const WorldView& world, const ShipSnapshot& other) const {
   const Encounter e = assess_encounter(world, other, cfg_.situation);
   if (!(e.distance_m < e.d_max_m && e.approaching)) return std::nullopt;
-  if (!(e.cpa.d_cpa_m < rule17_d_cpa_limit_m(world.own, other, cfg_))) return std::nullopt;
+  // In a narrow channel the hulls pass closer than eq. 4.17 in the normal
+  // course of things (each in her starboard half): no last moment then.
+  const double limit = std::min(rule17_d_cpa_limit_m(world.own, other, cfg_), cfg_.situation.sea_room_m(world, other));
+  if (!(e.cpa.d_cpa_m < limit)) return std::nullopt;
   // eq. 4.18-4.19 in time form (see header): within k radians of full-rudder
   // turning the ships meet.
   const double omega = std::max(own_class_or_default(world).omega_max_radps, 1e-6);
@@ -67,7 +70,7 @@ void Rule17StandOn::process(const WorldView& world, const ShipSnapshot& other, S
                             BehaviorData& data) const {
   const ShipSnapshot& own = world.own;
   const SituationConfig& sc = cfg_.situation;
-  const double c = std::max(sc.give_way_range_m(own, other),
+  const double c = std::max(sc.give_way_range_m(world, other),
                             cfg_.range_distance_ratio * (other.position_m - own.position_m).norm());
   const Vec2 anchor = side_anchor(s, own, other, sc);
   const Vec2 h0 = heading_vector(start_heading(s, own));
@@ -109,17 +112,17 @@ void Rule17StandOn::process(const WorldView& world, const ShipSnapshot& other, S
     const std::optional<Vec2> x_aux = line_intersection(anchor, h0, other.position_m, h_other);
     if (moves_away) {
       kase = 3;
-      out.push_back(give_way_line(tag(), own, other, sc));
+      out.push_back(give_way_line(tag(), world, other, sc));
     } else if (std::abs(dphi) < cfg_.phi_same_course_rad) {
       kase = 4;
       out.push_back(line(tag(), other, c, other.position_m, other.position_m + h_other * track_len));
     } else if (x_aux && (*x_aux - own.position_m).dot(h0) > 0.0) {
       kase = 5;
-      out.push_back(side_line(tag(), own, other, *x_aux, anchor, sc));
+      out.push_back(side_line(tag(), world, other, *x_aux, anchor, sc));
       out.push_back(line(tag(), other, c, *x_aux, other.position_m));
     } else {
       kase = 6;
-      out.push_back(side_line(tag(), own, other, other.position_m, anchor, sc));
+      out.push_back(side_line(tag(), world, other, other.position_m, anchor, sc));
     }
   }
 

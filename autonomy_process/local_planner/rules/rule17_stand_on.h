@@ -14,6 +14,8 @@
 // approaching, and
 //   d_cpa < max(l_own, w_own) + max(l_other, w_other) + d_safety  (eq. 4.17)
 //   |x_cpa,own - x_own| <= k r,  r = v_own / omega_max            (eq. 4.18-4.19)
+// (the first limited by the sea room of a narrow channel, SituationConfig::
+// sea_room_m, where ships pass that close in the normal course of things).
 // The second test is v_own t_cpa <= k v_own / omega_max, i.e. t_cpa <= k /
 // omega_max; that form is used so that a stopped own ship is covered too.
 // The role of the situation is give way (own acts).
