@@ -98,6 +98,7 @@ SearchTreeConfig SearchTreeConfig::from_params(const std::map<std::string, doubl
   c.restricted_visibility = p("search_tree.restricted_visibility");
   c.w_overshoot = p("search_tree.w_overshoot");
   c.extrapolate_s = p("search_tree.extrapolate_s");
+  c.stand_on_guard_factor = p("rule17.turn_time_factor");
   return c;
 }
 
@@ -147,6 +148,7 @@ struct Other {
   std::vector<Vec2> dir;        // heading_vector(psi_rad[k])
   double reach_m = 0.0;         // half diagonals of both hulls: clearance test cut-off
   double soft_m = 0.0, hard_m = 0.0;
+  int hard_depth = 1 << 30;     // the hard clearance holds up to this depth
   double pass_m = 0.0;          // passing-side relevance range
   double ahead_m = 0.0;         // crossing-ahead relevance range
   bool port_side = false;       // must pass with it on own's port side (rules 14, 15 give-way)
@@ -338,7 +340,7 @@ class Tree {
             std::min(hull_gap(p0 + tau * (p1 - p0), h_t, ctx_.length_m(), ctx_.beam_m(), q0 + tau * (q1 - q0), g_t,
                               o.length_m, o.beam_m),
                      hull_gap(p1, h1, ctx_.length_m(), ctx_.beam_m(), q1, o.dir[k], o.length_m, o.beam_m));
-        if (gap < o.hard_m) ok = false;
+        if (gap < o.hard_m && k <= o.hard_depth) ok = false;
         if (o.soft_m > o.hard_m)
           cost += unit_m_ * cfg_.w_clearance * std::clamp((o.soft_m - gap) / (o.soft_m - o.hard_m), 0.0, 1.0);
       }
@@ -629,7 +631,11 @@ class Tree {
       // clearance does not make it act early (only the hard limit holds);
       // the last-moment layer (rule17 sources) decides when it acts. Never
       // to port for a vessel on its own port side (17(c)).
-      if (stand_on && !last_moment) o.soft_m = o.hard_m;
+      if (stand_on && !last_moment) {
+        o.soft_m = o.hard_m;
+        o.hard_depth = static_cast<int>(std::ceil(cfg_.stand_on_guard_factor /
+                                                  std::max(ctx_.omega_radps(), 1e-9) / dt_ - 1e-9));
+      }
       if ((stand_on || last_moment) && on_port) o.no_port_turn = true;
       if (bits < kMaxBits) {
         o.bit = uint64_t{1} << bits;

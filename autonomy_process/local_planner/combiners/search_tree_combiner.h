@@ -121,9 +121,11 @@ struct SearchTreeConfig {
 
   // --- scores (weights in full-speed steps v_max dt per unit) ---
   // [-] >= 0 per node x sum |F_i| / |c_i| of the repulsive sources but the
-  // route bounds: 3 = crossing a point source's range through its centre
-  // costs about 3 ranges of detour.
-  double w_field = 3.0;
+  // route bounds (a line crossed between two nodes counts 1): crossing a
+  // point source's range through its centre costs about one range of
+  // detour. More keeps wider off, but in narrow water (rule 9 channel with
+  // traffic) and when overtaking the ship then waits outside the ranges.
+  double w_field = 1.0;
   double w_route_bounds = 1.0;        // [-] >= 0 per node x the route bounds' sum |F_i| / |c_i|
   // [-] >= 0 per node x d / |c| for each attractive source the ship is in
   // now (a stand-on line, a lane): leaving it costs this much per step.
@@ -175,6 +177,11 @@ struct SearchTreeConfig {
   // [s] >= 0: passing side and crossing ahead are also judged on the leaf's
   // course (both ships straight on) up to this long after the horizon.
   double extrapolate_s = 120.0;
+  // [-] [0.1, 20] (= rule17.turn_time_factor): a stand-on ship keeps course
+  // and speed (rule 17(a)(i)): no clearance cost for the ship it stands on
+  // for, and the hard clearance only within this / omega_max of now (the
+  // last-moment window of rule 17, where that layer takes over).
+  double stand_on_guard_factor = 2.0;
 
   static SearchTreeConfig from_params(const std::map<std::string, double>& params);
 };
