@@ -415,6 +415,18 @@ TEST_CASE("no_astern and speed_kept: rule 8 speed", "[tools][expectations]") {
     CHECK(contains(k.measured, "least 4.00 m/s = 40% of 10.00 m/s"));
     CHECK(check_one(log, "{kind: speed_kept, min_frac: 0.4, reason: r}").pass);
   }
+  SECTION("slowing to stop at the goal is left out") {
+    // Own slows to 5 m/s at 300 m from its goal (400, 150) and stops there at
+    // 90 s, nearest to the other lying at (420, 200): the closest approach is
+    // at the stop. Stopping distance at 10 m/s: 10^2 / (2 x 0.5) + 30 = 130 m.
+    b.duration_s = 100;
+    b.ships = {own(legs(Vec2(-400, 150), {{70, 0.0, 10}, {20, 0.0, 5}, {1e9, 0.0, 0}}), Vec2(400, 150)),
+               other(still(Vec2(420, 200)))};
+    const auto k = check_one(b.write(f.path), "{kind: speed_kept, reason: r}");
+    CHECK(k.pass);
+    CHECK(contains(k.measured, "least 10.00 m/s = 100% of 10.00 m/s"));
+    CHECK(contains(k.measured, "not within 130 m of the goal"));
+  }
   SECTION("going astern") {
     b.ships = {own(legs(Vec2(-400, 0), {{20, 0.0, 10}, {5, 0.0, -0.5}, {1e9, 0.0, 5}})), abeam};
     const RunLog log = b.write(f.path);

@@ -129,7 +129,8 @@ KindTable make_table() {
          false,
          "from the first time own reaches 90% of its approach speed (the highest before the closest approach) "
          "until the closest approach to the other (unset: the last of all others) own keeps at least min_frac of "
-         "that speed: a course change alone was enough (rule 8(e))",
+         "that speed: a course change alone was enough (rule 8(e)); ticks within own's stopping distance of its "
+         "goal (v^2 / 2|a_min| at the approach speed, plus a length) are left out",
          {txt("other", false, "other ship; unset: until the last closest approach of all"),
           num("min_frac", false, 0.5, "-", "share of the approach speed kept")}},
         {kAny, kFraction});
@@ -840,18 +841,29 @@ void check_speed_kept(const Expectation& e, const Context& c, std::vector<Expect
   for (const Sample& x : s)
     if (x.t_s <= *t_cpa + 1e-9) v_app = std::max(v_app, x.speed);
   if (!(v_app > 0.0)) return out.push_back(no_data(r, "never under way before the closest approach"));
+  // Slowing down to stop at the goal is no speed loss of the encounter.
+  const std::optional<Vec2> goal = goal_of(c, own);
+  const Ship* ship = scenario_ship(c.sc, own);
+  const auto cls = ship ? c.sc.classes.find(ship->vessel_class) : c.sc.classes.end();
+  double d_stop = 0.0;
+  if (goal && cls != c.sc.classes.end())
+    d_stop = v_app * v_app / (2.0 * std::abs(cls->second.a_min_mps2)) + cls->second.length_m;
   double vmin = kInf, t_min = 0.0, t_from = -1.0;
   for (const Sample& x : s) {
     if (x.t_s > *t_cpa + 1e-9) break;
     if (t_from < 0.0 && x.speed >= 0.9 * v_app) t_from = x.t_s;
+    if (goal && (*goal - x.p).norm() <= d_stop) continue;
     if (t_from >= 0.0 && x.speed < vmin) {
       vmin = x.speed;
       t_min = x.t_s;
     }
   }
+  if (std::isinf(vmin)) return out.push_back(no_data(r, "no tick in the window (all within the goal's stopping distance)"));
   r.pass = vmin >= e.number("min_frac") * v_app;
   r.measured = "least " + fmt(vmin, 2) + " m/s = " + fmt(100.0 * vmin / v_app, 0) + "% of " + fmt(v_app, 2) +
-               " m/s " + at_s(t_min) + " (window " + fmt(t_from, 1) + "-" + fmt(*t_cpa, 1) + " s)";
+               " m/s " + at_s(t_min) + " (window " + fmt(t_from, 1) + "-" + fmt(*t_cpa, 1) + " s";
+  if (d_stop > 0.0) r.measured += ", not within " + fmt(d_stop, 0) + " m of the goal";
+  r.measured += ")";
   out.push_back(r);
 }
 
