@@ -1,0 +1,59 @@
+# Scale check: as head_on.yaml, but both 150 m ships are autonomous and both
+# alter to starboard (rule 14). Each must open only what is needed and return
+# to its track once past and clear, without the two returns starting a new
+# situation (snaking).
+name: scale_head_on_mutual
+description: Two autonomous 150 m ships at 10 kn meet head-on from 6 NM; both give way.
+map:
+  area: {length_m: 32000, width_m: 20000}
+  # Open sea: one convex polygon 1 km inside the area.
+  navmesh:
+    - [[-15000, -9000], [15000, -9000], [15000, 9000], [-15000, 9000]]
+vessel_classes:
+  ship150:                  # a 150 m coaster / feeder: 10 kn service speed, turning radius 514 m (3.4 lengths)
+    type: power_driven
+    length_m: 150
+    beam_m: 25
+    height_m: 30
+    v_min_mps: -1.5
+    v_max_mps: 5.14         # 10 kn
+    a_max_mps2: 0.02        # 4.3 min from rest to 10 kn
+    a_min_mps2: -0.03       # stops from 10 kn in 440 m (3 lengths) at full astern power
+    omega_max_radps: 0.01   # 0.57 deg/s: 30 deg in 52 s
+    tau_wind: 0.0
+    tau_current: 1.0
+ships:
+  - name: own
+    class: ship150
+    position_m: [-5556, 0]
+    heading_rad: 0
+    speed_mps: 5.14
+    control: autonomous
+    task: {goal: [9000, 0]}
+  - name: other
+    class: ship150
+    position_m: [5556, 100]
+    heading_rad: 3.1416
+    speed_mps: 5.14
+    control: autonomous
+    task: {goal: [-9000, 100]}
+run:
+  duration_s: 4000
+  stop_when_goals_reached: true
+expectations:
+  - {kind: no_collision, reason: "rule 8"}
+  - {kind: passes, ship: own, other: other, side: port, reason: "rule 14(a): both alter to starboard, pass port to port"}
+  - {kind: passes, ship: other, other: own, side: port, reason: "rule 14(a)"}
+  - {kind: first_turn, ship: own, direction: starboard, reason: "rule 14(a)"}
+  - {kind: first_turn, ship: other, direction: starboard, reason: "rule 14(a)"}
+  - {kind: early_action, ship: own, other: other, min_change_deg: 20, min_tcpa_s: 600, reason: "rules 8(a,b), 16"}
+  - {kind: early_action, ship: other, other: own, min_change_deg: 20, min_tcpa_s: 600, reason: "rules 8(a,b), 16"}
+  - {kind: min_hull_distance, ship: own, other: other, min_lengths: 2, reason: "open water: at least two ship lengths between hulls"}
+  - {kind: speed_kept, ship: own, min_frac: 0.9, reason: "rule 8(c)"}
+  - {kind: speed_kept, ship: other, min_frac: 0.9, reason: "rule 8(c)"}
+  - {kind: returns_to_goal, ship: own, within_s: 600, max_deg: 10, reason: "rule 8(d)"}
+  - {kind: returns_to_goal, ship: other, within_s: 600, max_deg: 10, reason: "rule 8(d)"}
+  - {kind: no_snaking, ship: own, max_reversals: 2, reason: "one alteration out, one back"}
+  - {kind: no_snaking, ship: other, max_reversals: 2, reason: "one alteration out, one back"}
+  - {kind: goal_reached, ship: own, within_s: 3400, reason: "14.6 km at 10 kn is 2840 s; +20 %"}
+  - {kind: goal_reached, ship: other, within_s: 3400, reason: "14.6 km at 10 kn is 2840 s; +20 %"}
