@@ -196,7 +196,8 @@ int main(int argc, char** argv) {
   std::vector<Prepared> prepared;
   try {
     for (const Case& c : cases) {
-      Prepared p{c, load_scenario(c.scenario.string(), scenario_load_options()), load_expectations(c.scenario.string())};
+      Prepared p{c, load_scenario(c.scenario.string(), scenario_load_options()),
+                 load_expectations(c.scenario.string())};
       validate_expectations(p.expectations, p.scenario);
       if (p.expectations.empty())
         throw ExpectationError(c.scenario.string() + ": no expectations: nothing to evaluate");

@@ -140,7 +140,9 @@ struct RunBuilder {
 };
 
 TestShip own(Motion m, Vec2 goal = Vec2(400, 0)) { return {"own", "machine", true, goal, std::move(m)}; }
-TestShip other(Motion m, const std::string& cls = "machine") { return {"other", cls, false, Vec2::Zero(), std::move(m)}; }
+TestShip other(Motion m, const std::string& cls = "machine") {
+  return {"other", cls, false, Vec2::Zero(), std::move(m)};
+}
 
 // The single result of one entry.
 ExpectationResult check_one(const RunLog& log, const std::string& entry) {
@@ -206,8 +208,8 @@ TEST_CASE("min_hull_distance: the smallest gap between the hull rectangles", "[t
   SECTION("without other: one result per other ship") {
     RunBuilder b3 = b;
     b3.ships.push_back({"third", "machine", false, Vec2::Zero(), still(Vec2(0, -40))});
-    const auto rs = check_expectations(b3.write(f.path),
-                                       parse_expectations("[{kind: min_hull_distance, min_lengths: 2, reason: r}]", "t"));
+    const auto rs = check_expectations(
+        b3.write(f.path), parse_expectations("[{kind: min_hull_distance, min_lengths: 2, reason: r}]", "t"));
     REQUIRE(rs.size() == 2);
     CHECK(rs[0].pass);        // other: 92 m
     CHECK_FALSE(rs[1].pass);  // third: 32 m
@@ -650,7 +652,8 @@ TEST_CASE("parse_expectations rejects bad entries naming the file, line and fiel
                  "needs exactly one of min_lengths and min_m"));
   CHECK(contains(error_of("- {kind: min_hull_distance, reason: r}"), "needs exactly one of min_lengths and min_m"));
   CHECK(error_of("kind: no_collision") == "case.yaml:1:1: expectations: expected a list of {kind: ..., reason: ...}");
-  CHECK(contains(error_of("- {kind: expected_path, points: [[0, 0]]}"), "expected a list of at least two [x, y] points"));
+  CHECK(contains(error_of("- {kind: expected_path, points: [[0, 0]]}"),
+                 "expected a list of at least two [x, y] points"));
   // Annotations need no reason; an empty list is no error.
   CHECK(error_of("- {kind: expected_path, points: [[0, 0], [1, 1]]}\n- {kind: plot_at, times_s: [10, 20]}") ==
         "(no error)");
@@ -688,7 +691,8 @@ TEST_CASE("load_expectations reads a scenario file with its line numbers; refere
   }
   CHECK_THROWS_WITH(check_expectations(run, parse_expectations("[{kind: tsa_zone, tsa: tsx, reason: r}]", "t")),
                     "t:1:2: expectations[0].tsa: the scenario has no TSA 'tsx' (TSAs: tss)");
-  CHECK_THROWS_WITH(check_expectations(run, parse_expectations("[{kind: passes, other: own, side: port, reason: r}]", "t")),
+  CHECK_THROWS_WITH(check_expectations(run, parse_expectations("[{kind: passes, other: own, side: port, reason: r}]",
+                                                               "t")),
                     "t:1:2: expectations[0].other: 'own' is the ship itself");
   CHECK_THROWS_AS(load_expectations(f.path + ".missing"), ExpectationError);
 }

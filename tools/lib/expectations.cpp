@@ -340,7 +340,8 @@ Expectation parse_entry(const YAML::Node& n, size_t index, const std::string& fi
       case FieldType::numbers: {
         std::vector<double> xs;
         if (v.IsSequence()) {
-          for (size_t i = 0; i < v.size(); ++i) xs.push_back(parse_number(v[i], file, fpath + "[" + std::to_string(i) + "]"));
+          for (size_t i = 0; i < v.size(); ++i)
+            xs.push_back(parse_number(v[i], file, fpath + "[" + std::to_string(i) + "]"));
         } else {
           xs.push_back(parse_number(v, file, fpath));
         }
@@ -682,7 +683,8 @@ void check_passes_astern(const Expectation& e, const Context& c, std::vector<Exp
   if (!r.pass) {
     r.measured = first_ahead;
   } else {
-    r.measured = "crossed its track " + fmt(-crossings.front().second, 0) + " m astern " + at_s(crossings.front().first);
+    r.measured =
+        "crossed its track " + fmt(-crossings.front().second, 0) + " m astern " + at_s(crossings.front().first);
     if (crossings.size() > 1) r.measured += " (" + std::to_string(crossings.size()) + " crossings, all astern)";
   }
   out.push_back(r);
@@ -709,7 +711,8 @@ void check_stand_on(const Expectation& e, const Context& c, std::vector<Expectat
     t_end = ps[k].a.t_s;
     ++n;
   }
-  if (n == 0) return out.push_back(no_data(r, "t_cpa already below " + fmtg(until) + " s at the start: nothing to check"));
+  if (n == 0)
+    return out.push_back(no_data(r, "t_cpa already below " + fmtg(until) + " s at the start: nothing to check"));
   const double dv_frac = v0 > 0.0 ? dv / v0 : (dv > 0.0 ? kInf : 0.0);
   r.pass = dh <= e.number("heading_tol_deg") * kDeg && dv_frac <= e.number("speed_tol_frac");
   r.measured = "course within " + deg(dh) + ", speed within " + fmt(dv, 2) + " m/s (" + fmt(100.0 * dv_frac, 1) +
@@ -858,7 +861,8 @@ void check_speed_kept(const Expectation& e, const Context& c, std::vector<Expect
       t_min = x.t_s;
     }
   }
-  if (std::isinf(vmin)) return out.push_back(no_data(r, "no tick in the window (all within the goal's stopping distance)"));
+  if (std::isinf(vmin))
+    return out.push_back(no_data(r, "no tick in the window (all within the goal's stopping distance)"));
   r.pass = vmin >= e.number("min_frac") * v_app;
   r.measured = "least " + fmt(vmin, 2) + " m/s = " + fmt(100.0 * vmin / v_app, 0) + "% of " + fmt(v_app, 2) +
                " m/s " + at_s(t_min) + " (window " + fmt(t_from, 1) + "-" + fmt(*t_cpa, 1) + " s";

@@ -225,7 +225,8 @@ class Plotter {
       for (const Tsa& t : log_.scenario->tsas) {
         const Polygon outline = t.outline();
         const bool used = std::any_of(ships_.begin(), ships_.end(), [&](const ShipInfo& s) {
-          return std::any_of(s.track.begin(), s.track.end(), [&](const Vec2& p) { return point_in_polygon(p, outline); });
+          return std::any_of(s.track.begin(), s.track.end(),
+                             [&](const Vec2& p) { return point_in_polygon(p, outline); });
         });
         if (used)
           for (const Vec2& p : outline) b.add(p);
