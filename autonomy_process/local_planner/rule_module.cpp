@@ -164,6 +164,15 @@ bool common_end(const WorldView& world, const ShipSnapshot& other, const Situati
   return left_behind(world, other, cfg.d_ofs_m(world.own, other)) || past_and_clear(world, other, cfg);
 }
 
+double intended_course(const WorldView& world) {
+  const std::optional<Vec2> tgt = next_target(world);
+  if (!tgt) return world.own.heading_rad;
+  const Vec2 d = *tgt - world.own.position_m;
+  // Within a ship length of its target the bearing means nothing.
+  if (d.norm() < std::max(world.own.length_m, 1.0)) return world.own.heading_rad;
+  return std::atan2(d.y(), d.x());
+}
+
 Situation make_situation(const char* tag, const WorldView& world, const ShipSnapshot& other, Role role,
                          const Encounter& e, const SituationConfig& cfg) {
   Situation s;
@@ -173,8 +182,9 @@ Situation make_situation(const char* tag, const WorldView& world, const ShipSnap
   s.start_t_s = world.t_s;
   s.t_cpa_s = e.cpa.t_cpa_s;
   s.d_cpa_m = e.cpa.d_cpa_m;
-  const Vec2 a = world.own.position_m + port_vector(world.own.heading_rad) * cfg.d_side_m(world.own, other);
-  s.memory = {a.x(), a.y(), world.own.heading_rad};
+  const double course = intended_course(world);
+  const Vec2 a = world.own.position_m + port_vector(course) * cfg.d_side_m(world.own, other);
+  s.memory = {a.x(), a.y(), course};
   return s;
 }
 
@@ -234,14 +244,17 @@ PotentialSource side_line(const char* tag, const WorldView& world, const ShipSna
 }
 
 PotentialSource stand_on_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
-                              double course_rad, const SituationConfig& cfg) {
+                              double course_rad, const SituationConfig& cfg, const std::optional<Vec2>& stop_goal_m) {
   PotentialSource s;
   s.kind = SourceKind::directed_line;
   s.origin = tag;
   s.other_ship = other.name;
   s.strength_m = -cfg.stand_on_strength_sizes * cfg.sizes_m(own, other);
-  const double len = std::max(std::abs(own.speed_mps) * cfg.stand_on_line_s,
-                              cfg.stand_on_line_min_lengths * own.length_m);
+  double len = std::max(std::abs(own.speed_mps) * cfg.stand_on_line_s, cfg.stand_on_line_min_lengths * own.length_m);
+  // Keeping course does not mean sailing past a goal where own stops.
+  // At (or past) that goal there is no course to keep: no line (points
+  // coincide, the framework drops it).
+  if (stop_goal_m) len = std::min(len, std::max(0.0, (*stop_goal_m - own.position_m).dot(heading_vector(course_rad))));
   s.points_m = {own.position_m, own.position_m + heading_vector(course_rad) * len};
   return s;
 }
@@ -262,7 +275,10 @@ void add_give_way(const char* tag, const WorldView& world, const ShipSnapshot& o
 void add_stand_on(const char* tag, const WorldView& world, const ShipSnapshot& other, const Situation& s,
                   const SituationConfig& cfg, BehaviorData& data) {
   if (cfg.stand_on_strength_sizes <= 0.0) return;
-  data.add(stand_on_line(tag, world.own, other, start_heading(s, world.own), cfg));
+  std::optional<Vec2> stop_goal;
+  if (world.stop_at_goal && world.goal_m) stop_goal = world.goal_m;
+  PotentialSource line = stand_on_line(tag, world.own, other, start_heading(s, world.own), cfg, stop_goal);
+  if ((line.points_m[1] - line.points_m[0]).norm() > 1e-6) data.add(std::move(line));
 }
 
 }  // namespace helmsman

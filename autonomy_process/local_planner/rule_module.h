@@ -234,9 +234,15 @@ constexpr size_t kMemAnchorY = 1;
 constexpr size_t kMemHeading0 = 2;
 constexpr size_t kMemRule = 3;
 
+// The course own intends: towards its next target (own's heading without
+// one, or within a ship length of it). While own turns towards its target
+// (from rest, round a corner) its heading is not its course.
+double intended_course(const WorldView& world);
+
 // A new situation of rule `tag` with `other` (start time, CPA at start,
-// side anchor = own position + d_side to port of own heading, and that
-// heading, fixed in the world for the situation's life).
+// side anchor = own position + d_side to port of its intended course, and
+// that course, fixed in the world for the situation's life: what "keep
+// course" and "to own's port side" refer to).
 Situation make_situation(const char* tag, const WorldView& world, const ShipSnapshot& other, Role role,
                          const Encounter& e, const SituationConfig& cfg);
 
@@ -244,7 +250,7 @@ Situation make_situation(const char* tag, const WorldView& world, const ShipSnap
 // none, e.g. a hand-made situation).
 Vec2 side_anchor(const Situation& s, const ShipSnapshot& own, const ShipSnapshot& other,
                  const SituationConfig& cfg);
-// Own heading at the start of `s` (present heading when it has none).
+// Own's (intended) course at the start of `s` (present heading when it has none).
 double start_heading(const Situation& s, const ShipSnapshot& own);
 // Rule-specific memory value i (memory[kMemRule + i]), or `fallback`.
 double rule_memory(const Situation& s, size_t i, double fallback);
@@ -274,10 +280,12 @@ PotentialSource give_way_line(const char* tag, const WorldView& world, const Shi
 PotentialSource side_line(const char* tag, const WorldView& world, const ShipSnapshot& other,
                           const Vec2& from_m, const Vec2& anchor_m, const SituationConfig& cfg);
 // Stand-on (rule 17 keep course): attractive directed line from own
-// position along `course_rad`, the heading own had when the situation
-// started (keep THAT course; after a last-moment action it leads back).
+// position along `course_rad`, the course own steered when the situation
+// started (keep THAT course; after a last-moment action it leads back); no
+// longer than the way to a goal ahead where own stops.
 PotentialSource stand_on_line(const char* tag, const ShipSnapshot& own, const ShipSnapshot& other,
-                              double course_rad, const SituationConfig& cfg);
+                              double course_rad, const SituationConfig& cfg,
+                              const std::optional<Vec2>& stop_goal_m = std::nullopt);
 
 // The give-way processing of rules 12, 13, 18: give_way_line, plus the
 // starboard-bias side_line from the other ship to the side anchor while the

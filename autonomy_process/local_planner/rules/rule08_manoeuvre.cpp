@@ -282,22 +282,36 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
     bool found = false;
     bool feasible = false;
     double alteration = 0.0, speed = 0.0, score = -1.0, t_open = 0.0;
-  } best;
-  for (double ratio : {1.0, cfg_.slow_speed_ratio}) {
+  };
+  // Per speed: the cheapest leg that passes everyone at d_pass; when none
+  // does (the other is closer than d_pass already, narrow water), the
+  // cheapest that comes within 5 % of the best achievable score, so that the
+  // alteration stays what is needed rather than the largest that scores a
+  // little better.
+  const auto search = [&](double ratio) {
     q.v_cruise_mps = v_cruise * ratio;
+    std::vector<std::pair<const Cand*, LegPrediction>> legs;
+    double top = -1.0;
     for (const Cand& c : cands) {
       q.course_rad = base + c.alteration;
       q.resume = true;
       q.resume_m = resume_distances(world, demands, c.alteration, q.v_cruise_mps);
-      const LegPrediction p = predict_leg(world, demands, q, cfg_);
+      LegPrediction p = predict_leg(world, demands, q, cfg_);
       if (!p.in_route) continue;
-      if (p.score >= 1.0) {
-        best = {true, true, c.alteration, ratio, p.score, p.t_open_s};
-        break;
-      }
-      if (p.score > best.score + 1e-9) best = {true, false, c.alteration, ratio, p.score, p.t_open_s};
+      if (p.score >= 1.0) return Best{true, true, c.alteration, ratio, p.score, p.t_open_s};
+      top = std::max(top, p.score);
+      legs.emplace_back(&c, std::move(p));
     }
-    if (best.feasible || cfg_.slow_speed_ratio >= 1.0) break;
+    for (const auto& [c, p] : legs)
+      if (p.score >= 0.95 * top) return Best{true, false, c->alteration, ratio, p.score, p.t_open_s};
+    return Best{};
+  };
+  Best best = search(1.0);
+  // Rule 8(e): slacken speed only when no course alteration suffices and
+  // that helps: the slow leg passes at d_pass, or 0.1 of it wider.
+  if (!best.feasible && cfg_.slow_speed_ratio < 1.0) {
+    const Best slow = search(cfg_.slow_speed_ratio);
+    if (slow.found && (!best.found || slow.feasible || slow.score > best.score + 0.1)) best = slow;
   }
   if (state_.phase != ManoeuvrePhase::none && !best.feasible) {
     // Nothing passes at d_pass (narrow water, several ships): keep the leg

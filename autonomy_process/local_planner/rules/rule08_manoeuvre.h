@@ -28,8 +28,11 @@
 //             act_alteration_rad (readily apparent, 8(b)) and
 //             max_alteration_rad, in alteration_step_rad; a port alteration
 //             of a costs as much as a starboard one of port_penalty x a
-//             (starboard is the practice of rules 14, 15 and 17(c)); at
-//             full speed first, then at slow_speed_ratio (8(e)).
+//             (starboard is the practice of rules 14, 15 and 17(c)). When
+//             no alteration passes at d_pass (the other is closer already,
+//             narrow water), the cheapest within 5 % of the best achievable.
+//             At full speed; at slow_speed_ratio (8(e)) only when that
+//             passes at d_pass or 0.1 of it wider than full speed can.
 //   alter  -> resume  once the base course from here passes every give-way
 //             ship at d_pass (for a mutual situation, rule 14, also should
 //             the other return to its course): the offset that is needed
