@@ -238,6 +238,7 @@ TEST_CASE("search-tree config comes from the registry, the factory knows it", "[
   CHECK(r.w_field == d.w_field);
   CHECK(r.w_route_bounds == d.w_route_bounds);
   CHECK(r.w_attract == d.w_attract);
+  CHECK(r.w_lane == d.w_lane);
   CHECK(r.force_threshold == d.force_threshold);
   CHECK(r.w_speed_loss == d.w_speed_loss);
   CHECK(r.w_deviation == d.w_deviation);

@@ -82,6 +82,7 @@ SearchTreeConfig SearchTreeConfig::from_params(const std::map<std::string, doubl
   c.w_field = p("search_tree.w_field");
   c.w_route_bounds = p("search_tree.w_route_bounds");
   c.w_attract = p("search_tree.w_attract");
+  c.w_lane = p("search_tree.w_lane");
   c.force_threshold = p("search_tree.force_threshold");
   c.w_speed_loss = p("search_tree.w_speed_loss");
   c.w_deviation = p("search_tree.w_deviation");
@@ -170,6 +171,7 @@ struct Src {
   std::vector<PotentialSource> at;         // movable: the source frozen at t_k (kind line / point)
   std::vector<std::array<double, 4>> seg;  // static polyline: the box of each segment's range
   bool line = false;                       // a line or polyline (crossing test)
+  double weight = 0.0;                     // attractive: its weight (w_attract or w_lane)
 };
 
 bool in_box(const std::array<double, 4>& b, const Vec2& p) {
@@ -239,8 +241,8 @@ class Tree {
     root_psi_ = r.s.psi_rad;
     prepare_sources();
     prepare_others(r);
-    double pen = 0.0, dummy_2 = 0.0, dummy_b = 0.0, dummy_a = 0.0;
-    field(r.s.pos_m, 0, pen, dummy_2, dummy_b, dummy_a);
+    double pen = 0.0, dummy_b = 0.0, dummy_a = 0.0;
+    field(r.s.pos_m, 0, pen, dummy_b, dummy_a);
     r.penetration = pen;
     r.f = estimate(r);
     r.key = cfg_.heuristic_weight * r.f;
@@ -284,17 +286,16 @@ class Tree {
     if (ok && ctx_.validity() == plan::Validity::route_hull) ok = ctx_.in_route(0.5 * (p.s.pos_m + c.s.pos_m));
 
     // The time-variant field at the node.
-    double pen = 0.0, pen2 = 0.0, pen_bounds = 0.0, attract = 0.0;
-    field(c.s.pos_m, k, pen, pen2, pen_bounds, attract);
+    double pen = 0.0, pen_bounds = 0.0, attract = 0.0;
+    field(c.s.pos_m, k, pen, pen_bounds, attract);
     // A repulsive line crossed between the nodes counts as being on it:
     // 52 m steps would otherwise hop over a thin line (a TSA's block, a
     // side line) unseen.
     const double crossed = crossings(p.s.pos_m, c.s.pos_m, k);
     pen += crossed;
-    pen2 += crossed;
     c.penetration = pen;
     if (!(pen <= cfg_.force_threshold || pen < p.penetration - 1e-9)) ok = false;
-    double cost = unit_m_ * (cfg_.w_field * pen + cfg_.w_route_bounds * pen_bounds + cfg_.w_attract * attract);
+    double cost = unit_m_ * (cfg_.w_field * pen + cfg_.w_route_bounds * pen_bounds + attract);
 
     // Deviation from the plain (target-directed) step: a manoeuvre must be
     // worth it, so that near-equal alternatives do not win by noise (no
@@ -488,34 +489,35 @@ class Tree {
     return n;
   }
 
-  // Normalised repulsion (sources but the route bounds: linear and
-  // squared), the route bounds' and the attractive cost at p, depth k.
-  void field(const Vec2& p, int k, double& pen, double& pen2, double& pen_bounds, double& attract) const {
+  // Normalised repulsion (sources but the route bounds), the route bounds'
+  // and the weighted attractive cost at p, depth k.
+  void field(const Vec2& p, int k, double& pen, double& pen_bounds, double& attract) const {
     const double t = k * dt_;
     for (const Src& src : srcs_) {
       bool near = in_box(src.box[src.box.size() == 1 ? 0 : k], p);
       if (near && !src.seg.empty())
         near = std::any_of(src.seg.begin(), src.seg.end(), [&p](const std::array<double, 4>& b) { return in_box(b, p); });
-      if (!near) {
-        if (src.role == Role::attract) attract += 1.0;
-        continue;
-      }
       const PotentialSource& at = src.at.empty() ? *src.s : src.at[k];
       const double ta = src.at.empty() ? t : 0.0;
+      // A directed line the ship is past (beyond the perpendicular through
+      // its end, potential.h) has done its job, near or far: no cost.
+      if (src.role == Role::attract && at.kind == SourceKind::directed_line && at.points_m.size() >= 2 &&
+          (p - at.points_m[1]).dot(at.points_m[1] - at.points_m[0]) > 0.0)
+        continue;
+      if (!near) {
+        if (src.role == Role::attract) attract += src.weight;
+        continue;
+      }
       const Vec2 f = source_force(at, p, ta);
       if (!std::isfinite(f.x()) || !std::isfinite(f.y())) continue;
       const double m = f.norm() / src.range_m;
       switch (src.role) {
-        case Role::repulse:
-          pen += m;
-          pen2 += m * m;
-          break;
+        case Role::repulse: pen += m; break;
         case Role::bounds: pen_bounds += m; break;
         case Role::attract:
-          // No pull: out of range (1), or past a directed line's end or on
-          // the source (arrived: 0).
-          if (m > 0.0) attract += 1.0 - std::min(m, 1.0);
-          else attract += source_distance(at, p, ta) < src.range_m ? 0.0 : 1.0;
+          // No pull: out of range (1), or on the source (arrived: 0).
+          if (m > 0.0) attract += src.weight * (1.0 - std::min(m, 1.0));
+          else attract += source_distance(at, p, ta) < src.range_m ? 0.0 : src.weight;
           break;
       }
     }
@@ -531,6 +533,9 @@ class Tree {
       if (s.origin == "route_bounds") src.role = Role::bounds;
       else if (s.strength_m > 0.0) src.role = Role::repulse;
       else src.role = Role::attract;
+      // Rule 10's lane and crossing lines prescribe the track (10(b), (c)),
+      // the others (stand-on course, manoeuvre lines, target) guide.
+      src.weight = s.origin == "rule10" ? cfg_.w_lane : cfg_.w_attract;
       src.line = s.points_m.size() >= 2 && s.kind != SourceKind::point && s.kind != SourceKind::movable_point &&
                  s.kind != SourceKind::directed_line;
       const bool movable = s.kind == SourceKind::movable_point || s.kind == SourceKind::movable_line;

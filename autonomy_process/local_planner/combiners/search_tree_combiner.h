@@ -127,9 +127,13 @@ struct SearchTreeConfig {
   // traffic) and when overtaking the ship then waits outside the ranges.
   double w_field = 1.0;
   double w_route_bounds = 1.0;        // [-] >= 0 per node x the route bounds' sum |F_i| / |c_i|
-  // [-] >= 0 per node x d / |c| for each attractive source the ship is in
-  // now (a stand-on line, a lane): leaving it costs this much per step.
+  // [-] >= 0 per node x min(d / |c|, 1) for each attractive source (0 past
+  // a directed line's end): being away from a stand-on line, a manoeuvre
+  // line or the goal costs this much per step.
   double w_attract = 0.5;
+  // [-] >= 0 the same for rule 10's lines (lane entry -> exit, crossing at
+  // right angles): they prescribe the track (rule 10(b), (c)).
+  double w_lane = 3.0;
   // [-] > 0: hard limit on the normalised repulsion (as alg. 8's
   // F_threshold): above it a node is invalid unless lower than its parent's.
   double force_threshold = 0.8;
