@@ -49,6 +49,8 @@
 //   in address-dependent order).
 #include "common/navmesh_generator.h"
 
+#include "common/navmesh.h"
+
 // GCC 12 reports -Wmaybe-uninitialized inside CGAL's Epic_converter when the
 // TU is built with -fsanitize=address,undefined (std::pair of a kernel
 // object and a flag); CGAL initialises the object before it is read.
@@ -68,7 +70,10 @@
 #include <CGAL/spatial_sort.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <string>
@@ -94,12 +99,19 @@ struct FaceInfo {
   int jump[3][2] = {{0, 0}, {0, 0}, {0, 0}};  // change of w entering neighbor(i)
   int index = -1;     // water triangle index, -1 for land/outside
 };
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, IK>;
-using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, IK>;
-using Fb = CGAL::Constrained_triangulation_face_base_2<IK, Fbi>;
-using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-using CDTBase = CGAL::Constrained_Delaunay_triangulation_2<IK, Tds, CGAL::Exact_predicates_tag>;
-using CDT = CGAL::Constrained_triangulation_plus_2<CDTBase>;
+// The constrained triangulation over kernel K: Epick with inexact
+// intersection points (fast) or Epeck with exact ones (fallback).
+template <class K, class Itag>
+struct CdtTypes {
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+  using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K>;
+  using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbi>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using Base = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, Itag>;
+  using CDT = CGAL::Constrained_triangulation_plus_2<Base>;
+};
+using FastCDT = CdtTypes<IK, CGAL::Exact_predicates_tag>::CDT;
+using ExactCDT = CdtTypes<EK, CGAL::Exact_intersections_tag>::CDT;
 
 // Closed cycles handed to the triangulation, each of kind 0 or 1, and the
 // rule that tells water from the two winding numbers.
@@ -162,9 +174,17 @@ std::vector<Vec2> round_without_collinear(const EPolygon& ring) {
 }
 
 // Drops vertices closer than tol to the previous kept vertex or to the
-// line through their neighbours (rounding noise that would make sliver
-// triangles); a fold straight back (next within tol of prev) goes too.
-// Fewer than 3 points left: the cycle vanishes.
+// line through their neighbours: rounding noise that would make sliver
+// triangles, straight-through vertices, and the tips of spurs where the
+// cycle runs back along itself. Dropping p changes the winding numbers only
+// inside the triangle (prev, p, next), which lies within tol of the line
+// (prev, next). Spurs must go: the convolution makes one at every reflex
+// corner next to an edge whose normal falls exactly between two disc
+// corners (axis-parallel and diagonal coasts), with its tip exactly on the
+// line of another edge; a cut point rounded to double nearby then leaves a
+// sliver triangle, and CGAL snaps later cuts across it to far end points
+// (the T-junction of the default scenario). Fewer than 3 points left: the
+// cycle vanishes.
 std::vector<Vec2> clean_cycle(std::vector<Vec2> pts, double tol_m) {
   bool changed = true;
   while (changed && pts.size() >= 3) {
@@ -179,8 +199,7 @@ std::vector<Vec2> clean_cycle(std::vector<Vec2> pts, double tol_m) {
       const Vec2 chord = next - prev;
       const double len = chord.norm();
       const bool near_prev = (p - prev).norm() <= tol_m;
-      const bool near_line =
-          len > 0.0 && std::abs(cross(chord, p - prev)) / len <= tol_m && (p - prev).dot(next - p) >= 0.0;
+      const bool near_line = len > 0.0 && std::abs(cross(chord, p - prev)) / len <= tol_m;
       if (near_prev || near_line || len <= tol_m) {
         changed = true;
         continue;
@@ -390,45 +409,444 @@ bool is_water(const FaceInfo& f, WaterRule rule) {
   return f.w[0] == -1 && f.w[1] == 0;
 }
 
-// Winding numbers of every face by one walk from the infinite face: across
-// a constrained edge each covering cycle changes its kind's winding by one,
-// by +1 when the cycle runs with the entered face on its left.
+template <class Point>
+Vec2 to_vec(const Point& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y())};
+}
+
 // Winding numbers of every face. First each cycle is walked through the
 // triangulation (its polyline, including the vertices where it was cut by
 // other cycles): for every edge it runs along, the face on its left gets
 // +1 relative to the face on its right. Then one walk from the infinite face
 // (winding 0) hands the numbers on across edges.
-void mark_windings(CDT& cdt, const std::vector<std::pair<CDT::Constraint_id, int>>& cycles) {
+template <class CDT>
+void mark_windings(CDT& cdt, const std::vector<std::pair<typename CDT::Constraint_id, int>>& cycles) {
+  using Face_handle = typename CDT::Face_handle;
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = FaceInfo{};
   for (const auto& [id, kind] : cycles) {
     auto it = cdt.vertices_in_constraint_begin(id);
     const auto end = cdt.vertices_in_constraint_end(id);
     if (it == end) continue;
     for (auto next = std::next(it); next != end; ++it, ++next) {
-      CDT::Face_handle f;
+      Face_handle f;
       int i = 0;
       if (*it == *next || !cdt.is_edge(*it, *next, f, i)) continue;
       // (f, i) runs f->vertex(ccw(i)) -> f->vertex(cw(i)) with f on its left.
       const bool f_left = f->vertex(CDT::ccw(i)) == *it;
-      CDT::Face_handle n = f->neighbor(i);
+      Face_handle n = f->neighbor(i);
       const int j = n->index(f);
       f->info().jump[i][kind] += f_left ? -1 : 1;  // entering n from f
       n->info().jump[j][kind] += f_left ? 1 : -1;  // entering f from n
     }
   }
-  std::vector<CDT::Face_handle> stack{cdt.infinite_face()};
+  std::vector<Face_handle> stack{cdt.infinite_face()};
   cdt.infinite_face()->info().seen = true;
   while (!stack.empty()) {
-    CDT::Face_handle f = stack.back();
+    Face_handle f = stack.back();
     stack.pop_back();
     for (int i = 0; i < 3; ++i) {
-      CDT::Face_handle n = f->neighbor(i);
+      Face_handle n = f->neighbor(i);
       if (n->info().seen) continue;
       n->info().seen = true;
       for (int k = 0; k < 2; ++k) n->info().w[k] = f->info().w[k] + f->info().jump[i][k];
       stack.push_back(n);
     }
   }
+}
+
+// Every constraint's vertex chain (input points plus the vertices where
+// other constraints cut it) stays within tol of its input polyline. CGAL's
+// Exact_predicates_tag computes cut points in double; when such a point
+// falls outside the two triangles beside the cut edge (next to a sliver) it
+// snaps the cut to an end point of that edge, which can be metres away and
+// would move the water boundary (default scenario, yacht class: 10 m).
+template <class CDT>
+bool constraints_faithful(const CDT& cdt, const std::vector<std::pair<typename CDT::Constraint_id, int>>& ids,
+                          const std::vector<std::vector<Vec2>>& input, double tol_m) {
+  for (size_t c = 0; c < ids.size(); ++c) {
+    const std::vector<Vec2>& pts = input[c];
+    const size_t n = pts.size();
+    size_t j = 0;  // on segment pts[j] -> pts[(j + 1) % n]
+    auto it = cdt.vertices_in_constraint_begin(ids[c].first);
+    const auto end = cdt.vertices_in_constraint_end(ids[c].first);
+    if (it == end || to_vec((*it)->point()) != pts[0]) return false;
+    for (++it; it != end; ++it) {
+      const Vec2 p = to_vec((*it)->point());
+      if (j < n && p == pts[(j + 1) % n]) {
+        ++j;
+        continue;
+      }
+      if (j >= n || distance_point_segment(p, pts[j], pts[(j + 1) % n]) > tol_m) return false;
+    }
+    if (j != n) return false;
+  }
+  return true;
+}
+
+// Water triangles of a triangulation, in doubles, canonical (independent of
+// storage order and of the kernel).
+struct WaterTriangles {
+  std::vector<Vec2> vpos;                  // vertex positions in lexicographic order
+  std::vector<std::array<int, 3>> tris;    // counter-clockwise vertex ids, sorted
+  struct Diagonal {
+    double length_m;
+    int u, v;    // u -> v is counter-clockwise in triangle ta
+    int ta, tb;  // the two water triangles
+  };
+  std::vector<Diagonal> diagonals;         // edges between two water triangles
+  std::size_t boundary_vertices = 0;
+  std::size_t steiner_points = 0;
+  bool faithful = true;
+};
+
+// Steiner points on a square grid in open water.
+struct SteinerGrid {
+  double spacing_m = 0.0;  // 0: none
+  Vec2 origin_m = Vec2::Zero();
+  int nx = 0, ny = 0;
+  double keep_off_m = 0.0;  // least distance from every vertex and constrained edge
+};
+
+// Grid points in water faces that are at least keep_off from every vertex
+// and every constrained edge (a breadth-first search over the faces within
+// that distance, which does not cross constrained edges; more than a few
+// dozen faces nearby means a busy coast: no point there).
+template <class CDT>
+std::size_t insert_steiner_points(CDT& cdt, WaterRule rule, const SteinerGrid& g) {
+  using Point = typename CDT::Point;
+  using Face_handle = typename CDT::Face_handle;
+  constexpr int kMaxFaces = 48;
+  std::vector<Point> accepted;
+  Face_handle hint;
+  std::vector<Face_handle> seen;
+  auto clear = [&](Face_handle f0, const Vec2& p) {
+    seen.clear();
+    seen.push_back(f0);
+    for (size_t k = 0; k < seen.size(); ++k) {
+      if (seen.size() > kMaxFaces) return false;
+      Face_handle f = seen[k];
+      for (int i = 0; i < 3; ++i) {
+        if ((to_vec(f->vertex(i)->point()) - p).norm() < g.keep_off_m) return false;
+        const Vec2 a = to_vec(f->vertex(CDT::ccw(i))->point()), b = to_vec(f->vertex(CDT::cw(i))->point());
+        if (distance_point_segment(p, a, b) >= g.keep_off_m) continue;
+        if (f->is_constrained(i)) return false;
+        Face_handle n = f->neighbor(i);
+        if (cdt.is_infinite(n)) return false;
+        if (std::find(seen.begin(), seen.end(), n) == seen.end()) seen.push_back(n);
+      }
+    }
+    return true;
+  };
+  for (int iy = 0; iy < g.ny; ++iy) {
+    for (int k = 0; k < g.nx; ++k) {
+      const int ix = iy % 2 == 0 ? k : g.nx - 1 - k;  // boustrophedon: each locate starts next door
+      const Vec2 p = g.origin_m + g.spacing_m * Vec2(ix, iy);
+      const Point q(p.x(), p.y());
+      Face_handle f = cdt.locate(q, hint);
+      hint = f;
+      if (cdt.is_infinite(f) || !is_water(f->info(), rule)) continue;
+      if (clear(f, p)) accepted.push_back(q);
+    }
+  }
+  hint = Face_handle();
+  for (const Point& q : accepted) hint = cdt.insert(q, hint)->face();
+  return accepted.size();
+}
+
+// Constrained triangulation of the cycles (all points first in spatial
+// order, then each cycle as one closed polyline constraint), windings,
+// water triangles. faithful = false: the kernel's cut points moved a
+// constraint by more than tol (only possible with inexact cut points).
+template <class CDT>
+WaterTriangles triangulate(const std::vector<std::pair<std::vector<Vec2>, int>>& cycles, WaterRule rule,
+                           double tol_m, const SteinerGrid& grid) {
+  using Point = typename CDT::Point;
+  using Vertex_handle = typename CDT::Vertex_handle;
+  using Face_handle = typename CDT::Face_handle;
+  WaterTriangles out;
+  CDT cdt;
+  std::vector<std::pair<typename CDT::Constraint_id, int>> cycle_ids;
+  std::vector<std::vector<Vec2>> inserted;
+  {
+    std::vector<Point> points;
+    for (const auto& [pts, kind] : cycles)
+      for (const Vec2& p : pts) points.emplace_back(p.x(), p.y());
+    out.boundary_vertices = points.size();
+    CGAL::spatial_sort(points.begin(), points.end());
+    Face_handle hint;
+    for (const Point& p : points) hint = cdt.insert(p, hint)->face();
+    for (const auto& [pts, kind] : cycles) {
+      std::vector<Point> ring;
+      ring.reserve(pts.size());
+      for (const Vec2& p : pts) ring.emplace_back(p.x(), p.y());
+      const auto id = cdt.insert_constraint(ring.begin(), ring.end(), true);
+      if (id == typename CDT::Constraint_id()) continue;
+      cycle_ids.emplace_back(id, kind);
+      inserted.push_back(pts);
+    }
+  }
+  out.faithful = constraints_faithful(cdt, cycle_ids, inserted, tol_m);
+  if (!out.faithful) return out;
+  mark_windings(cdt, cycle_ids);
+  if (grid.spacing_m > 0.0) {
+    out.steiner_points = insert_steiner_points(cdt, rule, grid);
+    if (out.steiner_points > 0) mark_windings(cdt, cycle_ids);
+  }
+
+  // Vertex ids in lexicographic order of the points.
+  std::vector<std::pair<Vec2, Vertex_handle>> vhs;
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    vhs.emplace_back(to_vec(v->point()), v);
+  std::sort(vhs.begin(), vhs.end(), [](const auto& a, const auto& b) { return lex_less(a.first, b.first); });
+  out.vpos.reserve(vhs.size());
+  for (auto& [p, v] : vhs) {
+    v->info() = static_cast<int>(out.vpos.size());
+    out.vpos.push_back(p);
+  }
+  // Water triangles in canonical order (vertex ids rotated to the
+  // smallest, sorted), indexed in that order.
+  std::vector<std::pair<std::array<int, 3>, Face_handle>> tris;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (!is_water(f->info(), rule)) continue;
+    std::array<int, 3> t = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    tris.emplace_back(t, f);
+  }
+  std::sort(tris.begin(), tris.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  out.tris.reserve(tris.size());
+  for (auto& [t, f] : tris) {
+    f->info().index = static_cast<int>(out.tris.size());
+    out.tris.push_back(t);
+  }
+  for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
+    Face_handle f = e->first;
+    const int i = e->second;
+    Face_handle n = f->neighbor(i);
+    if (f->info().index < 0 || n->info().index < 0) continue;
+    const int u = f->vertex(CDT::ccw(i))->info(), v = f->vertex(CDT::cw(i))->info();
+    out.diagonals.push_back({(out.vpos[u] - out.vpos[v]).norm(), u, v, f->info().index, n->info().index});
+  }
+  return out;
+}
+
+// Hertel-Mehlhorn: remove diagonals between water triangles whenever the
+// union stays convex (exact orientation test on the double coordinates the
+// output will have), longest first, ties by vertex ids. Returns CCW vertex
+// id lists.
+std::vector<std::vector<int>> merge_convex(const WaterTriangles& wt, std::size_t cap) {
+  std::vector<WaterTriangles::Diagonal> diagonals = wt.diagonals;
+  std::sort(diagonals.begin(), diagonals.end(), [](const auto& a, const auto& b) {
+    return std::tie(b.length_m, a.u, a.v) < std::tie(a.length_m, b.u, b.v);
+  });
+  auto ipt = [&](int id) { return IPoint(wt.vpos[id].x(), wt.vpos[id].y()); };
+  std::vector<std::vector<int>> poly;
+  poly.reserve(wt.tris.size());
+  for (const auto& t : wt.tris) poly.emplace_back(t.begin(), t.end());
+  std::vector<int> parent(poly.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& d : diagonals) {
+    const int a = find_root(parent, d.ta), b = find_root(parent, d.tb);
+    if (a == b) continue;
+    std::vector<int>& A = poly[a];
+    std::vector<int>& B = poly[b];
+    const int na = static_cast<int>(A.size()), nb = static_cast<int>(B.size());
+    const int ia = static_cast<int>(std::find(A.begin(), A.end(), d.u) - A.begin());
+    const int ib = static_cast<int>(std::find(B.begin(), B.end(), d.v) - B.begin());
+    if (ia == na || ib == nb || A[(ia + 1) % na] != d.v || B[(ib + 1) % nb] != d.u) continue;
+    // The whole boundary chain A[s] .. A[s + len] the two share (B runs it
+    // backwards from B[j] = A[s + len]): with Steiner points the
+    // triangles around an interior vertex can end up in two polygons that
+    // share both of its edges, and merging removes the vertex.
+    auto at = [](const std::vector<int>& P, int k) { return P[((k % static_cast<int>(P.size())) + static_cast<int>(P.size())) % static_cast<int>(P.size())]; };
+    int s = ia, len = 1, j = ib;
+    while (len + 2 < std::min(na, nb) && at(A, s + len + 1) == at(B, j - 1)) ++len, --j;
+    while (len + 2 < std::min(na, nb) && at(A, s - 1) == at(B, j + len + 1)) --s, ++len;
+    const int merged_size = na + nb - 2 * len;
+    if (merged_size < 3 || static_cast<size_t>(merged_size) > cap) continue;
+    const int first = at(A, s), last = at(A, s + len);
+    const int a_prev = at(A, s - 1), a_next = at(A, s + len + 1);
+    const int b_prev = at(B, j - 1), b_next = at(B, j + len + 1);
+    if (a_prev == b_next || b_prev == a_next) continue;
+    // Convex (or flat) at both ends of the removed chain.
+    if (CGAL::orientation(ipt(a_prev), ipt(first), ipt(b_next)) == CGAL::RIGHT_TURN) continue;
+    if (CGAL::orientation(ipt(b_prev), ipt(last), ipt(a_next)) == CGAL::RIGHT_TURN) continue;
+    std::vector<int> merged;
+    merged.reserve(merged_size);
+    for (int k = 0; k <= na - len; ++k) merged.push_back(at(A, s + len + k));  // last ... first
+    for (int k = len + 1; k < nb; ++k) merged.push_back(at(B, j + k));        // after first ... before last
+    A.swap(merged);
+    B.clear();
+    parent[b] = a;
+  }
+  std::vector<std::vector<int>> out;
+  for (size_t i = 0; i < poly.size(); ++i)
+    if (parent[i] == static_cast<int>(i) && !poly[i].empty()) out.push_back(std::move(poly[i]));
+  return out;
+}
+
+// Makes the merged polygons pass NavMesh validation, whose tolerance eps
+// (NavMesh::kRelativeTolerance of the mesh's bounding box diagonal) is
+// computed here the same way. Slivers thinner than eps can survive the
+// triangulation (nearly collinear points of different cycles, cut points
+// rounded to double) and break validation in three ways, each repaired:
+// - a water polygon thinner than eps (2 area / longest edge <= eps, the
+//   validator's test): dropped, no hull fits through it;
+// - distinct vertices closer than eps (the validator would snap one onto the
+//   other): merged into one; repeated vertices of a polygon removed;
+// - a vertex of one polygon within eps of the inside of another's edge
+//   (T-junction, typically across a land sliver of width < eps): inserted
+//   into that edge, so the two share whole edges. The polygon stays convex
+//   within eps (the inserted vertex is at most eps off the edge).
+std::vector<std::vector<int>> repair_for_validation(std::vector<std::vector<int>> polys, std::vector<Vec2>& vpos,
+                                                    std::size_t* dropped) {
+  auto tolerance = [&]() {
+    Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const auto& p : polys)
+      for (int id : p) lo = lo.cwiseMin(vpos[id]), hi = hi.cwiseMax(vpos[id]);
+    if (!(lo.x() <= hi.x())) return 0.0;
+    return NavMesh::kRelativeTolerance * std::max((hi - lo).norm(), 1.0);
+  };
+  const double eps0 = tolerance();
+  if (eps0 == 0.0) return polys;
+
+  // Vertices closer than eps: one representative (the smallest id, moved
+  // nowhere) per chain of close vertices; a hash grid of cell eps finds the
+  // candidates. Representatives are then pairwise farther than eps apart.
+  {
+    std::vector<int> used;
+    for (const auto& p : polys) used.insert(used.end(), p.begin(), p.end());
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    std::map<std::pair<int64_t, int64_t>, std::vector<int>> cells;
+    auto cell = [&](const Vec2& p) {
+      return std::make_pair(static_cast<int64_t>(std::floor(p.x() / eps0)),
+                            static_cast<int64_t>(std::floor(p.y() / eps0)));
+    };
+    std::vector<int> rep(vpos.size());
+    std::iota(rep.begin(), rep.end(), 0);
+    bool any = false;
+    for (int id : used) {
+      const auto [cx, cy] = cell(vpos[id]);
+      for (int64_t dx = -1; dx <= 1; ++dx)
+        for (int64_t dy = -1; dy <= 1; ++dy) {
+          auto it = cells.find({cx + dx, cy + dy});
+          if (it == cells.end()) continue;
+          for (int o : it->second)
+            if ((vpos[o] - vpos[id]).norm() <= eps0) {
+              const int ra = find_root(rep, o), rb = find_root(rep, id);
+              if (ra != rb) rep[std::max(ra, rb)] = std::min(ra, rb);
+              any = true;
+            }
+        }
+      cells[{cx, cy}].push_back(id);
+    }
+    if (any) {
+      std::vector<std::vector<int>> next;
+      for (auto& p : polys) {
+        std::vector<int> q;
+        for (int id : p) {
+          const int r = find_root(rep, id);
+          if (q.empty() || q.back() != r) q.push_back(r);
+        }
+        while (q.size() > 1 && q.front() == q.back()) q.pop_back();
+        // A vertex used twice pinches the polygon into loops: keep each loop.
+        std::vector<int> stack;
+        for (int id : q) {
+          auto at = std::find(stack.begin(), stack.end(), id);
+          if (at != stack.end()) {
+            next.emplace_back(at, stack.end());
+            stack.erase(at + 1, stack.end());
+          } else {
+            stack.push_back(id);
+          }
+        }
+        next.push_back(std::move(stack));
+      }
+      polys.swap(next);
+    }
+  }
+
+  // Polygons thinner than eps (validator: 2 |A| / longest edge <= eps).
+  {
+    std::vector<std::vector<int>> kept;
+    for (auto& p : polys) {
+      if (p.size() >= 3) {
+        double area2 = 0.0, longest = 0.0;
+        for (size_t k = 0; k < p.size(); ++k) {
+          const Vec2& a = vpos[p[k]];
+          const Vec2& b = vpos[p[(k + 1) % p.size()]];
+          area2 += cross(a, b);
+          longest = std::max(longest, (b - a).norm());
+        }
+        if (area2 > 0.0 && area2 / longest > eps0) {
+          kept.push_back(std::move(p));
+          continue;
+        }
+      }
+      if (dropped) ++*dropped;
+    }
+    polys.swap(kept);
+  }
+
+  // T-junctions: vertices within eps of the inside of another polygon's
+  // edge, found through a grid over the used vertices.
+  const double eps = tolerance();
+  if (eps == 0.0) return polys;
+  std::vector<std::pair<int, int>> owner;  // (vertex id, polygon)
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (size_t i = 0; i < polys.size(); ++i)
+    for (int id : polys[i]) {
+      owner.emplace_back(id, static_cast<int>(i));
+      lo = lo.cwiseMin(vpos[id]), hi = hi.cwiseMax(vpos[id]);
+    }
+  std::sort(owner.begin(), owner.end());
+  std::vector<int> ids;
+  for (const auto& [id, poly] : owner)
+    if (ids.empty() || ids.back() != id) ids.push_back(id);
+  const Vec2 size = (hi - lo).cwiseMax(Vec2::Constant(eps));
+  const double cell_m = std::max(std::sqrt(size.x() * size.y() / std::max<size_t>(ids.size(), 1)), 4.0 * eps);
+  const int nx = std::max(1, std::min(4096, static_cast<int>(size.x() / cell_m) + 1));
+  const int ny = std::max(1, std::min(4096, static_cast<int>(size.y() / cell_m) + 1));
+  const double cx_m = size.x() / nx + eps, cy_m = size.y() / ny + eps;
+  auto ix = [&](double x) { return std::clamp(static_cast<int>(std::floor((x - lo.x()) / cx_m)), 0, nx - 1); };
+  auto iy = [&](double y) { return std::clamp(static_cast<int>(std::floor((y - lo.y()) / cy_m)), 0, ny - 1); };
+  std::vector<std::vector<int>> grid(static_cast<size_t>(nx) * ny);
+  for (int id : ids) grid[static_cast<size_t>(iy(vpos[id].y())) * nx + ix(vpos[id].x())].push_back(id);
+  auto in_polygon = [&](int id, int poly) {
+    return std::binary_search(owner.begin(), owner.end(), std::make_pair(id, poly));
+  };
+  for (size_t i = 0; i < polys.size(); ++i) {
+    std::vector<int>& p = polys[i];
+    std::vector<int> out;
+    for (size_t k = 0; k < p.size(); ++k) {
+      const int u = p[k], v = p[(k + 1) % p.size()];
+      const Vec2 a = vpos[u], b = vpos[v];
+      out.push_back(u);
+      std::vector<std::pair<double, int>> inside;
+      const int x0 = ix(std::min(a.x(), b.x()) - eps), x1 = ix(std::max(a.x(), b.x()) + eps);
+      const int y0 = iy(std::min(a.y(), b.y()) - eps), y1 = iy(std::max(a.y(), b.y()) + eps);
+      const Vec2 d = b - a;
+      for (int gy = y0; gy <= y1; ++gy)
+        for (int gx = x0; gx <= x1; ++gx) {
+          // Only cells the edge's eps-band can reach (long edges cross
+          // many cells of their bounding box).
+          const Vec2 c0(lo.x() + gx * cx_m, lo.y() + gy * cy_m);
+          const Vec2 cc = c0 + 0.5 * Vec2(cx_m, cy_m);
+          if (std::abs(cross(d, cc - a)) / d.norm() > 0.5 * std::hypot(cx_m, cy_m) + eps) continue;
+          for (int w : grid[static_cast<size_t>(gy) * nx + gx]) {
+            if (w == u || w == v || in_polygon(w, static_cast<int>(i))) continue;
+            const Vec2& q = vpos[w];
+            if (distance_point_segment(q, a, b) > eps) continue;
+            if ((q - a).norm() <= eps || (q - b).norm() <= eps) continue;
+            inside.emplace_back(d.dot(q - a), w);
+          }
+        }
+      std::sort(inside.begin(), inside.end());
+      for (const auto& [t, w] : inside) out.push_back(w);
+    }
+    p.swap(out);
+  }
+  return polys;
 }
 
 }  // namespace
@@ -499,128 +917,45 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
   });
   if (sorted.empty()) return {};
 
-  // Constrained triangulation: all points first in spatial order (fast),
-  // then each cycle as one polyline constraint.
-  CDT cdt;
-  std::vector<std::pair<CDT::Constraint_id, int>> cycle_ids;
-  {
-    std::vector<IPoint> points;
-    for (const auto& [pts, kind] : sorted)
-      for (const Vec2& p : pts) points.emplace_back(p.x(), p.y());
-    if (stats) stats->boundary_vertices = points.size();
-    CGAL::spatial_sort(points.begin(), points.end());
-    CDT::Face_handle hint;
-    for (const IPoint& p : points) hint = cdt.insert(p, hint)->face();
-    for (const auto& [pts, kind] : sorted) {
-      std::vector<IPoint> ring;
-      ring.reserve(pts.size());
-      for (const Vec2& p : pts) ring.emplace_back(p.x(), p.y());
-      const CDT::Constraint_id id = cdt.insert_constraint(ring.begin(), ring.end(), true);
-      if (id != CDT::Constraint_id()) cycle_ids.emplace_back(id, kind);
-    }
+  // Fast triangulation; exact cut points when it moved a constraint.
+  SteinerGrid grid;
+  if (cfg.steiner_spacing_m > 0.0) {
+    grid.spacing_m = cfg.steiner_spacing_m;
+    grid.nx = static_cast<int>(std::floor((hi.x() - lo.x()) / grid.spacing_m));
+    grid.ny = static_cast<int>(std::floor((hi.y() - lo.y()) / grid.spacing_m));
+    // Centred in the area's bounding box.
+    grid.origin_m = 0.5 * (lo + hi) - 0.5 * grid.spacing_m * Vec2(grid.nx - 1, grid.ny - 1);
+    grid.keep_off_m = cfg.steiner_keep_off_ratio * grid.spacing_m;
   }
-  mark_windings(cdt, cycle_ids);
-
-  // Vertex ids in lexicographic order of the points, independent of the
-  // triangulation's storage order.
-  std::vector<CDT::Vertex_handle> vhs;
-  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) vhs.push_back(v);
-  std::sort(vhs.begin(), vhs.end(), [](CDT::Vertex_handle a, CDT::Vertex_handle b) {
-    return lex_less(Vec2(a->point().x(), a->point().y()), Vec2(b->point().x(), b->point().y()));
-  });
-  std::vector<Vec2> vpos;
-  vpos.reserve(vhs.size());
-  for (CDT::Vertex_handle v : vhs) {
-    v->info() = static_cast<int>(vpos.size());
-    vpos.emplace_back(v->point().x(), v->point().y());
-  }
-  // Water triangles in canonical order (vertex ids rotated to the
-  // smallest, sorted), indexed in that order.
-  std::vector<std::pair<std::vector<int>, CDT::Face_handle>> tris;
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    if (!is_water(f->info(), rule)) continue;
-    std::vector<int> t = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
-    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-    tris.emplace_back(std::move(t), f);
-  }
-  std::sort(tris.begin(), tris.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::vector<int>> poly;  // per water triangle, CCW vertex ids
-  poly.reserve(tris.size());
+  WaterTriangles wt = triangulate<FastCDT>(sorted, rule, tol_m, grid);
+  const bool exact = !wt.faithful;
+  if (exact) wt = triangulate<ExactCDT>(sorted, rule, tol_m, grid);
   double water_area = 0.0;
-  for (auto& [t, f] : tris) {
-    f->info().index = static_cast<int>(poly.size());
-    water_area += 0.5 * cross(vpos[t[1]] - vpos[t[0]], vpos[t[2]] - vpos[t[0]]);
-    poly.push_back(std::move(t));
-  }
+  for (const auto& t : wt.tris)
+    water_area += 0.5 * cross(wt.vpos[t[1]] - wt.vpos[t[0]], wt.vpos[t[2]] - wt.vpos[t[0]]);
   if (stats) {
-    stats->triangles = poly.size();
+    stats->boundary_vertices = wt.boundary_vertices;
+    stats->triangles = wt.tris.size();
     stats->water_area_m2 = water_area;
+    stats->exact_triangulation = exact;
+    stats->steiner_points = wt.steiner_points;
   }
-  if (poly.empty()) return {};
+  if (wt.tris.empty()) return {};
 
-  // Hertel-Mehlhorn merge over the diagonals (edges between two water
-  // triangles, constrained or not), longest first; ties by vertex ids.
-  struct Diagonal {
-    double length_m;
-    int u, v;  // u -> v is counter-clockwise in triangle ta
-    int ta, tb;
-  };
-  std::vector<Diagonal> diagonals;
-  for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
-    CDT::Face_handle f = e->first;
-    const int i = e->second;
-    CDT::Face_handle n = f->neighbor(i);
-    if (f->info().index < 0 || n->info().index < 0) continue;
-    const int u = f->vertex(CDT::ccw(i))->info(), v = f->vertex(CDT::cw(i))->info();
-    diagonals.push_back({(vpos[u] - vpos[v]).norm(), u, v, f->info().index, n->info().index});
-  }
-  std::sort(diagonals.begin(), diagonals.end(), [](const Diagonal& a, const Diagonal& b) {
-    return std::tie(b.length_m, a.u, a.v) < std::tie(a.length_m, b.u, b.v);
-  });
-  auto ipt = [&](int id) { return IPoint(vpos[id].x(), vpos[id].y()); };
-  std::vector<int> parent(poly.size());
-  std::iota(parent.begin(), parent.end(), 0);
   const size_t cap = cfg.max_polygon_vertices > 0 ? static_cast<size_t>(cfg.max_polygon_vertices) : SIZE_MAX;
-  for (const Diagonal& d : diagonals) {
-    const int a = find_root(parent, d.ta), b = find_root(parent, d.tb);
-    if (a == b) continue;
-    std::vector<int>& A = poly[a];
-    std::vector<int>& B = poly[b];
-    if (A.size() + B.size() - 2 > cap) continue;
-    const int na = static_cast<int>(A.size()), nb = static_cast<int>(B.size());
-    const int ia = static_cast<int>(std::find(A.begin(), A.end(), d.u) - A.begin());
-    const int ib = static_cast<int>(std::find(B.begin(), B.end(), d.v) - B.begin());
-    if (ia == na || ib == nb || A[(ia + 1) % na] != d.v || B[(ib + 1) % nb] != d.u) continue;
-    const int a_prev = A[(ia + na - 1) % na], a_next = A[(ia + 2) % na];
-    const int b_prev = B[(ib + nb - 1) % nb], b_next = B[(ib + 2) % nb];
-    // Convex (or flat) at both ends of the removed diagonal.
-    if (CGAL::orientation(ipt(a_prev), ipt(d.u), ipt(b_next)) == CGAL::RIGHT_TURN) continue;
-    if (CGAL::orientation(ipt(b_prev), ipt(d.v), ipt(a_next)) == CGAL::RIGHT_TURN) continue;
-    std::vector<int> merged;
-    merged.reserve(A.size() + B.size() - 2);
-    for (int k = 0; k < na; ++k) merged.push_back(A[(ia + 1 + k) % na]);  // v ... u
-    for (int k = 2; k < nb; ++k) merged.push_back(B[(ib + k) % nb]);      // after u ... before v
-    A.swap(merged);
-    B.clear();
-    parent[b] = a;
-  }
+  std::vector<std::vector<int>> merged =
+      repair_for_validation(merge_convex(wt, cap), wt.vpos, stats ? &stats->dropped_slivers : nullptr);
 
   // Canonical output: each polygon starts at its smallest vertex id,
   // polygons sorted by their id sequences.
-  std::vector<std::vector<int>> merged;
-  for (size_t i = 0; i < poly.size(); ++i) {
-    if (parent[i] != static_cast<int>(i) || poly[i].empty()) continue;
-    std::vector<int>& ids = poly[i];
-    std::rotate(ids.begin(), std::min_element(ids.begin(), ids.end()), ids.end());
-    merged.push_back(std::move(ids));
-  }
+  for (std::vector<int>& ids : merged) std::rotate(ids.begin(), std::min_element(ids.begin(), ids.end()), ids.end());
   std::sort(merged.begin(), merged.end());
   std::vector<Polygon> out;
   out.reserve(merged.size());
   for (const std::vector<int>& ids : merged) {
     Polygon p;
     p.reserve(ids.size());
-    for (int id : ids) p.push_back(vpos[id]);
+    for (int id : ids) p.push_back(wt.vpos[id]);
     out.push_back(std::move(p));
   }
   if (stats) stats->polygons = out.size();

@@ -49,6 +49,12 @@ struct NavMeshGenConfig {
   // triangulating (the reference; ~25 us per coastline vertex). Both give
   // the same water up to double rounding.
   bool exact_booleans = false;
+  // [m] >= 0 (0: none): Steiner points on a square grid of this spacing in
+  // open water before merging.
+  double steiner_spacing_m = 0.0;
+  // [-] (0, 1): a grid point is used only when it is at least this fraction
+  // of the spacing away from every vertex and constrained edge.
+  double steiner_keep_off_ratio = 0.35;
 };
 
 // What generate_navmesh did (optional output; for tools and benchmarks).
@@ -57,6 +63,12 @@ struct NavMeshGenStats {
   std::size_t triangles = 0;          // water triangles before merging
   std::size_t polygons = 0;           // convex polygons after merging
   double water_area_m2 = 0.0;         // area of the water triangles
+  // true: the fast triangulation (cut points of crossing cycles rounded to
+  // double) moved a cycle by more than the cleanup tolerance, so the water
+  // was triangulated again with exact cut points (slower, same result).
+  bool exact_triangulation = false;
+  std::size_t steiner_points = 0;     // grid points inserted in open water
+  std::size_t dropped_slivers = 0;    // water polygons thinner than the NavMesh tolerance, dropped
 };
 
 // Clearance of a vessel class: half its beam plus its margin (issue 5), so a

@@ -3,7 +3,7 @@
 // SVG preview.
 //
 //   helmsman_navmesh --scenario FILE --class NAME --out FILE.yaml [--svg FILE.svg]
-//                    [--clearance M] [--max-vertices N] [--exact]
+//                    [--clearance M] [--max-vertices N] [--steiner M] [--exact]
 //
 // The clearance is the class's beam / 2 + clearance_margin_m unless
 // --clearance overrides it. The YAML holds
@@ -30,11 +30,12 @@ namespace {
 
 const char* kUsage =
     "usage: helmsman_navmesh --scenario FILE --class NAME --out FILE.yaml [--svg FILE.svg]\n"
-    "                        [--clearance M] [--max-vertices N] [--exact]\n"
+    "                        [--clearance M] [--max-vertices N] [--steiner M] [--exact]\n"
     "Generates the navmesh of the scenario's water for vessel class NAME (clearance\n"
     "beam/2 + clearance_margin_m, or --clearance M), writes it as a YAML `navmesh:`\n"
     "list of convex polygons ([x, y] in metres) and optionally an SVG preview.\n"
     "  --max-vertices N  cap the vertex count of merged polygons (0: no cap)\n"
+    "  --steiner M       spacing of the Steiner grid in open water (0: none)\n"
     "  --exact           exact CGAL boolean operations (slow reference)\n";
 
 std::string fmt(double v) {
@@ -95,7 +96,7 @@ int main(int argc, char** argv) {
         return 0;
       }
     }
-    const CliArgs args(argc, argv, {"--scenario", "--class", "--out", "--svg", "--clearance", "--max-vertices"},
+    const CliArgs args(argc, argv, {"--scenario", "--class", "--out", "--svg", "--clearance", "--max-vertices", "--steiner"},
                        {"--exact"});
     const std::string scenario_path = args.require("--scenario");
     const std::string class_name = args.require("--class");
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
     NavMeshGenConfig cfg;
     cfg.exact_booleans = args.flag("--exact");
     cfg.max_polygon_vertices = static_cast<int>(args.integer("--max-vertices", 0));
+    cfg.steiner_spacing_m = args.number_in("--steiner", cfg.steiner_spacing_m, 0.0, 1e9);
     if (cfg.max_polygon_vertices != 0 && cfg.max_polygon_vertices < 3)
       throw UsageError("--max-vertices: 0 or >= 3, got " + std::to_string(cfg.max_polygon_vertices));
 

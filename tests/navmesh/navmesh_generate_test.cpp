@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 using namespace helmsman;
@@ -269,4 +270,191 @@ TEST_CASE("exact booleans and convolution windings give the same water", "[navme
       CHECK(mesh_land_distance(me, l) >= r - 1e-4);
     }
   }
+}
+
+namespace {
+
+// The land of scenarios/default.yaml (area 6000 x 4000 m): a northern coast
+// with a headland and a bay, and an island.
+const std::vector<Polygon> kDefaultLand = {
+    {{-3000, 2000}, {-3000, 1400}, {-2300, 1300}, {-1500, 1450}, {-900, 1350}, {-650, 1050}, {-450, 900},
+     {-250, 1050}, {0, 1350}, {600, 1450}, {750, 1750}, {1250, 1750}, {1400, 1450}, {2200, 1400}, {3000, 1300},
+     {3000, 2000}},
+    {{-1800, 300}, {-1500, 150}, {-1200, 250}, {-1150, 550}, {-1450, 700}, {-1750, 600}}};
+
+double exact_water_area(const Polygon& area, const std::vector<Polygon>& land, double r) {
+  NavMeshGenConfig cfg;
+  cfg.clearance_m = r;
+  cfg.exact_booleans = true;
+  NavMeshGenStats st;
+  generate_navmesh(area, land, cfg, &st);
+  return st.water_area_m2;
+}
+
+}  // namespace
+
+TEST_CASE("default scenario map: generated meshes validate for both vessel classes", "[navmesh_gen]") {
+  // Regression: with the yacht's clearance (beam 4 / 2 + margin 10) the
+  // convolution cycle had a spur at the bay's north-east corner (1250,
+  // 1750) whose tip lay exactly on the bay's grown north edge; a cut point
+  // rounded to double next to it left a sliver, CGAL snapped the crossing
+  // of the grown south-east bay edge 10 m to the spur tip, a piece of the
+  // grown land became water and two polygons met in a T-junction.
+  const Polygon area = rect(-3000, -2000, 3000, 2000);
+  for (double r : {12.0, 34.0}) {  // yacht, coaster (beam 8 / 2 + margin 30)
+    NavMeshGenConfig cfg;
+    cfg.clearance_m = r;
+    NavMeshGenStats st;
+    const std::vector<Polygon> polys = generate_navmesh(area, kDefaultLand, cfg, &st);
+    INFO("clearance " << r);
+    REQUIRE_NOTHROW(NavMesh(polys));
+    CHECK(st.water_area_m2 == Approx(exact_water_area(area, kDefaultLand, r)).epsilon(1e-9));
+    CHECK(total_area(polys) == Approx(st.water_area_m2).epsilon(1e-9));
+    for (const Polygon& l : kDefaultLand) CHECK(mesh_land_distance(polys, l) >= r - 1e-4);
+    const NavMesh mesh(polys);
+    // (1245, 1740) is 11.2 m from the bay corner: land for both classes;
+    // (1240, 1736) is 14 m from the north edge and 15.2 m from the
+    // south-east edge: water with the yacht's 12 m (disc corners 12.24 m).
+    CHECK(mesh.locate({1245, 1740}) == -1);
+    if (r == 12.0) CHECK(mesh.locate({1240, 1736}) >= 0);
+  }
+}
+
+TEST_CASE("degenerate maps: exact fallback and slivers", "[navmesh_gen]") {
+  NavMeshGenConfig cfg;
+  NavMeshGenStats st;
+  SECTION("land touching the area from outside: exact cut points") {
+    // The rect's grown top edge (y = -900 + 5) lies on the shrunk area's
+    // bottom edge; rounded cut points there moved a cycle, so the water is
+    // triangulated again with exact ones. Water: the shrunk area, 5890 x 1790.
+    cfg.clearance_m = 5.0;
+    const auto polys = generate_navmesh(rect(-2950, -900, 2950, 900), {rect(-1450, -1100, -1350, -900)}, cfg, &st);
+    CHECK(st.exact_triangulation);
+    CHECK(st.water_area_m2 == Approx(5890.0 * 1790.0).epsilon(1e-12));
+    REQUIRE(polys.size() == 1);
+    CHECK_NOTHROW(NavMesh(polys));
+  }
+  SECTION("land polygons sharing an edge line: a zero-width sliver is dropped") {
+    // x = -400 is an edge of both rects; the crossing of the area's edge
+    // y = -1500 with it is rounded 6e-14 m off the line, which leaves a
+    // water triangle of zero width between the two rects' edges.
+    const auto polys = generate_navmesh(rect(-850, -1500, 850, 1500),
+                                        {rect(-600, -1550, -400, -950), rect(-400, -1450, -150, -900)}, cfg, &st);
+    CHECK_FALSE(st.exact_triangulation);
+    CHECK(st.dropped_slivers == 1);
+    // 1700 x 3000 minus 200 x 550 (the part inside the area) and 250 x 550.
+    CHECK(total_area(polys) == Approx(5.1e6 - 110000.0 - 137500.0).epsilon(1e-12));
+    CHECK_NOTHROW(NavMesh(polys));
+  }
+}
+
+namespace {
+
+// SplitMix64, so that the property test below always sees the same maps.
+struct SeededRng {
+  uint64_t s;
+  uint64_t next() {
+    uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  int integer(int lo, int hi) { return lo + static_cast<int>(next() % static_cast<uint64_t>(hi - lo + 1)); }
+  double grid(double lo, double hi, double step) { return std::round(uniform(lo, hi) / step) * step; }
+};
+
+bool simple_ring(const Polygon& p) {
+  const size_t n = p.size();
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;
+      if (segments_intersect(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n])) return false;
+    }
+  return true;
+}
+
+// Maps of four kinds, rich in the degeneracies hand-drawn maps have:
+// 0 rectangles on a 50 m grid (touching, overlapping, crossing the area's
+// edge), 1 random star islands (general position), 2 a northern coast of
+// grid points with grid islands, 3 rows of rectangles sharing edges with
+// decimal coordinates and a roof triangle on top.
+void seeded_map(int kind, SeededRng& rng, Polygon& area, std::vector<Polygon>& land) {
+  const double L = rng.grid(1000, 5000, 100), W = rng.grid(1000, 5000, 100);
+  area = rect(-L / 2, -W / 2, L / 2, W / 2);
+  const int n = rng.integer(1, 7);
+  for (int k = 0; k < n; ++k) {
+    if (kind == 0) {
+      const double x0 = rng.grid(-L / 2 - 200, L / 2, 50), y0 = rng.grid(-W / 2 - 200, W / 2, 50);
+      land.push_back(rect(x0, y0, x0 + rng.grid(50, 800, 50), y0 + rng.grid(50, 800, 50)));
+    } else if (kind == 1) {
+      const Vec2 c(rng.uniform(-L / 2, L / 2), rng.uniform(-W / 2, W / 2));
+      const int m = rng.integer(3, 30);
+      const double r0 = rng.uniform(30, 600);
+      Polygon p;
+      for (int i = 0; i < m; ++i) p.push_back(c + r0 * rng.uniform(0.4, 1.0) * heading_vector(2 * kPi * i / m));
+      land.push_back(p);
+    } else if (kind == 2) {
+      Polygon p;
+      if (k == 0) {
+        const int m = rng.integer(3, 12);
+        p.push_back({L / 2, W / 2});
+        for (int i = m; i >= 0; --i) p.push_back({-L / 2 + L * i / m, W / 2 - rng.grid(100, W / 3, 50)});
+        p.push_back({-L / 2, W / 2});
+      } else {
+        const double x0 = rng.grid(-L / 2, L / 2, 50), y0 = rng.grid(-W / 2, W / 2, 50);
+        const int m = rng.integer(3, 7);
+        for (int i = 0; i < m; ++i) {
+          const double rr = rng.grid(50, 400, 50), a = 2 * kPi * i / m;
+          p.push_back({x0 + std::round(rr * std::cos(a) / 50) * 50, y0 + std::round(rr * std::sin(a) / 50) * 50});
+        }
+      }
+      if (simple_ring(p) && std::abs(signed_area(p)) > 0.0) land.push_back(p);
+    } else {
+      const double x0 = rng.grid(-L / 2, L / 2, 0.1), y0 = rng.grid(-W / 2, W / 2, 0.1);
+      const double w = rng.grid(10, 300, 0.1), h = rng.grid(10, 300, 0.1);
+      const int cols = rng.integer(1, 3);
+      for (int c = 0; c < cols; ++c) land.push_back(rect(x0 + c * w, y0, x0 + (c + 1) * w, y0 + h));
+      land.push_back({{x0, y0 + h}, {x0 + w, y0 + h}, {x0 + 0.5 * w, y0 + 2.3 * h}});
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("property: generated meshes of many seeded maps validate, cover the water, keep the clearance",
+          "[navmesh_gen]") {
+  int exact_fallbacks = 0, sliver_maps = 0, meshes = 0;
+  for (int seed = 0; seed < 100; ++seed) {
+    for (int kind = 0; kind < 4; ++kind) {
+      SeededRng rng{static_cast<uint64_t>(seed) * 7919 + static_cast<uint64_t>(kind) * 104729 + 1};
+      Polygon area;
+      std::vector<Polygon> land;
+      seeded_map(kind, rng, area, land);
+      for (double r : {0.0, 5.0, 34.0, 100.0}) {
+        INFO("seed " << seed << " kind " << kind << " clearance " << r);
+        NavMeshGenConfig cfg;
+        cfg.clearance_m = r;
+        NavMeshGenStats st;
+        const std::vector<Polygon> polys = generate_navmesh(area, land, cfg, &st);
+        exact_fallbacks += st.exact_triangulation ? 1 : 0;
+        sliver_maps += st.dropped_slivers > 0 ? 1 : 0;
+        if (polys.empty()) continue;
+        ++meshes;
+        REQUIRE_NOTHROW(NavMesh(polys));
+        const double reference = exact_water_area(area, land, r);
+        CHECK(total_area(polys) == Approx(reference).epsilon(1e-6));
+        for (const Polygon& l : land) CHECK(mesh_land_distance(polys, l) >= r - 1e-4);
+        for (const Polygon& p : polys)
+          for (const Vec2& v : p) {
+            CHECK(std::abs(v.x()) <= 0.5 * (area[1].x() - area[0].x()) - r + 1e-6);
+            CHECK(std::abs(v.y()) <= 0.5 * (area[2].y() - area[1].y()) - r + 1e-6);
+          }
+      }
+    }
+  }
+  CHECK(meshes > 1000);
+  // The maps do exercise both repairs.
+  CHECK(exact_fallbacks > 0);
+  CHECK(sliver_maps > 0);
 }
