@@ -4,7 +4,7 @@
 // Scale check for every default: 20 m craft at 10 m/s meeting ~800 m apart, and
 // 150 m ships at 10 kn meeting from 6 NM.
 {"situation.t_max_s", 1800.0, 10.0, 7200.0, "s", "eq. 4.12 outer bound, d_max = (v_own + v_other) t_max (30 min: two 10 kn ships from 10 NM); when a situation starts is set by act_time_factor"},
-{"situation.d_cpa_max_sizes", 4.0, 0.5, 50.0, "sizes", "risk of collision when d_cpa < k sizes: two 20 m craft 160 m (8 lengths), two 150 m ships 1200 m (0.65 NM, coastal CPA limit; 6-8 for open ocean)"},
+{"situation.d_cpa_max_sizes", 3.0, 0.5, 50.0, "sizes", "risk of collision when d_cpa < k sizes: two 30 m craft 180 m (6 lengths), two 150 m ships 900 m (0.5 NM, coastal CPA limit; 6-8 for open ocean)"},
 {"situation.act_alteration_rad", 0.5236, 0.05, 1.5, "rad", "smallest readily apparent alteration (rule 8(b)), 30 deg: the smallest alteration of a manoeuvre, and it sets the time own needs to manoeuvre"},
 {"situation.act_time_factor", 2.0, 0.5, 10.0, "-", "a situation starts once t_cpa < factor x (act_alteration / omega_max + d_cpa_max / (v sin act_alteration)), v >= reaim_speed_ratio v_max: ~1.8 min for 30 m craft at 10 m/s, ~17 min for 150 m ships at 10 kn"},
 {"situation.d_ofs_sizes", 1.0, 0.0, 20.0, "sizes", "fig. 4.24 end: own has left the other behind by k sizes along its heading and towards its target (about two ship lengths clear)"},
@@ -13,7 +13,7 @@
 {"situation.v_stopped_mps", 0.25, 0.0, 5.0, "m/s", "another ship slower than this (0.5 kn) is stopped and cannot keep out of the way: own gives way instead of standing on"},
 {"situation.d_side_sizes", 1.0, 0.0, 20.0, "sizes", "offset of the rule 14/15/17 lines to own's port side (thesis d_offset), and the reach of the side lines (a fence against passing on the wrong side)"},
 {"situation.give_way_line_factor", 3.0, 0.5, 20.0, "-", "c of l_pot = c l_other: the movable give-way line covers the other's hull and one of its lengths ahead and astern"},
-{"situation.give_way_range_sizes", 4.0, 0.5, 50.0, "sizes", "strength = range of the give-way sources: the field reaches the safe passing distance d_cpa_max"},
+{"situation.give_way_range_sizes", 3.0, 0.5, 50.0, "sizes", "strength = range of the give-way sources: the field reaches the safe passing distance d_cpa_max"},
 {"situation.starboard_bias", 1.0, 0.0, 1.0, "0/1", "1: give-way without a prescribed side (rules 12, 13, 18) also lays a line to own's port side, alter to starboard (rule 8 practice, no stall in case C); 0: thesis"},
 {"situation.stand_on_line_s", 60.0, 1.0, 1800.0, "s", "stand-on directed line along the course at the start is v_own t long: one minute of keeping course ahead"},
 {"situation.stand_on_line_min_lengths", 2.0, 0.0, 100.0, "ship lengths", "minimum length of the stand-on line (slow or stopped own ship)"},

@@ -57,9 +57,12 @@ struct SituationConfig {
   // 10 kn ships are seen from 10 NM.
   double t_max_s = 1800.0;
   // [sizes] [0.5, 50] risk of collision when d_cpa < d_cpa_max = k (size_own
-  // + size_other): two 20 m craft 160 m (8 lengths), two 150 m ships 1200 m
-  // (0.65 NM, a coastal CPA limit; 6-8 for the open ocean).
-  double d_cpa_max_sizes = 4.0;
+  // + size_other): two 30 m craft 180 m (6 lengths), two 150 m ships 900 m
+  // (0.5 NM, a coastal CPA limit; 6-8 for the open ocean). 4 sizes made
+  // the thesis-scale ships pass at ~10 lengths (d_pass 290 m for 30 m),
+  // three times what the thesis's expected paths show, and kept them off
+  // goals beside another's track (5.1.8, 5.1.15).
+  double d_cpa_max_sizes = 3.0;
   // [rad] [0.05, 1.5] the smallest alteration of course that is readily
   // apparent to another vessel (rule 8(b)): 30 deg. Sets the time own needs
   // to manoeuvre (act_time_s) and the smallest alteration of a manoeuvre
@@ -101,7 +104,7 @@ struct SituationConfig {
   double give_way_line_factor = 3.0;
   // [sizes] [0.5, 50] strength = range of the give-way sources, k (size_own +
   // size_other): the field reaches out to the safe passing distance d_cpa_max.
-  double give_way_range_sizes = 4.0;
+  double give_way_range_sizes = 3.0;
   // [0/1] 1: a give-way without a prescribed side (rules 12, 13, 18) also
   // lays a line from the other ship to own's port side, so that own alters
   // to starboard (rule 8 practice) and a field straight against the heading

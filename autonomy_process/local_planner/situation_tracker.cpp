@@ -97,7 +97,12 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
       }
     } else {
       for (const auto& r : rules_) {
-        if (std::optional<Situation> s = r->start(world, other)) {
+        std::optional<Situation> s = r->start(world, other);
+        // A situation its own end test closes at once is over before it
+        // began (e.g. a ship already left behind that still closes in from
+        // astern): started anyway it ended and began again every cycle.
+        if (s && r->end(world, other, *s)) s.reset();
+        if (s) {
           e.encounter = std::move(s);
           emit(SituationEvent::Kind::start, *e.encounter, world.t_s, "");
           break;
@@ -114,7 +119,9 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
           e.last_moment.reset();
         }
       } else if (may_act) {
-        if (std::optional<Situation> s = last_moment_->start(world, other)) {
+        std::optional<Situation> s = last_moment_->start(world, other);
+        if (s && last_moment_->end(world, other, *s)) s.reset();
+        if (s) {
           e.last_moment = std::move(s);
           emit(SituationEvent::Kind::start, *e.last_moment, world.t_s, "");
         }

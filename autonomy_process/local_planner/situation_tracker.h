@@ -6,8 +6,11 @@
 // crossing stays rule 14 until rule 14 says it has ended (the thesis let it
 // flip into rule 15, ch. 6.1). Each cycle, for every other ship (alg. 4):
 //   in a situation:  rule.end ? remove : rule.process
-//   else:            the first rule whose start test fires, in this priority
-//                    order, adds a situation (role fixed) and processes it:
+//   else:            the first rule whose start test fires (and whose end
+//                    test does not close the new situation at once, which
+//                    made start and end alternate every cycle), in this
+//                    priority order, adds a situation (role fixed) and
+//                    processes it:
 //     1. rule 13 overtaking / being overtaken (any types; "notwithstanding
 //        rules 4-18", and rule 18 yields to it);
 //     2. rule 18 responsibilities (the types differ, table 2.1);

@@ -31,7 +31,11 @@ std::optional<Situation> Rule13Overtaking::start(const WorldView& world, const S
 bool Rule13Overtaking::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
   const SituationConfig& sc = cfg_.situation;
   const ShipSnapshot& own = world.own;
-  if (common_end(world, other, sc)) return true;
+  // Being overtaken, own is ahead of the overtaker from the start: fig.
+  // 4.24's "left behind" would end the situation at once (and it started
+  // again every other cycle, measured in case 5.1.15); past and clear, or
+  // the overtaker drawing ahead (below), ends it.
+  if (s.role == Role::give_way ? common_end(world, other, sc) : past_and_clear(world, other, sc)) return true;
   const double d = (other.position_m - own.position_m).norm();
   const bool approaching = is_approaching(own, other);
   if (d > sc.d_max_m(own, other) && !approaching) return true;  // far apart

@@ -7,7 +7,7 @@
 using namespace helmsman;
 using namespace helmsman::test;
 
-// 20 m x 5 m ships (sizes 40 m): d_cpa_max 160 m, d_pass 192 m; omega_max
+// 20 m x 5 m ships (sizes 40 m): d_cpa_max 120 m, d_pass 144 m; omega_max
 // 0.1 rad/s, v_max 10 m/s, a_max 0.5 m/s^2 (the VesselClass defaults).
 
 namespace {
@@ -73,8 +73,8 @@ TEST_CASE("Rule 8 prediction of a leg", "[rule08]") {
 
 TEST_CASE("Rule 8 head-on at long range: 30 deg to starboard, then back on the base course", "[rule08]") {
   Rule08Manoeuvre m;
-  // t_cpa 74 s: the situation has just started (rule 14's start test).
-  TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 1480, 0, kPi, 10.0)});
+  // t_cpa 58 s: the situation has just started (rule 14's start test).
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 1160, 0, kPi, 10.0)});
   w.goal(5000, 0);
   REQUIRE(Rule14HeadOn().start(w.view, w.other()));
   BehaviorData d;
@@ -102,19 +102,19 @@ TEST_CASE("Rule 8 head-on at long range: 30 deg to starboard, then back on the b
     // 10 s later, turned and 50 m off: still altering.
     w.view.own.position_m = {90, -45};
     w.view.own.heading_rad = -deg(30.0);
-    w.view.others[0].position_m = {1380, 0};
+    w.view.others[0].position_m = {1060, 0};
     BehaviorData d2;
     m.process(w.view, {demand(w.other(), true, false, true)}, d2);
     CHECK(m.state().phase == ManoeuvrePhase::alter);
     CHECK(m.state().anchor_m.x() == Approx(0.0));
-    // 250 m off the other's track (> 192 m + 30 m of its line): resume.
-    w.view.own.position_m = {450, -250};
-    w.view.others[0].position_m = {1000, 0};
+    // 200 m off the other's track (> 144 m + 30 m of its line): resume.
+    w.view.own.position_m = {350, -200};
+    w.view.others[0].position_m = {800, 0};
     BehaviorData d3;
     m.process(w.view, {demand(w.other(), true, false, true)}, d3);
     CHECK(m.state().phase == ManoeuvrePhase::resume);
     CHECK(m.state().course_rad == Approx(0.0));
-    CHECK(m.state().anchor_m.x() == Approx(450.0));
+    CHECK(m.state().anchor_m.x() == Approx(350.0));
     const Vec2 f3 = field_force(d3.sources, w.view.own.position_m, 0.0);
     CHECK(std::atan2(f3.y(), f3.x()) == Approx(0.0).margin(1e-9));
   }
@@ -141,12 +141,12 @@ TEST_CASE("Rule 8 crossing (5.1.10): to starboard and astern of the other", "[ru
   LegQuery q;
   q.base_course_rad = 0.0;
   q.v_cruise_mps = 10.0;
-  q.required_m = {192.0};
+  q.required_m = {144.0};
   q.course_rad = 0.0;
   CHECK(predict_leg(w.view, ds, q, m.config()).score < 1.0);
   q.course_rad = m.state().course_rad;
   q.resume = true;
-  q.resume_m = {192.0 + 100.0 * (1.0 - std::cos(m.state().alteration_rad))};
+  q.resume_m = {144.0 + 100.0 * (1.0 - std::cos(m.state().alteration_rad))};
   const LegPrediction p = predict_leg(w.view, ds, q, m.config());
   CHECK_FALSE(p.crossed_ahead[0]);
   CHECK(p.score >= 1.0);

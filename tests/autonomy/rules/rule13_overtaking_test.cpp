@@ -53,7 +53,8 @@ TEST_CASE("Rule 13 start: 22.5 deg abaft the beam", "[rule13]") {
     REQUIRE(r.start(w.view, w.other()));
   }
   SECTION("scenario 5.1.8 once own runs faster than the other") {
-    TestWorld w(ship("own", -400, 0, 0.0, 6.0), {ship("other", -100, 25, 0.1, 3.0)});
+    // t_cpa 60 s < 2 x (0.52 / 0.1 + 120 / (8 sin 30 deg)) = 70.5 s.
+    TestWorld w(ship("own", -400, 0, 0.0, 8.0), {ship("other", -100, 25, 0.1, 3.0)});
     const auto s = r.start(w.view, w.other());
     REQUIRE(s);
     CHECK(s->role == Role::give_way);
@@ -102,11 +103,11 @@ TEST_CASE("Rule 13 end conditions", "[rule13]") {
     w.view.own.speed_mps = 4.0;
     CHECK_FALSE(r.end(w.view, w.other(), give_way));
   }
-  SECTION("past and clear: d_ofs ahead of the other's bow and beyond d_cpa_max (160 m)") {
+  SECTION("past and clear: d_ofs ahead of the other's bow and beyond d_cpa_max (120 m)") {
     TestWorld w(ship("own", 100, -170, 0.7, 10.0), {slow});
     w.goal(400, 0);  // beside the other's track: fig. 4.24 alone would not end it
     CHECK(r.end(w.view, w.other(), give_way));
-    w.view.own.position_m = {100, -100};  // 141 m: past, not yet clear
+    w.view.own.position_m = {100, -60};  // 117 m: past, not yet clear
     CHECK_FALSE(r.end(w.view, w.other(), give_way));
   }
   SECTION("being overtaken: ends once the overtaker is d_ofs ahead and drawing away") {

@@ -40,13 +40,13 @@ TEST_CASE("Rule 14 start: the head-on cone", "[rule14]") {
     TestWorld w(own, {ship("other", 600, 0, kPi, 0.0)});
     CHECK_FALSE(r.start(w.view, w.other()));
   }
-  SECTION("too early: t_cpa 150 s > 2 x (0.52 / 0.1 + 160 / (10 sin 30 deg)) = 74.5 s") {
-    TestWorld w(own, {ship("other", 3000, 0, kPi, 10.0)});
+  SECTION("too early: t_cpa 60 s > 2 x (0.52 / 0.1 + 120 / (10 sin 30 deg)) = 58.5 s") {
+    TestWorld w(own, {ship("other", 1200, 0, kPi, 10.0)});
     CHECK_FALSE(r.start(w.view, w.other()));
-    TestWorld w2(own, {ship("other", 1480, 0, kPi, 10.0)});  // t_cpa 74 s
+    TestWorld w2(own, {ship("other", 1160, 0, kPi, 10.0)});  // t_cpa 58 s
     CHECK(r.start(w2.view, w2.other()));
   }
-  SECTION("no risk: reciprocal courses 300 m apart sideways (d_cpa_max 160 m)") {
+  SECTION("no risk: reciprocal courses 300 m apart sideways (d_cpa_max 120 m)") {
     TestWorld w(own, {ship("other", 600, 300, kPi, 10.0)});
     CHECK_FALSE(r.start(w.view, w.other()));
   }
@@ -73,7 +73,7 @@ TEST_CASE("Rule 14 processing: a fence on the port side, a keep-out over the oth
   CHECK(line.points_m[1].y() == Approx(40.0));  // d_side to port
   const PotentialSource& keep_out = d.sources[1];
   CHECK(keep_out.kind == SourceKind::movable_line);
-  CHECK(keep_out.strength_m == Approx(160.0));  // d_cpa_max, 4 sizes
+  CHECK(keep_out.strength_m == Approx(120.0));  // d_cpa_max, 3 sizes
   CHECK(keep_out.speed_mps == Approx(10.0));
   // On own's track (almost) nothing pushes: less than F_ignore (1 m for
   // 20 m); the size of the alteration is rule 8's.

@@ -34,7 +34,7 @@ TEST_CASE("Rule 15 start and roles", "[rule15]") {
     CHECK(s->role == Role::give_way);  // dead ahead counts as starboard
   }
   SECTION("neither has the other to starboard: give way without a side (doubt)") {
-    TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 300, 100, deg(150.0), 5.0)});
+    TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 300, 50, deg(150.0), 5.0)});
     const auto s = r.start(w.view, w.other());
     REQUIRE(s);
     CHECK(s->role == Role::give_way);
@@ -74,7 +74,7 @@ TEST_CASE("Rule 15 give-way processing fences off the water ahead of the other",
   const Vec2 h_other = heading_vector(2.0);
   // The port-side fence reaches d_side (40 m): nothing at own's position.
   CHECK(d.sources[0].strength_m == Approx(40.0));
-  CHECK(d.sources[1].strength_m == Approx(160.0));
+  CHECK(d.sources[1].strength_m == Approx(120.0));
   CHECK(body_force({d.sources[0]}, w.view.own, w.view.own.position_m).norm() == Approx(0.0).margin(1e-9));
   SECTION("to port of own's track the fence pushes to starboard") {
     const Vec2 p = ahead_of(w.view.own, 100.0) + Vec2(0.0, 25.0);
@@ -127,7 +127,7 @@ TEST_CASE("Rule 15 end: past and clear must not cross ahead", "[rule15]") {
   s.role = Role::give_way;
   set_rule_memory(s, 0, Rule15Crossing::kPassAstern);
   // Own heads south, away from the other, which heads north: the range
-  // opens (CPA in the past), 632 m apart (> 1.2 x 160 m).
+  // opens (CPA in the past), 632 m apart (> 1.2 x 120 m).
   TestWorld w(ship("own", -600, -200, -0.5 * kPi, 10.0), {ship("other", 0, 0, 0.5 * kPi, 5.0)});
   REQUIRE_FALSE(is_approaching(w.view.own, w.other()));
   SECTION("goal course would cross the other's track ahead of it: not ended") {

@@ -41,8 +41,8 @@ TEST_CASE("Tracker: one situation per ship, owned by one rule", "[tracker]") {
   }
   SECTION("evading to starboard turns the geometry into a crossing: still rule 14") {
     w.view.t_s = 10.0;
-    w.view.own.position_m = {100, -20};
-    w.view.own.heading_rad = -0.6;
+    w.view.own.position_m = {100, -10};
+    w.view.own.heading_rad = -0.4;
     w.view.others[0].position_m = {450, 10};
     // On its own, rule 15 would now start a situation with bravo.
     REQUIRE(Rule15Crossing().start(w.view, w.other()));
