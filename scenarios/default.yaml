@@ -1,38 +1,36 @@
-# The default scenario of the README's quick start: open water with an island,
-# a traffic separation area, two autonomous power-driven ships meeting head-on,
-# traffic in the TSA, and a sailing vessel crossing.
+# The default scenario of the README's quick start: a stretch of coast with a
+# headland, a bay with a small port, an island and a traffic separation area.
+# Two autonomous coasters meet head-on (rule 14), a third autonomous coaster
+# shuttles between the port and an anchorage behind the island, a
+# course-keeping coaster follows the TSA's eastbound lane and a sailing yacht
+# crosses from the south (rule 18: power-driven vessels keep out of her way).
 name: default
 description: >
-  Two autonomous coasters meet head-on north of a TSA (rule 14) while a
-  course-keeping coaster follows the TSA's eastbound lane and a sailing vessel
-  crosses from the south. An island lies north of the meeting point.
+  Coast, island and TSA with three autonomous coasters (head-on meeting and a
+  shuttle service round a headland), TSA traffic and a crossing sailing yacht.
 
 map:
-  area: {length_m: 4000, width_m: 3000}
+  area: {length_m: 6000, width_m: 4000}
   land:
-    - [[-400, 600], [200, 600], [200, 1100], [-400, 1100]]   # island
-  # Hand-drawn convex navmesh: a 3 x 3 grid without the island's cell.
-  navmesh:
-    - [[-2000, -1500], [-400, -1500], [-400, 600], [-2000, 600]]
-    - [[-400, -1500], [200, -1500], [200, 600], [-400, 600]]
-    - [[200, -1500], [2000, -1500], [2000, 600], [200, 600]]
-    - [[-2000, 600], [-400, 600], [-400, 1100], [-2000, 1100]]
-    - [[200, 600], [2000, 600], [2000, 1100], [200, 1100]]
-    - [[-2000, 1100], [-400, 1100], [-400, 1500], [-2000, 1500]]
-    - [[-400, 1100], [200, 1100], [200, 1500], [-400, 1500]]
-    - [[200, 1100], [2000, 1100], [2000, 1500], [200, 1500]]
+    # northern coast: a headland at x = -450 and a bay with a port at x = 1000
+    - [[-3000, 2000], [-3000, 1400], [-2300, 1300], [-1500, 1450], [-900, 1350], [-650, 1050],
+       [-450, 900], [-250, 1050], [0, 1350], [600, 1450], [750, 1750], [1250, 1750], [1400, 1450],
+       [2200, 1400], [3000, 1300], [3000, 2000]]
+    # island
+    - [[-1800, 300], [-1500, 150], [-1200, 250], [-1150, 550], [-1450, 700], [-1750, 600]]
+  navmesh: auto            # per vessel class, clearance beam/2 + clearance_margin_m
 
 tsas:
   - name: south_tsa
-    center_m: [0, -800]
-    angle_rad: 0.0          # lane south of the centre line runs east, the northern one west
-    length_m: 2600
-    width_m: 500
-    separation_width_m: 100
+    center_m: [500, -1200]
+    angle_rad: 0.0          # the southern lane runs east, the northern one west
+    length_m: 3000
+    width_m: 600
+    separation_width_m: 150
 
 environment:
   wind: {direction_rad: -1.5708, speed_mps: 4}   # blowing towards the south
-  current: {direction_rad: 0.0, speed_mps: 0.0}
+  current: {direction_rad: 0.0, speed_mps: 0.2}  # setting east
   sight_ratio: 1.0
 
 vessel_classes:
@@ -48,6 +46,7 @@ vessel_classes:
     omega_max_radps: 0.06     # turning circle radius 167 m at 10 m/s
     tau_wind: 0.0
     tau_current: 1.0
+    clearance_margin_m: 30    # keeps 34 m from the coast
   yacht:
     type: sailing
     length_m: 15
@@ -60,36 +59,44 @@ vessel_classes:
     omega_max_radps: 0.12
     tau_wind: 0.02
     tau_current: 1.0
+    clearance_margin_m: 10
 
 ships:
   - name: alpha
     class: coaster
-    position_m: [-1800, 0]
+    position_m: [-2700, -200]
     heading_rad: 0.0
     speed_mps: 8
     control: autonomous
-    task: {goal: [1800, 60]}
+    task: {goal: [2700, -100]}
   - name: bravo
     class: coaster
-    position_m: [1800, 40]
+    position_m: [2700, -50]
     heading_rad: 3.1416
     speed_mps: 8
     control: autonomous
-    task: {goal: [-1800, -20]}
+    task: {goal: [-2700, -300]}
+  - name: echo
+    class: coaster
+    position_m: [1000, 1550]
+    heading_rad: -1.5708
+    speed_mps: 0
+    control: autonomous
+    task: {shuttle: [[1000, 1550], [-2300, 850]], dwell_s: 30}
   - name: charlie
     class: coaster
-    position_m: [-1700, -920]
+    position_m: [-2800, -1390]
     heading_rad: 0.0
     speed_mps: 6
     control: course_keeping
   - name: delta
     class: yacht
-    position_m: [900, -1400]
-    heading_rad: 2.2
+    position_m: [1200, -1500]
+    heading_rad: 1.8
     speed_mps: 3
     control: course_keeping
 
 run:
-  duration_s: 500
-  stop_when_goals_reached: true
+  duration_s: 900
+  stop_when_goals_reached: false   # echo shuttles for the whole run
   clock: lockstep
