@@ -179,7 +179,11 @@ AutonomyOutputs AutonomyCore::on_world_state(const world_state_t& msg) {
       last_route_valid_ = true;
     }
   }
-  view.route = &global_planner_->route();
+  view.route = global_planner_->planning_route();
+  if (global_planner_->holding()) {  // stop where the route failed, keep clear of others there
+    view.goal_m = global_planner_->planning_route()->goal_m;
+    view.stop_at_goal = true;
+  }
 
   // 3. local planner
   LocalPlanResult plan = local_planner_->plan(view);

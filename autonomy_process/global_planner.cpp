@@ -15,6 +15,11 @@ bool GlobalPlanner::update(const Vec2& own_m, const std::optional<Vec2>& goal_m)
     route_ = Route{};
     route_.start_m = own_m;
     route_.reason = "no goal";
+    hold_ = Route{};
+    if (polygon >= 0) {
+      hold_ = mesh_->plan(own_m, own_m);
+      hold_.reason = "holding: no goal";
+    }
     return true;
   }
   if (!mesh_ || mesh_->empty()) {
@@ -25,6 +30,11 @@ bool GlobalPlanner::update(const Vec2& own_m, const std::optional<Vec2>& goal_m)
     return true;
   }
   route_ = mesh_->plan(own_m, *goal_m);
+  hold_ = Route{};
+  if (!route_.valid && polygon >= 0) {
+    hold_ = mesh_->plan(own_m, own_m);  // same polygon: valid, that polygon only
+    hold_.reason = "holding: " + route_.reason;
+  }
   return true;
 }
 
