@@ -275,6 +275,7 @@ class Planner {
 
   // improveByPotential (ch. 4.2.4.4, fig. 4.12).
   void improve(const Node& n, const Step& td, bool approaching, Step& st, Node& x) const {
+    double last_turn = 0.0;  // previous iteration's change of dpsi
     for (int j = 0; j < cfg_.n_max; ++j) {
       const Vec2 force = field(x.pos_m, x.t_s).force;
       if (force.norm() < f_ignore_) return;
@@ -294,6 +295,19 @@ class Planner {
       if (approaching) next.v_end_mps = std::min(next.v_end_mps, std::max(td.v_end_mps, st.v_end_mps));
       if (std::abs(next.dpsi_rad - st.dpsi_rad) < 1e-6 && std::abs(next.v_end_mps - st.v_end_mps) < 1e-6)
         return;  // both limits saturated: the turn rate cannot follow the force
+      // The correction turned back on itself: the state oscillates about the
+      // balance of two fields (a bank and rule 9's line, a range's edge),
+      // and which side the last of n_max iterations ends on is chance; from
+      // cycle to cycle the first step then swapped sides and the helm
+      // chattered. Take the middle and stop.
+      const double turn = next.dpsi_rad - st.dpsi_rad;
+      if (j > 0 && turn * last_turn < 0.0) {
+        next = ctx_.clamp_step(n.v_mps, 0.5 * (st.dpsi_rad + next.dpsi_rad), 0.5 * (st.v_end_mps + next.v_end_mps));
+        st = next;
+        x = integrate(n, st);
+        return;
+      }
+      last_turn = turn;
       st = next;
       x = integrate(n, st);
     }
