@@ -152,7 +152,7 @@ Result run(const std::string& name, const std::function<std::unique_ptr<Combiner
     BehaviorData data;
     RouteBoundsModule().process(w, data);
     TargetModule().process(w, data);
-    for (const ShipSnapshot& o : others) data.add(give_way_line("rule15", w.own, o, sit));
+    for (const ShipSnapshot& o : others) data.add(give_way_line("rule15", w, o, sit));
     PlanDebug dbg;
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = multi_thread ? process_cpu_s() : thread_cpu_s();
