@@ -333,6 +333,9 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
   s.base_course_rad = base;
   s.anchor_m = own.position_m;
   s.altered = state_.altered;
+  // A feasible leg must hold d_cpa_max; the best achievable one what it
+  // holds at its first check (set then).
+  s.hold_min = best.feasible ? 1.0 : std::numeric_limits<double>::quiet_NaN();
   if (!best.found) {
     // Every leg leaves the route: keep the base course, the combiner and
     // the rules' fields deal with what is left.
@@ -381,7 +384,12 @@ void Rule08Manoeuvre::process(const WorldView& world, const std::vector<Manoeuvr
     q.resume = state_.phase == ManoeuvrePhase::alter;
     q.resume_m = resume_distances(world, demands, state_.alteration_rad, q.v_cruise_mps);
     const LegPrediction p = predict_leg(world, demands, q, cfg_);
-    if (!p.in_route || p.score < 1.0) {
+    // A leg that was the best achievable (no leg passes at d_pass) is kept
+    // while it holds what it held at first, within 0.1: re-planning it every
+    // cycle would cost the whole search each time and gain nothing.
+    if (std::isnan(state_.hold_min)) state_.hold_min = std::min(1.0, p.score - 0.1);
+    const bool holds = p.score >= state_.hold_min;
+    if (!p.in_route || !holds) {
       need_plan = true;
     } else {
       state_.t_open_s = p.t_open_s;
@@ -409,6 +417,7 @@ void Rule08Manoeuvre::process(const WorldView& world, const std::vector<Manoeuvr
       state_.anchor_m = own.position_m;
       state_.t_open_s = p.t_open_s;
       state_.score = p.score;
+      state_.hold_min = 1.0;
     }
   }
   state_.ships = names;

@@ -54,7 +54,8 @@
 // steady on the leg (from then on the distances only grow), plus
 // stand_on_line_s (the leg's length beyond; the route is checked that far).
 // When no leg passes at d_pass (narrow water, several ships) the leg in
-// hand is kept unless another is better by 0.1 of d_pass (8(b): no
+// hand is kept while it holds what it held at first (within 0.1), and on
+// re-planning unless another is better by 0.1 of d_pass (8(b): no
 // succession of alterations).
 // Output, once course or speed has been altered (a clear base course needs
 // nothing): an attractive directed line (origin "rule08") from where the leg
@@ -114,6 +115,10 @@ struct ManoeuvreState {
   double t_open_s = 0.0;         // predicted time to the opening of all ranges (from the last check)
   double score = 0.0;            // predicted min distance / required distance of the present leg
   bool altered = false;          // course or speed has been altered in this manoeuvre
+  // Score (vs d_cpa_max) the present leg must keep: 1, or for a leg that was
+  // only the best achievable what it held at its first check less 0.1 (NaN:
+  // not checked yet).
+  double hold_min = 1.0;
   std::vector<std::string> ships;  // give-way ships it answers, sorted
 };
 
