@@ -322,6 +322,80 @@ TEST_CASE("search tree: single cycle decisions in open water", "[search_tree]") 
     CHECK(dbg.plan_valid);
     CHECK(u.psi_target_rad < -0.1);
   }
+  SECTION("crossing, give way (rule 15 source): starboard, the plan passes astern, never ahead") {
+    // Case 5.1.10: the other comes from starboard heading 2.0 rad.
+    SearchTreeCombiner comb;
+    const Route route = mesh.plan({-400, 0}, {400, 0});
+    WorldView w = single_view(&mesh, &route, cls, {-400, 0}, 0.0, 10.0, Vec2(400, 0));
+    Traffic other;
+    other.pos = {100, -300};
+    other.psi = 2.0;
+    other.v = 10.0;
+    w.others = {other.snapshot()};
+    BehaviorData data;
+    PotentialSource line;  // rule_module.h give_way_line(): over the other ship, moving with it
+    line.kind = SourceKind::movable_line;
+    line.origin = "rule15";
+    line.other_ship = "other";
+    line.strength_m = 100.0;
+    line.points_m = {other.pos - heading_vector(other.psi) * 30.0, other.pos + heading_vector(other.psi) * 30.0};
+    line.speed_mps = other.v;
+    line.heading_rad = other.psi;
+    data.add(line);
+    PlanDebug dbg;
+    const Command u = comb.combine(w, data, &dbg);
+    CHECK(dbg.plan_valid);
+    CHECK(u.psi_target_rad < -0.1);
+    // Where the plan crosses the other's track, the other has passed.
+    const auto path = chosen_path(dbg);
+    const Vec2 h = heading_vector(other.psi);
+    int crossings = 0;
+    for (size_t i = 1; i < path.size(); ++i) {
+      auto side = [&](const PlanNode* n) {
+        const Vec2 q = other.pos + h * other.v * n->t_s;
+        return cross(h, Vec2(n->x_m, n->y_m) - q);
+      };
+      if ((side(path[i - 1]) > 0.0) != (side(path[i]) > 0.0)) {
+        ++crossings;
+        const Vec2 q = other.pos + h * other.v * path[i]->t_s;
+        CHECK((Vec2(path[i]->x_m, path[i]->y_m) - q).dot(h) < 0.0);  // astern of it
+      }
+    }
+    CHECK(crossings <= 1);
+  }
+  SECTION("crossing, stand on (rule 15 stand-on line): keep course and speed") {
+    // Case 5.1.11: the give-way vessel comes from port; until the
+    // last-moment layer acts, own keeps course and speed although the
+    // prediction (the other does not give way) closes to a collision.
+    SearchTreeCombiner comb;
+    const Route route = mesh.plan({-400, 0}, {400, 0});
+    WorldView w = single_view(&mesh, &route, cls, {-400, 0}, 0.0, 10.0, Vec2(400, 0));
+    Traffic other;
+    other.pos = {100, 300};
+    other.psi = -2.0;
+    other.v = 10.0;
+    w.others = {other.snapshot()};
+    BehaviorData data;
+    PotentialSource keep;  // rule_module.h stand_on_line()
+    keep.kind = SourceKind::directed_line;
+    keep.origin = "rule15";
+    keep.other_ship = "other";
+    keep.strength_m = -100.0;
+    keep.points_m = {{-400, 0}, {200, 0}};
+    data.add(keep);
+    PlanDebug dbg;
+    const Command u = comb.combine(w, data, &dbg);
+    CHECK(dbg.plan_valid);
+    CHECK(u.psi_target_rad == Approx(0.0).margin(1e-9));
+    CHECK(u.v_target_mps == Approx(10.0));
+    CHECK(u.omega_radps == 0.0);
+    // The whole plan stands on (a clearance cost would make it slow down
+    // for the predicted close quarters 40 s ahead).
+    for (const PlanNode* n : chosen_path(dbg)) {
+      CHECK(n->speed_mps == Approx(10.0));
+      CHECK(n->heading_rad == Approx(0.0).margin(1e-9));
+    }
+  }
   SECTION("no goal: stop, keep the heading") {
     SearchTreeCombiner comb;
     Route none;

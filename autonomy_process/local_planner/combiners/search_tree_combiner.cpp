@@ -4,11 +4,15 @@
 // Why it is built the way it is:
 // - The thesis built all 9^5 nodes, then scored them, and needed ~10 s.
 //   Scoring while building turns the tree into a shortest-path problem:
-//   every cost is >= 0 and accrues node by node, so a best-first search
-//   with an optimistic estimate of the distance still to go (what full
-//   acceleration straight at the goal could still remove) finds the same
-//   optimum while expanding only nodes that could still beat it (branch
-//   and bound). The thesis's "priorisierter Aufbau" is exactly this.
+//   every cost is >= 0 and accrues node by node, so an optimistic estimate
+//   of the distance still to go (what full acceleration straight at the
+//   goal could still remove) bounds every leaf below a node, and nodes that
+//   cannot beat the best leaf need no expansion (branch and bound; the
+//   thesis's "priorisierter Aufbau"). Best-first on that bound is exact but
+//   from rest stalls among the many near-equal early alternatives (the
+//   costs that tell them apart lie deep in the tree): 6000 nodes did not
+//   reach a plan that 8 beam nodes per depth found. The beam keeps the
+//   cycle time fixed; dedup cells keep it diverse.
 // - Distance to go (eq. 4.6): the thesis sums the distances to the
 //   next-but-one gate's midpoint and along the following gate midpoints.
 //   The route's funnel path is the shortest path through the same gates, so
@@ -32,9 +36,15 @@
 //   distances of the two rectangles), a lower bound of the true distance:
 //   cheap and on the safe side. A ship already closer than the hard limit
 //   may still plan, as long as it does not get much closer (escape).
-// - Attractive sources score only when the ship is in their range now
-//   (a stand-on line along its course, a lane it follows): leaving them
-//   costs; sources it has not reached yet add the same to every plan.
+// - Attractive sources cost the normalised distance (1 out of range, so a
+//   source not reached yet adds the same to every plan), nothing once past
+//   a directed line's end, however far: it has done its job (measured: the
+//   ship stopped at a lane's end, where the lane's first leg ended).
+// - Repulsive lines are thin: 52 m steps hop over them between nodes, so a
+//   line crossed by the chord counts as being on it (a TSA's block).
+// - The deviation from the target-directed step costs a little: plans that
+//   are nearly equal otherwise (a stopping approach reached by a 30 deg
+//   zig-zag instead of the plain braking) alternated from cycle to cycle.
 // - Warm start: the previous plan, re-simulated from the present state,
 //   was the best plan 0.1 s ago; as first incumbent it prunes nearly every
 //   node that cannot beat it, and the plan does not flip between nearly

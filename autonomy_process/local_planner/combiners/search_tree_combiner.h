@@ -16,11 +16,15 @@
 // A plan's score J [m] (lower is better) is
 //   the route-aware distance to go at its leaf (eq. 4.6, on the funnel path)
 //   + at every node: the time-variant field F(t_k, x_k) of the behaviour
-//     data (normalised repulsion, the route bounds, leaving an attractive
-//     source the ship is in now), hull-to-hull clearance to the other ships
-//     predicted on their present speed and turn rate, speed loss (rule 8:
-//     course changes before speed changes), port turns where COLREG forbids
-//     them (rule 14 head-on, rule 17(c), rule 19(d) restricted visibility),
+//     data (normalised repulsion, a repulsive line crossed since the
+//     parent, the route bounds, the distance from attractive sources:
+//     stand-on course, manoeuvre lines, rule 10's lanes weighted w_lane),
+//     hull-to-hull clearance to the other ships predicted on their present
+//     speed and turn rate, the deviation from the plain target-directed
+//     step (manoeuvres must be worth it: no snaking), speed loss (rule 8:
+//     course changes before speed changes), port turns where COLREG
+//     forbids them (rule 14 head-on, rule 17(c), rule 19(d) restricted
+//     visibility);
 //   + once per other ship: passing it on the wrong side (give-way in rule
 //     14 / 15: the other must pass on own's port side) and crossing ahead of
 //     a stand-on vessel (give-way in rule 15), along the plan and, beyond the
@@ -34,31 +38,37 @@
 // the plan escapes: less than at the parent / than now).
 // Roles come from the behaviour data (rule_module.h): a repulsive source of
 // origin "rule14" about ship X makes own the give-way vessel in a head-on
-// situation with X, one of "rule15" in a crossing; "rule17" with X on own's
-// port side forbids port turns for X (17(c)).
+// situation with X, one of "rule15" in a crossing; an attractive directed
+// line of an encounter rule (12-15, 18) without a repulsive one makes own
+// the stand-on vessel: it keeps course and speed (no clearance cost, the
+// hard clearance only within the rule-17 window) until "rule17" sources
+// appear; never to port for a ship on its port side (17(c)).
 //
-// Search (search = 0, default): best-first branch and bound. Nodes are
-// expanded in order of g + h, h = the distance to go that even full speed
-// straight at the goal cannot remove (admissible: every cost is >= 0), so
-// the first time no open node can beat the best leaf found, that leaf is
-// the tree's optimum. Pruning: children that cannot beat the incumbent are
-// dropped, and of children in the same cell of (depth, position, heading,
-// speed) only the better one is kept (dedup_*). Warm start: before the
-// search, the previous cycle's best plan (re-simulated from the present
-// state, as it is and shifted by one step) and the plain target-directed
-// chain are scored; the best of them is the first incumbent. A node budget
-// (max_nodes) bounds the cycle; on exhaustion the best leaf found is used.
+// Search (search = 0, default): beam search. Depth by depth the
+// beam_width best nodes by g + h (h = the distance to go that even full
+// acceleration straight at the goal cannot remove: a lower bound, every
+// cost is >= 0), at most one per cell of (position, heading, speed)
+// (dedup_*), are expanded; children whose bound cannot beat the best leaf
+// found are dropped. The cycle costs at most depth x beam_width x branches
+// nodes (~3700 by default). Warm start: before the search, the previous
+// cycle's best plan (re-simulated from the present state, as it is and
+// shifted by one step) and the plain target-directed chain are scored; the
+// best of them is the first incumbent and their nodes are candidates of the
+// beam, so a plan found once is not lost to the beam's width.
+// search = 2: best-first branch and bound on the same bound; with
+// heuristic_weight 1 and no dedup it returns the tree's optimum (the test
+// oracle), but from rest among many near-equal early alternatives it needs
+// far more nodes than the beam (budget max_nodes).
 // search = 1: the exhaustive tree (every branch to the horizon, no bound,
 // no dedup), optionally in parallel over the root's branches (threads);
-// the thesis's 9^5 benchmark and the test oracle of the best-first search.
+// the thesis's 9^5 benchmark.
 //
 // The command is the first step of the best plan: v_target = its end speed
 // at a = |dv| / dt, psi_target = the heading at its end at omega = |dpsi| /
 // dt (the simulator approaches both at those rates); a ship faster than the
 // upper speed limit (or slower than the lower one) changes speed at the full
-// rate instead. Without a complete
-// plan the deepest valid branch is taken when it lasts longer than the time
-// to stop plus two steps; otherwise the command slows down at full
+// rate instead. Without a complete plan the deepest valid branch is taken
+// when it lasts longer than the time to stop plus two steps; otherwise the command slows down at full
 // deceleration and turns away from the strongest repulsion (or the nearest
 // ship), PlanDebug::plan_valid = false. Never NaN.
 //
