@@ -118,5 +118,10 @@ TEST_CASE("Rule 13 end conditions", "[rule13]") {
     CHECK(r.end(w.view, w.other(), stand_on));
     w.view.others[0].position_m = {-10, 20};
     CHECK_FALSE(r.end(w.view, w.other(), stand_on));
+    // Own is ahead of the overtaker from the start: fig. 4.24's "left
+    // behind" (300 m ahead along own heading and towards the goal) must not
+    // end it (it started and ended every other cycle).
+    w.view.others[0].position_m = {-300, 20};
+    CHECK_FALSE(r.end(w.view, w.other(), stand_on));
   }
 }

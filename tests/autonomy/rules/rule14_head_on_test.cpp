@@ -124,3 +124,42 @@ TEST_CASE("Rule 14 end after passing", "[rule14]") {
     CHECK(r.end(w.view, w.other(), s));
   }
 }
+
+TEST_CASE("Situation helpers: intended course, stand-on line at a goal, sea room of a channel", "[rules]") {
+  SECTION("intended course: towards the next target, not the heading of a turn") {
+    TestWorld w(ship("own", 0, 0, 0.5 * kPi, 2.0));
+    w.goal(500, 0);
+    CHECK(intended_course(w.view) == Approx(0.0));
+    w.goal(10, 0);  // within a ship length: the heading
+    CHECK(intended_course(w.view) == Approx(0.5 * kPi));
+  }
+  SECTION("the stand-on line ends at a goal where own stops") {
+    const ShipSnapshot own = ship("own", 0, 0, 0.0, 10.0);
+    const ShipSnapshot other = ship("other", 300, 300, -2.0, 10.0);
+    const SituationConfig cfg;
+    const PotentialSource free = stand_on_line("rule15", own, other, 0.0, cfg);
+    CHECK(free.points_m[1].x() == Approx(600.0));  // 60 s at 10 m/s
+    const PotentialSource capped = stand_on_line("rule15", own, other, 0.0, cfg, Vec2(300, 20));
+    CHECK(capped.points_m[1].x() == Approx(300.0));
+    const PotentialSource at_goal = stand_on_line("rule15", own, other, 0.0, cfg, Vec2(-5, 0));
+    CHECK((at_goal.points_m[1] - at_goal.points_m[0]).norm() == Approx(0.0));
+  }
+  SECTION("sea room: 0.4 x the width of a narrow channel of the route holding a ship") {
+    // Open water, a channel 100 m wide and 1 km long, open water.
+    const NavMesh mesh({{{-1500, -500}, {-500, -500}, {-500, -50}, {-500, 50}, {-500, 500}, {-1500, 500}},
+                        {{-500, -50}, {500, -50}, {500, 50}, {-500, 50}},
+                        {{500, -500}, {1500, -500}, {1500, 500}, {500, 500}, {500, 50}, {500, -50}}});
+    const Route r = mesh.plan({-1000, 0}, {1000, 0});
+    REQUIRE(r.valid);
+    REQUIRE(r.polygons.size() == 3);
+    TestWorld w(ship("own", -1000, 0, 0.0, 10.0), {ship("inbound", 0, 20, kPi, 5.0), ship("far", -1000, 300, 0.0, 5.0)});
+    w.view.navmesh = &mesh;
+    w.view.route = &r;
+    w.goal(1000, 0);
+    const SituationConfig cfg;
+    CHECK(cfg.sea_room_m(w.view, w.other(0)) == Approx(40.0));
+    CHECK(std::isinf(cfg.sea_room_m(w.view, w.other(1))));  // both in open water
+    CHECK(cfg.d_cpa_max_m(w.view, w.other(0)) == Approx(40.0));  // min(120, 40)
+    CHECK(cfg.d_cpa_max_m(w.view, w.other(1)) == Approx(120.0));
+  }
+}

@@ -159,3 +159,52 @@ TEST_CASE("Tracker: the rule-17 layer", "[tracker]") {
     CHECK_FALSE(tr.last_moment_with("other"));
   }
 }
+
+namespace {
+// A rule whose situation is over as soon as it starts.
+struct AlwaysOver : EncounterRule {
+  const char* tag() const override { return "rule99"; }
+  std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override {
+    Situation s;
+    s.rule = tag();
+    s.other_ship = other.name;
+    s.role = Role::give_way;
+    s.start_t_s = world.t_s;
+    return s;
+  }
+  bool end(const WorldView&, const ShipSnapshot&, const Situation&) const override { return true; }
+  void process(const WorldView&, const ShipSnapshot&, Situation&, BehaviorData&) const override {}
+};
+}  // namespace
+
+TEST_CASE("Tracker: a situation its own end test closes at once is not started", "[tracker]") {
+  std::vector<std::unique_ptr<EncounterRule>> rules;
+  rules.push_back(std::make_unique<AlwaysOver>());
+  SituationTracker tr(std::move(rules), nullptr);
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("bravo", 600, 0, kPi, 10.0)});
+  for (int k = 0; k < 3; ++k) {
+    BehaviorData d;
+    w.view.t_s = 0.1 * k;
+    tr.process(w.view, d);
+    CHECK(tr.take_events().empty());  // before: start, end, start, end ...
+    CHECK(tr.active_situations().empty());
+  }
+}
+
+TEST_CASE("Tracker: stand-on lines pause while own manoeuvres for another ship", "[tracker]") {
+  SituationTracker tr;
+  // Head-on with bravo (own gives way) and a crossing ship from port for
+  // which own stands on (5.1.11 geometry, t_cpa 35 s).
+  TestWorld w(ship("own", -400, 0, 0.0, 10.0),
+              {ship("bravo", 180, -10, kPi, 10.0), ship("charlie", 100, 300, -2.0, 10.0)});
+  w.goal(2000, 0);
+  BehaviorData d;
+  tr.process(w.view, d);
+  REQUIRE(tr.encounter_with("bravo"));
+  REQUIRE(tr.encounter_with("charlie"));
+  CHECK(tr.encounter_with("charlie")->role == Role::stand_on);
+  REQUIRE(tr.manoeuvre().active());
+  int stand_on_lines = 0;
+  for (const auto& s : d.sources) stand_on_lines += s.origin == "rule15" && s.kind == SourceKind::directed_line;
+  CHECK(stand_on_lines == 0);
+}
