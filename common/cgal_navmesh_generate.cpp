@@ -37,16 +37,32 @@
 //
 // Both: constrained Delaunay triangulation with exact predicates (Epick;
 //   crossing convolution cycles get intersection vertices computed in
-//   double), then Hertel-Mehlhorn: remove diagonals between water triangles
-//   whenever the union stays convex (exact orientation test), longest
-//   diagonals first so that open water becomes few large polygons; at most
-//   4x the optimal number of convex pieces. Every output vertex is a
-//   triangulation vertex and every output edge a triangulation edge, so
-//   neighbours share bit-identical vertices and there are no T-junctions.
+//   double). Rounded cut points can make CGAL snap a later cut to an end
+//   point of the cut edge, metres away; every constraint is therefore
+//   checked against its input polyline afterwards, and if one moved the
+//   water is triangulated again with exact cut points (Epeck; ~3x slower,
+//   needed on maps with exactly collinear coasts, e.g. land touching the
+//   area's edge). A coarse grid of Steiner points in open water (spacing
+//   40 x the clearance) keeps the fans that the merge would otherwise make
+//   from far vertices, e.g. the area's corners, to every reflex coast
+//   corner from reaching across the whole sea. Then Hertel-Mehlhorn:
+//   remove diagonals between water triangles whenever the union stays
+//   convex (exact orientation test), longest diagonals first so that open
+//   water becomes few large polygons; at most 4x the optimal number of
+//   convex pieces. Every output vertex is a triangulation vertex and every
+//   output edge a triangulation edge, so neighbours share bit-identical
+//   vertices. What is thinner than the NavMesh tolerance (slivers between
+//   nearly collinear points of different cycles) is repaired at the end:
+//   zero-width polygons dropped, T-junctions across them closed.
 //   Boundary rings are put in a canonical order before triangulating and
 //   vertex ids follow the points' lexicographic order, so the output does
 //   not depend on memory addresses (CGAL's boolean operations report rings
 //   in address-dependent order).
+//
+// Partition quality (default scenario, coaster, 34 m): 16-gon disc and no
+// grid gave 27 polygons with median minimum width 13.5 m (fans of slivers
+// from the area's corner to the island's rounded corners); the 8-gon disc
+// and the grid give 23 polygons, median minimum width 690 m, narrowest 23 m.
 #include "common/navmesh_generator.h"
 
 #include "common/navmesh.h"
@@ -76,6 +92,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <queue>
 #include <string>
 #include <tuple>
 
@@ -494,6 +511,10 @@ struct WaterTriangles {
     int ta, tb;  // the two water triangles
   };
   std::vector<Diagonal> diagonals;         // edges between two water triangles
+  // Per vertex: some triangle (water or not) at it has its opposite edge
+  // within the sliver tolerance. Only such vertices can be closer than
+  // that to another vertex or to an edge they are not on.
+  std::vector<char> near_sliver;
   std::size_t boundary_vertices = 0;
   std::size_t steiner_points = 0;
   bool faithful = true;
@@ -559,7 +580,7 @@ std::size_t insert_steiner_points(CDT& cdt, WaterRule rule, const SteinerGrid& g
 // constraint by more than tol (only possible with inexact cut points).
 template <class CDT>
 WaterTriangles triangulate(const std::vector<std::pair<std::vector<Vec2>, int>>& cycles, WaterRule rule,
-                           double tol_m, const SteinerGrid& grid) {
+                           double tol_m, double sliver_tol_m, const SteinerGrid& grid) {
   using Point = typename CDT::Point;
   using Vertex_handle = typename CDT::Vertex_handle;
   using Face_handle = typename CDT::Face_handle;
@@ -618,6 +639,15 @@ WaterTriangles triangulate(const std::vector<std::pair<std::vector<Vec2>, int>>&
     f->info().index = static_cast<int>(out.tris.size());
     out.tris.push_back(t);
   }
+  out.near_sliver.assign(out.vpos.size(), 0);
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    for (int i = 0; i < 3; ++i) {
+      const int w = f->vertex(i)->info();
+      if (distance_point_segment(out.vpos[w], out.vpos[f->vertex(CDT::ccw(i))->info()],
+                                 out.vpos[f->vertex(CDT::cw(i))->info()]) <= sliver_tol_m)
+        out.near_sliver[w] = 1;
+    }
+  }
   for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
     Face_handle f = e->first;
     const int i = e->second;
@@ -629,54 +659,138 @@ WaterTriangles triangulate(const std::vector<std::pair<std::vector<Vec2>, int>>&
   return out;
 }
 
+// Merges convex polygons A and B across their common edge u -> v (counter-
+// clockwise in A) when the union is convex (exact orientation test on the
+// double coordinates the output will have) and has at most cap vertices.
+// The whole boundary chain the two share is removed: with Steiner points
+// the triangles around an interior vertex can end up in two polygons that
+// share both of its edges, and merging them removes the vertex.
+bool try_merge(const std::vector<int>& A, const std::vector<int>& B, int u, int v, std::size_t cap,
+               const std::vector<Vec2>& vpos, std::vector<int>* merged) {
+  const int na = static_cast<int>(A.size()), nb = static_cast<int>(B.size());
+  const int ia = static_cast<int>(std::find(A.begin(), A.end(), u) - A.begin());
+  const int ib = static_cast<int>(std::find(B.begin(), B.end(), v) - B.begin());
+  if (ia == na || ib == nb || A[(ia + 1) % na] != v || B[(ib + 1) % nb] != u) return false;
+  auto at = [](const std::vector<int>& P, int k) {
+    const int n = static_cast<int>(P.size());
+    return P[((k % n) + n) % n];
+  };
+  // The shared chain is A[s] .. A[s + len]; B runs it backwards from B[j].
+  int s = ia, len = 1, j = ib;
+  while (len + 2 < std::min(na, nb) && at(A, s + len + 1) == at(B, j - 1)) ++len, --j;
+  while (len + 2 < std::min(na, nb) && at(A, s - 1) == at(B, j + len + 1)) --s, ++len;
+  const int merged_size = na + nb - 2 * len;
+  if (merged_size < 3 || static_cast<std::size_t>(merged_size) > cap) return false;
+  const int first = at(A, s), last = at(A, s + len);
+  const int a_prev = at(A, s - 1), a_next = at(A, s + len + 1);
+  const int b_prev = at(B, j - 1), b_next = at(B, j + len + 1);
+  if (a_prev == b_next || b_prev == a_next) return false;
+  auto ipt = [&](int id) { return IPoint(vpos[id].x(), vpos[id].y()); };
+  // Convex (or flat) at both ends of the removed chain.
+  if (CGAL::orientation(ipt(a_prev), ipt(first), ipt(b_next)) == CGAL::RIGHT_TURN) return false;
+  if (CGAL::orientation(ipt(b_prev), ipt(last), ipt(a_next)) == CGAL::RIGHT_TURN) return false;
+  merged->clear();
+  merged->reserve(merged_size);
+  for (int k = 0; k <= na - len; ++k) merged->push_back(at(A, s + len + k));  // last ... first
+  for (int k = len + 1; k < nb; ++k) merged->push_back(at(B, j + k));        // after first ... before last
+  return true;
+}
+
+// Isoperimetric quotient 4 pi area / perimeter^2: 1 for a disc, 0.785 for
+// a square, 0.6 for an equilateral triangle, -> 0 for slivers.
+double fatness(const std::vector<int>& ids, const std::vector<Vec2>& vpos) {
+  double area2 = 0.0, perimeter = 0.0;
+  for (size_t k = 0; k < ids.size(); ++k) {
+    const Vec2& a = vpos[ids[k]];
+    const Vec2& b = vpos[ids[(k + 1) % ids.size()]];
+    area2 += cross(a, b);
+    perimeter += (b - a).norm();
+  }
+  return perimeter > 0.0 ? 2.0 * kPi * area2 / (perimeter * perimeter) : 0.0;
+}
+
 // Hertel-Mehlhorn: remove diagonals between water triangles whenever the
-// union stays convex (exact orientation test on the double coordinates the
-// output will have), longest first, ties by vertex ids. Returns CCW vertex
-// id lists.
-std::vector<std::vector<int>> merge_convex(const WaterTriangles& wt, std::size_t cap) {
-  std::vector<WaterTriangles::Diagonal> diagonals = wt.diagonals;
-  std::sort(diagonals.begin(), diagonals.end(), [](const auto& a, const auto& b) {
-    return std::tie(b.length_m, a.u, a.v) < std::tie(a.length_m, b.u, b.v);
-  });
-  auto ipt = [&](int id) { return IPoint(wt.vpos[id].x(), wt.vpos[id].y()); };
+// union stays convex; whatever the order, at most 4x the optimal number of
+// convex pieces (a diagonal that cannot go cannot go later either, as
+// polygons only grow). Order longest_first: longest diagonals first, ties
+// by vertex ids. Order fattest_first: always the merge whose result has the
+// largest isoperimetric quotient (a heap; entries whose polygons changed
+// since are re-scored when they come up). Returns CCW vertex id lists.
+std::vector<std::vector<int>> merge_convex(const WaterTriangles& wt, std::size_t cap, MergeOrder order) {
   std::vector<std::vector<int>> poly;
   poly.reserve(wt.tris.size());
   for (const auto& t : wt.tris) poly.emplace_back(t.begin(), t.end());
   std::vector<int> parent(poly.size());
   std::iota(parent.begin(), parent.end(), 0);
-  for (const auto& d : diagonals) {
-    const int a = find_root(parent, d.ta), b = find_root(parent, d.tb);
-    if (a == b) continue;
-    std::vector<int>& A = poly[a];
-    std::vector<int>& B = poly[b];
-    const int na = static_cast<int>(A.size()), nb = static_cast<int>(B.size());
-    const int ia = static_cast<int>(std::find(A.begin(), A.end(), d.u) - A.begin());
-    const int ib = static_cast<int>(std::find(B.begin(), B.end(), d.v) - B.begin());
-    if (ia == na || ib == nb || A[(ia + 1) % na] != d.v || B[(ib + 1) % nb] != d.u) continue;
-    // The whole boundary chain A[s] .. A[s + len] the two share (B runs it
-    // backwards from B[j] = A[s + len]): with Steiner points the
-    // triangles around an interior vertex can end up in two polygons that
-    // share both of its edges, and merging removes the vertex.
-    auto at = [](const std::vector<int>& P, int k) { return P[((k % static_cast<int>(P.size())) + static_cast<int>(P.size())) % static_cast<int>(P.size())]; };
-    int s = ia, len = 1, j = ib;
-    while (len + 2 < std::min(na, nb) && at(A, s + len + 1) == at(B, j - 1)) ++len, --j;
-    while (len + 2 < std::min(na, nb) && at(A, s - 1) == at(B, j + len + 1)) --s, ++len;
-    const int merged_size = na + nb - 2 * len;
-    if (merged_size < 3 || static_cast<size_t>(merged_size) > cap) continue;
-    const int first = at(A, s), last = at(A, s + len);
-    const int a_prev = at(A, s - 1), a_next = at(A, s + len + 1);
-    const int b_prev = at(B, j - 1), b_next = at(B, j + len + 1);
-    if (a_prev == b_next || b_prev == a_next) continue;
-    // Convex (or flat) at both ends of the removed chain.
-    if (CGAL::orientation(ipt(a_prev), ipt(first), ipt(b_next)) == CGAL::RIGHT_TURN) continue;
-    if (CGAL::orientation(ipt(b_prev), ipt(last), ipt(a_next)) == CGAL::RIGHT_TURN) continue;
-    std::vector<int> merged;
-    merged.reserve(merged_size);
-    for (int k = 0; k <= na - len; ++k) merged.push_back(at(A, s + len + k));  // last ... first
-    for (int k = len + 1; k < nb; ++k) merged.push_back(at(B, j + k));        // after first ... before last
-    A.swap(merged);
-    B.clear();
-    parent[b] = a;
+  std::vector<int> merged;
+  if (order == MergeOrder::longest_first) {
+    // Lengths equal to 1e-9 (grid edges differ by rounding) are ties;
+    // among them steeper diagonals first, so that Steiner grid squares
+    // merge into rows that then stack (random tie order leaves a
+    // patchwork of rectangles that cannot merge), then vertex ids.
+    struct Key {
+      int64_t length;
+      double flatness;
+      int u, v;
+      size_t k;
+    };
+    std::vector<Key> keys;
+    keys.reserve(wt.diagonals.size());
+    double longest = 0.0;
+    for (const auto& d : wt.diagonals) longest = std::max(longest, d.length_m);
+    const double quantum = std::max(longest, 1.0) * 1e-9;
+    for (size_t k = 0; k < wt.diagonals.size(); ++k) {
+      const auto& d = wt.diagonals[k];
+      const Vec2 e = wt.vpos[d.v] - wt.vpos[d.u];
+      keys.push_back({std::llround(d.length_m / quantum), std::abs(e.y()) > 0.0 ? std::abs(e.x() / e.y()) : 1e300,
+                      d.u, d.v, k});
+    }
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+      return std::tie(b.length, a.flatness, a.u, a.v) < std::tie(a.length, b.flatness, b.u, b.v);
+    });
+    std::vector<WaterTriangles::Diagonal> diagonals;
+    diagonals.reserve(keys.size());
+    for (const Key& key : keys) diagonals.push_back(wt.diagonals[key.k]);
+    for (const auto& d : diagonals) {
+      const int a = find_root(parent, d.ta), b = find_root(parent, d.tb);
+      if (a == b || !try_merge(poly[a], poly[b], d.u, d.v, cap, wt.vpos, &merged)) continue;
+      poly[a].swap(merged);
+      poly[b].clear();
+      parent[b] = a;
+    }
+  } else {
+    struct Item {
+      double score;
+      int diagonal;
+      int version_a, version_b;
+      bool operator<(const Item& o) const {  // max-heap: best score, then smallest diagonal index
+        return score < o.score || (score == o.score && diagonal > o.diagonal);
+      }
+    };
+    std::vector<int> version(poly.size(), 0);
+    std::priority_queue<Item> heap;
+    for (size_t k = 0; k < wt.diagonals.size(); ++k) {
+      const auto& d = wt.diagonals[k];
+      if (try_merge(poly[d.ta], poly[d.tb], d.u, d.v, cap, wt.vpos, &merged))
+        heap.push({fatness(merged, wt.vpos), static_cast<int>(k), 0, 0});
+    }
+    while (!heap.empty()) {
+      const Item it = heap.top();
+      heap.pop();
+      const auto& d = wt.diagonals[it.diagonal];
+      const int a = find_root(parent, d.ta), b = find_root(parent, d.tb);
+      if (a == b) continue;
+      // The diagonal runs u -> v counter-clockwise in the polygon of ta.
+      if (!try_merge(poly[a], poly[b], d.u, d.v, cap, wt.vpos, &merged)) continue;
+      if (version[a] != it.version_a || version[b] != it.version_b) {
+        heap.push({fatness(merged, wt.vpos), it.diagonal, version[a], version[b]});
+        continue;
+      }
+      poly[a].swap(merged);
+      poly[b].clear();
+      parent[b] = a;
+      ++version[a];
+    }
   }
   std::vector<std::vector<int>> out;
   for (size_t i = 0; i < poly.size(); ++i)
@@ -697,8 +811,8 @@ std::vector<std::vector<int>> merge_convex(const WaterTriangles& wt, std::size_t
 //   (T-junction, typically across a land sliver of width < eps): inserted
 //   into that edge, so the two share whole edges. The polygon stays convex
 //   within eps (the inserted vertex is at most eps off the edge).
-std::vector<std::vector<int>> repair_for_validation(std::vector<std::vector<int>> polys, std::vector<Vec2>& vpos,
-                                                    std::size_t* dropped) {
+std::vector<std::vector<int>> repair_for_validation(std::vector<std::vector<int>> polys, const std::vector<Vec2>& vpos,
+                                                    const std::vector<char>& near_sliver, std::size_t* dropped) {
   auto tolerance = [&]() {
     Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     for (const auto& p : polys)
@@ -714,7 +828,9 @@ std::vector<std::vector<int>> repair_for_validation(std::vector<std::vector<int>
   // candidates. Representatives are then pairwise farther than eps apart.
   {
     std::vector<int> used;
-    for (const auto& p : polys) used.insert(used.end(), p.begin(), p.end());
+    for (const auto& p : polys)
+      for (int id : p)
+        if (near_sliver[id]) used.push_back(id);
     std::sort(used.begin(), used.end());
     used.erase(std::unique(used.begin(), used.end()), used.end());
     std::map<std::pair<int64_t, int64_t>, std::vector<int>> cells;
@@ -788,51 +904,55 @@ std::vector<std::vector<int>> repair_for_validation(std::vector<std::vector<int>
     polys.swap(kept);
   }
 
-  // T-junctions: vertices within eps of the inside of another polygon's
-  // edge, found through a grid over the used vertices.
+  // T-junctions: near-sliver vertices within eps of the inside of another
+  // polygon's edge, found through a grid over those vertices.
   const double eps = tolerance();
   if (eps == 0.0) return polys;
-  std::vector<std::pair<int, int>> owner;  // (vertex id, polygon)
-  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  std::vector<std::pair<int, int>> owner;  // (vertex id, polygon) of near-sliver vertices
   for (size_t i = 0; i < polys.size(); ++i)
-    for (int id : polys[i]) {
-      owner.emplace_back(id, static_cast<int>(i));
-      lo = lo.cwiseMin(vpos[id]), hi = hi.cwiseMax(vpos[id]);
-    }
+    for (int id : polys[i])
+      if (near_sliver[id]) owner.emplace_back(id, static_cast<int>(i));
+  if (owner.empty()) return polys;
   std::sort(owner.begin(), owner.end());
   std::vector<int> ids;
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const auto& [id, poly] : owner)
-    if (ids.empty() || ids.back() != id) ids.push_back(id);
+    if (ids.empty() || ids.back() != id) {
+      ids.push_back(id);
+      lo = lo.cwiseMin(vpos[id]), hi = hi.cwiseMax(vpos[id]);
+    }
   const Vec2 size = (hi - lo).cwiseMax(Vec2::Constant(eps));
-  const double cell_m = std::max(std::sqrt(size.x() * size.y() / std::max<size_t>(ids.size(), 1)), 4.0 * eps);
-  const int nx = std::max(1, std::min(4096, static_cast<int>(size.x() / cell_m) + 1));
-  const int ny = std::max(1, std::min(4096, static_cast<int>(size.y() / cell_m) + 1));
+  const double cell_m = std::max(std::sqrt(size.x() * size.y() / static_cast<double>(ids.size())), 4.0 * eps);
+  const int nx = std::max(1, std::min(1024, static_cast<int>(size.x() / cell_m) + 1));
+  const int ny = std::max(1, std::min(1024, static_cast<int>(size.y() / cell_m) + 1));
   const double cx_m = size.x() / nx + eps, cy_m = size.y() / ny + eps;
-  auto ix = [&](double x) { return std::clamp(static_cast<int>(std::floor((x - lo.x()) / cx_m)), 0, nx - 1); };
-  auto iy = [&](double y) { return std::clamp(static_cast<int>(std::floor((y - lo.y()) / cy_m)), 0, ny - 1); };
+  auto cell_x = [&](double x) { return static_cast<int>(std::floor((x - lo.x()) / cx_m)); };
+  auto cell_y = [&](double y) { return static_cast<int>(std::floor((y - lo.y()) / cy_m)); };
   std::vector<std::vector<int>> grid(static_cast<size_t>(nx) * ny);
-  for (int id : ids) grid[static_cast<size_t>(iy(vpos[id].y())) * nx + ix(vpos[id].x())].push_back(id);
+  for (int id : ids)
+    grid[static_cast<size_t>(std::clamp(cell_y(vpos[id].y()), 0, ny - 1)) * nx +
+         std::clamp(cell_x(vpos[id].x()), 0, nx - 1)]
+        .push_back(id);
   auto in_polygon = [&](int id, int poly) {
     return std::binary_search(owner.begin(), owner.end(), std::make_pair(id, poly));
   };
   for (size_t i = 0; i < polys.size(); ++i) {
     std::vector<int>& p = polys[i];
     std::vector<int> out;
+    bool changed = false;
     for (size_t k = 0; k < p.size(); ++k) {
       const int u = p[k], v = p[(k + 1) % p.size()];
       const Vec2 a = vpos[u], b = vpos[v];
       out.push_back(u);
+      const int x0 = std::max(0, cell_x(std::min(a.x(), b.x()) - eps));
+      const int x1 = std::min(nx - 1, cell_x(std::max(a.x(), b.x()) + eps));
+      const int y0 = std::max(0, cell_y(std::min(a.y(), b.y()) - eps));
+      const int y1 = std::min(ny - 1, cell_y(std::max(a.y(), b.y()) + eps));
+      if (x0 > x1 || y0 > y1) continue;
       std::vector<std::pair<double, int>> inside;
-      const int x0 = ix(std::min(a.x(), b.x()) - eps), x1 = ix(std::max(a.x(), b.x()) + eps);
-      const int y0 = iy(std::min(a.y(), b.y()) - eps), y1 = iy(std::max(a.y(), b.y()) + eps);
       const Vec2 d = b - a;
       for (int gy = y0; gy <= y1; ++gy)
-        for (int gx = x0; gx <= x1; ++gx) {
-          // Only cells the edge's eps-band can reach (long edges cross
-          // many cells of their bounding box).
-          const Vec2 c0(lo.x() + gx * cx_m, lo.y() + gy * cy_m);
-          const Vec2 cc = c0 + 0.5 * Vec2(cx_m, cy_m);
-          if (std::abs(cross(d, cc - a)) / d.norm() > 0.5 * std::hypot(cx_m, cy_m) + eps) continue;
+        for (int gx = x0; gx <= x1; ++gx)
           for (int w : grid[static_cast<size_t>(gy) * nx + gx]) {
             if (w == u || w == v || in_polygon(w, static_cast<int>(i))) continue;
             const Vec2& q = vpos[w];
@@ -840,11 +960,11 @@ std::vector<std::vector<int>> repair_for_validation(std::vector<std::vector<int>
             if ((q - a).norm() <= eps || (q - b).norm() <= eps) continue;
             inside.emplace_back(d.dot(q - a), w);
           }
-        }
       std::sort(inside.begin(), inside.end());
       for (const auto& [t, w] : inside) out.push_back(w);
+      changed = changed || !inside.empty();
     }
-    p.swap(out);
+    if (changed) p.swap(out);
   }
   return polys;
 }
@@ -911,6 +1031,29 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
     std::rotate(pts.begin(), std::min_element(pts.begin(), pts.end(), lex_less), pts.end());
     sorted.emplace_back(std::move(pts), cycles.kind[c]);
   }
+  double spacing_m = cfg.steiner_spacing_m < 0.0 ? cfg.steiner_clearance_ratio * r : cfg.steiner_spacing_m;
+  if (spacing_m > 0.0) {
+    // At most kMaxSteinerPoints grid points: a coarser grid on huge areas.
+    constexpr double kMaxSteinerPoints = 262144.0;
+    spacing_m = std::max(spacing_m, std::sqrt((hi.x() - lo.x()) * (hi.y() - lo.y()) / kMaxSteinerPoints));
+  }
+  // With a Steiner grid, cycle edges longer than its spacing are cut into
+  // pieces no longer than it, so that open water next to long straight
+  // coasts and the area's edge gets the grid's piece size too.
+  if (spacing_m > 0.0) {
+    for (auto& [pts, kind] : sorted) {
+      std::vector<Vec2> split;
+      split.reserve(pts.size());
+      for (size_t k = 0; k < pts.size(); ++k) {
+        const Vec2& a = pts[k];
+        const Vec2& b = pts[(k + 1) % pts.size()];
+        split.push_back(a);
+        const int pieces = static_cast<int>(std::ceil((b - a).norm() / spacing_m - 1e-9));
+        for (int q = 1; q < pieces; ++q) split.push_back(a + (b - a) * (static_cast<double>(q) / pieces));
+      }
+      pts.swap(split);
+    }
+  }
   std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
     if (a.second != b.second) return a.second < b.second;
     return std::lexicographical_compare(a.first.begin(), a.first.end(), b.first.begin(), b.first.end(), lex_less);
@@ -919,17 +1062,19 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
 
   // Fast triangulation; exact cut points when it moved a constraint.
   SteinerGrid grid;
-  if (cfg.steiner_spacing_m > 0.0) {
-    grid.spacing_m = cfg.steiner_spacing_m;
+  if (spacing_m > 0.0) {
+    grid.spacing_m = spacing_m;
     grid.nx = static_cast<int>(std::floor((hi.x() - lo.x()) / grid.spacing_m));
     grid.ny = static_cast<int>(std::floor((hi.y() - lo.y()) / grid.spacing_m));
     // Centred in the area's bounding box.
     grid.origin_m = 0.5 * (lo + hi) - 0.5 * grid.spacing_m * Vec2(grid.nx - 1, grid.ny - 1);
     grid.keep_off_m = cfg.steiner_keep_off_ratio * grid.spacing_m;
   }
-  WaterTriangles wt = triangulate<FastCDT>(sorted, rule, tol_m, grid);
+  // The NavMesh tolerance of any mesh inside the area is at most this.
+  const double sliver_tol_m = NavMesh::kRelativeTolerance * std::max((hi - lo).norm(), 1.0);
+  WaterTriangles wt = triangulate<FastCDT>(sorted, rule, tol_m, sliver_tol_m, grid);
   const bool exact = !wt.faithful;
-  if (exact) wt = triangulate<ExactCDT>(sorted, rule, tol_m, grid);
+  if (exact) wt = triangulate<ExactCDT>(sorted, rule, tol_m, sliver_tol_m, grid);
   double water_area = 0.0;
   for (const auto& t : wt.tris)
     water_area += 0.5 * cross(wt.vpos[t[1]] - wt.vpos[t[0]], wt.vpos[t[2]] - wt.vpos[t[0]]);
@@ -944,7 +1089,7 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
 
   const size_t cap = cfg.max_polygon_vertices > 0 ? static_cast<size_t>(cfg.max_polygon_vertices) : SIZE_MAX;
   std::vector<std::vector<int>> merged =
-      repair_for_validation(merge_convex(wt, cap), wt.vpos, stats ? &stats->dropped_slivers : nullptr);
+      repair_for_validation(merge_convex(wt, cap, cfg.merge_order), wt.vpos, wt.near_sliver, stats ? &stats->dropped_slivers : nullptr);
 
   // Canonical output: each polygon starts at its smallest vertex id,
   // polygons sorted by their id sequences.

@@ -26,6 +26,9 @@ struct NavMeshGenError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Order in which the Hertel-Mehlhorn merge removes diagonals.
+enum class MergeOrder { longest_first, fattest_first };
+
 struct NavMeshGenConfig {
   // [m] >= 0: every point of the mesh keeps at least this distance from land
   // and from the edge of the area. Per vessel class: clearance_for() below.
@@ -34,9 +37,12 @@ struct NavMeshGenConfig {
   int max_polygon_vertices = 0;
   // [-] in (0, 0.5]: the disc the land is grown by is a regular polygon
   // circumscribing the clearance circle (so the clearance always holds); its
-  // corners overshoot the clearance by at most this fraction. 0.02 -> 16
-  // corners. Smaller values give rounder, finer coastlines and more polygons.
-  double disc_overshoot_ratio = 0.02;
+  // corners overshoot the clearance by at most this fraction. 0.1 -> 8
+  // corners (8.2 %: 2.8 m at a coaster's 34 m), 0.02 -> 16 corners.
+  // Every disc corner a coast corner turns through is a reflex corner of
+  // the water and needs its own cut: 16 corners give twice the thin fans
+  // (and polygons) at convex coast corners for 6 % less overshoot.
+  double disc_overshoot_ratio = 0.1;
   // [-] > 0, relative to the diagonal of the area: after the exact boolean
   // operations are rounded to double, boundary vertices closer than this to
   // their predecessor or to the line through their neighbours are dropped
@@ -49,12 +55,22 @@ struct NavMeshGenConfig {
   // triangulating (the reference; ~25 us per coastline vertex). Both give
   // the same water up to double rounding.
   bool exact_booleans = false;
-  // [m] >= 0 (0: none): Steiner points on a square grid of this spacing in
-  // open water before merging.
-  double steiner_spacing_m = 0.0;
+  // [m] Steiner points on a square grid of this spacing in open water, and
+  // cycle edges cut to at most this length: < 0 (default) derives it from
+  // the clearance (steiner_clearance_ratio x clearance_m; none when the
+  // clearance is 0), 0: none, > 0: this spacing.
+  double steiner_spacing_m = -1.0;
+  // [-] > 0: grid spacing / clearance for steiner_spacing_m < 0.
+  // 40: 1.4 km for a coaster's 34 m. Rule 9 takes a route polygon for a
+  // narrow channel when both its gates are narrower than 15 ship lengths and
+  // it is narrower than 20 (SPEC section 3): open-water pieces must be a
+  // few km for large ships, so the grid is coarse; it only keeps fans from
+  // far vertices from reaching across the whole sea.
+  double steiner_clearance_ratio = 40.0;
   // [-] (0, 1): a grid point is used only when it is at least this fraction
   // of the spacing away from every vertex and constrained edge.
   double steiner_keep_off_ratio = 0.35;
+  MergeOrder merge_order = MergeOrder::longest_first;
 };
 
 // What generate_navmesh did (optional output; for tools and benchmarks).

@@ -127,6 +127,8 @@ struct Options {
   int queries = 2000;
   double narrow_m = 100.0;
   double steiner_m = -1.0;  // < 0: the generator's default
+  int merge_order = -1;     // < 0: the generator's default
+  double overshoot = -1.0;  // < 0: the generator's default
 };
 
 void print_header() {
@@ -142,6 +144,8 @@ void bench_one(const std::string& label, const Polygon& area, const std::vector<
   NavMeshGenConfig cfg;
   cfg.clearance_m = clr;
   if (opt.steiner_m >= 0.0) cfg.steiner_spacing_m = opt.steiner_m;
+  if (opt.overshoot > 0.0) cfg.disc_overshoot_ratio = opt.overshoot;
+  if (opt.merge_order >= 0) cfg.merge_order = static_cast<MergeOrder>(opt.merge_order);
   NavMeshGenStats st;
   auto t0 = std::chrono::steady_clock::now();
   double c0 = cpu_s();
@@ -202,6 +206,11 @@ int main(int argc, char** argv) {
       clearance_m = std::atof(argv[++i]);
     } else if (a == "--narrow" && i + 1 < argc) {
       opt.narrow_m = std::atof(argv[++i]);
+    } else if (a == "--overshoot" && i + 1 < argc) {
+      opt.overshoot = std::atof(argv[++i]);
+    } else if (a == "--merge" && i + 1 < argc) {
+      const std::string m = argv[++i];
+      opt.merge_order = m == "fattest" ? 1 : 0;
     } else if (a == "--steiner" && i + 1 < argc) {
       opt.steiner_m = std::atof(argv[++i]);
     } else if (a == "--scenario" && i + 1 < argc) {
@@ -214,7 +223,8 @@ int main(int argc, char** argv) {
     } else {
       std::printf(
           "usage: %s [--queries N] [--sizes 1000,10000,100000] [--clearance M] [--scenario FILE]... "
-          "[--narrow M]\n",
+          "[--narrow M] [--steiner M] [--merge longest|fattest]\n"
+          "       [--overshoot R]\n",
           argv[0]);
       return a == "--help" || a == "-h" ? 0 : 2;
     }

@@ -3,7 +3,8 @@
 // SVG preview.
 //
 //   helmsman_navmesh --scenario FILE --class NAME --out FILE.yaml [--svg FILE.svg]
-//                    [--clearance M] [--max-vertices N] [--steiner M] [--exact]
+//                    [--clearance M] [--max-vertices N] [--steiner M] [--overshoot R]
+//                    [--merge longest|fattest] [--exact]
 //
 // The clearance is the class's beam / 2 + clearance_margin_m unless
 // --clearance overrides it. The YAML holds
@@ -30,12 +31,15 @@ namespace {
 
 const char* kUsage =
     "usage: helmsman_navmesh --scenario FILE --class NAME --out FILE.yaml [--svg FILE.svg]\n"
-    "                        [--clearance M] [--max-vertices N] [--steiner M] [--exact]\n"
+    "                        [--clearance M] [--max-vertices N] [--steiner M] [--overshoot R]\n"
+    "                        [--merge longest|fattest] [--exact]\n"
     "Generates the navmesh of the scenario's water for vessel class NAME (clearance\n"
     "beam/2 + clearance_margin_m, or --clearance M), writes it as a YAML `navmesh:`\n"
     "list of convex polygons ([x, y] in metres) and optionally an SVG preview.\n"
     "  --max-vertices N  cap the vertex count of merged polygons (0: no cap)\n"
     "  --steiner M       spacing of the Steiner grid in open water (0: none)\n"
+    "  --overshoot R     largest overshoot of the clearance disc's corners (0.1: 8 corners)\n"
+    "  --merge ORDER     longest (diagonals first) or fattest (results first)\n"
     "  --exact           exact CGAL boolean operations (slow reference)\n";
 
 std::string fmt(double v) {
@@ -96,7 +100,7 @@ int main(int argc, char** argv) {
         return 0;
       }
     }
-    const CliArgs args(argc, argv, {"--scenario", "--class", "--out", "--svg", "--clearance", "--max-vertices", "--steiner"},
+    const CliArgs args(argc, argv, {"--scenario", "--class", "--out", "--svg", "--clearance", "--max-vertices", "--steiner", "--overshoot", "--merge"},
                        {"--exact"});
     const std::string scenario_path = args.require("--scenario");
     const std::string class_name = args.require("--class");
@@ -106,6 +110,12 @@ int main(int argc, char** argv) {
     cfg.exact_booleans = args.flag("--exact");
     cfg.max_polygon_vertices = static_cast<int>(args.integer("--max-vertices", 0));
     cfg.steiner_spacing_m = args.number_in("--steiner", cfg.steiner_spacing_m, 0.0, 1e9);
+    cfg.disc_overshoot_ratio = args.number_in("--overshoot", cfg.disc_overshoot_ratio, 1e-6, 0.5);
+    if (args.has("--merge")) {
+      const std::string m = args.get("--merge", "");
+      if (m != "longest" && m != "fattest") throw UsageError("--merge: longest or fattest, got '" + m + "'");
+      cfg.merge_order = m == "fattest" ? MergeOrder::fattest_first : MergeOrder::longest_first;
+    }
     if (cfg.max_polygon_vertices != 0 && cfg.max_polygon_vertices < 3)
       throw UsageError("--max-vertices: 0 or >= 3, got " + std::to_string(cfg.max_polygon_vertices));
 

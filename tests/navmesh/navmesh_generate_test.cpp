@@ -68,17 +68,22 @@ double path_land_distance(const std::vector<Vec2>& path, const Polygon& land) {
 
 TEST_CASE("clearance disc circumscribes the circle", "[navmesh_gen]") {
   NavMeshGenConfig cfg;
-  const Polygon d = clearance_disc(10.0, cfg);
-  REQUIRE(d.size() == 16);  // overshoot 0.02 -> 16 corners
-  CHECK(signed_area(d) == Approx(16 * 100.0 * std::tan(kPi / 16)));
-  CHECK(is_convex(d));
-  for (const Vec2& p : d) CHECK(p.norm() == Approx(10.0 / std::cos(kPi / 16)));
-  // Edges touch the circle: the apothem along the axes is exactly r.
-  double x_max = 0.0;
-  for (const Vec2& p : d) x_max = std::max(x_max, p.x());
-  CHECK(x_max == Approx(10.0));
-  cfg.disc_overshoot_ratio = 0.005;
-  CHECK(clearance_disc(10.0, cfg).size() == 32);
+  for (const auto& [ratio, corners] : {std::make_pair(0.1, 8), std::make_pair(0.02, 16), std::make_pair(0.005, 32)}) {
+    cfg.disc_overshoot_ratio = ratio;
+    const Polygon d = clearance_disc(10.0, cfg);
+    REQUIRE(static_cast<int>(d.size()) == corners);
+    const double m = corners;
+    CHECK(signed_area(d) == Approx(m * 100.0 * std::tan(kPi / m)));
+    CHECK(is_convex(d));
+    // Corners overshoot by 1 / cos(pi / m) - 1: 8.2 %, 2.0 %, 0.5 %.
+    for (const Vec2& p : d) CHECK(p.norm() == Approx(10.0 / std::cos(kPi / m)));
+    CHECK(10.0 / std::cos(kPi / m) <= 10.0 * (1.0 + ratio));
+    // Edges touch the circle: the apothem along the axes is exactly r.
+    double x_max = 0.0;
+    for (const Vec2& p : d) x_max = std::max(x_max, p.x());
+    CHECK(x_max == Approx(10.0));
+  }
+  CHECK(NavMeshGenConfig{}.disc_overshoot_ratio == 0.1);
 }
 
 TEST_CASE("generated navmesh covers the water with convex polygons", "[navmesh_gen]") {
@@ -105,8 +110,9 @@ TEST_CASE("generated navmesh covers the water with convex polygons", "[navmesh_g
     cfg.clearance_m = r;
     const auto mesh = generate_navmesh(rect(-500, -500, 500, 500), {rect(-100, -100, 100, 100)}, cfg, &stats);
     // Area shrunk by r: 960^2. Island grown by the disc (apothem r along the
-    // axes): 200^2 + 4 * 200 * r + area of the 16-gon.
-    const double disc = 16 * r * r * std::tan(kPi / 16);
+    // axes): 200^2 + 4 * 200 * r + area of the m-gon.
+    const double m = static_cast<double>(clearance_disc(r, cfg).size());
+    const double disc = m * r * r * std::tan(kPi / m);
     const double expected = 960.0 * 960.0 - (200.0 * 200.0 + 4 * 200.0 * r + disc);
     CHECK(stats.water_area_m2 == Approx(expected).epsilon(1e-12));
     CHECK(total_area(mesh) == Approx(expected).epsilon(1e-9));
@@ -133,7 +139,8 @@ TEST_CASE("generated navmesh covers the water with convex polygons", "[navmesh_g
     cfg.clearance_m = r;
     const Polygon l = {{0, 0}, {200, 0}, {200, 100}, {100, 100}, {100, 200}, {0, 200}};
     const auto mesh = generate_navmesh(l, {}, cfg, &stats);
-    const double quarter_disc = 0.25 * 16 * r * r * std::tan(kPi / 16);
+    const double m = static_cast<double>(clearance_disc(r, cfg).size());
+    const double quarter_disc = 0.25 * m * r * r * std::tan(kPi / m);
     CHECK(total_area(mesh) == Approx(22400.0 + r * r - quarter_disc).epsilon(1e-12));
     CHECK_NOTHROW(NavMesh(mesh));
   }
@@ -313,8 +320,9 @@ TEST_CASE("default scenario map: generated meshes validate for both vessel class
     for (const Polygon& l : kDefaultLand) CHECK(mesh_land_distance(polys, l) >= r - 1e-4);
     const NavMesh mesh(polys);
     // (1245, 1740) is 11.2 m from the bay corner: land for both classes;
-    // (1240, 1736) is 14 m from the north edge and 15.2 m from the
-    // south-east edge: water with the yacht's 12 m (disc corners 12.24 m).
+    // (1240, 1736) is 14 m from the north edge, 15.2 m from the south-east
+    // edge and 17.2 m from the corner: water with the yacht's 12 m (disc
+    // corners 13 m from their centre).
     CHECK(mesh.locate({1245, 1740}) == -1);
     if (r == 12.0) CHECK(mesh.locate({1240, 1736}) >= 0);
   }
@@ -328,6 +336,8 @@ TEST_CASE("degenerate maps: exact fallback and slivers", "[navmesh_gen]") {
     // bottom edge; rounded cut points there moved a cycle, so the water is
     // triangulated again with exact ones. Water: the shrunk area, 5890 x 1790.
     cfg.clearance_m = 5.0;
+    cfg.disc_overshoot_ratio = 0.02;  // the 16-gon of the map this came from
+    cfg.steiner_spacing_m = 0.0;
     const auto polys = generate_navmesh(rect(-2950, -900, 2950, 900), {rect(-1450, -1100, -1350, -900)}, cfg, &st);
     CHECK(st.exact_triangulation);
     CHECK(st.water_area_m2 == Approx(5890.0 * 1790.0).epsilon(1e-12));
