@@ -468,3 +468,89 @@ TEST_CASE("property: generated meshes of many seeded maps validate, cover the wa
   CHECK(exact_fallbacks > 0);
   CHECK(sliver_maps > 0);
 }
+
+namespace {
+
+// Minimum width of a convex polygon (narrowest enclosing strip, which is
+// perpendicular to one of its edges).
+double min_width(const Polygon& p) {
+  double w = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec2 e = p[(i + 1) % p.size()] - p[i];
+    double h = 0.0;
+    for (const Vec2& v : p) h = std::max(h, std::abs(cross(e, v - p[i])) / e.norm());
+    w = std::min(w, h);
+  }
+  return w;
+}
+
+}  // namespace
+
+TEST_CASE("open water is cut into few large pieces", "[navmesh_gen]") {
+  const Polygon area = rect(-3000, -2000, 3000, 2000);
+  NavMeshGenConfig cfg;
+  cfg.clearance_m = 34.0;  // default scenario, coaster
+  NavMeshGenStats st;
+  SECTION("default: 8-gon disc and Steiner grid") {
+    const std::vector<Polygon> polys = generate_navmesh(area, kDefaultLand, cfg, &st);
+    // Grid spacing 40 x 34 m = 1360 m: floor(6000 / 1360) x floor(4000 /
+    // 1360) = 4 x 2 points, 6 of them far enough from the coast.
+    CHECK(st.steiner_points == 6);
+    CHECK(polys.size() <= 30);
+    std::vector<double> w;
+    for (const Polygon& p : polys) w.push_back(min_width(p));
+    std::sort(w.begin(), w.end());
+    CHECK(w.front() > 15.0);
+    CHECK(w[w.size() / 2] > 300.0);
+    // The polygon in the south-west corner of the sea stays far from the
+    // island (without the grid it is a fan reaching up to it).
+    const NavMesh mesh(polys);
+    const int corner = mesh.locate({-2950, -1950});
+    REQUIRE(corner >= 0);
+    for (const Vec2& v : polys[corner])
+      for (const Vec2& q : kDefaultLand[1]) CHECK((v - q).norm() > 500.0);
+  }
+  SECTION("16-gon disc without grid: fans of slivers") {
+    cfg.disc_overshoot_ratio = 0.02;
+    cfg.steiner_spacing_m = 0.0;
+    const std::vector<Polygon> polys = generate_navmesh(area, kDefaultLand, cfg, &st);
+    CHECK(st.steiner_points == 0);
+    std::vector<double> w;
+    for (const Polygon& p : polys) w.push_back(min_width(p));
+    std::sort(w.begin(), w.end());
+    CHECK(w[w.size() / 2] < 50.0);
+    const NavMesh mesh(polys);
+    const int corner = mesh.locate({-2950, -1950});
+    REQUIRE(corner >= 0);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Vec2& v : polys[corner])
+      for (const Vec2& q : kDefaultLand[1]) nearest = std::min(nearest, (v - q).norm());
+    CHECK(nearest < 100.0);
+  }
+  SECTION("fattest-first merge order: same water, valid") {
+    cfg.merge_order = MergeOrder::fattest_first;
+    const std::vector<Polygon> polys = generate_navmesh(area, kDefaultLand, cfg, &st);
+    CHECK_NOTHROW(NavMesh(polys));
+    CHECK(total_area(polys) == Approx(exact_water_area(area, kDefaultLand, 34.0)).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("Steiner points in open water", "[navmesh_gen]") {
+  NavMeshGenConfig cfg;
+  cfg.clearance_m = 10.0;
+  cfg.steiner_spacing_m = 1000.0;
+  NavMeshGenStats st;
+  // 4 x 4 grid points at -1500, -500, 500, 1500 (all 490 m or more from
+  // the shrunk edge at 1990 m, keep-off 350 m).
+  const std::vector<Polygon> polys = generate_navmesh(rect(-2000, -2000, 2000, 2000), {}, cfg, &st);
+  CHECK(st.steiner_points == 16);
+  CHECK(total_area(polys) == Approx(3980.0 * 3980.0).epsilon(1e-12));
+  CHECK_NOTHROW(NavMesh(polys));
+  // The grid's 32 triangles merge into rectangles (greedy merging can end
+  // with pieces no two of which form a convex union).
+  CHECK(polys.size() <= 16);
+  for (const Polygon& p : polys) CHECK(min_width(p) >= 490.0 - 1e-6);
+  cfg.steiner_spacing_m = 0.0;
+  CHECK(generate_navmesh(rect(-2000, -2000, 2000, 2000), {}, cfg, &st).size() == 1);
+  CHECK(st.steiner_points == 0);
+}
