@@ -37,7 +37,8 @@ const char* kUsage =
     "beam/2 + clearance_margin_m, or --clearance M), writes it as a YAML `navmesh:`\n"
     "list of convex polygons ([x, y] in metres) and optionally an SVG preview.\n"
     "  --max-vertices N  cap the vertex count of merged polygons (0: no cap)\n"
-    "  --steiner M       spacing of the Steiner grid in open water (0: none)\n"
+    "  --steiner M       spacing of the Steiner grid in open water (0: none; default\n"
+    "                    40 x the clearance)\n"
     "  --overshoot R     largest overshoot of the clearance disc's corners (0.1: 8 corners)\n"
     "  --merge ORDER     longest (diagonals first) or fattest (results first)\n"
     "  --exact           exact CGAL boolean operations (slow reference)\n";
@@ -109,7 +110,7 @@ int main(int argc, char** argv) {
     NavMeshGenConfig cfg;
     cfg.exact_booleans = args.flag("--exact");
     cfg.max_polygon_vertices = static_cast<int>(args.integer("--max-vertices", 0));
-    cfg.steiner_spacing_m = args.number_in("--steiner", cfg.steiner_spacing_m, 0.0, 1e9);
+    if (args.has("--steiner")) cfg.steiner_spacing_m = args.number_in("--steiner", 0.0, 0.0, 1e9);
     cfg.disc_overshoot_ratio = args.number_in("--overshoot", cfg.disc_overshoot_ratio, 1e-6, 0.5);
     if (args.has("--merge")) {
       const std::string m = args.get("--merge", "");
