@@ -61,7 +61,7 @@ vessel_classes:
     beam_m: 30
     height_m: 40
     v_min_mps: -2
-    v_max_mps: 8              # 15.5 kn
+    v_max_mps: 8.5            # 16.5 kn
     a_max_mps2: 0.02
     a_min_mps2: -0.04
     omega_max_radps: 0.01     # turning radius 700 m at 7 m/s
@@ -89,27 +89,27 @@ ships:
     speed_mps: 8
     control: autonomous
     task: {goal: [27500, -7000]}
-  - name: ne_bound             # through traffic in the NE-bound lane (French side)
+  - name: ne_bound             # through traffic: up the NE-bound lane (French side), overtakes
     class: cargo
-    position_m: [2500, -13000]
+    position_m: [-1500, -15000]
     heading_rad: 0.85
-    speed_mps: 7
+    speed_mps: 8
     control: autonomous
-    task: {goal: [21500, 9500]}
-  - name: ne_bound_slow        # a slower ship ahead in the same lane
+    task: {goal: [33000, 17000]}   # east of the scheme, past the strait TSA's NE end
+  - name: ne_bound_slow        # a slower ship 8 km ahead in the same lane
     class: cargo
-    position_m: [7000, -9000]
+    position_m: [4500, -9500]
     heading_rad: 0.85
-    speed_mps: 5
+    speed_mps: 6
     control: autonomous
-    task: {goal: [23000, 13500]}
-  - name: sw_bound             # through traffic in the SW-bound lane (English side)
+    task: {goal: [30000, 15000]}
+  - name: sw_bound             # through traffic down the SW-bound lane (English side)
     class: cargo
     position_m: [21000, 22500]
     heading_rad: -2.29
-    speed_mps: 7
+    speed_mps: 8
     control: autonomous
-    task: {goal: [-3000, -3500]}
+    task: {goal: [-12000, -12000]}  # west of the scheme, past the strait TSA's SW end
 run:
-  duration_s: 5400
+  duration_s: 7000
   stop_when_goals_reached: true
