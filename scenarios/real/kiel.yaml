@@ -35,6 +35,10 @@ vessel_classes:
     tau_wind: 0.0
     tau_current: 1.0
     clearance_margin_m: 35    # keeps 50 m from the coast
+    # search tree: with the potential-field combiner (thesis alg. 8) the
+    # ferry turned into the fjord's west shore at 572 s and the freighter
+    # circled at the narrows (run of 2026-12-13).
+    combiner: search_tree
   freighter:
     type: power_driven
     length_m: 150
@@ -48,6 +52,7 @@ vessel_classes:
     tau_wind: 0.0
     tau_current: 1.0
     clearance_margin_m: 39    # keeps 50 m from the coast
+    combiner: search_tree
 ships:
   - name: ferry_out            # leaves the inner fjord for the Kiel Bight
     class: ferry
