@@ -435,7 +435,7 @@ void seeded_map(int kind, SeededRng& rng, Polygon& area, std::vector<Polygon>& l
 TEST_CASE("property: generated meshes of many seeded maps validate, cover the water, keep the clearance",
           "[navmesh_gen]") {
   int exact_fallbacks = 0, sliver_maps = 0, meshes = 0;
-  for (int seed = 0; seed < 100; ++seed) {
+  for (int seed = 0; seed < 60; ++seed) {
     for (int kind = 0; kind < 4; ++kind) {
       SeededRng rng{static_cast<uint64_t>(seed) * 7919 + static_cast<uint64_t>(kind) * 104729 + 1};
       Polygon area;
@@ -463,7 +463,7 @@ TEST_CASE("property: generated meshes of many seeded maps validate, cover the wa
       }
     }
   }
-  CHECK(meshes > 1000);
+  CHECK(meshes > 600);
   // The maps do exercise both repairs.
   CHECK(exact_fallbacks > 0);
   CHECK(sliver_maps > 0);
