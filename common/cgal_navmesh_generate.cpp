@@ -1031,7 +1031,14 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
     std::rotate(pts.begin(), std::min_element(pts.begin(), pts.end(), lex_less), pts.end());
     sorted.emplace_back(std::move(pts), cycles.kind[c]);
   }
-  double spacing_m = cfg.steiner_spacing_m < 0.0 ? cfg.steiner_clearance_ratio * r : cfg.steiner_spacing_m;
+  // Auto spacing: none without land (the fans come from land; open water
+  // stays one polygon), else steiner_clearance_ratio x the clearance but at
+  // least 1/16 of the area's diagonal: a small clearance (a 4 m margin-free
+  // beam) must not chop a sea into pieces that rule 9 would take for
+  // narrow channels (evaluation case 5.1.8 did with a 160 m grid).
+  double spacing_m = cfg.steiner_spacing_m;
+  if (spacing_m < 0.0)
+    spacing_m = land.empty() || r <= 0.0 ? 0.0 : std::max(cfg.steiner_clearance_ratio * r, (hi - lo).norm() / 16.0);
   if (spacing_m > 0.0) {
     // At most kMaxSteinerPoints grid points: a coarser grid on huge areas.
     constexpr double kMaxSteinerPoints = 262144.0;

@@ -57,8 +57,9 @@ struct NavMeshGenConfig {
   bool exact_booleans = false;
   // [m] Steiner points on a square grid of this spacing in open water, and
   // cycle edges cut to at most this length: < 0 (default) derives it from
-  // the clearance (steiner_clearance_ratio x clearance_m; none when the
-  // clearance is 0), 0: none, > 0: this spacing.
+  // the clearance (steiner_clearance_ratio x clearance_m, at least 1/16 of
+  // the area's diagonal; none when the clearance is 0 or there is no land),
+  // 0: none, > 0: this spacing.
   double steiner_spacing_m = -1.0;
   // [-] > 0: grid spacing / clearance for steiner_spacing_m < 0.
   // 40: 1.4 km for a coaster's 34 m. Rule 9 takes a route polygon for a
