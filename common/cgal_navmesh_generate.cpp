@@ -43,7 +43,8 @@
 //   water is triangulated again with exact cut points (Epeck; ~3x slower,
 //   needed on maps with exactly collinear coasts, e.g. land touching the
 //   area's edge). A coarse grid of Steiner points in open water (spacing
-//   40 x the clearance) keeps the fans that the merge would otherwise make
+//   40 x the clearance, at least 1/16 of the area's diagonal, none without
+//   land) keeps the fans that the merge would otherwise make
 //   from far vertices, e.g. the area's corners, to every reflex coast
 //   corner from reaching across the whole sea. Then Hertel-Mehlhorn:
 //   remove diagonals between water triangles whenever the union stays
