@@ -41,8 +41,10 @@ struct NavMeshGenConfig {
   // corners (8.2 %: 2.8 m at a coaster's 34 m), 0.02 -> 16 corners.
   // Every disc corner a coast corner turns through is a reflex corner of
   // the water and needs its own cut: 16 corners give twice the thin fans
-  // (and polygons) at convex coast corners for 6 % less overshoot.
-  double disc_overshoot_ratio = 0.1;
+  // (and polygons) at convex coast corners for 6 % less overshoot. Default
+  // 0.02 (16 corners): with 8, the rounder corners of channel mouths gave
+  // evaluation case 5.1.4 a weave at the mouth (3 turn reversals, 2 allowed).
+  double disc_overshoot_ratio = 0.02;
   // [-] > 0, relative to the diagonal of the area: after the exact boolean
   // operations are rounded to double, boundary vertices closer than this to
   // their predecessor or to the line through their neighbours are dropped
@@ -56,11 +58,20 @@ struct NavMeshGenConfig {
   // the same water up to double rounding.
   bool exact_booleans = false;
   // [m] Steiner points on a square grid of this spacing in open water, and
-  // cycle edges cut to at most this length: < 0 (default) derives it from
-  // the clearance (steiner_clearance_ratio x clearance_m, at least 1/16 of
-  // the area's diagonal; none when the clearance is 0 or there is no land),
-  // 0: none, > 0: this spacing.
-  double steiner_spacing_m = -1.0;
+  // cycle edges cut to at most this length: < 0 derives it from the
+  // clearance (steiner_clearance_ratio x clearance_m, at least 1/16 of the
+  // area's diagonal; none when the clearance is 0 or there is no land),
+  // 0 (default): none, > 0: this spacing.
+  // Default none: without Steiner points every vertex lies on the shore, so
+  // every gate spans the water from shore to shore, which rule 9's test of
+  // a narrow channel (the thesis' gate widths) and rule 8's "stay in the
+  // route" rely on. With the grid, open water is cut into pieces a few
+  // hundred metres wide that rule 9 took for channels (evaluation 5.1.5,
+  // 5.1.6, 5.1.13 snaked); rule09.measure_water = 1 fixes that but leaves
+  // 5.1.4 weaving at the channel mouth (measured, see README). The price of
+  // no grid: thin fans from far coast vertices (median polygon width on the
+  // default map 14 m instead of > 300 m).
+  double steiner_spacing_m = 0.0;
   // [-] > 0: grid spacing / clearance for steiner_spacing_m < 0.
   // 40: 1.4 km for a coaster's 34 m. Rule 9 takes a route polygon for a
   // narrow channel when both its gates are narrower than 15 ship lengths and

@@ -37,9 +37,10 @@ const char* kUsage =
     "beam/2 + clearance_margin_m, or --clearance M), writes it as a YAML `navmesh:`\n"
     "list of convex polygons ([x, y] in metres) and optionally an SVG preview.\n"
     "  --max-vertices N  cap the vertex count of merged polygons (0: no cap)\n"
-    "  --steiner M       spacing of the Steiner grid in open water (0: none; default\n"
-    "                    40 x the clearance)\n"
-    "  --overshoot R     largest overshoot of the clearance disc's corners (0.1: 8 corners)\n"
+    "  --steiner M       spacing of the Steiner grid in open water (default 0: none;\n"
+    "                    -1: 40 x the clearance, at least 1/16 of the area's diagonal)\n"
+    "  --overshoot R     largest overshoot of the clearance disc's corners (default\n"
+    "                    0.02: 16 corners; 0.1: 8 corners)\n"
     "  --merge ORDER     longest (diagonals first) or fattest (results first)\n"
     "  --exact           exact CGAL boolean operations (slow reference)\n";
 
@@ -110,7 +111,7 @@ int main(int argc, char** argv) {
     NavMeshGenConfig cfg;
     cfg.exact_booleans = args.flag("--exact");
     cfg.max_polygon_vertices = static_cast<int>(args.integer("--max-vertices", 0));
-    if (args.has("--steiner")) cfg.steiner_spacing_m = args.number_in("--steiner", 0.0, 0.0, 1e9);
+    if (args.has("--steiner")) cfg.steiner_spacing_m = args.number_in("--steiner", 0.0, -1.0, 1e9);
     cfg.disc_overshoot_ratio = args.number_in("--overshoot", cfg.disc_overshoot_ratio, 1e-6, 0.5);
     if (args.has("--merge")) {
       const std::string m = args.get("--merge", "");

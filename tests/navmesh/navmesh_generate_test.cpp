@@ -83,7 +83,7 @@ TEST_CASE("clearance disc circumscribes the circle", "[navmesh_gen]") {
     for (const Vec2& p : d) x_max = std::max(x_max, p.x());
     CHECK(x_max == Approx(10.0));
   }
-  CHECK(NavMeshGenConfig{}.disc_overshoot_ratio == 0.1);
+  CHECK(NavMeshGenConfig{}.disc_overshoot_ratio == 0.02);
 }
 
 TEST_CASE("generated navmesh covers the water with convex polygons", "[navmesh_gen]") {
@@ -289,9 +289,11 @@ const std::vector<Polygon> kDefaultLand = {
      {3000, 2000}},
     {{-1800, 300}, {-1500, 150}, {-1200, 250}, {-1150, 550}, {-1450, 700}, {-1750, 600}}};
 
-double exact_water_area(const Polygon& area, const std::vector<Polygon>& land, double r) {
+double exact_water_area(const Polygon& area, const std::vector<Polygon>& land, double r,
+                        double disc_overshoot_ratio = NavMeshGenConfig{}.disc_overshoot_ratio) {
   NavMeshGenConfig cfg;
   cfg.clearance_m = r;
+  cfg.disc_overshoot_ratio = disc_overshoot_ratio;
   cfg.exact_booleans = true;
   NavMeshGenStats st;
   generate_navmesh(area, land, cfg, &st);
@@ -445,6 +447,11 @@ TEST_CASE("property: generated meshes of many seeded maps validate, cover the wa
         INFO("seed " << seed << " kind " << kind << " clearance " << r);
         NavMeshGenConfig cfg;
         cfg.clearance_m = r;
+        // Odd seeds: the Steiner grid and the 8-gon disc (not the default).
+        if (seed % 2 == 1) {
+          cfg.steiner_spacing_m = -1.0;
+          cfg.disc_overshoot_ratio = 0.1;
+        }
         NavMeshGenStats st;
         const std::vector<Polygon> polys = generate_navmesh(area, land, cfg, &st);
         exact_fallbacks += st.exact_triangulation ? 1 : 0;
@@ -452,7 +459,7 @@ TEST_CASE("property: generated meshes of many seeded maps validate, cover the wa
         if (polys.empty()) continue;
         ++meshes;
         REQUIRE_NOTHROW(NavMesh(polys));
-        const double reference = exact_water_area(area, land, r);
+        const double reference = exact_water_area(area, land, r, cfg.disc_overshoot_ratio);
         CHECK(total_area(polys) == Approx(reference).epsilon(1e-6));
         for (const Polygon& l : land) CHECK(mesh_land_distance(polys, l) >= r - 1e-4);
         for (const Polygon& p : polys)
@@ -491,7 +498,9 @@ TEST_CASE("open water is cut into few large pieces", "[navmesh_gen]") {
   NavMeshGenConfig cfg;
   cfg.clearance_m = 34.0;  // default scenario, coaster
   NavMeshGenStats st;
-  SECTION("default: 8-gon disc and Steiner grid") {
+  SECTION("8-gon disc and Steiner grid (derived spacing)") {
+    cfg.disc_overshoot_ratio = 0.1;
+    cfg.steiner_spacing_m = -1.0;
     const std::vector<Polygon> polys = generate_navmesh(area, kDefaultLand, cfg, &st);
     // Grid spacing 40 x 34 m = 1360 m: floor(6000 / 1360) x floor(4000 /
     // 1360) = 4 x 2 points, 6 of them far enough from the coast.
@@ -510,7 +519,8 @@ TEST_CASE("open water is cut into few large pieces", "[navmesh_gen]") {
     for (const Vec2& v : polys[corner])
       for (const Vec2& q : kDefaultLand[1]) CHECK((v - q).norm() > 500.0);
   }
-  SECTION("16-gon disc without grid: fans of slivers") {
+  SECTION("default, 16-gon disc without grid: fans of slivers") {
+    CHECK(NavMeshGenConfig{}.steiner_spacing_m == 0.0);
     cfg.disc_overshoot_ratio = 0.02;
     cfg.steiner_spacing_m = 0.0;
     const std::vector<Polygon> polys = generate_navmesh(area, kDefaultLand, cfg, &st);
