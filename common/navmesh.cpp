@@ -435,6 +435,94 @@ int NavMesh::locate(const Vec2& p) const {
   return -1;
 }
 
+namespace {
+
+// Parameter interval [t_in, t_out] of the line p + t d (d a unit vector)
+// inside the convex counter-clockwise polygon; false when the line misses it.
+bool line_span(const Polygon& poly, const Vec2& p, const Vec2& d, double eps_m, double* t_in,
+               double* t_out) {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  const size_t n = poly.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2& a = poly[i];
+    const Vec2 e = poly[(i + 1) % n] - a;
+    const Vec2 out = Vec2(e.y(), -e.x()).normalized();  // outward normal (CCW)
+    const double h = out.dot(p - a);                    // > 0: p outside this edge
+    const double s = out.dot(d);
+    if (std::abs(s) < 1e-12) {
+      if (h > eps_m) return false;
+      continue;
+    }
+    const double t = -h / s;
+    if (s > 0.0) hi = std::min(hi, t);
+    else lo = std::max(lo, t);
+  }
+  *t_in = lo;
+  *t_out = hi;
+  return hi > lo;
+}
+
+bool strictly_inside(const Polygon& poly, const Vec2& x, double eps_m) {
+  const size_t n = poly.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2& a = poly[i];
+    const Vec2 e = poly[(i + 1) % n] - a;
+    if (cross(e, x - a) / e.norm() <= eps_m) return false;  // on or right of a CCW edge
+  }
+  return true;
+}
+
+}  // namespace
+
+double NavMesh::water_extent_m(const Vec2& p, const Vec2& dir) const {
+  if (locate(p) < 0 || !(dir.norm() > 0.0)) return -1.0;
+  const Vec2 d = dir.normalized();
+  const double eps = 10.0 * eps_m_;
+  // The open water is the interior of the polygons' union: inside a
+  // polygon, or on a gate. A piece of the line through polygon q counts
+  // when its middle is strictly inside q; a piece along an edge of q only
+  // as far as a gate on it reaches (a gate's line at a channel's mouth goes
+  // on along the coast that turns away there: not water).
+  // From x = p + t d on: the polygon (of the point-location cell at x) whose
+  // water piece reaches furthest; t itself when none goes on.
+  auto next_end = [&](double t) {
+    const Vec2 x = p + t * d;
+    const double fx = std::floor((x.x() - grid_origin_m_.x()) / cell_m_);
+    const double fy = std::floor((x.y() - grid_origin_m_.y()) / cell_m_);
+    double best = t;
+    if (fx < 0.0 || fy < 0.0 || fx >= grid_nx_ || fy >= grid_ny_) return best;
+    for (int q : grid_[static_cast<size_t>(fy) * grid_nx_ + static_cast<size_t>(fx)]) {
+      double t_in = 0.0, t_out = 0.0;
+      if (!line_span(polygons_[q], p, d, eps, &t_in, &t_out)) continue;
+      if (t_in > t + eps || t_out <= best + eps) continue;
+      if (strictly_inside(polygons_[q], p + 0.5 * (t + t_out) * d, eps)) {
+        best = t_out;
+        continue;
+      }
+      // The line runs along an edge of q: water only as far as a gate on
+      // that edge reaches from x (the rest of the edge may be coast).
+      for (int g : gates_of_[q]) {
+        const Gate& gate = gates_[g];
+        if (distance_point_segment(x, gate.a_m, gate.b_m) > eps) continue;
+        if (std::abs(cross(d, gate.a_m - p)) > eps || std::abs(cross(d, gate.b_m - p)) > eps) continue;
+        const double far = std::max(d.dot(gate.a_m - p), d.dot(gate.b_m - p));
+        if (far > best + eps) best = far;
+      }
+    }
+    return best;
+  };
+  // Each step ends in a polygon further along the line; a convex polygon is
+  // crossed once, so the walk ends within the polygon count.
+  double t = 0.0;
+  for (size_t step = 0; step <= polygons_.size(); ++step) {
+    const double t_next = next_end(t);
+    if (!(t_next > t)) break;
+    t = t_next;
+  }
+  return t;
+}
+
 // ---------------------------------------------------------------------------
 // A* (alg. 3) on an implicit Boost graph. Global node ids: gates 0..G-1,
 // start G, goal G+1. Local ids (the Boost vertex descriptors) are handed out

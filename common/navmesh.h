@@ -88,6 +88,13 @@ class NavMesh {
   // goal lies outside the mesh or no chain of gates joins them.
   Route plan(const Vec2& start_m, const Vec2& goal_m) const;
 
+  // How far the water reaches from p along dir (any length > 0) [m]: the
+  // distance to where the line p + t dir, t >= 0, first leaves the mesh
+  // through an edge that is no gate (land, the area's edge, the clearance
+  // round either). Independent of how the water is cut into polygons. -1
+  // when p lies outside the mesh.
+  double water_extent_m(const Vec2& p, const Vec2& dir) const;
+
  private:
   std::vector<Polygon> polygons_;
   std::vector<Gate> gates_;

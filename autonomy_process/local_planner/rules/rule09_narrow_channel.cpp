@@ -14,6 +14,9 @@ Rule09Config Rule09Config::from_params(const std::map<std::string, double>& p) {
   c.gate_max_lengths = planner_param(p, "rule09.gate_max_lengths");
   c.poly_max_lengths = planner_param(p, "rule09.poly_max_lengths");
   c.strength_width_ratio = planner_param(p, "rule09.strength_width_ratio");
+  c.measure_water = planner_param(p, "rule09.measure_water") != 0.0;
+  c.chord_max_tilt_rad = planner_param(p, "rule09.chord_max_tilt_rad");
+  c.chord_tilt_steps = static_cast<int>(planner_param(p, "rule09.chord_tilt_steps"));
   return c;
 }
 
@@ -71,6 +74,32 @@ bool chord_gate(const Polygon& poly, const Vec2& p, const Vec2& travel, Vec2* le
 
 }  // namespace
 
+std::optional<WaterChord> water_chord(const NavMesh& mesh, const Vec2& p_m, const Vec2& travel,
+                                     double max_tilt_rad, int tilt_steps) {
+  if (!(travel.norm() > 1e-9)) return std::nullopt;
+  const Vec2 u = travel.normalized();
+  std::optional<WaterChord> best;
+  const int n = std::max(0, tilt_steps);
+  for (int k = -n; k <= n; ++k) {
+    const double a = n > 0 ? max_tilt_rad * k / n : 0.0;
+    // Port of travel, tilted by a.
+    const Vec2 port(-std::sin(a) * u.x() - std::cos(a) * u.y(), -std::sin(a) * u.y() + std::cos(a) * u.x());
+    const double to_port = mesh.water_extent_m(p_m, port);
+    const double to_starboard = mesh.water_extent_m(p_m, -port);
+    if (to_port < 0.0 || to_starboard < 0.0) return std::nullopt;
+    // Strictly shorter only: the untilted chord wins ties (k = 0 comes
+    // after the negative tilts, so compare with a margin of its own).
+    const double w = to_port + to_starboard;
+    if (best && !(w < best->width_m * (1.0 - 1e-9)) && !(k == 0 && w <= best->width_m * (1.0 + 1e-9))) continue;
+    WaterChord c;
+    c.left_m = p_m + to_port * port;
+    c.center_m = p_m + 0.5 * (to_port - to_starboard) * port;
+    c.width_m = w;
+    best = c;
+  }
+  return best;
+}
+
 std::vector<ChannelSection> channel_sections(const NavMesh& mesh, const Route& route, const Vec2& own_m,
                                              double own_length_m, const Rule09Config& cfg) {
   std::vector<ChannelSection> out;
@@ -115,11 +144,33 @@ std::vector<ChannelSection> channel_sections(const NavMesh& mesh, const Route& r
     if (ok && !has_out)
       ok = chord_gate(poly, route.goal_m, route.goal_m - s.in_center_m, &s.out_left_m, &s.out_center_m,
                       &s.out_width_m);
-    if (ok) {
+    if (ok && cfg.measure_water) {
+      // The water, not the polygon: across the direction of travel through
+      // both gate centres and halfway between them, out to the first edge
+      // that is no gate. A mesh cut finer than the water (a Steiner grid,
+      // fans) then still sees open water as open.
+      const Vec2 travel = s.out_center_m - s.in_center_m;
+      const double tilt = cfg.chord_max_tilt_rad;
+      const int steps = cfg.chord_tilt_steps;
+      const auto w_in = water_chord(mesh, s.in_center_m, travel, tilt, steps);
+      const auto w_out = water_chord(mesh, s.out_center_m, travel, tilt, steps);
+      const auto w_mid = water_chord(mesh, 0.5 * (s.in_center_m + s.out_center_m), travel, tilt, steps);
+      ok = w_in && w_out && w_mid;
+      if (ok) {
+        s.in_left_m = w_in->left_m;
+        s.in_center_m = w_in->center_m;
+        s.in_width_m = w_in->width_m;
+        s.out_left_m = w_out->left_m;
+        s.out_center_m = w_out->center_m;
+        s.out_width_m = w_out->width_m;
+        s.width_m = std::max({w_in->width_m, w_mid->width_m, w_out->width_m});
+      }
+    } else if (ok) {
       s.width_m = polygon_width_across(poly, s.in_center_m, s.out_center_m);
+    }
+    if (ok)
       s.narrow = s.in_width_m < gate_max && s.out_width_m < gate_max && s.width_m > 0.0 &&
                  s.width_m < poly_max;
-    }
     out.push_back(s);
   }
   return out;
@@ -141,7 +192,13 @@ void Rule09NarrowChannel::process(const WorldView& world, BehaviorData& data) {
   for (const ChannelSection& s :
        channel_sections(*world.navmesh, *world.route, world.own.position_m, world.own.length_m, cfg_)) {
     if (!s.narrow) continue;
-    const double c = cfg_.strength_width_ratio * 0.5 * (s.in_width_m + s.out_width_m);
+    // The thesis: the mean gate width. Measured in the water a section can
+    // widen a lot (a mouth opening into a basin); the narrower end keeps
+    // the line's range from reaching past the middle of the starboard half
+    // there, where the route bounds already hold the outer quarter.
+    const double width_m = cfg_.measure_water ? std::min(s.in_width_m, s.out_width_m)
+                                              : 0.5 * (s.in_width_m + s.out_width_m);
+    const double c = cfg_.strength_width_ratio * width_m;
     if (c <= 0.0) continue;
     PotentialSource src;
     src.kind = SourceKind::line;

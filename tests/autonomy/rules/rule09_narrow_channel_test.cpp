@@ -60,6 +60,83 @@ TEST_CASE("Rule 9 narrow-channel test", "[rule09]") {
   }
 }
 
+namespace {
+// The same channel, the open water cut into a grid of 200 m squares (as a
+// Steiner grid cuts it) and the channel cut lengthwise along its axis.
+NavMesh fine_channel_mesh() {
+  std::vector<Polygon> polys;
+  for (double x0 : {-1000.0, -800.0, -600.0, -400.0})
+    for (double y0 : {-500.0, -300.0, -100.0, 100.0, 300.0}) {
+      const double y1 = y0 + 200.0;
+      // The column at the mouth must meet the channel's vertices.
+      if (x0 == -400.0 && y0 == -100.0) {
+        polys.push_back({{x0, y0}, {-200, y0}, {-200, -50}, {-200, 0}, {-200, 50}, {-200, y1}, {x0, y1}});
+        continue;
+      }
+      polys.push_back({{x0, y0}, {x0 + 200.0, y0}, {x0 + 200.0, y1}, {x0, y1}});
+    }
+  // x0 = -400 squares end at -200 = the channel's mouth line; the land at
+  // the mouth (x = -200, |y| > 50) is the squares' east edge.
+  polys.push_back({{-200, -50}, {200, -50}, {200, 0}, {-200, 0}});
+  polys.push_back({{-200, 0}, {200, 0}, {200, 50}, {-200, 50}});
+  polys.push_back({{200, -500}, {1000, -500}, {1000, 500}, {200, 500}, {200, 50}, {200, 0}, {200, -50}});
+  return NavMesh(polys);
+}
+}  // namespace
+
+TEST_CASE("water extent: to the first non-gate edge, whatever the partition", "[rule09][navmesh]") {
+  for (const NavMesh& mesh : {channel_mesh(), fine_channel_mesh()}) {
+    CHECK(mesh.water_extent_m({0, 0}, {0, 1}) == Approx(50.0));
+    CHECK(mesh.water_extent_m({0, -25}, {0, 3}) == Approx(75.0));
+    CHECK(mesh.water_extent_m({-800, 0}, {0, 1}) == Approx(500.0));
+    CHECK(mesh.water_extent_m({-800, 200}, {1, 0}) == Approx(600.0));  // to the coast by the mouth
+    CHECK(mesh.water_extent_m({-800, 0}, {1, 0}) == Approx(1800.0));   // through the mouth and channel
+    CHECK(mesh.water_extent_m({-800, 0}, {-1, 0}) == Approx(200.0));
+    // Along the mouth line: the gate, then the coast (no water) beyond.
+    CHECK(mesh.water_extent_m({-200, 0}, {0, 1}) == Approx(50.0));
+    CHECK(mesh.water_extent_m({-100, 0}, {1, 0}) == Approx(1100.0));
+    CHECK(mesh.water_extent_m({5000, 0}, {1, 0}) == -1.0);  // outside
+  }
+  const auto c = water_chord(channel_mesh(), {0, 10}, {1, 0});
+  REQUIRE(c);
+  CHECK(c->width_m == Approx(100.0));
+  CHECK(c->center_m.y() == Approx(0.0).margin(1e-9));
+  CHECK(c->left_m.y() == Approx(50.0));  // port of eastbound = north
+  // Tilted tries find the cross-section of a channel the travel crosses
+  // obliquely: 100 m, not 100 / cos(0.5).
+  const auto t = water_chord(channel_mesh(), {0, 0}, {std::cos(0.5), std::sin(0.5)}, 0.6, 4);
+  REQUIRE(t);
+  CHECK(t->width_m == Approx(100.0 / std::cos(0.05)).epsilon(1e-6));
+}
+
+TEST_CASE("Rule 9 measured in the water: a finely cut mesh keeps its channel and its open water", "[rule09]") {
+  const NavMesh fine = fine_channel_mesh();
+  const Route route = fine.plan({-900, 0}, {800, 0});
+  REQUIRE(route.valid);
+  Rule09Config thesis;
+  Rule09Config water;
+  water.measure_water = true;
+  const auto t_secs = channel_sections(fine, route, {-900, 0}, 20.0, thesis);
+  const auto w_secs = channel_sections(fine, route, {-900, 0}, 20.0, water);
+  REQUIRE(t_secs.size() == w_secs.size());
+  int thesis_narrow_open = 0, water_narrow_open = 0, water_narrow_channel = 0;
+  for (size_t i = 0; i < w_secs.size(); ++i) {
+    const Polygon& p = fine.polygons()[route.polygons[i]];
+    const bool in_channel = centroid(p).x() > -200.0 && centroid(p).x() < 200.0;
+    if (!in_channel && t_secs[i].narrow) ++thesis_narrow_open;
+    if (!in_channel && w_secs[i].narrow) ++water_narrow_open;
+    if (in_channel && w_secs[i].narrow) {
+      ++water_narrow_channel;
+      // The channel's centre and width, not the half polygon's.
+      CHECK(w_secs[i].in_width_m == Approx(100.0));
+      CHECK(w_secs[i].in_center_m.y() == Approx(0.0).margin(1e-6));
+    }
+  }
+  CHECK(thesis_narrow_open > 0);  // 200 m squares pass for channels (< 300 m gates, < 400 m wide)
+  CHECK(water_narrow_open == 0);
+  CHECK(water_narrow_channel == 1);
+}
+
 TEST_CASE("Rule 9 keeps to the starboard half", "[rule09]") {
   const NavMesh mesh = channel_mesh();
   Rule09NarrowChannel m;

@@ -49,6 +49,9 @@ TEST_CASE("Rule config defaults equal the registry", "[rules][config]") {
     CHECK(a.gate_max_lengths == b.gate_max_lengths);
     CHECK(a.poly_max_lengths == b.poly_max_lengths);
     CHECK(a.strength_width_ratio == b.strength_width_ratio);
+    CHECK(a.measure_water == b.measure_water);
+    CHECK(a.chord_max_tilt_rad == b.chord_max_tilt_rad);
+    CHECK(a.chord_tilt_steps == b.chord_tilt_steps);
   }
   SECTION("rule 10") {
     const Rule10Config a, b = Rule10Config::from_params(none);
@@ -105,5 +108,5 @@ TEST_CASE("Rule registry entries are well-formed", "[rules][config]") {
     CHECK(std::strlen(s.doc) > 20);
     CHECK(std::strlen(s.unit) > 0);
   }
-  CHECK(n == 51);
+  CHECK(n == 54);
 }
