@@ -104,9 +104,7 @@ TEST_CASE("evaluation 5.1.6: rule 10, crossing the TSA at right angles", "[integ
   evaluate_case(kCases[5]);
 }
 TEST_CASE("evaluation 5.1.7: rule 12, sailing vessels", "[integration][evaluation]") { evaluate_case(kCases[6]); }
-// Known failure at the end of session 1 (issue 4 stays open): after the navmesh partition change
-// (4894875) speed_kept fails; [!mayfail] runs and reports it without failing CI.
-TEST_CASE("evaluation 5.1.8: rule 13, overtaking", "[integration][evaluation][!mayfail]") { evaluate_case(kCases[7]); }
+TEST_CASE("evaluation 5.1.8: rule 13, overtaking", "[integration][evaluation]") { evaluate_case(kCases[7]); }
 TEST_CASE("evaluation 5.1.9: rule 14, head-on", "[integration][evaluation]") { evaluate_case(kCases[8]); }
 TEST_CASE("evaluation 5.1.10: rule 15, crossing, give way astern", "[integration][evaluation]") {
   evaluate_case(kCases[9]);
