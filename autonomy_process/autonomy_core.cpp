@@ -141,7 +141,9 @@ AutonomyOutputs AutonomyCore::on_world_state(const world_state_t& msg) {
 
   // 1. task planner
   std::vector<TaskEvent> task_events;
-  const std::optional<Goal> goal = task_planner_.update(view.own, t_s, task_events);
+  const Vec2 drift_mps = view.environment.wind_mps * own_class_->tau_wind +
+                         view.environment.current_mps * own_class_->tau_current;
+  const std::optional<Goal> goal = task_planner_.update(view.own, t_s, task_events, drift_mps);
   for (const TaskEvent& te : task_events) {
     if (te.kind == TaskEvent::goal_reached) {
       event_t e = make_event(event_t::KIND_GOAL_REACHED, msg.utime, te.text);

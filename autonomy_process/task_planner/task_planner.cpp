@@ -41,14 +41,16 @@ class PointSequence : public TaskModule {
   const char* tag() const override { return tag_; }
   bool done() const override { return done_; }
 
-  std::optional<Goal> update(const ShipSnapshot& own, double t_s, std::vector<TaskEvent>& events) override {
+  std::optional<Goal> update(const ShipSnapshot& own, double t_s, std::vector<TaskEvent>& events,
+                             const Vec2& drift_mps) override {
     if (done_ || points_.empty()) return std::nullopt;
     const Vec2& p = points_[index_];
     const bool stop = is_stop(index_);
     const double d = (own.position_m - p).norm();
     if (dwell_until_s_ < 0.0) {
       const bool reached = stop ? (d <= cfg_.arrival_radius_m(own.length_m) &&
-                                   std::abs(own.speed_mps) <= cfg_.stopped_speed_mps)
+                                   std::min(std::abs(own.speed_mps), (own.velocity_mps() + drift_mps).norm()) <=
+                                       cfg_.stopped_speed_mps)
                                 : d <= cfg_.waypoint_radius_lengths * own.length_m;
       if (reached) {
         events.push_back({TaskEvent::goal_reached, p, describe("reached", p)});
@@ -103,9 +105,10 @@ void TaskPlanner::set_task(const Task& task) {
   }
 }
 
-std::optional<Goal> TaskPlanner::update(const ShipSnapshot& own, double t_s, std::vector<TaskEvent>& events) {
+std::optional<Goal> TaskPlanner::update(const ShipSnapshot& own, double t_s, std::vector<TaskEvent>& events,
+                                        const Vec2& drift_mps) {
   if (!module_) return std::nullopt;
-  return module_->update(own, t_s, events);
+  return module_->update(own, t_s, events, drift_mps);
 }
 
 }  // namespace helmsman

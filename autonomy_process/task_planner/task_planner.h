@@ -48,7 +48,12 @@ class TaskModule {
   virtual ~TaskModule() = default;
   virtual const char* tag() const = 0;
   // Current goal, advancing over reached points; nullopt when nothing to do.
-  virtual std::optional<Goal> update(const ShipSnapshot& own, double t_s, std::vector<TaskEvent>& events) = 0;
+  // drift_mps: what wind and current add to own's velocity through the
+  // water (the sim's tau_wind, tau_current); a stop counts as reached when
+  // own is slow through the water (stopped, drifting with the stream) or
+  // over the ground (holding station against the stream with steerage way).
+  virtual std::optional<Goal> update(const ShipSnapshot& own, double t_s, std::vector<TaskEvent>& events,
+                                     const Vec2& drift_mps) = 0;
   virtual bool done() const = 0;
 };
 
@@ -57,7 +62,8 @@ class TaskPlanner {
   explicit TaskPlanner(TaskPlannerConfig cfg = {}) : cfg_(cfg) {}
   // Replaces the running task (kind none: no goal).
   void set_task(const Task& task);
-  std::optional<Goal> update(const ShipSnapshot& own, double t_s, std::vector<TaskEvent>& events);
+  std::optional<Goal> update(const ShipSnapshot& own, double t_s, std::vector<TaskEvent>& events,
+                             const Vec2& drift_mps = Vec2::Zero());
   bool done() const { return !module_ || module_->done(); }
   bool has_task() const { return module_ != nullptr; }
 
