@@ -2,7 +2,7 @@
 #   /work/main/build-coasts/bin/helmsman_import_coast --center 1.45,51.05 --size 90000,96000 --out /work/main/scenarios/real/case_5_1_01_dover.yaml --name case_5_1_01_dover --description Thesis case 5.1.1 (global planner over a large coast with TSAs) on the Strait of Dover: a fast ferry at rest in the SW-bound lane of the northern TSA is routed 44 km down the strait through both TSAs' SW-bound lanes to (-2000, -5000). --append case_append.yaml
 name: case_5_1_01_dover
 description: >
-  Thesis case 5.1.1 (global planner over a large coast with TSAs) on the Strait of Dover: a fast ferry at rest in the SW-bound lane of the northern TSA is routed 44 km down the strait through both TSAs' SW-bound lanes to (-2000, -5000).
+  Thesis case 5.1.1 (global planner over a large coast with TSAs) on the Strait of Dover: a fast ferry at rest in the SW-bound lane of the northern TSA is routed 51 km down the strait through both TSAs' SW-bound lanes to (-6350, -9980), past the SW end of the strait TSA.
 source:
   data: "GSHHG 2.3.7 (Global Self-consistent, Hierarchical, High-resolution Geography, Wessel and Smith), resolution h, via 'gmt coast -R0.6599/2.2401/50.5122/51.5878 -Dh -W -M'"
   licence: "GSHHG is released under the GNU Lesser General Public License, version 3 or later (LGPL-3.0-or-later)"
@@ -67,15 +67,15 @@ vessel_classes:
     tau_current: 1.0
     clearance_margin_m: 44    # keeps 50 m from the coast
 ships:
-  - name: own                 # in tss_north's SW-bound lane, 44 km from the goal
+  - name: own                 # in tss_north's SW-bound lane, 51 km from the goal
     class: fast_ferry
     position_m: [26200, 28800]
     heading_rad: -2.19
     speed_mps: 0
     control: autonomous
-    task: {goal: [-2000, -5000]}
+    task: {goal: [-6350, -9980]}   # on the SW-bound lane's centre line, 2 km past tss_strait's SW end (a goal inside the lane left own turning 36 deg off the flow while stopping)
 run:
-  duration_s: 4800
+  duration_s: 5400
   stop_when_goals_reached: true
 expectations:
   - {kind: no_collision, reason: "the route keeps off the coast"}
@@ -86,4 +86,4 @@ expectations:
   - {kind: tsa_lane, tsa: tss_strait, max_deg: 30, min_fraction: 0.75,
      reason: "rule 10(b)(i),(iii): through the strait in the SW-bound lane"}
   - {kind: tsa_zone, tsa: tss_strait, reason: "rule 10(b)(ii): keep clear of the separation zone"}
-  - {kind: goal_reached, within_s: 4600, reason: "44 km at 15 m/s is 49 min; x1.5 for the lanes and the start from rest"}
+  - {kind: goal_reached, within_s: 5200, reason: "51 km at 15 m/s is 57 min; x1.5 for the lanes and the start from rest"}

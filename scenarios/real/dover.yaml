@@ -111,5 +111,5 @@ ships:
     control: autonomous
     task: {goal: [-12000, -12000]}  # west of the scheme, past the strait TSA's SW end
 run:
-  duration_s: 7000
+  duration_s: 7600
   stop_when_goals_reached: true
