@@ -477,12 +477,16 @@ void Rule10Tsa::process(const WorldView& world, BehaviorData& data) {
     // passed on the path, which keeps clear of it (10(h)); the thesis found
     // that by backtracking (ch. 5.1.13).
     const ThroughLegs legs = through_legs(world, tsa, lane, beyond);
-    if (!d.on_path && (!legs.before_entry || obstructed(world, tsa, lane, legs))) {
+    const auto began = joining_.find(d.tsa_index);
+    const bool joining = began != joining_.end() && (began->second - goal).norm() < 1e-6;
+    if (!d.on_path && ((!legs.before_entry && !joining) || obstructed(world, tsa, lane, legs))) {
       // Own's path keeps clear of it already (10(h)); a block's field would
       // only push the ship off its path (and off a goal beside the TSA).
       d.action = TsaAction::ignore;
+      joining_.erase(d.tsa_index);
       return;
     }
+    if (!d.on_path) joining_[d.tsa_index] = goal;
     d.action = TsaAction::through;
     d.lane = lane;
     add_through(world, tsa, d.lane, beyond, data);

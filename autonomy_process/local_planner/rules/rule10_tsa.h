@@ -27,7 +27,11 @@
 // come alongside it yet and the way in is not obstructed by a ship that does
 // not proceed with its flow; else own's path, which does not enter it, keeps
 // clear of it (rule 10(h)) and it is ignored (a block's field would only
-// push the ship off its path, or off a goal beside the TSA). Then, against the navigable water (the
+// push the ship off its path, or off a goal beside the TSA). Once own has
+// begun to join a lane by choice it keeps joining it for the same goal when
+// it comes alongside before it is in (a search-tree plan that ran up to the
+// lane's edge 4 m short of it dropped the lane there: evaluation 5.1.5);
+// an obstruction still ends it. Then, against the navigable water (the
 // navmesh; the thesis: the route polygons, which a generated mesh splits)
 // (ch. 4.2.4.3):
 //  - outside: ignored;
@@ -195,6 +199,8 @@ class Rule10Tsa : public Module {
 
   Rule10Config cfg_;
   std::vector<TsaDecision> decisions_;
+  // TSAs (index) own began to join by choice, with the goal it joined for.
+  std::map<int, Vec2> joining_;
 };
 
 }  // namespace helmsman

@@ -285,6 +285,29 @@ TEST_CASE("Rule 10 concerns only a TSA on the intended path or close to it", "[r
       CHECK(m.decisions()[0].action == TsaAction::through);
     }
   }
+  SECTION("a ship that began to join a lane by choice keeps joining it when it comes alongside outside it") {
+    TsaWorld start(ship("own", -900, 250, 0.0, 5.0), {900, 250});
+    BehaviorData d;
+    m.process(start.w.view, d);
+    REQUIRE(m.decisions()[0].action == TsaAction::through);
+    // Alongside the lane, 100 m off it, without having entered (measured
+    // with the search-tree combiner in evaluation 5.1.5): still joining.
+    TsaWorld alongside(ship("own", 0, 250, -0.3, 9.0), {900, 250});
+    BehaviorData d2;
+    m.process(alongside.w.view, d2);
+    CHECK(m.decisions()[0].action == TsaAction::through);
+    CHECK(m.decisions()[0].lane == 1);
+    CHECK_FALSE(d2.sources.empty());
+    // Idempotent: the same tick again decides the same.
+    BehaviorData d3;
+    m.process(alongside.w.view, d3);
+    CHECK(m.decisions()[0].action == TsaAction::through);
+    // For another goal the commitment is gone: on its path again.
+    TsaWorld other_goal(ship("own", 0, 250, 0.0, 9.0), {900, 260});
+    BehaviorData d4;
+    m.process(other_goal.w.view, d4);
+    CHECK(m.decisions()[0].action == TsaAction::ignore);
+  }
   SECTION("a ship already alongside a lane its path does not enter stays on its path") {
     TsaWorld tw(ship("own", 0, -250, 0.0, 5.0), {900, -250});
     BehaviorData d;
