@@ -90,6 +90,8 @@
  "per node x min(d/|c|, 1) for each attractive source (0 past a directed line's end): stand-on line, manoeuvre line, goal"},
 {"search_tree.w_lane", 3.0, 0.0, 1000.0, "steps",
  "the same for rule 10's lines (lane entry -> exit, crossing at right angles): they prescribe the track"},
+{"search_tree.w_lane_heading", 10.0, 0.0, 1000.0, "steps",
+ "per node x |sin| of own's heading against a rule-10 directed line in range: join at a small angle, cross at right angles"},
 {"search_tree.force_threshold", 0.8, 0.001, 100.0, "-",
  "hard limit on the normalised repulsion of a node (as alg. 8's F_threshold), unless lower than at its parent"},
 {"search_tree.w_speed_loss", 0.5, 0.0, 1000.0, "-",

@@ -239,6 +239,7 @@ TEST_CASE("search-tree config comes from the registry, the factory knows it", "[
   CHECK(r.w_route_bounds == d.w_route_bounds);
   CHECK(r.w_attract == d.w_attract);
   CHECK(r.w_lane == d.w_lane);
+  CHECK(r.w_lane_heading == d.w_lane_heading);
   CHECK(r.force_threshold == d.force_threshold);
   CHECK(r.w_speed_loss == d.w_speed_loss);
   CHECK(r.w_deviation == d.w_deviation);
@@ -414,6 +415,45 @@ TEST_CASE("search tree: single cycle decisions in open water", "[search_tree]") 
     CHECK(u.v_target_mps == 0.0);
     CHECK(u.psi_target_rad == Approx(0.5));
   }
+}
+
+TEST_CASE("search tree: rule 10's lines set the heading too (join at a small angle)", "[search_tree]") {
+  // Evaluation 5.1.5: own held 40 deg across rule 10's 30 deg join line and
+  // entered the lane at 37 deg (10(b)(iii): as small an angle as practicable).
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  VesselClass cls;
+  const Route route = mesh.plan({0, 0}, {900, 300});
+  BehaviorData data;
+  PotentialSource join;
+  join.kind = SourceKind::directed_line;
+  join.origin = "rule10";
+  join.strength_m = -150.0;
+  join.points_m = {{0, 0}, {600 * std::cos(0.5236), 600 * std::sin(0.5236)}};
+  data.add(join);
+  auto heading_error = [&](double w) {
+    SearchTreeConfig cfg;
+    cfg.w_lane_heading = w;
+    SearchTreeCombiner comb(cfg);
+    PlanDebug dbg;
+    comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.6981, 10.0, Vec2(900, 300)), data, &dbg);
+    REQUIRE(dbg.plan_valid);
+    // Mean heading error against the line over the plan's nodes.
+    double sum = 0.0;
+    int n = 0;
+    for (const PlanNode* p : chosen_path(dbg))
+      if (p->parent >= 0) {
+        sum += std::abs(normalize_angle(p->heading_rad - 0.5236));
+        ++n;
+      }
+    REQUIRE(n > 0);
+    return sum / n;
+  };
+  const double with = heading_error(SearchTreeConfig{}.w_lane_heading);
+  const double without = heading_error(0.0);
+  INFO("mean heading error over the plan: " << with << " rad with the term, " << without << " without");
+  // Measured: 0.196 rad (11 deg) with the term, 0.245 (14 deg) without; the
+  // goal at 18 deg pulls the plan off the line towards the horizon.
+  CHECK(with < without - 0.02);
 }
 
 TEST_CASE("search tree: the best-first search finds the exhaustive tree's optimum", "[search_tree]") {

@@ -93,6 +93,7 @@ SearchTreeConfig SearchTreeConfig::from_params(const std::map<std::string, doubl
   c.w_route_bounds = p("search_tree.w_route_bounds");
   c.w_attract = p("search_tree.w_attract");
   c.w_lane = p("search_tree.w_lane");
+  c.w_lane_heading = p("search_tree.w_lane_heading");
   c.force_threshold = p("search_tree.force_threshold");
   c.w_speed_loss = p("search_tree.w_speed_loss");
   c.w_deviation = p("search_tree.w_deviation");
@@ -182,6 +183,7 @@ struct Src {
   std::vector<std::array<double, 4>> seg;  // static polyline: the box of each segment's range
   bool line = false;                       // a line or polyline (crossing test)
   double weight = 0.0;                     // attractive: its weight (w_attract or w_lane)
+  bool lane = false;                       // from rule 10
 };
 
 bool in_box(const std::array<double, 4>& b, const Vec2& p) {
@@ -305,7 +307,8 @@ class Tree {
     pen += crossed;
     c.penetration = pen;
     if (!(pen <= cfg_.force_threshold || pen < p.penetration - 1e-9)) ok = false;
-    double cost = unit_m_ * (cfg_.w_field * pen + cfg_.w_route_bounds * pen_bounds + attract);
+    double cost = unit_m_ * (cfg_.w_field * pen + cfg_.w_route_bounds * pen_bounds + attract +
+                             cfg_.w_lane_heading * lane_heading(c.s.pos_m, c.s.psi_rad, k));
 
     // Deviation from the plain (target-directed) step: a manoeuvre must be
     // worth it, so that near-equal alternatives do not win by noise (no
@@ -533,6 +536,24 @@ class Tree {
     }
   }
 
+  // |sin| of the angle between heading psi and the first of rule 10's
+  // directed lines within range of p and not past its end; 0 without one.
+  double lane_heading(const Vec2& p, double psi, int k) const {
+    for (const Src& src : srcs_) {
+      if (!src.lane || src.role != Role::attract) continue;
+      const PotentialSource& at = *src.s;
+      if (at.kind != SourceKind::directed_line || at.points_m.size() < 2) continue;
+      if (!in_box(src.box[src.box.size() == 1 ? 0 : k], p)) continue;
+      const Vec2 d = at.points_m[1] - at.points_m[0];
+      if (!(d.norm() > 1e-9) || (p - at.points_m[1]).dot(d) > 0.0) continue;
+      if (source_distance(at, p, k * dt_) >= src.range_m) continue;
+      // The first leg of rule 10's chain that is not done yet (lead-in ->
+      // entry -> along the lane) sets the heading; the next ones follow.
+      return std::abs(cross(heading_vector(psi), d.normalized()));
+    }
+    return 0.0;
+  }
+
   void prepare_sources() {
     srcs_.clear();
     for (const PotentialSource& s : data_.sources) {
@@ -545,7 +566,8 @@ class Tree {
       else src.role = Role::attract;
       // Rule 10's lane and crossing lines prescribe the track (10(b), (c)),
       // the others (stand-on course, manoeuvre lines, target) guide.
-      src.weight = s.origin == "rule10" ? cfg_.w_lane : cfg_.w_attract;
+      src.lane = s.origin == "rule10";
+      src.weight = src.lane ? cfg_.w_lane : cfg_.w_attract;
       src.line = s.points_m.size() >= 2 && s.kind != SourceKind::point && s.kind != SourceKind::movable_point &&
                  s.kind != SourceKind::directed_line;
       const bool movable = s.kind == SourceKind::movable_point || s.kind == SourceKind::movable_line;

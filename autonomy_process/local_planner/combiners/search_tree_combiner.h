@@ -144,6 +144,15 @@ struct SearchTreeConfig {
   // [-] >= 0 the same for rule 10's lines (lane entry -> exit, crossing at
   // right angles): they prescribe the track (rule 10(b), (c)).
   double w_lane = 3.0;
+  // [-] >= 0 per node x |sin| of the angle between own's heading and the
+  // first rule-10 directed line within its range (not past its end; the
+  // lines are a chain, lead-in -> entry -> along the lane): rule 10 sets
+  // headings as well as tracks (join at a small angle, 10(b)(iii); cross at
+  // right angles, 10(c)). Without it the tree held a 40 deg course across a
+  // 30 deg join line and entered the lane at 37 deg (evaluation 5.1.5; 3
+  // was too weak there, 10 to 100 pass). 10: a heading 10 deg off costs 1.7
+  // steps per node, more than the detour of turning onto the line.
+  double w_lane_heading = 10.0;
   // [-] > 0: hard limit on the normalised repulsion (as alg. 8's
   // F_threshold): above it a node is invalid unless lower than its parent's.
   double force_threshold = 0.8;
