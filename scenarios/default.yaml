@@ -47,6 +47,11 @@ vessel_classes:
     tau_wind: 0.0
     tau_current: 1.0
     clearance_margin_m: 30    # keeps 34 m from the coast
+    # Rule 9 measures channel widths in the water, not on the polygons: the
+    # generated mesh of this open map has thin fan triangles that the
+    # thesis's polygon measure took for a narrow channel at echo's
+    # anchorage (echo swung north and circled there).
+    autonomy: {rule09.measure_water: 1}
   yacht:
     type: sailing
     length_m: 15
