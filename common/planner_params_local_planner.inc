@@ -94,6 +94,8 @@
  "per node x |sin| of own's heading against a rule-10 directed line in range: join at a small angle, cross at right angles"},
 {"search_tree.force_threshold", 0.8, 0.001, 100.0, "-",
  "hard limit on the normalised repulsion of a node (as alg. 8's F_threshold), unless lower than at its parent"},
+{"search_tree.slow_turn_goal_lengths", 3.0, 0.0, 100.0, "ship lengths",
+ "within this of a stopping goal the speed-loss reference x cos(goal bearing), >= 0: turn towards a goal abeam slowly, no loop"},
 {"search_tree.w_speed_loss", 0.5, 0.0, 1000.0, "-",
  "per metre of progress lost below the reachable reference speed, on top of the distance to go (rule 8)"},
 {"search_tree.w_deviation", 0.1, 0.0, 1000.0, "steps",

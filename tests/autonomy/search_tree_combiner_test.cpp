@@ -240,6 +240,7 @@ TEST_CASE("search-tree config comes from the registry, the factory knows it", "[
   CHECK(r.w_attract == d.w_attract);
   CHECK(r.w_lane == d.w_lane);
   CHECK(r.w_lane_heading == d.w_lane_heading);
+  CHECK(r.slow_turn_goal_lengths == d.slow_turn_goal_lengths);
   CHECK(r.force_threshold == d.force_threshold);
   CHECK(r.w_speed_loss == d.w_speed_loss);
   CHECK(r.w_deviation == d.w_deviation);

@@ -94,6 +94,7 @@ SearchTreeConfig SearchTreeConfig::from_params(const std::map<std::string, doubl
   c.w_attract = p("search_tree.w_attract");
   c.w_lane = p("search_tree.w_lane");
   c.w_lane_heading = p("search_tree.w_lane_heading");
+  c.slow_turn_goal_lengths = p("search_tree.slow_turn_goal_lengths");
   c.force_threshold = p("search_tree.force_threshold");
   c.w_speed_loss = p("search_tree.w_speed_loss");
   c.w_deviation = p("search_tree.w_deviation");
@@ -326,8 +327,16 @@ class Tree {
     if (ctx_.aims().empty()) {
       cost += cfg_.w_speed_loss * std::abs(c.s.v_mps - ctx_.hold_speed()) * dt_;
     } else {
-      const double v_ref = std::min({ctx_.v_hi_mps(), ctx_.approach_speed_cap(p.aim, c.s.pos_m),
-                                     p.s.v_mps + ctx_.a_up_mps2() * dt_});
+      double v_ref = std::min({ctx_.v_hi_mps(), ctx_.approach_speed_cap(p.aim, c.s.pos_m),
+                               p.s.v_mps + ctx_.a_up_mps2() * dt_});
+      // A stopping goal not ahead (abeam or astern, close by): no hurry.
+      // Speed would only buy a loop round it (measured in 5.1.8: 7.6 m from
+      // the goal at 0.31 m/s, the tree sped up to 1.8 m/s round a circle);
+      // slow, the ship turns towards it nearly on the spot.
+      const Vec2 to_goal = ctx_.aims()[p.aim].p_m - c.s.pos_m;
+      if (ctx_.aims()[p.aim].is_goal && ctx_.world().stop_at_goal &&
+          to_goal.norm() < cfg_.slow_turn_goal_lengths * ctx_.length_m() && to_goal.norm() > 1e-9)
+        v_ref *= std::max(0.0, heading_vector(c.s.psi_rad).dot(to_goal.normalized()));
       cost += cfg_.w_speed_loss * std::max(0.0, v_ref - c.s.v_mps) * dt_;
     }
 

@@ -160,6 +160,12 @@ struct SearchTreeConfig {
   // limit, or what the corners and a stopping goal allow): on top of the
   // distance to go, so that a course change is cheaper than slowing (rule 8).
   double w_speed_loss = 0.5;
+  // [ship lengths] >= 0: within this of a stopping goal the speed-loss
+  // reference is scaled by cos(bearing of the goal), floored at 0: with the
+  // goal abeam or astern the ship turns towards it slowly instead of a loop
+  // round it at speed (evaluation 5.1.8). 3 L: about the turning circle's
+  // diameter at the approach speeds there.
+  double slow_turn_goal_lengths = 3.0;
   // [-] >= 0 per node x the step's deviation from the plain target-directed
   // step (the larger of turn / full-rate turn and speed change / full-rate
   // change, in [0, 2]): a manoeuvre must be worth more than this, so that
