@@ -423,13 +423,18 @@ NavMesh::NavMesh(std::vector<Polygon> polygons) : polygons_(std::move(polygons))
   }
 }
 
-int NavMesh::locate(const Vec2& p) const {
-  if (polygons_.empty() || !std::isfinite(p.x()) || !std::isfinite(p.y())) return -1;
+const std::vector<int>* NavMesh::cell_of(const Vec2& p) const {
+  if (polygons_.empty() || !std::isfinite(p.x()) || !std::isfinite(p.y())) return nullptr;
   const double fx = std::floor((p.x() - grid_origin_m_.x()) / cell_m_);
   const double fy = std::floor((p.y() - grid_origin_m_.y()) / cell_m_);
-  if (fx < 0.0 || fy < 0.0 || fx >= grid_nx_ || fy >= grid_ny_) return -1;
-  const std::vector<int>& cell = grid_[static_cast<size_t>(fy) * grid_nx_ + static_cast<size_t>(fx)];
-  for (int i : cell) {
+  if (fx < 0.0 || fy < 0.0 || fx >= grid_nx_ || fy >= grid_ny_) return nullptr;
+  return &grid_[static_cast<size_t>(fy) * grid_nx_ + static_cast<size_t>(fx)];
+}
+
+int NavMesh::locate(const Vec2& p) const {
+  const std::vector<int>* cell = cell_of(p);
+  if (!cell) return -1;
+  for (int i : *cell) {
     if (convex_contains(polygons_[i], p, eps_m_)) return i;
   }
   return -1;
@@ -488,11 +493,10 @@ double NavMesh::water_extent_m(const Vec2& p, const Vec2& dir) const {
   // water piece reaches furthest; t itself when none goes on.
   auto next_end = [&](double t) {
     const Vec2 x = p + t * d;
-    const double fx = std::floor((x.x() - grid_origin_m_.x()) / cell_m_);
-    const double fy = std::floor((x.y() - grid_origin_m_.y()) / cell_m_);
     double best = t;
-    if (fx < 0.0 || fy < 0.0 || fx >= grid_nx_ || fy >= grid_ny_) return best;
-    for (int q : grid_[static_cast<size_t>(fy) * grid_nx_ + static_cast<size_t>(fx)]) {
+    const std::vector<int>* cell = cell_of(x);
+    if (!cell) return best;
+    for (int q : *cell) {
       double t_in = 0.0, t_out = 0.0;
       if (!line_span(polygons_[q], p, d, eps, &t_in, &t_out)) continue;
       if (t_in > t + eps || t_out <= best + eps) continue;

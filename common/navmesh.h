@@ -99,6 +99,8 @@ class NavMesh {
   std::vector<Polygon> polygons_;
   std::vector<Gate> gates_;
   std::vector<std::vector<int>> gates_of_;
+  // Polygons of the point-location cell holding p; nullptr outside the grid.
+  const std::vector<int>* cell_of(const Vec2& p) const;
   // Uniform grid for point location.
   Vec2 grid_origin_m_ = Vec2::Zero();
   double cell_m_ = 1.0;
