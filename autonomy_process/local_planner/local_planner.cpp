@@ -28,7 +28,9 @@ LocalPlanner::LocalPlanner(const VesselClass& cls) : situations_(cls.params) {
   }
 }
 
-LocalPlanResult LocalPlanner::plan(const WorldView& world) {
+LocalPlanResult LocalPlanner::plan(const WorldView& view) {
+  WorldView world = view;
+  if (!world.channel_cache) world.channel_cache = &channel_cache_;
   LocalPlanResult r;
   for (auto& m : modules_) m->process(world, r.behavior);
   situations_.process(world, r.behavior);

@@ -15,6 +15,7 @@
 #include "autonomy_process/local_planner/behavior.h"
 #include "autonomy_process/local_planner/combiner.h"
 #include "autonomy_process/local_planner/module.h"
+#include "autonomy_process/local_planner/rules/rule09_narrow_channel.h"
 #include "autonomy_process/local_planner/situation_tracker.h"
 #include "autonomy_process/local_planner/world_view.h"
 
@@ -50,11 +51,13 @@ class LocalPlanner {
   explicit LocalPlanner(const VesselClass& own_class);
   LocalPlanResult plan(const WorldView& world);
   std::string combiner_name() const { return combiner_->name(); }
+  const ChannelSectionCache& channel_cache() const { return channel_cache_; }
 
  private:
   std::vector<std::unique_ptr<Module>> modules_;  // 1-5 above
   SituationTracker situations_;                   // 6
   std::unique_ptr<Combiner> combiner_;            // 7
+  ChannelSectionCache channel_cache_;             // route geometry across cycles (lent through WorldView)
 };
 
 // The debug view on PLANNER_DEBUG_<ship>.

@@ -49,8 +49,7 @@ double SituationConfig::sea_room_m(const WorldView& world, const ShipSnapshot& o
   double room = std::numeric_limits<double>::infinity();
   if (!world.navmesh || !world.route || !world.route->valid) return room;
   const auto& polys = world.navmesh->polygons();
-  for (const ChannelSection& c :
-       channel_sections(*world.navmesh, *world.route, world.own.position_m, world.own.length_m, narrow)) {
+  for (const ChannelSection& c : channel_sections(world, narrow)) {
     if (!c.narrow || c.route_index < 0 || c.route_index >= static_cast<int>(world.route->polygons.size())) continue;
     const int p = world.route->polygons[c.route_index];
     if (p < 0 || p >= static_cast<int>(polys.size())) continue;

@@ -12,6 +12,8 @@
 
 namespace helmsman {
 
+class ChannelSectionCache;
+
 // One ship as seen in a world_state_t.
 struct ShipSnapshot {
   std::string name;
@@ -40,6 +42,9 @@ struct WorldView {
   const Route* route = nullptr;        // may be invalid (no goal, unreachable)
   std::optional<Vec2> goal_m;          // current goal of the task planner
   bool stop_at_goal = true;            // false: pass through (waypoint), true: stop on it
+  // Memo of the route's channel sections across cycles (owned by the local
+  // planner; null: computed afresh). Changes no result, only the cost.
+  ChannelSectionCache* channel_cache = nullptr;
 };
 
 }  // namespace helmsman

@@ -53,6 +53,7 @@
 
 #include "autonomy_process/local_planner/module.h"
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -71,6 +72,7 @@ struct Rule09Config {
 
   static Rule09Config from_params(const std::map<std::string, double>& params);
 };
+bool operator==(const Rule09Config& a, const Rule09Config& b);
 
 // One route polygon as rule 9 sees it.
 struct ChannelSection {
@@ -110,6 +112,49 @@ std::optional<WaterChord> water_chord(const NavMesh& mesh, const Vec2& p_m, cons
 // missing in-gate of the first polygon. Empty for an invalid route.
 std::vector<ChannelSection> channel_sections(const NavMesh& mesh, const Route& route, const Vec2& own_m,
                                              double own_length_m, const Rule09Config& cfg);
+
+// Memo of channel_sections() for one ship across cycles (the local planner
+// owns one and lends it through WorldView::channel_cache). Every section but
+// the first depends only on the mesh, the route and the config, so those are
+// computed once per route; the first (its in-gate is the chord through own
+// position) once per own position, i.e. once per cycle however many callers
+// ask (rule 9, rule 18 per encounter, the sea room of every encounter). The
+// memo returns exactly what channel_sections() would: trajectories do not
+// change, only the number of NavMesh::water_extent_m walks.
+class ChannelSectionCache {
+ public:
+  struct Stats {
+    uint64_t route_builds = 0;  // routes (or configs) seen: all sections computed
+    uint64_t head_builds = 0;   // first section recomputed for a new own position
+    uint64_t hits = 0;          // answered from the memo alone
+  };
+  const std::vector<ChannelSection>& sections(const NavMesh& mesh, const Route& route, const Vec2& own_m,
+                                              double own_length_m, const Rule09Config& cfg);
+  const Stats& stats() const { return stats_; }
+
+ private:
+  struct Entry {
+    Rule09Config cfg;
+    double own_length_m = 0.0;
+    const NavMesh* mesh = nullptr;
+    Route route;  // the inputs the sections were computed from (no paths)
+    bool route_built = false;
+    bool head_present = false;  // route polygon 0 is in the mesh: sections[0] is its section
+    bool head_built = false;
+    Vec2 own_m = Vec2::Zero();
+    std::vector<ChannelSection> sections;
+    bool same_route(const NavMesh& mesh, const Route& route) const;
+  };
+  // One entry per config in use; rules that read the rule-9 keys all build
+  // the same config, so one entry is the normal case.
+  static constexpr size_t kMaxEntries = 4;
+  std::vector<Entry> entries_;
+  Stats stats_;
+};
+
+// channel_sections() of the world's mesh, route and own ship, through
+// world.channel_cache when there is one.
+std::vector<ChannelSection> channel_sections(const WorldView& world, const Rule09Config& cfg);
 
 // True when own ship is inside a route polygon that is a narrow channel.
 bool in_narrow_channel(const WorldView& world, const Rule09Config& cfg);
