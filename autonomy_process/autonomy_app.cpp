@@ -19,6 +19,7 @@ constexpr int kQueueCapacity = 1000;  // LCM's default of 30 drops bursts
 
 AutonomyApp::AutonomyApp(lcm::LCM& lcm, AutonomyAppOptions options)
     : lcm_(lcm), opt_(std::move(options)), core_(opt_.ship, opt_.run_id) {
+  core_.set_debug_schedule(opt_.debug);
   subs_.push_back(lcm_.subscribeFunction("SCENARIO", &dispatch<scenario_t, &AutonomyApp::on_scenario>, this));
   subs_.push_back(
       lcm_.subscribeFunction("WORLD_STATE", &dispatch<world_state_t, &AutonomyApp::on_world_state>, this));

@@ -1,7 +1,7 @@
 // The autonomy process's LCM side: subscribes SCENARIO, WORLD_STATE,
 // TASK_<ship>, EVENTS and SIM_CONTROL; publishes COMMAND_<ship> (one per
-// world state), ROUTE_<ship> (when it changes), PLANNER_DEBUG_<ship> (every
-// tick), EVENTS and HEARTBEAT (every second and on state changes). Messages of
+// world state), ROUTE_<ship> (when it changes), PLANNER_DEBUG_<ship> (by the
+// debug schedule: 1 Hz and every tick near closest approaches), EVENTS and HEARTBEAT (every second and on state changes). Messages of
 // other runs are ignored. Ends on the simulator's RUN_END event, a stop
 // command, removal of its ship, or SIGINT / SIGTERM.
 #pragma once
@@ -26,7 +26,8 @@ namespace helmsman {
 struct AutonomyAppOptions {
   std::string ship;
   std::string run_id;
-  bool publish_debug = true;  // PLANNER_DEBUG_<ship> every tick
+  bool publish_debug = true;  // PLANNER_DEBUG_<ship> at all
+  DebugScheduleConfig debug;  // when (--debug-period-s, --debug-window-s, --full-debug)
 };
 
 class AutonomyApp {

@@ -1,5 +1,6 @@
 #include "autonomy_process/autonomy_core.h"
 
+#include "autonomy_process/local_planner/cpa.h"
 #include "common/messages.h"
 
 #include <cmath>
@@ -217,7 +218,12 @@ AutonomyOutputs AutonomyCore::on_world_state(const world_state_t& msg) {
   cmd.omega_radps = plan.command.omega_radps;
   out.command = cmd;
   last_command_ = cmd;
-  out.debug = to_message(plan, ship_, run_id_, msg.utime, msg.tick);
+  std::vector<double> situation_t_cpa_s;
+  for (const Situation& s : plan.situations)
+    for (const ShipSnapshot& o : view.others)
+      if (o.name == s.other_ship) situation_t_cpa_s.push_back(compute_cpa(view.own, o).t_cpa_s);
+  if (debug_schedule_.due(t_s, !plan.changes.empty(), situation_t_cpa_s))
+    out.debug = to_message(plan, ship_, run_id_, msg.utime, msg.tick, debug_schedule_.config().plan_tree);
   return out;
 }
 

@@ -9,6 +9,7 @@
 // while it waits) returns the cached command without planning again.
 #pragma once
 
+#include "autonomy_process/debug_schedule.h"
 #include "autonomy_process/global_planner.h"
 #include "autonomy_process/local_planner/local_planner.h"
 #include "autonomy_process/task_planner/task_planner.h"
@@ -39,7 +40,7 @@ struct AutonomyError : std::runtime_error {
 struct AutonomyOutputs {
   std::optional<command_t> command;    // none when the ship is not under autonomous control
   std::optional<route_t> route;        // when the route changed
-  std::optional<planner_debug_t> debug;
+  std::optional<planner_debug_t> debug;  // when due by the debug schedule
   std::vector<event_t> events;
   bool own_ship_gone = false;          // removed from the world: the process should end
 };
@@ -56,6 +57,10 @@ class AutonomyCore {
   // Replaces the task (task_t on TASK_<ship>).
   void on_task(const task_t& msg);
 
+  // When the debug view is published (default: 1 Hz plus every cycle near
+  // closest approaches and situation changes; period 0: every cycle).
+  void set_debug_schedule(const DebugScheduleConfig& cfg) { debug_schedule_ = DebugSchedule(cfg); }
+
   // One cycle for the world state's tick.
   AutonomyOutputs on_world_state(const world_state_t& msg);
 
@@ -63,6 +68,10 @@ class AutonomyCore {
   int64_t last_tick() const { return last_tick_; }
   // Name of the combiner in use (vessel class parameter `combiner.kind`).
   std::string combiner_name() const;
+  // Own class's navmesh and local planner (null before the scenario): for
+  // the per-cycle query budget of the tests.
+  const NavMesh* navmesh() const { return navmesh_.get(); }
+  const LocalPlanner* local_planner() const { return local_planner_.get(); }
 
  private:
   event_t make_event(int8_t kind, int64_t utime, const std::string& text) const;
@@ -81,6 +90,7 @@ class AutonomyCore {
   bool last_route_valid_ = true;
   int64_t last_tick_ = -1;
   std::optional<command_t> last_command_;
+  DebugSchedule debug_schedule_;
 };
 
 }  // namespace helmsman

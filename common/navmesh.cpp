@@ -481,6 +481,7 @@ bool strictly_inside(const Polygon& poly, const Vec2& x, double eps_m) {
 }  // namespace
 
 double NavMesh::water_extent_m(const Vec2& p, const Vec2& dir) const {
+  ++water_extent_queries_;
   if (locate(p) < 0 || !(dir.norm() > 0.0)) return -1.0;
   const Vec2 d = dir.normalized();
   const double eps = 10.0 * eps_m_;

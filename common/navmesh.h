@@ -6,6 +6,7 @@
 
 #include "common/geometry.h"
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -94,6 +95,10 @@ class NavMesh {
   // round either). Independent of how the water is cut into polygons. -1
   // when p lies outside the mesh.
   double water_extent_m(const Vec2& p, const Vec2& dir) const;
+  // water_extent_m() walks made on this mesh so far: the most expensive
+  // query of a planning cycle, counted so that tests can hold the cycle to
+  // a budget that no machine load can make flaky.
+  uint64_t water_extent_queries() const { return water_extent_queries_; }
 
  private:
   std::vector<Polygon> polygons_;
@@ -107,6 +112,7 @@ class NavMesh {
   int grid_nx_ = 0, grid_ny_ = 0;
   std::vector<std::vector<int>> grid_;
   double eps_m_ = 0.0;
+  mutable uint64_t water_extent_queries_ = 0;  // instrumentation only (see water_extent_queries)
   // Gate graph for A*: per gate the other gates of its two polygons and the
   // distances between the midpoints (compressed rows: adj_begin_[g] ..
   // adj_begin_[g + 1] index adj_gate_ / adj_len_m_).

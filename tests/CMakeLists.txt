@@ -13,8 +13,10 @@ set(area_libs_autonomy helmsman_autonomy)
 set(area_libs_tools helmsman_tools)
 set(area_libs_navmesh helmsman_navmesh_gen)
 set(area_libs_integration helmsman_tools)
+# in-process closed loops (simulator + autonomy cores) for per-cycle budgets
+set(area_libs_budget helmsman_sim helmsman_autonomy helmsman_navmesh_gen)
 
-foreach(area common sim autonomy tools navmesh integration)
+foreach(area common sim autonomy tools navmesh integration budget)
   # *_test.cpp plus support files (fixtures, the process harness) of the folder
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(NOT srcs)

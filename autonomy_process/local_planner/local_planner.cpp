@@ -55,7 +55,7 @@ LocalPlanResult LocalPlanner::plan(const WorldView& view) {
 }
 
 planner_debug_t to_message(const LocalPlanResult& r, const std::string& ship, const std::string& run_id,
-                           int64_t utime, int64_t tick) {
+                           int64_t utime, int64_t tick, bool plan_tree) {
   planner_debug_t m{};
   m.utime = utime;
   m.run_id = run_id;
@@ -83,9 +83,15 @@ planner_debug_t to_message(const LocalPlanResult& r, const std::string& ship, co
     m.sources.push_back(ps);
   }
   m.num_sources = static_cast<int32_t>(m.sources.size());
-  for (const PlanNode& n : r.debug.nodes) {
+  // Without the tree: the root and the chosen plan (a chain from the root,
+  // so every kept node's parent is kept), parents renumbered.
+  std::vector<int> kept_index(r.debug.nodes.size(), -1);
+  for (size_t i = 0; i < r.debug.nodes.size(); ++i) {
+    const PlanNode& n = r.debug.nodes[i];
+    if (!plan_tree && i != 0 && !n.chosen) continue;
+    kept_index[i] = static_cast<int>(m.nodes.size());
     plan_node_t pn{};
-    pn.parent = n.parent;
+    pn.parent = n.parent >= 0 && n.parent < static_cast<int>(i) ? kept_index[n.parent] : -1;
     pn.t_s = n.t_s;
     pn.x_m = n.x_m;
     pn.y_m = n.y_m;

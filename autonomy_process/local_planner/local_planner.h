@@ -60,8 +60,10 @@ class LocalPlanner {
   ChannelSectionCache channel_cache_;             // route geometry across cycles (lent through WorldView)
 };
 
-// The debug view on PLANNER_DEBUG_<ship>.
+// The debug view on PLANNER_DEBUG_<ship>. plan_tree: every node the
+// combiner explored; false: only the root and the chosen plan (a tenth of
+// the size; what plots and the live view draw).
 planner_debug_t to_message(const LocalPlanResult& r, const std::string& ship, const std::string& run_id,
-                           int64_t utime, int64_t tick);
+                           int64_t utime, int64_t tick, bool plan_tree = true);
 
 }  // namespace helmsman
