@@ -2,10 +2,14 @@
 
 #include "helmsman/event_t.hpp"
 #include "helmsman/heartbeat_t.hpp"
+#include "helmsman/scenario_t.hpp"
 #include "helmsman/world_state_t.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -21,6 +25,32 @@ void on_raw_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel, 
 // a burst; the logger must keep everything.
 constexpr int kQueueCapacity = 100000;
 }  // namespace
+
+void RunStatusFile::update(const LoggedRunStatus& s, clock::time_point now) {
+  if (path_.empty()) return;
+  if (!started_) {
+    started_ = true;
+    last_ = now;
+    last_sim_s_ = s.sim_time_s;
+    return;
+  }
+  const double wall_s = std::chrono::duration<double>(now - last_).count();
+  if (wall_s < period_s_) return;
+  const double speed = (s.sim_time_s - last_sim_s_) / wall_s;
+  last_ = now;
+  last_sim_s_ = s.sim_time_s;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "sim %.1f s (tick %lld), %.1fx real time, %lld warnings, %lld errors, %lld collisions\n",
+                s.sim_time_s, static_cast<long long>(s.tick), speed, static_cast<long long>(s.warnings),
+                static_cast<long long>(s.errors), static_cast<long long>(s.collisions));
+  const std::string tmp = path_ + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << line;
+  }
+  std::rename(tmp.c_str(), path_.c_str());  // readers never see half a line
+}
 
 BusLogger::BusLogger(lcm::LCM& lcm, const std::string& path, const std::string& channel_regex)
     : lcm_(lcm), path_(path) {
@@ -57,6 +87,27 @@ void BusLogger::publish_heartbeat(int8_t state) {
 
 void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   if (!log_) return;
+  if (channel == "SCENARIO") {
+    // Republished every wall second for late joiners; the log needs each
+    // distinct scenario once (a changed one, another run's, is logged).
+    // A copy differs only in its utime stamps: compare without them.
+    scenario_t sc;
+    try {
+      if (sc.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0) {
+        sc.utime = 0;
+        for (auto& ship : sc.ships) ship.task.utime = 0;  // nested stamps too
+        std::vector<uint8_t> bytes(static_cast<size_t>(sc.getEncodedSize()));
+        sc.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+        if (bytes == last_scenario_) {
+          ++scenario_copies_skipped_;
+          return;
+        }
+        last_scenario_ = std::move(bytes);
+      }
+    } catch (const std::exception&) {
+      // Undecodable: logged as it came (the readers skip it).
+    }
+  }
   lcm_eventlog_event_t ev{};
   ev.eventnum = events_;
   ev.timestamp = rbuf->recv_utime;  // wall clock of reception: paces lcm-logplayer
@@ -68,17 +119,25 @@ void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& ch
   fflush(log_->f);  // a killed logger still leaves every completed event
   ++events_;
   ++counts_[channel];
-  if (!ack_run_id_.empty() && channel == "WORLD_STATE") {
+  if (channel == "WORLD_STATE") {
     world_state_t ws;
-    if (ws.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && ws.run_id == ack_run_id_) {
-      last_tick_ = ws.tick;
-      publish_heartbeat(heartbeat_t::STATE_RUNNING);
+    if (ws.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0) {
+      status_.tick = ws.tick;
+      status_.sim_time_s = static_cast<double>(ws.utime) * 1e-6;
+      if (!ack_run_id_.empty() && ws.run_id == ack_run_id_) {
+        last_tick_ = ws.tick;
+        publish_heartbeat(heartbeat_t::STATE_RUNNING);
+      }
     }
   }
   if (channel == "EVENTS") {
     event_t e;
-    if (e.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && e.kind == event_t::KIND_RUN_END)
-      run_ended_ = true;
+    if (e.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0) {
+      if (e.kind == event_t::KIND_RUN_END) run_ended_ = true;
+      if (e.kind == event_t::KIND_WARNING) ++status_.warnings;
+      if (e.kind == event_t::KIND_ERROR) ++status_.errors;
+      if (e.kind == event_t::KIND_COLLISION) ++status_.collisions;
+    }
   }
 }
 

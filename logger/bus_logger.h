@@ -1,5 +1,7 @@
 // Captures every message on the bus into a standard LCM log file (readable by
-// lcm-logplayer, lcm-spy's log mode and tools/helmsman_export_csv).
+// lcm-logplayer, lcm-spy's log mode and tools/helmsman_export_csv), except
+// repeated copies of the same SCENARIO (the simulator resends it every wall
+// second for late joiners): each distinct scenario is logged once.
 // Each event is flushed to the kernel as it is written, so a logger that is
 // killed leaves every completed event readable; SIGINT / SIGTERM close the
 // file cleanly.
@@ -8,11 +10,39 @@
 #include <lcm/eventlog.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace helmsman {
+
+// What the logger has seen of the run so far (for a progress line).
+struct LoggedRunStatus {
+  int64_t tick = -1;         // latest WORLD_STATE logged
+  double sim_time_s = 0.0;   // [s] its sim time
+  int64_t warnings = 0;      // EVENTS of kind WARNING logged
+  int64_t errors = 0;        // ... ERROR
+  int64_t collisions = 0;    // ... COLLISION
+};
+
+// Replaces a file with one progress line (LoggedRunStatus and the speed
+// against real time) every period_s of wall time; wall time only paces it
+// and measures that speed. An empty path writes nothing.
+class RunStatusFile {
+ public:
+  using clock = std::chrono::steady_clock;
+  RunStatusFile(std::string path, double period_s) : path_(std::move(path)), period_s_(period_s) {}
+  void update(const LoggedRunStatus& s, clock::time_point now);
+
+ private:
+  std::string path_;
+  double period_s_;
+  bool started_ = false;
+  clock::time_point last_;
+  double last_sim_s_ = 0.0;
+};
 
 class BusLogger {
  public:
@@ -31,7 +61,10 @@ class BusLogger {
   BusLogger& operator=(const BusLogger&) = delete;
 
   int64_t events_written() const { return events_; }
+  // Identical SCENARIO copies not written.
+  int64_t scenario_copies_skipped() const { return scenario_copies_skipped_; }
   const std::map<std::string, int64_t>& counts() const { return counts_; }
+  const LoggedRunStatus& status() const { return status_; }
   // Set when an EVENTS message of kind RUN_END was logged.
   bool run_ended() const { return run_ended_; }
   void close();
@@ -49,6 +82,9 @@ class BusLogger {
   bool run_ended_ = false;
   std::string ack_run_id_;     // empty: no acks
   int64_t last_tick_ = -1;     // last WORLD_STATE tick of ack_run_id_ logged
+  std::vector<uint8_t> last_scenario_;  // bytes of the last SCENARIO logged
+  LoggedRunStatus status_;
+  int64_t scenario_copies_skipped_ = 0;
 };
 
 }  // namespace helmsman

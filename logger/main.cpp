@@ -24,6 +24,10 @@ usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX]
   --ack-run-id ID     flow control for lock-step runs: after each WORLD_STATE of run ID
                       publish a HEARTBEAT (process "logger", tick) and one every second;
                       sim_process --wait-for-logger then never outruns the log
+  --status-file PATH  every --status-period-s (wall, default 2) replace PATH with one line:
+                      sim time, tick, speed against real time, warnings, errors, collisions
+                      (the launcher prints it as its progress line)
+  --status-period-s S wall seconds between status lines (default 2, > 0)
 
 reads: every channel; writes: HEARTBEAT (only with --ack-run-id).
 Stops cleanly on SIGINT / SIGTERM; every event is flushed as it is written.
@@ -34,7 +38,8 @@ example: helmsman_logger --output runs/x/run.lcmlog --lcm-url 'udpm://239.255.76
 int main(int argc, char** argv) {
   using namespace helmsman;
   try {
-    CliArgs args(argc, argv, {"--output", "--lcm-url", "--channels", "--ready-file", "--ack-run-id"},
+    CliArgs args(argc, argv, {"--output", "--lcm-url", "--channels", "--ready-file", "--ack-run-id", "--status-file",
+                  "--status-period-s"},
                  {"--help", "--stop-on-run-end", "--exit-with-parent", "--quiet"});
     if (args.flag("--help")) {
       std::cout << kHelp;
@@ -58,8 +63,12 @@ int main(int argc, char** argv) {
     }
     double grace_s = -1.0;
     auto next_heartbeat = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+    const std::string status_file = args.get("--status-file", "");
+    const double status_period_s = args.number_in("--status-period-s", 2.0, 0.01, 3600.0);
+    RunStatusFile status(status_file, status_period_s);
     while (!stop_requested()) {
       lcm.handleTimeout(100);
+      status.update(logger.status(), std::chrono::steady_clock::now());
       if (std::chrono::steady_clock::now() >= next_heartbeat) {  // wall time: liveness only
         logger.publish_heartbeat(heartbeat_t::STATE_RUNNING);
         next_heartbeat = std::chrono::steady_clock::now() + std::chrono::seconds(1);

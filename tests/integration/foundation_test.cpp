@@ -8,6 +8,8 @@
 
 #include "helmsman/event_t.hpp"
 
+#include <lcm/eventlog.h>
+
 #include <catch2/catch.hpp>
 
 #include <csignal>
@@ -172,4 +174,29 @@ TEST_CASE("the simulator rejects a bad scenario with one clear error and exit co
                        dir + "/opt.log");
   CHECK(bad_opt.wait(std::chrono::milliseconds(10000)) == 2);
   CHECK_THAT(read_file(dir + "/opt.log"), Catch::Contains("--clock"));
+}
+
+TEST_CASE("the log holds the scenario once although the simulator resends it every second",
+          "[integration][logger]") {
+  RunOptions o = no_autonomy();
+  // 4 s of real time: the simulator publishes SCENARIO at least 4 times.
+  o.sim_args = {"--clock", "realtime", "--duration-s", "4"};
+  const RunResult r = run_scenario(source("tests/integration/scenarios/course_keeping.yaml"), "scenario_once", o);
+  REQUIRE(r.sim_exit == 0);
+  int scenarios = 0, states = 0;
+  lcm_eventlog_t* log = lcm_eventlog_create(r.log_file.c_str(), "r");
+  REQUIRE(log);
+  while (lcm_eventlog_event_t* ev = lcm_eventlog_read_next_event(log)) {
+    const std::string channel(ev->channel, ev->channellen);
+    scenarios += channel == "SCENARIO";
+    states += channel == "WORLD_STATE";
+    lcm_eventlog_free_event(ev);
+  }
+  lcm_eventlog_destroy(log);
+  CHECK(states >= 40);
+  CHECK(scenarios == 1);
+  // (Late joiners still get it from the bus: see the autonomy rejoin test.)
+  const RunLog rl = read_run_log(r.log_file);
+  REQUIRE(rl.scenario);
+  CHECK(rl.scenario->name == "course_keeping");
 }
