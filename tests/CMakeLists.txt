@@ -37,3 +37,13 @@ foreach(area common sim autonomy tools navmesh integration)
     HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELMSMAN_BIN_DIR="${HELMSMAN_BIN_DIR}")
   catch_discover_tests(test_${area} TEST_PREFIX "${area}: " PROPERTIES TIMEOUT 600)
 endforeach()
+
+# Script tests (bash), run on the built binaries of this build tree.
+cmake_policy(SET CMP0110 NEW)  # test names with spaces, like the Catch2 ones
+# A run whose autonomy processes are on another "host": two network
+# namespaces joined by a veth pair, LCM multicast with ttl=1 between them.
+# Needs root; exit 77 marks it skipped, with the reason in its output.
+add_test(NAME "multihost: autonomy processes in another network namespace"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost/two_namespace_run.sh ${HELMSMAN_BIN_DIR})
+set_tests_properties("multihost: autonomy processes in another network namespace"
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
