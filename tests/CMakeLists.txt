@@ -47,3 +47,11 @@ add_test(NAME "multihost: autonomy processes in another network namespace"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost/two_namespace_run.sh ${HELMSMAN_BIN_DIR})
 set_tests_properties("multihost: autonomy processes in another network namespace"
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# lcm-spy (tools/helmsman-spy's class path) under Xvfb: the message view of a
+# world_state_t and a field's chart open without exceptions. Skipped (77)
+# only when java or javac is missing.
+add_test(NAME "spy: message view and chart of a world_state_t"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spy/spy_view_test.sh ${HELMSMAN_BIN_DIR})
+set_tests_properties("spy: message view and chart of a world_state_t"
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
