@@ -46,11 +46,18 @@ veth_aut="hma$id"
 port=$((20000 + (RANDOM * 32768 + RANDOM + $$) % 40000))
 work=$(mktemp -d "${TMPDIR:-/tmp}/helmsman-twohost-XXXXXX")
 
+# Namespaces left by a run that was killed (ctest's timeout sends SIGKILL):
+# their names end in the hex pid of a test that no longer runs.
+for ns in $(ip netns list 2>/dev/null | awk '{print $1}' | grep -E '^helmsman-(sim|aut)-[0-9a-f]{5,}$'); do
+  hex=${ns##*-}
+  kill -0 "$((16#${hex:0:${#hex}-4}))" 2>/dev/null || ip netns del "$ns" 2>/dev/null
+done
+
 pids=()
 cleanup() {
   local rc=$?
-  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
-  for p in "${pids[@]}"; do wait "$p" 2>/dev/null; done
+  for p in "${pids[@]}"; do [ -n "$p" ] && kill -TERM "$p" 2>/dev/null; done
+  for p in "${pids[@]}"; do [ -n "$p" ] && wait "$p" 2>/dev/null; done
   ip netns del "$ns_sim" 2>/dev/null
   ip netns del "$ns_aut" 2>/dev/null
   if [ "$rc" = 0 ]; then rm -rf "$work"; else echo "two_namespace_run: files kept in $work" >&2; fi
@@ -97,18 +104,28 @@ PY
 }
 
 # 2. The default ttl=0 keeps every packet on its machine: a logger on the
-#    autonomy host records nothing of what the sim host publishes.
-url0="udpm://239.255.76.67:$port?ttl=0"
-ip netns exec "$ns_aut" "$bin/helmsman_logger" --output "$work/ttl0.lcmlog" --lcm-url "$url0" \
-  --exit-with-parent --ready-file "$work/ttl0.ready" --quiet 2>"$work/ttl0_logger.log" &
-pids+=($!)
-for _ in $(seq 100); do [ -e "$work/ttl0.ready" ] && break; sleep 0.05; done
-[ -e "$work/ttl0.ready" ] || fail "the ttl=0 logger did not start: $(cat "$work/ttl0_logger.log")"
-ip netns exec "$ns_sim" "$bin/helmsman_lcm_check" --lcm-url "$url0" >/dev/null \
-  || fail "ttl=0 does not even work inside $ns_sim"
-kill -TERM "${pids[-1]}"; wait "${pids[-1]}" 2>/dev/null; unset 'pids[-1]'
-[ -s "$work/ttl0.lcmlog" ] && fail "with ttl=0 messages left the sim host: $(log_channels "$work/ttl0.lcmlog")"
-say "ttl=0: nothing reached the other namespace (as intended)"
+#    autonomy host records nothing of what the sim host publishes; with ttl=1
+#    (the control) it does.
+probe() {  # TTL: sets probe_n, the number of events the autonomy host recorded
+  local u="udpm://239.255.76.67:$port?ttl=$1" out="$work/probe_ttl$1"
+  ip netns exec "$ns_aut" "$bin/helmsman_logger" --output "$out.lcmlog" --lcm-url "$u" \
+    --exit-with-parent --ready-file "$out.ready" --quiet 2>"$out.log" &
+  local p=$!
+  pids+=("$p")
+  for _ in $(seq 100); do [ -e "$out.ready" ] && break; sleep 0.05; done
+  [ -e "$out.ready" ] || fail "the probe logger did not start: $(cat "$out.log")"
+  ip netns exec "$ns_sim" "$bin/helmsman_lcm_check" --lcm-url "$u" >/dev/null \
+    || fail "LCM with ttl=$1 does not work inside $ns_sim"
+  sleep 0.5
+  kill -TERM "$p"; wait "$p" 2>/dev/null
+  pids=("${pids[@]/$p}")
+  probe_n=$(log_channels "$out.lcmlog" | awk '{n += $2} END {print n + 0}')
+}
+probe 0; n0=$probe_n
+probe 1; n1=$probe_n
+[ "$n0" = 0 ] || fail "with ttl=0, $n0 messages left the sim host"
+[ "$n1" -gt 0 ] || fail "with ttl=1, no message crossed the link (the multicast route over $veth_sim?)"
+say "ttl=0: nothing reached the other namespace; ttl=1: $n1 message(s) did"
 
 # 3. The two-host run, ttl=1: the same commands as tools/helmsman-run, split
 #    over the two namespaces.
