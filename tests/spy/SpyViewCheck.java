@@ -229,6 +229,16 @@ public class SpyViewCheck {
       }
       return null;
     });
+    // Wait for every channel of the log, so that no new row moves WORLD_STATE's
+    // row between finding it and clicking it.
+    java.util.Set<String> channels = new java.util.TreeSet<>();
+    for (lcm.logging.Log.Event e : events) channels.add(e.channel);
+    await(() -> "all " + channels.size() + " channels of the log in the table", () -> {
+      java.util.Set<String> listed = new java.util.HashSet<>();
+      for (int r = 0; r < table.getRowCount(); r++)
+        for (int c = 0; c < table.getColumnCount(); c++) listed.add(String.valueOf(table.getValueAt(r, c)));
+      return listed.containsAll(channels) ? Boolean.TRUE : null;
+    });
     AtomicReference<String> rows = new AtomicReference<>("");
     int row = await(() -> "a " + CHANNEL + " row of type " + TYPE + " (rows seen:" + rows.get() + ")", () -> {
       StringBuilder seen = new StringBuilder();
