@@ -1,5 +1,5 @@
-// helmsman_export_csv: ship tracks of a recorded run as CSV, and/or a short
-// run summary. Thin wiring around tools/lib (run_log, csv_export, run_summary).
+// helmsman_export_csv: ship tracks or events of a recorded run as CSV, and/or
+// a short run summary. Thin wiring around tools/lib (run_log, csv_export, run_summary).
 #include "tools/lib/csv_export.h"
 #include "tools/lib/run_log.h"
 #include "tools/lib/run_summary.h"
@@ -13,20 +13,27 @@
 namespace {
 
 const char* const kUsage =
-    "usage: helmsman_export_csv LOG [-o out.csv] [--run-id ID] [--summary]\n"
+    "usage: helmsman_export_csv LOG [-o out.csv] [--events] [--run-id ID] [--summary]\n"
     "\n"
     "Reads the LCM log LOG (written by helmsman_logger) and writes one CSV row per\n"
-    "ship per tick:\n"
-    "  t_s,ship,x_m,y_m,heading_rad,speed_mps,type,length_m,beam_m,collided\n"
-    "Numbers are shortest round-trip, so identical runs give identical files.\n"
+    "ship per tick (trajectories.csv):\n"
+    "  t_s,ship,x_m,y_m,heading_rad,speed_mps,type,length_m,beam_m,collided,\n"
+    "  control_mode,commanded_course_rad,commanded_speed_mps\n"
+    "or, with --events, one row per event (events.csv):\n"
+    "  t_s,kind,ship,other,rule,source,text,x_m,y_m\n"
+    "Times in s of sim time, angles in rad (0 = east, counter-clockwise), see\n"
+    "tools/README.md for every column. Numbers are shortest round-trip, so\n"
+    "identical runs give identical files.\n"
     "\n"
     "  -o FILE       write the CSV to FILE (default: standard output)\n"
+    "  --events      write the events table instead of the ship tracks\n"
     "  --run-id ID   the run to export (default: run_id of the first SCENARIO)\n"
     "  --summary     print a short run summary to standard output; the CSV is then\n"
     "                only written when -o is given\n"
     "  -h, --help    this text\n"
     "\n"
-    "Channels read: SCENARIO, WORLD_STATE, EVENTS, ROUTE_<ship>, TASK_<ship>.\n"
+    "Channels read: SCENARIO, WORLD_STATE, EVENTS, ROUTE_<ship>, TASK_<ship>,\n"
+    "COMMAND_<ship>, CONTROL_HANDOVER.\n"
     "Example: helmsman_export_csv runs/head_on.lcmlog -o head_on.csv --summary\n";
 
 int usage_error(const std::string& msg) {
@@ -41,7 +48,7 @@ int main(int argc, char** argv) {
   std::string log_path, out_path;
   helmsman::RunLogOptions options;
   options.load_plans = false;
-  bool summary = false;
+  bool summary = false, events = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "-h" || a == "--help") {
@@ -55,6 +62,8 @@ int main(int argc, char** argv) {
       options.run_id = argv[i];
     } else if (a == "--summary") {
       summary = true;
+    } else if (a == "--events") {
+      events = true;
     } else if (!a.empty() && a[0] == '-') {
       return usage_error("unknown option " + a);
     } else if (log_path.empty()) {
@@ -67,6 +76,7 @@ int main(int argc, char** argv) {
 
   try {
     const helmsman::RunLog log = helmsman::read_run_log(log_path, options);
+    const auto write = events ? helmsman::write_events_csv : helmsman::write_csv;
     if (log.trailing_bytes > 0)
       std::cerr << "helmsman_export_csv: warning: " << log_path << ": " << log.trailing_bytes
                 << " bytes after the last complete event ignored (log cut off?)\n";
@@ -80,14 +90,14 @@ int main(int argc, char** argv) {
                   << "\n";
         return 1;
       }
-      helmsman::write_csv(log, out);
+      write(log, out);
       out.close();
       if (!out) {
         std::cerr << "helmsman_export_csv: error: writing " << out_path << " failed\n";
         return 1;
       }
     } else if (!summary) {
-      helmsman::write_csv(log, std::cout);
+      write(log, std::cout);
     }
     if (summary) std::cout << helmsman::format_summary(log);
     std::cout.flush();

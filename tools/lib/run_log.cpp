@@ -28,6 +28,8 @@ const char* const kEventsChannel = "EVENTS";
 const char* const kRoutePrefix = "ROUTE_";
 const char* const kTaskPrefix = "TASK_";
 const char* const kPlannerDebugPrefix = "PLANNER_DEBUG_";
+const char* const kCommandPrefix = "COMMAND_";
+const char* const kHandoverChannel = "CONTROL_HANDOVER";
 
 bool starts_with(const std::string& s, const char* prefix) {
   return s.compare(0, std::strlen(prefix), prefix) == 0;
@@ -249,6 +251,24 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
         note_run(msg.run_id);
         if (msg.ship.empty()) msg.ship = ch.substr(std::strlen(kPlannerDebugPrefix));
         if (msg.run_id == log.run_id) log.plans.push_back(chosen_path(msg));
+      }
+    } else if (starts_with(ch, kCommandPrefix)) {
+      command_t msg;
+      if (!decode(ev, msg)) {
+        ++log.num_undecodable;
+      } else {
+        note_run(msg.run_id);
+        if (msg.ship.empty()) msg.ship = ch.substr(std::strlen(kCommandPrefix));
+        if (msg.run_id == log.run_id) log.commands.push_back(std::move(msg));
+      }
+    } else if (ch == kHandoverChannel) {
+      control_handover_t msg;
+      if (!decode(ev, msg)) {
+        ++log.num_undecodable;
+      } else {
+        note_run(msg.run_id);
+        if (msg.run_id == log.run_id)
+          log.handovers.push_back({std::move(msg), states.empty() ? -1 : states.rbegin()->first});
       }
     }
     return true;

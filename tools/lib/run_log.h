@@ -10,10 +10,14 @@
 //   EVENTS              event_t          all, log order
 //   TASK_<ship>         task_t           all, log order
 //   PLANNER_DEBUG_<ship> planner_debug_t only the chosen plan nodes are kept
+//   COMMAND_<ship>      command_t        all, log order
+//   CONTROL_HANDOVER    control_handover_t all, log order, with the tick before it
 #pragma once
 
 #include "common/scenario.h"
 
+#include "helmsman/command_t.hpp"
+#include "helmsman/control_handover_t.hpp"
 #include "helmsman/event_t.hpp"
 #include "helmsman/route_t.hpp"
 #include "helmsman/task_t.hpp"
@@ -60,6 +64,15 @@ struct PlannedPath {
   std::vector<PlanPoint> points;
 };
 
+// A CONTROL_HANDOVER message and where it was in the log: after_tick is the
+// highest tick of the run's world states logged before it (-1: none), so the
+// simulator applied it on the way from after_tick to the next tick. The
+// message's utime is not used by the simulator and says nothing.
+struct LoggedHandover {
+  control_handover_t msg;
+  int64_t after_tick = -1;
+};
+
 struct RunLog {
   std::string file;    // path as given
   std::string run_id;  // the run that was read
@@ -72,6 +85,8 @@ struct RunLog {
   std::vector<event_t> events;  // log order
   std::vector<task_t> tasks;    // log order (TASK_<ship> only; initial tasks are in scenario)
   std::vector<PlannedPath> plans;  // log order; empty unless RunLogOptions::load_plans
+  std::vector<command_t> commands;           // COMMAND_<ship>, log order (resent ones too)
+  std::vector<LoggedHandover> handovers;     // CONTROL_HANDOVER, log order
 
   // Diagnostics of the read.
   std::vector<std::string> run_ids_seen;  // every run_id met, in order of first appearance
