@@ -40,3 +40,24 @@ if(Java_JAVAC_EXECUTABLE AND EXISTS ${LCM_JAR})
 else()
   message(STATUS "helmsman: javac or ${LCM_JAR} missing, no jar for lcm-spy")
 endif()
+
+# Python types for the researchers' package python/helmsman (README, "Data for
+# researchers"): build/python/helmsman_lcmtypes/helmsman/<type>.py. The prefix
+# keeps them apart from the package `helmsman` itself; it does not change the
+# types' fingerprints, so they decode what the C++ processes send. Generated
+# into a fresh folder each time (lcm-gen appends to an existing __init__.py).
+set(py_root ${CMAKE_BINARY_DIR}/python)
+set(py_dir ${py_root}/helmsman_lcmtypes/helmsman)
+set(py_files ${py_root}/helmsman_lcmtypes/__init__.py ${py_dir}/__init__.py)
+foreach(f ${HELMSMAN_LCM_FILES})
+  get_filename_component(n ${f} NAME_WE)
+  list(APPEND py_files ${py_dir}/${n}.py)
+endforeach()
+add_custom_command(
+  OUTPUT ${py_files}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${py_root}/helmsman_lcmtypes
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${py_root}
+  COMMAND ${LCM_GEN} --python --package-prefix helmsman_lcmtypes --ppath ${py_root} ${HELMSMAN_LCM_FILES}
+  DEPENDS ${HELMSMAN_LCM_FILES}
+  COMMENT "lcm-gen: Python message types")
+add_custom_target(helmsman_lcmtypes_python ALL DEPENDS ${py_files})

@@ -37,3 +37,20 @@ foreach(area common sim autonomy tools navmesh integration)
     HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELMSMAN_BIN_DIR="${HELMSMAN_BIN_DIR}")
   catch_discover_tests(test_${area} TEST_PREFIX "${area}: " PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The researchers' Python package (python/helmsman) on a real lock-step run
+# made by tools/helmsman-run with this build's binaries. Debian's interpreter
+# first: tools/bootstrap installs python3-pandas for it. Exit 77 (skipped)
+# when pandas is missing.
+find_program(HELMSMAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT HELMSMAN_PYTHON)
+  find_program(HELMSMAN_PYTHON python3)
+endif()
+if(HELMSMAN_PYTHON)
+  set(py_test python_package_reads_a_run)
+  add_test(NAME ${py_test} COMMAND ${HELMSMAN_PYTHON} ${PROJECT_SOURCE_DIR}/python/tests/run_tests.py)
+  set_tests_properties(${py_test} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "HELMSMAN_BUILD_DIR=${CMAKE_BINARY_DIR};HELMSMAN_LCMTYPES_PYTHON=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+else()
+  message(WARNING "python3 not found: the Python package's test is not registered")
+endif()

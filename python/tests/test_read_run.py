@@ -1,0 +1,174 @@
+"""The researchers' package on a real run: tools/helmsman-run runs thesis case
+5.1.9 (head-on, rule 14) in lock-step for 30 s with the binaries of
+$HELMSMAN_BUILD_DIR, and the tables read from its log are checked against the
+run folder's trajectories.csv and events.csv and against what the case must
+show (a rule 14 situation, one state per ship per tick)."""
+
+import math
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import pandas as pd
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CHECKOUT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(CHECKOUT, "python"))
+
+import helmsman  # noqa: E402
+from helmsman import logfile  # noqa: E402
+
+DURATION_S = 30
+SCENARIO = os.path.join(CHECKOUT, "scenarios", "evaluation", "case_5_1_09_rule14.yaml")
+
+
+def build_dir():
+    d = os.environ.get("HELMSMAN_BUILD_DIR") or os.path.join(CHECKOUT, "build")
+    if not os.path.isfile(os.path.join(d, "bin", "sim_process")):
+        raise RuntimeError("%s/bin/sim_process missing: build first or set HELMSMAN_BUILD_DIR" % d)
+    return d
+
+
+def append_event(path, channel, data):
+    """Appends one event in the LCM log format (as lcm::LogFile writes it)."""
+    ch = channel.encode()
+    with open(path, "ab") as f:
+        f.write(struct.pack(">IqqII", logfile.MAGIC, 0, 0, len(ch), len(data)) + ch + data)
+
+
+class RealRun(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="helmsman_python_")
+        out = subprocess.run(
+            [os.path.join(CHECKOUT, "tools", "helmsman-run"), SCENARIO, "--build-dir", build_dir(),
+             "--runs-dir", cls.tmp, "--duration-s", str(DURATION_S), "--quiet"],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+        if out.returncode != 0:
+            raise RuntimeError("helmsman-run failed (%d):\n%s" % (out.returncode, out.stdout))
+        cls.folder = out.stdout.strip().splitlines()[-1]
+        cls.rec = helmsman.read_run(cls.folder)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def test_states_match_trajectories_csv(self):
+        csv = pd.read_csv(os.path.join(self.folder, "trajectories.csv"), float_precision="round_trip")
+        states = self.rec.states
+        self.assertEqual(len(states), len(csv))
+        self.assertEqual(set(states["ship"]), {"own", "other"})
+        self.assertEqual(states["tick"].nunique(), DURATION_S * 10 + 1)
+        # Same rows in the same order; the CSV prints round-trip numbers, so equal to the bit.
+        for col in ["t_s", "ship", "x_m", "y_m", "heading_rad", "speed_mps", "length_m", "beam_m", "control_mode",
+                    "type"]:
+            self.assertEqual(list(states[col]), list(csv[col]), col)
+        self.assertEqual(list(states["collided"].astype(int)), list(csv["collided"]))
+        # One tick by hand: 20 s in, both ships where the CSV says.
+        at = states[states["t_s"] == 20.0].set_index("ship")
+        row = csv[csv["t_s"] == 20.0].set_index("ship")
+        for ship in ["own", "other"]:
+            self.assertEqual(at.loc[ship, "x_m"], row.loc[ship, "x_m"])
+            self.assertEqual(at.loc[ship, "y_m"], row.loc[ship, "y_m"])
+        # The course keeper went straight at 10 m/s on heading 3.0 from (200, 0).
+        self.assertAlmostEqual(at.loc["other", "x_m"], 200 + 10 * 20 * math.cos(3.0), delta=1e-6)
+        self.assertAlmostEqual(at.loc["other", "y_m"], 10 * 20 * math.sin(3.0), delta=1e-6)
+        self.assertTrue((states[states["ship"] == "other"]["control_mode"] == "course_keeping").all())
+        self.assertTrue((states[states["ship"] == "own"]["control_mode"] == "autonomous").all())
+
+    def test_commanded_columns_are_the_autonomy_commands(self):
+        csv = pd.read_csv(os.path.join(self.folder, "trajectories.csv"), float_precision="round_trip")
+        own = csv[csv["ship"] == "own"].reset_index(drop=True)
+        cmds = self.rec.commands
+        self.assertEqual(list(cmds["tick"]), list(range(DURATION_S * 10 + 1)))  # one per tick, in lock-step
+        self.assertEqual(len(own), len(cmds))
+        for c, row in zip(cmds.itertuples(), own.itertuples()):
+            self.assertEqual(c.t_s, row.t_s)
+            course = math.remainder(c.psi_target_rad, 2 * math.pi)
+            self.assertAlmostEqual(row.commanded_course_rad, course, delta=1e-12)
+            self.assertEqual(row.commanded_speed_mps, min(max(c.v_target_mps, -2.0), 10.0))
+        other = csv[csv["ship"] == "other"]
+        self.assertTrue((other["commanded_course_rad"] == 3.0).all())
+        self.assertTrue((other["commanded_speed_mps"] == 10.0).all())
+
+    def test_events_match_events_csv_and_hold_the_situation(self):
+        csv = pd.read_csv(os.path.join(self.folder, "events.csv"), keep_default_na=False,
+                          float_precision="round_trip")
+        ev = self.rec.events
+        self.assertEqual(list(ev.columns), list(csv.columns))
+        self.assertEqual(ev.to_dict("records"), csv.to_dict("records"))
+        sit = ev[(ev["kind"] == "situation_start") & (ev["ship"] == "own")]
+        self.assertEqual(list(sit["rule"]), ["rule14"])
+        self.assertEqual(list(sit["other"]), ["other"])
+        self.assertEqual(list(ev["kind"])[-1], "run_end")
+        self.assertEqual(ev["t_s"].iloc[-1], float(DURATION_S))
+
+    def test_situations_debug_and_plans(self):
+        run = self.rec
+        self.assertEqual(len(run.debug), DURATION_S * 10 + 1)  # own only: the course keeper does not plan
+        self.assertEqual(set(run.debug["ship"]), {"own"})
+        first = run.situations[run.situations["tick"] == 0]
+        self.assertEqual(first[["ship", "rule", "other_ship", "role"]].values.tolist(),
+                         [["own", "rule14", "other", "give_way"]])
+        self.assertGreater(first["t_cpa_s"].iloc[0], 0)
+        # The chosen plan starts where the ship is.
+        s0 = run.states[(run.states["tick"] == 100) & (run.states["ship"] == "own")].iloc[0]
+        p0 = run.plans[(run.plans["tick"] == 100)].iloc[0]
+        self.assertEqual(p0["node_t_s"], 0.0)
+        self.assertAlmostEqual(p0["x_m"], s0["x_m"], delta=1e-9)
+        self.assertAlmostEqual(p0["y_m"], s0["y_m"], delta=1e-9)
+        self.assertEqual(run.num_undecodable, 0)
+        self.assertEqual(run.trailing_bytes, 0)
+        self.assertEqual(run.scenario.name, "case_5_1_09_rule14")
+
+    def test_undecodable_and_cut_off_events_are_skipped_and_counted(self):
+        log = os.path.join(self.tmp, "damaged.lcmlog")
+        shutil.copy(os.path.join(self.folder, "run.lcmlog"), log)
+        append_event(log, "WORLD_STATE", b"\x01\x02\x03 not a world_state_t")
+        append_event(log, "EVENTS", b"")
+        append_event(log, "SOMETHING_ELSE", b"ignored")
+        with open(log, "ab") as f:
+            f.write(struct.pack(">Iqq", logfile.MAGIC, 0, 0) + b"\x00\x00")  # a cut-off event
+        run = helmsman.read_run(log, debug=False)
+        self.assertEqual(run.num_undecodable, 2)
+        self.assertEqual(dict(run.undecodable), {"WORLD_STATE": 1, "EVENTS": 1})
+        self.assertEqual(run.trailing_bytes, 4 + 8 + 8 + 2)
+        self.assertTrue(run.states.equals(self.rec.states))
+        self.assertTrue(run.events.equals(self.rec.events))
+        self.assertEqual(len(run.debug), 0)
+
+    def test_lcm_bindings_read_the_same(self):
+        if not logfile.lcm_available():
+            self.skipTest("LCM's Python bindings are not installed (pip install lcm)")
+        run = helmsman.read_run(self.folder, reader="lcm")
+        self.assertEqual(run.reader, "lcm")
+        self.assertTrue(run.states.equals(self.rec.states))
+        self.assertTrue(run.events.equals(self.rec.events))
+        self.assertTrue(run.situations.equals(self.rec.situations))
+
+
+class BadInput(unittest.TestCase):
+    def test_not_a_log(self):
+        with tempfile.NamedTemporaryFile(suffix=".lcmlog") as f:
+            f.write(b"name: not a log\n")
+            f.flush()
+            with self.assertRaisesRegex(helmsman.LogError, "not an LCM log file"):
+                helmsman.read_run(f.name)
+        with self.assertRaisesRegex(helmsman.LogError, "no such file"):
+            helmsman.read_run("/nonexistent/run.lcmlog")
+
+    def test_wrong_types_folder_is_named(self):
+        env = dict(os.environ, HELMSMAN_LCMTYPES_PYTHON="/nonexistent/python")
+        out = subprocess.run([sys.executable, "-c", "import helmsman; helmsman.types()"], env=env,
+                             cwd=os.path.join(CHECKOUT, "python"), stderr=subprocess.PIPE, text=True)
+        self.assertNotEqual(out.returncode, 0)
+        self.assertIn("HELMSMAN_LCMTYPES_PYTHON: no helmsman_lcmtypes/helmsman/__init__.py in /nonexistent/python",
+                      out.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
