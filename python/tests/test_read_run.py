@@ -2,7 +2,8 @@
 5.1.9 (head-on, rule 14) in lock-step for 30 s with the binaries of
 $HELMSMAN_BUILD_DIR, and the tables read from its log are checked against the
 run folder's trajectories.csv and events.csv and against what the case must
-show (a rule 14 situation, one state per ship per tick)."""
+show (a rule 14 situation, one state per ship per tick). A second, real-time
+run checks the commanded columns of trajectories.csv for a manual order."""
 
 import math
 import os
@@ -11,6 +12,7 @@ import struct
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 import pandas as pd
@@ -149,6 +151,60 @@ class RealRun(unittest.TestCase):
         self.assertTrue(run.states.equals(self.rec.states))
         self.assertTrue(run.events.equals(self.rec.events))
         self.assertTrue(run.situations.equals(self.rec.situations))
+
+
+class ManualOrder(unittest.TestCase):
+    """A real-time run of a manually steered ship; helmsman_ctl orders course
+    090 (east) at 6 m/s while it runs. trajectories.csv must show the order
+    from the tick the simulator applies it on, and the ship then turn."""
+
+    def test_commanded_course_follows_the_order(self):
+        tmp = tempfile.mkdtemp(prefix="helmsman_python_manual_")
+        self.addCleanup(shutil.rmtree, tmp, True)
+        bdir = build_dir()
+        launcher = subprocess.Popen(
+            [os.path.join(CHECKOUT, "tools", "helmsman-run"),
+             os.path.join(CHECKOUT, "tests", "integration", "scenarios", "manual.yaml"), "--build-dir", bdir,
+             "--runs-dir", tmp, "--realtime", "--speed-factor", "10", "--duration-s", "30", "--quiet"],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        self.addCleanup(launcher.kill)
+        # Wait for the first world states in the growing log, then give the order.
+        folder = None
+        for _ in range(600):
+            runs = [os.path.join(tmp, d) for d in os.listdir(tmp)]
+            log = runs and os.path.join(runs[0], "run.lcmlog")
+            if log and os.path.isfile(log) and os.path.getsize(log) > 0:
+                try:
+                    if len(helmsman.read_run(log, debug=False).states) >= 10:
+                        folder = runs[0]
+                        break
+                except (ValueError, helmsman.LogError):
+                    pass
+            time.sleep(0.05)
+        self.assertIsNotNone(folder, "no world states logged")
+        ctl = subprocess.run([os.path.join(bdir, "bin", "helmsman_ctl"), "--run", folder, "manual", "trainee", "90",
+                              "6"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=30)
+        self.assertEqual(ctl.returncode, 0, ctl.stdout)
+        out, _ = launcher.communicate(timeout=120)
+        self.assertEqual(launcher.returncode, 0, out)
+
+        csv = pd.read_csv(os.path.join(folder, "trajectories.csv"), float_precision="round_trip")
+        self.assertTrue((csv["control_mode"] == "manual").all())
+        ordered = (csv["commanded_course_rad"] == 0.0) & (csv["commanded_speed_mps"] == 6.0)
+        initial = (csv["commanded_course_rad"] == math.pi / 2) & (csv["commanded_speed_mps"] == 3.0)
+        self.assertTrue((ordered | initial).all())
+        self.assertTrue(initial.iloc[0] and ordered.iloc[-1])
+        k = int(ordered.values.argmax())  # first row of the order; all after it too
+        self.assertTrue(ordered.iloc[k:].all())
+        self.assertTrue(initial.iloc[:k].all())
+        # Up to the order's row the ship kept its initial heading; two rows on it turns east.
+        self.assertTrue((csv["heading_rad"].iloc[:k + 1] == math.pi / 2).all())
+        self.assertLess(csv["heading_rad"].iloc[k + 2], math.pi / 2)
+        self.assertAlmostEqual(csv["heading_rad"].iloc[-1], 0.0, delta=1e-9)
+        self.assertAlmostEqual(csv["speed_mps"].iloc[-1], 6.0, delta=1e-9)
+        events = pd.read_csv(os.path.join(folder, "events.csv"), keep_default_na=False)
+        changed = events[events["kind"] == "control_changed"]
+        self.assertEqual(list(changed["ship"]), ["trainee"])
 
 
 class BadInput(unittest.TestCase):
