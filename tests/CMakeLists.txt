@@ -57,3 +57,20 @@ add_test(NAME "spy: message view and chart of a world_state_t"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spy/spy_view_test.sh ${HELMSMAN_BIN_DIR})
 set_tests_properties("spy: message view and chart of a world_state_t"
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The researchers' Python package (python/helmsman) on a real lock-step run
+# made by tools/helmsman-run with this build's binaries. Debian's interpreter
+# first: tools/bootstrap installs python3-pandas for it. Exit 77 (skipped)
+# when pandas is missing.
+find_program(HELMSMAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT HELMSMAN_PYTHON)
+  find_program(HELMSMAN_PYTHON python3)
+endif()
+if(HELMSMAN_PYTHON)
+  set(py_test python_package_reads_a_run)
+  add_test(NAME ${py_test} COMMAND ${HELMSMAN_PYTHON} ${PROJECT_SOURCE_DIR}/python/tests/run_tests.py)
+  set_tests_properties(${py_test} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "HELMSMAN_BUILD_DIR=${CMAKE_BINARY_DIR};HELMSMAN_LCMTYPES_PYTHON=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+else()
+  message(WARNING "python3 not found: the Python package's test is not registered")
+endif()
