@@ -8,30 +8,24 @@
 namespace helmsman {
 
 namespace {
-// Free functions with a context pointer (subscribeFunction): LCM 1.3's
-// member-pointer trampoline misbehaves under GCC's -fsanitize=vptr.
-template <typename Msg, void (AutonomyApp::*Handler)(const Msg&)>
-void dispatch(const lcm::ReceiveBuffer*, const std::string&, const Msg* m, AutonomyApp* app) {
-  (app->*Handler)(*m);
-}
 constexpr int kQueueCapacity = 1000;  // LCM's default of 30 drops bursts
 }  // namespace
 
 AutonomyApp::AutonomyApp(lcm::LCM& lcm, AutonomyAppOptions options)
-    : lcm_(lcm), opt_(std::move(options)), core_(opt_.ship, opt_.run_id) {
-  subs_.push_back(lcm_.subscribeFunction("SCENARIO", &dispatch<scenario_t, &AutonomyApp::on_scenario>, this));
-  subs_.push_back(
-      lcm_.subscribeFunction("WORLD_STATE", &dispatch<world_state_t, &AutonomyApp::on_world_state>, this));
-  subs_.push_back(lcm_.subscribeFunction("TASK_" + opt_.ship, &dispatch<task_t, &AutonomyApp::on_task>, this));
-  subs_.push_back(lcm_.subscribeFunction("EVENTS", &dispatch<event_t, &AutonomyApp::on_event>, this));
-  subs_.push_back(
-      lcm_.subscribeFunction("SIM_CONTROL", &dispatch<sim_control_t, &AutonomyApp::on_sim_control>, this));
-  for (lcm::Subscription* s : subs_) s->setQueueCapacity(kQueueCapacity);
+    : lcm_(lcm),
+      opt_(std::move(options)),
+      guard_("autonomy_process/" + opt_.ship,
+             lcm_warning_publisher(lcm_, opt_.run_id, "autonomy_process/" + opt_.ship)),
+      core_(opt_.ship, opt_.run_id) {
+  guard_.route<scenario_t>("SCENARIO", [this](const scenario_t& m) { on_scenario(m); }, kQueueCapacity);
+  guard_.route<world_state_t>("WORLD_STATE", [this](const world_state_t& m) { on_world_state(m); }, kQueueCapacity);
+  guard_.route<task_t>("TASK_" + opt_.ship, [this](const task_t& m) { on_task(m); }, kQueueCapacity);
+  guard_.route<event_t>("EVENTS", [this](const event_t& m) { on_event(m); }, kQueueCapacity);
+  guard_.route<sim_control_t>("SIM_CONTROL", [this](const sim_control_t& m) { on_sim_control(m); }, kQueueCapacity);
+  subs_ = std::make_unique<GuardedSubscriptions>(lcm_, guard_);
 }
 
-AutonomyApp::~AutonomyApp() {
-  for (lcm::Subscription* s : subs_) lcm_.unsubscribe(s);
-}
+AutonomyApp::~AutonomyApp() = default;
 
 void AutonomyApp::fail(const std::string& what) {
   std::cerr << "autonomy_process/" << opt_.ship << ": " << what << "\n";

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "autonomy_process/autonomy_core.h"
+#include "common/lcm_guard.h"
 
 #include "helmsman/event_t.hpp"
 #include "helmsman/heartbeat_t.hpp"
@@ -18,6 +19,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,7 +38,11 @@ class AutonomyApp {
   AutonomyApp(const AutonomyApp&) = delete;
   AutonomyApp& operator=(const AutonomyApp&) = delete;
 
-  // Message handlers (called by the subscriptions).
+  // Every input goes through here (the subscriptions; tests call
+  // guard().handle(channel, bytes) directly).
+  MessageGuard& guard() { return guard_; }
+
+  // Message handlers (called by the guard).
   void on_scenario(const scenario_t& msg);
   void on_world_state(const world_state_t& msg);
   void on_task(const task_t& msg);
@@ -53,8 +59,9 @@ class AutonomyApp {
   void fail(const std::string& what);
 
   lcm::LCM& lcm_;
-  std::vector<lcm::Subscription*> subs_;
   AutonomyAppOptions opt_;
+  MessageGuard guard_;  // decodes and validates every input (routes set up in the constructor)
+  std::unique_ptr<GuardedSubscriptions> subs_;
   AutonomyCore core_;
   int8_t state_ = heartbeat_t::STATE_STARTING;
   bool done_ = false;

@@ -9,12 +9,20 @@ foreach(f ${HELMSMAN_LCM_FILES})
 endforeach()
 
 find_program(LCM_GEN lcm-gen REQUIRED)
+# Every header is then hardened against hostile length fields
+# (harden_decoders.cmake says what and why).
+set(harden ${CMAKE_CURRENT_SOURCE_DIR}/harden_decoders.cmake)
+set(harden_commands)
+foreach(h ${headers})
+  list(APPEND harden_commands COMMAND ${CMAKE_COMMAND} -DHEADER=${h} -P ${harden})
+endforeach()
 add_custom_command(
   OUTPUT ${headers}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
   COMMAND ${LCM_GEN} --cpp --cpp-std=c++11 --cpp-hpath ${gen_dir} ${HELMSMAN_LCM_FILES}
-  DEPENDS ${HELMSMAN_LCM_FILES}
-  COMMENT "lcm-gen: C++ message types")
+  ${harden_commands}
+  DEPENDS ${HELMSMAN_LCM_FILES} ${harden}
+  COMMENT "lcm-gen: C++ message types (decoders hardened)")
 add_custom_target(helmsman_lcmtypes_gen DEPENDS ${headers})
 
 add_library(helmsman_lcmtypes INTERFACE)

@@ -23,10 +23,23 @@ constexpr int kQueueCapacity = 100000;
 }  // namespace
 
 BusLogger::BusLogger(lcm::LCM& lcm, const std::string& path, const std::string& channel_regex)
-    : lcm_(lcm), path_(path) {
+    : lcm_(lcm),
+      path_(path),
+      guard_("helmsman_logger", [this](const std::string&, const std::string& text) {
+        event_t e{};
+        e.run_id = run_id_;
+        e.kind = event_t::KIND_WARNING;
+        e.source = "logger";
+        e.text = text;
+        lcm_.publish("EVENTS", &e);
+      }) {
   log_ = lcm_eventlog_create(path.c_str(), "w");
   if (!log_) throw std::runtime_error(path + ": cannot open the log file for writing: " + std::strerror(errno));
   sub_ = lcm_.subscribeFunction(channel_regex, &on_raw_message, this);
+  if (!sub_) {
+    close();
+    throw std::runtime_error("--channels: LCM cannot use '" + channel_regex + "' as a channel regex");
+  }
   sub_->setQueueCapacity(kQueueCapacity);
 }
 
@@ -57,6 +70,13 @@ void BusLogger::publish_heartbeat(int8_t state) {
 
 void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   if (!log_) return;
+  if (!run_id_.empty()) {
+    const std::optional<std::string> id = peek_run_id(rbuf->data, rbuf->data_size);
+    if (id && *id != run_id_) {
+      ++other_run_messages_;
+      return;
+    }
+  }
   lcm_eventlog_event_t ev{};
   ev.eventnum = events_;
   ev.timestamp = rbuf->recv_utime;  // wall clock of reception: paces lcm-logplayer
@@ -70,14 +90,15 @@ void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& ch
   ++counts_[channel];
   if (!ack_run_id_.empty() && channel == "WORLD_STATE") {
     world_state_t ws;
-    if (ws.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && ws.run_id == ack_run_id_) {
+    if (guard_.decode(channel, rbuf->data, rbuf->data_size, ws) && ws.run_id == ack_run_id_) {
       last_tick_ = ws.tick;
       publish_heartbeat(heartbeat_t::STATE_RUNNING);
     }
   }
   if (channel == "EVENTS") {
     event_t e;
-    if (e.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && e.kind == event_t::KIND_RUN_END)
+    if (guard_.decode(channel, rbuf->data, rbuf->data_size, e) && e.kind == event_t::KIND_RUN_END &&
+        (run_id_.empty() || e.run_id == run_id_))
       run_ended_ = true;
   }
 }

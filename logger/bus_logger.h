@@ -5,6 +5,8 @@
 // file cleanly.
 #pragma once
 
+#include "common/lcm_guard.h"
+
 #include <lcm/eventlog.h>
 #include <lcm/lcm-cpp.hpp>
 
@@ -24,7 +26,19 @@ class BusLogger {
   // `run_id`, publish a HEARTBEAT (process "logger", tick = that tick) so the
   // simulator never runs further ahead than the logger can record. Without
   // it a simulator running as fast as it can floods LCM's receive queue.
-  void enable_acks(const std::string& run_id) { ack_run_id_ = run_id; }
+  // Also sets the run id (set_run_id).
+  void enable_acks(const std::string& run_id) {
+    ack_run_id_ = run_id;
+    run_id_ = run_id;
+  }
+  // Records only messages of `run_id` (and messages that are not Helmsman
+  // types), and only its RUN_END ends the run: two runs on one LCM URL keep
+  // their own logs. Empty (the default): everything, any RUN_END.
+  void set_run_id(const std::string& run_id) { run_id_ = run_id; }
+  // Messages of other runs not recorded; malformed messages read for acks
+  // and RUN_END (they are recorded, the log readers skip them).
+  int64_t other_run_messages() const { return other_run_messages_; }
+  int64_t dropped() const { return guard_.dropped(); }
   void publish_heartbeat(int8_t state);
   ~BusLogger();
   BusLogger(const BusLogger&) = delete;
@@ -48,6 +62,9 @@ class BusLogger {
   std::map<std::string, int64_t> counts_;
   bool run_ended_ = false;
   std::string ack_run_id_;     // empty: no acks
+  std::string run_id_;         // empty: every run
+  int64_t other_run_messages_ = 0;
+  MessageGuard guard_;         // decodes WORLD_STATE (acks) and EVENTS (RUN_END)
   int64_t last_tick_ = -1;     // last WORLD_STATE tick of ack_run_id_ logged
 };
 

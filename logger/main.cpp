@@ -12,7 +12,7 @@
 namespace {
 const char* kHelp = R"HELP(helmsman_logger: capture the LCM bus into a standard LCM log file.
 
-usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX]
+usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX] [--run-id ID]
                        [--stop-on-run-end] [--exit-with-parent] [--quiet]
 
   --output FILE       log file to write (lcm-logplayer / lcm-spy / helmsman_export_csv read it)
@@ -23,7 +23,9 @@ usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX]
   --ready-file PATH   create PATH once subscribed (the launcher waits for it)
   --ack-run-id ID     flow control for lock-step runs: after each WORLD_STATE of run ID
                       publish a HEARTBEAT (process "logger", tick) and one every second;
-                      sim_process --wait-for-logger then never outruns the log
+                      sim_process --wait-for-logger then never outruns the log; implies --run-id ID
+  --run-id ID         record only run ID's messages (other runs on the same URL are left out)
+                      and stop only on its RUN_END
 
 reads: every channel; writes: HEARTBEAT (only with --ack-run-id).
 Stops cleanly on SIGINT / SIGTERM; every event is flushed as it is written.
@@ -34,7 +36,7 @@ example: helmsman_logger --output runs/x/run.lcmlog --lcm-url 'udpm://239.255.76
 int main(int argc, char** argv) {
   using namespace helmsman;
   try {
-    CliArgs args(argc, argv, {"--output", "--lcm-url", "--channels", "--ready-file", "--ack-run-id"},
+    CliArgs args(argc, argv, {"--output", "--lcm-url", "--channels", "--ready-file", "--ack-run-id", "--run-id"},
                  {"--help", "--stop-on-run-end", "--exit-with-parent", "--quiet"});
     if (args.flag("--help")) {
       std::cout << kHelp;
@@ -52,6 +54,7 @@ int main(int argc, char** argv) {
       std::ofstream ready(args.get("--ready-file", ""));
       if (!ready) throw std::runtime_error("--ready-file: cannot create " + args.get("--ready-file", ""));
     }
+    if (args.has("--run-id")) logger.set_run_id(args.get("--run-id", ""));
     if (args.has("--ack-run-id")) {
       logger.enable_acks(args.get("--ack-run-id", ""));
       logger.publish_heartbeat(heartbeat_t::STATE_READY);
@@ -77,6 +80,9 @@ int main(int argc, char** argv) {
     if (!args.flag("--quiet"))
       std::fprintf(stderr, "helmsman_logger: %lld events written to %s\n",
                    static_cast<long long>(logger.events_written()), output.c_str());
+    if (logger.other_run_messages() > 0)
+      std::fprintf(stderr, "helmsman_logger: %lld messages of other runs on the same URL not recorded\n",
+                   static_cast<long long>(logger.other_run_messages()));
     return 0;
   } catch (const UsageError& e) {
     std::cerr << "helmsman_logger: " << e.what() << "\n";

@@ -8,7 +8,6 @@ constexpr const char* kWorldState = "WORLD_STATE";           // out: world_state
 constexpr const char* kEvents = "EVENTS";                    // out and in: event_t
 constexpr const char* kHeartbeat = "HEARTBEAT";              // out and in: heartbeat_t
 constexpr const char* kCommandPrefix = "COMMAND_";           // in: command_t on COMMAND_<ship>
-constexpr const char* kCommandPattern = "COMMAND_.*";        // LCM subscription regex
 constexpr const char* kSimControl = "SIM_CONTROL";           // in: sim_control_t
 constexpr const char* kControlHandover = "CONTROL_HANDOVER"; // in: control_handover_t
 

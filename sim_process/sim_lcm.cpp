@@ -16,42 +16,28 @@ void LcmSimBus::publish(const world_state_t& msg) { lcm_.publish(sim_channels::k
 void LcmSimBus::publish(const event_t& msg) { lcm_.publish(sim_channels::kEvents, &msg); }
 void LcmSimBus::publish(const heartbeat_t& msg) { lcm_.publish(sim_channels::kHeartbeat, &msg); }
 
-namespace {
-// Free functions with a context pointer (subscribeFunction) rather than
-// member-function subscriptions: LCM 1.3's member-pointer trampoline
-// misbehaves under GCC's -fsanitize=vptr (the sanitizer build), this one does not.
-void on_command(const lcm::ReceiveBuffer*, const std::string&, const command_t* m, Simulator* sim) {
-  sim->on_command(*m);
-}
-void on_sim_control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* m, Simulator* sim) {
-  sim->on_sim_control(*m);
-}
-void on_handover(const lcm::ReceiveBuffer*, const std::string&, const control_handover_t* m, Simulator* sim) {
-  sim->on_handover(*m);
-}
-void on_heartbeat(const lcm::ReceiveBuffer*, const std::string&, const heartbeat_t* m, Simulator* sim) {
-  sim->on_heartbeat(*m);
-}
-void on_event(const lcm::ReceiveBuffer*, const std::string&, const event_t* m, Simulator* sim) {
-  sim->on_event(*m);
-}
-}  // namespace
-
-SimLcmInputs::SimLcmInputs(lcm::LCM& lcm, Simulator& sim) : lcm_(lcm), sim_(sim) {
-  Simulator* s = &sim_;
-  subs_.push_back(lcm_.subscribeFunction(sim_channels::kCommandPattern, &on_command, s));
-  subs_.push_back(lcm_.subscribeFunction(sim_channels::kSimControl, &on_sim_control, s));
-  subs_.push_back(lcm_.subscribeFunction(sim_channels::kControlHandover, &on_handover, s));
-  subs_.push_back(lcm_.subscribeFunction(sim_channels::kHeartbeat, &on_heartbeat, s));
-  subs_.push_back(lcm_.subscribeFunction(sim_channels::kEvents, &on_event, s));
-  for (lcm::Subscription* s : subs_)
-    if (s) s->setQueueCapacity(kQueueCapacity);
+void add_sim_routes(MessageGuard& guard, Simulator& sim) {
+  Simulator* s = &sim;
+  guard.route<command_t>(sim_channels::kCommandPrefix, [s](const command_t& m) { s->on_command(m); },
+                         kSimQueueCapacity, /*prefix=*/true);
+  guard.route<sim_control_t>(sim_channels::kSimControl, [s](const sim_control_t& m) { s->on_sim_control(m); },
+                             kSimQueueCapacity);
+  guard.route<control_handover_t>(sim_channels::kControlHandover,
+                                  [s](const control_handover_t& m) { s->on_handover(m); }, kSimQueueCapacity);
+  guard.route<heartbeat_t>(sim_channels::kHeartbeat, [s](const heartbeat_t& m) { s->on_heartbeat(m); },
+                           kSimQueueCapacity);
+  guard.route<event_t>(sim_channels::kEvents, [s](const event_t& m) { s->on_event(m); }, kSimQueueCapacity);
 }
 
-SimLcmInputs::~SimLcmInputs() {
-  for (lcm::Subscription* s : subs_)
-    if (s) lcm_.unsubscribe(s);
+MessageGuard make_sim_guard(Simulator& sim) {
+  Simulator* s = &sim;
+  return MessageGuard(sim_channels::kProcessName, [s](const std::string&, const std::string& text) {
+    s->report_warning(text);
+  });
 }
+
+SimLcmInputs::SimLcmInputs(lcm::LCM& lcm, Simulator& sim)
+    : guard_(make_sim_guard(sim)), subs_(lcm, (add_sim_routes(guard_, sim), guard_)) {}
 
 namespace {
 

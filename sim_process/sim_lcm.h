@@ -3,6 +3,7 @@
 // the stepping can be driven without LCM (tests/sim).
 #pragma once
 
+#include "common/lcm_guard.h"
 #include "sim_process/simulator.h"
 
 #include <lcm/lcm-cpp.hpp>
@@ -24,23 +25,26 @@ class LcmSimBus : public SimBus {
   lcm::LCM& lcm_;
 };
 
-// Subscribes COMMAND_.*, SIM_CONTROL, CONTROL_HANDOVER, HEARTBEAT and EVENTS
-// and forwards them to the simulator; unsubscribes when destroyed.
+// [messages] > 0: receive queue per subscription; LCM's default (30) can
+// drop commands when many ships answer one tick at once.
+constexpr int kSimQueueCapacity = 1000;
+
+// The simulator's inputs as guarded routes: COMMAND_<ship>, SIM_CONTROL,
+// CONTROL_HANDOVER, HEARTBEAT and EVENTS, each decoded and validated before
+// it reaches the Simulator's handler (tests feed bytes to guard.handle()).
+void add_sim_routes(MessageGuard& guard, Simulator& sim);
+// A guard whose drop warnings the simulator publishes as WARNING events.
+MessageGuard make_sim_guard(Simulator& sim);
+
+// Subscribes the routes of add_sim_routes on LCM; unsubscribes when destroyed.
 class SimLcmInputs {
  public:
-  // [messages] > 0: receive queue per subscription; LCM's default (30) can
-  // drop commands when many ships answer one tick at once.
-  static constexpr int kQueueCapacity = 1000;
-
   SimLcmInputs(lcm::LCM& lcm, Simulator& sim);
-  ~SimLcmInputs();
-  SimLcmInputs(const SimLcmInputs&) = delete;
-  SimLcmInputs& operator=(const SimLcmInputs&) = delete;
+  const MessageGuard& guard() const { return guard_; }
 
  private:
-  lcm::LCM& lcm_;
-  Simulator& sim_;
-  std::vector<lcm::Subscription*> subs_;
+  MessageGuard guard_;
+  GuardedSubscriptions subs_;
 };
 
 // Runs the simulator on the monotonic wall clock until it finishes: polls it,

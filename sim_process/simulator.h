@@ -156,6 +156,9 @@ class Simulator {
   void on_handover(const control_handover_t& msg);
   void on_heartbeat(const heartbeat_t& msg);
   void on_event(const event_t& msg);
+  // Publishes a WARNING event from outside the handlers (the input guard's
+  // report of dropped messages), stamped with the current sim time.
+  void report_warning(const std::string& text) { publish_event(event_t::KIND_WARNING, "", "", text); }
 
   // ---- wall-clock driver ----
   // Does whatever is due at wall time now_s [s] (monotonic, any origin, never

@@ -13,8 +13,10 @@ set(area_libs_autonomy helmsman_autonomy)
 set(area_libs_tools helmsman_tools)
 set(area_libs_navmesh helmsman_navmesh_gen)
 set(area_libs_integration helmsman_tools)
+# Property tests of every process's input handlers and the log readers.
+set(area_libs_fuzz helmsman_sim helmsman_autonomy helmsman_logger helmsman_tools)
 
-foreach(area common sim autonomy tools navmesh integration)
+foreach(area common sim autonomy tools navmesh integration fuzz)
   # *_test.cpp plus support files (fixtures, the process harness) of the folder
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(NOT srcs)

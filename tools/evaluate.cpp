@@ -231,6 +231,7 @@ int main(int argc, char** argv) {
     } else {
       try {
         const RunLog log = read_run_log(log_file.string());
+        for (const std::string& w : read_warnings(log)) std::cerr << "helmsman_evaluate: warning: " << w << "\n";
         cr.results = check_expectations(log, p.expectations);
         PlotOptions plot;
         plot.fit_to_tracks = true;

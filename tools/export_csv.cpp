@@ -67,12 +67,7 @@ int main(int argc, char** argv) {
 
   try {
     const helmsman::RunLog log = helmsman::read_run_log(log_path, options);
-    if (log.trailing_bytes > 0)
-      std::cerr << "helmsman_export_csv: warning: " << log_path << ": " << log.trailing_bytes
-                << " bytes after the last complete event ignored (log cut off?)\n";
-    if (log.num_undecodable > 0)
-      std::cerr << "helmsman_export_csv: warning: " << log_path << ": " << log.num_undecodable
-                << " messages on known channels did not decode (written with other message types?)\n";
+    for (const std::string& w : helmsman::read_warnings(log)) std::cerr << "helmsman_export_csv: warning: " << w << "\n";
     if (!out_path.empty()) {
       std::ofstream out(out_path, std::ios::binary);
       if (!out) {

@@ -92,12 +92,7 @@ int main(int argc, char** argv) {
 
   try {
     const helmsman::RunLog log = helmsman::read_run_log(log_path, options);
-    if (log.trailing_bytes > 0)
-      std::cerr << "helmsman_plot: warning: " << log_path << ": " << log.trailing_bytes
-                << " bytes after the last complete event ignored (log cut off?)\n";
-    if (log.num_undecodable > 0)
-      std::cerr << "helmsman_plot: warning: " << log_path << ": " << log.num_undecodable
-                << " messages on known channels did not decode (written with other message types?)\n";
+    for (const std::string& w : helmsman::read_warnings(log)) std::cerr << "helmsman_plot: warning: " << w << "\n";
     if (!plot.plan_times_s.empty() && log.plans.empty())
       std::cerr << "helmsman_plot: warning: " << log_path
                 << ": no PLANNER_DEBUG_<ship> messages, --at draws hulls only\n";

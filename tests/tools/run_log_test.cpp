@@ -1,9 +1,11 @@
 #include "tools/lib/run_log.h"
 
 #include "tools/log_fixture.h"
+#include "message_bytes.h"
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -263,5 +265,73 @@ TEST_CASE("unreadable files give an error that names the file", "[tools][run_log
       w.write("HEARTBEAT", make_event("r1", 0, 0, "x"));
     }
     CHECK(message_of(f.path) == f.path + ": no SCENARIO or WORLD_STATE message in the file");
+  }
+}
+
+TEST_CASE("malformed events between good ones are skipped and counted, the run is read", "[tools][run_log]") {
+  TempFile f("malformed.lcmlog");
+  std::vector<uint8_t> no_run_id = encode_bytes(make_world_state("r1", 1, {make_ship("alpha", 1, 0)}));
+  set_int32(no_run_id, 16, 0);  // run_id length 0: lcm-gen's decode threw std::length_error
+  std::vector<uint8_t> minus_ships = encode_bytes(make_world_state("r1", 1, {}));
+  set_int32(minus_ships, minus_ships.size() - 4, -1);  // num_ships -1
+  world_state_t nan_state = make_world_state("r1", 2, {make_ship("alpha", 2, 0)});
+  nan_state.ships[0].x_m = std::nan("");  // decodes, fails validation
+  {
+    LogWriter w(f.path);
+    w.write("SCENARIO", make_scenario("r1"));
+    w.write("WORLD_STATE", make_world_state("r1", 0, {make_ship("alpha", 0, 0)}));
+    w.write_raw("WORLD_STATE", no_run_id);
+    w.write_raw("WORLD_STATE", minus_ships);
+    w.write("WORLD_STATE", nan_state);
+    w.write("WORLD_STATE", make_world_state("r1", 1, {make_ship("alpha", 1, 0)}));
+    w.write_raw("EVENTS", std::vector<uint8_t>(90, 0xff));
+    w.write("WORLD_STATE", make_world_state("r1", 2, {make_ship("alpha", 2, 0)}));
+  }
+  const RunLog log = read_run_log(f.path);
+  CHECK(ticks_of(log) == std::vector<int64_t>{0, 1, 2});
+  CHECK(log.world_states[2].ships[0].x_m == 2.0);
+  CHECK(log.num_undecodable == 4);
+  CHECK(log.num_skipped_bytes == 0);
+  const std::vector<std::string> w = read_warnings(log);
+  REQUIRE(w.size() == 1);
+  CHECK_THAT(w[0], Catch::Contains("4 events skipped"));
+}
+
+TEST_CASE("a corrupt event header is skipped up to the next event's sync word", "[tools][run_log]") {
+  TempFile f("corrupt_header.lcmlog");
+  int64_t first = 0, second = 0;
+  {
+    LogWriter w(f.path);
+    first = w.write("SCENARIO", make_scenario("r1"));
+    second = w.write("WORLD_STATE", make_world_state("r1", 0, {make_ship("alpha", 0, 0)}));
+    w.write("WORLD_STATE", make_world_state("r1", 1, {make_ship("alpha", 1, 0)}));
+    w.write("WORLD_STATE", make_world_state("r1", 2, {make_ship("alpha", 2, 0)}));
+  }
+  // The second event's header: magic (4), eventnum (8), timestamp (8), then
+  // the channel length; lcm_eventlog_read_next_event ended the log there.
+  auto corrupt_at = [&](int64_t offset, std::vector<uint8_t> bytes) {
+    std::fstream io(f.path, std::ios::in | std::ios::out | std::ios::binary);
+    io.seekp(offset);
+    io.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  };
+  SECTION("channel length -1") {
+    corrupt_at(first + 20, {0xff, 0xff, 0xff, 0xff});
+    const RunLog log = read_run_log(f.path);
+    CHECK(ticks_of(log) == std::vector<int64_t>{1, 2});
+    CHECK(log.num_skipped_bytes == second);
+    CHECK(log.trailing_bytes == 0);
+  }
+  SECTION("data length beyond the end of the file") {
+    corrupt_at(first + 24, {0x7f, 0xff, 0xff, 0xff});
+    const RunLog log = read_run_log(f.path);
+    CHECK(ticks_of(log) == std::vector<int64_t>{1, 2});
+    CHECK(log.num_skipped_bytes == second);
+  }
+  SECTION("garbage in place of the magic") {
+    corrupt_at(first, {0, 0, 0, 0});
+    const RunLog log = read_run_log(f.path);
+    CHECK(ticks_of(log) == std::vector<int64_t>{1, 2});
+    CHECK(log.num_skipped_bytes == second);
+    CHECK(read_warnings(log).size() == 1);
   }
 }

@@ -1,11 +1,10 @@
 #include "tools/lib/run_log.h"
 
+#include "common/lcm_guard.h"
 #include "common/messages.h"
 
 #include "helmsman/planner_debug_t.hpp"
 #include "helmsman/scenario_t.hpp"
-
-#include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -53,28 +52,100 @@ void check_log_file(const std::string& path) {
     throw LogReadError(path + ": not an LCM log file (no LCM event magic at the start)");
 }
 
-// Calls f(event, end_offset) for every complete event until f returns false;
-// end_offset is the file position just after the event. Returns the end
-// offset of the last complete event that was read.
+// One event of an LCM log file (the eventlog format: magic 0xEDA1DA01,
+// event number, timestamp, channel length, data length, all big endian,
+// then the channel and the data).
+struct LogEvent {
+  std::string channel;
+  std::vector<uint8_t> data;
+};
+
+struct ScanStats {
+  int64_t end = 0;            // file offset just after the last complete event
+  int64_t skipped_bytes = 0;  // bytes between events that were no event (resynchronised over)
+};
+
+// Calls f(event) for every complete event until f returns false. Reads the
+// file itself rather than with lcm_eventlog_read_next_event, which ends the
+// whole log at the first event header it does not like: here a bad header
+// (channel length outside [1, 1000), data length beyond the end of the
+// file) is skipped, and reading goes on at the next sync word (the magic
+// that starts every event). A last event cut off by a killed logger is
+// the same as a bad header followed by no more sync word: everything before
+// it has been delivered.
 template <class F>
-int64_t for_each_event(const std::string& path, F&& f) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw LogReadError(path + ": cannot open as an LCM log: " + std::strerror(errno));
-  FILE* fp = log.getFilePtr();
-  int64_t end = 0;
-  // readNextEvent returns NULL at the end of the file and also on a short
-  // read, i.e. a last event cut off by a killed logger: everything before it
-  // has been delivered by then, which is the tolerance we want.
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
-    end = static_cast<int64_t>(std::ftell(fp));
-    if (!f(*ev)) break;
+ScanStats for_each_event(const std::string& path, F&& f) {
+  std::FILE* fp = std::fopen(path.c_str(), "rb");
+  if (!fp) throw LogReadError(path + ": cannot open as an LCM log: " + std::strerror(errno));
+  struct Closer {
+    std::FILE* fp;
+    ~Closer() { std::fclose(fp); }
+  } closer{fp};
+  std::error_code ec;
+  const auto file_size = static_cast<int64_t>(fs::file_size(path, ec));
+  constexpr uint32_t kMagic = 0xEDA1DA01u;
+  constexpr int32_t kMaxChannelLength = 1000;  // the limit lcm_eventlog_read_next_event applies
+  constexpr int64_t kHeaderBytes = 4 + 8 + 8 + 4 + 4;
+  ScanStats st;
+  int64_t pos = 0;  // offset of the next byte to read
+  auto read_be = [&](int n, uint64_t& v) {
+    v = 0;
+    for (int i = 0; i < n; ++i) {
+      const int c = std::getc(fp);
+      if (c == EOF) return false;
+      v = (v << 8) | static_cast<unsigned>(c);
+    }
+    pos += n;
+    return true;
+  };
+  LogEvent ev;
+  uint32_t window = 0;
+  int64_t window_bytes = 0;  // bytes in `window` (< 4 right after a resync)
+  int64_t gap_start = 0;     // where the bytes that are no event began
+  while (true) {
+    const int c = std::getc(fp);
+    if (c == EOF) break;
+    ++pos;
+    window = (window << 8) | static_cast<unsigned>(c);
+    if (++window_bytes < 4 || window != kMagic) continue;
+    const int64_t magic_at = pos - 4;
+    st.skipped_bytes += magic_at - gap_start;
+    uint64_t eventnum = 0, timestamp = 0, channellen = 0, datalen = 0;  // the first two are not used
+    const bool header = read_be(8, eventnum) && read_be(8, timestamp) && read_be(4, channellen) && read_be(4, datalen);
+    const auto clen = static_cast<int32_t>(channellen);
+    const auto dlen = static_cast<int32_t>(datalen);
+    const bool sane = header && clen > 0 && clen < kMaxChannelLength && dlen >= 0 &&
+                      magic_at + kHeaderBytes + clen + dlen <= file_size;
+    bool complete = false;
+    if (sane) {
+      ev.channel.resize(static_cast<std::size_t>(clen));
+      ev.data.resize(static_cast<std::size_t>(dlen));
+      complete = std::fread(&ev.channel[0], 1, ev.channel.size(), fp) == ev.channel.size() &&
+                 std::fread(ev.data.data(), 1, ev.data.size(), fp) == ev.data.size();
+    }
+    if (!complete) {
+      // Not an event (or one cut off): look for the next sync word after this one.
+      if (std::fseek(fp, static_cast<long>(magic_at + 1), SEEK_SET) != 0) break;
+      pos = magic_at + 1;
+      gap_start = magic_at;
+      window = 0;
+      window_bytes = 0;
+      continue;
+    }
+    pos = magic_at + kHeaderBytes + clen + dlen;
+    st.end = pos;
+    gap_start = pos;
+    window = 0;
+    window_bytes = 0;
+    if (!f(static_cast<const LogEvent&>(ev))) return st;
   }
-  return end;
+  // Bytes after the last event are trailing_bytes, not skipped ones.
+  return st;
 }
 
 template <class M>
-bool decode(const lcm::LogEvent& ev, M& msg) {
-  return ev.datalen >= 0 && msg.decode(ev.data, 0, ev.datalen) >= 0;
+bool decode(const LogEvent& ev, M& msg) {
+  return decode_checked(ev.data.data(), ev.data.size(), msg).empty();
 }
 
 // Pass 1: the run_id of the first SCENARIO, else of the first WORLD_STATE;
@@ -82,7 +153,7 @@ bool decode(const lcm::LogEvent& ev, M& msg) {
 // simulator publishes first, so this is cheap for real logs.
 std::string default_run_id(const std::string& path) {
   std::string from_scenario, from_world_state;
-  for_each_event(path, [&](const lcm::LogEvent& ev) {
+  for_each_event(path, [&](const LogEvent& ev) {
     if (ev.channel == kScenarioChannel) {
       scenario_t msg;
       if (decode(ev, msg)) {
@@ -190,7 +261,7 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
   // restarted publisher may repeat older ticks; the first copy is kept.
   std::map<int64_t, world_state_t> states;
 
-  const int64_t end = for_each_event(path, [&](const lcm::LogEvent& ev) {
+  const ScanStats scan = for_each_event(path, [&](const LogEvent& ev) {
     ++log.num_log_events;
     ++log.channel_counts[ev.channel];
     const std::string& ch = ev.channel;
@@ -256,7 +327,8 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
 
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
-  if (!ec && static_cast<int64_t>(size) > end) log.trailing_bytes = static_cast<int64_t>(size) - end;
+  if (!ec && static_cast<int64_t>(size) > scan.end) log.trailing_bytes = static_cast<int64_t>(size) - scan.end;
+  log.num_skipped_bytes = scan.skipped_bytes;
 
   log.world_states.reserve(states.size());
   for (auto& [tick, ws] : states) log.world_states.push_back(std::move(ws));
@@ -265,6 +337,20 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
     throw LogReadError(path + ": no SCENARIO or WORLD_STATE message of run '" + log.run_id +
                        "' (runs in the file: " + join(log.run_ids_seen) + ")");
   return log;
+}
+
+std::vector<std::string> read_warnings(const RunLog& log) {
+  std::vector<std::string> w;
+  if (log.trailing_bytes > 0)
+    w.push_back(log.file + ": " + std::to_string(log.trailing_bytes) +
+                " bytes after the last complete event ignored (log cut off?)");
+  if (log.num_undecodable > 0)
+    w.push_back(log.file + ": " + std::to_string(log.num_undecodable) +
+                " events skipped: they did not decode or failed validation (malformed or other message types)");
+  if (log.num_skipped_bytes > 0)
+    w.push_back(log.file + ": " + std::to_string(log.num_skipped_bytes) +
+                " bytes between events skipped (corrupt event header or data)");
+  return w;
 }
 
 }  // namespace helmsman

@@ -77,7 +77,10 @@ struct RunLog {
   std::vector<std::string> run_ids_seen;  // every run_id met, in order of first appearance
   int64_t num_log_events = 0;             // complete LCM events in the file
   int64_t num_republished_ticks = 0;      // WORLD_STATE messages dropped as repeats
-  int64_t num_undecodable = 0;            // events on a known channel that failed to decode
+  // Events on a known channel that did not decode or failed validation
+  // (common/lcm_guard.h): skipped, the rest of the run is read.
+  int64_t num_undecodable = 0;
+  int64_t num_skipped_bytes = 0;          // bytes between events that held no event (corrupt header or data)
   int64_t trailing_bytes = 0;             // bytes after the last complete event (truncated log)
   std::map<std::string, int64_t> channel_counts;  // events per channel, all runs
 
@@ -100,9 +103,17 @@ inline double utime_to_s(int64_t utime) { return static_cast<double>(utime) / 1e
 
 // Reads `path`. A truncated last event (log of a killed run) is tolerated:
 // everything before it is read and trailing_bytes says how much was left.
+// One bad event never fails the run: an event that does not decode or
+// validate is skipped (num_undecodable), a corrupt event header is skipped
+// up to the next event's sync word (num_skipped_bytes).
 // Throws LogReadError when the file is missing, unreadable or not an LCM log
 // (it must start with the LCM event magic 0xEDA1DA01), and when no SCENARIO
 // or WORLD_STATE message of the requested run is in it.
 RunLog read_run_log(const std::string& path, const RunLogOptions& options = {});
+
+// What a reader should tell the user about the read (cut-off log, skipped
+// events, skipped bytes), one line each without the program name; empty for
+// a clean log.
+std::vector<std::string> read_warnings(const RunLog& log);
 
 }  // namespace helmsman

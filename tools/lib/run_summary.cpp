@@ -97,6 +97,8 @@ RunSummary summarize(const RunLog& log) {
     sum.end_s = utime_to_s(log.world_states.back().utime);
   }
   sum.trailing_bytes = log.trailing_bytes;
+  sum.skipped_events = log.num_undecodable;
+  sum.skipped_bytes = log.num_skipped_bytes;
   sum.collisions = collisions_of(log);
   for (const event_t& e : log.events)
     if (e.kind == event_t::KIND_RUN_END) sum.run_end_event = true;
@@ -188,6 +190,9 @@ std::string format_summary(const RunSummary& sum) {
   if (!sum.run_end_event) out += ", no run-end event";
   if (sum.trailing_bytes > 0)
     out += ", log cut off (" + std::to_string(sum.trailing_bytes) + " bytes after the last event)";
+  if (sum.skipped_events > 0)
+    out += ", " + std::to_string(sum.skipped_events) + " malformed events skipped";
+  if (sum.skipped_bytes > 0) out += ", " + std::to_string(sum.skipped_bytes) + " corrupt bytes skipped";
   out += "\n";
   for (const ShipSummary& s : sum.ships) {
     out += "  " + s.name + " (" + s.vessel_class + ", " + to_string(s.type) + ", " + fixed1(s.length_m) +

@@ -61,6 +61,8 @@ struct RunSummary {
   std::vector<CollisionRecord> collisions;  // sim-time order
   bool run_end_event = false;  // an EVENTS KIND_RUN_END of this run is in the log
   int64_t trailing_bytes = 0;  // copied from the log: > 0 means it was cut off
+  int64_t skipped_events = 0;  // copied from the log (num_undecodable): malformed events not read
+  int64_t skipped_bytes = 0;   // copied from the log (num_skipped_bytes)
 };
 
 // Collisions of the run: KIND_COLLISION events, the same pair at the same
