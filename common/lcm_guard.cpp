@@ -1,5 +1,6 @@
 #include "common/lcm_guard.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -99,8 +100,10 @@ std::string check_polygon(const polygon_t& p) {
 
 template <class V, class F>
 void check_each(Check& c, const char* field, const V& v, F&& f) {
-  for (std::size_t i = 0; c.ok() && i < v.size(); ++i)
-    c.nested(std::string(field) + "[" + std::to_string(i) + "]", f(v[i]));
+  for (std::size_t i = 0; c.ok() && i < v.size(); ++i) {
+    const std::string why = f(v[i]);
+    if (!why.empty()) c.nested(std::string(field) + "[" + std::to_string(i) + "]", why);
+  }
 }
 
 // task_t without the envelope (also nested in ship_info_t).
@@ -262,10 +265,13 @@ std::string validate(const world_state_t& m) {
   c.nested("environment", check_environment(m.environment));
   c.count("num_ships", m.num_ships, m.ships);
   check_each(c, "ships", m.ships, check_ship_state);
-  if (c.ok()) {
-    std::set<std::string> names;
-    for (const ship_state_t& s : m.ships)
-      if (!names.insert(s.name).second) c.fail("ship '" + s.name + "' twice");
+  if (c.ok() && m.ships.size() > 1) {  // sorted pointers: no copies of the names
+    std::vector<const std::string*> names;
+    names.reserve(m.ships.size());
+    for (const ship_state_t& s : m.ships) names.push_back(&s.name);
+    std::sort(names.begin(), names.end(), [](const std::string* a, const std::string* b) { return *a < *b; });
+    for (std::size_t i = 1; c.ok() && i < names.size(); ++i)
+      if (*names[i] == *names[i - 1]) c.fail("ship '" + *names[i] + "' twice");
   }
   return c.result();
 }

@@ -66,19 +66,19 @@ std::string validate(const world_state_t& m);
 // success, else why the message cannot be used (never throws).
 template <class Msg>
 std::string decode_checked(const void* data, std::size_t size, Msg& out) {
-  const std::string type = Msg::getTypeName();
-  if (size > static_cast<std::size_t>(INT_MAX)) return type + ": " + std::to_string(size) + " bytes, too large";
+  const char* type = Msg::getTypeName();
+  if (size > static_cast<std::size_t>(INT_MAX)) return type + (": " + std::to_string(size)) + " bytes, too large";
   int n = -1;
   try {
     n = out.decode(data, 0, static_cast<int>(size));
-  } catch (const std::exception& e) {
-    return "does not decode as " + type + " (" + std::to_string(size) + " bytes): " + e.what();
+  } catch (const std::exception& e) {  // the hardened decoders do not throw; bad_alloc still could
+    return "does not decode as " + (type + (" (" + std::to_string(size))) + " bytes): " + e.what();
   }
-  if (n < 0) return "does not decode as " + type + " (" + std::to_string(size) + " bytes)";
+  if (n < 0) return "does not decode as " + (type + (" (" + std::to_string(size))) + " bytes)";
   if (static_cast<std::size_t>(n) != size)
-    return type + ": " + std::to_string(size - static_cast<std::size_t>(n)) + " bytes after the message";
+    return type + (": " + std::to_string(size - static_cast<std::size_t>(n))) + " bytes after the message";
   std::string why = validate(out);
-  return why.empty() ? why : type + ": " + why;
+  return why.empty() ? why : type + (": " + why);
 }
 
 // The run_id of a Helmsman message (every type that travels alone starts

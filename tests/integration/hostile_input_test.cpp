@@ -171,6 +171,19 @@ TEST_CASE("one malformed packet on any channel kills no process, and the run goe
   CHECK(speed_of_own(log.world_states.back()) > 2.0);
   CHECK(log.channel_counts.at("COMMAND_own") >= 350);
 
+  // The tools read the run as well, and say what they skipped.
+  {
+    ChildProcess csv({bin("helmsman_export_csv"), run.log_file, "-o", run.dir + "/t.csv", "--summary"},
+                     run.dir + "/export.log");
+    CHECK(csv.wait(std::chrono::milliseconds(60000)) == 0);
+    ChildProcess plot({bin("helmsman_plot"), run.log_file, "-o", run.dir + "/plot.svg"}, run.dir + "/plot.log");
+    CHECK(plot.wait(std::chrono::milliseconds(60000)) == 0);
+    const std::string out = read_file(run.dir + "/export.log");
+    CHECK_THAT(out, Catch::Contains("events skipped: they did not decode or failed validation"));
+    CHECK_THAT(out, Catch::Contains("malformed events skipped"));
+    CHECK_THAT(read_file(run.dir + "/plot.log"), Catch::Contains("events skipped"));
+  }
+
   // Every drop was reported, naming its channel.
   CHECK(has_warning(log, "sim_process", "COMMAND_own"));
   CHECK(has_warning(log, "sim_process", "SIM_CONTROL"));
