@@ -327,6 +327,15 @@ TEST_CASE("a corrupt event header is skipped up to the next event's sync word", 
     CHECK(ticks_of(log) == std::vector<int64_t>{1, 2});
     CHECK(log.num_skipped_bytes == second);
   }
+  SECTION("a data length too long swallows the next event: it is found again inside") {
+    const uint32_t datalen = static_cast<uint32_t>(second - log_event_size("WORLD_STATE", 0));
+    std::vector<uint8_t> be(4);
+    for (int i = 0; i < 4; ++i) be[static_cast<size_t>(i)] = static_cast<uint8_t>((datalen + 60) >> (24 - 8 * i));
+    corrupt_at(first + 24, be);
+    const RunLog log = read_run_log(f.path);
+    CHECK(ticks_of(log) == std::vector<int64_t>{1, 2});
+    CHECK(log.num_undecodable == 1);
+  }
   SECTION("garbage in place of the magic") {
     corrupt_at(first, {0, 0, 0, 0});
     const RunLog log = read_run_log(f.path);

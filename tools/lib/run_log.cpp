@@ -65,7 +65,12 @@ struct ScanStats {
   int64_t skipped_bytes = 0;  // bytes between events that were no event (resynchronised over)
 };
 
-// Calls f(event) for every complete event until f returns false. Reads the
+// What the scan does after an event: read on after it, stop, or (the event
+// was on a known channel but did not decode) look for the next sync word
+// inside it.
+enum class Next { next, stop, rescan };
+
+// Calls f(event) for every complete event until f returns Next::stop. Reads the
 // file itself rather than with lcm_eventlog_read_next_event, which ends the
 // whole log at the first event header it does not like: here a bad header
 // (channel length outside [1, 1000), data length beyond the end of the
@@ -109,7 +114,7 @@ ScanStats for_each_event(const std::string& path, F&& f) {
     window = (window << 8) | static_cast<unsigned>(c);
     if (++window_bytes < 4 || window != kMagic) continue;
     const int64_t magic_at = pos - 4;
-    st.skipped_bytes += magic_at - gap_start;
+    st.skipped_bytes += std::max<int64_t>(0, magic_at - gap_start);
     uint64_t eventnum = 0, timestamp = 0, channellen = 0, datalen = 0;  // the first two are not used
     const bool header = read_be(8, eventnum) && read_be(8, timestamp) && read_be(4, channellen) && read_be(4, datalen);
     const auto clen = static_cast<int32_t>(channellen);
@@ -133,11 +138,18 @@ ScanStats for_each_event(const std::string& path, F&& f) {
       continue;
     }
     pos = magic_at + kHeaderBytes + clen + dlen;
-    st.end = pos;
+    st.end = std::max(st.end, pos);
     gap_start = pos;
     window = 0;
     window_bytes = 0;
-    if (!f(static_cast<const LogEvent&>(ev))) return st;
+    const Next next = f(static_cast<const LogEvent&>(ev));
+    if (next == Next::stop) return st;
+    if (next == Next::rescan) {
+      // Its header may have been corrupt too (a wrong data length swallows
+      // the events after it): look for the next sync word inside it.
+      if (std::fseek(fp, static_cast<long>(magic_at + 1), SEEK_SET) != 0) break;
+      pos = magic_at + 1;
+    }
   }
   // Bytes after the last event are trailing_bytes, not skipped ones.
   return st;
@@ -158,13 +170,13 @@ std::string default_run_id(const std::string& path) {
       scenario_t msg;
       if (decode(ev, msg)) {
         from_scenario = msg.run_id;
-        return false;
+        return Next::stop;
       }
     } else if (from_world_state.empty() && ev.channel == kWorldStateChannel) {
       world_state_t msg;
       if (decode(ev, msg)) from_world_state = msg.run_id;
     }
-    return true;
+    return Next::next;
   });
   return !from_scenario.empty() ? from_scenario : from_world_state;
 }
@@ -263,12 +275,13 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
 
   const ScanStats scan = for_each_event(path, [&](const LogEvent& ev) {
     ++log.num_log_events;
+    bool bad = false;
     ++log.channel_counts[ev.channel];
     const std::string& ch = ev.channel;
     if (ch == kScenarioChannel) {
       scenario_t msg;
       if (!decode(ev, msg)) {
-        ++log.num_undecodable;
+        bad = true;
       } else {
         note_run(msg.run_id);
         if (msg.run_id == log.run_id && !log.scenario) log.scenario = from_message(msg);
@@ -276,7 +289,7 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
     } else if (ch == kWorldStateChannel) {
       world_state_t msg;
       if (!decode(ev, msg)) {
-        ++log.num_undecodable;
+        bad = true;
       } else {
         note_run(msg.run_id);
         if (msg.run_id == log.run_id) {
@@ -289,7 +302,7 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
     } else if (ch == kEventsChannel) {
       event_t msg;
       if (!decode(ev, msg)) {
-        ++log.num_undecodable;
+        bad = true;
       } else {
         note_run(msg.run_id);
         if (msg.run_id == log.run_id) log.events.push_back(std::move(msg));
@@ -297,7 +310,7 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
     } else if (starts_with(ch, kRoutePrefix)) {
       route_t msg;
       if (!decode(ev, msg)) {
-        ++log.num_undecodable;
+        bad = true;
       } else {
         note_run(msg.run_id);
         if (msg.ship.empty()) msg.ship = ch.substr(std::strlen(kRoutePrefix));
@@ -306,7 +319,7 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
     } else if (starts_with(ch, kTaskPrefix)) {
       task_t msg;
       if (!decode(ev, msg)) {
-        ++log.num_undecodable;
+        bad = true;
       } else {
         note_run(msg.run_id);
         if (msg.ship.empty()) msg.ship = ch.substr(std::strlen(kTaskPrefix));
@@ -315,14 +328,16 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
     } else if (options.load_plans && starts_with(ch, kPlannerDebugPrefix)) {
       planner_debug_t msg;
       if (!decode(ev, msg)) {
-        ++log.num_undecodable;
+        bad = true;
       } else {
         note_run(msg.run_id);
         if (msg.ship.empty()) msg.ship = ch.substr(std::strlen(kPlannerDebugPrefix));
         if (msg.run_id == log.run_id) log.plans.push_back(chosen_path(msg));
       }
     }
-    return true;
+    if (!bad) return Next::next;
+    ++log.num_undecodable;
+    return Next::rescan;
   });
 
   std::error_code ec;
