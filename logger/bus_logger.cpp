@@ -53,10 +53,23 @@ void RunStatusFile::update(const LoggedRunStatus& s, clock::time_point now) {
 }
 
 BusLogger::BusLogger(lcm::LCM& lcm, const std::string& path, const std::string& channel_regex)
-    : lcm_(lcm), path_(path) {
+    : lcm_(lcm),
+      path_(path),
+      guard_("helmsman_logger", [this](const std::string&, const std::string& text) {
+        event_t e{};
+        e.run_id = run_id_;
+        e.kind = event_t::KIND_WARNING;
+        e.source = "logger";
+        e.text = text;
+        lcm_.publish("EVENTS", &e);
+      }) {
   log_ = lcm_eventlog_create(path.c_str(), "w");
   if (!log_) throw std::runtime_error(path + ": cannot open the log file for writing: " + std::strerror(errno));
   sub_ = lcm_.subscribeFunction(channel_regex, &on_raw_message, this);
+  if (!sub_) {
+    close();
+    throw std::runtime_error("--channels: LCM cannot use '" + channel_regex + "' as a channel regex");
+  }
   sub_->setQueueCapacity(kQueueCapacity);
 }
 
@@ -87,26 +100,29 @@ void BusLogger::publish_heartbeat(int8_t state) {
 
 void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   if (!log_) return;
+  if (!run_id_.empty()) {
+    const std::optional<std::string> id = peek_run_id(rbuf->data, rbuf->data_size);
+    if (id && *id != run_id_) {
+      ++other_run_messages_;
+      return;
+    }
+  }
   if (channel == "SCENARIO") {
     // Republished every wall second for late joiners; the log needs each
     // distinct scenario once (a changed one, another run's, is logged).
     // A copy differs only in its utime stamps: compare without them.
     scenario_t sc;
-    try {
-      if (sc.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0) {
-        sc.utime = 0;
-        for (auto& ship : sc.ships) ship.task.utime = 0;  // nested stamps too
-        std::vector<uint8_t> bytes(static_cast<size_t>(sc.getEncodedSize()));
-        sc.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-        if (bytes == last_scenario_) {
-          ++scenario_copies_skipped_;
-          return;
-        }
-        last_scenario_ = std::move(bytes);
+    if (guard_.decode(channel, rbuf->data, rbuf->data_size, sc)) {
+      sc.utime = 0;
+      for (auto& ship : sc.ships) ship.task.utime = 0;  // nested stamps too
+      std::vector<uint8_t> bytes(static_cast<size_t>(sc.getEncodedSize()));
+      sc.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+      if (bytes == last_scenario_) {
+        ++scenario_copies_skipped_;
+        return;
       }
-    } catch (const std::exception&) {
-      // Undecodable: logged as it came (the readers skip it).
-    }
+      last_scenario_ = std::move(bytes);
+    }  // else undecodable: logged as it came (the readers skip it)
   }
   lcm_eventlog_event_t ev{};
   ev.eventnum = events_;
@@ -121,7 +137,7 @@ void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& ch
   ++counts_[channel];
   if (channel == "WORLD_STATE") {
     world_state_t ws;
-    if (ws.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0) {
+    if (guard_.decode(channel, rbuf->data, rbuf->data_size, ws)) {
       status_.tick = ws.tick;
       status_.sim_time_s = static_cast<double>(ws.utime) * 1e-6;
       if (!ack_run_id_.empty() && ws.run_id == ack_run_id_) {
@@ -132,7 +148,7 @@ void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& ch
   }
   if (channel == "EVENTS") {
     event_t e;
-    if (e.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0) {
+    if (guard_.decode(channel, rbuf->data, rbuf->data_size, e) && (run_id_.empty() || e.run_id == run_id_)) {
       if (e.kind == event_t::KIND_RUN_END) run_ended_ = true;
       if (e.kind == event_t::KIND_WARNING) ++status_.warnings;
       if (e.kind == event_t::KIND_ERROR) ++status_.errors;

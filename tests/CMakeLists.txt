@@ -15,8 +15,10 @@ set(area_libs_navmesh helmsman_navmesh_gen)
 set(area_libs_integration helmsman_tools)
 # in-process closed loops (simulator + autonomy cores) for per-cycle budgets
 set(area_libs_budget helmsman_sim helmsman_autonomy helmsman_navmesh_gen)
+# Property tests of every process's input handlers and the log readers.
+set(area_libs_fuzz helmsman_sim helmsman_autonomy helmsman_logger helmsman_tools)
 
-foreach(area common sim autonomy tools navmesh integration budget)
+foreach(area common sim autonomy tools navmesh integration budget fuzz)
   # *_test.cpp plus support files (fixtures, the process harness) of the folder
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(NOT srcs)
