@@ -6,6 +6,8 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace helmsman {
@@ -36,6 +38,14 @@ double signed_area(const Polygon& poly);
 // Point in polygon (boundary counts as inside), any orientation, simple polygon.
 bool point_in_polygon(const Vec2& p, const Polygon& poly);
 bool is_convex(const Polygon& poly);
+// Why `poly` is not a simple polygon, e.g. "edge 3 crosses edge 7", or
+// nullopt when it is one. Simple: >= 3 pairwise distinct points, no edge meets
+// another except its two neighbours at their shared vertex; neighbours may be
+// collinear (a vertex in the middle of a straight side) but not fold back
+// over each other. Edge i joins points i and i + 1 (mod n). O(n log n):
+// a Shamos-Hoey sweep over the edges with exact orientation predicates, so
+// touching and collinear cases are decided without rounding.
+std::optional<std::string> polygon_simplicity_problem(const Polygon& poly);
 Vec2 centroid(const Polygon& poly);
 
 // An oriented rectangle: a ship hull for collision checks (SPEC section 1).
