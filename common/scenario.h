@@ -76,6 +76,9 @@ struct Task {
   std::vector<Vec2> points_m;  // goal (1), waypoints (>= 1) or the two ports
   bool loop = false;           // waypoints: start again at the first
   double dwell_s = 0.0;        // [s] stay at each port / waypoint
+  // The file says that some point is meant to be out of reach (`unreachable:
+  // expected`): `helmsman_scenario check` then skips the route check.
+  bool unreachable_expected = false;
 };
 
 struct Ship {
@@ -142,5 +145,60 @@ struct Scenario {
   // Area rectangle, counter-clockwise.
   Polygon area_polygon() const;
 };
+
+// Accepted ranges of scenario values, listed in scenarios/FORMAT.md. They are
+// physical bounds with a margin, so that a slip (1e300, 1e-9) is an error
+// rather than a run that hangs or means nothing.
+namespace scenario_limits {
+constexpr double kMaxCoordinate_m = 1e7;    // |x|, |y| of any point: a quarter of the Earth's circumference
+constexpr double kMinAreaSide_m = 1.0;      // area.length_m, area.width_m
+constexpr double kMaxAreaSide_m = 2e6;      // a whole sea (the North Sea is ~1000 km long)
+constexpr double kMaxAngle_rad = 2.0 * kPi; // headings and directions in [-2 pi, 2 pi]
+constexpr double kMaxWind_mps = 100.0;      // above any hurricane's sustained wind (Patricia 2015: ~96 m/s)
+constexpr double kMaxCurrent_mps = 10.0;    // the fastest tidal races (Saltstraumen, ~10 m/s)
+constexpr double kMaxDuration_s = 30.0 * 86400.0;  // 30 days of sim time
+constexpr double kMinDt_s = 1e-3;           // simulation step
+constexpr double kMaxDt_s = 10.0;
+constexpr double kMinSpeedFactor = 0.01;    // real-time mode
+constexpr double kMaxSpeedFactor = 1000.0;
+constexpr double kMinShipLength_m = 0.1;    // length_m (drones and models) ...
+constexpr double kMaxShipLength_m = 500.0;  // ... to the largest ships built (~460 m)
+constexpr double kMinBeam_m = 0.05;
+constexpr double kMaxBeam_m = 100.0;        // the widest hulls are ~70 m
+constexpr double kMaxHeight_m = 200.0;      // air draught
+constexpr double kMaxShipSpeed_mps = 50.0;  // v_max_mps and -v_min_mps: ~100 kn, racing craft
+constexpr double kMaxAcceleration_mps2 = 10.0;  // a_max_mps2 and -a_min_mps2: ~1 g
+constexpr double kMaxTurnRate_radps = 2.0;  // omega_max_radps: ~115 deg/s, a jet ski
+constexpr double kMaxDriftFactor = 1.0;     // tau_wind, tau_current: a share of the flow
+constexpr double kMaxClearanceMargin_m = 10000.0;
+constexpr double kMaxTsaSize_m = 2e6;       // tsas length_m, width_m
+}  // namespace scenario_limits
+
+// LCM channels named per ship: <prefix><ship>. LCM refuses channel names
+// longer than LCM_MAX_CHANNEL_NAME_LENGTH (63, lcm/lcm.h) and compiles
+// subscriptions as regular expressions.
+constexpr const char* kShipChannelPrefixes[] = {"COMMAND_", "TASK_", "ROUTE_", "PLANNER_DEBUG_"};
+constexpr size_t kLcmMaxChannelLength = 63;
+// 63 - strlen("PLANNER_DEBUG_"), the longest prefix.
+constexpr size_t kMaxShipNameLength = 49;
+// Scenario names name the run folder <runs-dir>/<name>-<timestamp>.
+constexpr size_t kMaxScenarioNameLength = 100;
+
+// Why `name` cannot name a ship, or nullopt: 1 to kMaxShipNameLength
+// characters from [A-Za-z0-9_-], starting with a letter or digit (no
+// regular-expression characters, no path separators).
+std::optional<std::string> ship_name_problem(const std::string& name);
+// Why `name` cannot name a scenario (and so a folder), or nullopt: 1 to
+// kMaxScenarioNameLength characters from [A-Za-z0-9_.-], starting with a
+// letter or digit (so never "..", "/" or a hidden name).
+std::optional<std::string> scenario_name_problem(const std::string& name);
+
+// Why a ship cannot be sent to `p`, e.g. "(5000, 0) lies outside the area",
+// or nullopt: finite, inside the area (border included), not on land.
+std::optional<std::string> water_point_problem(const Scenario& sc, const Vec2& p);
+// Why `task` cannot run in `sc` (unknown kind, wrong number of points, a
+// point that water_point_problem rejects, dwell_s out of range), or nullopt.
+// Used by the loader and for TASK_<ship> messages at run time.
+std::optional<std::string> task_problem(const Scenario& sc, const Task& task);
 
 }  // namespace helmsman

@@ -31,11 +31,13 @@ class Field {
     return *this;
   }
 
-  [[noreturn]] void fail(const std::string& what) const {
+  [[noreturn]] void fail(const std::string& what) const { throw ScenarioError(message(what)); }
+  // "file:line:column: path: what", as fail() would throw it.
+  std::string message(const std::string& what) const {
     const YAML::Mark m = node_ && node_.Mark().line >= 0 ? node_.Mark() : parent_mark_;
     std::ostringstream os;
     os << *file_ << ':' << (m.line + 1) << ':' << (m.column + 1) << ": " << path_ << ": " << what;
-    throw ScenarioError(os.str());
+    return os.str();
   }
 
   bool present() const { return node_.IsDefined() && !node_.IsNull(); }
@@ -85,6 +87,18 @@ class Field {
     return v;
   }
   double number_or(double dflt) const { return present() ? number() : dflt; }
+  // A number in [lo, hi] ((lo, hi] with lo_open); the error states the range.
+  double number_in(double lo, double hi, bool lo_open = false) const {
+    const double v = number();
+    if (!(lo_open ? v > lo : v >= lo) || !(v <= hi))
+      fail("must be in " + std::string(lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(v));
+    return v;
+  }
+  double number_in_or(double dflt, double lo, double hi, bool lo_open = false) const {
+    return present() ? number_in(lo, hi, lo_open) : dflt;
+  }
+  // (0, hi] and [lo, 0): quantities that must not be zero.
+  double positive_up_to(double hi) const { return number_in(0.0, hi, true); }
   double positive_or(double dflt) const {
     const double v = number_or(dflt);
     if (!(v > 0.0)) fail("must be > 0, got " + fmt(v));
@@ -114,7 +128,9 @@ class Field {
   Vec2 point() const {
     require();
     if (!node_.IsSequence() || node_.size() != 2) fail("expected a point [x_m, y_m]");
-    return {(*this)[0].number(), (*this)[1].number()};
+    using scenario_limits::kMaxCoordinate_m;
+    return {(*this)[0].number_in(-kMaxCoordinate_m, kMaxCoordinate_m),
+            (*this)[1].number_in(-kMaxCoordinate_m, kMaxCoordinate_m)};
   }
   std::vector<Vec2> points(size_t min_count) const {
     require();
@@ -145,11 +161,16 @@ class Field {
   YAML::Mark parent_mark_;
 };
 
-// A velocity given as direction (where it moves towards) and speed.
-Vec2 read_flow(const Field& f) {
+using namespace scenario_limits;
+
+// An angle in [-2 pi, 2 pi].
+double read_angle(const Field& f, double dflt) { return f.number_in_or(dflt, -kMaxAngle_rad, kMaxAngle_rad); }
+
+// A velocity given as direction (where it moves towards) and speed in [0, max_speed_mps].
+Vec2 read_flow(const Field& f, double max_speed_mps) {
   f.only_keys({"direction_rad", "speed_mps"});
-  const double dir = f["direction_rad"].number_or(0.0);
-  const double speed = f["speed_mps"].non_negative_or(0.0);
+  const double dir = read_angle(f["direction_rad"], 0.0);
+  const double speed = f["speed_mps"].number_in_or(0.0, 0.0, max_speed_mps);
   return heading_vector(dir) * speed;
 }
 
@@ -162,20 +183,14 @@ double read_sight_ratio(const Field& f, double dflt) {
 // Land and navmesh polygons must be simple; orientation is normalised to CCW.
 Polygon read_polygon(const Field& f) {
   Polygon poly = f.points(3);
-  const size_t n = poly.size();
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 1; j < n; ++j) {
-      if ((j + 1) % n == i || j == i + 1) continue;  // adjacent edges share a vertex
-      if (segments_intersect(poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n]))
-        f.fail("polygon is not simple: edge " + std::to_string(i) + " crosses edge " + std::to_string(j));
-    }
+  if (const auto problem = polygon_simplicity_problem(poly)) f.fail("polygon is not simple: " + *problem);
   if (std::abs(signed_area(poly)) <= 1e-9) f.fail("polygon has zero area");
   if (signed_area(poly) < 0.0) std::reverse(poly.begin(), poly.end());
   return poly;
 }
 
 Task read_task(const Field& f) {
-  f.only_keys({"goal", "waypoints", "shuttle", "loop", "dwell_s"});
+  f.only_keys({"goal", "waypoints", "shuttle", "loop", "dwell_s", "unreachable"});
   Task t;
   int kinds = 0;
   if (f["goal"].present()) {
@@ -198,7 +213,14 @@ Task read_task(const Field& f) {
   if (kinds == 0) f.fail("missing goal, waypoints or shuttle");
   t.loop = f["loop"].boolean_or(false);
   if (t.loop && t.kind != TaskKind::waypoints) f["loop"].fail("loop applies to waypoints only");
-  t.dwell_s = f["dwell_s"].non_negative_or(0.0);
+  t.dwell_s = f["dwell_s"].number_in_or(0.0, 0.0, kMaxDuration_s);
+  const Field unreachable = f["unreachable"];
+  if (unreachable.present()) {
+    if (unreachable.text() != "expected")
+      unreachable.fail("expected the word expected (a point of this task is meant to be out of reach), got '" +
+                       unreachable.text() + "'");
+    t.unreachable_expected = true;
+  }
   return t;
 }
 
@@ -213,19 +235,21 @@ VesselClass read_class(const std::string& name, const Field& f) {
     type.fail("unknown vessel type '" + type.text() +
               "' (expected power_driven, sailing, fishing, restricted, not_under_command, constrained_by_draught)");
   c.type = *t;
-  c.length_m = f["length_m"].require().positive_or(c.length_m);
-  c.beam_m = f["beam_m"].require().positive_or(c.beam_m);
-  c.height_m = f["height_m"].non_negative_or(c.height_m);
+  c.length_m = f["length_m"].number_in(kMinShipLength_m, kMaxShipLength_m);
+  c.beam_m = f["beam_m"].number_in(kMinBeam_m, kMaxBeam_m);
+  c.height_m = f["height_m"].number_in_or(c.height_m, 0.0, kMaxHeight_m);
   c.v_min_mps = f["v_min_mps"].number_or(c.v_min_mps);
-  c.v_max_mps = f["v_max_mps"].require().positive_or(c.v_max_mps);
   if (c.v_min_mps > 0.0) f["v_min_mps"].fail("must be <= 0 (ships must be able to stop), got " + Field::fmt(c.v_min_mps));
-  c.a_max_mps2 = f["a_max_mps2"].require().positive_or(c.a_max_mps2);
+  if (c.v_min_mps < -kMaxShipSpeed_mps) f["v_min_mps"].number_in(-kMaxShipSpeed_mps, 0.0);
+  c.v_max_mps = f["v_max_mps"].positive_up_to(kMaxShipSpeed_mps);
+  c.a_max_mps2 = f["a_max_mps2"].positive_up_to(kMaxAcceleration_mps2);
   c.a_min_mps2 = f["a_min_mps2"].require().number();
   if (!(c.a_min_mps2 < 0.0)) f["a_min_mps2"].fail("must be < 0 (largest deceleration), got " + Field::fmt(c.a_min_mps2));
-  c.omega_max_radps = f["omega_max_radps"].require().positive_or(c.omega_max_radps);
-  c.tau_wind = f["tau_wind"].non_negative_or(c.tau_wind);
-  c.tau_current = f["tau_current"].non_negative_or(c.tau_current);
-  c.clearance_margin_m = f["clearance_margin_m"].non_negative_or(c.clearance_margin_m);
+  if (c.a_min_mps2 < -kMaxAcceleration_mps2) f["a_min_mps2"].number_in(-kMaxAcceleration_mps2, 0.0);
+  c.omega_max_radps = f["omega_max_radps"].positive_up_to(kMaxTurnRate_radps);
+  c.tau_wind = f["tau_wind"].number_in_or(c.tau_wind, 0.0, kMaxDriftFactor);
+  c.tau_current = f["tau_current"].number_in_or(c.tau_current, 0.0, kMaxDriftFactor);
+  c.clearance_margin_m = f["clearance_margin_m"].number_in_or(c.clearance_margin_m, 0.0, kMaxClearanceMargin_m);
   c.combiner = f["combiner"].text_or(c.combiner);
   if (c.combiner != "potential_field" && c.combiner != "search_tree")
     f["combiner"].fail("expected potential_field or search_tree, got '" + c.combiner + "'");
@@ -248,9 +272,9 @@ Tsa read_tsa(const Field& f, size_t index) {
   Tsa t;
   t.name = f["name"].text_or("tsa" + std::to_string(index));
   t.center_m = f["center_m"].point();
-  t.angle_rad = f["angle_rad"].require().number();
-  t.length_m = f["length_m"].require().positive_or(1.0);
-  t.width_m = f["width_m"].require().positive_or(1.0);
+  t.angle_rad = read_angle(f["angle_rad"].require(), 0.0);
+  t.length_m = f["length_m"].positive_up_to(kMaxTsaSize_m);
+  t.width_m = f["width_m"].positive_up_to(kMaxTsaSize_m);
   t.separation_width_m = f["separation_width_m"].non_negative_or(0.0);
   if (t.separation_width_m >= t.width_m)
     f["separation_width_m"].fail("must be smaller than width_m (" + Field::fmt(t.width_m) + ")");
@@ -261,8 +285,8 @@ void read_map(const Field& f, const LoadOptions& opts, Scenario& sc, Field& navm
   f.require().only_keys({"area", "land", "navmesh"});
   const Field area = f["area"];
   area.require().only_keys({"length_m", "width_m"});
-  sc.area_length_m = area["length_m"].require().positive_or(1.0);
-  sc.area_width_m = area["width_m"].require().positive_or(1.0);
+  sc.area_length_m = area["length_m"].number_in(kMinAreaSide_m, kMaxAreaSide_m);
+  sc.area_width_m = area["width_m"].number_in(kMinAreaSide_m, kMaxAreaSide_m);
   const Field land = f["land"];
   if (land.present()) {
     land.sequence();
@@ -283,13 +307,61 @@ void read_map(const Field& f, const LoadOptions& opts, Scenario& sc, Field& navm
 }
 
 void check_inside_water(const Scenario& sc, const Field& f, const Vec2& p, const std::string& what) {
-  const double hx = 0.5 * sc.area_length_m, hy = 0.5 * sc.area_width_m;
-  if (std::abs(p.x()) > hx || std::abs(p.y()) > hy)
-    f.fail(what + " (" + Field::fmt(p.x()) + ", " + Field::fmt(p.y()) + ") lies outside the area");
-  for (size_t i = 0; i < sc.land.size(); ++i)
-    if (point_in_polygon(p, sc.land[i]))
-      f.fail(what + " (" + Field::fmt(p.x()) + ", " + Field::fmt(p.y()) + ") lies on land polygon " +
-             std::to_string(i));
+  if (const auto problem = water_point_problem(sc, p)) f.fail(what + " " + *problem);
+}
+
+// Run settings beyond all use (a step of 1e-9 s, a run of 1e300 s).
+void check_run_ranges(const Field& run, const RunSettings& r) {
+  auto in = [&](const char* key, double v, double lo, double hi, bool lo_open) {
+    if (!(lo_open ? v > lo : v >= lo) || !(v <= hi))
+      run[key].fail("must be in " + std::string(lo_open ? "(" : "[") + Field::fmt(lo) + ", " + Field::fmt(hi) +
+                    "], got " + Field::fmt(v));
+  };
+  in("duration_s", r.duration_s, 0.0, kMaxDuration_s, true);
+  in("dt_s", r.dt_s, kMinDt_s, kMaxDt_s, false);
+  in("speed_factor", r.speed_factor, kMinSpeedFactor, kMaxSpeedFactor, false);
+  in("history_interval_s", r.history_interval_s, 0.0, kMaxDuration_s, true);
+}
+
+// Task points that no route on the class's navmesh reaches, one message per
+// point (in the file:line:column form of every other error).
+void check_routes(const Scenario& sc, const Field& ships, std::vector<std::string>& problems) {
+  std::map<std::string, NavMesh> meshes;
+  for (size_t i = 0; i < sc.ships.size(); ++i) {
+    const Ship& s = sc.ships[i];
+    if (s.control != ControlMode::autonomous || s.task.kind == TaskKind::none) continue;
+    auto mesh = meshes.find(s.vessel_class);
+    if (mesh == meshes.end())
+      mesh = meshes.emplace(s.vessel_class, NavMesh(sc.navmesh_for(sc.class_of(s)))).first;
+    const Field task = ships[i]["task"];
+    const char* key = to_string(s.task.kind);  // the task's YAML key: goal, waypoints or shuttle
+    std::vector<std::string> found;
+    Vec2 from = s.position_m;
+    std::string from_text = "its start position";
+    const std::vector<Vec2>& pts = s.task.points_m;
+    for (size_t k = 0; k < pts.size(); ++k) {
+      const Route r = mesh->second.plan(from, pts[k]);
+      const Field f = s.task.kind == TaskKind::move_to ? task[key] : task[key][k];
+      std::ostringstream os;
+      os << "ship '" << s.name << "': no route from " << from_text << " (" << from.x() << ", " << from.y()
+         << ") reaches " << (s.task.kind == TaskKind::move_to ? "the goal" : "point " + std::to_string(k)) << " ("
+         << pts[k].x() << ", " << pts[k].y() << ") on the navmesh of class '" << s.vessel_class << "': " << r.reason
+         << " (if that is intended, add `unreachable: expected` to the task)";
+      if (!r.valid) {
+        found.push_back(f.message(os.str()));
+        continue;  // the next leg starts where the ship still is
+      }
+      from = pts[k];
+      from_text = "point " + std::to_string(k);
+    }
+    if (s.task.unreachable_expected) {
+      if (found.empty())
+        problems.push_back(task["unreachable"].message(
+            "ship '" + s.name + "': the task is marked unreachable, but a route reaches every point of it"));
+      continue;
+    }
+    problems.insert(problems.end(), found.begin(), found.end());
+  }
 }
 
 Scenario parse(const YAML::Node& root, const std::string& file, const LoadOptions& opts) {
@@ -300,6 +372,7 @@ Scenario parse(const YAML::Node& root, const std::string& file, const LoadOption
   Scenario sc;
   sc.source_file = file;
   sc.name = top["name"].text();
+  if (const auto problem = scenario_name_problem(sc.name)) top["name"].fail(*problem);
   sc.description = top["description"].text_or("");
 
   Field navmesh_field = top;
@@ -313,8 +386,8 @@ Scenario parse(const YAML::Node& root, const std::string& file, const LoadOption
 
   const Field env = top["environment"];
   env.only_keys({"wind", "current", "sight_ratio", "changes"});
-  if (env["wind"].present()) sc.environment.wind_mps = read_flow(env["wind"]);
-  if (env["current"].present()) sc.environment.current_mps = read_flow(env["current"]);
+  if (env["wind"].present()) sc.environment.wind_mps = read_flow(env["wind"], kMaxWind_mps);
+  if (env["current"].present()) sc.environment.current_mps = read_flow(env["current"], kMaxCurrent_mps);
   sc.environment.sight_ratio = read_sight_ratio(env["sight_ratio"], 1.0);
   const Field changes = env["changes"];
   if (changes.present()) {
@@ -324,11 +397,11 @@ Scenario parse(const YAML::Node& root, const std::string& file, const LoadOption
       const Field c = changes[i];
       c.only_keys({"t_s", "wind", "current", "sight_ratio"});
       EnvironmentChange ec;
-      ec.t_s = c["t_s"].require().non_negative_or(0.0);
+      ec.t_s = c["t_s"].require().number_in(0.0, kMaxDuration_s);
       if (ec.t_s < last_t) c["t_s"].fail("changes must be sorted by t_s");
       last_t = ec.t_s;
-      if (c["wind"].present()) ec.wind_mps = read_flow(c["wind"]);
-      if (c["current"].present()) ec.current_mps = read_flow(c["current"]);
+      if (c["wind"].present()) ec.wind_mps = read_flow(c["wind"], kMaxWind_mps);
+      if (c["current"].present()) ec.current_mps = read_flow(c["current"], kMaxCurrent_mps);
       if (c["sight_ratio"].present()) ec.sight_ratio = read_sight_ratio(c["sight_ratio"], 1.0);
       sc.environment_changes.push_back(ec);
     }
@@ -350,14 +423,13 @@ Scenario parse(const YAML::Node& root, const std::string& file, const LoadOption
     f.only_keys({"name", "class", "position_m", "heading_rad", "speed_mps", "control", "task"});
     Ship s;
     s.name = f["name"].text();
-    if (s.name.empty() || s.name.find_first_of(" \t/.*") != std::string::npos)
-      f["name"].fail("ship names must be non-empty without spaces, '/', '.' or '*' (they name LCM channels)");
+    if (const auto problem = ship_name_problem(s.name)) f["name"].fail(*problem);
     if (!names.insert(s.name).second) f["name"].fail("duplicate ship name '" + s.name + "'");
     s.vessel_class = f["class"].text();
     if (!sc.classes.count(s.vessel_class)) f["class"].fail("unknown vessel class '" + s.vessel_class + "'");
     s.position_m = f["position_m"].point();
     check_inside_water(sc, f["position_m"], s.position_m, "position");
-    s.heading_rad = normalize_angle(f["heading_rad"].number_or(0.0));
+    s.heading_rad = normalize_angle(read_angle(f["heading_rad"], 0.0));
     s.speed_mps = f["speed_mps"].number_or(0.0);
     const VesselClass& c = sc.classes.at(s.vessel_class);
     if (s.speed_mps < c.v_min_mps || s.speed_mps > c.v_max_mps)
@@ -399,6 +471,8 @@ Scenario parse(const YAML::Node& root, const std::string& file, const LoadOption
     sc.expectations_yaml = out.c_str();
   }
 
+  check_run_ranges(run, r);
+
   // Navmesh: generate per class, or validate the hand-drawn one.
   if (sc.navmesh_auto) {
     const Polygon area = sc.area_polygon();
@@ -428,22 +502,89 @@ Scenario parse(const YAML::Node& root, const std::string& file, const LoadOption
       navmesh_field[e.polygon_index].fail(e.what());
     navmesh_field.fail(e.what());
   }
+  if (opts.check_routes) {
+    std::vector<std::string> problems;
+    check_routes(sc, ships, problems);
+    if (!problems.empty()) {
+      std::string all;
+      for (const std::string& p : problems) all += (all.empty() ? "" : "\n") + p;
+      throw ScenarioError(all);
+    }
+  }
   return sc;
+}
+
+// yaml-cpp keeps both entries of a repeated key and lookups find the first
+// one; a repeated key is a slip, so it is an error. Aliased nodes (*ref) are
+// walked once, by the position of their anchor.
+void check_duplicate_keys(const YAML::Node& root, const std::string& file) {
+  std::set<std::pair<int, int>> walked;
+  auto where = [&](const YAML::Mark& m) {
+    std::ostringstream os;
+    os << file << ':' << (m.line + 1) << ':' << (m.column + 1) << ": ";
+    return os.str();
+  };
+  std::vector<std::pair<YAML::Node, std::string>> todo{{root, ""}};
+  while (!todo.empty()) {
+    const YAML::Node node = todo.back().first;
+    const std::string path = todo.back().second;
+    todo.pop_back();
+    if (!node.IsMap() && !node.IsSequence()) continue;
+    if (!walked.insert({node.Mark().line, node.Mark().column}).second) continue;
+    if (node.IsSequence()) {
+      for (size_t i = 0; i < node.size(); ++i) todo.push_back({node[i], path + "[" + std::to_string(i) + "]"});
+      continue;
+    }
+    std::map<std::string, int> first_line;
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) continue;  // a complex key: only_keys reports it
+      const std::string key = kv.first.Scalar();
+      const std::string child = path.empty() ? key : path + "." + key;
+      const auto [it, fresh] = first_line.emplace(key, kv.first.Mark().line + 1);
+      if (!fresh)
+        throw ScenarioError(where(kv.first.Mark()) + child + ": duplicate key '" + key + "' (first given on line " +
+                            std::to_string(it->second) + ")");
+      todo.push_back({kv.second, child});
+    }
+  }
+}
+
+[[noreturn]] void second_document_error(const std::string& text, const YAML::Node& second, const std::string& file) {
+  YAML::Mark m = second.Mark();
+  if (m.line < 0) {  // an empty document has no mark: name the last '---' line
+    m.line = 0;
+    m.column = 0;
+    int line = 0;
+    for (size_t at = 0; at < text.size(); ++line) {
+      if (text.compare(at, 3, "---") == 0) m.line = line;
+      const size_t eol = text.find('\n', at);
+      if (eol == std::string::npos) break;
+      at = eol + 1;
+    }
+  }
+  std::ostringstream os;
+  os << file << ':' << (m.line + 1) << ':' << (m.column + 1)
+     << ": a second YAML document: a scenario file holds exactly one (remove the '---' and what follows, or split "
+        "the file)";
+  throw ScenarioError(os.str());
 }
 
 }  // namespace
 
 Scenario load_scenario_from_string(const std::string& yaml_text, const std::string& name_for_errors,
                                    const LoadOptions& options) {
-  YAML::Node root;
+  std::vector<YAML::Node> docs;
   try {
-    root = YAML::Load(yaml_text);
+    docs = YAML::LoadAll(yaml_text);
   } catch (const YAML::ParserException& e) {
     std::ostringstream os;
     os << name_for_errors << ':' << (e.mark.line + 1) << ':' << (e.mark.column + 1) << ": YAML syntax error: " << e.msg;
     throw ScenarioError(os.str());
   }
+  if (docs.size() > 1) second_document_error(yaml_text, docs[1], name_for_errors);
+  const YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
   if (!root || root.IsNull()) throw ScenarioError(name_for_errors + ":1:1: the file is empty");
+  check_duplicate_keys(root, name_for_errors);
   try {
     return parse(root, name_for_errors, options);
   } catch (const ScenarioError&) {

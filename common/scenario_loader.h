@@ -24,9 +24,16 @@ using NavMeshGeneratorFn = std::function<std::vector<Polygon>(
 struct LoadOptions {
   // Needed for `navmesh: auto`; without it such a file is an error.
   NavMeshGeneratorFn navmesh_generator;
+  // Also plan a route (NavMesh::plan on the ship's class mesh) from each
+  // autonomous ship's start through its task points, in order; every point
+  // no route reaches is an error unless the task says `unreachable:
+  // expected` (and then at least one must be out of reach). All such points
+  // are reported, one line each. `helmsman_scenario check` turns this on.
+  bool check_routes = false;
 };
 
-// Throws ScenarioError. Validates ranges, references (class names, unique
+// Throws ScenarioError. Rejects duplicate keys and a second YAML document.
+// Validates ranges (scenario_limits in scenario.h), references (class names, unique
 // ship names), polygons (>= 3 points, simple) and hand-drawn navmeshes
 // (via NavMesh); for `navmesh: auto` generates one mesh per vessel class with
 // clearance beam/2 + clearance_margin_m.

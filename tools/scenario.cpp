@@ -10,7 +10,10 @@
 namespace {
 const char* kHelp = R"HELP(helmsman_scenario: check a scenario file and list its parts.
 
-usage: helmsman_scenario check FILE        load and validate; print a short description
+usage: helmsman_scenario check FILE        load and validate (ranges, names, polygons, navmesh, and a
+                                           route to every task point of each autonomous ship unless
+                                           the task says `unreachable: expected`); print a short
+                                           description
        helmsman_scenario name FILE         print the scenario name
        helmsman_scenario ships FILE [--control autonomous|manual|course_keeping]
                                            print ship names, one per line
@@ -18,7 +21,8 @@ usage: helmsman_scenario check FILE        load and validate; print a short desc
        helmsman_scenario params            list the planner tunables (vessel_classes.*.autonomy)
                                            as a Markdown table: key, default, range, unit, meaning
 
-exit codes: 0 ok, 2 bad file or bad arguments (one line naming file, line and field)
+exit codes: 0 ok, 2 bad file or bad arguments (one line naming file, line and field; check
+            prints one such line per unreachable task point)
 )HELP";
 }  // namespace
 
@@ -39,7 +43,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (p.size() != 2) throw UsageError("expected COMMAND FILE (see --help)");
-    const Scenario sc = load_scenario(p[1], scenario_load_options());
+    LoadOptions options = scenario_load_options();
+    options.check_routes = p[0] == "check";  // the other commands only read the file
+    const Scenario sc = load_scenario(p[1], options);
     if (p[0] == "check") {
       size_t autonomous = 0;
       for (const Ship& s : sc.ships) autonomous += s.control == ControlMode::autonomous;

@@ -3,7 +3,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <fstream>
+#include <sstream>
 #include <regex>
 #include <string>
 
@@ -214,4 +218,216 @@ TEST_CASE("every scenario shipped in scenarios/ loads", "[loader]") {
     CHECK(!sc.land.empty());
     CHECK(!sc.tsas.empty());
   }
+}
+
+TEST_CASE("every number has a range: values beyond it are errors naming file, line, field and range",
+          "[loader][ranges]") {
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* error;
+  };
+  const Case cases[] = {
+      {"run:\n  duration_s: 120", "run:\n  duration_s: 120\n  dt_s: 1e-9",
+       "bad.yaml:44:9: run.dt_s: must be in [0.001, 10], got 1e-09"},
+      {"run:\n  duration_s: 120", "run:\n  duration_s: 120\n  dt_s: 60", "run.dt_s: must be in [0.001, 10], got 60"},
+      {"duration_s: 120", "duration_s: 1e300", "bad.yaml:43:15: run.duration_s: must be in (0, 2.592e+06], got 1e+300"},
+      {"run:\n  duration_s: 120", "run:\n  duration_s: 120\n  speed_factor: 1e6",
+       "run.speed_factor: must be in [0.01, 1000], got 1e+06"},
+      {"run:\n  duration_s: 120", "run:\n  duration_s: 120\n  history_interval_s: 1e300",
+       "run.history_interval_s: must be in (0, 2.592e+06], got 1e+300"},
+      {"speed_mps: 2}", "speed_mps: 1e300}", "bad.yaml:14:45: environment.wind.speed_mps: must be in [0, 100], got 1e+300"},
+      {"wind: {direction_rad: -1.5708, speed_mps: 2}", "wind: {direction_rad: 1e9, speed_mps: 2}",
+       "environment.wind.direction_rad: must be in [-6.28319, 6.28319], got 1e+09"},
+      {"sight_ratio: 0.8\n", "sight_ratio: 0.8\n  current: {speed_mps: 40}\n",
+       "environment.current.speed_mps: must be in [0, 10], got 40"},
+      {"{t_s: 30, sight_ratio: 0.5}", "{t_s: 1e12, sight_ratio: 0.5}",
+       "environment.changes[0].t_s: must be in [0, 2.592e+06], got 1e+12"},
+      {"length_m: 2000, width_m: 1000", "length_m: 1e300, width_m: 1000",
+       "map.area.length_m: must be in [1, 2e+06], got 1e+300"},
+      {"[[100, 100], [300, 100]", "[[100, 100], [3e300, 100]", "map.land[0][1][0]: must be in [-1e+07, 1e+07], got 3e+300"},
+      {"length_m: 40", "length_m: 5000", "vessel_classes.coaster.length_m: must be in [0.1, 500], got 5000"},
+      {"beam_m: 8", "beam_m: 0", "vessel_classes.coaster.beam_m: must be in [0.05, 100], got 0"},
+      {"v_max_mps: 10", "v_max_mps: 1e5", "vessel_classes.coaster.v_max_mps: must be in (0, 50], got 100000"},
+      {"v_min_mps: -2", "v_min_mps: -1e5", "vessel_classes.coaster.v_min_mps: must be in [-50, 0], got -100000"},
+      {"a_max_mps2: 0.3", "a_max_mps2: 100", "vessel_classes.coaster.a_max_mps2: must be in (0, 10], got 100"},
+      {"a_min_mps2: -0.4", "a_min_mps2: -100", "vessel_classes.coaster.a_min_mps2: must be in [-10, 0], got -100"},
+      {"omega_max_radps: 0.06", "omega_max_radps: 7", "vessel_classes.coaster.omega_max_radps: must be in (0, 2], got 7"},
+      {"omega_max_radps: 0.06", "omega_max_radps: 0.06\n    tau_wind: 3",
+       "vessel_classes.coaster.tau_wind: must be in [0, 1], got 3"},
+      {"omega_max_radps: 0.06", "omega_max_radps: 0.06\n    height_m: 1e4",
+       "vessel_classes.coaster.height_m: must be in [0, 200], got 10000"},
+      {"omega_max_radps: 0.06", "omega_max_radps: 0.06\n    clearance_margin_m: 1e9",
+       "vessel_classes.coaster.clearance_margin_m: must be in [0, 10000], got 1e+09"},
+      {"angle_rad: 0, length_m: 800", "angle_rad: 0, length_m: 1e30", "tsas[0].length_m: must be in (0, 2e+06], got 1e+30"},
+      {"angle_rad: 0, length_m: 800", "angle_rad: 100, length_m: 800",
+       "tsas[0].angle_rad: must be in [-6.28319, 6.28319], got 100"},
+      {"heading_rad: 3.14159", "heading_rad: 1e300", "ships[1].heading_rad: must be in [-6.28319, 6.28319], got 1e+300"},
+      {"task: {goal: [800, 0]}", "task: {goal: [800, 0], dwell_s: 1e300}",
+       "ships[0].task.dwell_s: must be in [0, 2.592e+06], got 1e+300"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.to);
+    CHECK_THAT(error_of(replace(kValid, c.from, c.to)), Catch::Contains(c.error));
+  }
+  SECTION("the limits themselves are accepted") {
+    const Scenario sc = load_scenario_from_string(
+        replace(replace(kValid, "duration_s: 120", "duration_s: 2592000\n  dt_s: 0.001"), "speed_mps: 2}",
+                "speed_mps: 100}"),
+        "ok.yaml");
+    CHECK(sc.run.dt_s == 0.001);
+    CHECK(sc.run.duration_s == 2592000.0);
+  }
+}
+
+TEST_CASE("ship and scenario names are safe as LCM channels and folder names", "[loader][names]") {
+  SECTION("scenario names") {
+    CHECK_THAT(error_of(replace(kValid, "name: small", "name: ../../x")),
+               Catch::Contains("bad.yaml:1:7: name: '../../x' must start with a letter or a digit"));
+    CHECK_THAT(error_of(replace(kValid, "name: small", "name: a/b")), Catch::Contains("name: 'a/b' contains '/'"));
+    CHECK_THAT(error_of(replace(kValid, "name: small", "name: " + std::string(101, 'a'))),
+               Catch::Contains("at most 100 are allowed"));
+    CHECK(load_scenario_from_string(replace(kValid, "name: small", "name: case_5.1-b"), "ok.yaml").name == "case_5.1-b");
+  }
+  SECTION("ship names: regular-expression characters") {
+    for (const char* bad : {"'a(b'", "'a*'", "'a.b'", "'a[1]'", "'a|b'", "'a b'", "'a+'", "'a?'", "'-a'", "'a$'", "'^a'"}) {
+      INFO(bad);
+      CHECK_THAT(error_of(replace(kValid, "name: alpha", std::string("name: ") + bad)),
+                 Catch::StartsWith("bad.yaml:29:11: ships[0].name: "));
+    }
+  }
+  SECTION("ship names: LCM's channel limit with the longest prefix PLANNER_DEBUG_") {
+    const std::string longest(49, 'a');
+    CHECK(std::strlen("PLANNER_DEBUG_") + longest.size() == 63);
+    CHECK(load_scenario_from_string(replace(kValid, "name: alpha", "name: " + longest), "ok.yaml").ships[0].name ==
+          longest);
+    CHECK_THAT(error_of(replace(kValid, "name: alpha", "name: " + std::string(50, 'a'))),
+               Catch::Contains("is 50 characters long, at most 49 are allowed"));
+    CHECK_THAT(error_of(replace(kValid, "name: alpha", "name: " + std::string(80, 'a'))),
+               Catch::Contains("is 80 characters long"));
+  }
+  SECTION("the shared check") {
+    CHECK_FALSE(ship_name_problem("alpha_2-b"));
+    CHECK(ship_name_problem(""));
+    CHECK(ship_name_problem("a(b"));
+    CHECK_FALSE(scenario_name_problem("kiel"));
+    CHECK(scenario_name_problem(".."));
+    CHECK(scenario_name_problem(".hidden"));
+  }
+}
+
+TEST_CASE("duplicate keys and a second YAML document are errors", "[loader][yaml]") {
+  SECTION("at the top level") {
+    CHECK(error_of(kValid + "name: again\n") == "bad.yaml:44:1: name: duplicate key 'name' (first given on line 1)");
+  }
+  SECTION("nested in a block mapping") {
+    CHECK(error_of(replace(kValid, "    speed_mps: 5\n", "    speed_mps: 5\n    speed_mps: 7\n")) ==
+          "bad.yaml:34:5: ships[0].speed_mps: duplicate key 'speed_mps' (first given on line 33)");
+  }
+  SECTION("in a flow mapping") {
+    CHECK_THAT(error_of(replace(kValid, "{length_m: 2000, width_m: 1000}", "{length_m: 2000, width_m: 1000, length_m: 5}")),
+               Catch::Contains("map.area.length_m: duplicate key 'length_m'"));
+  }
+  SECTION("a second document") {
+    CHECK(error_of(kValid + "---\nname: other\n") ==
+          "bad.yaml:45:1: a second YAML document: a scenario file holds exactly one (remove the '---' and what follows, "
+          "or split the file)");
+    CHECK_THAT(error_of(kValid + "---\n"), Catch::Contains("a second YAML document"));
+  }
+  SECTION("an explicit start marker of the one document is fine") {
+    CHECK(load_scenario_from_string("---\n" + kValid, "ok.yaml").name == "small");
+  }
+  SECTION("aliases are walked once") {
+    const std::string yaml =
+        replace(kValid, "  coaster:\n", "  base: &b {type: power_driven, length_m: 40, beam_m: 8, v_max_mps: 10, "
+                                        "a_max_mps2: 0.3, a_min_mps2: -0.4, omega_max_radps: 0.06}\n  other: *b\n  coaster:\n");
+    CHECK(load_scenario_from_string(yaml, "ok.yaml").classes.size() == 3);
+  }
+}
+
+TEST_CASE("check_routes: every task point that no route reaches is an error unless marked", "[loader][routes]") {
+  LoadOptions opts;
+  opts.check_routes = true;
+  // Only the western polygon of the mesh: the east is water without a route.
+  const std::string west = std::regex_replace(
+      kValid, std::regex("  navmesh:\\n(    - .*\\n)+"),
+      std::string("  navmesh:\n    - [[-1000, -500], [100, -500], [100, 100], [100, 300], [100, 500], [-1000, 500]]\n"));
+  SECTION("reachable goals pass") { CHECK(load_scenario_from_string(kValid, "ok.yaml", opts).ships.size() == 2); }
+  SECTION("off by default") { CHECK(load_scenario_from_string(west, "ok.yaml").ships.size() == 2); }
+  SECTION("an unreachable goal names the ship, the goal and the reason") {
+    try {
+      load_scenario_from_string(west, "bad.yaml", opts);
+      FAIL("no error");
+    } catch (const ScenarioError& e) {
+      CHECK_THAT(e.what(), Catch::StartsWith("bad.yaml:32:18: ships[0].task.goal: ship 'alpha': no route from its start "
+                                             "position (-500, 0) reaches the goal (800, 0)"));
+      CHECK_THAT(e.what(), Catch::Contains("outside the navmesh"));
+      CHECK_THAT(e.what(), Catch::Contains("unreachable: expected"));
+    }
+  }
+  SECTION("each unreachable waypoint is reported") {
+    const std::string yaml = replace(west, "task: {goal: [800, 0]}", "task: {waypoints: [[-800, 0], [800, 0], [-700, 0], [900, 100]]}");
+    try {
+      load_scenario_from_string(yaml, "bad.yaml", opts);
+      FAIL("no error");
+    } catch (const ScenarioError& e) {
+      const std::string what = e.what();
+      CHECK_THAT(what, Catch::Contains("ships[0].task.waypoints[1]: ship 'alpha': no route from point 0 (-800, 0) "
+                                       "reaches point 1 (800, 0)"));
+      CHECK_THAT(what, Catch::Contains("ships[0].task.waypoints[3]: ship 'alpha': no route from point 2 (-700, 0)"));
+      CHECK(std::count(what.begin(), what.end(), '\n') == 1);  // two lines
+    }
+  }
+  SECTION("a marked task passes, a wrongly marked one does not") {
+    CHECK(load_scenario_from_string(replace(west, "task: {goal: [800, 0]}", "task: {goal: [800, 0], unreachable: expected}"),
+                                    "ok.yaml", opts)
+              .ships[0]
+              .task.unreachable_expected);
+    CHECK_THAT(error_of(replace(kValid, "task: {goal: [800, 0]}", "task: {goal: [800, 0], unreachable: yes}")),
+               Catch::Contains("ships[0].task.unreachable: expected the word expected"));
+    try {
+      load_scenario_from_string(replace(kValid, "task: {goal: [800, 0]}", "task: {goal: [800, 0], unreachable: expected}"),
+                                "bad.yaml", opts);
+      FAIL("no error");
+    } catch (const ScenarioError& e) {
+      CHECK_THAT(e.what(), Catch::Contains("ships[0].task.unreachable: ship 'alpha': the task is marked unreachable, but "
+                                           "a route reaches every point of it"));
+    }
+  }
+}
+
+TEST_CASE("task_problem: the check shared by the loader and TASK messages", "[loader][task]") {
+  const Scenario sc = load_scenario_from_string(kValid, "ok.yaml");
+  Task t;
+  t.kind = TaskKind::move_to;
+  t.points_m = {Vec2(800, 0)};
+  CHECK_FALSE(task_problem(sc, t));
+  t.points_m = {Vec2(std::nan(""), 0)};
+  CHECK(task_problem(sc, t) == std::string("task point 0 (nan, 0) is not a finite point"));
+  t.points_m = {Vec2(5000, 0)};
+  CHECK(task_problem(sc, t) == std::string("task point 0 (5000, 0) lies outside the area"));
+  t.points_m = {Vec2(200, 200)};
+  CHECK(task_problem(sc, t) == std::string("task point 0 (200, 200) lies on land polygon 0"));
+  t.points_m.clear();
+  CHECK(task_problem(sc, t) == std::string("a goal needs exactly 1 point, got 0"));
+  t.kind = TaskKind::none;
+  CHECK_FALSE(task_problem(sc, t));  // no task: stop and keep clear
+  t.kind = static_cast<TaskKind>(17);
+  CHECK(task_problem(sc, t) == std::string("unknown task kind 17"));
+}
+
+TEST_CASE("a land polygon of 10^5 vertices loads (the simplicity test is a sweep)", "[loader][simple]") {
+  std::ostringstream land;
+  const int n = 100000;
+  land << "    - [";
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * kPi * i / n, r = i % 2 ? 80.0 : 70.0;
+    land << (i ? ", " : "") << "[" << 200.0 + r * std::cos(a) << ", " << 200.0 + r * std::sin(a) << "]";
+  }
+  land << "]\n";
+  const std::string yaml =
+      replace(kValid, "    - [[100, 100], [300, 100], [300, 300], [100, 300]]\n", land.str());
+  const Scenario sc = load_scenario_from_string(yaml, "ok.yaml");
+  REQUIRE(sc.land.size() == 1);
+  CHECK(sc.land[0].size() == static_cast<size_t>(n));
 }

@@ -166,7 +166,7 @@ TEST_CASE("the simulator rejects a bad scenario with one clear error and exit co
   CHECK(sim.wait(std::chrono::milliseconds(10000)) == 2);
   const std::string out = read_file(dir + "/sim.log");
   CHECK_THAT(out, Catch::Contains(bad + ":3:"));
-  CHECK_THAT(out, Catch::Contains("map.area.length_m: must be > 0, got -5"));
+  CHECK_THAT(out, Catch::Contains("map.area.length_m: must be in [1, 2e+06], got -5"));
 
   ChildProcess bad_opt({bin("sim_process"), "--scenario", bad, "--run-id", "x", "--clock", "sundial"},
                        dir + "/opt.log");
