@@ -4,7 +4,7 @@
 
 using namespace helmsman;
 
-TEST_CASE("angles wrap to (-pi, pi]", "[geometry]") {
+TEST_CASE("angles wrap to the interval from -pi (excluded) to pi (included)", "[geometry]") {
   CHECK(normalize_angle(0.0) == 0.0);
   CHECK(normalize_angle(kPi) == Approx(kPi));
   CHECK(normalize_angle(-kPi) == Approx(kPi));

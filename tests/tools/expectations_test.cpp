@@ -660,7 +660,7 @@ TEST_CASE("parse_expectations rejects bad entries naming the file, line and fiel
   CHECK(parse_expectations("", "case.yaml").empty());
 }
 
-TEST_CASE("load_expectations reads a scenario file with its line numbers; references are validated",
+TEST_CASE("load_expectations reads a scenario file with its line numbers, and references are validated",
           "[tools][expectations]") {
   TempFile f("scenario.yaml");
   {
