@@ -34,7 +34,15 @@ void AutonomyCore::on_scenario(const scenario_t& msg) {
 }
 
 void AutonomyCore::on_task(const task_t& msg) {
-  task_planner_.set_task(from_message(msg));
+  if (!scenario_) return;  // on_scenario sets the scenario's task anyway
+  const Task task = from_message(msg);
+  if (const auto problem = task_problem(*scenario_, task)) {
+    pending_events_.push_back(make_event(event_t::KIND_WARNING, msg.utime,
+                                         "ship '" + ship_ + "': TASK_" + ship_ + " rejected: " + *problem +
+                                             "; keeping the previous task"));
+    return;
+  }
+  task_planner_.set_task(task);
   task_done_reported_ = false;
 }
 
@@ -107,6 +115,11 @@ std::string point_text(const char* what, const Vec2& p) {
 AutonomyOutputs AutonomyCore::on_world_state(const world_state_t& msg) {
   AutonomyOutputs out;
   if (!scenario_ || msg.run_id != run_id_) return out;
+  for (event_t& e : pending_events_) {
+    e.utime = msg.utime;  // sim time; the task's utime is the sender's word
+    out.events.push_back(std::move(e));
+  }
+  pending_events_.clear();
   if (msg.tick < last_tick_) return out;  // stale
   if (msg.tick == last_tick_) {           // resent while the simulator waits: answer again
     out.command = last_command_;

@@ -53,7 +53,10 @@ class AutonomyCore {
   void on_scenario(const scenario_t& msg);
   bool ready() const { return scenario_ != nullptr; }
 
-  // Replaces the task (task_t on TASK_<ship>).
+  // Replaces the task (task_t on TASK_<ship>). A task that cannot run here
+  // (task_problem: unknown kind, no or too many points, a point not finite,
+  // outside the area or on land) is rejected and the previous task kept; a
+  // WARNING event naming the ship goes out with the next world state.
   void on_task(const task_t& msg);
 
   // One cycle for the world state's tick.
@@ -77,6 +80,7 @@ class AutonomyCore {
   std::unique_ptr<LocalPlanner> local_planner_;
   TaskPlanner task_planner_;
   bool task_done_reported_ = false;
+  std::vector<event_t> pending_events_;  // from on_task, sent with the next outputs
   bool last_plan_valid_ = true;
   bool last_route_valid_ = true;
   int64_t last_tick_ = -1;

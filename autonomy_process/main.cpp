@@ -2,6 +2,7 @@
 // loop); the logic is in autonomy_app.h / autonomy_core.h.
 #include "autonomy_process/autonomy_app.h"
 #include "common/cli.h"
+#include "common/scenario.h"
 
 #include <iostream>
 
@@ -10,7 +11,8 @@ const char* kHelp = R"HELP(autonomy_process: the COLREG-obeying helmsman of one 
 
 usage: autonomy_process --ship NAME --run-id ID [--lcm-url URL] [--no-debug] [--exit-with-parent]
 
-  --ship NAME         the ship to steer (as named in the scenario)
+  --ship NAME         the ship to steer (as named in the scenario: letters, digits, '_'
+                      and '-', at most 49 characters, since it names LCM channels)
   --run-id ID         the run to take part in; messages of other runs are ignored
   --lcm-url URL       LCM URL (default $LCM_DEFAULT_URL)
   --no-debug          do not publish PLANNER_DEBUG_<ship>
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
     }
     AutonomyAppOptions opt;
     opt.ship = args.require("--ship");
+    if (const auto problem = ship_name_problem(opt.ship)) throw UsageError("--ship: " + *problem);
     opt.run_id = args.require("--run-id");
     opt.publish_debug = !args.flag("--no-debug");
     if (!args.positional().empty()) throw UsageError(args.positional()[0] + ": unexpected argument");
