@@ -32,7 +32,7 @@ TEST_CASE("autonomy_process refuses a ship name that is no valid LCM channel", "
   }
 }
 
-TEST_CASE("helmsman_scenario check refuses unsafe names and unreachable goals", "[integration][names]") {
+TEST_CASE("helmsman_scenario check refuses a scenario name that would leave the runs folder", "[integration][names]") {
   const std::string dir = fresh_run_dir("check_names");
   const std::string text = read_file(source("tests/integration/scenarios/collision.yaml"));
   auto check = [&](const std::string& from, const std::string& to, const std::string& log) {
