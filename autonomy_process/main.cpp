@@ -2,6 +2,7 @@
 // loop); the logic is in autonomy_app.h / autonomy_core.h.
 #include "autonomy_process/autonomy_app.h"
 #include "common/cli.h"
+#include "common/scenario.h"
 
 #include <iostream>
 
@@ -11,7 +12,8 @@ const char* kHelp = R"HELP(autonomy_process: the COLREG-obeying helmsman of one 
 usage: autonomy_process --ship NAME --run-id ID [--lcm-url URL] [--no-debug | --full-debug]
                         [--debug-period-s S] [--debug-window-s S] [--debug-tree] [--exit-with-parent]
 
-  --ship NAME         the ship to steer (as named in the scenario)
+  --ship NAME         the ship to steer (as named in the scenario: letters, digits, '_'
+                      and '-', at most 49 characters, since it names LCM channels)
   --run-id ID         the run to take part in; messages of other runs are ignored
   --lcm-url URL       LCM URL (default $LCM_DEFAULT_URL)
   --no-debug          do not publish PLANNER_DEBUG_<ship>
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
     }
     AutonomyAppOptions opt;
     opt.ship = args.require("--ship");
+    if (const auto problem = ship_name_problem(opt.ship)) throw UsageError("--ship: " + *problem);
     opt.run_id = args.require("--run-id");
     opt.publish_debug = !args.flag("--no-debug");
     opt.debug.period_s = args.number_in("--debug-period-s", opt.debug.period_s, 0.0, 86400.0);
