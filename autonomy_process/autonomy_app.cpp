@@ -26,6 +26,7 @@ AutonomyApp::AutonomyApp(lcm::LCM& lcm, AutonomyAppOptions options)
   subs_.push_back(lcm_.subscribeFunction("EVENTS", &dispatch<event_t, &AutonomyApp::on_event>, this));
   subs_.push_back(
       lcm_.subscribeFunction("SIM_CONTROL", &dispatch<sim_control_t, &AutonomyApp::on_sim_control>, this));
+  subs_.push_back(lcm_.subscribeFunction("HEARTBEAT", &dispatch<heartbeat_t, &AutonomyApp::on_heartbeat>, this));
   for (lcm::Subscription* s : subs_) s->setQueueCapacity(kQueueCapacity);
 }
 
@@ -61,8 +62,14 @@ void AutonomyApp::on_scenario(const scenario_t& m) {
 }
 
 void AutonomyApp::on_world_state(const world_state_t& m) {
+  if (m.run_id != opt_.run_id || !core_.ready() || done_) return;
+  if (newest_ && m.tick < newest_->tick) return;  // older than what is waiting
+  if (newest_ && m.tick > newest_->tick) ++stale_dropped_;
+  newest_ = m;
+}
+
+void AutonomyApp::plan(const world_state_t& m) {
   const world_state_t* msg = &m;
-  if (msg->run_id != opt_.run_id || !core_.ready() || done_) return;
   AutonomyOutputs out;
   try {
     // Wall time is measured for the report only; planning never reads it.
@@ -102,6 +109,10 @@ void AutonomyApp::on_sim_control(const sim_control_t& m) {
   if (msg->action == sim_control_t::ACTION_REMOVE_SHIP && msg->ship == opt_.ship) done_ = true;
 }
 
+void AutonomyApp::on_heartbeat(const heartbeat_t& m) {
+  if (m.run_id == opt_.run_id && m.process == "sim_process") ++sim_heartbeats_;
+}
+
 void AutonomyApp::publish_heartbeat(int8_t state) {
   state_ = state;
   heartbeat_t h{};
@@ -117,11 +128,35 @@ int AutonomyApp::run(const std::function<bool()>& should_stop) {
   using clock = std::chrono::steady_clock;  // wall time only paces heartbeats
   publish_heartbeat(heartbeat_t::STATE_STARTING);
   auto next_heartbeat = clock::now() + std::chrono::seconds(1);
+  // [messages] most taken in one go before planning, so that a flood cannot
+  // starve the heartbeat.
+  constexpr int kMaxDrain = 100000;
+  int64_t sim_heartbeats_seen = 0;
+  auto sim_heard = clock::now();
   while (!done_ && !should_stop()) {
-    lcm_.handleTimeout(100);
-    if (clock::now() >= next_heartbeat) {
+    if (lcm_.handleTimeout(100) > 0)
+      for (int n = 0; n < kMaxDrain && !done_ && lcm_.handleTimeout(0) > 0; ++n) {
+      }
+    if (newest_ && !done_) {
+      const world_state_t ws = std::move(*newest_);
+      newest_.reset();
+      plan(ws);
+    }
+    const auto now = clock::now();
+    if (now >= next_heartbeat) {
       publish_heartbeat(state_);
-      next_heartbeat = clock::now() + std::chrono::seconds(1);
+      next_heartbeat = now + std::chrono::seconds(1);
+    }
+    if (sim_heartbeats_ != sim_heartbeats_seen) {
+      sim_heartbeats_seen = sim_heartbeats_;
+      sim_heard = now;
+    } else if (sim_heartbeats_seen > 0 && opt_.sim_lost_s > 0.0 && !done_ &&
+               std::chrono::duration<double>(now - sim_heard).count() >= opt_.sim_lost_s) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "no heartbeat from sim_process for %.0f s (--sim-lost-s %g): the simulator is gone; exiting",
+                    std::chrono::duration<double>(now - sim_heard).count(), opt_.sim_lost_s);
+      fail(buf);
     }
   }
   publish_heartbeat(heartbeat_t::STATE_STOPPING);
@@ -132,6 +167,9 @@ int AutonomyApp::run(const std::function<bool()>& should_stop) {
                  opt_.ship.c_str(), s.size(), others_seen_, s[s.size() / 2], s[std::min(s.size() - 1, s.size() * 99 / 100)],
                  s.back());
   }
+  if (stale_dropped_ > 0)
+    std::fprintf(stderr, "autonomy_process/%s: %lld stale world states dropped (planned on the newest instead)\n",
+                 opt_.ship.c_str(), static_cast<long long>(stale_dropped_));
   return exit_code_;
 }
 

@@ -3,24 +3,31 @@
 #include "autonomy_process/autonomy_app.h"
 #include "common/cli.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 namespace {
 const char* kHelp = R"HELP(autonomy_process: the COLREG-obeying helmsman of one ship.
 
 usage: autonomy_process --ship NAME --run-id ID [--lcm-url URL] [--no-debug] [--exit-with-parent]
+                        [--sim-lost-s S]
 
   --ship NAME         the ship to steer (as named in the scenario)
   --run-id ID         the run to take part in; messages of other runs are ignored
   --lcm-url URL       LCM URL (default $LCM_DEFAULT_URL)
   --no-debug          do not publish PLANNER_DEBUG_<ship>
   --exit-with-parent  exit when the starting process dies (the launcher uses it)
+  --sim-lost-s S      exit 1 (ERROR event) when sim_process's heartbeat, once seen, has been
+                      missing S wall seconds (default 30; 0: wait forever)
 
 reads:  SCENARIO (scenario_t), WORLD_STATE (world_state_t), TASK_<ship> (task_t),
         EVENTS (event_t: RUN_END ends the process), SIM_CONTROL (sim_control_t: stop, remove)
 writes: COMMAND_<ship> (command_t, one per world state), ROUTE_<ship> (route_t, on change),
         PLANNER_DEBUG_<ship> (planner_debug_t, every tick), EVENTS (situations, goals,
         route failures, errors), HEARTBEAT (heartbeat_t, every second)
+Each cycle plans on the newest WORLD_STATE received; older ones still queued are dropped.
+Exit status: 0 at the end of the run, 1 on an error (planning failed, simulator lost), 2 on bad options.
 The world is learnt from the bus only, so the process may run on another host.
 All tunables come from the scenario's vessel class (`autonomy:`; see scenarios/FORMAT.md).
 example: autonomy_process --ship alpha --run-id default-20261213-120000 \
@@ -31,7 +38,7 @@ example: autonomy_process --ship alpha --run-id default-20261213-120000 \
 int main(int argc, char** argv) {
   using namespace helmsman;
   try {
-    CliArgs args(argc, argv, {"--ship", "--run-id", "--lcm-url"}, {"--help", "--no-debug", "--exit-with-parent"});
+    CliArgs args(argc, argv, {"--ship", "--run-id", "--lcm-url", "--sim-lost-s"}, {"--help", "--no-debug", "--exit-with-parent"});
     if (args.flag("--help")) {
       std::cout << kHelp;
       return 0;
@@ -40,6 +47,14 @@ int main(int argc, char** argv) {
     opt.ship = args.require("--ship");
     opt.run_id = args.require("--run-id");
     opt.publish_debug = !args.flag("--no-debug");
+    if (args.has("--sim-lost-s")) {
+      const std::string v = args.get("--sim-lost-s", "");
+      char* end = nullptr;
+      const double s = std::strtod(v.c_str(), &end);
+      if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(s) || s < 0.0)
+        throw UsageError("--sim-lost-s: expected a number of seconds >= 0, got '" + v + "'");
+      opt.sim_lost_s = s;
+    }
     if (!args.positional().empty()) throw UsageError(args.positional()[0] + ": unexpected argument");
     install_stop_handlers(args.flag("--exit-with-parent"));
     lcm::LCM lcm(lcm_url_from(args));

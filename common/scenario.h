@@ -104,13 +104,31 @@ struct Environment {
 
 enum class ClockMode { lockstep, realtime };
 
+// What the simulator does when a ship's autonomy process is lost (run.on_autonomy_lost).
+enum class AutonomyLostPolicy {
+  end_run,        // "end": ERROR event, RUN_END, sim_process exits 3 (default)
+  continue_run,   // "continue": ERROR event, the ship keeps its last command; the run
+                  // is marked not reproducible and sim_process exits 4
+};
+
 struct RunSettings {
   double duration_s = 300.0;             // [s] sim time, > 0
   double dt_s = 0.1;                     // [s] simulation step (10 Hz), > 0
   bool stop_when_goals_reached = true;   // end once every autonomous ship is done
   ClockMode clock = ClockMode::lockstep;
   double speed_factor = 1.0;             // [-] real-time mode: sim seconds per wall second
-  double command_timeout_s = 5.0;        // [s] wall: lock-step wait for a command before keeping the last
+  // [s] wall, > 0: a ship's autonomy process that sent no HEARTBEAT (nor a
+  // command) for this long is lost. Lock-step waits for a live autonomy
+  // however slow it is; a lost one ends the run (or, with on_autonomy_lost =
+  // continue, is left behind and the run is marked not reproducible). Far
+  // above any stall a loaded machine causes: heartbeats come every 1 s.
+  double autonomy_lost_s = 30.0;
+  AutonomyLostPolicy on_autonomy_lost = AutonomyLostPolicy::end_run;
+  // Real-time lag (tick now minus the tick a ship's latest command answered):
+  // a WARNING when it stays above lag_warning_ticks for lag_warning_after_s
+  // of sim time.
+  int64_t lag_warning_ticks = 20;        // [ticks] >= 0
+  double lag_warning_after_s = 5.0;      // [s] sim, > 0
   double command_resend_s = 0.25;        // [s] wall: republish the world state while waiting
   double startup_timeout_s = 30.0;       // [s] wall: wait for autonomy processes to be ready
   double history_interval_s = 5.0;       // [s] sim: history points for plots (thesis ch. 2.2)

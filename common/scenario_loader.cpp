@@ -378,7 +378,8 @@ Scenario parse(const YAML::Node& root, const std::string& file, const LoadOption
 
   const Field run = top["run"];
   run.only_keys({"duration_s", "dt_s", "stop_when_goals_reached", "clock", "speed_factor", "command_timeout_s",
-                 "command_resend_s", "startup_timeout_s", "history_interval_s"});
+                 "command_resend_s", "startup_timeout_s", "history_interval_s", "autonomy_lost_s",
+                 "on_autonomy_lost", "lag_warning_ticks", "lag_warning_after_s"});
   RunSettings& r = sc.run;
   r.duration_s = run["duration_s"].positive_or(r.duration_s);
   r.dt_s = run["dt_s"].positive_or(r.dt_s);
@@ -388,7 +389,19 @@ Scenario parse(const YAML::Node& root, const std::string& file, const LoadOption
   else if (clock == "realtime") r.clock = ClockMode::realtime;
   else run["clock"].fail("expected lockstep or realtime, got '" + clock + "'");
   r.speed_factor = run["speed_factor"].positive_or(r.speed_factor);
-  r.command_timeout_s = run["command_timeout_s"].positive_or(r.command_timeout_s);
+  if (run["command_timeout_s"].present())
+    run["command_timeout_s"].fail("retired: lock-step now waits for every live autonomy process however slow; "
+                                  "use autonomy_lost_s (the wall time after which a silent one is lost)");
+  r.autonomy_lost_s = run["autonomy_lost_s"].positive_or(r.autonomy_lost_s);
+  const std::string lost = run["on_autonomy_lost"].text_or("end");
+  if (lost == "end") r.on_autonomy_lost = AutonomyLostPolicy::end_run;
+  else if (lost == "continue") r.on_autonomy_lost = AutonomyLostPolicy::continue_run;
+  else run["on_autonomy_lost"].fail("expected end or continue, got '" + lost + "'");
+  const double lag_ticks = run["lag_warning_ticks"].non_negative_or(static_cast<double>(r.lag_warning_ticks));
+  if (lag_ticks > 1e9 || lag_ticks != std::floor(lag_ticks))
+    run["lag_warning_ticks"].fail("expected a whole number of ticks in [0, 1e9], got " + Field::fmt(lag_ticks));
+  r.lag_warning_ticks = static_cast<int64_t>(lag_ticks);
+  r.lag_warning_after_s = run["lag_warning_after_s"].positive_or(r.lag_warning_after_s);
   r.command_resend_s = run["command_resend_s"].positive_or(r.command_resend_s);
   r.startup_timeout_s = run["startup_timeout_s"].positive_or(r.startup_timeout_s);
   r.history_interval_s = run["history_interval_s"].positive_or(r.history_interval_s);

@@ -75,6 +75,15 @@ void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& ch
       publish_heartbeat(heartbeat_t::STATE_RUNNING);
     }
   }
+  if (channel == "HEARTBEAT") {
+    heartbeat_t h;
+    try {  // any bytes may arrive: a message that does not decode is only logged
+      if (h.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && h.process == "sim_process" &&
+          (ack_run_id_.empty() || h.run_id == ack_run_id_))
+        ++sim_heartbeats_;
+    } catch (const std::exception&) {
+    }
+  }
   if (channel == "EVENTS") {
     event_t e;
     if (e.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && e.kind == event_t::KIND_RUN_END)

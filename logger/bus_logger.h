@@ -34,6 +34,9 @@ class BusLogger {
   const std::map<std::string, int64_t>& counts() const { return counts_; }
   // Set when an EVENTS message of kind RUN_END was logged.
   bool run_ended() const { return run_ended_; }
+  // HEARTBEATs of process "sim_process" logged (of the --ack-run-id run when
+  // acks are on, of any run otherwise): main's watchdog counts on it.
+  int64_t sim_heartbeats() const { return sim_heartbeats_; }
   void close();
   // Writes one received message (called by the subscription).
   void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
@@ -49,6 +52,7 @@ class BusLogger {
   bool run_ended_ = false;
   std::string ack_run_id_;     // empty: no acks
   int64_t last_tick_ = -1;     // last WORLD_STATE tick of ack_run_id_ logged
+  int64_t sim_heartbeats_ = 0;
 };
 
 }  // namespace helmsman

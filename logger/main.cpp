@@ -5,6 +5,8 @@
 #include "helmsman/heartbeat_t.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -13,7 +15,7 @@ namespace {
 const char* kHelp = R"HELP(helmsman_logger: capture the LCM bus into a standard LCM log file.
 
 usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX]
-                       [--stop-on-run-end] [--exit-with-parent] [--quiet]
+                       [--stop-on-run-end] [--exit-with-parent] [--quiet] [--sim-lost-s S]
 
   --output FILE       log file to write (lcm-logplayer / lcm-spy / helmsman_export_csv read it)
   --lcm-url URL       LCM URL (default $LCM_DEFAULT_URL), e.g. udpm://239.255.76.67:24001?ttl=0
@@ -24,9 +26,13 @@ usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX]
   --ack-run-id ID     flow control for lock-step runs: after each WORLD_STATE of run ID
                       publish a HEARTBEAT (process "logger", tick) and one every second;
                       sim_process --wait-for-logger then never outruns the log
+  --sim-lost-s S      once a sim_process HEARTBEAT (of the --ack-run-id run, if given) was
+                      seen, close the log and exit 1 when none came for S wall seconds:
+                      the simulator is gone (default 30; 0: never)
 
 reads: every channel; writes: HEARTBEAT (only with --ack-run-id).
 Stops cleanly on SIGINT / SIGTERM; every event is flushed as it is written.
+Exit status: 0 after a stop (signal, run end), 1 on an error or a lost simulator, 2 on bad options.
 example: helmsman_logger --output runs/x/run.lcmlog --lcm-url 'udpm://239.255.76.67:24001?ttl=0'
 )HELP";
 }  // namespace
@@ -34,13 +40,21 @@ example: helmsman_logger --output runs/x/run.lcmlog --lcm-url 'udpm://239.255.76
 int main(int argc, char** argv) {
   using namespace helmsman;
   try {
-    CliArgs args(argc, argv, {"--output", "--lcm-url", "--channels", "--ready-file", "--ack-run-id"},
+    CliArgs args(argc, argv, {"--output", "--lcm-url", "--channels", "--ready-file", "--ack-run-id", "--sim-lost-s"},
                  {"--help", "--stop-on-run-end", "--exit-with-parent", "--quiet"});
     if (args.flag("--help")) {
       std::cout << kHelp;
       return 0;
     }
     const std::string output = args.require("--output");
+    double sim_lost_s = 30.0;  // [s] wall
+    if (args.has("--sim-lost-s")) {
+      const std::string v = args.get("--sim-lost-s", "");
+      char* end = nullptr;
+      sim_lost_s = std::strtod(v.c_str(), &end);
+      if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(sim_lost_s) || sim_lost_s < 0.0)
+        throw UsageError("--sim-lost-s: expected a number of seconds >= 0, got '" + v + "'");
+    }
     install_stop_handlers(args.flag("--exit-with-parent"));
     lcm::LCM lcm(lcm_url_from(args));
     if (!lcm.good()) {
@@ -58,8 +72,24 @@ int main(int argc, char** argv) {
     }
     double grace_s = -1.0;
     auto next_heartbeat = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+    int64_t sim_heartbeats_seen = 0;
+    auto sim_heard = std::chrono::steady_clock::now();
+    int rc = 0;
     while (!stop_requested()) {
       lcm.handleTimeout(100);
+      const auto now = std::chrono::steady_clock::now();
+      if (logger.sim_heartbeats() != sim_heartbeats_seen) {
+        sim_heartbeats_seen = logger.sim_heartbeats();
+        sim_heard = now;
+      } else if (sim_heartbeats_seen > 0 && sim_lost_s > 0.0 && !logger.run_ended() &&
+                 std::chrono::duration<double>(now - sim_heard).count() >= sim_lost_s) {
+        std::fprintf(stderr,
+                     "helmsman_logger: no heartbeat from sim_process for %.0f s (--sim-lost-s %g): the simulator is "
+                     "gone and no RUN_END came; closing %s and exiting 1\n",
+                     std::chrono::duration<double>(now - sim_heard).count(), sim_lost_s, output.c_str());
+        rc = 1;
+        break;
+      }
       if (std::chrono::steady_clock::now() >= next_heartbeat) {  // wall time: liveness only
         logger.publish_heartbeat(heartbeat_t::STATE_RUNNING);
         next_heartbeat = std::chrono::steady_clock::now() + std::chrono::seconds(1);
@@ -77,7 +107,7 @@ int main(int argc, char** argv) {
     if (!args.flag("--quiet"))
       std::fprintf(stderr, "helmsman_logger: %lld events written to %s\n",
                    static_cast<long long>(logger.events_written()), output.c_str());
-    return 0;
+    return rc;
   } catch (const UsageError& e) {
     std::cerr << "helmsman_logger: " << e.what() << "\n";
     return 2;

@@ -59,9 +59,10 @@ int main(int argc, char** argv) {
     std::cerr << describe_run(scenario, config, opt.lcm_url) << "\n";
     run_sim_loop(lcm, sim, [] { return stop_requested(); });
     std::cerr << "sim_process: run ended: " << sim.end_reason() << " (tick " << sim.tick() << ")\n";
+    if (sim.exit_code() != 0) std::cerr << "sim_process: exit code " << sim.exit_code() << " (see --help)\n";
+    return sim.exit_code();
   } catch (const SimConfigError& e) {
     std::cerr << "sim_process: " << opt.scenario_path << ": " << e.what() << "\n";
     return 2;
   }
-  return 0;
 }

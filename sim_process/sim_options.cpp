@@ -46,7 +46,8 @@ SimCliParse parse_sim_options(const std::vector<std::string>& args, const char* 
     }
     const bool is_flag = name == "--no-autonomy" || name == "--exit-with-parent" || name == "--wait-for-logger";
     const bool known = is_flag || name == "--scenario" || name == "--lcm-url" || name == "--run-id" ||
-                       name == "--clock" || name == "--speed-factor" || name == "--duration-s";
+                       name == "--clock" || name == "--speed-factor" || name == "--duration-s" ||
+                       name == "--on-autonomy-lost" || name == "--autonomy-lost-s";
     if (!known) return fail("unknown option '" + name + "' (see --help)");
     if (!seen.insert(name).second) return fail(name + ": given more than once");
     if (is_flag) {
@@ -76,6 +77,13 @@ SimCliParse parse_sim_options(const std::vector<std::string>& args, const char* 
     } else if (name == "--speed-factor") {
       o.speed_factor = parse_positive(v);
       if (!o.speed_factor) return fail("--speed-factor: expected a positive number, got '" + v + "'");
+    } else if (name == "--autonomy-lost-s") {
+      o.autonomy_lost_s = parse_positive(v);
+      if (!o.autonomy_lost_s) return fail("--autonomy-lost-s: expected a positive number of seconds, got '" + v + "'");
+    } else if (name == "--on-autonomy-lost") {
+      if (v == "end") o.on_autonomy_lost = AutonomyLostPolicy::end_run;
+      else if (v == "continue") o.on_autonomy_lost = AutonomyLostPolicy::continue_run;
+      else return fail("--on-autonomy-lost: expected 'end' or 'continue', got '" + v + "'");
     } else if (name == "--duration-s") {
       o.duration_s = parse_positive(v);
       if (!o.duration_s) return fail("--duration-s: expected a positive number of seconds, got '" + v + "'");
@@ -98,6 +106,10 @@ Usage: sim_process --scenario FILE --run-id ID [options]
   --clock MODE           lockstep | realtime (overrides run.clock)
   --speed-factor X       sim seconds per wall second in realtime mode, > 0 (overrides run.speed_factor)
   --duration-s S         run length in sim seconds, > 0 (overrides run.duration_s)
+  --autonomy-lost-s S    wall seconds without a HEARTBEAT after which an autonomy process is
+                         lost, > 0 (overrides run.autonomy_lost_s)
+  --on-autonomy-lost P   end | continue: what a lost autonomy process does to the run
+                         (overrides run.on_autonomy_lost; continue marks the run not reproducible)
   --wait-for-logger      lock-step: never run more than 20 ticks ahead of the logger's acks
                          (helmsman_logger --ack-run-id), so the log is complete
   --exit-with-parent     stop (as on SIGTERM) when the starting process dies (the launcher uses it)
@@ -108,8 +120,14 @@ Example:
       --lcm-url 'udpm://239.255.76.67:24567?ttl=0' --clock lockstep
 
 Clock: lockstep computes tick k+1 once every autonomous ship has sent its command
-for tick k (resending WORLD_STATE every run.command_resend_s, giving up on a ship
-after run.command_timeout_s); realtime ticks every dt/speed_factor wall seconds.
+for tick k, however long that takes while its autonomy process is alive
+(resending WORLD_STATE every run.command_resend_s, a WARNING "waiting for SHIP
+since N s" every 5 s); realtime ticks every dt/speed_factor wall seconds.
+Either clock: an autonomy process with no HEARTBEAT for run.autonomy_lost_s
+(wall) is lost: an ERROR event, then the run ends (run.on_autonomy_lost: end)
+or goes on without it, not reproducible any more (continue). Each ship's
+command lag is measured every tick (WARNING above run.lag_warning_ticks for
+run.lag_warning_after_s; statistics in an INFO event at the end).
 
 Publishes:
   SCENARIO          scenario_t     at start and every second (wall)
@@ -124,7 +142,9 @@ Reads:
   EVENTS            event_t             KIND_TASK_DONE from an autonomy process
 
 Exit status: 0 at the end of a run (duration, all tasks done, SIM_CONTROL stop,
-SIGINT/SIGTERM), 2 on a bad option or scenario.
+SIGINT/SIGTERM), 2 on a bad option or scenario, 3 when the run ended because an
+autonomy process was lost, 4 when it completed without a lost autonomy
+(--on-autonomy-lost continue: not reproducible).
 )";
 }
 
@@ -132,6 +152,8 @@ void apply_overrides(const SimCliOptions& o, Scenario& sc) {
   if (o.clock) sc.run.clock = *o.clock;
   if (o.speed_factor) sc.run.speed_factor = *o.speed_factor;
   if (o.duration_s) sc.run.duration_s = *o.duration_s;
+  if (o.autonomy_lost_s) sc.run.autonomy_lost_s = *o.autonomy_lost_s;
+  if (o.on_autonomy_lost) sc.run.on_autonomy_lost = *o.on_autonomy_lost;
 }
 
 std::string describe_run(const Scenario& sc, const SimConfig& cfg, const std::string& lcm_url) {
@@ -141,7 +163,8 @@ std::string describe_run(const Scenario& sc, const SimConfig& cfg, const std::st
      << ", lcm " << (lcm_url.empty() ? "(default)" : lcm_url) << ", clock "
      << (r.clock == ClockMode::lockstep ? "lockstep" : "realtime") << ", dt_s " << r.dt_s << ", duration_s "
      << r.duration_s << ", speed_factor " << r.speed_factor << ", stop_when_goals_reached "
-     << (r.stop_when_goals_reached ? "true" : "false") << ", command_timeout_s " << r.command_timeout_s
+     << (r.stop_when_goals_reached ? "true" : "false") << ", autonomy_lost_s " << r.autonomy_lost_s << ", on_autonomy_lost "
+     << (r.on_autonomy_lost == AutonomyLostPolicy::end_run ? "end" : "continue")
      << ", command_resend_s " << r.command_resend_s << ", startup_timeout_s " << r.startup_timeout_s
      << (cfg.no_autonomy ? ", no autonomy" : "");
   return os.str();

@@ -21,6 +21,8 @@ struct SimCliOptions {
   std::optional<ClockMode> clock;          // --clock lockstep|realtime (overrides run.clock)
   std::optional<double> speed_factor;      // --speed-factor X, > 0 (overrides run.speed_factor)
   std::optional<double> duration_s;        // --duration-s S [s], > 0 (overrides run.duration_s)
+  std::optional<double> autonomy_lost_s;   // --autonomy-lost-s S [s] wall, > 0 (overrides run.autonomy_lost_s)
+  std::optional<AutonomyLostPolicy> on_autonomy_lost;  // --on-autonomy-lost end|continue (overrides run.on_autonomy_lost)
 };
 
 struct SimCliParse {
@@ -36,7 +38,7 @@ SimCliParse parse_sim_options(const std::vector<std::string>& args, const char* 
 // --help: usage, an example and the channels read and written.
 std::string sim_help_text();
 
-// Applies --clock, --speed-factor and --duration-s to scenario.run.
+// Applies --clock, --speed-factor, --duration-s and --on-autonomy-lost to scenario.run.
 void apply_overrides(const SimCliOptions& options, Scenario& scenario);
 
 // The effective run settings in one line (logged at start).

@@ -1,5 +1,6 @@
 #include "sim_process/simulator.h"
 
+#include "common/lag_stats.h"
 #include "common/messages.h"
 #include "sim_process/sim_channels.h"
 
@@ -69,7 +70,10 @@ Simulator::Simulator(Scenario scenario, SimConfig config, SimBus& bus)
     throw SimConfigError("run.duration_s must be > 0, got " + format_number(run.duration_s));
   if (!positive_finite(run.speed_factor))
     throw SimConfigError("run.speed_factor must be > 0, got " + format_number(run.speed_factor));
-  if (!positive_finite(run.command_timeout_s)) throw SimConfigError("run.command_timeout_s must be > 0");
+  if (!positive_finite(run.autonomy_lost_s)) throw SimConfigError("run.autonomy_lost_s must be > 0");
+  if (!positive_finite(run.lag_warning_after_s)) throw SimConfigError("run.lag_warning_after_s must be > 0");
+  if (run.lag_warning_ticks < 0) throw SimConfigError("run.lag_warning_ticks must be >= 0");
+  if (!positive_finite(config_.waiting_report_s)) throw SimConfigError("waiting_report_s must be > 0");
   if (!positive_finite(run.command_resend_s)) throw SimConfigError("run.command_resend_s must be > 0");
   if (!std::isfinite(run.startup_timeout_s) || run.startup_timeout_s < 0.0)
     throw SimConfigError("run.startup_timeout_s must be >= 0");
@@ -124,6 +128,7 @@ void Simulator::on_command(const command_t& m) {
       publish_event(event_t::KIND_WARNING, m.ship, "", "command for unknown ship '" + m.ship + "' ignored");
     return;
   }
+  s->heard = true;  // its autonomy is alive, whatever it sent
   const ShipCommand u{m.v_target_mps, m.a_mps2, m.psi_target_rad, m.omega_radps};
   if (!is_finite(u)) {
     if (!s->bad_command_warned)
@@ -136,14 +141,9 @@ void Simulator::on_command(const command_t& m) {
   if (scenario_.run.clock == ClockMode::lockstep) {
     // Tick k+1 is computed from the commands answering tick k. Duplicates
     // (the autonomy answers every resend) are idempotent: the first counts.
-    if (m.tick == tick_) {
-      if (s->last_command_tick != tick_) {
-        s->last_command = u;
-        s->last_command_tick = tick_;
-      }
-      s->unresponsive = false;
-    } else if (m.tick < tick_ && s->unresponsive) {
-      s->unresponsive = false;  // alive again: wait for it from now on
+    if (m.tick == tick_ && s->last_command_tick != tick_) {
+      s->last_command = u;
+      s->last_command_tick = tick_;
     }
   } else {
     // Real time: the latest command wins.
@@ -255,7 +255,11 @@ void Simulator::set_control(SimShip& s, ControlMode mode, double course_rad, dou
         s.last_command.reset();
         s.last_command_tick = -1;
       }
-      s.unresponsive = false;
+      s.lost = false;
+      s.heard = true;  // the lost-autonomy clock starts now
+      s.driven_since_tick = tick_;
+      s.lag_high_since_tick = -1;
+      s.lag_warned = false;
       if (config_.no_autonomy) text += " (--no-autonomy: keeps course and speed)";
       break;
   }
@@ -274,7 +278,10 @@ void Simulator::on_heartbeat(const heartbeat_t& m) {
   }
   if (m.run_id != config_.run_id || m.ship.empty() || m.process == sim_channels::kProcessName) return;
   if (m.state != heartbeat_t::STATE_READY && m.state != heartbeat_t::STATE_RUNNING) return;
-  if (SimShip* s = find_ship_mut(m.ship)) s->autonomy_ready = true;
+  if (SimShip* s = find_ship_mut(m.ship)) {
+    s->autonomy_ready = true;
+    s->heard = true;
+  }
 }
 
 void Simulator::on_event(const event_t& m) {
@@ -318,8 +325,13 @@ double Simulator::poll(double now_s) {
                         format_number(scenario_.run.startup_timeout_s) + " s; starting anyway");
     }
     start();
+    for (SimShip& s : ships_) {
+      s.last_heard_s = now_s;  // every autonomy gets the full autonomy_lost_s from tick 0 on
+      s.heard = false;
+    }
     last_world_publish_s_ = now_s;
     wait_begin_s_ = now_s;
+    next_wait_report_s_ = now_s + config_.waiting_report_s;
     next_tick_due_s_ = now_s + dt_s_ / speed_factor_;
     next_paused_publish_s_ = now_s + config_.paused_republish_s;
     reset_wait_ = false;
@@ -329,6 +341,7 @@ double Simulator::poll(double now_s) {
     end_run(*reason);
     return now_s;
   }
+  if (!check_autonomy_alive(now_s)) return now_s;
   const double next = scenario_.run.clock == ClockMode::lockstep ? poll_lockstep(now_s) : poll_realtime(now_s);
   if (auto reason = end_condition()) {
     end_run(*reason);
@@ -339,7 +352,8 @@ double Simulator::poll(double now_s) {
 
 double Simulator::poll_lockstep(double now_s) {
   if (reset_wait_) {
-    wait_begin_s_ = now_s;  // a pause or handover must not count towards the timeout
+    wait_begin_s_ = now_s;  // a pause or handover must not count towards the wait
+    next_wait_report_s_ = now_s + config_.waiting_report_s;
     reset_wait_ = false;
   }
   if (paused_ && pending_steps_ == 0) {
@@ -349,19 +363,8 @@ double Simulator::poll_lockstep(double now_s) {
     }
     return next_paused_publish_s_;
   }
-  const double timeout_s = scenario_.run.command_timeout_s;
-  bool due = commands_complete();
-  if (!due && now_s - wait_begin_s_ >= timeout_s) {
-    for (const std::string& name : missing_commands()) {
-      SimShip* s = find_ship_mut(name);
-      s->unresponsive = true;
-      publish_event(event_t::KIND_WARNING, name, "",
-                    "no command for tick " + std::to_string(tick_) + " within " + format_number(timeout_s) +
-                        " s; keeping its last command and no longer waiting for it",
-                    s->kin.position_m);
-    }
-    due = true;
-  }
+  const bool due = commands_complete();
+  if (!due) report_waiting(now_s);
   if (due && logger_behind(now_s)) return now_s + 0.001;
   if (due && now_s < last_step_s_ + config_.lockstep_min_tick_interval_s)
     return last_step_s_ + config_.lockstep_min_tick_interval_s;
@@ -369,14 +372,96 @@ double Simulator::poll_lockstep(double now_s) {
     // UDP may drop a world state or a command; the autonomy answers a resend
     // of the same tick with the same command.
     if (now_s - last_world_publish_s_ >= scenario_.run.command_resend_s) publish_world_state(false, now_s);
-    return std::min(last_world_publish_s_ + scenario_.run.command_resend_s, wait_begin_s_ + timeout_s);
+    return std::min(last_world_publish_s_ + scenario_.run.command_resend_s, next_wait_report_s_);
   }
   step();
   last_world_publish_s_ = now_s;
   last_step_s_ = now_s;
   wait_begin_s_ = now_s;
+  next_wait_report_s_ = now_s + config_.waiting_report_s;
   if (paused_ && pending_steps_ > 0 && --pending_steps_ == 0) next_paused_publish_s_ = now_s;
   return now_s + config_.lockstep_min_tick_interval_s;
+}
+
+void Simulator::report_waiting(double now_s) {
+  if (now_s < next_wait_report_s_) return;
+  next_wait_report_s_ = now_s + config_.waiting_report_s;
+  const std::string since = std::to_string(static_cast<long long>(std::floor(now_s - wait_begin_s_)));
+  for (const std::string& name : missing_commands()) {
+    const SimShip* s = find_ship(name);
+    publish_event(event_t::KIND_WARNING, name, "",
+                  "waiting for " + name + " since " + since + " s (its command for tick " + std::to_string(tick_) +
+                      "); lock-step waits while its autonomy is alive (lost after run.autonomy_lost_s " +
+                      format_number(scenario_.run.autonomy_lost_s) + " s without a heartbeat)",
+                  s->kin.position_m);
+  }
+}
+
+bool Simulator::check_autonomy_alive(double now_s) {
+  for (SimShip& s : ships_) {
+    if (!s.heard) continue;
+    s.heard = false;
+    s.last_heard_s = now_s;
+    if (s.lost) {
+      s.lost = false;
+      reset_wait_ = true;
+      publish_event(event_t::KIND_INFO, s.name, "",
+                    "the autonomy of " + s.name + " is heard again at tick " + std::to_string(tick_) +
+                        "; waited for again (the run stays not reproducible)",
+                    s.kin.position_m);
+    }
+  }
+  const double lost_s = scenario_.run.autonomy_lost_s;
+  for (SimShip& s : ships_) {
+    if (!autonomy_drives(s) || s.collided || s.lost || now_s - s.last_heard_s < lost_s) continue;
+    const std::string what = "the autonomy process of " + s.name + " is lost: no heartbeat or command for " +
+                             format_number(std::floor(now_s - s.last_heard_s)) + " s (run.autonomy_lost_s " +
+                             format_number(lost_s) + " s) at tick " + std::to_string(tick_);
+    if (scenario_.run.on_autonomy_lost == AutonomyLostPolicy::end_run) {
+      publish_event(event_t::KIND_ERROR, s.name, "", what + "; ending the run", s.kin.position_m);
+      exit_code_ = kExitAutonomyLost;
+      end_run("the autonomy of " + s.name + " was lost");
+      return false;
+    }
+    publish_event(event_t::KIND_ERROR, s.name, "",
+                  what + "; continuing without it (run.on_autonomy_lost: continue): it keeps its last command and "
+                         "this run is no longer reproducible",
+                  s.kin.position_m);
+    s.lost = true;
+    if (std::find(lost_ships_.begin(), lost_ships_.end(), s.name) == lost_ships_.end()) lost_ships_.push_back(s.name);
+    exit_code_ = kExitNotReproducible;
+    reset_wait_ = true;
+  }
+  return true;
+}
+
+void Simulator::measure_lag() {
+  const RunSettings& run = scenario_.run;
+  const int64_t after_ticks = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(run.lag_warning_after_s / dt_s_ - 1e-9)));
+  for (SimShip& s : ships_) {
+    if (!autonomy_drives(s) || s.collided) continue;
+    const int64_t answered = s.last_command_tick >= 0 ? s.last_command_tick : s.driven_since_tick;
+    const int64_t lag = std::max<int64_t>(0, tick_ - answered);
+    s.lag_ticks.push_back(static_cast<int32_t>(std::min<int64_t>(lag, std::numeric_limits<int32_t>::max())));
+    if (lag > run.lag_warning_ticks) {
+      if (s.lag_high_since_tick < 0) s.lag_high_since_tick = tick_;
+      if (!s.lag_warned && tick_ - s.lag_high_since_tick >= after_ticks) {
+        s.lag_warned = true;
+        publish_event(event_t::KIND_WARNING, s.name, "",
+                      "command lag of " + s.name + ": " + std::to_string(lag) + " ticks (its latest command answers tick " +
+                          std::to_string(answered) + "), above run.lag_warning_ticks " +
+                          std::to_string(run.lag_warning_ticks) + " for " + format_number(run.lag_warning_after_s) +
+                          " s: its autonomy cannot keep up with this clock",
+                      s.kin.position_m);
+      }
+    } else {
+      if (s.lag_warned)
+        publish_event(event_t::KIND_INFO, s.name, "",
+                      "command lag of " + s.name + " back to " + std::to_string(lag) + " ticks", s.kin.position_m);
+      s.lag_high_since_tick = -1;
+      s.lag_warned = false;
+    }
+  }
 }
 
 bool Simulator::logger_behind(double now_s) {
@@ -421,8 +506,13 @@ void Simulator::request_stop(const std::string& reason) { end_run(reason); }
 void Simulator::end_run(const std::string& reason) {
   if (phase_ == Phase::finished) return;
   end_reason_ = reason;
+  if (!lost_ships_.empty())
+    end_reason_ += "; NOT REPRODUCIBLE: continued without the autonomy of " + join(lost_ships_);
+  for (const SimShip& s : ships_)
+    if (!s.lag_ticks.empty())
+      publish_event(event_t::KIND_INFO, s.name, "", format_lag_stats(lag_stats_of(s.lag_ticks)), s.kin.position_m);
   publish_event(event_t::KIND_RUN_END, "", "",
-                reason + "; final tick " + std::to_string(tick_) + " (t = " + format_number(time_s()) + " s)");
+                end_reason_ + "; final tick " + std::to_string(tick_) + " (t = " + format_number(time_s()) + " s)");
   phase_ = Phase::finished;
   publish_heartbeat(heartbeat_t::STATE_STOPPING);
 }
@@ -458,7 +548,7 @@ bool Simulator::autonomy_drives(const SimShip& s) const {
 }
 
 bool Simulator::waits_for(const SimShip& s) const {
-  return scenario_.run.clock == ClockMode::lockstep && autonomy_drives(s) && !s.collided && !s.unresponsive;
+  return scenario_.run.clock == ClockMode::lockstep && autonomy_drives(s) && !s.collided && !s.lost;
 }
 
 bool Simulator::commands_complete() const {
@@ -484,6 +574,7 @@ std::vector<std::string> Simulator::not_ready_ships() const {
 void Simulator::step() {
   if (phase_ == Phase::finished) return;
   if (phase_ == Phase::starting) start();
+  measure_lag();
   TickContext ctx;
   ctx.tick = tick_ + 1;
   ctx.t_s = static_cast<double>(ctx.tick) * dt_s_;  // never accumulated: no drift

@@ -27,10 +27,23 @@
 //    autonomous control has a READY/RUNNING heartbeat from its autonomy, or
 //    after run.startup_timeout_s (a WARNING names the missing ones).
 //  - Lock-step: tick k+1 is computed when every autonomous, not collided ship
-//    has answered tick k (the first command for a tick counts). A ship silent
-//    for run.command_timeout_s gets a WARNING and is no longer waited for
-//    (it keeps its last command) until it sends a command again, so one dead
-//    autonomy process costs one timeout, not one per tick.
+//    has answered tick k (the first command for a tick counts). A ship whose
+//    autonomy process is alive is waited for however slow it is: after
+//    waiting_report_s, and again every waiting_report_s, a WARNING "waiting
+//    for <ship> since N s" names it. Nothing a slow machine does changes what
+//    is computed.
+//  - Lost autonomy (both clocks): a driven (autonomous, not collided) ship
+//    whose autonomy sent no HEARTBEAT and no command for run.autonomy_lost_s
+//    of wall time is lost. run.on_autonomy_lost = end (default): an ERROR
+//    event, the run ends (exit_code() 3). = continue: an ERROR event, the ship
+//    keeps its last command and is not waited for until its autonomy is heard
+//    again; the run is no longer reproducible: RUN_END says so and
+//    exit_code() is 4.
+//  - Command lag (both clocks): at every step, per driven ship, the tick now
+//    minus the tick its latest command answered. Above run.lag_warning_ticks
+//    for run.lag_warning_after_s of sim time: a WARNING (once, again after it
+//    recovered). At the end one INFO event per ship with the statistics
+//    (common/lag_stats.h), before RUN_END.
 //  - Paused: WORLD_STATE of the current tick with paused = true at once and
 //    every paused_republish_s. ACTION_STEP N (also while running) runs N more
 //    ticks and pauses; states produced by a step carry paused = false so that
@@ -96,7 +109,14 @@ struct SimConfig {
   bool wait_for_logger = false;
   int64_t logger_window_ticks = 20;  // [ticks] >= 0
   double logger_timeout_s = 5.0;     // [s] wall, > 0
+  // [s] wall, > 0: lock-step reports "waiting for <ship> since N s" once the
+  // wait for one tick has lasted this long, and again every this long.
+  double waiting_report_s = 5.0;
 };
+
+// sim_process exit codes beyond 0 (run completed) and 2 (bad option or scenario).
+inline constexpr int kExitAutonomyLost = 3;     // run ended because an autonomy process was lost
+inline constexpr int kExitNotReproducible = 4;  // run completed without a lost ship (on_autonomy_lost: continue)
 
 // A bad scenario or configuration for the simulator (main: message, exit 2).
 struct SimConfigError : std::invalid_argument {
@@ -119,8 +139,16 @@ struct SimShip {
   // Autonomous: the latest accepted command and the tick it answers (-1: none).
   std::optional<ShipCommand> last_command;
   int64_t last_command_tick = -1;
-  // Lock-step: timed out, not waited for until it sends a command again.
-  bool unresponsive = false;
+  // Its autonomy process is lost (on_autonomy_lost: continue): not waited for
+  // until it is heard again.
+  bool lost = false;
+  bool heard = false;          // a heartbeat or command since the last poll()
+  double last_heard_s = 0.0;   // [s] wall: when its autonomy was last heard (set by poll())
+  // Command lag per step (common/lag_stats.h) and the warning state.
+  std::vector<int32_t> lag_ticks;
+  int64_t driven_since_tick = 0;   // tick its autonomy took over (start, handover)
+  int64_t lag_high_since_tick = -1;
+  bool lag_warned = false;
   // Its autonomy process reported READY or RUNNING.
   bool autonomy_ready = false;
   // A rejected (non-finite) command was already warned about.
@@ -173,7 +201,7 @@ class Simulator {
   // it once the autonomy processes are ready (or the startup wait timed out).
   void start();
   // Lock-step: every ship waited for (autonomous, its autonomy running, not
-  // collided, not unresponsive) has sent its command for tick().
+  // collided, not lost) has sent its command for tick().
   bool commands_complete() const;
   // Ships whose command for tick() is still missing (lock-step).
   std::vector<std::string> missing_commands() const;
@@ -196,6 +224,10 @@ class Simulator {
   const Environment& environment() const { return environment_; }
   const Scenario& scenario() const { return scenario_; }
   const std::string& end_reason() const { return end_reason_; }
+  // Process exit code for the run so far: 0, kExitAutonomyLost or kExitNotReproducible.
+  int exit_code() const { return exit_code_; }
+  // False once the run went on without a lost ship's autonomy.
+  bool reproducible() const { return lost_ships_.empty(); }
   world_state_t world_state(bool paused_flag) const;
 
  private:
@@ -227,6 +259,9 @@ class Simulator {
   double poll_lockstep(double now_s);
   double poll_realtime(double now_s);
   bool logger_behind(double now_s);
+  bool check_autonomy_alive(double now_s);
+  void report_waiting(double now_s);
+  void measure_lag();
 
   Scenario scenario_;
   SimConfig config_;
@@ -263,6 +298,9 @@ class Simulator {
   double last_step_s_ = -1e300;       // lock-step: wall time of the last step
   double next_tick_due_s_ = 0.0;      // real-time
   double next_paused_publish_s_ = 0.0;
+  double next_wait_report_s_ = 0.0;   // lock-step: next "waiting for" report
+  int exit_code_ = 0;
+  std::vector<std::string> lost_ships_;  // continued without them (in order lost)
   bool reset_wait_ = false;           // a handler changed what poll() waits for
 };
 

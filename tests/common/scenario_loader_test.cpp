@@ -215,3 +215,26 @@ TEST_CASE("every scenario shipped in scenarios/ loads", "[loader]") {
     CHECK(!sc.tsas.empty());
   }
 }
+
+TEST_CASE("run: lost-autonomy and lag settings; command_timeout_s is retired with a pointer", "[loader]") {
+  const Scenario d = load_scenario_from_string(kValid, "ok.yaml");
+  CHECK(d.run.autonomy_lost_s == 30.0);
+  CHECK(d.run.on_autonomy_lost == AutonomyLostPolicy::end_run);
+  CHECK(d.run.lag_warning_ticks == 20);
+  CHECK(d.run.lag_warning_after_s == 5.0);
+  const Scenario sc = load_scenario_from_string(
+      replace(kValid, "  duration_s: 120\n",
+              "  duration_s: 120\n  autonomy_lost_s: 4\n  on_autonomy_lost: continue\n  lag_warning_ticks: 7\n"
+              "  lag_warning_after_s: 2\n"),
+      "ok.yaml");
+  CHECK(sc.run.autonomy_lost_s == 4.0);
+  CHECK(sc.run.on_autonomy_lost == AutonomyLostPolicy::continue_run);
+  CHECK(sc.run.lag_warning_ticks == 7);
+  CHECK(sc.run.lag_warning_after_s == 2.0);
+  CHECK(error_of(replace(kValid, "  duration_s: 120\n", "  duration_s: 120\n  on_autonomy_lost: ignore\n"))
+            .find("run.on_autonomy_lost: expected end or continue, got 'ignore'") != std::string::npos);
+  CHECK(error_of(replace(kValid, "  duration_s: 120\n", "  duration_s: 120\n  lag_warning_ticks: 2.5\n"))
+            .find("run.lag_warning_ticks: expected a whole number") != std::string::npos);
+  CHECK(error_of(replace(kValid, "  duration_s: 120\n", "  duration_s: 120\n  command_timeout_s: 5\n"))
+            .find("run.command_timeout_s: retired") != std::string::npos);
+}

@@ -1,5 +1,9 @@
 #include "process_harness.h"
 
+#include "helmsman/world_state_t.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -110,9 +114,10 @@ RunResult run_scenario(const std::string& scenario_path, const std::string& name
   const std::string run_id = name + "-" + std::to_string(getpid());
   const std::string ready = r.dir + "/logger_ready";
 
-  ChildProcess logger({bin("helmsman_logger"), "--output", r.log_file, "--lcm-url", url, "--stop-on-run-end",
-                       "--ack-run-id", run_id, "--ready-file", ready, "--quiet"},
-                      r.dir + "/logger.log");
+  std::vector<std::string> logger_argv{bin("helmsman_logger"), "--output", r.log_file, "--lcm-url", url,
+                                       "--stop-on-run-end", "--ack-run-id", run_id, "--ready-file", ready, "--quiet"};
+  logger_argv.insert(logger_argv.end(), opt.logger_args.begin(), opt.logger_args.end());
+  ChildProcess logger(logger_argv, r.dir + "/logger.log");
   for (int i = 0; i < 500 && access(ready.c_str(), F_OK) != 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   if (access(ready.c_str(), F_OK) != 0) throw std::runtime_error("logger did not start: " + r.dir + "/logger.log");
@@ -120,25 +125,57 @@ RunResult run_scenario(const std::string& scenario_path, const std::string& name
   std::vector<ChildProcess> autonomy;
   if (opt.autonomy)
     for (const std::string& ship : opt.autonomous_ships)
-      autonomy.emplace_back(
-          std::vector<std::string>{bin("autonomy_process"), "--ship", ship, "--run-id", run_id, "--lcm-url", url},
-          r.dir + "/autonomy_" + ship + ".log");
+    {
+      std::vector<std::string> argv{bin("autonomy_process"), "--ship", ship, "--run-id", run_id, "--lcm-url", url};
+      argv.insert(argv.end(), opt.autonomy_args.begin(), opt.autonomy_args.end());
+      autonomy.emplace_back(argv, r.dir + "/autonomy_" + ship + ".log");
+    }
 
   std::vector<std::string> sim_argv{bin("sim_process"), "--scenario", scenario_path, "--run-id", run_id,
                                     "--lcm-url", url, "--wait-for-logger"};
   if (!opt.autonomy) sim_argv.push_back("--no-autonomy");
   sim_argv.insert(sim_argv.end(), opt.sim_args.begin(), opt.sim_args.end());
   ChildProcess sim(sim_argv, r.dir + "/sim.log");
+  if (opt.during) {
+    RunningProcesses live;
+    live.url = url;
+    live.run_id = run_id;
+    live.sim_pid = sim.pid();
+    for (std::size_t i = 0; i < autonomy.size(); ++i) live.autonomy_pids[opt.autonomous_ships[i]] = autonomy[i].pid();
+    opt.during(live);
+  }
   r.sim_exit = sim.wait(std::chrono::duration_cast<std::chrono::milliseconds>(opt.timeout));
   if (r.sim_exit < 0) sim.terminate(), r.sim_exit = sim.wait(std::chrono::milliseconds(5000));
   for (ChildProcess& a : autonomy) {
-    int rc = a.wait(std::chrono::milliseconds(5000));
+    int rc = a.wait(opt.after_sim_wait);
     if (rc < 0) a.terminate(), rc = a.wait(std::chrono::milliseconds(5000));
     r.autonomy_exits.push_back(rc);
   }
-  r.logger_exit = logger.wait(std::chrono::milliseconds(5000));
+  r.logger_exit = logger.wait(opt.after_sim_wait);
   if (r.logger_exit < 0) logger.terminate(), r.logger_exit = logger.wait(std::chrono::milliseconds(5000));
   return r;
+}
+
+}  // namespace helmsman::test
+
+namespace helmsman::test {
+
+int64_t wait_for_tick(const std::string& url, const std::string& run_id, int64_t tick, std::chrono::seconds timeout) {
+  lcm::LCM lcm(url);
+  if (!lcm.good()) return -1;
+  struct Seen {
+    std::string run_id;
+    int64_t tick = -1;
+  } seen{run_id};
+  auto handler = [](const lcm::ReceiveBuffer*, const std::string&, const world_state_t* m, Seen* s) {
+    if (m->run_id == s->run_id) s->tick = std::max(s->tick, m->tick);
+  };
+  lcm::Subscription* sub = lcm.subscribeFunction<world_state_t, Seen*>("WORLD_STATE", handler, &seen);
+  sub->setQueueCapacity(100000);
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (seen.tick < tick && std::chrono::steady_clock::now() < until) lcm.handleTimeout(50);
+  lcm.unsubscribe(sub);
+  return seen.tick >= tick ? seen.tick : -1;
 }
 
 }  // namespace helmsman::test

@@ -5,6 +5,9 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -50,8 +53,23 @@ struct RunResult {
   std::vector<int> autonomy_exits;
 };
 
+// The processes of a run in progress (RunOptions::during).
+struct RunningProcesses {
+  std::string url;
+  std::string run_id;
+  int sim_pid = -1;
+  std::map<std::string, int> autonomy_pids;  // by ship
+};
+
 struct RunOptions {
   std::vector<std::string> sim_args;    // extra sim_process options
+  std::vector<std::string> autonomy_args;  // extra autonomy_process options
+  std::vector<std::string> logger_args;    // extra helmsman_logger options
+  // Called once the simulator has started, on the test's thread, before
+  // waiting for the simulator's exit (stop, kill or restart processes here).
+  std::function<void(const RunningProcesses&)> during;
+  // How long the autonomy processes and the logger get to exit after the simulator.
+  std::chrono::milliseconds after_sim_wait{5000};
   bool autonomy = true;                 // start autonomy_process for autonomous ships
   std::vector<std::string> autonomous_ships;  // which ships (when autonomy)
   std::chrono::seconds timeout{300};
@@ -61,5 +79,9 @@ struct RunOptions {
 RunResult run_scenario(const std::string& scenario_path, const std::string& name, const RunOptions& opt);
 
 std::string read_file(const std::string& path);
+
+// Listens on url until a WORLD_STATE of run_id with tick >= tick arrives;
+// returns that tick, or -1 after timeout.
+int64_t wait_for_tick(const std::string& url, const std::string& run_id, int64_t tick, std::chrono::seconds timeout);
 
 }  // namespace helmsman::test

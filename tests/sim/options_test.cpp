@@ -22,7 +22,7 @@ TEST_CASE("sim_process options: accepted forms", "[sim][options]") {
   SECTION("everything, --opt=value form, --lcm-url beats the environment") {
     const SimCliParse r = parse({"--scenario=a.yaml", "--run-id=r1", "--lcm-url=udpm://x", "--no-autonomy",
                                  "--clock", "realtime", "--speed-factor", "2.5", "--duration-s=60",
-                                 "--exit-with-parent"},
+                                 "--exit-with-parent", "--autonomy-lost-s", "3", "--on-autonomy-lost=continue"},
                                 "udpm://env");
     REQUIRE(r.error.empty());
     CHECK(r.options.lcm_url == "udpm://x");
@@ -36,6 +36,8 @@ TEST_CASE("sim_process options: accepted forms", "[sim][options]") {
     CHECK(sc.run.clock == ClockMode::realtime);
     CHECK(sc.run.speed_factor == 2.5);
     CHECK(sc.run.duration_s == 60.0);
+    CHECK(sc.run.autonomy_lost_s == 3.0);
+    CHECK(sc.run.on_autonomy_lost == AutonomyLostPolicy::continue_run);
   }
   SECTION("--help") {
     CHECK(parse({"--help"}).help);
@@ -61,6 +63,10 @@ TEST_CASE("sim_process options: errors name the option and the problem", "[sim][
   CHECK(error_of(with({"--speed-factor", "2x"})) == "--speed-factor: expected a positive number, got '2x'");
   CHECK(error_of(with({"--duration-s", "nan"})).rfind("--duration-s:", 0) == 0);
   CHECK(error_of(with({"--duration-s"})) == "--duration-s: missing value");
+  CHECK(error_of(with({"--on-autonomy-lost", "ignore"})) ==
+        "--on-autonomy-lost: expected 'end' or 'continue', got 'ignore'");
+  CHECK(error_of(with({"--autonomy-lost-s", "-1"})) ==
+        "--autonomy-lost-s: expected a positive number of seconds, got '-1'");
   CHECK(error_of(with({"--bogus"})) == "unknown option '--bogus' (see --help)");
   CHECK(error_of(with({"extra"})).find("'extra'") != std::string::npos);
   CHECK(error_of(with({"--run-id", "r2"})) == "--run-id: given more than once");

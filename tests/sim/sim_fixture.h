@@ -60,6 +60,16 @@ inline SimConfig test_config(bool no_autonomy = false) {
   return c;
 }
 
+// A HEARTBEAT of the autonomy process of ship in run "run1".
+inline heartbeat_t autonomy_heartbeat(const std::string& ship, int8_t state) {
+  heartbeat_t h;
+  h.run_id = "run1";
+  h.process = "autonomy_process";
+  h.ship = ship;
+  h.state = state;
+  return h;
+}
+
 inline command_t make_command(const std::string& ship, int64_t tick, double v, double a, double psi, double omega,
                               const std::string& run_id = "run1") {
   command_t m;

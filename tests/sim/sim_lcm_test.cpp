@@ -29,7 +29,6 @@ Scenario lcm_scenario() {
                             make_ship("charlie", {0, 300}, 0.5, 4.0, ControlMode::course_keeping)});
   sc.run.duration_s = 3.0;  // 30 ticks
   sc.run.startup_timeout_s = 20.0;
-  sc.run.command_timeout_s = 20.0;  // a timeout would make the result differ from direct stepping
   return sc;
 }
 

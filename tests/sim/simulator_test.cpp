@@ -2,6 +2,7 @@
 // keeping, collisions, environment changes, control messages, and the
 // wall-clock driver poll() on a fake clock.
 #include "sim_fixture.h"
+#include "common/lag_stats.h"
 #include "sim_process/simulator.h"
 
 #include <catch2/catch.hpp>
@@ -348,18 +349,15 @@ TEST_CASE("the run ends at the duration or when every autonomous ship is done", 
   }
 }
 
-TEST_CASE("poll: startup wait, resend, command timeout (fake wall clock)", "[sim][simulator]") {
+TEST_CASE("poll: startup wait, resend, waiting for a live autonomy (fake wall clock)", "[sim][simulator]") {
   RecordingBus bus;
   Scenario sc = open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous),
                             make_ship("bravo", {0, 100}, 0.0, 5.0, ControlMode::autonomous)});
-  sc.run.command_timeout_s = 5.0;
+  sc.run.autonomy_lost_s = 30.0;
   sc.run.command_resend_s = 0.25;
   sc.run.startup_timeout_s = 30.0;
   Simulator sim(sc, test_config(), bus);
-  heartbeat_t hb;
-  hb.run_id = "run1";
-  hb.process = "autonomy_process";
-  hb.state = heartbeat_t::STATE_READY;
+  heartbeat_t hb = autonomy_heartbeat("", heartbeat_t::STATE_READY);
 
   // t = 0: scenario and a STARTING heartbeat, no world state before the autonomies are ready.
   double next = sim.poll(0.0);
@@ -380,7 +378,7 @@ TEST_CASE("poll: startup wait, resend, command timeout (fake wall clock)", "[sim
     REQUIRE(w.size() == 1);
     CHECK(w[0].text.find("bravo") != std::string::npos);
   }
-  SECTION("all ready: tick 0, then resend while waiting, timeout, go on") {
+  SECTION("all ready: tick 0, resend while waiting, 'waiting for' reports, never a step without the command") {
     hb.ship = "bravo";
     hb.state = heartbeat_t::STATE_RUNNING;
     sim.on_heartbeat(hb);
@@ -395,23 +393,138 @@ TEST_CASE("poll: startup wait, resend, command timeout (fake wall clock)", "[sim
     CHECK(bus.states.size() == 2);  // resend of tick 0
     CHECK(bus.states[1].tick == 0);
     sim.poll(5.9);
-    CHECK(bus.states.back().tick == 0);
     CHECK(bus.events_of_kind(event_t::KIND_WARNING).empty());
-    sim.poll(6.0);  // 5 s without bravo's command: warn, step with its last (here: hold) command
-    CHECK(bus.states.back().tick == 1);
+    // bravo's autonomy is alive (heartbeats) but slow: waited for, reported every 5 s.
+    for (double t = 6.0; t <= 26.0; t += 0.5) {
+      if (std::fmod(t, 1.0) == 0.0) sim.on_heartbeat(hb);
+      sim.poll(t);
+    }
+    CHECK(sim.tick() == 0);
+    CHECK(bus.states.back().tick == 0);
     const auto w = bus.events_of_kind(event_t::KIND_WARNING);
-    REQUIRE(w.size() == 1);
+    REQUIRE(w.size() == 5);  // at 6, 11, 16, 21, 26 s
     CHECK(w[0].ship == "bravo");
-    CHECK(w[0].text.find("tick 0") != std::string::npos);
-    // bravo is not waited for any more, alpha is.
-    CHECK(sim.missing_commands() == std::vector<std::string>{"alpha"});
-    sim.on_command(make_command("alpha", 1, 10.0, 0.5, 0.0, 0.1));
-    sim.poll(6.01);
-    CHECK(bus.states.back().tick == 2);
-    // bravo answers again: waited for from now on.
-    sim.on_command(make_command("bravo", 1, 5.0, 0.5, 0.0, 0.1));
+    CHECK(w[0].text.find("waiting for bravo since 5 s") != std::string::npos);
+    CHECK(w[4].text.find("waiting for bravo since 25 s") != std::string::npos);
+    CHECK(bus.events_of_kind(event_t::KIND_ERROR).empty());
+    sim.on_command(make_command("bravo", 0, 5.0, 0.5, 0.0, 0.1));
+    sim.poll(26.1);
+    CHECK(sim.tick() == 1);
     CHECK(sim.missing_commands() == std::vector<std::string>{"alpha", "bravo"});
+    CHECK(sim.exit_code() == 0);
   }
+}
+
+TEST_CASE("poll: a lost autonomy ends the run, or is left behind and the run marked not reproducible",
+          "[sim][simulator]") {
+  RecordingBus bus;
+  Scenario sc = open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous),
+                            make_ship("bravo", {0, 100}, 0.0, 5.0, ControlMode::autonomous)});
+  sc.run.autonomy_lost_s = 10.0;
+  sc.run.startup_timeout_s = 30.0;
+  heartbeat_t hb = autonomy_heartbeat("", heartbeat_t::STATE_RUNNING);
+  auto start = [&](Simulator& sim) {
+    for (const char* ship : {"alpha", "bravo"}) {
+      hb.ship = ship;
+      sim.on_heartbeat(hb);
+    }
+    sim.poll(0.0);
+    REQUIRE(sim.tick() == 0);
+    // alpha answers and keeps beating; bravo's process is gone after tick 0.
+    hb.ship = "alpha";
+    sim.on_command(make_command("alpha", 0, 10.0, 0.5, 0.0, 0.1));
+    for (double t = 1.0; t < 9.95; t += 1.0) {
+      sim.on_heartbeat(hb);
+      sim.poll(t);
+    }
+    CHECK(sim.tick() == 0);
+    CHECK(bus.events_of_kind(event_t::KIND_ERROR).empty());
+  };
+  SECTION("end (default)") {
+    Simulator sim(sc, test_config(), bus);
+    start(sim);
+    sim.on_heartbeat(hb);
+    sim.poll(10.0);
+    REQUIRE(sim.finished());
+    CHECK(sim.exit_code() == kExitAutonomyLost);
+    const auto e = bus.events_of_kind(event_t::KIND_ERROR);
+    REQUIRE(e.size() == 1);
+    CHECK(e[0].ship == "bravo");
+    CHECK(e[0].text.find("lost") != std::string::npos);
+    const auto end = bus.events_of_kind(event_t::KIND_RUN_END);
+    REQUIRE(end.size() == 1);
+    CHECK(end[0].text.find("the autonomy of bravo was lost") != std::string::npos);
+    CHECK(sim.tick() == 0);
+  }
+  SECTION("continue") {
+    sc.run.on_autonomy_lost = AutonomyLostPolicy::continue_run;
+    sc.run.duration_s = 0.5;
+    Simulator sim(sc, test_config(), bus);
+    start(sim);
+    double t = 10.0;
+    for (int64_t k = 0; !sim.finished() && t < 20.0; t += 0.01) {
+      if (sim.tick() == k) sim.on_command(make_command("alpha", k++, 10.0, 0.5, 0.0, 0.1));
+      sim.on_heartbeat(hb);
+      sim.poll(t);
+    }
+    REQUIRE(sim.finished());
+    CHECK(sim.tick() == 5);
+    CHECK_FALSE(sim.reproducible());
+    CHECK(sim.exit_code() == kExitNotReproducible);
+    const auto e = bus.events_of_kind(event_t::KIND_ERROR);
+    REQUIRE(e.size() == 1);
+    CHECK(e[0].text.find("no longer reproducible") != std::string::npos);
+    const auto end = bus.events_of_kind(event_t::KIND_RUN_END);
+    REQUIRE(end.size() == 1);
+    CHECK(end[0].text.find("NOT REPRODUCIBLE: continued without the autonomy of bravo") != std::string::npos);
+    // The lag statistics before RUN_END: alpha 0 (waited for), bravo behind.
+    const auto info = bus.events_of_kind(event_t::KIND_INFO);
+    std::optional<LagStats> alpha, bravo;
+    for (const event_t& i : info) {
+      if (i.ship == "alpha") alpha = parse_lag_stats(i.text);
+      if (i.ship == "bravo") bravo = parse_lag_stats(i.text);
+    }
+    REQUIRE(alpha);
+    REQUIRE(bravo);
+    CHECK(alpha->max_ticks == 0);
+    CHECK(bravo->max_ticks == 4);
+  }
+}
+
+// One autonomous ship "alpha" at the origin, real-time clock, starting at once.
+Scenario realtime_alpha() {
+  Scenario sc = open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous)});
+  sc.run.clock = ClockMode::realtime;
+  sc.run.startup_timeout_s = 0.0;
+  return sc;
+}
+
+TEST_CASE("real time: command lag measured per ship, a warning when it stays high", "[sim][simulator]") {
+  RecordingBus bus;
+  Scenario sc = realtime_alpha();
+  sc.run.duration_s = 10.0;
+  sc.run.lag_warning_ticks = 5;
+  sc.run.lag_warning_after_s = 1.0;
+  Simulator sim(sc, test_config(), bus);
+  heartbeat_t hb = autonomy_heartbeat("alpha", heartbeat_t::STATE_RUNNING);
+  // Answers every tick at once up to tick 30, then answers tick 30 only.
+  // One poll per tick period, just after each tick is due.
+  for (int i = 0; !sim.finished() && i < 200; ++i) {
+    sim.on_heartbeat(hb);
+    sim.on_command(make_command("alpha", std::min<int64_t>(sim.tick(), 30), 10.0, 0.5, 0.0, 0.1));
+    sim.poll(i * 0.1 + 1e-6);
+  }
+  REQUIRE(sim.finished());
+  const auto w = bus.events_of_kind(event_t::KIND_WARNING);
+  REQUIRE(w.size() == 1);
+  CHECK(w[0].ship == "alpha");
+  CHECK(w[0].text.find("command lag of alpha") != std::string::npos);
+  // Lag > 5 from tick 36 on; warned 10 ticks (1 s) later.
+  CHECK(w[0].utime == 4600000);
+  std::optional<LagStats> lag;
+  for (const event_t& i : bus.events_of_kind(event_t::KIND_INFO)) lag = lag ? lag : parse_lag_stats(i.text);
+  REQUIRE(lag);
+  CHECK(lag->max_ticks == 99 - 30);
 }
 
 TEST_CASE("poll: pause, keep-alive while paused, step N, resume", "[sim][simulator]") {
@@ -454,10 +567,8 @@ TEST_CASE("poll: pause, keep-alive while paused, step N, resume", "[sim][simulat
 
 TEST_CASE("poll: real-time clock ticks every dt / speed_factor of wall time", "[sim][simulator]") {
   RecordingBus bus;
-  Scenario sc = open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous)});
-  sc.run.clock = ClockMode::realtime;
+  Scenario sc = realtime_alpha();
   sc.run.speed_factor = 2.0;
-  sc.run.startup_timeout_s = 0.0;
   Simulator sim(sc, test_config(), bus);
   sim.poll(10.0);  // startup timeout 0: starts at once
   CHECK(sim.tick() == 0);

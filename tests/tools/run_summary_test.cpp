@@ -97,7 +97,8 @@ TEST_CASE("format_summary: a few readable lines", "[tools][summary]") {
           "goal reached at 0.3 s; closest bravo 60.0 m at 0.3 s (hull 48.0 m at 0.0 s)\n"
           "  bravo (yacht, sailing, 12.0 x 4.0 m): 0.0 m travelled, final (3.0, 60.0) m at 0.0 m/s; "
           "no goal reached; closest alpha 60.0 m at 0.3 s (hull 48.0 m at 0.0 s)\n"
-          "collisions: none\n");
+          "collisions: none\n"
+          "warnings and errors: none\n");
   }
   SECTION("a killed run says so") {
     const std::string text = format_summary(two_ship_log(f.path, false));
@@ -141,4 +142,55 @@ TEST_CASE("collisions: events once per pair and instant, flags without event", "
   const std::string text = format_summary(s);
   CHECK(text.find("collision: alpha - bravo at 0.1 s, (45.0, 1.0) m\n") != std::string::npos);
   CHECK(text.find("collision: charlie at 0.2 s, (501.0, 2.0) m\n") != std::string::npos);
+}
+
+TEST_CASE("summary: command lag per ship, every warning and error, not reproducible", "[tools][summary]") {
+  TempFile f("summary_problems.lcmlog");
+  {
+    LogWriter w(f.path);
+    w.write("SCENARIO", make_scenario("r1"));
+    for (int64_t k = 0; k < 3; ++k)
+      w.write("WORLD_STATE", make_world_state("r1", k, {make_ship("alpha", 0, 0), make_ship("bravo", 40, 0)}));
+    w.write("EVENTS", make_event("r1", event_t::KIND_WARNING, 100000, "alpha", "", 0, 0, "waiting for alpha since 5 s"));
+    w.write("EVENTS", make_event("r1", event_t::KIND_ERROR, 200000, "alpha", "", 0, 0, "the autonomy process of alpha is lost"));
+    LagStats lag;
+    lag.samples = 2;
+    lag.mean_ticks = 1.5;
+    lag.p95_ticks = 2;
+    lag.max_ticks = 2;
+    lag.last_quarter_max_ticks = 2;
+    w.write("EVENTS", make_event("r1", event_t::KIND_INFO, 200000, "bravo", "", 0, 0, format_lag_stats(lag)));
+    w.write("EVENTS", make_event("r1", event_t::KIND_RUN_END, 200000, "", "", 0, 0,
+                                 "duration 0.2 s reached; NOT REPRODUCIBLE: continued without the autonomy of alpha"));
+  }
+  const RunSummary s = summarize(read_run_log(f.path));
+  CHECK_FALSE(s.reproducible);
+  REQUIRE(s.problems.size() == 2);
+  CHECK(s.problems[0].kind == event_t::KIND_WARNING);
+  CHECK(s.problems[1].ship == "alpha");
+  CHECK_FALSE(s.ships[0].lag);
+  REQUIRE(s.ships[1].lag);
+  CHECK(s.ships[1].lag->mean_ticks == 1.5);
+  const std::string text = format_summary(s);
+  CHECK(text.find("  command lag bravo: mean 1.50, p95 2, max 2, last quarter max 2 ticks (2 ticks measured)\n") !=
+        std::string::npos);
+  CHECK(text.find("NOT REPRODUCIBLE: duration 0.2 s reached; NOT REPRODUCIBLE") != std::string::npos);
+  CHECK(text.find("warnings and errors: 2\n  WARNING at 0.1 s sim_process [alpha]: waiting for alpha since 5 s\n"
+                  "  ERROR at 0.2 s sim_process [alpha]: the autonomy process of alpha is lost\n") != std::string::npos);
+}
+
+TEST_CASE("lag statistics: computed, formatted and parsed back", "[tools][summary]") {
+  std::vector<int32_t> lags{0, 1, 1, 2, 0, 0, 3, 1};
+  const LagStats s = lag_stats_of(lags);
+  CHECK(s.samples == 8);
+  CHECK(s.mean_ticks == Approx(1.0));
+  CHECK(s.max_ticks == 3);
+  CHECK(s.last_quarter_max_ticks == 3);  // the last two samples: 3, 1
+  const auto back = parse_lag_stats(format_lag_stats(s));
+  REQUIRE(back);
+  CHECK(back->samples == 8);
+  CHECK(back->max_ticks == 3);
+  CHECK(back->p95_ticks == s.p95_ticks);
+  CHECK_FALSE(parse_lag_stats("command lag [ticks]: samples=1"));
+  CHECK_FALSE(parse_lag_stats("something else"));
 }

@@ -98,8 +98,15 @@ RunSummary summarize(const RunLog& log) {
   }
   sum.trailing_bytes = log.trailing_bytes;
   sum.collisions = collisions_of(log);
-  for (const event_t& e : log.events)
-    if (e.kind == event_t::KIND_RUN_END) sum.run_end_event = true;
+  for (const event_t& e : log.events) {
+    if (e.kind == event_t::KIND_RUN_END) {
+      sum.run_end_event = true;
+      sum.run_end_text = e.text;
+      if (e.text.find("NOT REPRODUCIBLE") != std::string::npos) sum.reproducible = false;
+    }
+    if (e.kind == event_t::KIND_WARNING || e.kind == event_t::KIND_ERROR)
+      sum.problems.push_back(ProblemRecord{utime_to_s(e.utime), e.kind, e.source, e.ship, e.text});
+  }
 
   const std::vector<std::string> names = log.ship_names();
   std::map<std::string, size_t> index;
@@ -167,6 +174,12 @@ RunSummary summarize(const RunLog& log) {
     }
   }
   for (const event_t& e : log.events) {
+    if (e.kind == event_t::KIND_INFO && e.source == "sim_process") {
+      const auto it = index.find(e.ship);
+      if (it == index.end()) continue;
+      if (auto lag = parse_lag_stats(e.text)) sum.ships[it->second].lag = *lag;
+      continue;
+    }
     if (e.kind != event_t::KIND_GOAL_REACHED && e.kind != event_t::KIND_TASK_DONE) continue;
     const auto it = index.find(e.ship);
     if (it == index.end()) continue;
@@ -206,12 +219,31 @@ std::string format_summary(const RunSummary& sum) {
              " s (hull " + fixed1(c.hull_m) + " m at " + fixed1(c.hull_t_s) + " s)";
     out += "\n";
   }
+  for (const ShipSummary& s : sum.ships) {
+    if (!s.lag) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "  command lag %s: mean %.2f, p95 %lld, max %lld, last quarter max %lld ticks (%lld ticks measured)\n",
+                  s.name.c_str(), s.lag->mean_ticks, static_cast<long long>(s.lag->p95_ticks),
+                  static_cast<long long>(s.lag->max_ticks), static_cast<long long>(s.lag->last_quarter_max_ticks),
+                  static_cast<long long>(s.lag->samples));
+    out += buf;
+  }
+  if (!sum.reproducible) out += "NOT REPRODUCIBLE: " + sum.run_end_text + "\n";
   if (sum.collisions.empty()) {
     out += "collisions: none\n";
   } else {
     for (const CollisionRecord& c : sum.collisions)
       out += "collision: " + c.ship + (c.other.empty() ? "" : " - " + c.other) + " at " + fixed1(c.t_s) +
              " s, (" + fixed1(c.position_m.x()) + ", " + fixed1(c.position_m.y()) + ") m\n";
+  }
+  if (sum.problems.empty()) {
+    out += "warnings and errors: none\n";
+  } else {
+    out += "warnings and errors: " + std::to_string(sum.problems.size()) + "\n";
+    for (const ProblemRecord& p : sum.problems)
+      out += std::string(p.kind == event_t::KIND_ERROR ? "  ERROR " : "  WARNING ") + "at " + fixed1(p.t_s) + " s " +
+             (p.source.empty() ? "?" : p.source) + (p.ship.empty() ? "" : " [" + p.ship + "]") + ": " + p.text + "\n";
   }
   return out;
 }

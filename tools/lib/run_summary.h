@@ -3,7 +3,10 @@
 // hull to hull), collisions and goals reached; duration and tick count.
 #pragma once
 
+#include "common/lag_stats.h"
 #include "tools/lib/run_log.h"
+
+#include <optional>
 
 #include <string>
 #include <vector>
@@ -48,6 +51,18 @@ struct ShipSummary {
   bool collided = false;  // the flag in the last world state that holds the ship
   std::vector<ClosestApproach> closest;  // one per other ship, in ship order
   std::vector<GoalRecord> goals;         // goal-reached / task-done events, log order
+  // Command lag as sim_process measured it (its INFO event at the end of the
+  // run, common/lag_stats.h); none for ships nobody steered by autonomy.
+  std::optional<LagStats> lag;
+};
+
+// A WARNING or ERROR event of the run.
+struct ProblemRecord {
+  double t_s = 0.0;  // [s] sim time
+  int8_t kind = 0;   // event_t::KIND_WARNING or KIND_ERROR
+  std::string source;
+  std::string ship;
+  std::string text;
 };
 
 struct RunSummary {
@@ -60,6 +75,11 @@ struct RunSummary {
   std::vector<ShipSummary> ships;  // in RunLog::ship_names() order
   std::vector<CollisionRecord> collisions;  // sim-time order
   bool run_end_event = false;  // an EVENTS KIND_RUN_END of this run is in the log
+  std::string run_end_text;    // its text
+  // False when sim_process went on without a lost autonomy
+  // (run.on_autonomy_lost: continue): RUN_END says "NOT REPRODUCIBLE".
+  bool reproducible = true;
+  std::vector<ProblemRecord> problems;  // every WARNING and ERROR event, log order
   int64_t trailing_bytes = 0;  // copied from the log: > 0 means it was cut off
 };
 
@@ -74,8 +94,10 @@ double hull_distance_m(const OrientedRect& a, const OrientedRect& b);
 
 RunSummary summarize(const RunLog& log);
 
-// A few human-readable lines: the run, then one line per ship, then the
-// collisions. Fixed-point numbers (0.1 m, 0.1 s), newline-terminated.
+// A few human-readable lines: the run, then one line per ship, the command
+// lag per ship, "NOT REPRODUCIBLE" when so, the collisions, then every
+// WARNING and ERROR event. Fixed-point numbers (0.1 m, 0.1 s),
+// newline-terminated.
 std::string format_summary(const RunSummary& summary);
 std::string format_summary(const RunLog& log);
 
