@@ -28,7 +28,8 @@ usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX]
                       sim_process --wait-for-logger then never outruns the log
   --sim-lost-s S      once a sim_process HEARTBEAT (of the --ack-run-id run, if given) was
                       seen, close the log and exit 1 when none came for S wall seconds:
-                      the simulator is gone (default 30; 0: never)
+                      the simulator is gone (default 40, above autonomy_process's 30 so
+                      that their ERROR events are logged; 0: never)
 
 reads: every channel; writes: HEARTBEAT (only with --ack-run-id).
 Stops cleanly on SIGINT / SIGTERM; every event is flushed as it is written.
@@ -47,7 +48,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     const std::string output = args.require("--output");
-    double sim_lost_s = 30.0;  // [s] wall
+    // [s] wall: longer than autonomy_process's 30 s, so that their ERROR
+    // events about the lost simulator are still logged.
+    double sim_lost_s = 40.0;
     if (args.has("--sim-lost-s")) {
       const std::string v = args.get("--sim-lost-s", "");
       char* end = nullptr;

@@ -163,7 +163,7 @@ TEST_CASE("after kill -9 of the simulator the autonomy process and the logger ex
           "[integration][faults]") {
   RunOptions o = own_autonomy({"--duration-s", "200"});
   o.autonomy_args = {"--sim-lost-s", "2"};
-  o.logger_args = {"--sim-lost-s", "2"};
+  o.logger_args = {"--sim-lost-s", "4"};  // longer than the autonomy's: its ERROR event is logged
   o.after_sim_wait = std::chrono::milliseconds(30000);
   o.during = [](const RunningProcesses& live) {
     REQUIRE(wait_for_tick(live.url, live.run_id, 50, std::chrono::seconds(120)) >= 50);
