@@ -133,6 +133,7 @@ int AutonomyApp::run(const std::function<bool()>& should_stop) {
   constexpr int kMaxDrain = 100000;
   int64_t sim_heartbeats_seen = 0;
   auto sim_heard = clock::now();
+  auto last_loop = sim_heard;
   while (!done_ && !should_stop()) {
     if (lcm_.handleTimeout(100) > 0)
       for (int n = 0; n < kMaxDrain && !done_ && lcm_.handleTimeout(0) > 0; ++n) {
@@ -143,6 +144,10 @@ int AutonomyApp::run(const std::function<bool()>& should_stop) {
       plan(ws);
     }
     const auto now = clock::now();
+    // This process itself stalled (stopped, suspended, one very long cycle):
+    // that time is not the simulator's silence.
+    if (now - last_loop > std::chrono::seconds(1)) sim_heard += now - last_loop;
+    last_loop = now;
     if (now >= next_heartbeat) {
       publish_heartbeat(state_);
       next_heartbeat = now + std::chrono::seconds(1);

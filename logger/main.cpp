@@ -77,10 +77,15 @@ int main(int argc, char** argv) {
     auto next_heartbeat = std::chrono::steady_clock::now() + std::chrono::seconds(1);
     int64_t sim_heartbeats_seen = 0;
     auto sim_heard = std::chrono::steady_clock::now();
+    auto last_loop = sim_heard;
     int rc = 0;
     while (!stop_requested()) {
       lcm.handleTimeout(100);
       const auto now = std::chrono::steady_clock::now();
+      // The logger itself stalled (stopped, suspended): that time is not the
+      // simulator's silence; its heartbeats are still queued.
+      if (now - last_loop > std::chrono::seconds(1)) sim_heard += now - last_loop;
+      last_loop = now;
       if (logger.sim_heartbeats() != sim_heartbeats_seen) {
         sim_heartbeats_seen = logger.sim_heartbeats();
         sim_heard = now;

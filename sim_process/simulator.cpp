@@ -14,6 +14,9 @@ namespace helmsman {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// [s] wall: a gap between two polls longer than this means the simulator
+// itself was stalled (poll() is called at least every 0.1 s while it runs).
+constexpr double kStallGap_s = 1.0;
 
 bool positive_finite(double x) { return std::isfinite(x) && x > 0.0; }
 
@@ -294,6 +297,11 @@ void Simulator::on_event(const event_t& m) {
 
 double Simulator::poll(double now_s) {
   if (phase_ == Phase::finished) return now_s;
+  // The process itself was not running for a while (stopped, suspended): it
+  // could hear nobody meanwhile, so that time does not count as silence of
+  // the autonomy processes (their heartbeats are still queued).
+  if (polled_ && now_s - last_poll_s_ > kStallGap_s)
+    for (SimShip& s : ships_) s.last_heard_s += now_s - last_poll_s_;
   last_poll_s_ = now_s;
   if (!polled_) {
     polled_ = true;

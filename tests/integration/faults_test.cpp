@@ -205,8 +205,11 @@ TEST_CASE("real time under CPU load: the autonomy plans on the newest state, the
     REQUIRE(lag);
     // The bound from the autonomy's own worst cycle: a command answers a
     // state at most one cycle old, computed in at most one cycle, plus slack
-    // for delivery and scheduling. A backlog (answering every queued state
-    // in order) grows with the run instead.
+    // for delivery. A backlog (answering every queued state in order) grows
+    // with the run instead, to hundreds of ticks by the last quarter. The
+    // mean over the last quarter is checked: on a machine this loaded one
+    // process may not be scheduled for a second or two, a spike the maximum
+    // shows but a backlog does not need.
     const std::string out = read_file(r.dir + "/autonomy_" + ship + ".log");
     std::smatch m;
     REQUIRE(std::regex_search(out, m, std::regex("worst ([0-9.]+) ms")));
@@ -214,9 +217,10 @@ TEST_CASE("real time under CPU load: the autonomy plans on the newest state, the
     const double tick_ms = 100.0 / speed_factor;
     const int64_t bound = 2 * static_cast<int64_t>(std::ceil(worst_ms / tick_ms)) + 10;
     INFO(ship << " lag: mean " << lag->mean_ticks << ", p95 " << lag->p95_ticks << ", max " << lag->max_ticks
-              << ", last quarter max " << lag->last_quarter_max_ticks << " ticks; worst cycle " << worst_ms
+              << ", last quarter mean " << lag->last_quarter_mean_ticks << " max " << lag->last_quarter_max_ticks
+              << " ticks; worst cycle " << worst_ms
               << " ms; bound " << bound);
     CHECK(lag->samples > 400);
-    CHECK(lag->last_quarter_max_ticks <= bound);
+    CHECK(lag->last_quarter_mean_ticks <= static_cast<double>(bound));
   }
 }

@@ -499,6 +499,28 @@ Scenario realtime_alpha() {
   return sc;
 }
 
+TEST_CASE("poll: a stalled simulator does not take its own stall for the autonomies' silence", "[sim][simulator]") {
+  RecordingBus bus;
+  Scenario sc = open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous)});
+  sc.run.autonomy_lost_s = 10.0;
+  Simulator sim(sc, test_config(), bus);
+  heartbeat_t hb = autonomy_heartbeat("alpha", heartbeat_t::STATE_RUNNING);
+  sim.on_heartbeat(hb);
+  sim.poll(0.0);
+  for (double t = 0.1; t < 2.0; t += 0.1) sim.poll(t);
+  // Stopped for 60 s: the first poll after it comes before the queued heartbeats are handled.
+  sim.poll(62.0);
+  CHECK_FALSE(sim.finished());
+  sim.on_heartbeat(hb);
+  sim.poll(62.1);
+  CHECK_FALSE(sim.finished());
+  CHECK(bus.events_of_kind(event_t::KIND_ERROR).empty());
+  // Silent for real from now on: lost after 10 s.
+  for (double t = 62.2; t < 75.0 && !sim.finished(); t += 0.1) sim.poll(t);
+  CHECK(sim.finished());
+  CHECK(sim.exit_code() == kExitAutonomyLost);
+}
+
 TEST_CASE("real time: command lag measured per ship, a warning when it stays high", "[sim][simulator]") {
   RecordingBus bus;
   Scenario sc = realtime_alpha();

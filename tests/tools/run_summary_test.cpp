@@ -158,6 +158,7 @@ TEST_CASE("summary: command lag per ship, every warning and error, not reproduci
     lag.mean_ticks = 1.5;
     lag.p95_ticks = 2;
     lag.max_ticks = 2;
+    lag.last_quarter_mean_ticks = 2.0;
     lag.last_quarter_max_ticks = 2;
     w.write("EVENTS", make_event("r1", event_t::KIND_INFO, 200000, "bravo", "", 0, 0, format_lag_stats(lag)));
     w.write("EVENTS", make_event("r1", event_t::KIND_RUN_END, 200000, "", "", 0, 0,
@@ -172,7 +173,7 @@ TEST_CASE("summary: command lag per ship, every warning and error, not reproduci
   REQUIRE(s.ships[1].lag);
   CHECK(s.ships[1].lag->mean_ticks == 1.5);
   const std::string text = format_summary(s);
-  CHECK(text.find("  command lag bravo: mean 1.50, p95 2, max 2, last quarter max 2 ticks (2 ticks measured)\n") !=
+  CHECK(text.find("  command lag bravo: mean 1.50, p95 2, max 2, last quarter mean 2.00 max 2 ticks (2 ticks measured)\n") !=
         std::string::npos);
   CHECK(text.find("NOT REPRODUCIBLE: duration 0.2 s reached; NOT REPRODUCIBLE") != std::string::npos);
   CHECK(text.find("warnings and errors: 2\n  WARNING at 0.1 s sim_process [alpha]: waiting for alpha since 5 s\n"
@@ -186,11 +187,13 @@ TEST_CASE("lag statistics: computed, formatted and parsed back", "[tools][summar
   CHECK(s.mean_ticks == Approx(1.0));
   CHECK(s.max_ticks == 3);
   CHECK(s.last_quarter_max_ticks == 3);  // the last two samples: 3, 1
+  CHECK(s.last_quarter_mean_ticks == Approx(2.0));
   const auto back = parse_lag_stats(format_lag_stats(s));
   REQUIRE(back);
   CHECK(back->samples == 8);
   CHECK(back->max_ticks == 3);
   CHECK(back->p95_ticks == s.p95_ticks);
+  CHECK(back->last_quarter_mean_ticks == Approx(2.0));
   CHECK_FALSE(parse_lag_stats("command lag [ticks]: samples=1"));
   CHECK_FALSE(parse_lag_stats("something else"));
 }

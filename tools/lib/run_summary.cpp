@@ -223,9 +223,11 @@ std::string format_summary(const RunSummary& sum) {
     if (!s.lag) continue;
     char buf[200];
     std::snprintf(buf, sizeof buf,
-                  "  command lag %s: mean %.2f, p95 %lld, max %lld, last quarter max %lld ticks (%lld ticks measured)\n",
+                  "  command lag %s: mean %.2f, p95 %lld, max %lld, last quarter mean %.2f max %lld ticks (%lld ticks "
+                  "measured)\n",
                   s.name.c_str(), s.lag->mean_ticks, static_cast<long long>(s.lag->p95_ticks),
-                  static_cast<long long>(s.lag->max_ticks), static_cast<long long>(s.lag->last_quarter_max_ticks),
+                  static_cast<long long>(s.lag->max_ticks), s.lag->last_quarter_mean_ticks,
+                  static_cast<long long>(s.lag->last_quarter_max_ticks),
                   static_cast<long long>(s.lag->samples));
     out += buf;
   }
