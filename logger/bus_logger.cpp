@@ -146,6 +146,15 @@ void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& ch
       }
     }
   }
+  if (channel == "HEARTBEAT") {
+    heartbeat_t h;
+    try {  // any bytes may arrive: a message that does not decode is only logged
+      if (h.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && h.process == "sim_process" &&
+          (ack_run_id_.empty() || h.run_id == ack_run_id_))
+        ++sim_heartbeats_;
+    } catch (const std::exception&) {
+    }
+  }
   if (channel == "EVENTS") {
     event_t e;
     if (guard_.decode(channel, rbuf->data, rbuf->data_size, e) && (run_id_.empty() || e.run_id == run_id_)) {

@@ -81,6 +81,9 @@ class BusLogger {
   const LoggedRunStatus& status() const { return status_; }
   // Set when an EVENTS message of kind RUN_END was logged.
   bool run_ended() const { return run_ended_; }
+  // HEARTBEATs of process "sim_process" logged (of the --ack-run-id run when
+  // acks are on, of any run otherwise): main's watchdog counts on it.
+  int64_t sim_heartbeats() const { return sim_heartbeats_; }
   void close();
   // Writes one received message (called by the subscription).
   void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
@@ -102,6 +105,7 @@ class BusLogger {
   std::vector<uint8_t> last_scenario_;  // bytes of the last SCENARIO logged
   LoggedRunStatus status_;
   int64_t scenario_copies_skipped_ = 0;
+  int64_t sim_heartbeats_ = 0;
 };
 
 }  // namespace helmsman

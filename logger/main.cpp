@@ -5,6 +5,8 @@
 #include "helmsman/heartbeat_t.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -13,7 +15,7 @@ namespace {
 const char* kHelp = R"HELP(helmsman_logger: capture the LCM bus into a standard LCM log file.
 
 usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX] [--run-id ID]
-                       [--stop-on-run-end] [--exit-with-parent] [--quiet]
+                       [--stop-on-run-end] [--exit-with-parent] [--quiet] [--sim-lost-s S]
 
   --output FILE       log file to write (lcm-logplayer / lcm-spy / helmsman_export_csv read it)
   --lcm-url URL       LCM URL (default $LCM_DEFAULT_URL), e.g. udpm://239.255.76.67:24001?ttl=0
@@ -30,9 +32,14 @@ usage: helmsman_logger --output FILE [--lcm-url URL] [--channels REGEX] [--run-i
                       sim time, tick, speed against real time, warnings, errors, collisions
                       (the launcher prints it as its progress line)
   --status-period-s S wall seconds between status lines (default 2, > 0)
+  --sim-lost-s S      once a sim_process HEARTBEAT (of the --ack-run-id run, if given) was
+                      seen, close the log and exit 1 when none came for S wall seconds:
+                      the simulator is gone (default 40, above autonomy_process's 30 so
+                      that their ERROR events are logged; 0: never)
 
 reads: every channel; writes: HEARTBEAT (only with --ack-run-id).
 Stops cleanly on SIGINT / SIGTERM; every event is flushed as it is written.
+Exit status: 0 after a stop (signal, run end), 1 on an error or a lost simulator, 2 on bad options.
 example: helmsman_logger --output runs/x/run.lcmlog --lcm-url 'udpm://239.255.76.67:24001?ttl=0'
 )HELP";
 }  // namespace
@@ -41,13 +48,23 @@ int main(int argc, char** argv) {
   using namespace helmsman;
   try {
     CliArgs args(argc, argv, {"--output", "--lcm-url", "--channels", "--ready-file", "--ack-run-id", "--run-id",
-                              "--status-file", "--status-period-s"},
+                              "--status-file", "--status-period-s", "--sim-lost-s"},
                  {"--help", "--stop-on-run-end", "--exit-with-parent", "--quiet"});
     if (args.flag("--help")) {
       std::cout << kHelp;
       return 0;
     }
     const std::string output = args.require("--output");
+    // [s] wall: longer than autonomy_process's 30 s, so that their ERROR
+    // events about the lost simulator are still logged.
+    double sim_lost_s = 40.0;
+    if (args.has("--sim-lost-s")) {
+      const std::string v = args.get("--sim-lost-s", "");
+      char* end = nullptr;
+      sim_lost_s = std::strtod(v.c_str(), &end);
+      if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(sim_lost_s) || sim_lost_s < 0.0)
+        throw UsageError("--sim-lost-s: expected a number of seconds >= 0, got '" + v + "'");
+    }
     install_stop_handlers(args.flag("--exit-with-parent"));
     lcm::LCM lcm(lcm_url_from(args));
     if (!lcm.good()) {
@@ -69,9 +86,30 @@ int main(int argc, char** argv) {
     const std::string status_file = args.get("--status-file", "");
     const double status_period_s = args.number_in("--status-period-s", 2.0, 0.01, 3600.0);
     RunStatusFile status(status_file, status_period_s);
+    int64_t sim_heartbeats_seen = 0;
+    auto sim_heard = std::chrono::steady_clock::now();
+    auto last_loop = sim_heard;
+    int rc = 0;
     while (!stop_requested()) {
       lcm.handleTimeout(100);
-      status.update(logger.status(), std::chrono::steady_clock::now());
+      const auto now = std::chrono::steady_clock::now();
+      status.update(logger.status(), now);
+      // The logger itself stalled (stopped, suspended): that time is not the
+      // simulator's silence; its heartbeats are still queued.
+      if (now - last_loop > std::chrono::seconds(1)) sim_heard += now - last_loop;
+      last_loop = now;
+      if (logger.sim_heartbeats() != sim_heartbeats_seen) {
+        sim_heartbeats_seen = logger.sim_heartbeats();
+        sim_heard = now;
+      } else if (sim_heartbeats_seen > 0 && sim_lost_s > 0.0 && !logger.run_ended() &&
+                 std::chrono::duration<double>(now - sim_heard).count() >= sim_lost_s) {
+        std::fprintf(stderr,
+                     "helmsman_logger: no heartbeat from sim_process for %.0f s (--sim-lost-s %g): the simulator is "
+                     "gone and no RUN_END came; closing %s and exiting 1\n",
+                     std::chrono::duration<double>(now - sim_heard).count(), sim_lost_s, output.c_str());
+        rc = 1;
+        break;
+      }
       if (std::chrono::steady_clock::now() >= next_heartbeat) {  // wall time: liveness only
         logger.publish_heartbeat(heartbeat_t::STATE_RUNNING);
         next_heartbeat = std::chrono::steady_clock::now() + std::chrono::seconds(1);
@@ -92,7 +130,7 @@ int main(int argc, char** argv) {
     if (logger.other_run_messages() > 0)
       std::fprintf(stderr, "helmsman_logger: %lld messages of other runs on the same URL not recorded\n",
                    static_cast<long long>(logger.other_run_messages()));
-    return 0;
+    return rc;
   } catch (const UsageError& e) {
     std::cerr << "helmsman_logger: " << e.what() << "\n";
     return 2;
