@@ -733,4 +733,124 @@ std::string render_svg(const RunLog& log, const PlotOptions& options) {
   return Plotter(log, options).render();
 }
 
+namespace {
+
+// Round tick values covering [lo, hi]: steps of 1, 2 or 5 x 10^k, about 5 of them.
+std::vector<double> linear_ticks(double lo, double hi) {
+  if (!(hi > lo)) hi = lo + 1.0;
+  const double step = round_scale_length((hi - lo) / 4.0);
+  std::vector<double> t;
+  for (double v = std::floor(lo / step) * step; v <= hi + step * 1e-9; v += step) t.push_back(v);
+  if (t.front() > lo) t.insert(t.begin(), t.front() - step);
+  if (t.back() < hi) t.push_back(t.back() + step);
+  return t;
+}
+
+std::string tick_label(double v) {
+  char buf[32];
+  if (v != 0.0 && (std::fabs(v) >= 1e6 || std::fabs(v) < 1e-3))
+    std::snprintf(buf, sizeof buf, "%g", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+bool drawable(const LineChart& c, double y) { return std::isfinite(y) && (!c.log_y || y > 0.0); }
+
+void line_chart(std::ostringstream& o, const LineChart& c, double left, double top) {
+  const double ml = 70, mr = 16, mt = 34, mb = 48, legend_row = 16;
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const LineSeries& s : c.series)
+    for (const auto& p : s.xy) {
+      if (!std::isfinite(p.first) || !drawable(c, p.second)) continue;
+      x0 = std::min(x0, p.first);
+      x1 = std::max(x1, p.first);
+      y0 = std::min(y0, p.second);
+      y1 = std::max(y1, p.second);
+    }
+  if (!(x0 <= x1)) throw std::invalid_argument("line chart '" + c.title + "': no drawable point");
+  const std::vector<double> xt = linear_ticks(x0, x1);
+  std::vector<double> yt;
+  if (c.log_y) {
+    for (double e = std::floor(std::log10(y0)); e <= std::ceil(std::log10(y1)) + 1e-9; e += 1.0)
+      yt.push_back(std::pow(10.0, e));
+    if (yt.size() < 2) yt.push_back(yt.back() * 10.0);
+  } else {
+    yt = linear_ticks(std::min(0.0, y0), y1);
+  }
+  const double legend_h = legend_row * static_cast<double>(c.series.size());
+  const double pw = c.width_px - ml - mr, ph = c.height_px - mt - mb - legend_h;
+  const double xa = xt.front(), xb = xt.back();
+  const double ya = c.log_y ? std::log10(yt.front()) : yt.front(), yb = c.log_y ? std::log10(yt.back()) : yt.back();
+  auto sx = [&](double x) { return left + ml + (x - xa) / (xb - xa) * pw; };
+  auto sy = [&](double y) { return top + mt + ph - ((c.log_y ? std::log10(y) : y) - ya) / (yb - ya) * ph; };
+
+  o << "<g>\n<text x=\"" << num(left + ml + pw / 2) << "\" y=\"" << num(top + 20)
+    << "\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">" << esc(c.title) << "</text>\n";
+  for (double v : xt)
+    o << "<line x1=\"" << num(sx(v)) << "\" y1=\"" << num(top + mt) << "\" x2=\"" << num(sx(v)) << "\" y2=\""
+      << num(top + mt + ph) << "\" stroke=\"#e0e0e0\"/>\n<text x=\"" << num(sx(v)) << "\" y=\""
+      << num(top + mt + ph + 16) << "\" text-anchor=\"middle\" font-size=\"11\">" << esc(tick_label(v)) << "</text>\n";
+  for (double v : yt)
+    o << "<line x1=\"" << num(left + ml) << "\" y1=\"" << num(sy(v)) << "\" x2=\"" << num(left + ml + pw) << "\" y2=\""
+      << num(sy(v)) << "\" stroke=\"#e0e0e0\"/>\n<text x=\"" << num(left + ml - 6) << "\" y=\"" << num(sy(v) + 4)
+      << "\" text-anchor=\"end\" font-size=\"11\">" << esc(tick_label(v)) << "</text>\n";
+  o << "<rect x=\"" << num(left + ml) << "\" y=\"" << num(top + mt) << "\" width=\"" << num(pw) << "\" height=\""
+    << num(ph) << "\" fill=\"none\" stroke=\"#444444\"/>\n";
+  o << "<text x=\"" << num(left + ml + pw / 2) << "\" y=\"" << num(top + mt + ph + 36)
+    << "\" text-anchor=\"middle\" font-size=\"12\">" << esc(c.x_label) << "</text>\n";
+  const double yl_x = left + 16, yl_y = top + mt + ph / 2;
+  o << "<text x=\"" << num(yl_x) << "\" y=\"" << num(yl_y) << "\" text-anchor=\"middle\" font-size=\"12\" transform=\"rotate(-90 "
+    << num(yl_x) << " " << num(yl_y) << ")\">" << esc(c.y_label + (c.log_y ? " (log scale)" : "")) << "</text>\n";
+  const size_t n_colours = sizeof kShipColours / sizeof kShipColours[0];
+  for (size_t i = 0; i < c.series.size(); ++i) {
+    const LineSeries& s = c.series[i];
+    const std::string colour = kShipColours[i % n_colours];
+    std::string pts;
+    for (const auto& p : s.xy)
+      if (std::isfinite(p.first) && drawable(c, p.second)) pts += num(sx(p.first)) + "," + num(sy(p.second)) + " ";
+    if (!pts.empty()) {
+      pts.pop_back();
+      o << "<polyline points=\"" << pts << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\"/>\n";
+    }
+    for (const auto& p : s.xy)
+      if (std::isfinite(p.first) && drawable(c, p.second))
+        o << "<circle cx=\"" << num(sx(p.first)) << "\" cy=\"" << num(sy(p.second)) << "\" r=\"3.5\" fill=\"" << colour
+          << "\"/>\n";
+    const double ly = top + mt + ph + mb + legend_row * static_cast<double>(i) + 4;
+    o << "<line x1=\"" << num(left + ml) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(left + ml + 24) << "\" y2=\""
+      << num(ly) << "\" stroke=\"" << colour << "\" stroke-width=\"2\"/>\n<text x=\"" << num(left + ml + 30)
+      << "\" y=\"" << num(ly + 4) << "\" font-size=\"11\">" << esc(s.label) << "</text>\n";
+  }
+  o << "</g>\n";
+}
+
+}  // namespace
+
+std::string render_line_charts(const std::vector<LineChart>& charts, const std::string& title) {
+  if (charts.empty()) throw std::invalid_argument("line charts: nothing to draw");
+  const double title_h = title.empty() ? 0.0 : 28.0;
+  double w = 0, h = 0;
+  for (const LineChart& c : charts) {
+    if (!(c.width_px > 0) || !(c.height_px > 0)) throw std::invalid_argument("line chart '" + c.title + "': size must be > 0");
+    w += c.width_px;
+    h = std::max(h, c.height_px);
+  }
+  std::ostringstream o;
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(w) << "\" height=\"" << num(h + title_h)
+    << "\" font-family=\"" << kFont << "\">\n<rect x=\"0\" y=\"0\" width=\"" << num(w) << "\" height=\""
+    << num(h + title_h) << "\" fill=\"#ffffff\"/>\n";
+  if (!title.empty())
+    o << "<text x=\"" << num(w / 2) << "\" y=\"20\" text-anchor=\"middle\" font-size=\"16\" font-weight=\"bold\">"
+      << esc(title) << "</text>\n";
+  double left = 0;
+  for (const LineChart& c : charts) {
+    line_chart(o, c, left, title_h);
+    left += c.width_px;
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
 }  // namespace helmsman

@@ -10,6 +10,7 @@
 #include "tools/lib/run_log.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace helmsman {
@@ -49,5 +50,26 @@ double round_scale_length(double max_value);
 // A standalone SVG 1.1 document. Throws std::invalid_argument when the log
 // has neither a scenario nor any world state (nothing to draw).
 std::string render_svg(const RunLog& log, const PlotOptions& options = {});
+
+// ---- line charts (benchmark figures: a cost against a size) ----
+
+struct LineSeries {
+  std::string label;                          // legend text
+  std::vector<std::pair<double, double>> xy;  // points in x order; non-finite y (or y <= 0 on a log axis) left out
+};
+
+struct LineChart {
+  std::string title;
+  std::string x_label, y_label;  // axis titles, with units
+  bool log_y = false;            // log10 y axis (decades), for costs spanning orders of magnitude
+  std::vector<LineSeries> series;
+  double width_px = 480.0, height_px = 320.0;  // > 0: one chart's box
+};
+
+// Charts side by side in one standalone SVG 1.1 document: axes with round
+// ticks, one coloured polyline with point markers per series, a legend per
+// chart. Throws std::invalid_argument when there is no chart or a chart has
+// no drawable point.
+std::string render_line_charts(const std::vector<LineChart>& charts, const std::string& title = "");
 
 }  // namespace helmsman
