@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
     }
     if (!args.positional().empty()) throw UsageError(args.positional()[0] + ": unexpected argument");
     const std::string out = args.get("--out", "scenarios/scale");
-    const long seed = args.integer("--seed", 2026);
+    const long seed = args.integer("--seed", kScaleSeedBase);
+    if (seed < 0 || seed > 2000000000L) throw UsageError("--seed: expected 0..2000000000");
     std::vector<int> counts;
     std::stringstream list(args.get("--ships", "1,10,25,50"));
     for (std::string item; std::getline(list, item, ',');) {
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
     }
     for (ScaleSetting s : {ScaleSetting::sea, ScaleSetting::coast}) {
       for (int n : counts) {
-        const uint32_t file_seed = static_cast<uint32_t>(seed + 1000 * static_cast<int>(s) + n);
+        const uint32_t file_seed = scale_scenario_seed(s, n, static_cast<uint32_t>(seed));
         const std::string text = scale_scenario_yaml(s, n, file_seed);
         const std::string path = out + "/" + scale_scenario_file_name(s, n);
         std::ofstream f(path);

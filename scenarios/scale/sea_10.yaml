@@ -54,10 +54,10 @@ ships:
   - {name: s04, class: ship150, position_m: [97, 4298], heading_rad: -1.2231, speed_mps: 6.17, control: autonomous, task: {goal: [3828, -5997]}}
   - {name: s05, class: ship150, position_m: [-4818, -4056], heading_rad: 1.2139, speed_mps: 6.17, control: autonomous, task: {goal: [-619, 7204]}}
   - {name: s06, class: ship100, position_m: [2058, -2617], heading_rad: 2.1765, speed_mps: 7.72, control: autonomous, task: {goal: [-3825, 5877]}}
-  - {name: s07, class: ship150, position_m: [-11, -584], heading_rad: -0.0869, speed_mps: 6.17, control: autonomous, task: {goal: [1628, -727]}}
-  - {name: s08, class: ship100, position_m: [2644, -4014], heading_rad: 2.4703, speed_mps: 7.72, control: autonomous, task: {goal: [-6772, 3467]}}
-  - {name: s09, class: ship200, position_m: [-4902, -732], heading_rad: -0.1544, speed_mps: 5.14, control: autonomous, task: {goal: [6131, -2449]}}
-  - {name: s10, class: ship100, position_m: [2273, 6815], heading_rad: -1.1327, speed_mps: 7.72, control: autonomous, task: {goal: [6611, -2445]}}
+  - {name: s07, class: ship200, position_m: [-1836, 1458], heading_rad: -0.2214, speed_mps: 5.14, control: autonomous, task: {goal: [7914, -736]}}
+  - {name: s08, class: ship150, position_m: [-2151, -7572], heading_rad: 1.2521, speed_mps: 6.17, control: autonomous, task: {goal: [2301, 5919]}}
+  - {name: s09, class: ship200, position_m: [-1467, -5106], heading_rad: 1.7406, speed_mps: 5.14, control: autonomous, task: {goal: [-3206, 5034]}}
+  - {name: s10, class: ship150, position_m: [-5568, 2517], heading_rad: -0.5842, speed_mps: 6.17, control: autonomous, task: {goal: [5105, -4541]}}
 run:
   duration_s: 3600
   stop_when_goals_reached: true

@@ -54,25 +54,25 @@ ships:
   - {name: s04, class: ship100, position_m: [3751, 6162], heading_rad: -2.7764, speed_mps: 7.72, control: autonomous, task: {goal: [-5851, 2491]}}
   - {name: s05, class: ship150, position_m: [-2186, -6954], heading_rad: 0.9500, speed_mps: 6.17, control: autonomous, task: {goal: [3443, 919]}}
   - {name: s06, class: ship200, position_m: [-7343, 1571], heading_rad: 0.1180, speed_mps: 5.14, control: autonomous, task: {goal: [1809, 2656]}}
-  - {name: s07, class: ship100, position_m: [-630, -726], heading_rad: 0.1375, speed_mps: 7.72, control: autonomous, task: {goal: [6149, 213]}}
-  - {name: s08, class: ship150, position_m: [-7310, -2611], heading_rad: 0.1608, speed_mps: 6.17, control: autonomous, task: {goal: [4277, -732]}}
-  - {name: s09, class: ship200, position_m: [-6609, 3830], heading_rad: -0.0164, speed_mps: 5.14, control: autonomous, task: {goal: [5084, 3639]}}
-  - {name: s10, class: ship100, position_m: [5607, -2112], heading_rad: 2.6621, speed_mps: 7.72, control: autonomous, task: {goal: [-5683, 3759]}}
-  - {name: s11, class: ship200, position_m: [-3843, -3715], heading_rad: 0.2942, speed_mps: 5.14, control: autonomous, task: {goal: [4949, -1052]}}
-  - {name: s12, class: ship150, position_m: [-6269, 544], heading_rad: -0.9706, speed_mps: 6.17, control: autonomous, task: {goal: [-726, -7556]}}
-  - {name: s13, class: ship200, position_m: [-3128, 844], heading_rad: 0.2772, speed_mps: 5.14, control: autonomous, task: {goal: [6021, 3447]}}
-  - {name: s14, class: ship100, position_m: [6192, 1229], heading_rad: -2.4966, speed_mps: 7.72, control: autonomous, task: {goal: [-4108, -6521]}}
-  - {name: s15, class: ship200, position_m: [3451, 682], heading_rad: -2.9231, speed_mps: 5.14, control: autonomous, task: {goal: [-6379, -1501]}}
-  - {name: s16, class: ship100, position_m: [-2937, -5547], heading_rad: 0.5775, speed_mps: 7.72, control: autonomous, task: {goal: [6625, 684]}}
-  - {name: s17, class: ship200, position_m: [91, 5317], heading_rad: -1.6762, speed_mps: 5.14, control: autonomous, task: {goal: [-890, -3952]}}
-  - {name: s18, class: ship150, position_m: [-7221, -650], heading_rad: 0.6517, speed_mps: 6.17, control: autonomous, task: {goal: [2952, 7111]}}
-  - {name: s19, class: ship100, position_m: [383, 1917], heading_rad: -1.6223, speed_mps: 7.72, control: autonomous, task: {goal: [-81, -7090]}}
-  - {name: s20, class: ship100, position_m: [6988, -2846], heading_rad: -2.9642, speed_mps: 7.72, control: autonomous, task: {goal: [-3403, -4709]}}
-  - {name: s21, class: ship150, position_m: [-1990, 7686], heading_rad: -2.0456, speed_mps: 6.17, control: autonomous, task: {goal: [-6240, -582]}}
-  - {name: s22, class: ship150, position_m: [2174, -3407], heading_rad: 2.0415, speed_mps: 6.17, control: autonomous, task: {goal: [-2612, 5998]}}
-  - {name: s23, class: ship150, position_m: [-5407, 2693], heading_rad: -0.0401, speed_mps: 6.17, control: autonomous, task: {goal: [4119, 2311]}}
-  - {name: s24, class: ship200, position_m: [885, -4024], heading_rad: 2.1799, speed_mps: 5.14, control: autonomous, task: {goal: [-4931, 4313]}}
-  - {name: s25, class: ship100, position_m: [693, 548], heading_rad: -2.6039, speed_mps: 7.72, control: autonomous, task: {goal: [-2533, -1375]}}
+  - {name: s07, class: ship100, position_m: [-5902, 123], heading_rad: -0.2521, speed_mps: 7.72, control: autonomous, task: {goal: [6663, -3113]}}
+  - {name: s08, class: ship200, position_m: [-6341, -4208], heading_rad: 1.1561, speed_mps: 5.14, control: autonomous, task: {goal: [-1011, 7900]}}
+  - {name: s09, class: ship100, position_m: [-6415, 1401], heading_rad: 0.2147, speed_mps: 7.72, control: autonomous, task: {goal: [4106, 3696]}}
+  - {name: s10, class: ship200, position_m: [3918, 5235], heading_rad: -2.1614, speed_mps: 5.14, control: autonomous, task: {goal: [-2397, -4185]}}
+  - {name: s11, class: ship100, position_m: [-2835, -3694], heading_rad: 0.9377, speed_mps: 7.72, control: autonomous, task: {goal: [2683, 3826]}}
+  - {name: s12, class: ship100, position_m: [-5458, 5068], heading_rad: -0.0433, speed_mps: 7.72, control: autonomous, task: {goal: [6219, 4562]}}
+  - {name: s13, class: ship150, position_m: [-1419, 4689], heading_rad: -1.3222, speed_mps: 6.17, control: autonomous, task: {goal: [1182, -5555]}}
+  - {name: s14, class: ship200, position_m: [-1337, 7346], heading_rad: -0.7064, speed_mps: 5.14, control: autonomous, task: {goal: [6298, 831]}}
+  - {name: s15, class: ship150, position_m: [-4754, -6166], heading_rad: 1.4457, speed_mps: 6.17, control: autonomous, task: {goal: [-3120, 6830]}}
+  - {name: s16, class: ship150, position_m: [-4032, -1361], heading_rad: -0.2135, speed_mps: 6.17, control: autonomous, task: {goal: [6215, -3583]}}
+  - {name: s17, class: ship100, position_m: [-6045, -2248], heading_rad: 0.9298, speed_mps: 7.72, control: autonomous, task: {goal: [969, 7153]}}
+  - {name: s18, class: ship200, position_m: [-1745, -306], heading_rad: 0.4428, speed_mps: 5.14, control: autonomous, task: {goal: [6734, 3714]}}
+  - {name: s19, class: ship200, position_m: [-2565, 1538], heading_rad: -1.1521, speed_mps: 5.14, control: autonomous, task: {goal: [1498, -7594]}}
+  - {name: s20, class: ship100, position_m: [1279, 5568], heading_rad: -1.8968, speed_mps: 7.72, control: autonomous, task: {goal: [-2664, -6094]}}
+  - {name: s21, class: ship100, position_m: [258, 7360], heading_rad: -1.2006, speed_mps: 7.72, control: autonomous, task: {goal: [5226, -5438]}}
+  - {name: s22, class: ship200, position_m: [-2913, -197], heading_rad: -0.2757, speed_mps: 5.14, control: autonomous, task: {goal: [5835, -2672]}}
+  - {name: s23, class: ship100, position_m: [1415, 242], heading_rad: -2.7411, speed_mps: 7.72, control: autonomous, task: {goal: [-7007, -3324]}}
+  - {name: s24, class: ship150, position_m: [-4262, 5742], heading_rad: -0.8345, speed_mps: 6.17, control: autonomous, task: {goal: [2367, -1572]}}
+  - {name: s25, class: ship100, position_m: [3387, -5392], heading_rad: 1.6828, speed_mps: 7.72, control: autonomous, task: {goal: [1935, 7525]}}
 run:
   duration_s: 3600
   stop_when_goals_reached: true

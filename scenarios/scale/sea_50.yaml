@@ -66,38 +66,38 @@ ships:
   - {name: s16, class: ship150, position_m: [1811, -4], heading_rad: 2.4204, speed_mps: 6.17, control: autonomous, task: {goal: [-5129, 6097]}}
   - {name: s17, class: ship150, position_m: [-7131, -225], heading_rad: -0.0299, speed_mps: 6.17, control: autonomous, task: {goal: [5175, -593]}}
   - {name: s18, class: ship100, position_m: [-1888, -2365], heading_rad: 0.9845, speed_mps: 7.72, control: autonomous, task: {goal: [3411, 5613]}}
-  - {name: s19, class: ship100, position_m: [-5, -155], heading_rad: 1.2901, speed_mps: 7.72, control: autonomous, task: {goal: [1106, 3702]}}
-  - {name: s20, class: ship100, position_m: [-327, 2805], heading_rad: -0.8203, speed_mps: 7.72, control: autonomous, task: {goal: [6102, -4089]}}
-  - {name: s21, class: ship100, position_m: [-4553, 141], heading_rad: 0.1732, speed_mps: 7.72, control: autonomous, task: {goal: [5808, 1954]}}
-  - {name: s22, class: ship200, position_m: [-5885, -4655], heading_rad: 0.7612, speed_mps: 5.14, control: autonomous, task: {goal: [3282, 4079]}}
-  - {name: s23, class: ship200, position_m: [2818, -7448], heading_rad: 2.2653, speed_mps: 5.14, control: autonomous, task: {goal: [-4957, 1886]}}
-  - {name: s24, class: ship100, position_m: [6907, 977], heading_rad: -2.3604, speed_mps: 7.72, control: autonomous, task: {goal: [-1216, -7078]}}
-  - {name: s25, class: ship100, position_m: [3483, -901], heading_rad: 2.8047, speed_mps: 7.72, control: autonomous, task: {goal: [-6003, 2421]}}
-  - {name: s26, class: ship200, position_m: [-674, 3839], heading_rad: -0.6146, speed_mps: 5.14, control: autonomous, task: {goal: [7643, -2031]}}
-  - {name: s27, class: ship150, position_m: [-5463, -2734], heading_rad: 0.2438, speed_mps: 6.17, control: autonomous, task: {goal: [4328, -299]}}
-  - {name: s28, class: ship150, position_m: [-534, -1272], heading_rad: 1.7175, speed_mps: 6.17, control: autonomous, task: {goal: [-1856, 7677]}}
-  - {name: s29, class: ship150, position_m: [-3691, -6613], heading_rad: 1.3714, speed_mps: 6.17, control: autonomous, task: {goal: [-1335, 5046]}}
-  - {name: s30, class: ship200, position_m: [5921, -2485], heading_rad: 2.3428, speed_mps: 5.14, control: autonomous, task: {goal: [-3189, 6873]}}
-  - {name: s31, class: ship150, position_m: [-6391, -2400], heading_rad: 0.1295, speed_mps: 6.17, control: autonomous, task: {goal: [3195, -1152]}}
-  - {name: s32, class: ship200, position_m: [2890, 787], heading_rad: -3.1109, speed_mps: 5.14, control: autonomous, task: {goal: [-6322, 504]}}
-  - {name: s33, class: ship100, position_m: [-6453, 2583], heading_rad: -0.9017, speed_mps: 7.72, control: autonomous, task: {goal: [1169, -7055]}}
-  - {name: s34, class: ship150, position_m: [-4012, 2906], heading_rad: 0.2156, speed_mps: 6.17, control: autonomous, task: {goal: [5215, 4927]}}
-  - {name: s35, class: ship200, position_m: [-2173, 397], heading_rad: 0.0432, speed_mps: 5.14, control: autonomous, task: {goal: [6939, 790]}}
-  - {name: s36, class: ship100, position_m: [3970, 5491], heading_rad: -1.8940, speed_mps: 7.72, control: autonomous, task: {goal: [477, -4938]}}
-  - {name: s37, class: ship200, position_m: [-1084, 955], heading_rad: -0.5506, speed_mps: 5.14, control: autonomous, task: {goal: [6826, -3902]}}
-  - {name: s38, class: ship200, position_m: [922, 6797], heading_rad: -2.3330, speed_mps: 5.14, control: autonomous, task: {goal: [-7555, -2084]}}
-  - {name: s39, class: ship200, position_m: [7562, -1507], heading_rad: 2.8905, speed_mps: 5.14, control: autonomous, task: {goal: [-7408, 2333]}}
-  - {name: s40, class: ship100, position_m: [-3431, 6316], heading_rad: -0.7225, speed_mps: 7.72, control: autonomous, task: {goal: [3403, 292]}}
-  - {name: s41, class: ship150, position_m: [-1713, 7617], heading_rad: -0.6330, speed_mps: 6.17, control: autonomous, task: {goal: [7688, 719]}}
-  - {name: s42, class: ship200, position_m: [3940, 907], heading_rad: 2.4934, speed_mps: 5.14, control: autonomous, task: {goal: [-3366, 6440]}}
-  - {name: s43, class: ship100, position_m: [2949, -2695], heading_rad: 1.4119, speed_mps: 7.72, control: autonomous, task: {goal: [4388, 6280]}}
-  - {name: s44, class: ship100, position_m: [-899, -6342], heading_rad: 1.3842, speed_mps: 7.72, control: autonomous, task: {goal: [1629, 7056]}}
-  - {name: s45, class: ship200, position_m: [2906, 4327], heading_rad: -2.3510, speed_mps: 5.14, control: autonomous, task: {goal: [-5157, -3820]}}
-  - {name: s46, class: ship150, position_m: [-4129, 5588], heading_rad: -0.9938, speed_mps: 6.17, control: autonomous, task: {goal: [3528, -6176]}}
-  - {name: s47, class: ship200, position_m: [-6289, 4687], heading_rad: -0.8192, speed_mps: 5.14, control: autonomous, task: {goal: [466, -2540]}}
-  - {name: s48, class: ship150, position_m: [-1015, -2461], heading_rad: 2.0668, speed_mps: 6.17, control: autonomous, task: {goal: [-5376, 5597]}}
-  - {name: s49, class: ship150, position_m: [1621, 3715], heading_rad: -2.4728, speed_mps: 6.17, control: autonomous, task: {goal: [-7139, -3208]}}
-  - {name: s50, class: ship200, position_m: [-6646, -1401], heading_rad: -0.0354, speed_mps: 5.14, control: autonomous, task: {goal: [3131, -1748]}}
+  - {name: s19, class: ship150, position_m: [3542, 1743], heading_rad: -2.2448, speed_mps: 6.17, control: autonomous, task: {goal: [-3303, -6827]}}
+  - {name: s20, class: ship100, position_m: [2132, -7668], heading_rad: 2.6213, speed_mps: 7.72, control: autonomous, task: {goal: [-7565, -2111]}}
+  - {name: s21, class: ship100, position_m: [-7705, 956], heading_rad: -0.3604, speed_mps: 7.72, control: autonomous, task: {goal: [6502, -4397]}}
+  - {name: s22, class: ship100, position_m: [5992, -3892], heading_rad: 1.8610, speed_mps: 7.72, control: autonomous, task: {goal: [2886, 6506]}}
+  - {name: s23, class: ship200, position_m: [6920, -2745], heading_rad: 3.0123, speed_mps: 5.14, control: autonomous, task: {goal: [-7514, -868]}}
+  - {name: s24, class: ship100, position_m: [7151, -439], heading_rad: 2.1313, speed_mps: 7.72, control: autonomous, task: {goal: [2120, 7576]}}
+  - {name: s25, class: ship100, position_m: [4579, -920], heading_rad: 2.6074, speed_mps: 7.72, control: autonomous, task: {goal: [-4212, 4281]}}
+  - {name: s26, class: ship100, position_m: [-3545, -1291], heading_rad: 0.4631, speed_mps: 7.72, control: autonomous, task: {goal: [4955, 2954]}}
+  - {name: s27, class: ship200, position_m: [-3154, 7091], heading_rad: -1.4734, speed_mps: 5.14, control: autonomous, task: {goal: [-2051, -4196]}}
+  - {name: s28, class: ship150, position_m: [-751, 6825], heading_rad: -2.0258, speed_mps: 6.17, control: autonomous, task: {goal: [-5917, -3733]}}
+  - {name: s29, class: ship100, position_m: [967, -2634], heading_rad: 2.3746, speed_mps: 7.72, control: autonomous, task: {goal: [-6347, 4416]}}
+  - {name: s30, class: ship200, position_m: [-1749, 5293], heading_rad: -0.9417, speed_mps: 5.14, control: autonomous, task: {goal: [4142, -2803]}}
+  - {name: s31, class: ship150, position_m: [-5875, 3140], heading_rad: -0.1390, speed_mps: 6.17, control: autonomous, task: {goal: [3613, 1813]}}
+  - {name: s32, class: ship200, position_m: [4066, 5114], heading_rad: -2.0584, speed_mps: 5.14, control: autonomous, task: {goal: [-2554, -7370]}}
+  - {name: s33, class: ship200, position_m: [-1581, 6851], heading_rad: -1.6129, speed_mps: 5.14, control: autonomous, task: {goal: [-1982, -2659]}}
+  - {name: s34, class: ship100, position_m: [-894, -2572], heading_rad: 1.3226, speed_mps: 7.72, control: autonomous, task: {goal: [1423, 6570]}}
+  - {name: s35, class: ship100, position_m: [-6676, 854], heading_rad: -0.0801, speed_mps: 7.72, control: autonomous, task: {goal: [7199, -260]}}
+  - {name: s36, class: ship100, position_m: [2671, 2988], heading_rad: -1.6668, speed_mps: 7.72, control: autonomous, task: {goal: [1714, -6946]}}
+  - {name: s37, class: ship200, position_m: [7438, 980], heading_rad: 2.6956, speed_mps: 5.14, control: autonomous, task: {goal: [-1487, 5247]}}
+  - {name: s38, class: ship150, position_m: [5211, 4029], heading_rad: -2.0750, speed_mps: 6.17, control: autonomous, task: {goal: [-426, -6187]}}
+  - {name: s39, class: ship200, position_m: [6435, 3700], heading_rad: -2.8265, speed_mps: 5.14, control: autonomous, task: {goal: [-2238, 874]}}
+  - {name: s40, class: ship100, position_m: [-3403, -6930], heading_rad: 0.8173, speed_mps: 7.72, control: autonomous, task: {goal: [5460, 2517]}}
+  - {name: s41, class: ship150, position_m: [2503, 1460], heading_rad: -2.4314, speed_mps: 6.17, control: autonomous, task: {goal: [-4722, -4753]}}
+  - {name: s42, class: ship200, position_m: [6795, 2713], heading_rad: -2.4964, speed_mps: 5.14, control: autonomous, task: {goal: [-4913, -6099]}}
+  - {name: s43, class: ship200, position_m: [-4967, -4615], heading_rad: 0.4121, speed_mps: 5.14, control: autonomous, task: {goal: [4073, -664]}}
+  - {name: s44, class: ship200, position_m: [-6323, -1541], heading_rad: 0.3460, speed_mps: 5.14, control: autonomous, task: {goal: [2820, 1755]}}
+  - {name: s45, class: ship150, position_m: [4091, 2849], heading_rad: -2.6656, speed_mps: 6.17, control: autonomous, task: {goal: [-7033, -2886]}}
+  - {name: s46, class: ship150, position_m: [707, 7253], heading_rad: -1.9383, speed_mps: 6.17, control: autonomous, task: {goal: [-3648, -4059]}}
+  - {name: s47, class: ship200, position_m: [7, -5988], heading_rad: 1.7566, speed_mps: 5.14, control: autonomous, task: {goal: [-1868, 3982]}}
+  - {name: s48, class: ship200, position_m: [2193, -1325], heading_rad: 2.9637, speed_mps: 5.14, control: autonomous, task: {goal: [-7151, 355]}}
+  - {name: s49, class: ship200, position_m: [-1845, 1343], heading_rad: -0.5546, speed_mps: 5.14, control: autonomous, task: {goal: [6561, -3863]}}
+  - {name: s50, class: ship200, position_m: [-4899, -5543], heading_rad: 0.5880, speed_mps: 5.14, control: autonomous, task: {goal: [6909, 2329]}}
 run:
   duration_s: 3600
   stop_when_goals_reached: true

@@ -1,10 +1,13 @@
 #include "tools/lib/svg_plot.h"
 
+#include "tools/lib/scale_report.h"
+
 #include "tools/log_fixture.h"
 
 #include <catch2/catch.hpp>
 
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -277,4 +280,61 @@ TEST_CASE("plot draws per-class navmeshes and the last valid route", "[tools][pl
   CHECK(count(routes, "<polyline") == 1);
   CHECK(log.latest_route("alpha") == &log.routes[1]);
   CHECK(log.latest_route("alpha", true) == &log.routes[0]);
+}
+
+TEST_CASE("line charts: axes, one polyline per series, legend, log axis", "[tools][plot]") {
+  LineChart c;
+  c.title = "ticks & cost";
+  c.x_label = "ships N";
+  c.y_label = "ticks / s";
+  c.log_y = true;
+  c.series = {{"sea", {{1, 1500}, {10, 200}, {50, 14}}}, {"coast <TSA>", {{1, 1100}, {10, 80}, {50, 0}}}};
+  const std::string svg = render_line_charts({c, c}, "Scale");
+  INFO(svg);
+  CHECK(xml_problem(svg).empty());
+  size_t polylines = 0;
+  for (size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++polylines;
+  CHECK(polylines == 4);  // 2 series x 2 charts
+  size_t circles = 0;
+  for (size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) ++circles;
+  CHECK(circles == 2 * 5);  // y = 0 has no place on a log axis
+  CHECK(svg.find("coast &lt;TSA&gt;") != std::string::npos);
+  CHECK(svg.find("ticks &amp; cost") != std::string::npos);
+  // decades 10 .. 10000 on the log axis, round steps on x
+  for (const char* tick : {">10<", ">100<", ">1000<", ">10000<", ">0<", ">20<", ">40<"})
+    CHECK(svg.find(tick) != std::string::npos);
+  CHECK(svg.find("(log scale)") != std::string::npos);
+}
+
+TEST_CASE("line charts refuse nothing to draw", "[tools][plot]") {
+  CHECK_THROWS_AS(render_line_charts({}), std::invalid_argument);
+  LineChart c;
+  c.title = "empty";
+  c.series = {{"none", {}}};
+  CHECK_THROWS_WITH(render_line_charts({c}), Catch::Contains("no drawable point"));
+  c.series = {{"nan", {{1, std::nan("")}}}};
+  CHECK_THROWS_WITH(render_line_charts({c}), Catch::Contains("no drawable point"));
+}
+
+TEST_CASE("the scale plot: ticks/s and CPU per tick against N for both settings", "[tools][plot][scale]") {
+  std::vector<ScaleRow> rows;
+  for (const char* setting : {"sea", "coast"})
+    for (int n : {1, 10, 50}) {
+      ScaleRow r;
+      r.setting = setting;
+      r.ships = n;
+      r.ticks = 1000;
+      r.sim_s = 100;
+      r.wall_s = 1.0 * n;
+      r.cpu_autonomy_s = 0.5 * n;
+      r.cpu_sim_s = 0.1;
+      r.cpu_logger_s = 0.2;
+      r.pingpong_rtps = 20000;
+      rows.push_back(r);
+    }
+  const std::string svg = scale_svg(rows, "Scale");
+  CHECK(xml_problem(svg).empty());
+  for (const char* label : {"sea: run", "coast: bare LCM ping-pong", "sea: CPU bound (all cores)",
+                            "coast: per autonomy process", "sea: sim_process", "coast: logger"})
+    CHECK(svg.find(label) != std::string::npos);
 }

@@ -58,6 +58,7 @@ bool far_from_all(const Pt& p, const std::vector<Pt>& others, double min_m) {
 struct ShipSpec {
   Pt start, goal;
   int cls = 0;
+  bool valid = true;  // false: no goal found for this start; draw again
 };
 
 std::string num(double v) {
@@ -89,7 +90,8 @@ ShipSpec place(Draw draw, const std::vector<ShipSpec>& placed, const ScaleLayout
   }
   for (int t = 0; t < kMaxTries; ++t) {
     ShipSpec s = draw(rng);
-    if (far_from_all(s.start, starts, layout.min_start_spacing_m) && far_from_all(s.goal, goals, layout.min_goal_spacing_m))
+    if (s.valid && far_from_all(s.start, starts, layout.min_start_spacing_m) &&
+        far_from_all(s.goal, goals, layout.min_goal_spacing_m))
       return s;
   }
   throw std::invalid_argument("scale scenario: cannot place ship " + std::to_string(placed.size() + 1) +
@@ -104,12 +106,13 @@ ShipSpec draw_sea(Rng& rng, const ScaleLayout& l) {
   ShipSpec s;
   s.cls = rng.index(3);
   s.start = in_disc();
-  for (int t = 0; t < kMaxTries; ++t) {
+  for (int t = 0; t < 100; ++t) {  // a start near the centre may have no goal far enough: draw again
     s.goal = in_disc();
     const double d = dist(s.start, s.goal);
     if (d >= l.sea_min_route_m && d <= l.sea_max_route_m) return s;
   }
-  return s;  // unreachable for sane layouts; the spacing loop draws again
+  s.valid = false;
+  return s;
 }
 
 ShipSpec draw_coast(Rng& rng, const ScaleLayout& l) {
@@ -153,6 +156,10 @@ void write_classes(std::ostringstream& o, ScaleSetting setting) {
 }  // namespace
 
 const char* to_string(ScaleSetting s) { return s == ScaleSetting::sea ? "sea" : "coast"; }
+
+uint32_t scale_scenario_seed(ScaleSetting setting, int ships, uint32_t base) {
+  return base + (setting == ScaleSetting::sea ? 0u : 1000u) + static_cast<uint32_t>(ships);
+}
 
 std::string scale_scenario_file_name(ScaleSetting setting, int ships) {
   char buf[64];

@@ -40,6 +40,11 @@ struct ScaleLayout {
 // spacing constraints cannot be met (too many ships for the area).
 std::string scale_scenario_yaml(ScaleSetting setting, int ships, uint32_t seed, const ScaleLayout& layout = {});
 
+// The seed of the committed file of (setting, ships): base + 1000 * setting
+// (sea 0, coast 1) + ships; helmsman_scale_scenarios's default base is 2026.
+inline constexpr uint32_t kScaleSeedBase = 2026;
+uint32_t scale_scenario_seed(ScaleSetting setting, int ships, uint32_t base = kScaleSeedBase);
+
 // The file name of the scenario in scenarios/scale/: "sea_10.yaml".
 std::string scale_scenario_file_name(ScaleSetting setting, int ships);
 
