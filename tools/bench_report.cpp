@@ -15,6 +15,7 @@ const char* kHelp = R"HELP(helmsman_bench_report: figures of the scale benchmark
 
 usage: helmsman_bench_report log RUN.lcmlog
          prints: first_tick=A last_tick=B ticks=T sim_s=S wall_s=W log_bytes=X planner_debug_bytes=Y
+                 warnings=N collisions=N goals_reached=N
          (wall_s: between the logger's receive stamps of the first and the last tick)
        helmsman_bench_report table CSV [--svg OUT] [--title TEXT]
          prints the Markdown table of the CSV's runs; --svg writes the plot of
@@ -35,9 +36,10 @@ int main(int argc, char** argv) {
     if (p.size() != 2 || (p[0] != "log" && p[0] != "table")) throw UsageError("expected 'log FILE' or 'table CSV' (see --help)");
     if (p[0] == "log") {
       const LogRunStats s = log_run_stats(p[1]);
-      std::printf("first_tick=%ld last_tick=%ld ticks=%ld sim_s=%.3f wall_s=%.6f log_bytes=%.0f planner_debug_bytes=%.0f\n",
+      std::printf("first_tick=%ld last_tick=%ld ticks=%ld sim_s=%.3f wall_s=%.6f log_bytes=%.0f planner_debug_bytes=%.0f "
+                  "warnings=%ld collisions=%ld goals_reached=%ld\n",
                   s.first_tick, s.last_tick, s.last_tick - s.first_tick, s.sim_s, s.wall_s, s.bytes,
-                  s.planner_debug_bytes);
+                  s.planner_debug_bytes, s.warnings, s.collisions, s.goals_reached);
       return 0;
     }
     std::ifstream f(p[1]);

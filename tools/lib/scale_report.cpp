@@ -2,6 +2,7 @@
 
 #include "tools/lib/svg_plot.h"
 
+#include "helmsman/event_t.hpp"
 #include "helmsman/world_state_t.hpp"
 
 #include <lcm/lcm-cpp.hpp>
@@ -184,6 +185,14 @@ LogRunStats log_run_stats(const std::string& path) {
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     st.bytes += ev->datalen + ev->channel.size() + 28;  // the log's event header
     if (ev->channel.compare(0, 14, "PLANNER_DEBUG_") == 0) st.planner_debug_bytes += ev->datalen + ev->channel.size() + 28;
+    if (ev->channel == "EVENTS") {
+      event_t e;
+      if (e.decode(ev->data, 0, ev->datalen) < 0) continue;
+      st.warnings += e.kind == event_t::KIND_WARNING;
+      st.collisions += e.kind == event_t::KIND_COLLISION;
+      st.goals_reached += e.kind == event_t::KIND_GOAL_REACHED;
+      continue;
+    }
     if (ev->channel != "WORLD_STATE") continue;
     world_state_t w;
     if (w.decode(ev->data, 0, ev->datalen) < 0) continue;

@@ -64,12 +64,14 @@ std::string scale_svg(const std::vector<ScaleRow>& rows, const std::string& titl
 
 // The measured span of a run's LCM log: WORLD_STATE ticks, sim time and the
 // wall time between the logger's receive stamps; bytes of the whole log and
-// of PLANNER_DEBUG_* messages. Throws std::runtime_error when the file cannot
+// of PLANNER_DEBUG_* messages; counts of EVENTS warnings (e.g. a command
+// timeout, which stalls a lock-step run), collisions and goals reached. Throws std::runtime_error when the file cannot
 // be read or holds no WORLD_STATE.
 struct LogRunStats {
   long first_tick = 0, last_tick = 0;
   double sim_s = 0, wall_s = 0;
   double bytes = 0, planner_debug_bytes = 0;
+  long warnings = 0, collisions = 0, goals_reached = 0;
 };
 LogRunStats log_run_stats(const std::string& path);
 
