@@ -156,6 +156,10 @@ std::string scale_svg(const std::vector<ScaleRow>& rows, const std::string& titl
   cpu.x_label = "autonomous ships N";
   cpu.y_label = "CPU ms / tick";
   cpu.log_y = true;
+  for (LineChart* c : {&ticks, &cpu}) {  // room for 3 legend rows per setting under the axes
+    c->width_px = 560;
+    c->height_px = 360 + 16.0 * 3 * static_cast<double>(settings.size());
+  }
   for (const std::string& s : settings) {
     LineSeries run{s + ": run", {}}, pp{s + ": bare LCM ping-pong", {}}, bound{s + ": CPU bound (all cores)", {}};
     LineSeries per_ship{s + ": per autonomy process", {}}, sim{s + ": sim_process", {}}, logger{s + ": logger", {}};
