@@ -113,7 +113,7 @@ TEST_CASE("scale report: CSV round trip and table", "[tools][scale]") {
   const std::string table = scale_table(back);
   CHECK(table.find("| setting | ships |") == 0);
   // sea, 10 ships: 100 sim s, 20 wall s, 5x, 50 ticks/s against 10000 ping-pong (0.5 %), 364 CPU-bound ticks/s
-  CHECK(table.find("| sea | 10 | 100 | 20.0 | 5.00 | 50.0 | 10000 | 0.5 % | 0.500 | 4.00 | 0.500 | 0.200 | 0.300 | 364 | 180 |") !=
+  CHECK(table.find("| sea | 10 | 100 | 20.0 | 5.00 | 50.0 | 10000 | 0.500 % | 0.500 | 4.00 | 0.500 | 0.200 | 0.300 | 364 | 180 |") !=
         std::string::npos);
   size_t lines = 0;
   for (char c : table) lines += c == '\n';

@@ -136,7 +136,7 @@ std::string scale_table(const std::vector<ScaleRow>& rows) {
   for (const ScaleRow& r : rows)
     o << "| " << r.setting << " | " << r.ships << " | " << fmt(r.sim_s, 0) << " | " << sig3(r.wall_s) << " | "
       << sig3(r.sim_per_wall()) << " | " << sig3(r.ticks_per_s()) << " | " << sig3(r.pingpong_rtps) << " | "
-      << (r.pingpong_rtps > 0 ? fmt(100 * r.ticks_per_s() / r.pingpong_rtps, 1) + " %" : std::string("-")) << " | "
+      << (r.pingpong_rtps > 0 ? sig3(100 * r.ticks_per_s() / r.pingpong_rtps) + " %" : std::string("-")) << " | "
       << sig3(r.cycle_p50_ms) << " | " << sig3(r.cycle_p99_ms) << " | " << sig3(r.autonomy_ms_per_ship_tick()) << " | "
       << sig3(r.sim_ms_per_tick()) << " | " << sig3(r.logger_ms_per_tick()) << " | " << sig3(r.cpu_bound_ticks_per_s())
       << " | " << sig3(r.log_mb_per_sim_hour()) << " |\n";
