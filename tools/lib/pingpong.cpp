@@ -19,6 +19,33 @@ std::string ship_name(int i) {
   return buf;
 }
 
+// Free functions with a context pointer (subscribeFunction): LCM 1.3's
+// member-pointer trampoline misbehaves under GCC's -fsanitize=vptr.
+struct PongContext {
+  lcm::LCM* lcm;
+  const std::string* ship;
+  const std::string* run_id;
+  bool done;
+};
+void on_ping_state(const lcm::ReceiveBuffer*, const std::string&, const world_state_t* w, PongContext* c) {
+  if (w->run_id != *c->run_id) return;
+  if (w->tick < 0) {
+    c->done = true;
+    return;
+  }
+  const command_t cmd = pingpong_command(*c->ship, w->tick, *c->run_id);
+  c->lcm->publish(kPongChannel, &cmd);
+}
+
+struct PingContext {
+  int64_t tick = 0;
+  std::set<std::string> answered;
+  const std::string* run_id = nullptr;
+};
+void on_pong_command(const lcm::ReceiveBuffer*, const std::string&, const command_t* c, PingContext* h) {
+  if (c->run_id == *h->run_id && c->tick == h->tick) h->answered.insert(c->ship);
+}
+
 }  // namespace
 
 world_state_t pingpong_world_state(int ships, const std::string& run_id) {
@@ -54,25 +81,10 @@ command_t pingpong_command(const std::string& ship, int64_t tick, const std::str
 }
 
 int run_pong(lcm::LCM& lcm, const std::string& ship, const std::string& run_id, const std::function<bool()>& stop) {
-  bool done = false;
-  struct Handler {
-    lcm::LCM* lcm;
-    const std::string* ship;
-    const std::string* run_id;
-    bool* done;
-    void on_state(const lcm::ReceiveBuffer*, const std::string&, const world_state_t* w) {
-      if (w->run_id != *run_id) return;
-      if (w->tick < 0) {
-        *done = true;
-        return;
-      }
-      const command_t c = pingpong_command(*ship, w->tick, *run_id);
-      lcm->publish(kPongChannel, &c);
-    }
-  } h{&lcm, &ship, &run_id, &done};
-  lcm::Subscription* sub = lcm.subscribe(kPingChannel, &Handler::on_state, &h);
+  PongContext ctx{&lcm, &ship, &run_id, false};
+  lcm::Subscription* sub = lcm.subscribeFunction(kPingChannel, &on_ping_state, &ctx);
   sub->setQueueCapacity(1000);
-  while (!done && !stop()) {
+  while (!ctx.done && !stop()) {
     const int r = lcm.handleTimeout(100);
     if (r < 0) return 1;
   }
@@ -89,16 +101,9 @@ PingPongResult run_ping(lcm::LCM& lcm, const PingPongOptions& opt) {
   res.world_state_bytes = static_cast<std::size_t>(w.getEncodedSize());
   res.command_bytes = static_cast<std::size_t>(pingpong_command(ship_name(0), 0, opt.run_id).getEncodedSize());
 
-  struct Handler {
-    int64_t tick = 0;
-    std::set<std::string> answered;
-    const std::string* run_id;
-    void on_command(const lcm::ReceiveBuffer*, const std::string&, const command_t* c) {
-      if (c->run_id == *run_id && c->tick == tick) answered.insert(c->ship);
-    }
-  } h;
+  PingContext h;
   h.run_id = &opt.run_id;
-  lcm::Subscription* sub = lcm.subscribe(kPongChannel, &Handler::on_command, &h);
+  lcm::Subscription* sub = lcm.subscribeFunction(kPongChannel, &on_pong_command, &h);
   sub->setQueueCapacity(1000);
 
   const long total = opt.warmup + opt.round_trips;
