@@ -13,8 +13,9 @@ set(area_libs_autonomy helmsman_autonomy)
 set(area_libs_tools helmsman_tools)
 set(area_libs_navmesh helmsman_navmesh_gen)
 set(area_libs_integration helmsman_tools)
+set(area_libs_view helmsman_view_lib)
 
-foreach(area common sim autonomy tools navmesh integration)
+foreach(area common sim autonomy tools navmesh integration view)
   # *_test.cpp plus support files (fixtures, the process harness) of the folder
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(NOT srcs)
@@ -37,3 +38,20 @@ foreach(area common sim autonomy tools navmesh integration)
     HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELMSMAN_BIN_DIR="${HELMSMAN_BIN_DIR}")
   catch_discover_tests(test_${area} TEST_PREFIX "${area}: " PROPERTIES TIMEOUT 600)
 endforeach()
+
+# helmsman_view in a real browser: python3 with Debian's selenium driving
+# headless chromium (tools/bootstrap installs both). Debian's python3 first:
+# its selenium is a Debian package, not in a pyenv or venv interpreter.
+find_program(HELMSMAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT HELMSMAN_PYTHON3)
+  find_program(HELMSMAN_PYTHON3 python3)
+endif()
+if(HELMSMAN_PYTHON3 AND TARGET helmsman_view)
+  add_test(NAME view_browser
+    COMMAND ${HELMSMAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view/view_browser_test.py
+      --build-dir ${CMAKE_BINARY_DIR} --source-dir ${PROJECT_SOURCE_DIR}
+      --out-dir ${CMAKE_BINARY_DIR}/test_runs/view_browser)
+  set_tests_properties(view_browser PROPERTIES TIMEOUT 900)
+else()
+  message(WARNING "python3 not found: the browser test of helmsman_view is not registered")
+endif()

@@ -19,3 +19,12 @@ foreach(src ${tool_mains})
     target_link_libraries(helmsman_${n} PRIVATE helmsman_navmesh_gen)
   endif()
 endforeach()
+
+# helmsman_view: the live chart in the browser (tools/view/, Boost.Beast).
+# Beast is header-only; its templates live in view_server.cpp alone.
+add_library(helmsman_view_lib STATIC
+  view/json_writer.cpp view/page_commands.cpp view/view_server.cpp view/view_state.cpp)
+target_link_libraries(helmsman_view_lib PUBLIC helmsman_tools Threads::Threads)
+add_executable(helmsman_view view/main.cpp)
+target_link_libraries(helmsman_view PRIVATE helmsman_view_lib)
+target_compile_definitions(helmsman_view PRIVATE HELMSMAN_VIEW_WEB_DIR="${CMAKE_CURRENT_SOURCE_DIR}/view/web")

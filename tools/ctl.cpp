@@ -1,6 +1,6 @@
 // helmsman_ctl: control a running simulation from the shell.
 #include "common/cli.h"
-#include "common/geometry.h"
+#include "tools/lib/control_messages.h"
 
 #include "helmsman/control_handover_t.hpp"
 #include "helmsman/sim_control_t.hpp"
@@ -44,23 +44,6 @@ example: helmsman_ctl --run runs/default-20261213-120000 manual alpha 90 6
 
 using helmsman::UsageError;
 
-// run.env: KEY=VALUE lines written by the launcher.
-void read_run_env(const std::string& dir, std::string& url, std::string& run_id) {
-  const std::string path = dir + "/run.env";
-  std::ifstream in(path);
-  if (!in) throw UsageError("--run: cannot read " + path);
-  std::string line;
-  while (std::getline(in, line)) {
-    const size_t eq = line.find('=');
-    if (eq == std::string::npos) continue;
-    std::string key = line.substr(0, eq), value = line.substr(eq + 1);
-    if (value.size() >= 2 && value.front() == '\'' && value.back() == '\'') value = value.substr(1, value.size() - 2);
-    if (key == "LCM_URL") url = value;
-    if (key == "RUN_ID") run_id = value;
-  }
-  if (url.empty() || run_id.empty()) throw UsageError("--run: " + path + " lacks LCM_URL or RUN_ID");
-}
-
 double to_number(const std::string& what, const std::string& s) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
@@ -89,10 +72,7 @@ int main(int argc, char** argv) {
 
     const auto& p = args.positional();
     const std::string& cmd = p[0];
-    sim_control_t sc{};
-    sc.run_id = run_id;
-    sc.steps = 1;
-    sc.speed_factor = 1.0;
+    sim_control_t sc = make_sim_control(run_id, sim_control_t::ACTION_PAUSE);
     bool send_sc = true;
     if (cmd == "pause") {
       need(p, 1, "pause");
@@ -129,25 +109,15 @@ int main(int argc, char** argv) {
     }
 
     if (cmd == "handover" || cmd == "manual") {
-      control_handover_t h{};
-      h.run_id = run_id;
+      control_handover_t h;
       if (cmd == "handover") {
         need(p, 3, "handover SHIP autonomous|manual|course_keeping");
-        h.ship = p[1];
-        if (p[2] == "autonomous") h.mode = ship_state_t::CONTROL_AUTONOMOUS;
-        else if (p[2] == "manual") h.mode = ship_state_t::CONTROL_MANUAL;
-        else if (p[2] == "course_keeping") h.mode = ship_state_t::CONTROL_COURSE_KEEPING;
-        else throw UsageError("handover MODE: expected autonomous, manual or course_keeping, got '" + p[2] + "'");
-        h.course_rad = std::nan("");  // manual without a course: keep the current one
-        h.speed_mps = std::nan("");
+        const auto mode = parse_control_mode(p[2]);
+        if (!mode) throw UsageError("handover MODE: expected autonomous, manual or course_keeping, got '" + p[2] + "'");
+        h = make_handover(run_id, p[1], *mode);
       } else {
         need(p, 4, "manual SHIP COURSE_DEG SPEED_MPS");
-        h.ship = p[1];
-        h.mode = ship_state_t::CONTROL_MANUAL;
-        const double course_deg = to_number("manual COURSE_DEG", p[2]);
-        // Nautical course (0 = north, clockwise) to the world heading (0 = east, ccw).
-        h.course_rad = normalize_angle((90.0 - course_deg) * kPi / 180.0);
-        h.speed_mps = to_number("manual SPEED_MPS", p[3]);
+        h = make_manual_order(run_id, p[1], to_number("manual COURSE_DEG", p[2]), to_number("manual SPEED_MPS", p[3]));
       }
       lcm.publish("CONTROL_HANDOVER", &h);
       return 0;
@@ -155,15 +125,13 @@ int main(int argc, char** argv) {
 
     if (cmd == "goal" || cmd == "waypoints" || cmd == "shuttle") {
       if (p.size() < 2) throw UsageError(cmd + ": missing SHIP");
-      task_t t{};
-      t.run_id = run_id;
-      t.ship = p[1];
       if ((p.size() - 2) % 2 != 0 || p.size() < 4) throw UsageError(cmd + ": expected SHIP followed by X Y pairs");
+      std::vector<double> xs, ys;
       for (size_t i = 2; i + 1 < p.size(); i += 2) {
-        t.x_m.push_back(to_number(cmd + " X", p[i]));
-        t.y_m.push_back(to_number(cmd + " Y", p[i + 1]));
+        xs.push_back(to_number(cmd + " X", p[i]));
+        ys.push_back(to_number(cmd + " Y", p[i + 1]));
       }
-      t.num_points = static_cast<int32_t>(t.x_m.size());
+      task_t t = make_task(run_id, p[1], task_t::KIND_NONE, xs, ys);
       if (cmd == "goal") {
         if (t.num_points != 1) throw UsageError("goal: usage: helmsman_ctl goal SHIP X_M Y_M");
         t.kind = task_t::KIND_MOVE_TO;
@@ -176,7 +144,7 @@ int main(int argc, char** argv) {
       }
       t.dwell_s = args.number("--dwell-s", 0.0);
       if (t.dwell_s < 0) throw UsageError("--dwell-s: must be >= 0");
-      lcm.publish("TASK_" + t.ship, &t);
+      lcm.publish(task_channel(t.ship), &t);
       return 0;
     }
     throw UsageError(cmd + ": unknown command (see --help)");

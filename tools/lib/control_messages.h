@@ -1,0 +1,47 @@
+// The control messages a person sends to a running simulation, built in one
+// place for every front end (helmsman_ctl on the shell, helmsman_view in the
+// browser). Courses are typed and read in nautical degrees (0 = north,
+// clockwise); the bus carries world headings (0 = east, counter-clockwise).
+#pragma once
+
+#include "helmsman/control_handover_t.hpp"
+#include "helmsman/sim_control_t.hpp"
+#include "helmsman/task_t.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace helmsman {
+
+// A run folder's run.env (KEY='VALUE' lines written by tools/helmsman-run):
+// sets url and run_id from LCM_URL and RUN_ID. Throws UsageError naming the
+// file when it cannot be read or lacks either key.
+void read_run_env(const std::string& dir, std::string& url, std::string& run_id);
+
+// Nautical course [deg] <-> world heading [rad] in (-pi, pi].
+double nautical_deg_to_heading_rad(double course_deg);
+// [deg] in [0, 360)
+double heading_rad_to_nautical_deg(double heading_rad);
+
+// "autonomous" | "manual" | "course_keeping" -> ship_state_t::CONTROL_*; nullopt otherwise.
+std::optional<int8_t> parse_control_mode(const std::string& name);
+
+// SIM_CONTROL: `action` is one of sim_control_t::ACTION_*; steps 1 and speed
+// factor 1 unless the caller sets them.
+sim_control_t make_sim_control(const std::string& run_id, int8_t action);
+
+// CONTROL_HANDOVER to `mode` (ship_state_t::CONTROL_*). Manual without a
+// course or speed keeps the ship's current ones (NaN on the bus).
+control_handover_t make_handover(const std::string& run_id, const std::string& ship, int8_t mode);
+// CONTROL_HANDOVER to manual control: steer to course_deg (nautical) at speed_mps.
+control_handover_t make_manual_order(const std::string& run_id, const std::string& ship, double course_deg,
+                                     double speed_mps);
+
+// TASK_<ship>: kind is task_t::KIND_*; points as x/y pairs [m].
+task_t make_task(const std::string& run_id, const std::string& ship, int8_t kind, const std::vector<double>& x_m,
+                 const std::vector<double>& y_m, bool loop = false, double dwell_s = 0.0);
+inline std::string task_channel(const std::string& ship) { return "TASK_" + ship; }
+
+}  // namespace helmsman

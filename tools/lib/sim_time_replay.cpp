@@ -1,0 +1,133 @@
+#include "tools/lib/sim_time_replay.h"
+
+#include "helmsman/scenario_t.hpp"
+#include "helmsman/world_state_t.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+namespace helmsman {
+
+namespace {
+const char* const kWorldState = "WORLD_STATE";
+const char* const kScenario = "SCENARIO";
+const char* const kSimControl = "SIM_CONTROL";
+const char* const kRoutePrefix = "ROUTE_";
+
+template <typename T>
+bool decode_event(const lcm::LogEvent& ev, T& msg) {
+  return ev.datalen > 0 && msg.decode(ev.data, 0, ev.datalen) == ev.datalen;
+}
+}  // namespace
+
+ReplayLog load_replay_log(const std::string& path, const std::string& run_id) {
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
+    unsigned char head[4] = {0, 0, 0, 0};
+    in.read(reinterpret_cast<char*>(head), 4);
+    if (in.gcount() != 4 || head[0] != 0xED || head[1] != 0xA1 || head[2] != 0xDA || head[3] != 0x01)
+      throw std::runtime_error(path + ": not an LCM log file (no LCM event magic at the start)");
+  }
+  lcm::LogFile file(path, "r");
+  if (!file.good()) throw std::runtime_error(path + ": cannot open as an LCM log");
+  ReplayLog log;
+  log.run_id = run_id;
+  std::string first_world_run;
+  std::vector<std::pair<std::string, int64_t>> world_runs;  // per event: run of a WORLD_STATE, utime
+  while (const lcm::LogEvent* ev = file.readNextEvent()) {
+    if (ev->channel == kSimControl) continue;
+    ReplayEvent e;
+    e.channel = ev->channel;
+    const auto* bytes = static_cast<const uint8_t*>(ev->data);
+    e.data.assign(bytes, bytes + std::max<int32_t>(ev->datalen, 0));
+    std::pair<std::string, int64_t> world{"", -1};
+    if (e.channel == kWorldState) {
+      world_state_t m;
+      if (decode_event(*ev, m)) {
+        world = {m.run_id, m.utime};
+        e.tick = m.tick;
+        if (first_world_run.empty()) first_world_run = m.run_id;
+      }
+    } else if (e.channel == kScenario && log.run_id.empty()) {
+      scenario_t m;
+      if (decode_event(*ev, m)) log.run_id = m.run_id;
+    }
+    world_runs.push_back(world);
+    log.events.push_back(std::move(e));
+  }
+  if (log.run_id.empty()) log.run_id = first_world_run;
+  // Sim time of each event: its own (world state of the run) or the last one before it.
+  int64_t now = -1;
+  bool any = false;
+  for (size_t i = 0; i < log.events.size(); ++i) {
+    ReplayEvent& e = log.events[i];
+    if (world_runs[i].second >= 0 && world_runs[i].first == log.run_id) {
+      now = world_runs[i].second;
+      if (!any) log.first_utime = now;
+      any = true;
+      log.last_utime = std::max(log.last_utime, now);
+    } else {
+      e.tick = -1;  // a world state of another run paces nothing
+    }
+    e.sim_utime = std::max<int64_t>(now, 0);
+  }
+  if (!any)
+    throw std::runtime_error(path + ": no WORLD_STATE" + (log.run_id.empty() ? "" : " of run '" + log.run_id + "'") +
+                             " in the log");
+  return log;
+}
+
+std::vector<const ReplayEvent*> ReplayCursor::seek(int64_t utime) {
+  const ReplayEvent* scenario = nullptr;  // the first of the log: the scenario does not change
+  const ReplayEvent* world = nullptr;
+  std::map<std::string, const ReplayEvent*> routes;
+  size_t i = 0;
+  for (const ReplayEvent& e : log_.events) {
+    if (e.channel == kScenario) {
+      scenario = &e;
+      break;
+    }
+  }
+  for (; i < log_.events.size() && log_.events[i].sim_utime <= utime; ++i) {
+    const ReplayEvent& e = log_.events[i];
+    if (e.channel.compare(0, std::strlen(kRoutePrefix), kRoutePrefix) == 0) routes[e.channel] = &e;
+    if (e.tick >= 0) world = &e;
+  }
+  next_ = i;
+  last_world_ = world;
+  std::vector<const ReplayEvent*> out;
+  if (scenario) out.push_back(scenario);
+  for (const auto& kv : routes) out.push_back(kv.second);
+  if (world) out.push_back(world);
+  return out;
+}
+
+std::vector<const ReplayEvent*> ReplayCursor::advance(int64_t utime, int max_world_states) {
+  std::vector<const ReplayEvent*> out;
+  int worlds = 0;
+  while (next_ < log_.events.size()) {
+    const ReplayEvent& e = log_.events[next_];
+    if (e.sim_utime > utime) break;
+    if (e.tick >= 0) {
+      if (max_world_states >= 0 && worlds >= max_world_states) break;
+      ++worlds;
+      last_world_ = &e;
+    }
+    out.push_back(&e);
+    ++next_;
+  }
+  return out;
+}
+
+int64_t ReplayCursor::next_utime() const {
+  return next_ < log_.events.size() ? log_.events[next_].sim_utime : log_.last_utime;
+}
+
+}  // namespace helmsman
