@@ -13,7 +13,10 @@ generous deadline (a loaded 2-core CI machine), never a fixed sleep:
      course ordered in the page's helm reach sim_process: the log holds the
      page's CONTROL_HANDOVER and the simulator's "control: manual" event, and
      the ship's logged course turns to the ordered one;
-  5. it saves a screenshot (--out-dir/screenshot.png).
+  5. it saves a screenshot (--out-dir/screenshot.png);
+  6. the log replayed by sim time (tools/helmsman-replay --view): the page
+     follows it, its pause button stops the replay clock, and a seek to 5 s
+     from the page draws every ship where the log has it at tick 50.
 Exit code 0 when every check passed; the first failure is printed.
 """
 import argparse
@@ -119,6 +122,91 @@ def severe_console_entries(driver):
     return [e for e in driver.get_log("browser") if e.get("level") == "SEVERE"]
 
 
+def open_browser(a, url):
+    """Headless chromium as CI runs it: as root (no sandbox), without a GPU."""
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = a.chromium
+    for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                "--window-size=1500,950", "--hide-scrollbars"):
+        opts.add_argument(arg)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(a.chromedriver), options=opts)
+    driver.set_page_load_timeout(DEADLINE_S)
+    driver.get(url)
+    return driver
+
+
+def wait_paused_clock(driver):
+    """Clicks pause; returns the tick once the page shows paused and three more
+    (paused) world states came without the tick moving."""
+    driver.find_element(By.ID, "btn-pause").click()
+    wait_for("the page to show the clock paused", lambda: body(driver, "paused") == "true")
+    paused_tick = int(body(driver, "tick"))
+    received = int(body(driver, "world-states"))
+    wait_for("three more world states while paused", lambda: int(body(driver, "world-states")) >= received + 3)
+    if int(body(driver, "tick")) != paused_tick:
+        raise Failure(f"the tick advanced while paused: {paused_tick} -> {body(driver, 'tick')}")
+    return paused_tick, int(body(driver, "world-states")) - received
+
+
+def check_drawn_against_log(drawn, rows, tick, dt_s=0.1):
+    """Every drawn ship within 0.01 m of the logged state of `tick`; returns the logged rows."""
+    at_tick = {r["ship"]: r for r in rows if round(float(r["t_s"]) / dt_s) == tick}
+    for name, d in drawn.items():
+        if int(d["tick"]) != tick:
+            raise Failure(f"{name} drawn at tick {d['tick']}, expected {tick}")
+        r = at_tick.get(name)
+        if r is None:
+            raise Failure(f"the log has no state of {name} at tick {tick}")
+        err = math.hypot(float(r["x_m"]) - float(d["x-m"]), float(r["y_m"]) - float(d["y-m"]))
+        if err > 0.01:
+            raise Failure(f"{name} drawn at ({d['x-m']}, {d['y-m']}), logged at ({r['x_m']}, {r['y_m']}) at tick {tick}")
+    return at_tick
+
+
+def check_replay(a, log, rows):
+    """6. the log replayed by sim time, paused and seeked from the page."""
+    rep_out_path = os.path.join(a.out_dir, "helmsman-replay.out")
+    rep_out = open(rep_out_path, "w")
+    rep = subprocess.Popen([os.path.join(a.source_dir, "tools", "helmsman-replay"), log, "--speed", "1", "--view",
+                            "--view-port", "0", "--build-dir", a.build_dir],
+                           stdout=rep_out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, start_new_session=True)
+    driver = None
+    try:
+        def url():
+            if rep.poll() is not None:
+                raise Failure(f"helmsman-replay exited with {rep.returncode} before the view started")
+            for line in open(rep_out_path):
+                if line.startswith("view: "):
+                    return line.split()[1]
+            return None
+        driver = open_browser(a, wait_for("the replay's view URL", url))
+        wait_for("the page to see a replay with five ships",
+                 lambda: body(driver, "replay") == "true" and len(drawn_ships(driver)) == 5)
+        first = int(body(driver, "tick"))
+        wait_for("the replay to advance", lambda: int(body(driver, "tick")) > first)
+        paused_tick, _ = wait_paused_clock(driver)
+        seek_s = driver.find_element(By.ID, "seek-s")
+        seek_s.clear()
+        seek_s.send_keys("5\t")
+        driver.find_element(By.ID, "btn-seek").click()
+        wait_for("the page to show tick 50 after the seek to 5 s",
+                 lambda: int(body(driver, "tick")) == 50 and all(int(d["tick"]) == 50 for d in drawn_ships(driver).values()))
+        check_drawn_against_log(drawn_ships(driver), rows, 50)
+        severe = severe_console_entries(driver)
+        if severe:
+            raise Failure(f"console errors in the replay: {severe}")
+        print(f"6. replay: advanced from tick {first}, paused at {paused_tick}, seeked to 5 s: "
+              "all ships drawn where the log has them at tick 50")
+    finally:
+        if driver is not None:
+            driver.quit()
+        if rep.poll() is None:
+            os.killpg(rep.pid, 15)  # the script's own group: replayer and view
+        rep.wait(timeout=60)
+        rep_out.close()
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build-dir", required=True)
@@ -152,15 +240,7 @@ def main():
         print(f"view at {url}, run {run_dir}")
         check_http(url)
 
-        opts = webdriver.ChromeOptions()
-        opts.binary_location = a.chromium
-        for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                    "--window-size=1500,950", "--hide-scrollbars"):
-            opts.add_argument(arg)
-        opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-        driver = webdriver.Chrome(service=Service(a.chromedriver), options=opts)
-        driver.set_page_load_timeout(DEADLINE_S)
-        driver.get(url)
+        driver = open_browser(a, url)
 
         # 1. page loaded, every ship drawn
         wait_for("the WebSocket to open", lambda: body(driver, "ws") == "open")
@@ -172,17 +252,11 @@ def main():
         print("1. page loaded: 5 ships drawn, no console errors")
 
         # 2. pause stops the clock
-        driver.find_element(By.ID, "btn-pause").click()
-        wait_for("the page to show the run paused", lambda: body(driver, "paused") == "true")
-        paused_tick = int(body(driver, "tick"))
-        received = int(body(driver, "world-states"))
-        wait_for("three more world states while paused", lambda: int(body(driver, "world-states")) >= received + 3)
-        if int(body(driver, "tick")) != paused_tick:
-            raise Failure(f"the tick advanced while paused: {paused_tick} -> {body(driver, 'tick')}")
+        paused_tick, more = wait_paused_clock(driver)
         drawn = drawn_ships(driver)
         if any(int(d["tick"]) != paused_tick for d in drawn.values()):
             raise Failure(f"drawn ships of another tick than {paused_tick}: {drawn}")
-        print(f"2. paused at tick {paused_tick}: still there after {int(body(driver, 'world-states')) - received} more world states")
+        print(f"2. paused at tick {paused_tick}: still there after {more} more world states")
 
         # 4. click the ship on the chart, take it, order a course
         canvas = driver.find_element(By.ID, "chart")
@@ -237,15 +311,7 @@ def main():
     csv_path = os.path.join(a.out_dir, "trajectories.csv")
     subprocess.run([os.path.join(a.build_dir, "bin", "helmsman_export_csv"), log, "-o", csv_path], check=True)
     rows = list(csv.DictReader(open(csv_path)))
-    dt_s = 0.1
-    at_tick = {r["ship"]: r for r in rows if round(float(r["t_s"]) / dt_s) == paused_tick}
-    for name, d in drawn.items():
-        r = at_tick.get(name)
-        if r is None:
-            raise Failure(f"the log has no state of {name} at tick {paused_tick}")
-        err = math.hypot(float(r["x_m"]) - float(d["x-m"]), float(r["y_m"]) - float(d["y-m"]))
-        if err > 0.01:
-            raise Failure(f"{name} drawn at ({d['x-m']}, {d['y-m']}), logged at ({r['x_m']}, {r['y_m']}) at tick {paused_tick}")
+    at_tick = check_drawn_against_log(drawn, rows, paused_tick)
     print(f"3. all {len(drawn)} ships drawn where the log has them at tick {paused_tick} (within 0.01 m)")
     last = [r for r in rows if r["ship"] == SHIP][-1]
     c_end = course_deg(float(last["heading_rad"]))
@@ -253,6 +319,7 @@ def main():
     if course_error_deg(c_end, ORDERED_COURSE_DEG) > 2.0 or course_error_deg(c_paused, ORDERED_COURSE_DEG) < 20.0:
         raise Failure(f"{SHIP}'s logged course: {c_paused:.1f} deg at the pause, {c_end:.1f} deg at the end; ordered {ORDERED_COURSE_DEG:.0f}")
     print(f"4. log: {len(handovers)} handovers of {SHIP}, 'control: manual' event, course {c_paused:.1f} -> {c_end:.1f} deg")
+    check_replay(a, log, rows)
     print("view_browser_test: all checks passed")
     return 0
 

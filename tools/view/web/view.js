@@ -425,6 +425,13 @@ function setGoalMode(on) {
   $('btn-goal').textContent = on ? 'Click the chart… (Esc: cancel)' : 'Set goal by click';
 }
 
+$('btn-zoom').onclick = () => {
+  const me = state && state.ships.find((s) => s.name === selected);
+  if (!me) return;
+  view.cx = me.x_m; view.cy = me.y_m;
+  view.scale = Math.max(view.scale, 0.6);  // [px/m] hulls of 40 m as 24 px
+  draw();
+};
 $('btn-pause').onclick = () => send({ cmd: 'pause' });
 $('btn-resume').onclick = () => send({ cmd: 'resume' });
 $('btn-step').onclick = () => send({ cmd: 'step', steps: 1 });

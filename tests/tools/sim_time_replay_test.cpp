@@ -1,0 +1,90 @@
+// helmsman_replay's cursor: events due by sim time, seeks, single steps.
+#include "tools/lib/sim_time_replay.h"
+
+#include "log_fixture.h"
+
+#include "helmsman/sim_control_t.hpp"
+
+#include <fstream>
+
+using namespace helmsman;
+using namespace helmsman::test;
+
+namespace {
+// Ticks 0..20 of run "r1" all recorded at wall time 0 (a lock-step run that
+// went faster than any clock), a route after tick 3, an event after tick 7, a
+// recorded SIM_CONTROL and a world state of another run.
+void write_log(const std::string& path) {
+  LogWriter w(path);
+  w.write("SCENARIO", make_scenario("r1"));
+  for (int k = 0; k <= 20; ++k) {
+    w.write("WORLD_STATE", make_world_state("r1", k, {make_ship("alpha", k * 10.0, 0.0)}));
+    if (k == 3) w.write("ROUTE_alpha", make_route("r1", k * 100000, "alpha", {{0, 0}, {900, 0}}));
+    if (k == 7) w.write("EVENTS", make_event("r1", event_t::KIND_INFO, k * 100000, "alpha"));
+    if (k == 9) {
+      sim_control_t sc{};
+      sc.run_id = "r1";
+      sc.action = sim_control_t::ACTION_PAUSE;
+      w.write("SIM_CONTROL", sc);
+      w.write("WORLD_STATE", make_world_state("other", 500, {make_ship("alpha", 0.0, 0.0)}));
+    }
+  }
+}
+
+std::vector<std::string> channels(const std::vector<const ReplayEvent*>& evs) {
+  std::vector<std::string> out;
+  for (const auto* e : evs) out.push_back(e->channel + (e->tick >= 0 ? "@" + std::to_string(e->tick) : ""));
+  return out;
+}
+}  // namespace
+
+TEST_CASE("sim-time replay: events paced by the world states' utime, not the wall time", "[replay]") {
+  TempFile file("replay.lcmlog");
+  write_log(file.path);
+  const ReplayLog log = load_replay_log(file.path, "");
+  CHECK(log.run_id == "r1");
+  CHECK(log.first_utime == 0);
+  CHECK(log.last_utime == 2000000);
+  for (const ReplayEvent& e : log.events) CHECK(e.channel != "SIM_CONTROL");
+  ReplayCursor cursor(log);
+
+  SECTION("advance plays what is due, non-world messages in log order after their tick") {
+    auto evs = cursor.advance(300000);  // 0.3 s
+    CHECK(channels(evs) == std::vector<std::string>{"SCENARIO", "WORLD_STATE@0", "WORLD_STATE@1", "WORLD_STATE@2",
+                                                    "WORLD_STATE@3", "ROUTE_alpha"});
+    CHECK(cursor.next_utime() == 400000);
+    evs = cursor.advance(750000);
+    CHECK(channels(evs) == std::vector<std::string>{"WORLD_STATE@4", "WORLD_STATE@5", "WORLD_STATE@6",
+                                                    "WORLD_STATE@7", "EVENTS"});
+    evs = cursor.advance(1000000);  // the other run's world state paces nothing
+    CHECK(channels(evs) ==
+          std::vector<std::string>{"WORLD_STATE@8", "WORLD_STATE@9", "WORLD_STATE", "WORLD_STATE@10"});
+  }
+  SECTION("a seek gives what a late joiner needs and moves on from there") {
+    auto evs = cursor.seek(1550000);
+    CHECK(channels(evs) == std::vector<std::string>{"SCENARIO", "ROUTE_alpha", "WORLD_STATE@15"});
+    CHECK(cursor.last_world()->tick == 15);
+    CHECK(channels(cursor.advance(1600000)) == std::vector<std::string>{"WORLD_STATE@16"});
+    evs = cursor.seek(200000);  // and back
+    CHECK(channels(evs) == std::vector<std::string>{"SCENARIO", "WORLD_STATE@2"});
+  }
+  SECTION("a single step plays one world state") {
+    cursor.seek(0);
+    CHECK(channels(cursor.advance(INT64_MAX, 1)) == std::vector<std::string>{"WORLD_STATE@1"});
+    CHECK(channels(cursor.advance(INT64_MAX, 1)) == std::vector<std::string>{"WORLD_STATE@2"});
+    CHECK(channels(cursor.advance(INT64_MAX, 1)) == std::vector<std::string>{"WORLD_STATE@3", "ROUTE_alpha"});
+  }
+  SECTION("the end") {
+    cursor.advance(INT64_MAX);
+    CHECK(cursor.done());
+  }
+}
+
+TEST_CASE("sim-time replay: a file that is no log, or has no world state of the run, is one clear error", "[replay]") {
+  TempFile file("not_a_log.txt");
+  std::ofstream(file.path) << "hello";
+  CHECK_THROWS_WITH(load_replay_log(file.path, ""), Catch::Contains("not an LCM log file"));
+  TempFile log_file("replay2.lcmlog");
+  write_log(log_file.path);
+  CHECK_THROWS_WITH(load_replay_log(log_file.path, "nope"), Catch::Contains("no WORLD_STATE of run 'nope'"));
+}
