@@ -103,7 +103,8 @@ def body(driver, key):
 
 
 def check_http(url):
-    """Only the view's own files: a path out of the web folder is not found."""
+    """Only the view's own files: a path out of the web folder is not found;
+    the control socket only for the view's own page."""
     import urllib.error
     import urllib.request
     for path in ("../CMakeLists.txt", "%2e%2e/CMakeLists.txt", "..%2fview_state.cpp", "view_state.h", "/etc/passwd"):
@@ -116,6 +117,18 @@ def check_http(url):
     with urllib.request.urlopen(url + "view.js", timeout=30) as r:
         if b"WebSocket" not in r.read():
             raise Failure("GET /view.js did not serve the page's script")
+    # A page of another origin may not open the control socket.
+    import http.client
+    import urllib.parse
+    where = urllib.parse.urlparse(url)
+    conn = http.client.HTTPConnection(where.hostname, where.port, timeout=30)
+    conn.request("GET", "/ws", headers={
+        "Connection": "Upgrade", "Upgrade": "websocket", "Sec-WebSocket-Version": "13",
+        "Sec-WebSocket-Key": "dGhlIHNhbXBsZSBub25jZQ==", "Origin": "http://elsewhere.example"})
+    status = conn.getresponse().status
+    conn.close()
+    if status != 403:
+        raise Failure(f"WebSocket upgrade from another origin: status {status}, expected 403")
 
 
 def severe_console_entries(driver):

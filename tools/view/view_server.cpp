@@ -184,6 +184,11 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (q != std::string::npos) target.resize(q);
     if (websocket::is_upgrade(req_)) {
       if (target != "/ws") return reply(http::status::not_found, "only /ws is a WebSocket\n", "text/plain");
+      // Browsers send the page's origin: a page of another site open in the
+      // same browser must not steer the simulation through this socket.
+      const std::string origin(req_[http::field::origin]), host(req_[http::field::host]);
+      if (!origin.empty() && origin != "http://" + host)
+        return reply(http::status::forbidden, "WebSocket only for the view's own page\n", "text/plain");
       stream_.expires_never();
       auto ws = std::make_shared<WsSession>(stream_.release_socket(), server_);
       server_->sessions.push_back(ws);

@@ -11,7 +11,8 @@
 //   GET /ws               WebSocket: the server sends the scenario message on
 //                         connect and whenever it changes, and state messages
 //                         (coalesced: a slow page gets the newest); the page
-//                         sends controls, each answered by {"type":"ack",...}
+//                         sends controls, each answered by {"type":"ack",...};
+//                         an upgrade whose Origin is not this server is refused (403)
 #pragma once
 
 #include <boost/asio/io_context.hpp>
