@@ -12,7 +12,10 @@ generous deadline (a loaded 2-core CI machine), never a fixed sleep:
   4. a click on a ship's drawn pixel selects it; "take manual control" and a
      course ordered in the page's helm reach sim_process: the log holds the
      page's CONTROL_HANDOVER and the simulator's "control: manual" event, and
-     the ship's logged course turns to the ordered one;
+     the ship's logged course turns to the ordered one, then 5 degrees to port
+     after one press of the left arrow key; "hand back to autonomy" gives the
+     simulator's "control: autonomous" event; another ship selected from the
+     list gets a goal by a click on the chart (TASK_<ship> in the log);
   5. it saves a screenshot (--out-dir/screenshot.png);
   6. the log replayed by sim time (tools/helmsman-replay --view): the page
      follows it, its pause button stops the replay clock, and a seek to 5 s
@@ -34,12 +37,15 @@ try:
     from selenium.webdriver.chrome.service import Service
     from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
 except ImportError as e:  # pragma: no cover
     sys.exit(f"view_browser_test: python3-selenium is missing ({e}); run tools/bootstrap")
 
 DEADLINE_S = 120.0  # per wait; a condition normally holds within a few seconds
 ORDERED_COURSE_DEG = 180.0
 SHIP = "bravo"  # autonomous, heading west in the middle of the chart at the start
+KEY_COURSE_DEG = 175.0  # after one press of the left arrow key
+GOAL_SHIP = "alpha"
 
 
 class Failure(Exception):
@@ -296,7 +302,29 @@ def main():
         wait_for(f"{SHIP} drawn in manual control on course {ORDERED_COURSE_DEG:.0f}", turned)
         print(f"4. {SHIP} selected by a click at its pixel, taken and steered to {ORDERED_COURSE_DEG:.0f} deg")
 
+        # the arrow keys steer the taken ship: 5 degrees to port
+        ActionChains(driver).send_keys(Keys.ARROW_LEFT).perform()
+        wait_for("the key order acknowledged",
+                 lambda: (body(driver, "last-ack") or "").startswith(f"ok: manual {SHIP} course {KEY_COURSE_DEG:.0f} deg"))
+
+        def turned_by_key():
+            d = drawn_ships(driver).get(SHIP)
+            return d and course_error_deg(course_deg(float(d["heading-rad"])), KEY_COURSE_DEG) < 1.0
+        wait_for(f"{SHIP} drawn on course {KEY_COURSE_DEG:.0f} after the key", turned_by_key)
         driver.save_screenshot(os.path.join(a.out_dir, "screenshot.png"))
+        # hand it back to the autonomy
+        driver.find_element(By.ID, "btn-auto").click()
+        wait_for("the handover acknowledged",
+                 lambda: (body(driver, "last-ack") or "").startswith(f"ok: handover {SHIP} to autonomous"))
+        wait_for(f"{SHIP} drawn in autonomous control", lambda: drawn_ships(driver)[SHIP]["control"] == "autonomous")
+        print(f"4. arrow key: {SHIP} on {KEY_COURSE_DEG:.0f} deg; handed back to autonomous control")
+        # select another ship from the list and give it a goal by a click on the chart
+        driver.find_element(By.CSS_SELECTOR, f"#ship-list tr[data-ship='{GOAL_SHIP}']").click()
+        wait_for(f"{GOAL_SHIP} selected from the list", lambda: body(driver, "selected") == GOAL_SHIP)
+        driver.find_element(By.ID, "btn-goal").click()
+        ActionChains(driver).move_to_element_with_offset(canvas, 0, 0).click().perform()
+        wait_for("the goal acknowledged", lambda: (body(driver, "last-ack") or "").startswith(f"ok: goal {GOAL_SHIP} ("))
+        print(f"4. {GOAL_SHIP} selected from the list, goal set by a click: {body(driver, 'last-ack')}")
         severe = severe_console_entries(driver)
         if severe:
             raise Failure(f"console errors: {severe}")
@@ -317,8 +345,9 @@ def main():
     log = os.path.join(run_dir, "run.lcmlog")
     events = read_lcm_log(log)
     handovers = [p for c, p in events if c == "CONTROL_HANDOVER" and SHIP.encode() in p]
-    if len(handovers) < 2:
-        raise Failure(f"the log has {len(handovers)} CONTROL_HANDOVER messages for {SHIP}, expected the take and the order")
+    if len(handovers) < 4:
+        raise Failure(f"the log has {len(handovers)} CONTROL_HANDOVER messages for {SHIP}, expected the take, "
+                      "the order, the key and the hand-back")
     if not any(c == "EVENTS" and SHIP.encode() in p and b"control: manual" in p for c, p in events):
         raise Failure(f"the log has no 'control: manual' event of sim_process for {SHIP}")
     csv_path = os.path.join(a.out_dir, "trajectories.csv")
@@ -326,12 +355,21 @@ def main():
     rows = list(csv.DictReader(open(csv_path)))
     at_tick = check_drawn_against_log(drawn, rows, paused_tick)
     print(f"3. all {len(drawn)} ships drawn where the log has them at tick {paused_tick} (within 0.01 m)")
-    last = [r for r in rows if r["ship"] == SHIP][-1]
-    c_end = course_deg(float(last["heading_rad"]))
+    ship_rows = [r for r in rows if r["ship"] == SHIP]
+    courses = [course_deg(float(r["heading_rad"])) for r in ship_rows]
     c_paused = course_deg(float(at_tick[SHIP]["heading_rad"]))
-    if course_error_deg(c_end, ORDERED_COURSE_DEG) > 2.0 or course_error_deg(c_paused, ORDERED_COURSE_DEG) < 20.0:
-        raise Failure(f"{SHIP}'s logged course: {c_paused:.1f} deg at the pause, {c_end:.1f} deg at the end; ordered {ORDERED_COURSE_DEG:.0f}")
-    print(f"4. log: {len(handovers)} handovers of {SHIP}, 'control: manual' event, course {c_paused:.1f} -> {c_end:.1f} deg")
+    reached = [i for i, c in enumerate(courses) if course_error_deg(c, ORDERED_COURSE_DEG) < 0.5]
+    by_key = [i for i, c in enumerate(courses) if course_error_deg(c, KEY_COURSE_DEG) < 0.5]
+    if course_error_deg(c_paused, ORDERED_COURSE_DEG) < 20.0 or not reached or not by_key or by_key[0] < reached[0]:
+        raise Failure(f"{SHIP}'s logged course: {c_paused:.1f} deg at the pause, never {ORDERED_COURSE_DEG:.0f} "
+                      f"then {KEY_COURSE_DEG:.0f} deg")
+    if not any(c == "EVENTS" and SHIP.encode() in p and b"control: autonomous" in p for c, p in events):
+        raise Failure(f"the log has no 'control: autonomous' event for {SHIP} after the hand-back")
+    if not any(c == "TASK_" + GOAL_SHIP for c, _ in events):
+        raise Failure(f"the log has no TASK_{GOAL_SHIP} from the goal click")
+    print(f"4. log: {len(handovers)} handovers of {SHIP} with 'control: manual' and 'control: autonomous' events; "
+          f"course {c_paused:.1f} deg at the pause, {ORDERED_COURSE_DEG:.0f} at t = {float(ship_rows[reached[0]]['t_s']):.1f} s, "
+          f"{KEY_COURSE_DEG:.0f} at t = {float(ship_rows[by_key[0]]['t_s']):.1f} s; TASK_{GOAL_SHIP} sent")
     check_replay(a, log, rows)
     print("view_browser_test: all checks passed")
     return 0

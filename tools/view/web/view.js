@@ -303,16 +303,24 @@ function updatePanels() {
   if (Number(range.max) < t) range.max = Math.ceil(t);
   if (document.activeElement !== range) range.value = t;
 
+  // Rows are kept and only their cells rewritten: a row replaced 10 times a
+  // second would swallow clicks.
   const body = $('ship-list').tBodies[0];
-  body.textContent = '';
+  const names = new Set(state.ships.map((s) => s.name));
+  for (const tr of Array.from(body.rows)) if (!names.has(tr.dataset.ship)) tr.remove();
   for (const s of state.ships) {
-    const tr = document.createElement('tr');
-    tr.dataset.ship = s.name;
-    if (s.name === selected) tr.className = 'sel';
-    tr.innerHTML = `<td>${s.name}</td><td>${s.control}</td><td>${fmt(courseDeg(s.heading_rad))}</td>` +
-      `<td>${fmt(s.speed_mps * 1.943844, 1)}</td><td>${situationsHtml(state.situations[s.name])}</td>`;
-    tr.onclick = () => select(s.name, true);
-    body.appendChild(tr);
+    let tr = body.querySelector(`tr[data-ship="${CSS.escape(s.name)}"]`);
+    if (!tr) {
+      tr = body.insertRow();
+      tr.dataset.ship = s.name;
+      for (let i = 0; i < 5; i++) tr.insertCell();
+      tr.onclick = () => select(s.name, true);
+    }
+    tr.className = s.name === selected ? 'sel' : '';
+    const cells = [s.name, s.control, fmt(courseDeg(s.heading_rad)), fmt(s.speed_mps * 1.943844, 1)];
+    cells.forEach((text, i) => { if (tr.cells[i].textContent !== text) tr.cells[i].textContent = text; });
+    const sits = situationsHtml(state.situations[s.name]);
+    if (tr.cells[4].innerHTML !== sits) tr.cells[4].innerHTML = sits;
   }
 
   const me = state.ships.find((s) => s.name === selected);
