@@ -5,6 +5,8 @@
 #include "tools/view/view_state.h"
 
 #include "helmsman/control_handover_t.hpp"
+#include "helmsman/event_t.hpp"
+#include "helmsman/planner_debug_t.hpp"
 #include "helmsman/sim_control_t.hpp"
 #include "helmsman/task_t.hpp"
 #include "helmsman/world_state_t.hpp"
@@ -140,4 +142,46 @@ TEST_CASE("nautical courses", "[view]") {
   CHECK(nautical_deg_to_heading_rad(0.0) == Approx(M_PI / 2));
   CHECK(heading_rad_to_nautical_deg(-M_PI / 2) == Approx(180.0));
   CHECK(heading_rad_to_nautical_deg(M_PI) == Approx(270.0));
+}
+
+TEST_CASE("view state: situations from the planner debug, else from the situation events", "[view]") {
+  view::ViewState v(view::ViewConfig{});
+  REQUIRE(feed(v, "WORLD_STATE", bytes_of(world("r1", 10, 0.0))));
+  event_t start{};
+  start.run_id = "r1";
+  start.utime = 1000000;
+  start.kind = event_t::KIND_SITUATION_START;
+  start.ship = "alpha";
+  start.other = "bravo";
+  start.rule = "rule14";
+  REQUIRE(feed(v, "EVENTS", bytes_of(start)));
+  CHECK(v.state_json().find(R"("situations":{"alpha":[{"rule":"rule14","other":"bravo","role":"none"}]})") !=
+        std::string::npos);
+
+  planner_debug_t d{};
+  d.run_id = "r1";
+  d.ship = "alpha";
+  d.utime = 1000000;
+  situation_t s{};
+  s.rule = "rule15";
+  s.other_ship = "charlie";
+  s.role = situation_t::ROLE_GIVE_WAY;
+  d.situations.push_back(s);
+  d.num_situations = 1;
+  plan_node_t n{};
+  n.parent = -1;
+  n.x_m = 5.0;
+  n.y_m = 6.0;
+  n.chosen = true;
+  d.nodes.push_back(n);
+  d.num_nodes = 1;
+  REQUIRE(feed(v, "PLANNER_DEBUG_alpha", bytes_of(d)));
+  const std::string json = v.state_json();
+  CHECK(json.find(R"("situations":{"alpha":[{"rule":"rule15","other":"charlie","role":"give_way"}]})") !=
+        std::string::npos);
+  CHECK(json.find(R"("plans":{"alpha":[[5.0,6.0]]})") != std::string::npos);
+
+  start.kind = event_t::KIND_SITUATION_END;
+  REQUIRE(feed(v, "EVENTS", bytes_of(start)));
+  CHECK(v.state_json().find(R"("kind":"situation_end")") != std::string::npos);
 }
