@@ -88,3 +88,71 @@ TEST_CASE("sim-time replay: a file that is no log, or has no world state of the 
   write_log(log_file.path);
   CHECK_THROWS_WITH(load_replay_log(log_file.path, "nope"), Catch::Contains("no WORLD_STATE of run 'nope'"));
 }
+
+TEST_CASE("sim-time replay clock: speed, pause, step, seek, stop by SIM_CONTROL", "[replay]") {
+  TempFile file("replay_clock.lcmlog");
+  write_log(file.path);
+  const ReplayLog log = load_replay_log(file.path, "");
+  std::vector<std::string> sent;  // channel@tick, paused world states as "paused@tick"
+  Replayer r(log, 2.0, [&](const std::string& channel, const std::vector<uint8_t>& data) {
+    world_state_t w;
+    if (channel == "WORLD_STATE" && w.decode(data.data(), 0, static_cast<int>(data.size())) > 0 && w.run_id == "r1")
+      sent.push_back((w.paused ? "paused@" : "WORLD_STATE@") + std::to_string(w.tick));
+    else
+      sent.push_back(channel);
+  });
+  auto control = [&](int8_t action, double now_s, int64_t utime = 0, double factor = 1.0) {
+    sim_control_t m{};
+    m.run_id = "r1";
+    m.action = action;
+    m.steps = 2;
+    m.utime = utime;
+    m.speed_factor = factor;
+    r.on_control(m, now_s);
+  };
+  auto last_tick = [&] { return r.cursor().last_world() ? r.cursor().last_world()->tick : -1; };
+
+  r.start(0, false, 100.0);
+  CHECK(sent == std::vector<std::string>{"SCENARIO", "WORLD_STATE@0"});
+  r.update(100.25);  // 0.25 s wall at speed 2 = 0.5 s sim
+  CHECK(last_tick() == 5);
+  CHECK(r.position_utime() == 500000);
+
+  control(sim_control_t::ACTION_PAUSE, 100.25);
+  sent.clear();
+  r.update(100.3);
+  r.update(101.0);  // less than a second later: once
+  r.update(105.0);  // tick stays, world state republished as paused
+  CHECK(sent == std::vector<std::string>{"paused@5", "paused@5"});
+  CHECK(last_tick() == 5);
+
+  sent.clear();
+  control(sim_control_t::ACTION_STEP, 105.0);  // 2 steps
+  r.update(105.0);
+  r.update(105.0);
+  r.update(105.0);  // paused again after them
+  CHECK(sent == std::vector<std::string>{"WORLD_STATE@6", "WORLD_STATE@7", "EVENTS"});
+  CHECK(r.paused());
+
+  sent.clear();
+  control(sim_control_t::ACTION_SEEK, 106.0, 1500000);
+  CHECK(sent == std::vector<std::string>{"SCENARIO", "ROUTE_alpha", "WORLD_STATE@15"});
+  CHECK(r.paused());
+
+  control(sim_control_t::ACTION_SET_SPEED_FACTOR, 106.0, 0, 1.0);
+  control(sim_control_t::ACTION_RESUME, 106.0);
+  r.update(106.3);  // 0.3 s at speed 1
+  CHECK(last_tick() == 18);
+  control(sim_control_t::ACTION_STOP, 106.3);
+  CHECK(r.stopped());
+
+  SECTION("another run's control is ignored") {
+    sim_control_t m{};
+    m.run_id = "other";
+    m.action = sim_control_t::ACTION_PAUSE;
+    Replayer r2(log, 1.0, [](const std::string&, const std::vector<uint8_t>&) {});
+    r2.start(0, false, 0.0);
+    r2.on_control(m, 0.0);
+    CHECK_FALSE(r2.paused());
+  }
+}

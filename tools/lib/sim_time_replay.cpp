@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -128,6 +129,101 @@ std::vector<const ReplayEvent*> ReplayCursor::advance(int64_t utime, int max_wor
 
 int64_t ReplayCursor::next_utime() const {
   return next_ < log_.events.size() ? log_.events[next_].sim_utime : log_.last_utime;
+}
+
+Replayer::Replayer(const ReplayLog& log, double speed, Publish publish)
+    : log_(log), cursor_(log), publish_(std::move(publish)), speed_(speed) {}
+
+void Replayer::send(const std::vector<const ReplayEvent*>& events) {
+  for (const ReplayEvent* e : events) publish_(e->channel, e->data);
+}
+
+void Replayer::rebase(double now_s) {
+  anchor_wall_s_ = now_s;
+  anchor_utime_ = position_utime_;
+}
+
+void Replayer::start(int64_t utime, bool paused, double now_s) {
+  position_utime_ = std::clamp(utime, log_.first_utime, log_.last_utime);
+  send(cursor_.seek(position_utime_));
+  paused_ = paused;
+  rebase(now_s);
+  next_paused_publish_s_ = now_s;
+}
+
+void Replayer::republish_paused() {
+  const ReplayEvent* w = cursor_.last_world();
+  if (!w) return;
+  world_state_t m;
+  if (m.decode(w->data.data(), 0, static_cast<int>(w->data.size())) < 0) return;
+  m.paused = true;
+  std::vector<uint8_t> bytes(static_cast<size_t>(m.getEncodedSize()));
+  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  publish_(kWorldState, bytes);
+}
+
+void Replayer::on_control(const sim_control_t& m, double now_s) {
+  if (m.run_id != log_.run_id) return;
+  switch (m.action) {
+    case sim_control_t::ACTION_PAUSE:
+      paused_ = true;
+      pending_steps_ = 0;
+      next_paused_publish_s_ = now_s;
+      break;
+    case sim_control_t::ACTION_RESUME:
+      paused_ = false;
+      pending_steps_ = 0;
+      rebase(now_s);
+      break;
+    case sim_control_t::ACTION_STEP:
+      paused_ = true;
+      pending_steps_ += std::max(1, m.steps);
+      break;
+    case sim_control_t::ACTION_SET_SPEED_FACTOR:
+      if (m.speed_factor > 0 && std::isfinite(m.speed_factor)) {
+        if (!paused_) position_utime_ = anchor_utime_ + std::llround((now_s - anchor_wall_s_) * speed_ * 1e6);
+        speed_ = m.speed_factor;
+        rebase(now_s);
+      }
+      break;
+    case sim_control_t::ACTION_SEEK: start(m.utime, paused_, now_s); break;
+    case sim_control_t::ACTION_STOP: stopped_ = true; break;
+    default: break;
+  }
+}
+
+void Replayer::update(double now_s) {
+  if (pending_steps_ > 0) {
+    // the next world state and what follows it up to the one after
+    send(cursor_.advance(INT64_MAX, 1));
+    if (cursor_.last_world()) position_utime_ = cursor_.last_world()->sim_utime;
+    --pending_steps_;
+    rebase(now_s);
+    next_paused_publish_s_ = now_s + kPausedRepublishS;
+    return;
+  }
+  if (paused_) {
+    if (now_s >= next_paused_publish_s_) {
+      republish_paused();
+      next_paused_publish_s_ = now_s + kPausedRepublishS;
+    }
+    return;
+  }
+  position_utime_ = anchor_utime_ + std::llround((now_s - anchor_wall_s_) * speed_ * 1e6);
+  send(cursor_.advance(position_utime_));
+}
+
+double Replayer::wait_s(double now_s) const {
+  if (pending_steps_ > 0) return 0.0;
+  if (paused_) return std::clamp(next_paused_publish_s_ - now_s, 0.0, 0.1);
+  const double due_s = static_cast<double>(cursor_.next_utime() - position_utime_) * 1e-6 / speed_;
+  return std::clamp(due_s, 0.0, 0.05);
+}
+
+void Replayer::pause_at_end(double now_s) {
+  if (!cursor_.done() || paused_) return;
+  paused_ = true;
+  next_paused_publish_s_ = now_s;
 }
 
 }  // namespace helmsman

@@ -18,7 +18,10 @@
 // pause would pause the replay).
 #pragma once
 
+#include "helmsman/sim_control_t.hpp"
+
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -65,6 +68,56 @@ class ReplayCursor {
   const ReplayLog& log_;
   size_t next_ = 0;
   const ReplayEvent* last_world_ = nullptr;
+};
+
+// The replay clock: plays the cursor at `speed` sim seconds per wall second
+// and obeys the SIM_CONTROL messages listed at the top. Wall time comes in as
+// an argument (seconds of a steady clock), so the clock is a plain state
+// machine; `publish` sends one encoded message.
+class Replayer {
+ public:
+  using Publish = std::function<void(const std::string& channel, const std::vector<uint8_t>& data)>;
+
+  // [s] wall time between two republications of the paused world state
+  static constexpr double kPausedRepublishS = 1.0;
+
+  Replayer(const ReplayLog& log, double speed, Publish publish);
+
+  // Seeks to `utime` (clamped to the log's world states) and starts the clock there.
+  void start(int64_t utime, bool paused, double now_s);
+  // A SIM_CONTROL message; other runs' are ignored.
+  void on_control(const sim_control_t& m, double now_s);
+  // Plays what is due at wall time now_s; while paused republishes the last
+  // world state with paused = true every kPausedRepublishS.
+  void update(double now_s);
+  // [s] how long the caller may wait for a control message before the next
+  // update is due (<= 0.05 s while playing).
+  double wait_s(double now_s) const;
+  // At the end of the log: pause there (hold) instead of being done.
+  void pause_at_end(double now_s);
+
+  bool stopped() const { return stopped_; }
+  bool paused() const { return paused_; }
+  bool done() const { return cursor_.done(); }
+  int64_t position_utime() const { return position_utime_; }
+  const ReplayCursor& cursor() const { return cursor_; }
+
+ private:
+  void send(const std::vector<const ReplayEvent*>& events);
+  void rebase(double now_s);
+  void republish_paused();
+
+  const ReplayLog& log_;
+  ReplayCursor cursor_;
+  Publish publish_;
+  double speed_ = 1.0;
+  bool paused_ = false;
+  bool stopped_ = false;
+  int pending_steps_ = 0;
+  int64_t position_utime_ = 0;  // [us] replay clock
+  double anchor_wall_s_ = 0.0;  // [s] wall time at which the clock was at anchor_utime_
+  int64_t anchor_utime_ = 0;
+  double next_paused_publish_s_ = 0.0;
 };
 
 }  // namespace helmsman

@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
   using namespace helmsman;
   namespace asio = boost::asio;
   try {
-    CliArgs args(argc, argv, {"--run", "--lcm-url", "--run-id", "--bind", "--port", "--rate-hz", "--web-dir", "--url-file"},
+    CliArgs args(argc, argv,
+                 {"--run", "--lcm-url", "--run-id", "--bind", "--port", "--rate-hz", "--web-dir", "--url-file"},
                  {"--help", "--allow-control", "--exit-with-parent"});
     if (args.flag("--help")) {
       std::cout << kHelp;

@@ -34,7 +34,8 @@ double number(const pt::ptree& tree, const std::string& key) {
   if (!v) throw BadCommand("missing field '" + key + "'");
   std::istringstream in(*v);
   double d = 0.0;
-  if (!(in >> d) || !in.eof() || !std::isfinite(d)) throw BadCommand("field '" + key + "': expected a number, got '" + *v + "'");
+  if (!(in >> d) || !in.eof() || !std::isfinite(d))
+    throw BadCommand("field '" + key + "': expected a number, got '" + *v + "'");
   return d;
 }
 
