@@ -209,7 +209,7 @@ void Replayer::update(double now_s) {
     }
     return;
   }
-  position_utime_ = anchor_utime_ + std::llround((now_s - anchor_wall_s_) * speed_ * 1e6);
+  position_utime_ = std::min<int64_t>(anchor_utime_ + std::llround((now_s - anchor_wall_s_) * speed_ * 1e6), log_.last_utime);
   send(cursor_.advance(position_utime_));
 }
 
