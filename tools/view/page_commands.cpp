@@ -4,6 +4,9 @@
 
 #include "helmsman/ship_state_t.hpp"
 
+// property_tree's JSON parser includes boost/bind.hpp, which prints a
+// deprecation note about its global placeholders unless told to keep them.
+#define BOOST_BIND_GLOBAL_PLACEHOLDERS
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
