@@ -18,7 +18,9 @@ set(area_libs_budget helmsman_sim helmsman_autonomy helmsman_navmesh_gen)
 # Property tests of every process's input handlers and the log readers.
 set(area_libs_fuzz helmsman_sim helmsman_autonomy helmsman_logger helmsman_tools)
 
-foreach(area common sim autonomy tools navmesh integration budget fuzz)
+set(area_libs_view helmsman_view_lib)
+
+foreach(area common sim autonomy tools navmesh integration budget fuzz view)
   # *_test.cpp plus support files (fixtures, the process harness) of the folder
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(NOT srcs)
@@ -75,4 +77,21 @@ if(HELMSMAN_PYTHON)
     ENVIRONMENT "HELMSMAN_BUILD_DIR=${CMAKE_BINARY_DIR};HELMSMAN_LCMTYPES_PYTHON=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
 else()
   message(WARNING "python3 not found: the Python package's test is not registered")
+endif()
+
+# helmsman_view in a real browser: python3 with Debian's selenium driving
+# headless chromium (tools/bootstrap installs both). Debian's python3 first:
+# its selenium is a Debian package, not in a pyenv or venv interpreter.
+find_program(HELMSMAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT HELMSMAN_PYTHON3)
+  find_program(HELMSMAN_PYTHON3 python3)
+endif()
+if(HELMSMAN_PYTHON3 AND TARGET helmsman_view)
+  add_test(NAME view_browser
+    COMMAND ${HELMSMAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view/view_browser_test.py
+      --build-dir ${CMAKE_BINARY_DIR} --source-dir ${PROJECT_SOURCE_DIR}
+      --out-dir ${CMAKE_BINARY_DIR}/test_runs/view_browser)
+  set_tests_properties(view_browser PROPERTIES TIMEOUT 900)
+else()
+  message(WARNING "python3 not found: the browser test of helmsman_view is not registered")
 endif()
