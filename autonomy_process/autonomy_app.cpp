@@ -63,6 +63,14 @@ void AutonomyApp::on_world_state(const world_state_t& m) {
   newest_ = m;
 }
 
+bool AutonomyApp::plan_pending() {
+  if (!newest_ || done_) return false;
+  const world_state_t ws = std::move(*newest_);
+  newest_.reset();
+  plan(ws);
+  return true;
+}
+
 void AutonomyApp::plan(const world_state_t& m) {
   const world_state_t* msg = &m;
   AutonomyOutputs out;
@@ -133,11 +141,7 @@ int AutonomyApp::run(const std::function<bool()>& should_stop) {
     if (lcm_.handleTimeout(100) > 0)
       for (int n = 0; n < kMaxDrain && !done_ && lcm_.handleTimeout(0) > 0; ++n) {
       }
-    if (newest_ && !done_) {
-      const world_state_t ws = std::move(*newest_);
-      newest_.reset();
-      plan(ws);
-    }
+    plan_pending();
     const auto now = clock::now();
     // This process itself stalled (stopped, suspended, one very long cycle):
     // that time is not the simulator's silence.

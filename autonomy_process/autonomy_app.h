@@ -72,6 +72,9 @@ class AutonomyApp {
   // process exit code: 0 after a normal end, 1 after an error (reported as an
   // ERROR event first).
   int run(const std::function<bool()>& should_stop);
+  // Plans once on the newest world state received and not planned yet (run()
+  // calls it after each batch of messages). False when there is none.
+  bool plan_pending();
 
  private:
   void publish_heartbeat(int8_t state);

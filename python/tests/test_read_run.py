@@ -48,7 +48,7 @@ class RealRun(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix="helmsman_python_")
         out = subprocess.run(
             [os.path.join(CHECKOUT, "tools", "helmsman-run"), SCENARIO, "--build-dir", build_dir(),
-             "--runs-dir", cls.tmp, "--duration-s", str(DURATION_S), "--quiet"],
+             "--runs-dir", cls.tmp, "--duration-s", str(DURATION_S), "--quiet", "--full-debug"],
             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
         if out.returncode != 0:
             raise RuntimeError("helmsman-run failed (%d):\n%s" % (out.returncode, out.stdout))
@@ -86,10 +86,14 @@ class RealRun(unittest.TestCase):
         csv = pd.read_csv(os.path.join(self.folder, "trajectories.csv"), float_precision="round_trip")
         own = csv[csv["ship"] == "own"].reset_index(drop=True)
         cmds = self.rec.commands
-        self.assertEqual(list(cmds["tick"]), list(range(DURATION_S * 10 + 1)))  # one per tick, in lock-step
-        self.assertEqual(len(own), len(cmds))
-        for c, row in zip(cmds.itertuples(), own.itertuples()):
-            self.assertEqual(c.t_s, row.t_s)
+        # One per tick in lock-step; the last state's answer races RUN_END.
+        ticks = list(cmds["tick"])
+        self.assertIn(ticks, (list(range(DURATION_S * 10)), list(range(DURATION_S * 10 + 1))))
+        self.assertEqual(len(own), DURATION_S * 10 + 1)
+        # Row k shows the command answering tick k; the last row the one before.
+        rows = list(own.itertuples())
+        for k, row in enumerate(rows):
+            c = next(cmds[cmds["tick"] == min(k, DURATION_S * 10 - 1)].itertuples())
             course = math.remainder(c.psi_target_rad, 2 * math.pi)
             self.assertAlmostEqual(row.commanded_course_rad, course, delta=1e-12)
             self.assertEqual(row.commanded_speed_mps, min(max(c.v_target_mps, -2.0), 10.0))
@@ -111,7 +115,9 @@ class RealRun(unittest.TestCase):
 
     def test_situations_debug_and_plans(self):
         run = self.rec
-        self.assertEqual(len(run.debug), DURATION_S * 10 + 1)  # own only: the course keeper does not plan
+        # --full-debug: one per planned tick, own only (the course keeper does
+        # not plan); the last state's cycle races RUN_END.
+        self.assertIn(len(run.debug), (DURATION_S * 10, DURATION_S * 10 + 1))
         self.assertEqual(set(run.debug["ship"]), {"own"})
         first = run.situations[run.situations["tick"] == 0]
         self.assertEqual(first[["ship", "rule", "other_ship", "role"]].values.tolist(),

@@ -359,6 +359,7 @@ TEST_CASE("the autonomy process's guarded handlers survive mutated and random me
   for (const Seed& s : seeds)
     if (s.channel == "WORLD_STATE") {
       REQUIRE(app->guard().handle(s.channel, s.bytes.data(), s.bytes.size()));
+      REQUIRE(app->plan_pending());  // handlers keep the newest state; planning is the loop's
       break;
     }
   while (lcm.handleTimeout(0) > 0) {
@@ -388,7 +389,7 @@ TEST_CASE("the logger survives mutated and random messages", "[fuzz][logger]") {
         },
         [](int64_t) {});
     CHECK(logger.dropped() > 0);
-    CHECK(logger.events_written() + logger.other_run_messages() == n);
+    CHECK(logger.events_written() + logger.other_run_messages() + logger.scenario_copies_skipped() == n);
   }
   // The log of all that is readable, and holds the intact messages.
   const RunLog log = read_run_log(path, RunLogOptions{kRunId, true});

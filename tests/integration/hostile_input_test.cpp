@@ -277,16 +277,18 @@ TEST_CASE("two runs on one LCM URL keep their own logs", "[integration][hostile]
   }
 }
 
-TEST_CASE("a ship name with regular-expression characters is subscribed literally", "[integration][hostile]") {
+TEST_CASE("a ship name with regular-expression characters is refused with exit 2, never a crash",
+          "[integration][hostile]") {
+  // The subscription itself is regex-safe (tests/common/lcm_guard_test.cpp);
+  // the process refuses such names before it subscribes, like the scenario
+  // checker does (LCM compiled 'a(b' as a regex and segfaulted).
   const std::string dir = fresh_run_dir("hostile_regex");
   const std::string url = unique_lcm_url();
   for (const std::string ship : {"a(b", "x[", "own.*", "c\\"}) {
-    ChildProcess a({bin("autonomy_process"), "--ship", ship, "--run-id", "regex", "--lcm-url", url},
-                   dir + "/autonomy.log");
-    sleep_ms(400);
+    const std::string out = dir + "/autonomy.log";
+    ChildProcess a({bin("autonomy_process"), "--ship", ship, "--run-id", "regex", "--lcm-url", url}, out);
     INFO("ship '" << ship << "'");
-    CHECK(a.running());
-    a.terminate();
-    CHECK(a.wait(std::chrono::milliseconds(10000)) == 0);
+    CHECK(a.wait(std::chrono::milliseconds(10000)) == 2);
+    CHECK_THAT(read_file(out), Catch::Contains("--ship"));
   }
 }

@@ -216,8 +216,7 @@ TEST_CASE("events CSV: one row per event of the run, log order", "[tools][csv]")
   CHECK(to_events_csv(log) ==
         "t_s,kind,ship,other,rule,source,text,x_m,y_m\n"
         "1.5,situation_start,alpha,bravo,rule14,autonomy_process/alpha,\"head-on, give way\",10.5,-3\n"
-        "2,collision,alpha,land,,sim_process,\"hit \"\"land\"\"\",1,2\n"
-        "2.1,99,,,,sim_process,,0,0\n");
+        "2,collision,alpha,land,,sim_process,\"hit \"\"land\"\"\",1,2\n");  // kind 99: dropped by the reader
   CHECK(std::string(kEventsCsvHeader) == "t_s,kind,ship,other,rule,source,text,x_m,y_m");
   CHECK(event_kind_name(event_t::KIND_CONTROL_CHANGED) == "control_changed");
   CHECK(event_kind_name(event_t::KIND_NO_VALID_PLAN) == "no_valid_plan");

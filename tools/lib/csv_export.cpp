@@ -108,6 +108,11 @@ std::vector<std::vector<CommandedMotion>> commanded_motions(const RunLog& log) {
 
   std::vector<std::vector<CommandedMotion>> out;
   out.reserve(log.world_states.size());
+  // A command answering the last state is never applied (the run ends), and
+  // whether it is in the log at all is a race with RUN_END: the last row
+  // shows the command in force before it, so lock-step runs give the same
+  // file every time.
+  const int64_t last_tick = log.world_states.empty() ? 0 : log.world_states.back().tick;
   for (const world_state_t& ws : log.world_states) {
     std::vector<CommandedMotion>& row = out.emplace_back();
     for (const ship_state_t& s : ws.ships) {
@@ -126,7 +131,7 @@ std::vector<std::vector<CommandedMotion>> commanded_motions(const RunLog& log) {
       if (s.control_mode == ship_state_t::CONTROL_AUTONOMOUS) {
         // A command answering the tick before the handover is still taken.
         const int64_t oldest = t.first_stretch ? std::numeric_limits<int64_t>::min() : t.entry_tick - 1;
-        const auto it = t.commands.upper_bound(ws.tick);
+        const auto it = t.commands.upper_bound(ws.tick == last_tick ? ws.tick - 1 : ws.tick);
         if (it != t.commands.begin() && std::prev(it)->first >= oldest) {
           const command_t& c = *std::prev(it)->second;
           m = clamped(s, c.psi_target_rad, c.v_target_mps);
