@@ -175,9 +175,13 @@ TEST_CASE("CSV export: control mode and the commanded course and speed", "[tools
     w.write("WORLD_STATE", make_world_state("r1", 7, {make_ship("alpha", 3.5, 0, -0.2, 4), bravo}));
     w.write("COMMAND_alpha", make_command("r1", "alpha", 7, -0.25, 4));
     w.write("COMMAND_alpha", make_command("r1", "alpha", 7, 3.0, 3));  // a resent answer: the first counts
+    // The last state: its answer is never applied (and races RUN_END), so
+    // the last row shows the command in force before it.
+    w.write("WORLD_STATE", make_world_state("r1", 8, {make_ship("alpha", 4, 0, -0.25, 4), bravo}));
+    w.write("COMMAND_alpha", make_command("r1", "alpha", 8, 1.0, 2));
   }
   const RunLog log = read_run_log(f.path);
-  CHECK(log.commands.size() == 4);  // not the one of the other run
+  CHECK(log.commands.size() == 5);  // not the one of the other run
   REQUIRE(log.handovers.size() == 4);
   CHECK(log.handovers[0].after_tick == 1);
   CHECK(log.handovers[1].after_tick == 3);
@@ -189,8 +193,9 @@ TEST_CASE("CSV export: control mode and the commanded course and speed", "[tools
       "alpha@0.2:manual,1,5.25",    "alpha@0.3:manual,-1,-2",
       "alpha@0.4:manual,-1,-2",     "alpha@0.5:course_keeping,0.05,4.8",
       "alpha@0.6:autonomous,0,4.5", "alpha@0.7:autonomous,-0.25,4",
+      "alpha@0.8:autonomous,-0.25,4",
   };
-  const char* const times[] = {"0", "0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7"};
+  const char* const times[] = {"0", "0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7", "0.8"};
   for (size_t i = expected.size(); i-- > 0;)
     expected.insert(expected.begin() + static_cast<std::ptrdiff_t>(i) + 1,
                     std::string("bravo@") + times[i] + ":course_keeping,1.5,3");
