@@ -1,5 +1,6 @@
 #include "tools/view/view_state.h"
 
+#include "tools/lib/csv_export.h"
 #include "tools/view/json_writer.h"
 
 #include "helmsman/event_t.hpp"
@@ -25,25 +26,6 @@ bool decode(const void* data, int size, T& msg) {
 }
 
 bool starts_with(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
-
-const char* event_kind_name(int kind) {
-  switch (kind) {
-    case event_t::KIND_INFO: return "info";
-    case event_t::KIND_WARNING: return "warning";
-    case event_t::KIND_ERROR: return "error";
-    case event_t::KIND_COLLISION: return "collision";
-    case event_t::KIND_GOAL_REACHED: return "goal_reached";
-    case event_t::KIND_SITUATION_START: return "situation_start";
-    case event_t::KIND_SITUATION_END: return "situation_end";
-    case event_t::KIND_ROUTE_FAILED: return "route_failed";
-    case event_t::KIND_TASK_DONE: return "task_done";
-    case event_t::KIND_RUN_END: return "run_end";
-    case event_t::KIND_NO_VALID_PLAN: return "no_valid_plan";
-    case event_t::KIND_SHIP_REMOVED: return "ship_removed";
-    case event_t::KIND_CONTROL_CHANGED: return "control_changed";
-    default: return "unknown";
-  }
-}
 
 const char* role_name(int role) {
   switch (role) {
@@ -281,7 +263,7 @@ std::string ViewState::state_json() const {
   w.key("events").begin_array();
   for (const event_t& e : events_) {
     w.begin_object().key("t_s").value(static_cast<double>(e.utime) * 1e-6, 1);
-    w.key("kind").value(event_kind_name(e.kind)).key("source").value(e.source);
+    w.key("kind").value(helmsman::event_kind_name(e.kind)).key("source").value(e.source);
     w.key("ship").value(e.ship).key("other").value(e.other).key("rule").value(e.rule).key("text").value(e.text);
     w.end_object();
   }
