@@ -112,7 +112,12 @@ TEST_CASE("helmsman-run: an autonomy process that segfaults makes the run fail",
   CHECK(l.process.wait(std::chrono::seconds(300)) == 1);
   const std::string out = read_file(l.out);
   INFO(out);
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer catches the SEGV itself, reports it and exits with 1.
+  CHECK(out.find("autonomy_process own (see autonomy_own.log): exited with 1") != std::string::npos);
+#else
   CHECK(out.find("autonomy_process own (see autonomy_own.log): killed by signal 11 (SEGV)") != std::string::npos);
+#endif
   CHECK(out.find("an autonomy process was lost") != std::string::npos);
   const std::string summary = summary_of(l);
   CHECK(summary.find("ERROR at ") != std::string::npos);
