@@ -5,8 +5,17 @@
 // the default combiner of its vessel classes. One TEST_CASE per case, so that
 // ctest runs them in parallel; a failure prints the case's table with the
 // measured values and the run folder (plots: tools/helmsman-evaluate).
+//
+// The same runs guard refactorings: each case's trajectories.csv (written to
+// its run folder) must have the SHA-256 that tests/checksums/
+// evaluation_trajectories.txt gives for it, so a change that is meant to
+// change no behaviour moves no ship by a single bit. A deliberate change of
+// behaviour updates that file with tools/helmsman-checksums --update, in a
+// commit of its own.
 #include "process_harness.h"
+#include "sha256.h"
 
+#include "tools/lib/csv_export.h"
 #include "tools/lib/expectations.h"
 #include "tools/lib/run_log.h"
 
@@ -16,6 +25,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 using namespace helmsman;
 using namespace helmsman::test;
@@ -43,6 +55,36 @@ std::vector<std::string> autonomous_ships(const std::string& path) {
   return out;
 }
 
+constexpr const char* kChecksumFile = "tests/checksums/evaluation_trajectories.txt";
+
+// Case name -> SHA-256 of its trajectories.csv, from the checked-in file
+// (lines "<sha256>  <case>", as sha256sum prints them; '#' starts a comment).
+std::map<std::string, std::string> expected_checksums() {
+  std::map<std::string, std::string> out;
+  std::ifstream in(source(kChecksumFile));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string sha, name;
+    if (fields >> sha >> name) out[name] = sha;
+  }
+  return out;
+}
+
+// Writes the run's trajectories.csv into its folder and the checksum beside
+// the other cases' (<build>/test_runs/evaluation_checksums/<case>.sha256, the
+// file tools/helmsman-checksums collects); returns the checksum.
+std::string record_trajectory_checksum(const RunLog& log, const RunResult& run, const std::string& name) {
+  const std::string csv = to_csv(log);
+  std::ofstream(run.dir + "/trajectories.csv", std::ios::binary) << csv;
+  const std::string sha = sha256_hex(csv);
+  const std::filesystem::path dir = std::filesystem::path(bin("")) / ".." / "test_runs" / "evaluation_checksums";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / (name + ".sha256"), std::ios::binary) << sha << "  " << name << "\n";
+  return sha;
+}
+
 void evaluate_case(const std::string& file) {
   const std::string path = source("scenarios/evaluation/" + file);
   const std::vector<Expectation> expectations = load_expectations(path);
@@ -55,6 +97,18 @@ void evaluate_case(const std::string& file) {
   INFO("run folder: " << run.dir);
   REQUIRE(run.sim_exit == 0);
   const RunLog log = read_run_log(run.log_file);
+  {
+    const std::string sha = record_trajectory_checksum(log, run, name);
+    const std::map<std::string, std::string> expected = expected_checksums();
+    const auto it = expected.find(name);
+    INFO("trajectory checksum of " << name << " (" << run.dir << "/trajectories.csv): " << sha << ", "
+                                   << kChecksumFile << " has "
+                                   << (it == expected.end() ? std::string("no line for it") : it->second)
+                                   << ".\n  The ships of this case moved differently. If that is a deliberate "
+                                      "change of behaviour, run tools/helmsman-checksums --update and commit "
+                                      "the file on its own; a refactoring must change no checksum.");
+    CHECK((it != expected.end() && it->second == sha));
+  }
   CaseResult c;
   c.name = name;
   c.run_dir = run.dir;
