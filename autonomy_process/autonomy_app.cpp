@@ -1,4 +1,5 @@
 #include "autonomy_process/autonomy_app.h"
+#include "common/channels.h"
 
 #include <algorithm>
 #include <chrono>
@@ -17,12 +18,12 @@ AutonomyApp::AutonomyApp(lcm::LCM& lcm, AutonomyAppOptions options)
       guard_("autonomy_process/" + opt_.ship,
              lcm_warning_publisher(lcm_, opt_.run_id, "autonomy_process/" + opt_.ship)),
       core_(opt_.ship, opt_.run_id) {
-  guard_.route<scenario_t>("SCENARIO", [this](const scenario_t& m) { on_scenario(m); }, kQueueCapacity);
-  guard_.route<world_state_t>("WORLD_STATE", [this](const world_state_t& m) { on_world_state(m); }, kQueueCapacity);
-  guard_.route<task_t>("TASK_" + opt_.ship, [this](const task_t& m) { on_task(m); }, kQueueCapacity);
-  guard_.route<event_t>("EVENTS", [this](const event_t& m) { on_event(m); }, kQueueCapacity);
-  guard_.route<sim_control_t>("SIM_CONTROL", [this](const sim_control_t& m) { on_sim_control(m); }, kQueueCapacity);
-  guard_.route<heartbeat_t>("HEARTBEAT", [this](const heartbeat_t& m) { on_heartbeat(m); }, kQueueCapacity);
+  guard_.route<scenario_t>(channels::kScenario, [this](const scenario_t& m) { on_scenario(m); }, kQueueCapacity);
+  guard_.route<world_state_t>(channels::kWorldState, [this](const world_state_t& m) { on_world_state(m); }, kQueueCapacity);
+  guard_.route<task_t>(channels::task(opt_.ship), [this](const task_t& m) { on_task(m); }, kQueueCapacity);
+  guard_.route<event_t>(channels::kEvents, [this](const event_t& m) { on_event(m); }, kQueueCapacity);
+  guard_.route<sim_control_t>(channels::kSimControl, [this](const sim_control_t& m) { on_sim_control(m); }, kQueueCapacity);
+  guard_.route<heartbeat_t>(channels::kHeartbeat, [this](const heartbeat_t& m) { on_heartbeat(m); }, kQueueCapacity);
   subs_ = std::make_unique<GuardedSubscriptions>(lcm_, guard_);
   core_.set_debug_schedule(opt_.debug);
 }
@@ -37,7 +38,7 @@ void AutonomyApp::fail(const std::string& what) {
   e.source = "autonomy_process/" + opt_.ship;
   e.ship = opt_.ship;
   e.text = what;
-  lcm_.publish("EVENTS", &e);
+  lcm_.publish(channels::kEvents, &e);
   done_ = true;
   exit_code_ = 1;
 }
@@ -85,10 +86,10 @@ void AutonomyApp::plan(const world_state_t& m) {
     fail(std::string("planning failed at tick ") + std::to_string(msg->tick) + ": " + e.what());
     return;
   }
-  for (const event_t& e : out.events) lcm_.publish("EVENTS", &e);
-  if (out.route) lcm_.publish("ROUTE_" + opt_.ship, &*out.route);
-  if (out.debug && opt_.publish_debug) lcm_.publish("PLANNER_DEBUG_" + opt_.ship, &*out.debug);
-  if (out.command) lcm_.publish("COMMAND_" + opt_.ship, &*out.command);
+  for (const event_t& e : out.events) lcm_.publish(channels::kEvents, &e);
+  if (out.route) lcm_.publish(channels::route(opt_.ship), &*out.route);
+  if (out.debug && opt_.publish_debug) lcm_.publish(channels::planner_debug(opt_.ship), &*out.debug);
+  if (out.command) lcm_.publish(channels::command(opt_.ship), &*out.command);
   if (state_ != heartbeat_t::STATE_RUNNING) publish_heartbeat(heartbeat_t::STATE_RUNNING);
   if (out.own_ship_gone) done_ = true;
   others_seen_ = std::max(others_seen_, msg->ships.size() > 0 ? msg->ships.size() - 1 : std::size_t{0});
@@ -124,7 +125,7 @@ void AutonomyApp::publish_heartbeat(int8_t state) {
   h.ship = opt_.ship;
   h.state = state;
   h.tick = core_.last_tick();
-  lcm_.publish("HEARTBEAT", &h);
+  lcm_.publish(channels::kHeartbeat, &h);
 }
 
 int AutonomyApp::run(const std::function<bool()>& should_stop) {

@@ -1,4 +1,5 @@
 #include "common/lcm_guard.h"
+#include "common/channels.h"
 
 #include <algorithm>
 #include <chrono>
@@ -394,7 +395,7 @@ MessageGuard::WarnFn lcm_warning_publisher(lcm::LCM& lcm, std::string run_id, st
     e.kind = event_t::KIND_WARNING;
     e.source = source;
     e.text = text;
-    lcm.publish("EVENTS", &e);
+    lcm.publish(channels::kEvents, &e);
   };
 }
 

@@ -4,6 +4,7 @@
 // SI units and radians throughout; the unit is in each field's name.
 #pragma once
 
+#include "common/channels.h"
 #include "common/geometry.h"
 
 #include <cstdint>
@@ -195,7 +196,8 @@ constexpr double kMaxTsaSize_m = 2e6;       // tsas length_m, width_m
 // LCM channels named per ship: <prefix><ship>. LCM refuses channel names
 // longer than LCM_MAX_CHANNEL_NAME_LENGTH (63, lcm/lcm.h) and compiles
 // subscriptions as regular expressions.
-constexpr const char* kShipChannelPrefixes[] = {"COMMAND_", "TASK_", "ROUTE_", "PLANNER_DEBUG_"};
+constexpr const char* kShipChannelPrefixes[] = {channels::kCommandPrefix, channels::kTaskPrefix, channels::kRoutePrefix,
+                                                channels::kPlannerDebugPrefix};
 constexpr size_t kLcmMaxChannelLength = 63;
 // 63 - strlen("PLANNER_DEBUG_"), the longest prefix.
 constexpr size_t kMaxShipNameLength = 49;

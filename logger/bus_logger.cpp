@@ -1,4 +1,5 @@
 #include "logger/bus_logger.h"
+#include "common/channels.h"
 
 #include "helmsman/event_t.hpp"
 #include "helmsman/heartbeat_t.hpp"
@@ -61,7 +62,7 @@ BusLogger::BusLogger(lcm::LCM& lcm, const std::string& path, const std::string& 
         e.kind = event_t::KIND_WARNING;
         e.source = "logger";
         e.text = text;
-        lcm_.publish("EVENTS", &e);
+        lcm_.publish(channels::kEvents, &e);
       }) {
   log_ = lcm_eventlog_create(path.c_str(), "w");
   if (!log_) throw std::runtime_error(path + ": cannot open the log file for writing: " + std::strerror(errno));
@@ -95,7 +96,7 @@ void BusLogger::publish_heartbeat(int8_t state) {
   h.process = "logger";
   h.state = state;
   h.tick = last_tick_;
-  lcm_.publish("HEARTBEAT", &h);
+  lcm_.publish(channels::kHeartbeat, &h);
 }
 
 void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
@@ -107,7 +108,7 @@ void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& ch
       return;
     }
   }
-  if (channel == "SCENARIO") {
+  if (channel == channels::kScenario) {
     // Republished every wall second for late joiners; the log needs each
     // distinct scenario once (a changed one, another run's, is logged).
     // A copy differs only in its utime stamps: compare without them.
@@ -135,7 +136,7 @@ void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& ch
   fflush(log_->f);  // a killed logger still leaves every completed event
   ++events_;
   ++counts_[channel];
-  if (channel == "WORLD_STATE") {
+  if (channel == channels::kWorldState) {
     world_state_t ws;
     if (guard_.decode(channel, rbuf->data, rbuf->data_size, ws)) {
       status_.tick = ws.tick;
@@ -146,7 +147,7 @@ void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& ch
       }
     }
   }
-  if (channel == "HEARTBEAT") {
+  if (channel == channels::kHeartbeat) {
     heartbeat_t h;
     try {  // any bytes may arrive: a message that does not decode is only logged
       if (h.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) > 0 && h.process == "sim_process" &&
@@ -155,7 +156,7 @@ void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& ch
     } catch (const std::exception&) {
     }
   }
-  if (channel == "EVENTS") {
+  if (channel == channels::kEvents) {
     event_t e;
     if (guard_.decode(channel, rbuf->data, rbuf->data_size, e) && (run_id_.empty() || e.run_id == run_id_)) {
       if (e.kind == event_t::KIND_RUN_END) run_ended_ = true;

@@ -1,15 +1,18 @@
-// LCM channel names the simulator reads and writes (see simulator.h).
+// The LCM channels the simulator reads and writes (see simulator.h): names
+// from the shared table common/channels.h.
 #pragma once
+
+#include "common/channels.h"
 
 namespace helmsman::sim_channels {
 
-constexpr const char* kScenario = "SCENARIO";                // out: scenario_t
-constexpr const char* kWorldState = "WORLD_STATE";           // out: world_state_t
-constexpr const char* kEvents = "EVENTS";                    // out and in: event_t
-constexpr const char* kHeartbeat = "HEARTBEAT";              // out and in: heartbeat_t
-constexpr const char* kCommandPrefix = "COMMAND_";           // in: command_t on COMMAND_<ship>
-constexpr const char* kSimControl = "SIM_CONTROL";           // in: sim_control_t
-constexpr const char* kControlHandover = "CONTROL_HANDOVER"; // in: control_handover_t
+using channels::kCommandPrefix;    // in: command_t on COMMAND_<ship>
+using channels::kControlHandover;  // in: control_handover_t
+using channels::kEvents;           // out and in: event_t
+using channels::kHeartbeat;        // out and in: heartbeat_t
+using channels::kScenario;         // out: scenario_t
+using channels::kSimControl;       // in: sim_control_t
+using channels::kWorldState;       // out: world_state_t
 
 // Process name in heartbeats and event sources.
 constexpr const char* kProcessName = "sim_process";

@@ -1,5 +1,6 @@
 // helmsman_ctl: control a running simulation from the shell.
 #include "common/cli.h"
+#include "common/channels.h"
 #include "tools/lib/control_messages.h"
 
 #include "helmsman/control_handover_t.hpp"
@@ -104,7 +105,7 @@ int main(int argc, char** argv) {
       send_sc = false;
     }
     if (send_sc) {
-      lcm.publish("SIM_CONTROL", &sc);
+      lcm.publish(channels::kSimControl, &sc);
       return 0;
     }
 
@@ -119,7 +120,7 @@ int main(int argc, char** argv) {
         need(p, 4, "manual SHIP COURSE_DEG SPEED_MPS");
         h = make_manual_order(run_id, p[1], to_number("manual COURSE_DEG", p[2]), to_number("manual SPEED_MPS", p[3]));
       }
-      lcm.publish("CONTROL_HANDOVER", &h);
+      lcm.publish(channels::kControlHandover, &h);
       return 0;
     }
 

@@ -2,6 +2,7 @@
 // clock that the view (or helmsman_ctl) pauses, steps, speeds up and seeks.
 // Wiring only: the log, the cursor and the clock are tools/lib/sim_time_replay.h.
 #include "common/cli.h"
+#include "common/channels.h"
 #include "tools/lib/sim_time_replay.h"
 
 #include "helmsman/heartbeat_t.hpp"
@@ -74,7 +75,7 @@ int main(int argc, char** argv) {
       lcm.publish(channel, data.data(), static_cast<unsigned>(data.size()));
     });
     Context ctx{&r};
-    lcm::Subscription* sub = lcm.subscribeFunction("SIM_CONTROL", &on_control, &ctx);
+    lcm::Subscription* sub = lcm.subscribeFunction(channels::kSimControl, &on_control, &ctx);
     if (!args.flag("--quiet"))
       std::cout << "helmsman_replay: run " << log.run_id << ", " << log.events.size() << " events, sim time "
                 << log.first_utime * 1e-6 << " to " << log.last_utime * 1e-6 << " s, speed " << speed << std::endl;
@@ -92,7 +93,7 @@ int main(int argc, char** argv) {
         hb.utime = r.position_utime();
         hb.tick = r.cursor().last_world() ? r.cursor().last_world()->tick : -1;
         hb.state = r.paused() ? heartbeat_t::STATE_READY : heartbeat_t::STATE_RUNNING;
-        lcm.publish("HEARTBEAT", &hb);
+        lcm.publish(channels::kHeartbeat, &hb);
         next_heartbeat_s = now_s() + 1.0;
       }
       lcm.handleTimeout(std::max(1, static_cast<int>(r.wait_s(now_s()) * 1000.0)));

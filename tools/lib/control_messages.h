@@ -5,6 +5,7 @@
 #pragma once
 
 #include "helmsman/control_handover_t.hpp"
+#include "common/channels.h"
 #include "helmsman/sim_control_t.hpp"
 #include "helmsman/task_t.hpp"
 
@@ -42,6 +43,6 @@ control_handover_t make_manual_order(const std::string& run_id, const std::strin
 // TASK_<ship>: kind is task_t::KIND_*; points as x/y pairs [m].
 task_t make_task(const std::string& run_id, const std::string& ship, int8_t kind, const std::vector<double>& x_m,
                  const std::vector<double>& y_m, bool loop = false, double dwell_s = 0.0);
-inline std::string task_channel(const std::string& ship) { return "TASK_" + ship; }
+inline std::string task_channel(const std::string& ship) { return channels::task(ship); }
 
 }  // namespace helmsman

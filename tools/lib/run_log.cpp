@@ -1,4 +1,5 @@
 #include "tools/lib/run_log.h"
+#include "common/channels.h"
 
 #include "common/lcm_guard.h"
 #include "common/messages.h"
@@ -21,14 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kScenarioChannel = "SCENARIO";
-const char* const kWorldStateChannel = "WORLD_STATE";
-const char* const kEventsChannel = "EVENTS";
-const char* const kRoutePrefix = "ROUTE_";
-const char* const kTaskPrefix = "TASK_";
-const char* const kPlannerDebugPrefix = "PLANNER_DEBUG_";
-const char* const kCommandPrefix = "COMMAND_";
-const char* const kHandoverChannel = "CONTROL_HANDOVER";
+using channels::kCommandPrefix;
+using channels::kPlannerDebugPrefix;
+using channels::kRoutePrefix;
+using channels::kTaskPrefix;
 
 bool starts_with(const std::string& s, const char* prefix) {
   return s.compare(0, std::strlen(prefix), prefix) == 0;
@@ -168,13 +165,13 @@ bool decode(const LogEvent& ev, M& msg) {
 std::string default_run_id(const std::string& path) {
   std::string from_scenario, from_world_state;
   for_each_event(path, [&](const LogEvent& ev) {
-    if (ev.channel == kScenarioChannel) {
+    if (ev.channel == channels::kScenario) {
       scenario_t msg;
       if (decode(ev, msg)) {
         from_scenario = msg.run_id;
         return Next::stop;
       }
-    } else if (from_world_state.empty() && ev.channel == kWorldStateChannel) {
+    } else if (from_world_state.empty() && ev.channel == channels::kWorldState) {
       world_state_t msg;
       if (decode(ev, msg)) from_world_state = msg.run_id;
     }
@@ -280,7 +277,7 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
     bool bad = false;
     ++log.channel_counts[ev.channel];
     const std::string& ch = ev.channel;
-    if (ch == kScenarioChannel) {
+    if (ch == channels::kScenario) {
       scenario_t msg;
       if (!decode(ev, msg)) {
         bad = true;
@@ -288,7 +285,7 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
         note_run(msg.run_id);
         if (msg.run_id == log.run_id && !log.scenario) log.scenario = from_message(msg);
       }
-    } else if (ch == kWorldStateChannel) {
+    } else if (ch == channels::kWorldState) {
       world_state_t msg;
       if (!decode(ev, msg)) {
         bad = true;
@@ -301,7 +298,7 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
             states.emplace(msg.tick, std::move(msg));
         }
       }
-    } else if (ch == kEventsChannel) {
+    } else if (ch == channels::kEvents) {
       event_t msg;
       if (!decode(ev, msg)) {
         bad = true;
@@ -345,7 +342,7 @@ RunLog read_run_log(const std::string& path, const RunLogOptions& options) {
         if (msg.ship.empty()) msg.ship = ch.substr(std::strlen(kCommandPrefix));
         if (msg.run_id == log.run_id) log.commands.push_back(std::move(msg));
       }
-    } else if (ch == kHandoverChannel) {
+    } else if (ch == channels::kControlHandover) {
       control_handover_t msg;
       if (!decode(ev, msg)) {
         ++log.num_undecodable;

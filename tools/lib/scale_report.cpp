@@ -1,4 +1,5 @@
 #include "tools/lib/scale_report.h"
+#include "common/channels.h"
 
 #include "tools/lib/svg_plot.h"
 
@@ -188,8 +189,8 @@ LogRunStats log_run_stats(const std::string& path) {
   int64_t first_wall = 0, last_wall = 0, first_utime = 0, last_utime = 0;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     st.bytes += ev->datalen + ev->channel.size() + 28;  // the log's event header
-    if (ev->channel.compare(0, 14, "PLANNER_DEBUG_") == 0) st.planner_debug_bytes += ev->datalen + ev->channel.size() + 28;
-    if (ev->channel == "EVENTS") {
+    if (channels::has_prefix(ev->channel, channels::kPlannerDebugPrefix)) st.planner_debug_bytes += ev->datalen + ev->channel.size() + 28;
+    if (ev->channel == channels::kEvents) {
       event_t e;
       if (e.decode(ev->data, 0, ev->datalen) < 0) continue;
       st.warnings += e.kind == event_t::KIND_WARNING;
@@ -197,7 +198,7 @@ LogRunStats log_run_stats(const std::string& path) {
       st.goals_reached += e.kind == event_t::KIND_GOAL_REACHED;
       continue;
     }
-    if (ev->channel != "WORLD_STATE") continue;
+    if (ev->channel != channels::kWorldState) continue;
     world_state_t w;
     if (w.decode(ev->data, 0, ev->datalen) < 0) continue;
     if (!any) {

@@ -1,4 +1,5 @@
 #include "tools/lib/sim_time_replay.h"
+#include "common/channels.h"
 
 #include "helmsman/scenario_t.hpp"
 #include "helmsman/world_state_t.hpp"
@@ -16,10 +17,10 @@
 namespace helmsman {
 
 namespace {
-const char* const kWorldState = "WORLD_STATE";
-const char* const kScenario = "SCENARIO";
-const char* const kSimControl = "SIM_CONTROL";
-const char* const kRoutePrefix = "ROUTE_";
+using channels::kRoutePrefix;
+using channels::kScenario;
+using channels::kSimControl;
+using channels::kWorldState;
 
 template <typename T>
 bool decode_event(const lcm::LogEvent& ev, T& msg) {

@@ -3,6 +3,7 @@
 // controls (page_commands.h) and the HTTP / WebSocket server (view_server.h)
 // into one single-threaded event loop.
 #include "common/cli.h"
+#include "common/channels.h"
 #include "tools/lib/control_messages.h"
 #include "tools/view/json_writer.h"
 #include "tools/view/page_commands.h"
@@ -48,7 +49,10 @@ serves: / (the page), /state.json (what the page was last sent), /scenario.json,
 example: helmsman_view --run runs/default-20261213-120000 --allow-control
 )HELP";
 
-constexpr const char* kChannels = "SCENARIO|WORLD_STATE|ROUTE_.*|PLANNER_DEBUG_.*|EVENTS|HEARTBEAT";
+// Every channel the view reads, as one LCM regular expression.
+namespace ch = helmsman::channels;
+const std::string kChannels = std::string(ch::kScenario) + "|" + ch::kWorldState + "|" + ch::kRoutePrefix + ".*|" +
+                              ch::kPlannerDebugPrefix + ".*|" + ch::kEvents + "|" + ch::kHeartbeat;
 // Messages LCM queues between two reads; a planner debug burst of every ship
 // must not push out a world state.
 constexpr int kQueueCapacity = 1000;

@@ -1,4 +1,5 @@
 #include "tools/view/page_commands.h"
+#include "common/channels.h"
 
 #include "tools/lib/control_messages.h"
 
@@ -91,7 +92,7 @@ PageCommandResult page_command(const std::string& json, const std::string& run_i
         sc.utime = static_cast<int64_t>(std::llround(t_s * 1e6));
         r.summary += " " + fmt(t_s) + " s";
       }
-      r.messages.push_back(encode("SIM_CONTROL", sc));
+      r.messages.push_back(encode(channels::kSimControl, sc));
     } else if (cmd == "take" || cmd == "manual" || cmd == "handover") {
       const std::string ship = text(tree, "ship");
       control_handover_t h;
@@ -110,7 +111,7 @@ PageCommandResult page_command(const std::string& json, const std::string& run_i
         h = make_handover(run_id, ship, *m);
         r.summary = "handover " + ship + " to " + mode;
       }
-      r.messages.push_back(encode("CONTROL_HANDOVER", h));
+      r.messages.push_back(encode(channels::kControlHandover, h));
     } else if (cmd == "goal") {
       const std::string ship = text(tree, "ship");
       const double x = number(tree, "x_m"), y = number(tree, "y_m");

@@ -1,4 +1,5 @@
 #include "tools/view/view_state.h"
+#include "common/channels.h"
 
 #include "tools/lib/csv_export.h"
 #include "tools/view/json_writer.h"
@@ -73,13 +74,14 @@ bool ViewState::on_message(const std::string& channel, const void* data, int siz
     if (ours) apply(msg);
     return ours;
   };
-  if (channel == "SCENARIO") return take(scenario_t{}, true, [&](const scenario_t& m) { on_scenario(m); });
-  if (channel == "WORLD_STATE") return take(world_state_t{}, true, [&](const world_state_t& m) { on_world(m); });
-  if (starts_with(channel, "ROUTE_")) return take(route_t{}, false, [&](const route_t& m) { on_route(m); });
-  if (starts_with(channel, "PLANNER_DEBUG_"))
+  if (channel == channels::kScenario) return take(scenario_t{}, true, [&](const scenario_t& m) { on_scenario(m); });
+  if (channel == channels::kWorldState) return take(world_state_t{}, true, [&](const world_state_t& m) { on_world(m); });
+  if (starts_with(channel, channels::kRoutePrefix))
+    return take(route_t{}, false, [&](const route_t& m) { on_route(m); });
+  if (starts_with(channel, channels::kPlannerDebugPrefix))
     return take(planner_debug_t{}, false, [&](const planner_debug_t& m) { on_debug(m); });
-  if (channel == "EVENTS") return take(event_t{}, false, [&](const event_t& m) { on_event(m); });
-  if (channel == "HEARTBEAT")
+  if (channel == channels::kEvents) return take(event_t{}, false, [&](const event_t& m) { on_event(m); });
+  if (channel == channels::kHeartbeat)
     return take(heartbeat_t{}, false, [&](const heartbeat_t& m) {
       if (m.process == "helmsman_replay" && !replay_) {
         replay_ = true;
