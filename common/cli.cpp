@@ -1,38 +1,66 @@
 #include "common/cli.h"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <sys/prctl.h>
 
 namespace helmsman {
 
-CliArgs::CliArgs(int argc, char** argv, std::set<std::string> valued, std::set<std::string> flags) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
-      std::string key = a, value;
-      const size_t eq = a.find('=');
-      const bool inline_value = eq != std::string::npos;
-      if (inline_value) {
-        key = a.substr(0, eq);
-        value = a.substr(eq + 1);
-      }
-      if (flags.count(key)) {
-        if (inline_value) throw UsageError(key + ": takes no value");
-        flags_.insert(key);
-      } else if (valued.count(key)) {
-        if (!inline_value) {
-          if (i + 1 >= argc) throw UsageError(key + ": missing value");
-          value = argv[++i];
-        }
-        values_[key] = value;
-      } else {
-        throw UsageError(key + ": unknown option (see --help)");
-      }
-    } else {
+namespace {
+std::vector<std::string> words_of(int argc, char** argv) {
+  std::vector<std::string> out;
+  for (int i = 1; i < argc; ++i) out.emplace_back(argv[i]);
+  return out;
+}
+}  // namespace
+
+CliArgs::CliArgs(int argc, char** argv, std::set<std::string> valued, std::set<std::string> flags)
+    : CliArgs(words_of(argc, argv), CliSpec{std::move(valued), std::move(flags), {}, false, false}) {}
+
+CliArgs::CliArgs(int argc, char** argv, const CliSpec& spec) : CliArgs(words_of(argc, argv), spec) {}
+
+CliArgs::CliArgs(const std::vector<std::string>& args, const CliSpec& spec) {
+  for (size_t i = 0; i < args.size(); ++i) {
+    std::string a = args[i];
+    const auto alias = spec.aliases.find(a);
+    if (alias != spec.aliases.end()) a = alias->second;
+    const bool long_option = a.size() > 2 && a.compare(0, 2, "--") == 0;
+    if (!long_option && spec.dash_words_are_options && a.size() > 1 && a[0] == '-')
+      throw UsageError(a + ": unknown option (see --help)");
+    if (!long_option) {
       positional_.push_back(a);
+      continue;
     }
+    std::string key = a, value;
+    const size_t eq = a.find('=');
+    const bool inline_value = eq != std::string::npos;
+    if (inline_value) {
+      key = a.substr(0, eq);
+      value = a.substr(eq + 1);
+    }
+    const bool is_flag = spec.flags.count(key) > 0;
+    if (!is_flag && !spec.valued.count(key)) throw UsageError(key + ": unknown option (see --help)");
+    if (spec.once && std::find(given_.begin(), given_.end(), key) != given_.end())
+      throw UsageError(key + ": given more than once");
+    given_.push_back(key);
+    if (is_flag) {
+      if (inline_value) throw UsageError(key + ": takes no value, got '" + value + "'");
+      flags_.insert(key);
+      continue;
+    }
+    if (!inline_value) {
+      if (i + 1 >= args.size()) throw UsageError(key + ": missing value");
+      value = args[++i];
+    }
+    values_[key] = value;
+    all_values_[key].push_back(value);
   }
+}
+
+std::vector<std::string> CliArgs::all(const std::string& opt) const {
+  const auto it = all_values_.find(opt);
+  return it == all_values_.end() ? std::vector<std::string>{} : it->second;
 }
 
 std::string CliArgs::get(const std::string& opt, const std::string& dflt) const {

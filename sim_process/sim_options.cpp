@@ -1,5 +1,7 @@
 #include "sim_process/sim_options.h"
 
+#include "common/cli.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -25,48 +27,48 @@ std::optional<double> parse_positive(const std::string& s) {
 SimCliParse parse_sim_options(const std::vector<std::string>& args, const char* env_lcm_url) {
   SimCliParse r;
   SimCliOptions& o = r.options;
-  bool url_given = false;
-  std::set<std::string> seen;
   auto fail = [&](const std::string& msg) {
     r.error = msg;
     return r;
   };
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    std::string name = args[i];
-    std::optional<std::string> value;
-    if (name.rfind("--", 0) != 0) return fail("unexpected argument '" + name + "' (options start with --; see --help)");
-    const std::size_t eq = name.find('=');
-    if (eq != std::string::npos) {
-      value = name.substr(eq + 1);
-      name = name.substr(0, eq);
-    }
-    if (name == "--help" || name == "-h") {
-      r.help = true;
-      return r;
-    }
-    const bool is_flag = name == "--no-autonomy" || name == "--exit-with-parent" || name == "--wait-for-logger";
-    const bool known = is_flag || name == "--scenario" || name == "--lcm-url" || name == "--run-id" ||
-                       name == "--clock" || name == "--speed-factor" || name == "--duration-s" ||
-                       name == "--on-autonomy-lost" || name == "--autonomy-lost-s";
-    if (!known) return fail("unknown option '" + name + "' (see --help)");
-    if (!seen.insert(name).second) return fail(name + ": given more than once");
-    if (is_flag) {
-      if (value) return fail(name + ": takes no value, got '" + *value + "'");
-      (name == "--no-autonomy" ? o.no_autonomy : name == "--wait-for-logger" ? o.wait_for_logger : o.exit_with_parent) = true;
-      continue;
-    }
-    if (!value) {
-      if (i + 1 >= args.size()) return fail(name + ": missing value");
-      value = args[++i];
-    }
-    const std::string& v = *value;
+  CliSpec spec;
+  spec.valued = {"--scenario", "--lcm-url",      "--run-id",         "--clock",
+                 "--speed-factor", "--duration-s", "--on-autonomy-lost", "--autonomy-lost-s"};
+  spec.flags = {"--help", "--no-autonomy", "--exit-with-parent", "--wait-for-logger"};
+  spec.aliases = {{"-h", "--help"}};
+  spec.once = true;
+  std::optional<CliArgs> parsed;
+  try {
+    parsed.emplace(args, spec);
+  } catch (const UsageError& e) {
+    // --help anywhere wins over a mistake elsewhere on the line.
+    for (const std::string& a : args)
+      if (a == "--help" || a == "-h") {
+        r.help = true;
+        return r;
+      }
+    return fail(e.what());
+  }
+  const CliArgs& cli = *parsed;
+  if (cli.flag("--help")) {
+    r.help = true;
+    return r;
+  }
+  if (!cli.positional().empty())
+    return fail("unexpected argument '" + cli.positional().front() + "' (options start with --; see --help)");
+  o.no_autonomy = cli.flag("--no-autonomy");
+  o.wait_for_logger = cli.flag("--wait-for-logger");
+  o.exit_with_parent = cli.flag("--exit-with-parent");
+  // The checks in command-line order, so the first mistake is the one named.
+  for (const std::string& name : cli.given()) {
+    if (!cli.has(name)) continue;  // a flag
+    const std::string v = cli.get(name, "");
     if (name == "--scenario") {
       if (v.empty()) return fail("--scenario: expected a file name, got ''");
       o.scenario_path = v;
     } else if (name == "--lcm-url") {
       if (v.empty()) return fail("--lcm-url: expected a URL such as udpm://239.255.76.67:7667?ttl=0, got ''");
       o.lcm_url = v;
-      url_given = true;
     } else if (name == "--run-id") {
       if (v.empty()) return fail("--run-id: expected a non-empty id, got ''");
       o.run_id = v;
@@ -91,7 +93,7 @@ SimCliParse parse_sim_options(const std::vector<std::string>& args, const char* 
   }
   if (o.scenario_path.empty()) return fail("--scenario: required option missing (see --help)");
   if (o.run_id.empty()) return fail("--run-id: required option missing (see --help)");
-  if (!url_given && env_lcm_url) o.lcm_url = env_lcm_url;
+  if (!cli.has("--lcm-url") && env_lcm_url) o.lcm_url = env_lcm_url;
   return r;
 }
 

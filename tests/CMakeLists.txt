@@ -54,6 +54,12 @@ add_test(NAME "multihost: autonomy processes in another network namespace"
 set_tests_properties("multihost: autonomy processes in another network namespace"
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
+# Every program of this build and every script of tools/ prints its usage
+# with --help (exit 0, a usage line, no shell code).
+add_test(NAME "help: every program and script prints its usage"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help/help_test.sh ${HELMSMAN_BIN_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties("help: every program and script prints its usage" PROPERTIES TIMEOUT 600)
+
 # lcm-spy (tools/helmsman-spy's class path) under Xvfb: the message view of a
 # world_state_t and a field's chart open without exceptions. Skipped (77)
 # only when java or javac is missing.

@@ -8,6 +8,7 @@
 // GCC misreads the early return of lcm-gen's decode of a short buffer once
 // it is inlined into these loops (msg_hash "may be used uninitialized").
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "common/cli.h"
 #include "common/lcm_guard.h"
 
 #include <algorithm>
@@ -64,7 +65,24 @@ void report(const std::string& what, const M& msg, int reps) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  const char* const usage =
+      "usage: helmsman_bench_guard\n"
+      "\n"
+      "Thread CPU time per message of lcm-gen's (hardened) decode and of decode_checked\n"
+      "for world states of 2, 10 and 50 ships and a command, best of 9 rounds.\n"
+      "  -h, --help  this text\n";
+  try {
+    const CliArgs args(argc, argv, CliSpec{{}, {"--help"}, {{"-h", "--help"}}, false, true});
+    if (args.flag("--help")) {
+      std::printf("%s", usage);
+      return 0;
+    }
+    if (!args.positional().empty()) throw UsageError("takes no arguments");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "helmsman_bench_guard: %s\n%s", e.what(), usage);
+    return 2;
+  }
   for (int ships : {2, 10, 50}) {
     world_state_t ws{};
     ws.run_id = "default-20261217-060000";

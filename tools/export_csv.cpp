@@ -1,5 +1,6 @@
 // helmsman_export_csv: ship tracks or events of a recorded run as CSV, and/or
 // a short run summary. Thin wiring around tools/lib (run_log, csv_export, run_summary).
+#include "common/cli.h"
 #include "tools/lib/csv_export.h"
 #include "tools/lib/run_log.h"
 #include "tools/lib/run_summary.h"
@@ -25,12 +26,12 @@ const char* const kUsage =
     "README.md, \"Data for researchers\", for every column. Numbers are shortest\n"
     "round-trip, so identical runs give identical files.\n"
     "\n"
-    "  -o FILE       write the CSV to FILE (default: standard output)\n"
-    "  --events      write the events table instead of the ship tracks\n"
-    "  --run-id ID   the run to export (default: run_id of the first SCENARIO)\n"
-    "  --summary     print a short run summary to standard output; the CSV is then\n"
-    "                only written when -o is given\n"
-    "  -h, --help    this text\n"
+    "  -o, --output FILE  write the CSV to FILE (default: standard output)\n"
+    "  --events           write the events table instead of the ship tracks\n"
+    "  --run-id ID        the run to export (default: run_id of the first SCENARIO)\n"
+    "  --summary          print a short run summary to standard output; the CSV is then\n"
+    "                     only written when -o is given\n"
+    "  -h, --help         this text\n"
     "\n"
     "Channels read: SCENARIO, WORLD_STATE, EVENTS, ROUTE_<ship>, TASK_<ship>,\n"
     "COMMAND_<ship>, CONTROL_HANDOVER.\n"
@@ -49,28 +50,25 @@ int main(int argc, char** argv) {
   helmsman::RunLogOptions options;
   options.load_plans = false;
   bool summary = false, events = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "-h" || a == "--help") {
+  try {
+    helmsman::CliSpec spec;
+    spec.valued = {"--output", "--run-id"};
+    spec.flags = {"--help", "--summary", "--events"};
+    spec.aliases = {{"-o", "--output"}, {"-h", "--help"}};
+    spec.dash_words_are_options = true;
+    const helmsman::CliArgs args(argc, argv, spec);
+    if (args.flag("--help")) {
       std::cout << kUsage;
       return 0;
-    } else if (a == "-o" || a == "--output") {
-      if (++i >= argc) return usage_error(a + " needs a file name");
-      out_path = argv[i];
-    } else if (a == "--run-id") {
-      if (++i >= argc) return usage_error("--run-id needs a value");
-      options.run_id = argv[i];
-    } else if (a == "--summary") {
-      summary = true;
-    } else if (a == "--events") {
-      events = true;
-    } else if (!a.empty() && a[0] == '-') {
-      return usage_error("unknown option " + a);
-    } else if (log_path.empty()) {
-      log_path = a;
-    } else {
-      return usage_error("more than one LOG given");
     }
+    out_path = args.get("--output", "");
+    options.run_id = args.get("--run-id", "");
+    summary = args.flag("--summary");
+    events = args.flag("--events");
+    if (args.positional().size() > 1) return usage_error("more than one LOG given");
+    if (!args.positional().empty()) log_path = args.positional().front();
+  } catch (const helmsman::UsageError& e) {
+    return usage_error(e.what());
   }
   if (log_path.empty()) return usage_error("no LOG given");
 

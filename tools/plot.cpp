@@ -1,5 +1,6 @@
 // helmsman_plot: SVG chart of a recorded run (tracks, hulls every 5 s, routes,
 // collisions, optional local plans). Thin wiring around tools/lib/svg_plot.
+#include "common/cli.h"
 #include "tools/lib/run_log.h"
 #include "tools/lib/svg_plot.h"
 
@@ -20,13 +21,14 @@ const char* const kUsage =
     "ship's track with its hull every 5 s of sim time, start and goal markers, the\n"
     "latest route (dashed), collisions, legend, scale bar and north arrow.\n"
     "\n"
-    "  -o FILE       the SVG to write (required)\n"
-    "  --run-id ID   the run to draw (default: run_id of the first SCENARIO)\n"
-    "  --at T,...    also draw each ship's chosen local plan at the ticks nearest\n"
-    "                these sim times [s] (needs PLANNER_DEBUG_<ship> in the log)\n"
-    "  --history S   hull outlines every S seconds of sim time (default 5)\n"
-    "  --title TEXT  title (default: the scenario name)\n"
-    "  -h, --help    this text\n"
+    "  -o, --output FILE  the SVG to write (required)\n"
+    "  --run-id ID        the run to draw (default: run_id of the first SCENARIO)\n"
+    "  --at T,...         also draw each ship's chosen local plan at the ticks nearest\n"
+    "                     these sim times [s] (needs PLANNER_DEBUG_<ship> in the log;\n"
+    "                     given more than once: all of them)\n"
+    "  --history S        hull outlines every S seconds of sim time (default 5)\n"
+    "  --title TEXT       title (default: the scenario name)\n"
+    "  -h, --help         this text\n"
     "\n"
     "Channels read: SCENARIO, WORLD_STATE, EVENTS, ROUTE_<ship>, TASK_<ship>,\n"
     "PLANNER_DEBUG_<ship> (with --at).\n"
@@ -52,39 +54,36 @@ int main(int argc, char** argv) {
   std::string log_path, out_path;
   helmsman::RunLogOptions options;
   helmsman::PlotOptions plot;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "-h" || a == "--help") {
+  try {
+    helmsman::CliSpec spec;
+    spec.valued = {"--output", "--run-id", "--title", "--history", "--at"};
+    spec.flags = {"--help"};
+    spec.aliases = {{"-o", "--output"}, {"-h", "--help"}};
+    spec.dash_words_are_options = true;
+    const helmsman::CliArgs args(argc, argv, spec);
+    if (args.flag("--help")) {
       std::cout << kUsage;
       return 0;
-    } else if (a == "-o" || a == "--output") {
-      if (++i >= argc) return usage_error(a + " needs a file name");
-      out_path = argv[i];
-    } else if (a == "--run-id") {
-      if (++i >= argc) return usage_error("--run-id needs a value");
-      options.run_id = argv[i];
-    } else if (a == "--title") {
-      if (++i >= argc) return usage_error("--title needs a value");
-      plot.title = argv[i];
-    } else if (a == "--history") {
-      if (++i >= argc || !parse_double(argv[i], plot.history_interval_s) || !(plot.history_interval_s > 0.0))
-        return usage_error("--history needs a time > 0 [s]");
-    } else if (a == "--at") {
-      if (++i >= argc) return usage_error("--at needs times, e.g. --at 30,60");
-      std::stringstream ss(argv[i]);
+    }
+    out_path = args.get("--output", "");
+    options.run_id = args.get("--run-id", "");
+    plot.title = args.get("--title", plot.title);
+    if (args.has("--history") &&
+        (!parse_double(args.get("--history", ""), plot.history_interval_s) || !(plot.history_interval_s > 0.0)))
+      return usage_error("--history needs a time > 0 [s]");
+    for (const std::string& times : args.all("--at")) {  // --at 30 --at 60 = --at 30,60
+      std::stringstream ss(times);
       std::string item;
       while (std::getline(ss, item, ',')) {
         double t = 0.0;
         if (!parse_double(item, t)) return usage_error("--at: not a time: '" + item + "'");
         plot.plan_times_s.push_back(t);
       }
-    } else if (!a.empty() && a[0] == '-') {
-      return usage_error("unknown option " + a);
-    } else if (log_path.empty()) {
-      log_path = a;
-    } else {
-      return usage_error("more than one LOG given");
     }
+    if (args.positional().size() > 1) return usage_error("more than one LOG given");
+    if (!args.positional().empty()) log_path = args.positional().front();
+  } catch (const helmsman::UsageError& e) {
+    return usage_error(e.what());
   }
   if (log_path.empty()) return usage_error("no LOG given");
   if (out_path.empty()) return usage_error("no output given (-o plot.svg)");

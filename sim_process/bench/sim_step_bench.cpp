@@ -2,6 +2,7 @@
 // many ships and long coastlines, to check that the collision pre-checks
 // keep the 10 Hz cycle cheap. Prints one line per configuration.
 //   usage: bench_sim_step [ticks]
+#include "common/cli.h"
 #include "sim_process/simulator.h"
 
 #include <chrono>
@@ -61,8 +62,33 @@ Scenario make(int n, int edges) {
 
 }  // namespace
 
+const char* const kUsage =
+    "usage: bench_sim_step [TICKS]\n"
+    "\n"
+    "Wall time of one simulator tick (no LCM) for 10, 100 and 500 ships and coasts\n"
+    "of 100, 10000 and 100000 edges, TICKS ticks each (default 1000). Prints CSV:\n"
+    "  ships,coast_edges,ticks,us_per_tick,collision_events\n"
+    "  -h, --help  this text\n";
+
 int main(int argc, char** argv) {
-  const int ticks = argc > 1 ? std::atoi(argv[1]) : 1000;
+  int ticks = 1000;
+  try {
+    const CliArgs args(argc, argv, CliSpec{{}, {"--help"}, {{"-h", "--help"}}, false, true});
+    if (args.flag("--help")) {
+      std::printf("%s", kUsage);
+      return 0;
+    }
+    if (args.positional().size() > 1) throw UsageError("expected at most one argument, TICKS");
+    if (!args.positional().empty()) {
+      char* end = nullptr;
+      const long n = std::strtol(args.positional()[0].c_str(), &end, 10);
+      if (*end != '\0' || n < 1) throw UsageError("TICKS: expected a whole number >= 1, got '" + args.positional()[0] + "'");
+      ticks = static_cast<int>(n);
+    }
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "bench_sim_step: %s\n%s", e.what(), kUsage);
+    return 2;
+  }
   std::printf("ships,coast_edges,ticks,us_per_tick,collision_events\n");
   for (int n : {10, 100, 500}) {
     for (int edges : {100, 10000, 100000}) {

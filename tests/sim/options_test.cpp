@@ -41,6 +41,9 @@ TEST_CASE("sim_process options: accepted forms", "[sim][options]") {
   }
   SECTION("--help") {
     CHECK(parse({"--help"}).help);
+    CHECK(parse({"-h"}).help);
+    CHECK(parse({"--bogus", "--help"}).help);  // help wins over a mistake elsewhere
+    CHECK(parse({"--scenario", "a.yaml", "--help"}).error.empty());
     const std::string h = sim_help_text();
     for (const char* ch : {"WORLD_STATE", "SCENARIO", "COMMAND_", "SIM_CONTROL", "CONTROL_HANDOVER", "HEARTBEAT",
                            "EVENTS", "Example"})
@@ -67,7 +70,7 @@ TEST_CASE("sim_process options: errors name the option and the problem", "[sim][
         "--on-autonomy-lost: expected 'end' or 'continue', got 'ignore'");
   CHECK(error_of(with({"--autonomy-lost-s", "-1"})) ==
         "--autonomy-lost-s: expected a positive number of seconds, got '-1'");
-  CHECK(error_of(with({"--bogus"})) == "unknown option '--bogus' (see --help)");
+  CHECK(error_of(with({"--bogus"})) == "--bogus: unknown option (see --help)");
   CHECK(error_of(with({"extra"})).find("'extra'") != std::string::npos);
   CHECK(error_of(with({"--run-id", "r2"})) == "--run-id: given more than once");
   CHECK(error_of(with({"--no-autonomy=yes"})) == "--no-autonomy: takes no value, got 'yes'");
