@@ -12,13 +12,28 @@ endif()
 
 option(HELMSMAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HELMSMAN_BUILD_TESTS "Build the Catch2 tests" ON)
-option(HELMSMAN_BUILD_BENCHMARKS "Build the benchmarks (never run by ctest)" ON)
+# On by default: the README's benchmark commands and tools/helmsman-bench-scale
+# use these binaries, and the tests run helmsman_bench_pingpong and every
+# program's --help.
+option(HELMSMAN_BUILD_BENCH "Build the benchmarks of bench/ (helmsman_bench_*; never run by ctest)" ON)
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# Flags per target, not global: every target of ours links both through
+# helmsman_target_flags(), so a third-party target added to the tree never
+# inherits them. Sanitizers need the same flags at compile and link time.
+add_library(helmsman_warnings INTERFACE)
+target_compile_options(helmsman_warnings INTERFACE -Wall -Wextra -Wpedantic)
+add_library(helmsman_sanitize INTERFACE)
 if(HELMSMAN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  target_compile_options(helmsman_sanitize INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(helmsman_sanitize INTERFACE -fsanitize=address,undefined)
 endif()
+# Call right after add_library / add_executable, before any other
+# target_link_libraries: the flags then come first on the command line, so a
+# target's own options (-fno-sanitize=vptr) come after and win.
+function(helmsman_target_flags target)
+  target_link_libraries(${target} PRIVATE helmsman_warnings helmsman_sanitize)
+endfunction()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
@@ -36,6 +51,9 @@ add_subdirectory(sim_process)
 add_subdirectory(logger)
 add_subdirectory(autonomy_process)
 add_subdirectory(tools)
+if(HELMSMAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 if(HELMSMAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

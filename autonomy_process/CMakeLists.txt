@@ -1,19 +1,12 @@
 # helmsman_autonomy: task planner, global planner, local planner (rule modules
-# and combiners). Library for tests, thin main for the process.
+# and combiners). Library for tests, thin main for the process. The autonomy
+# gets every navmesh in the SCENARIO message, so it never links CGAL.
 file(GLOB_RECURSE autonomy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER autonomy_sources EXCLUDE REGEX ".*/main\\.cpp$")
-list(FILTER autonomy_sources EXCLUDE REGEX ".*/bench/[^/]*\\.cpp$")
-if(autonomy_sources)
-  add_library(helmsman_autonomy STATIC ${autonomy_sources})
-  target_link_libraries(helmsman_autonomy PUBLIC helmsman_common Threads::Threads)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-    add_executable(autonomy_process main.cpp)
-    target_link_libraries(autonomy_process PRIVATE helmsman_autonomy)
-  endif()
-endif()
+add_library(helmsman_autonomy STATIC ${autonomy_sources})
+helmsman_target_flags(helmsman_autonomy)
+target_link_libraries(helmsman_autonomy PUBLIC helmsman_common Threads::Threads)
 
-# Benchmarks (never run by ctest): bench/*.cpp, left out of the library above.
-if(HELMSMAN_BUILD_BENCHMARKS AND TARGET helmsman_autonomy)
-  add_executable(helmsman_bench_combiner bench/bench_combiner.cpp)
-  target_link_libraries(helmsman_bench_combiner PRIVATE helmsman_autonomy)
-endif()
+add_executable(autonomy_process main.cpp)
+helmsman_target_flags(autonomy_process)
+target_link_libraries(autonomy_process PRIVATE helmsman_autonomy)

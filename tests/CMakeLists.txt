@@ -5,6 +5,7 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 add_library(helmsman_catch_main OBJECT catch_main.cpp)
+helmsman_target_flags(helmsman_catch_main)
 target_link_libraries(helmsman_catch_main PUBLIC Catch2::Catch2)
 
 set(area_libs_common helmsman_common)
@@ -24,19 +25,15 @@ foreach(area common sim autonomy tools navmesh integration budget fuzz view)
   # *_test.cpp plus support files (fixtures, the process harness) of the folder
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(NOT srcs)
-    continue()
+    message(FATAL_ERROR "tests/${area}/: no test sources")
   endif()
-  set(ok TRUE)
-  foreach(lib ${area_libs_${area}})
-    if(NOT TARGET ${lib})
-      set(ok FALSE)
-    endif()
-  endforeach()
-  if(NOT ok)
-    message(WARNING "tests/${area}: library missing, tests not built")
-    continue()
+  if(area STREQUAL "integration" AND NOT HELMSMAN_BUILD_BENCH)
+    # It runs helmsman_bench_pingpong, which HELMSMAN_BUILD_BENCH=OFF does not build.
+    list(FILTER srcs EXCLUDE REGEX ".*/pingpong_test\\.cpp$")
+    message(STATUS "helmsman: HELMSMAN_BUILD_BENCH=OFF: tests/integration/pingpong_test.cpp left out")
   endif()
   add_executable(test_${area} ${srcs} $<TARGET_OBJECTS:helmsman_catch_main>)
+  helmsman_target_flags(test_${area})
   target_link_libraries(test_${area} PRIVATE ${area_libs_${area}} Catch2::Catch2)
   target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${area} PRIVATE
@@ -92,7 +89,7 @@ find_program(HELMSMAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT HELMSMAN_PYTHON3)
   find_program(HELMSMAN_PYTHON3 python3)
 endif()
-if(HELMSMAN_PYTHON3 AND TARGET helmsman_view)
+if(HELMSMAN_PYTHON3)
   add_test(NAME view_browser
     COMMAND ${HELMSMAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view/view_browser_test.py
       --build-dir ${CMAKE_BINARY_DIR} --source-dir ${PROJECT_SOURCE_DIR}

@@ -68,7 +68,7 @@ bad "--history needs a time > 0" "$bin_dir/helmsman_plot" LOG -o x.svg --history
 bad "--at: not a time: 'x'" "$bin_dir/helmsman_plot" LOG -o x.svg --at 1 --at x
 bad "--run-id: given more than once" "$bin_dir/sim_process" --scenario a.yaml --run-id a --run-id b
 bad "--bogus: unknown option" "$bin_dir/sim_process" --bogus
-bad "TICKS: expected a whole number" "$bin_dir/bench_sim_step" 0
+[ -x "$bin_dir/helmsman_bench_sim_step" ] && bad "TICKS: expected a whole number" "$bin_dir/helmsman_bench_sim_step" 0
 
 echo "$programs programs, $scripts scripts: $((count - fail)) passed, $fail failed"
 [ "$programs" -ge 10 ] || { echo "FAIL: only $programs programs in $bin_dir"; exit 1; }

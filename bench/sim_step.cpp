@@ -1,7 +1,7 @@
 // Benchmark (never run by the tests): wall time of one simulator tick for
 // many ships and long coastlines, to check that the collision pre-checks
 // keep the 10 Hz cycle cheap. Prints one line per configuration.
-//   usage: bench_sim_step [ticks]
+//   usage: helmsman_bench_sim_step [ticks]
 #include "common/cli.h"
 #include "sim_process/simulator.h"
 
@@ -63,7 +63,7 @@ Scenario make(int n, int edges) {
 }  // namespace
 
 const char* const kUsage =
-    "usage: bench_sim_step [TICKS]\n"
+    "usage: helmsman_bench_sim_step [TICKS]\n"
     "\n"
     "Wall time of one simulator tick (no LCM) for 10, 100 and 500 ships and coasts\n"
     "of 100, 10000 and 100000 edges, TICKS ticks each (default 1000). Prints CSV:\n"
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
       ticks = static_cast<int>(n);
     }
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "bench_sim_step: %s\n%s", e.what(), kUsage);
+    std::fprintf(stderr, "helmsman_bench_sim_step: %s\n%s", e.what(), kUsage);
     return 2;
   }
   std::printf("ships,coast_edges,ticks,us_per_tick,collision_events\n");
