@@ -69,7 +69,7 @@ class AutonomyCore {
 
   const std::string& ship() const { return ship_; }
   int64_t last_tick() const { return last_tick_; }
-  // Name of the combiner in use (vessel class parameter `combiner.kind`).
+  // Name of the combiner in use (vessel class key `combiner`).
   std::string combiner_name() const;
   // Own class's navmesh and local planner (null before the scenario): for
   // the per-cycle query budget of the tests.

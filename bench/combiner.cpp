@@ -1,4 +1,4 @@
-// helmsman_bench_combiner: cycle time of the combiners (issue 4: the
+// helmsman_bench_combiner: cycle time of the combiners (the target: the
 // thesis's full search tree of 9^5 nodes, dt = 5 s, t_max = 25 s, took
 // ~10 s; the helmsman runs at 10 Hz, so a cycle must fit well inside
 // 100 ms on one core, aim < 5 ms). Never run by the tests.

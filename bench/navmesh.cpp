@@ -1,6 +1,7 @@
 // helmsman_bench_navmesh: navmesh generation and route query benchmark
-// (issue 5 targets: 100k coastline vertices meshed with clearance in < 2 s,
-// a route query in < 1 ms). Never run by the tests.
+// (targets: 100k coastline vertices meshed with clearance in < 2 s, so a
+// real coast loads at scenario start without a wait, and a route query in
+// < 1 ms, so replanning fits in a 10 Hz cycle). Never run by the tests.
 //
 // Synthetic seas: star-shaped islands of 100 vertices each (radius a sum of
 // a few harmonics plus jitter, seeded deterministically) on a jittered grid

@@ -1,4 +1,4 @@
-// Navigation mesh generation with CGAL 5.5 (issue 5; navmesh_generator.h).
+// Navigation mesh generation with CGAL 5.5 (the contract: navmesh_generator.h).
 //
 // Water = (area shrunk by r) \ (land grown by r), r = clearance. Growing is
 // the Minkowski sum with a disc polygon D that circumscribes the circle of

@@ -1,6 +1,7 @@
-// Navigation mesh generation from coastlines with CGAL (issue 5; the thesis
-// draws meshes by hand and names automatic, ship-specific generation as
-// future work in ch. 4.1.1.4, 4.3 and 6).
+// Navigation mesh generation from coastlines with CGAL, so that a scenario
+// or an imported real coast needs no hand-drawn mesh and each vessel class
+// gets a mesh of its own clearance (the thesis draws meshes by hand and names
+// automatic, ship-specific generation as future work in ch. 4.1.1.4, 4.3 and 6).
 //
 // Water = area shrunk by the clearance minus the land grown by the
 // clearance (Minkowski sums with a disc polygon); it is triangulated
@@ -99,8 +100,9 @@ struct NavMeshGenStats {
   std::size_t dropped_slivers = 0;    // water polygons thinner than the NavMesh tolerance, dropped
 };
 
-// Clearance of a vessel class: half its beam plus its margin (issue 5), so a
-// large ship gets a narrower mesh than a small one.
+// Clearance of a vessel class: half its beam plus its margin, so a large
+// ship gets a narrower mesh than a small one and no route takes a hull
+// closer to land than its margin.
 inline double clearance_for(const VesselClass& c) { return 0.5 * c.beam_m + c.clearance_margin_m; }
 
 // The disc polygon the land is grown by: counter-clockwise, centred on the

@@ -1,6 +1,6 @@
-// helmsman_import_coast: imports real coastlines into a scenario (issue 5
-// part 4). A developer runs it; its output scenarios are committed, so CI
-// needs no GMT.
+// helmsman_import_coast: imports real coastlines into a scenario, so that
+// ships can be simulated on real coasts. A developer runs it; its output
+// scenarios are committed, so CI needs no GMT.
 //
 //   helmsman_import_coast --center LON,LAT --size LENGTH_M,WIDTH_M --out FILE.yaml
 //                         [--name NAME] [--description TEXT] [--append FILE.yaml]

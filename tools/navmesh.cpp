@@ -1,5 +1,5 @@
 // helmsman_navmesh: generates the navigation mesh of a scenario for one
-// vessel class (issue 5) and writes it as a YAML `navmesh:` block plus an
+// vessel class and writes it as a YAML `navmesh:` block plus an
 // SVG preview.
 //
 //   helmsman_navmesh --scenario FILE --class NAME --out FILE.yaml [--svg FILE.svg]

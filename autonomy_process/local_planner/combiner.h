@@ -1,8 +1,9 @@
 // The combiner of the local planner (thesis ch. 4.1.1.5, 4.2.4.4): runs last
 // in each cycle and alone turns the behaviour data of all modules into the
 // ship's command. Abstract so that a vessel class can choose its combiner by
-// name: "potential_field" (alg. 8, combiners/potential_field_combiner.h);
-// the search-tree combiner (SPEC section 4, future work) goes beside it.
+// name (vessel class key `combiner`): "potential_field" (alg. 8,
+// combiners/potential_field_combiner.h) or "search_tree" (SPEC section 4,
+// combiners/search_tree_combiner.h); make_combiner() below builds one.
 #pragma once
 
 #include "autonomy_process/local_planner/behavior.h"

@@ -1,4 +1,4 @@
-// helmsman_import_coast (tools/import_coast.cpp, issue 5 part 4): the ENU
+// helmsman_import_coast (tools/import_coast.cpp, real coasts): the ENU
 // projection and the import of a small shoreline file (the format of
 // `gmt coast -W -M`, committed in tests/navmesh/data, so no GMT is needed)
 // into a scenario that loads, with `navmesh: auto`.

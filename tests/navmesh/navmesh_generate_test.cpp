@@ -1,4 +1,4 @@
-// Navmesh generation with CGAL (issue 5, navmesh_generator.h): convexity,
+// Navmesh generation with CGAL (navmesh_generator.h): convexity,
 // coverage, clearance, validation by NavMesh and routes on generated meshes.
 #include "common/navmesh.h"
 #include "common/navmesh_generator.h"
