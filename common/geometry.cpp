@@ -1,6 +1,7 @@
 #include "common/geometry.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <numeric>
 #include <set>
 
@@ -11,6 +12,26 @@ double normalize_angle(double a_rad) {
   if (a <= -kPi) a += 2.0 * kPi;
   if (a > kPi) a -= 2.0 * kPi;
   return a;
+}
+
+double nautical_deg_to_heading_rad(double course_deg) { return normalize_angle((90.0 - course_deg) * kPi / 180.0); }
+
+double heading_rad_to_nautical_deg(double heading_rad) {
+  double deg = std::fmod(90.0 - heading_rad * 180.0 / kPi, 360.0);
+  if (deg < 0) deg += 360.0;
+  return deg >= 360.0 ? 0.0 : deg;
+}
+
+std::string format_nautical_course(double heading_rad) {
+  // Rounded to 0.1 deg first, so that 359.96 reads "000", not "360".
+  double deg = std::round(heading_rad_to_nautical_deg(heading_rad) * 10.0) / 10.0;
+  if (deg >= 360.0) deg -= 360.0;
+  char buf[16];
+  if (deg == std::floor(deg))
+    std::snprintf(buf, sizeof buf, "%03d", static_cast<int>(deg));
+  else
+    std::snprintf(buf, sizeof buf, "%05.1f", deg);
+  return buf;
 }
 
 Vec2 closest_point_on_segment(const Vec2& p, const Vec2& a, const Vec2& b) {

@@ -20,6 +20,17 @@ constexpr double kPi = 3.14159265358979323846;
 // Angle wrapped to (-pi, pi].
 double normalize_angle(double a_rad);
 
+// The one conversion between what people type and read (nautical course:
+// degrees, 0 = north, clockwise) and what every message and computation
+// uses (world heading: radians, 0 = east, counter-clockwise). Used only at
+// the edges (helmsman_ctl, helmsman_view, event texts).
+// Course [deg] (any value) -> heading [rad] in (-pi, pi].
+double nautical_deg_to_heading_rad(double course_deg);
+// Heading [rad] (any value) -> course [deg] in [0, 360).
+double heading_rad_to_nautical_deg(double heading_rad);
+// The course as people write it: three digits, "090", "005", "359.5".
+std::string format_nautical_course(double heading_rad);
+
 // Unit vector of heading psi.
 inline Vec2 heading_vector(double psi_rad) { return {std::cos(psi_rad), std::sin(psi_rad)}; }
 

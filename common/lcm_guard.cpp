@@ -141,7 +141,7 @@ std::string validate(const control_handover_t& m) {
 
 std::string validate(const event_t& m) {
   Check c;
-  c.in_range("kind", m.kind, event_t::KIND_INFO, event_t::KIND_CONTROL_CHANGED);
+  c.in_range("kind", m.kind, event_t::KIND_INFO, event_t::KIND_CONTROL_REJECTED);
   c.coordinate("x_m", m.x_m);
   c.coordinate("y_m", m.y_m);
   return c.result();
@@ -250,9 +250,29 @@ std::string validate(const scenario_t& m) {
 
 std::string validate(const sim_control_t& m) {
   Check c;
-  c.in_range("action", m.action, sim_control_t::ACTION_PAUSE, sim_control_t::ACTION_REMOVE_SHIP);
-  // The simulator answers steps < 1 and speed factors <= 0 with its own warning.
+  // SEEK is for helmsman_replay; the simulator rejects it, as it rejects
+  // steps < 1 and speed factors <= 0, with an answer to the sender.
+  c.in_range("action", m.action, sim_control_t::ACTION_PAUSE, sim_control_t::ACTION_SEEK);
   if (m.action == sim_control_t::ACTION_SET_SPEED_FACTOR) c.finite("speed_factor", m.speed_factor);
+  return c.result();
+}
+
+std::string validate(const sim_status_t& m) {
+  Check c;
+  c.in_range("tick", m.tick, 0, INT64_MAX);
+  c.in_range("clock_mode", m.clock_mode, sim_status_t::CLOCK_MODE_LOCKSTEP, sim_status_t::CLOCK_MODE_REALTIME);
+  c.in_range("phase", m.phase, sim_status_t::PHASE_STARTING, sim_status_t::PHASE_FINISHED);
+  c.positive("speed_factor", m.speed_factor);
+  c.count("num_ships", m.num_ships, m.ships);
+  check_each(c, "ships", m.ships, [](const ship_status_t& s) {
+    Check n;
+    if (s.name.empty()) n.fail("name is empty");
+    n.in_range("control_mode", s.control_mode, ship_state_t::CONTROL_AUTONOMOUS, ship_state_t::CONTROL_COURSE_KEEPING);
+    n.in_range("lag_ticks", s.lag_ticks, -1, INT32_MAX);
+    n.in_range("max_lag_ticks", s.max_lag_ticks, -1, INT32_MAX);
+    n.nested("task", check_task_body(s.task));
+    return n.result();
+  });
   return c.result();
 }
 
@@ -280,7 +300,7 @@ std::optional<std::string> peek_run_id(const void* data, std::size_t size) {
   static const int64_t kHashes[] = {
       command_t::getHash(),   control_handover_t::getHash(), event_t::getHash(),   heartbeat_t::getHash(),
       planner_debug_t::getHash(), route_t::getHash(),        scenario_t::getHash(), sim_control_t::getHash(),
-      task_t::getHash(),      world_state_t::getHash()};
+      sim_status_t::getHash(),    task_t::getHash(),         world_state_t::getHash()};
   const auto* b = static_cast<const unsigned char*>(data);
   auto be = [b](std::size_t at, int n) {
     uint64_t v = 0;

@@ -26,6 +26,7 @@
 #include "helmsman/route_t.hpp"
 #include "helmsman/scenario_t.hpp"
 #include "helmsman/sim_control_t.hpp"
+#include "helmsman/sim_status_t.hpp"
 #include "helmsman/task_t.hpp"
 #include "helmsman/world_state_t.hpp"
 
@@ -59,6 +60,7 @@ std::string validate(const planner_debug_t& m);
 std::string validate(const route_t& m);
 std::string validate(const scenario_t& m);
 std::string validate(const sim_control_t& m);
+std::string validate(const sim_status_t& m);
 std::string validate(const task_t& m);
 std::string validate(const world_state_t& m);
 

@@ -20,7 +20,7 @@ Polygon from_message(const polygon_t& msg) {
 }
 
 task_t to_message(const Task& task, const std::string& ship, const std::string& run_id, int64_t utime) {
-  task_t m;
+  task_t m{};  // request_id 0, sender "": no request
   m.utime = utime;
   m.run_id = run_id;
   m.ship = ship;

@@ -3,6 +3,7 @@
 #include <lcm/lcm.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -60,6 +61,30 @@ const char* to_string(TaskKind k) {
     case TaskKind::shuttle: return "shuttle";
   }
   return "unknown";
+}
+
+std::string describe_task(const Task& task) {
+  auto point = [](const Vec2& p) {
+    std::ostringstream os;
+    os << "(" << std::round(p.x() * 10.0) / 10.0 << ", " << std::round(p.y() * 10.0) / 10.0 << ")";
+    return os.str();
+  };
+  std::string s;
+  switch (task.kind) {
+    case TaskKind::none: return "none";
+    case TaskKind::move_to: s = "move to"; break;
+    case TaskKind::waypoints: s = "waypoints"; break;
+    case TaskKind::shuttle: s = "shuttle"; break;
+  }
+  for (std::size_t i = 0; i < task.points_m.size(); ++i)
+    s += (task.kind == TaskKind::shuttle && i > 0 ? " <-> " : " ") + point(task.points_m[i]);
+  if (task.kind == TaskKind::waypoints && task.loop) s += " loop";
+  if (task.dwell_s > 0.0) {
+    std::ostringstream os;
+    os << ", dwell " << task.dwell_s << " s";
+    s += os.str();
+  }
+  return s;
 }
 
 Polygon Tsa::outline() const {

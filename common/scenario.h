@@ -81,6 +81,10 @@ struct Task {
   bool unreachable_expected = false;
 };
 
+// One line for people: "none", "move to (1500, 200)", "waypoints (0, 0) (900, 0)
+// loop", "shuttle (0, 0) <-> (900, 0), dwell 30 s" (metres, rounded to 0.1).
+std::string describe_task(const Task& task);
+
 struct Ship {
   std::string name;
   std::string vessel_class;  // key into Scenario::classes

@@ -15,6 +15,7 @@ void LcmSimBus::publish(const scenario_t& msg) { lcm_.publish(sim_channels::kSce
 void LcmSimBus::publish(const world_state_t& msg) { lcm_.publish(sim_channels::kWorldState, &msg); }
 void LcmSimBus::publish(const event_t& msg) { lcm_.publish(sim_channels::kEvents, &msg); }
 void LcmSimBus::publish(const heartbeat_t& msg) { lcm_.publish(sim_channels::kHeartbeat, &msg); }
+void LcmSimBus::publish(const sim_status_t& msg) { lcm_.publish(sim_channels::kSimStatus, &msg); }
 
 void add_sim_routes(MessageGuard& guard, Simulator& sim) {
   Simulator* s = &sim;
@@ -24,6 +25,8 @@ void add_sim_routes(MessageGuard& guard, Simulator& sim) {
                              kSimQueueCapacity);
   guard.route<control_handover_t>(sim_channels::kControlHandover,
                                   [s](const control_handover_t& m) { s->on_handover(m); }, kSimQueueCapacity);
+  guard.route<task_t>(sim_channels::kTaskPrefix, [s](const task_t& m) { s->on_task(m); }, kSimQueueCapacity,
+                      /*prefix=*/true);
   guard.route<heartbeat_t>(sim_channels::kHeartbeat, [s](const heartbeat_t& m) { s->on_heartbeat(m); },
                            kSimQueueCapacity);
   guard.route<event_t>(sim_channels::kEvents, [s](const event_t& m) { s->on_event(m); }, kSimQueueCapacity);

@@ -20,6 +20,7 @@ class LcmSimBus : public SimBus {
   void publish(const world_state_t& msg) override;
   void publish(const event_t& msg) override;
   void publish(const heartbeat_t& msg) override;
+  void publish(const sim_status_t& msg) override;
 
  private:
   lcm::LCM& lcm_;
@@ -30,7 +31,7 @@ class LcmSimBus : public SimBus {
 constexpr int kSimQueueCapacity = 1000;
 
 // The simulator's inputs as guarded routes: COMMAND_<ship>, SIM_CONTROL,
-// CONTROL_HANDOVER, HEARTBEAT and EVENTS, each decoded and validated before
+// CONTROL_HANDOVER, TASK_<ship>, HEARTBEAT and EVENTS, each decoded and validated before
 // it reaches the Simulator's handler (tests feed bytes to guard.handle()).
 void add_sim_routes(MessageGuard& guard, Simulator& sim);
 // A guard whose drop warnings the simulator publishes as WARNING events.

@@ -132,12 +132,15 @@ run.lag_warning_after_s; statistics in an INFO event at the end).
 Publishes:
   SCENARIO          scenario_t     at start and every second (wall)
   WORLD_STATE       world_state_t  every tick (tick 0 = initial state; utime = tick * dt)
-  EVENTS            event_t        collisions, warnings, control changes, RUN_END
+  EVENTS            event_t        collisions, warnings, control changes, RUN_END, and the
+                                   answer to every control message (CONTROL_ACCEPTED / _REJECTED)
   HEARTBEAT         heartbeat_t    process "sim_process", every second (wall)
+  SIM_STATUS        sim_status_t   clock, ships' control, task and lag; with every heartbeat
 Reads:
   COMMAND_<ship>    command_t           steering command answering a tick
   SIM_CONTROL       sim_control_t       pause, resume, step N, speed factor, stop, remove ship
   CONTROL_HANDOVER  control_handover_t  autonomous / manual / course keeping
+  TASK_<ship>       task_t              a ship's new task (answered; its autonomy plans it)
   HEARTBEAT         heartbeat_t         READY/RUNNING of each ship's autonomy (before tick 0)
   EVENTS            event_t             KIND_TASK_DONE from an autonomy process
 

@@ -1,5 +1,6 @@
 #include "sim_process/simulator.h"
 
+#include "common/control_ack.h"
 #include "common/lag_stats.h"
 #include "common/messages.h"
 #include "sim_process/sim_channels.h"
@@ -111,6 +112,7 @@ Simulator::Simulator(Scenario scenario, SimConfig config, SimBus& bus)
     s.kin.heading_rad = normalize_angle(sh.heading_rad);
     s.kin.speed_mps = sh.speed_mps;
     s.control = sh.control;
+    s.task = sh.task;
     s.held = hold_command(s.kin.heading_rad, s.kin.speed_mps, it->second);
     ships_.push_back(s);
   }
@@ -158,84 +160,101 @@ void Simulator::on_command(const command_t& m) {
 }
 
 void Simulator::on_sim_control(const sim_control_t& m) {
-  if (m.run_id != config_.run_id || phase_ == Phase::finished) return;
+  if (m.run_id != config_.run_id) return;
+  const std::string action = sim_control_action_name(m.action);
+  auto accept = [&](const std::string& ship, const std::string& detail) {
+    answer(true, action, m.request_id, m.sender, ship, detail);
+  };
+  auto reject = [&](const std::string& ship, const std::string& why) {
+    answer(false, action, m.request_id, m.sender, ship, why);
+  };
+  if (phase_ == Phase::finished) return reject(m.ship, "the run has ended");
+  const std::string at_tick = " at tick " + std::to_string(tick_);
   switch (m.action) {
     case sim_control_t::ACTION_PAUSE:
       paused_ = true;
       pending_steps_ = 0;
       next_paused_publish_s_ = -kInf;
-      publish_event(event_t::KIND_INFO, "", "", "paused at tick " + std::to_string(tick_));
-      break;
+      return accept("", "paused" + at_tick);
     case sim_control_t::ACTION_RESUME:
       paused_ = false;
       pending_steps_ = 0;
       reset_wait_ = true;
-      publish_event(event_t::KIND_INFO, "", "", "resumed at tick " + std::to_string(tick_));
-      break;
+      return accept("", "resumed" + at_tick);
     case sim_control_t::ACTION_STEP:
-      if (m.steps < 1) {
-        publish_event(event_t::KIND_WARNING, "", "", "step: steps must be >= 1, got " + std::to_string(m.steps));
-        break;
-      }
+      if (m.steps < 1) return reject("", "steps must be >= 1, got " + std::to_string(m.steps));
       paused_ = true;
       pending_steps_ += m.steps;
       reset_wait_ = true;
-      break;
+      return accept("", "stepping " + std::to_string(m.steps) + " ticks from tick " + std::to_string(tick_) +
+                            ", then paused");
     case sim_control_t::ACTION_SET_SPEED_FACTOR:
-      if (!positive_finite(m.speed_factor)) {
-        publish_event(event_t::KIND_WARNING, "", "",
-                      "speed factor must be > 0, got " + format_number(m.speed_factor) + "; ignored");
-        break;
-      }
+      if (!positive_finite(m.speed_factor))
+        return reject("", "speed factor must be > 0, got " + format_number(m.speed_factor));
+      if (scenario_.run.clock == ClockMode::lockstep)
+        return reject("", "a lock-step run has no speed factor: it runs as fast as every autonomy answers "
+                          "(run.clock: lockstep)");
       speed_factor_ = m.speed_factor;
       reset_wait_ = true;
-      publish_event(event_t::KIND_INFO, "", "",
-                    "speed factor " + format_number(speed_factor_) +
-                        (scenario_.run.clock == ClockMode::lockstep ? " (no effect in lock-step mode)" : ""));
-      break;
+      return accept("", "speed factor " + format_number(speed_factor_) + at_tick);
     case sim_control_t::ACTION_STOP:
+      accept("", "stopping" + at_tick);  // before RUN_END, so the sender hears it
       request_stop("stopped by SIM_CONTROL");
-      break;
+      return;
     case sim_control_t::ACTION_REMOVE_SHIP: {
       auto it = std::find_if(ships_.begin(), ships_.end(), [&](const SimShip& s) { return s.name == m.ship; });
-      if (it == ships_.end()) {
-        publish_event(event_t::KIND_WARNING, m.ship, "", "remove: unknown ship '" + m.ship + "'");
-        break;
-      }
+      if (it == ships_.end()) return reject(m.ship, "unknown ship '" + m.ship + "'");
       const Vec2 where = it->kin.position_m;
       ships_.erase(it);
       auto& sc_ships = scenario_.ships;
       sc_ships.erase(std::remove_if(sc_ships.begin(), sc_ships.end(), [&](const Ship& s) { return s.name == m.ship; }),
                      sc_ships.end());
       reset_wait_ = true;
-      publish_event(event_t::KIND_SHIP_REMOVED, m.ship, "", "removed at tick " + std::to_string(tick_), where);
-      break;
+      accept(m.ship, "removed" + at_tick);
+      publish_event(event_t::KIND_SHIP_REMOVED, m.ship, "", "removed" + at_tick, where);
+      return;
     }
+    case sim_control_t::ACTION_SEEK:
+      return reject("", "seek works in helmsman_replay only; a live run cannot jump in time");
     default:
-      publish_event(event_t::KIND_WARNING, "", "", "unknown SIM_CONTROL action " + std::to_string(m.action));
+      return reject("", "unknown SIM_CONTROL action " + std::to_string(m.action));
   }
 }
 
 void Simulator::on_handover(const control_handover_t& m) {
-  if (m.run_id != config_.run_id || phase_ == Phase::finished) return;
+  if (m.run_id != config_.run_id) return;
+  auto reject = [&](const std::string& why) { answer(false, kHandoverActionName, m.request_id, m.sender, m.ship, why); };
+  if (phase_ == Phase::finished) return reject("the run has ended");
   SimShip* s = find_ship_mut(m.ship);
-  if (!s) {
-    publish_event(event_t::KIND_WARNING, m.ship, "", "handover: unknown ship '" + m.ship + "'");
-    return;
-  }
+  if (!s) return reject("unknown ship '" + m.ship + "'");
   if (m.mode != ship_state_t::CONTROL_AUTONOMOUS && m.mode != ship_state_t::CONTROL_MANUAL &&
-      m.mode != ship_state_t::CONTROL_COURSE_KEEPING) {
-    publish_event(event_t::KIND_WARNING, s->name, "", "handover: unknown mode " + std::to_string(m.mode));
-    return;
-  }
+      m.mode != ship_state_t::CONTROL_COURSE_KEEPING)
+    return reject("unknown mode " + std::to_string(m.mode));
+  if (std::isinf(m.course_rad) || std::isinf(m.speed_mps)) return reject("course and speed must be finite");
   // Manual without an ordered course or speed (NaN, as `helmsman_ctl handover
   // SHIP manual` sends): keep the current one.
   const double course = std::isfinite(m.course_rad) ? m.course_rad : s->kin.heading_rad;
   const double speed = std::isfinite(m.speed_mps) ? m.speed_mps : s->kin.speed_mps;
-  set_control(*s, static_cast<ControlMode>(m.mode), course, speed);
+  const std::string text = set_control(*s, static_cast<ControlMode>(m.mode), course, speed);
+  answer(true, kHandoverActionName, m.request_id, m.sender, s->name, text);
 }
 
-void Simulator::set_control(SimShip& s, ControlMode mode, double course_rad, double speed_mps) {
+void Simulator::on_task(const task_t& m) {
+  if (m.run_id != config_.run_id) return;
+  auto reject = [&](const std::string& why) { answer(false, kTaskActionName, m.request_id, m.sender, m.ship, why); };
+  if (phase_ == Phase::finished) return reject("the run has ended");
+  SimShip* s = find_ship_mut(m.ship);
+  if (!s) return reject("unknown ship '" + m.ship + "'");
+  if (config_.no_autonomy) return reject("no autonomy process plans tasks in this run (--no-autonomy)");
+  s->task = from_message(m);
+  s->task_done = false;
+  std::string text = describe_task(s->task);
+  if (s->control != ControlMode::autonomous)
+    text += " (planned once " + s->name + " is autonomous again; now " + to_string(s->control) + ")";
+  answer(true, kTaskActionName, m.request_id, m.sender, s->name, text);
+}
+
+std::string Simulator::set_control(SimShip& s, ControlMode mode, double course_rad, double speed_mps) {
   const VesselClass& c = *s.vessel_class;
   std::string text = std::string("control: ") + to_string(mode);
   switch (mode) {
@@ -244,7 +263,9 @@ void Simulator::set_control(SimShip& s, ControlMode mode, double course_rad, dou
       const double v = std::clamp(speed_mps, c.v_min_mps, c.v_max_mps);
       const double psi = normalize_angle(course_rad);
       s.held = hold_command(psi, v, c);
-      text += " (course " + format_number(psi) + " rad, speed " + format_number(v) + " m/s)";
+      text += " (course " + format_nautical_course(psi) + ", speed " + format_number(v) + " m/s";
+      if (v != speed_mps) text += ", ordered " + format_number(speed_mps) + " m/s: the class limit";
+      text += ")";
       break;
     }
     case ControlMode::course_keeping:
@@ -271,6 +292,7 @@ void Simulator::set_control(SimShip& s, ControlMode mode, double course_rad, dou
     if (sh.name == s.name) sh.control = mode;
   reset_wait_ = true;
   publish_event(event_t::KIND_CONTROL_CHANGED, s.name, "", text, s.kin.position_m);
+  return text;
 }
 
 void Simulator::on_heartbeat(const heartbeat_t& m) {
@@ -291,6 +313,14 @@ void Simulator::on_event(const event_t& m) {
   if (m.run_id != config_.run_id || m.kind != event_t::KIND_TASK_DONE) return;
   if (m.source == sim_channels::kProcessName) return;
   if (SimShip* s = find_ship_mut(m.ship)) s->task_done = true;
+}
+
+void Simulator::answer(bool accepted, const std::string& action, int64_t request_id, const std::string& sender,
+                       const std::string& ship, const std::string& detail) {
+  const SimShip* s = find_ship(ship);
+  publish_event(accepted ? event_t::KIND_CONTROL_ACCEPTED : event_t::KIND_CONTROL_REJECTED, ship, sender,
+                format_control_ack_text(action, request_id, detail), s ? s->kin.position_m : Vec2::Zero());
+  if (accepted) publish_status();
 }
 
 // ---------------------------------------------------------------- wall-clock driver
@@ -449,8 +479,9 @@ void Simulator::measure_lag() {
   for (SimShip& s : ships_) {
     if (!autonomy_drives(s) || s.collided) continue;
     const int64_t answered = s.last_command_tick >= 0 ? s.last_command_tick : s.driven_since_tick;
-    const int64_t lag = std::max<int64_t>(0, tick_ - answered);
+    const int64_t lag = current_lag(s);
     s.lag_ticks.push_back(static_cast<int32_t>(std::min<int64_t>(lag, std::numeric_limits<int32_t>::max())));
+    s.max_lag_ticks = std::max(s.max_lag_ticks, s.lag_ticks.back());
     if (lag > run.lag_warning_ticks) {
       if (s.lag_high_since_tick < 0) s.lag_high_since_tick = tick_;
       if (!s.lag_warned && tick_ - s.lag_high_since_tick >= after_ticks) {
@@ -773,6 +804,41 @@ void Simulator::publish_heartbeat(int8_t state) {
   h.tick = tick_;
   bus_.publish(h);
   next_heartbeat_s_ = last_poll_s_ + config_.heartbeat_period_s;
+  publish_status();
+}
+
+void Simulator::publish_status() { bus_.publish(status()); }
+
+int64_t Simulator::current_lag(const SimShip& s) const {
+  const int64_t answered = s.last_command_tick >= 0 ? s.last_command_tick : s.driven_since_tick;
+  return std::max<int64_t>(0, tick_ - answered);
+}
+
+sim_status_t Simulator::status() const {
+  sim_status_t m{};
+  m.utime = to_utime(time_s());
+  m.run_id = config_.run_id;
+  m.tick = tick_;
+  m.clock_mode = scenario_.run.clock == ClockMode::lockstep ? sim_status_t::CLOCK_MODE_LOCKSTEP : sim_status_t::CLOCK_MODE_REALTIME;
+  m.phase = phase_ == Phase::starting  ? sim_status_t::PHASE_STARTING
+            : phase_ == Phase::running ? sim_status_t::PHASE_RUNNING
+                                       : sim_status_t::PHASE_FINISHED;
+  m.paused = paused_;
+  m.speed_factor = speed_factor_;
+  for (const SimShip& s : ships_) {
+    ship_status_t st{};
+    st.name = s.name;
+    st.control_mode = static_cast<int8_t>(s.control);
+    st.collided = s.collided;
+    st.task = to_message(s.task, s.name, config_.run_id, m.utime);
+    st.task_done = s.task_done;
+    const bool driven = autonomy_drives(s) && phase_ != Phase::starting;
+    st.lag_ticks = driven ? static_cast<int32_t>(std::min<int64_t>(current_lag(s), INT32_MAX)) : -1;
+    st.max_lag_ticks = driven ? s.max_lag_ticks : -1;
+    m.ships.push_back(st);
+  }
+  m.num_ships = static_cast<int32_t>(m.ships.size());
+  return m;
 }
 
 SimShip* Simulator::find_ship_mut(const std::string& name) {

@@ -15,12 +15,23 @@
 //             WORLD_STATE  world_state_t every tick (tick 0 = initial state), resent while waiting
 //             EVENTS       event_t       collisions, warnings, control changes, RUN_END
 //             HEARTBEAT    heartbeat_t   process "sim_process", every heartbeat_period_s (wall)
+//             SIM_STATUS   sim_status_t  clock and ships, with every heartbeat and after an accepted control
 //   reads     COMMAND_.*   command_t           field ship, tick
 //             SIM_CONTROL  sim_control_t       pause, resume, step N, speed factor, stop, remove ship
 //             CONTROL_HANDOVER control_handover_t autonomous / manual / course keeping
+//             TASK_.*      task_t              a ship's new task (planned by its autonomy; kept for SIM_STATUS)
 //             HEARTBEAT    heartbeat_t         autonomy readiness (field ship, READY or RUNNING)
 //             EVENTS       event_t             KIND_TASK_DONE marks a ship's task done
 // Every message with another run_id is ignored.
+//
+// Control messages (SIM_CONTROL, CONTROL_HANDOVER, TASK_<ship>) are answered
+// at once, in the handler, by one EVENTS CONTROL_ACCEPTED or CONTROL_REJECTED
+// naming the request (common/control_ack.h): never after a tick, so the
+// answer comes while paused, while lock-step waits for an autonomy, and
+// before the first tick. Rejected (nothing changes): an unknown ship, an
+// unknown action or mode, STEP of fewer than 1 tick, a speed factor that is
+// not > 0 or any speed factor in lock-step, SEEK (helmsman_replay only), a
+// task while --no-autonomy, anything after the run ended.
 //
 // Behaviour in detail:
 //  - Startup (both clocks): tick 0 is published once every ship under
@@ -61,6 +72,8 @@
 #include "helmsman/heartbeat_t.hpp"
 #include "helmsman/scenario_t.hpp"
 #include "helmsman/sim_control_t.hpp"
+#include "helmsman/sim_status_t.hpp"
+#include "helmsman/task_t.hpp"
 #include "helmsman/world_state_t.hpp"
 
 #include <cstdint>
@@ -81,6 +94,8 @@ class SimBus {
   virtual void publish(const world_state_t& msg) = 0;
   virtual void publish(const event_t& msg) = 0;
   virtual void publish(const heartbeat_t& msg) = 0;
+  // For people and tools only; a bus that has no use for it drops it.
+  virtual void publish(const sim_status_t&) {}
 };
 
 // Process-level settings; the run settings (dt, duration, clock, timeouts)
@@ -131,7 +146,8 @@ struct SimShip {
   ShipKinematics kin;
   ControlMode control = ControlMode::autonomous;
   bool collided = false;   // dynamics stopped for good (thesis ch. 2.2.4)
-  bool task_done = false;  // KIND_TASK_DONE received
+  bool task_done = false;  // KIND_TASK_DONE received (for the current task)
+  Task task;               // the scenario's, then the latest accepted TASK_<ship>
   // Command used when the ship is not steered by its autonomy: course keeping,
   // manual (the ordered course and speed), --no-autonomy, or an autonomous
   // ship before its first command (initial course and speed).
@@ -146,6 +162,7 @@ struct SimShip {
   double last_heard_s = 0.0;   // [s] wall: when its autonomy was last heard (set by poll())
   // Command lag per step (common/lag_stats.h) and the warning state.
   std::vector<int32_t> lag_ticks;
+  int32_t max_lag_ticks = -1;      // [ticks] largest of lag_ticks, -1 while empty
   int64_t driven_since_tick = 0;   // tick its autonomy took over (start, handover)
   int64_t lag_high_since_tick = -1;
   bool lag_warned = false;
@@ -182,6 +199,9 @@ class Simulator {
   // MANUAL: steer to course_rad / speed_mps (speed clamped to the class
   // limits); a non-finite course or speed keeps the current one.
   void on_handover(const control_handover_t& msg);
+  // A ship's new task (TASK_<ship>): answered, and kept for the status; the
+  // ship's autonomy process reads and plans it itself.
+  void on_task(const task_t& msg);
   void on_heartbeat(const heartbeat_t& msg);
   void on_event(const event_t& msg);
   // Publishes a WARNING event from outside the handlers (the input guard's
@@ -232,6 +252,7 @@ class Simulator {
   // False once the run went on without a lost ship's autonomy.
   bool reproducible() const { return lost_ships_.empty(); }
   world_state_t world_state(bool paused_flag) const;
+  sim_status_t status() const;
 
  private:
   struct PhaseEntry {
@@ -251,12 +272,19 @@ class Simulator {
   bool autonomy_drives(const SimShip& s) const;
   std::vector<std::string> not_ready_ships() const;
   bool apply_due_environment_changes(double t_s, std::string* what);
-  void set_control(SimShip& s, ControlMode mode, double course_rad, double speed_mps);
+  // Returns the text of its CONTROL_CHANGED event.
+  std::string set_control(SimShip& s, ControlMode mode, double course_rad, double speed_mps);
   event_t make_event(int8_t kind, const std::string& ship, const std::string& other, const std::string& text,
                      const Vec2& where, double t_s) const;
   void publish_event(int8_t kind, const std::string& ship, const std::string& other, const std::string& text,
                      const Vec2& where = Vec2::Zero());
   void publish_heartbeat(int8_t state);
+  // The answer to one control message (common/control_ack.h).
+  void answer(bool accepted, const std::string& action, int64_t request_id, const std::string& sender,
+              const std::string& ship, const std::string& detail);
+  void publish_status();
+  // [ticks] tick() minus the tick its latest command answered (driven ships).
+  int64_t current_lag(const SimShip& s) const;
   void publish_world_state(bool paused_flag, double now_s);
   void end_run(const std::string& reason);
   double poll_lockstep(double now_s);

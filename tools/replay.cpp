@@ -46,7 +46,7 @@ struct Context {
 };
 
 void on_control(const lcm::ReceiveBuffer* rbuf, const std::string&, Context* ctx) {
-  helmsman::sim_control_t m;
+  helmsman::sim_control_t m{};
   if (m.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) return;
   ctx->replayer->on_control(m, now_s());
 }

@@ -13,6 +13,38 @@ TEST_CASE("angles wrap to the interval from -pi (excluded) to pi (included)", "[
   CHECK(normalize_angle(7.0) == Approx(7.0 - 2 * kPi));
 }
 
+TEST_CASE("nautical courses: 0 = north, clockwise; headings: 0 = east, counter-clockwise", "[geometry]") {
+  SECTION("course to heading") {
+    CHECK(nautical_deg_to_heading_rad(0.0) == Approx(kPi / 2));
+    CHECK(nautical_deg_to_heading_rad(90.0) == Approx(0.0).margin(1e-12));  // east
+    CHECK(nautical_deg_to_heading_rad(180.0) == Approx(-kPi / 2));
+    CHECK(nautical_deg_to_heading_rad(270.0) == Approx(kPi));  // west: +pi, the end kept
+    CHECK(nautical_deg_to_heading_rad(360.0) == Approx(kPi / 2));
+    CHECK(nautical_deg_to_heading_rad(-90.0) == Approx(kPi));
+    CHECK(nautical_deg_to_heading_rad(45.0) == Approx(kPi / 4));
+  }
+  SECTION("heading to course, in [0, 360)") {
+    CHECK(heading_rad_to_nautical_deg(kPi / 2) == Approx(0.0).margin(1e-12));
+    CHECK(heading_rad_to_nautical_deg(0.0) == Approx(90.0));
+    CHECK(heading_rad_to_nautical_deg(-kPi / 2) == Approx(180.0));
+    CHECK(heading_rad_to_nautical_deg(kPi) == Approx(270.0));
+    CHECK(heading_rad_to_nautical_deg(-kPi) == Approx(270.0));
+    CHECK(heading_rad_to_nautical_deg(kPi / 2 + 1e-15) < 360.0);
+    CHECK(heading_rad_to_nautical_deg(5 * kPi / 2) == Approx(0.0).margin(1e-9));
+  }
+  SECTION("round trip") {
+    for (double c = 0.0; c < 360.0; c += 7.5) CHECK(heading_rad_to_nautical_deg(nautical_deg_to_heading_rad(c)) == Approx(c).margin(1e-9));
+  }
+  SECTION("written with three digits") {
+    CHECK(format_nautical_course(0.0) == "090");
+    CHECK(format_nautical_course(kPi / 2) == "000");
+    CHECK(format_nautical_course(nautical_deg_to_heading_rad(5.0)) == "005");
+    CHECK(format_nautical_course(nautical_deg_to_heading_rad(359.96)) == "000");
+    CHECK(format_nautical_course(nautical_deg_to_heading_rad(12.5)) == "012.5");
+    CHECK(format_nautical_course(-kPi / 2) == "180");
+  }
+}
+
 TEST_CASE("segment distance and intersection", "[geometry]") {
   CHECK(distance_point_segment({0, 1}, {-1, 0}, {1, 0}) == Approx(1.0));
   CHECK(distance_point_segment({3, 4}, {-1, 0}, {0, 0}) == Approx(5.0));

@@ -118,7 +118,7 @@ TEST_CASE("decode_checked refuses trailing bytes and a wrong type", "[common][gu
   longer.push_back(0);
   world_state_t m;
   CHECK(decode_checked(longer.data(), longer.size(), m) == "world_state_t: 1 bytes after the message");
-  task_t t;
+  task_t t{};
   CHECK_THAT(decode_checked(good.data(), good.size(), t), Catch::StartsWith("does not decode as task_t"));
 }
 

@@ -43,7 +43,7 @@ TEST_CASE("sim_process options: accepted forms", "[sim][options]") {
     CHECK(parse({"--help"}).help);
     const std::string h = sim_help_text();
     for (const char* ch : {"WORLD_STATE", "SCENARIO", "COMMAND_", "SIM_CONTROL", "CONTROL_HANDOVER", "HEARTBEAT",
-                           "EVENTS", "Example"})
+                           "EVENTS", "TASK_", "SIM_STATUS", "CONTROL_ACCEPTED", "Example"})
       CHECK(h.find(ch) != std::string::npos);
   }
 }

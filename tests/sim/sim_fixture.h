@@ -102,6 +102,10 @@ class RecordingBus : public SimBus {
     heartbeats.push_back(m);
     order.push_back("HEARTBEAT");
   }
+  void publish(const sim_status_t& m) override {
+    statuses.push_back(m);
+    order.push_back("SIM_STATUS");
+  }
   std::vector<event_t> events_of_kind(int8_t kind) const {
     std::vector<event_t> r;
     for (const event_t& e : events)
@@ -113,6 +117,7 @@ class RecordingBus : public SimBus {
     states.clear();
     events.clear();
     heartbeats.clear();
+    statuses.clear();
     order.clear();
   }
 
@@ -120,6 +125,7 @@ class RecordingBus : public SimBus {
   std::vector<world_state_t> states;
   std::vector<event_t> events;
   std::vector<heartbeat_t> heartbeats;
+  std::vector<sim_status_t> statuses;
   std::vector<std::string> order;
 };
 

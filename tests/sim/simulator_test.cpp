@@ -2,7 +2,9 @@
 // keeping, collisions, environment changes, control messages, and the
 // wall-clock driver poll() on a fake clock.
 #include "sim_fixture.h"
+#include "common/control_ack.h"
 #include "common/lag_stats.h"
+#include "common/messages.h"
 #include "sim_process/simulator.h"
 
 #include <catch2/catch.hpp>
@@ -195,7 +197,7 @@ TEST_CASE("control handover: manual, course keeping, back to autonomous", "[sim]
   RecordingBus bus;
   Simulator sim(open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous)}), test_config(), bus);
   sim.start();
-  control_handover_t h;
+  control_handover_t h{};
   h.run_id = "run1";
   h.ship = "alpha";
   SECTION("manual: the sim steers to the ordered course and speed within the limits") {
@@ -246,13 +248,16 @@ TEST_CASE("control handover: manual, course keeping, back to autonomous", "[sim]
       CHECK(sim.commands_complete());
     }
   }
-  SECTION("unknown ship or mode: a warning, nothing changes") {
+  SECTION("unknown ship or mode: rejected, nothing changes") {
     h.ship = "ghost";
     sim.on_handover(h);
     h.ship = "alpha";
     h.mode = 7;
     sim.on_handover(h);
-    CHECK(bus.events_of_kind(event_t::KIND_WARNING).size() == 2);
+    const auto rejected = bus.events_of_kind(event_t::KIND_CONTROL_REJECTED);
+    REQUIRE(rejected.size() == 2);
+    CHECK(parse_control_ack(rejected[0])->detail == "unknown ship 'ghost'");
+    CHECK(parse_control_ack(rejected[1])->detail == "unknown mode 7");
     CHECK(sim.ships()[0].control == ControlMode::autonomous);
   }
 }
@@ -263,7 +268,7 @@ TEST_CASE("SIM_CONTROL: remove a ship, stop", "[sim][simulator]") {
                             make_ship("bravo", {0, 100}, 0.0, 5.0, ControlMode::autonomous)}),
                 test_config(), bus);
   sim.start();
-  sim_control_t c;
+  sim_control_t c{};
   c.run_id = "run1";
   SECTION("a removed ship leaves the world and is no longer waited for") {
     sim.on_command(make_command("alpha", 0, 5.0, 0.5, 0.0, 0.1));
@@ -345,7 +350,10 @@ TEST_CASE("the run ends at the duration or when every autonomous ship is done", 
     REQUIRE(ends.size() == 1);
     CHECK(ends[0].text.find("final tick 10") != std::string::npos);
     CHECK(bus.heartbeats.back().state == heartbeat_t::STATE_STOPPING);
-    CHECK(bus.order.back() == "HEARTBEAT");
+    REQUIRE(bus.order.size() >= 2);  // the STOPPING heartbeat, then the final status
+    CHECK(bus.order[bus.order.size() - 2] == "HEARTBEAT");
+    CHECK(bus.order.back() == "SIM_STATUS");
+    CHECK(bus.statuses.back().phase == sim_status_t::PHASE_FINISHED);
   }
 }
 
@@ -554,7 +562,7 @@ TEST_CASE("poll: pause, keep-alive while paused, step N, resume", "[sim][simulat
   Simulator sim(open_water({make_ship("a", {0, 0}, 0.0, 5.0, ControlMode::course_keeping)}), test_config(), bus);
   sim.poll(0.0);
   REQUIRE(bus.states.size() == 2);  // nobody to wait for: tick 0 and at once tick 1
-  sim_control_t c;
+  sim_control_t c{};
   c.run_id = "run1";
   c.action = sim_control_t::ACTION_PAUSE;
   sim.on_sim_control(c);
@@ -603,7 +611,7 @@ TEST_CASE("poll: real-time clock ticks every dt / speed_factor of wall time", "[
   CHECK(sim.tick() == 2);
   CHECK(bus.states.back().ships[0].speed_mps == Approx(5.05));
   SECTION("speed factor change") {
-    sim_control_t c;
+    sim_control_t c{};
     c.run_id = "run1";
     c.action = sim_control_t::ACTION_SET_SPEED_FACTOR;
     c.speed_factor = 0.5;  // 0.2 s per tick
@@ -639,4 +647,188 @@ TEST_CASE("configuration errors are reported, not crashed on", "[sim][simulator]
     c.run_id.clear();
     CHECK_THROWS_AS(Simulator(sc, c, bus), SimConfigError);
   }
+}
+
+namespace {
+
+// The one answer to request `id` among the events; fails unless exactly one.
+ControlAck the_answer(const RecordingBus& bus, int64_t id) {
+  std::vector<ControlAck> found;
+  for (const event_t& e : bus.events)
+    if (auto a = parse_control_ack(e); a && a->request_id == id) found.push_back(*a);
+  REQUIRE(found.size() == 1);
+  return found[0];
+}
+
+sim_control_t control(int8_t action, int64_t id) {
+  sim_control_t c{};
+  c.run_id = "run1";
+  c.action = action;
+  c.steps = 1;
+  c.speed_factor = 1.0;
+  c.request_id = id;
+  c.sender = "test";
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("every control message is answered at once: accepted, or rejected and why", "[sim][simulator][control]") {
+  RecordingBus bus;
+  Scenario sc = open_water({make_ship("alpha", {0, 0}, 0.0, 5.0, ControlMode::autonomous),
+                            make_ship("bravo", {0, 500}, 0.0, 5.0, ControlMode::course_keeping)});
+  sc.ships[0].task.kind = TaskKind::move_to;
+  sc.ships[0].task.points_m = {{1500, 200}};
+  Simulator sim(sc, test_config(), bus);
+  sim.start();  // lock-step, tick 0 published; now waiting for alpha's command
+  REQUIRE(sim.tick() == 0);
+  REQUIRE_FALSE(sim.commands_complete());
+
+  SECTION("pause while lock-step waits for an autonomy: accepted in the handler, no tick needed") {
+    sim.on_sim_control(control(sim_control_t::ACTION_PAUSE, 11));
+    const ControlAck a = the_answer(bus, 11);
+    CHECK(a.accepted);
+    CHECK(a.action == "pause");
+    CHECK(a.sender == "test");
+    CHECK(a.detail == "paused at tick 0");
+    CHECK(sim.paused());
+    CHECK(sim.tick() == 0);
+    REQUIRE_FALSE(bus.statuses.empty());  // an accepted control publishes the status at once
+    CHECK(bus.statuses.back().paused);
+  }
+  SECTION("rejections change nothing and say why") {
+    const std::size_t statuses = bus.statuses.size();
+    sim_control_t speed = control(sim_control_t::ACTION_SET_SPEED_FACTOR, 21);
+    speed.speed_factor = 0.0;
+    sim.on_sim_control(speed);
+    CHECK_FALSE(the_answer(bus, 21).accepted);
+    CHECK(the_answer(bus, 21).detail == "speed factor must be > 0, got 0");
+    speed.speed_factor = 2.0;
+    speed.request_id = 22;
+    sim.on_sim_control(speed);  // lock-step has no speed factor
+    CHECK_FALSE(the_answer(bus, 22).accepted);
+    CHECK(the_answer(bus, 22).detail.find("lock-step") != std::string::npos);
+    CHECK(sim.speed_factor() == 1.0);
+
+    sim_control_t step = control(sim_control_t::ACTION_STEP, 23);
+    step.steps = 0;
+    sim.on_sim_control(step);
+    CHECK(the_answer(bus, 23).detail == "steps must be >= 1, got 0");
+    CHECK_FALSE(sim.paused());
+
+    sim.on_sim_control(control(sim_control_t::ACTION_SEEK, 24));
+    CHECK_FALSE(the_answer(bus, 24).accepted);
+    CHECK(the_answer(bus, 24).detail.find("helmsman_replay") != std::string::npos);
+
+    sim_control_t remove = control(sim_control_t::ACTION_REMOVE_SHIP, 25);
+    remove.ship = "zulu";
+    sim.on_sim_control(remove);
+    CHECK(the_answer(bus, 25).detail == "unknown ship 'zulu'");
+    CHECK(the_answer(bus, 25).ship == "zulu");
+
+    control_handover_t h{};
+    h.run_id = "run1";
+    h.ship = "zulu";
+    h.mode = ship_state_t::CONTROL_MANUAL;
+    h.request_id = 26;
+    h.sender = "test";
+    sim.on_handover(h);
+    CHECK(the_answer(bus, 26).action == "handover");
+    CHECK(the_answer(bus, 26).detail == "unknown ship 'zulu'");
+
+    task_t t = to_message(Task{TaskKind::move_to, {{10, 20}}}, "zulu", "run1", 0);
+    t.request_id = 27;
+    t.sender = "test";
+    sim.on_task(t);
+    CHECK(the_answer(bus, 27).action == "task");
+    CHECK_FALSE(the_answer(bus, 27).accepted);
+    CHECK(bus.events_of_kind(event_t::KIND_CONTROL_ACCEPTED).empty());
+    CHECK(bus.events_of_kind(event_t::KIND_CONTROL_CHANGED).empty());
+    CHECK(bus.statuses.size() == statuses);  // nothing accepted: no extra status
+  }
+  SECTION("a manual order is answered with its course in nautical degrees") {
+    control_handover_t h{};
+    h.run_id = "run1";
+    h.ship = "alpha";
+    h.mode = ship_state_t::CONTROL_MANUAL;
+    h.course_rad = nautical_deg_to_heading_rad(90.0);  // east
+    h.speed_mps = 6.0;
+    h.request_id = 31;
+    h.sender = "test";
+    sim.on_handover(h);
+    const ControlAck a = the_answer(bus, 31);
+    CHECK(a.accepted);
+    CHECK(a.ship == "alpha");
+    CHECK(a.detail == "control: manual (course 090, speed 6 m/s)");
+    CHECK(describe_control_ack(a) == "accepted: handover alpha: control: manual (course 090, speed 6 m/s)");
+  }
+  SECTION("a new task is kept for the status; for a manual ship it waits for the handover back") {
+    control_handover_t h{};
+    h.run_id = "run1";
+    h.ship = "bravo";
+    h.mode = ship_state_t::CONTROL_MANUAL;
+    h.course_rad = std::nan("");
+    h.speed_mps = std::nan("");
+    sim.on_handover(h);  // no request id: still answered, with request 0
+    CHECK(the_answer(bus, 0).accepted);
+    task_t t = to_message(Task{TaskKind::move_to, {{10, 20}}}, "bravo", "run1", 0);
+    t.request_id = 41;
+    t.sender = "test";
+    sim.on_task(t);
+    CHECK(the_answer(bus, 41).accepted);
+    CHECK(the_answer(bus, 41).detail == "move to (10, 20) (planned once bravo is autonomous again; now manual)");
+    const sim_status_t st = sim.status();
+    REQUIRE(st.ships.size() == 2);
+    CHECK(st.clock_mode == sim_status_t::CLOCK_MODE_LOCKSTEP);
+    CHECK(st.phase == sim_status_t::PHASE_RUNNING);
+    CHECK(st.ships[0].name == "alpha");
+    CHECK(st.ships[0].control_mode == ship_state_t::CONTROL_AUTONOMOUS);
+    CHECK(describe_task(from_message(st.ships[0].task)) == "move to (1500, 200)");
+    CHECK(st.ships[0].lag_ticks == 0);
+    CHECK(st.ships[1].control_mode == ship_state_t::CONTROL_MANUAL);
+    CHECK(describe_task(from_message(st.ships[1].task)) == "move to (10, 20)");
+    CHECK(st.ships[1].lag_ticks == -1);  // not driven by its autonomy
+  }
+  SECTION("stop: the answer comes before RUN_END; later messages are rejected") {
+    sim.on_sim_control(control(sim_control_t::ACTION_STOP, 51));
+    CHECK(the_answer(bus, 51).accepted);
+    REQUIRE(sim.finished());
+    std::size_t answer_at = 0, end_at = 0;
+    for (std::size_t i = 0; i < bus.events.size(); ++i) {
+      if (bus.events[i].kind == event_t::KIND_CONTROL_ACCEPTED) answer_at = i;
+      if (bus.events[i].kind == event_t::KIND_RUN_END) end_at = i;
+    }
+    CHECK(answer_at < end_at);
+    sim.on_sim_control(control(sim_control_t::ACTION_RESUME, 52));
+    CHECK(the_answer(bus, 52).detail == "the run has ended");
+  }
+  SECTION("messages of another run are not answered") {
+    sim_control_t c = control(sim_control_t::ACTION_PAUSE, 61);
+    c.run_id = "run2";
+    sim.on_sim_control(c);
+    CHECK(bus.events_of_kind(event_t::KIND_CONTROL_ACCEPTED).empty());
+    CHECK(bus.events_of_kind(event_t::KIND_CONTROL_REJECTED).empty());
+  }
+}
+
+TEST_CASE("real time: a speed factor is accepted; the status shows the clock and the lag", "[sim][simulator][control]") {
+  RecordingBus bus;
+  Scenario sc = realtime_alpha();
+  Simulator sim(sc, test_config(), bus);
+  sim.poll(10.0);
+  for (double t = 10.1; t < 10.55; t += 0.1) sim.poll(t + 1e-4);  // no commands: the lag grows
+  REQUIRE(sim.tick() >= 3);
+  sim_control_t c = control(sim_control_t::ACTION_SET_SPEED_FACTOR, 71);
+  c.speed_factor = 4.0;
+  sim.on_sim_control(c);
+  CHECK(the_answer(bus, 71).accepted);
+  CHECK(sim.speed_factor() == 4.0);
+  const sim_status_t& st = bus.statuses.back();
+  CHECK(st.clock_mode == sim_status_t::CLOCK_MODE_REALTIME);
+  CHECK(st.speed_factor == 4.0);
+  CHECK_FALSE(st.paused);
+  CHECK(st.tick == sim.tick());
+  REQUIRE(st.ships.size() == 1);
+  CHECK(st.ships[0].lag_ticks == sim.tick());  // no command answered yet
+  CHECK(st.ships[0].max_lag_ticks == sim.tick() - 1);  // measured before each step
 }

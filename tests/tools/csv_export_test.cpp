@@ -110,7 +110,7 @@ command_t make_command(const std::string& run_id, const std::string& ship, int64
 
 control_handover_t make_handover(const std::string& run_id, const std::string& ship, int8_t mode,
                                  double course_rad = std::nan(""), double speed_mps = std::nan("")) {
-  control_handover_t h;
+  control_handover_t h{};
   h.utime = 0;
   h.run_id = run_id;
   h.ship = ship;

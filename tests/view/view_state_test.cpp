@@ -97,7 +97,7 @@ TEST_CASE("page commands become the control messages helmsman_ctl sends", "[view
     REQUIRE(r.ok);
     REQUIRE(r.messages.size() == 1);
     CHECK(r.messages[0].channel == "CONTROL_HANDOVER");
-    control_handover_t h;
+    control_handover_t h{};
     REQUIRE(h.decode(r.messages[0].bytes.data(), 0, static_cast<int>(r.messages[0].bytes.size())) > 0);
     CHECK(h.run_id == "r1");
     CHECK(h.ship == "bravo");
@@ -108,13 +108,13 @@ TEST_CASE("page commands become the control messages helmsman_ctl sends", "[view
   SECTION("take keeps the course (NaN), goal is a move-to task on TASK_<ship>") {
     auto r = view::page_command(R"({"cmd":"take","ship":"alpha"})", "r1");
     REQUIRE(r.ok);
-    control_handover_t h;
+    control_handover_t h{};
     h.decode(r.messages[0].bytes.data(), 0, static_cast<int>(r.messages[0].bytes.size()));
     CHECK(std::isnan(h.course_rad));
     r = view::page_command(R"({"cmd":"goal","ship":"alpha","x_m":100,"y_m":-50})", "r1");
     REQUIRE(r.ok);
     CHECK(r.messages[0].channel == "TASK_alpha");
-    task_t t;
+    task_t t{};
     t.decode(r.messages[0].bytes.data(), 0, static_cast<int>(r.messages[0].bytes.size()));
     CHECK(t.kind == task_t::KIND_MOVE_TO);
     CHECK(t.x_m == std::vector<double>{100.0});
@@ -122,7 +122,7 @@ TEST_CASE("page commands become the control messages helmsman_ctl sends", "[view
   SECTION("clock and seek on SIM_CONTROL") {
     const auto r = view::page_command(R"({"cmd":"seek","t_s":12.5})", "r1");
     REQUIRE(r.ok);
-    sim_control_t sc;
+    sim_control_t sc{};
     sc.decode(r.messages[0].bytes.data(), 0, static_cast<int>(r.messages[0].bytes.size()));
     CHECK(sc.action == sim_control_t::ACTION_SEEK);
     CHECK(sc.utime == 12500000);
@@ -135,13 +135,6 @@ TEST_CASE("page commands become the control messages helmsman_ctl sends", "[view
     CHECK(view::page_command(R"({"cmd":"speed","factor":"x"})", "r1").error.find("'factor'") != std::string::npos);
     CHECK(view::page_command(R"({"cmd":"step","steps":0})", "r1").error.find("'steps'") != std::string::npos);
   }
-}
-
-TEST_CASE("nautical courses", "[view]") {
-  CHECK(nautical_deg_to_heading_rad(90.0) == Approx(0.0).margin(1e-12));
-  CHECK(nautical_deg_to_heading_rad(0.0) == Approx(M_PI / 2));
-  CHECK(heading_rad_to_nautical_deg(-M_PI / 2) == Approx(180.0));
-  CHECK(heading_rad_to_nautical_deg(M_PI) == Approx(270.0));
 }
 
 TEST_CASE("view state: situations from the planner debug, else from the situation events", "[view]") {

@@ -5,8 +5,12 @@
 
 #include "helmsman/ship_state_t.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
+#include <random>
+
+#include <unistd.h>
 
 namespace helmsman {
 
@@ -26,13 +30,10 @@ void read_run_env(const std::string& dir, std::string& url, std::string& run_id)
   if (url.empty() || run_id.empty()) throw UsageError("--run: " + path + " lacks LCM_URL or RUN_ID");
 }
 
-double nautical_deg_to_heading_rad(double course_deg) { return normalize_angle((90.0 - course_deg) * kPi / 180.0); }
-
-double heading_rad_to_nautical_deg(double heading_rad) {
-  double deg = 90.0 - heading_rad * 180.0 / kPi;
-  deg = std::fmod(deg, 360.0);
-  if (deg < 0) deg += 360.0;
-  return deg >= 360.0 ? 0.0 : deg;
+int64_t new_request_id() {
+  thread_local std::mt19937_64 rng{std::random_device{}() ^ (static_cast<uint64_t>(::getpid()) << 32) ^
+                             static_cast<uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count())};
+  return static_cast<int64_t>(rng() % ((uint64_t{1} << 62) - 1)) + 1;
 }
 
 std::optional<int8_t> parse_control_mode(const std::string& name) {
@@ -40,6 +41,15 @@ std::optional<int8_t> parse_control_mode(const std::string& name) {
   if (name == "manual") return ship_state_t::CONTROL_MANUAL;
   if (name == "course_keeping") return ship_state_t::CONTROL_COURSE_KEEPING;
   return std::nullopt;
+}
+
+const char* control_mode_name(int8_t mode) {
+  switch (mode) {
+    case ship_state_t::CONTROL_AUTONOMOUS: return "autonomous";
+    case ship_state_t::CONTROL_MANUAL: return "manual";
+    case ship_state_t::CONTROL_COURSE_KEEPING: return "course_keeping";
+  }
+  return "unknown";
 }
 
 sim_control_t make_sim_control(const std::string& run_id, int8_t action) {

@@ -4,6 +4,8 @@
 // clockwise); the bus carries world headings (0 = east, counter-clockwise).
 #pragma once
 
+#include "common/geometry.h"  // nautical_deg_to_heading_rad, heading_rad_to_nautical_deg
+
 #include "helmsman/control_handover_t.hpp"
 #include "helmsman/sim_control_t.hpp"
 #include "helmsman/task_t.hpp"
@@ -20,13 +22,29 @@ namespace helmsman {
 // file when it cannot be read or lacks either key.
 void read_run_env(const std::string& dir, std::string& url, std::string& run_id);
 
-// Nautical course [deg] <-> world heading [rad] in (-pi, pi].
-double nautical_deg_to_heading_rad(double course_deg);
-// [deg] in [0, 360)
-double heading_rad_to_nautical_deg(double heading_rad);
+// Sender names in the control messages (and so in the simulator's answers).
+inline constexpr const char* kCtlSender = "helmsman_ctl";
+inline constexpr const char* kViewSender = "helmsman_view";
+
+// A fresh request id: random in [1, 2^62), so that two senders' ids do not
+// collide in practice (the answer is matched by sender and id).
+int64_t new_request_id();
+
+// Names the sender of a control message (sim_control_t, control_handover_t,
+// task_t) and gives it a fresh request id; returns the id. The make_*
+// functions below leave both unset (0, ""): such a message is still
+// answered, but its answer names no request.
+template <class Msg>
+int64_t stamp_request(Msg& msg, const std::string& sender) {
+  msg.sender = sender;
+  msg.request_id = new_request_id();
+  return msg.request_id;
+}
 
 // "autonomous" | "manual" | "course_keeping" -> ship_state_t::CONTROL_*; nullopt otherwise.
 std::optional<int8_t> parse_control_mode(const std::string& name);
+// The other way round; "unknown" for any other value.
+const char* control_mode_name(int8_t mode);
 
 // SIM_CONTROL: `action` is one of sim_control_t::ACTION_*; steps 1 and speed
 // factor 1 unless the caller sets them.

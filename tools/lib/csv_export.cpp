@@ -84,6 +84,8 @@ std::string event_kind_name(int8_t kind) {
     case event_t::KIND_NO_VALID_PLAN: return "no_valid_plan";
     case event_t::KIND_SHIP_REMOVED: return "ship_removed";
     case event_t::KIND_CONTROL_CHANGED: return "control_changed";
+    case event_t::KIND_CONTROL_ACCEPTED: return "control_accepted";
+    case event_t::KIND_CONTROL_REJECTED: return "control_rejected";
   }
   return std::to_string(kind);
 }
