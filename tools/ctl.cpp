@@ -1,6 +1,7 @@
 // helmsman_ctl: control a running simulation from the shell.
 #include "common/cli.h"
 #include "tools/lib/control_messages.h"
+#include "tools/lib/ctl_client.h"
 
 #include "helmsman/control_handover_t.hpp"
 #include "helmsman/sim_control_t.hpp"
@@ -18,28 +19,43 @@
 namespace {
 const char* kHelp = R"HELP(helmsman_ctl: control a running Helmsman simulation.
 
-usage: helmsman_ctl (--run RUN_DIR | --lcm-url URL --run-id ID) COMMAND [ARGS]
+usage: helmsman_ctl (--run RUN_DIR | --lcm-url URL --run-id ID) [--timeout-s S] COMMAND [ARGS]
 
   --run RUN_DIR     a run folder made by tools/helmsman-run (reads RUN_DIR/run.env)
   --lcm-url URL     LCM URL of the run;  --run-id ID  its run id
+  --timeout-s S     [s] wall, >= 0: how long to wait for the simulator's answer (default 2;
+                    0: send and do not wait)
 
-commands:
+commands (each is answered by sim_process; the answer is printed in one line):
   pause                         stop the clock
   resume                        start it again
-  step [N]                      advance N ticks (default 1) while paused
+  step [N]                      advance N ticks (default 1), then pause
   speed FACTOR                  real-time mode: sim seconds per wall second (> 0)
   stop                          end the run
   remove SHIP                   delete a ship from the simulation
   handover SHIP MODE            MODE: autonomous | manual | course_keeping
   manual SHIP COURSE_DEG SPEED_MPS
-                                manual control: steer SHIP to this course (deg, nautical:
-                                0 = north, 90 = east) and speed
+                                manual control: steer SHIP to this course (degrees, nautical:
+                                0 = north, 090 = east, clockwise) and speed
   goal SHIP X_M Y_M             replace SHIP's task by "move to (X_M, Y_M)"
   waypoints SHIP X1 Y1 X2 Y2 ... [--loop]
   shuttle SHIP X1 Y1 X2 Y2 [--dwell-s S]
+  status                        print the tick, sim time, clock, and every ship's control
+                                mode, task and command lag (from SIM_STATUS)
 
-writes: SIM_CONTROL, CONTROL_HANDOVER, TASK_<ship>
-example: helmsman_ctl --run runs/default-20261213-120000 manual alpha 90 6
+exit status:
+  0  accepted (status: printed)
+  1  rejected by the simulator; the line says why
+  2  bad command line; nothing was sent
+  3  no answer (no status) within --timeout-s: no simulator of this run id on this URL
+  4  LCM could not be opened
+
+writes: SIM_CONTROL, CONTROL_HANDOVER, TASK_<ship>     reads: EVENTS, SIM_STATUS
+examples:
+  helmsman_ctl --run runs/default-20261213-120000 manual alpha 090 6
+    accepted: handover alpha: control: manual (course 090, speed 6 m/s)
+  helmsman_ctl --run runs/default-20261213-120000 handover zulu autonomous
+    rejected: handover zulu: unknown ship 'zulu'                     (exit 1)
 )HELP";
 
 using helmsman::UsageError;
@@ -47,8 +63,27 @@ using helmsman::UsageError;
 double to_number(const std::string& what, const std::string& s) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0') throw UsageError(what + ": expected a number, got '" + s + "'");
+  if (s.empty() || *end != '\0' || !std::isfinite(v)) throw UsageError(what + ": expected a number, got '" + s + "'");
   return v;
+}
+
+// Sends msg, waits for the simulator's answer, prints it; the exit code.
+template <class Msg>
+int send(lcm::LCM& lcm, const std::string& channel, Msg msg, double timeout_s) {
+  using namespace helmsman;
+  stamp_request(msg, kCtlSender);
+  if (timeout_s <= 0) {
+    lcm.publish(channel, &msg);
+    return kCtlAccepted;
+  }
+  const std::optional<ControlAck> a = send_and_wait(lcm, channel, msg, timeout_s);
+  if (!a) {
+    std::cerr << "helmsman_ctl: no answer from sim_process of run '" << msg.run_id << "' within " << timeout_s
+              << " s (is it running, on this LCM URL, with this run id?)\n";
+    return kCtlNoAnswer;
+  }
+  std::cout << describe_control_ack(*a) << std::endl;
+  return a->accepted ? kCtlAccepted : kCtlRejected;
 }
 
 void need(const std::vector<std::string>& p, size_t n, const std::string& usage) {
@@ -59,19 +94,34 @@ void need(const std::vector<std::string>& p, size_t n, const std::string& usage)
 int main(int argc, char** argv) {
   using namespace helmsman;
   try {
-    CliArgs args(argc, argv, {"--run", "--lcm-url", "--run-id", "--dwell-s"}, {"--help", "--loop"});
+    CliArgs args(argc, argv, {"--run", "--lcm-url", "--run-id", "--dwell-s", "--timeout-s"}, {"--help", "--loop"});
     if (args.flag("--help") || args.positional().empty()) {
       std::cout << kHelp;
-      return args.flag("--help") ? 0 : 2;
+      return args.flag("--help") ? 0 : kCtlUsage;
     }
+    const double timeout_s = args.number_in("--timeout-s", 2.0, 0.0, 3600.0);
     std::string url = lcm_url_from(args), run_id = args.get("--run-id", "");
     if (args.has("--run")) read_run_env(args.get("--run", ""), url, run_id);
     if (run_id.empty()) throw UsageError("--run-id: required (or give --run RUN_DIR)");
     lcm::LCM lcm(url);
-    if (!lcm.good()) throw std::runtime_error("cannot open LCM at '" + url + "'");
+    if (!lcm.good()) {
+      std::cerr << "helmsman_ctl: --lcm-url: cannot open LCM at '" << url << "'\n";
+      return kCtlNoBus;
+    }
 
     const auto& p = args.positional();
     const std::string& cmd = p[0];
+    if (cmd == "status") {
+      need(p, 1, "status");
+      const std::optional<sim_status_t> st = await_status(lcm, run_id, std::max(timeout_s, 0.001));
+      if (!st) {
+        std::cerr << "helmsman_ctl: no SIM_STATUS from sim_process of run '" << run_id << "' within " << timeout_s
+                  << " s (is it running, on this LCM URL, with this run id?)\n";
+        return kCtlNoAnswer;
+      }
+      std::cout << format_status(*st);
+      return kCtlAccepted;
+    }
     sim_control_t sc = make_sim_control(run_id, sim_control_t::ACTION_PAUSE);
     bool send_sc = true;
     if (cmd == "pause") {
@@ -85,14 +135,13 @@ int main(int argc, char** argv) {
       sc.action = sim_control_t::ACTION_STEP;
       if (p.size() == 2) {
         const double n = to_number("step N", p[1]);
-        if (n < 1 || n != static_cast<int>(n)) throw UsageError("step N: expected an integer >= 1, got '" + p[1] + "'");
+        if (std::fabs(n) > 1e9 || n != std::floor(n)) throw UsageError("step N: expected an integer, got '" + p[1] + "'");
         sc.steps = static_cast<int>(n);
       }
     } else if (cmd == "speed") {
       need(p, 2, "speed FACTOR");
       sc.action = sim_control_t::ACTION_SET_SPEED_FACTOR;
-      sc.speed_factor = to_number("speed FACTOR", p[1]);
-      if (!(sc.speed_factor > 0)) throw UsageError("speed FACTOR: must be > 0, got '" + p[1] + "'");
+      sc.speed_factor = to_number("speed FACTOR", p[1]);  // the simulator judges the value
     } else if (cmd == "stop") {
       need(p, 1, "stop");
       sc.action = sim_control_t::ACTION_STOP;
@@ -103,10 +152,7 @@ int main(int argc, char** argv) {
     } else {
       send_sc = false;
     }
-    if (send_sc) {
-      lcm.publish("SIM_CONTROL", &sc);
-      return 0;
-    }
+    if (send_sc) return send(lcm, "SIM_CONTROL", sc, timeout_s);
 
     if (cmd == "handover" || cmd == "manual") {
       control_handover_t h;
@@ -119,8 +165,7 @@ int main(int argc, char** argv) {
         need(p, 4, "manual SHIP COURSE_DEG SPEED_MPS");
         h = make_manual_order(run_id, p[1], to_number("manual COURSE_DEG", p[2]), to_number("manual SPEED_MPS", p[3]));
       }
-      lcm.publish("CONTROL_HANDOVER", &h);
-      return 0;
+      return send(lcm, "CONTROL_HANDOVER", h, timeout_s);
     }
 
     if (cmd == "goal" || cmd == "waypoints" || cmd == "shuttle") {
@@ -144,15 +189,14 @@ int main(int argc, char** argv) {
       }
       t.dwell_s = args.number("--dwell-s", 0.0);
       if (t.dwell_s < 0) throw UsageError("--dwell-s: must be >= 0");
-      lcm.publish(task_channel(t.ship), &t);
-      return 0;
+      return send(lcm, task_channel(t.ship), t, timeout_s);
     }
     throw UsageError(cmd + ": unknown command (see --help)");
   } catch (const UsageError& e) {
     std::cerr << "helmsman_ctl: " << e.what() << "\n";
-    return 2;
+    return kCtlUsage;
   } catch (const std::exception& e) {
     std::cerr << "helmsman_ctl: " << e.what() << "\n";
-    return 1;
+    return kCtlNoBus;
   }
 }
