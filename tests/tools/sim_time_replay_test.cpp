@@ -1,8 +1,10 @@
 // helmsman_replay's cursor: events due by sim time, seeks, single steps.
 #include "tools/lib/sim_time_replay.h"
+#include "common/control_ack.h"
 
 #include "log_fixture.h"
 
+#include "helmsman/event_t.hpp"
 #include "helmsman/sim_control_t.hpp"
 
 #include <fstream>
@@ -94,9 +96,13 @@ TEST_CASE("sim-time replay clock: speed, pause, step, seek, stop by SIM_CONTROL"
   write_log(file.path);
   const ReplayLog log = load_replay_log(file.path, "");
   std::vector<std::string> sent;  // channel@tick, paused world states as "paused@tick"
+  std::vector<ControlAck> answers;  // to the controls, apart from what is replayed
   Replayer r(log, 2.0, [&](const std::string& channel, const std::vector<uint8_t>& data) {
     world_state_t w;
-    if (channel == "WORLD_STATE" && w.decode(data.data(), 0, static_cast<int>(data.size())) > 0 && w.run_id == "r1")
+    event_t e;
+    if (channel == "EVENTS" && e.decode(data.data(), 0, static_cast<int>(data.size())) > 0 && e.source == "helmsman_replay")
+      answers.push_back(parse_control_ack(e).value());
+    else if (channel == "WORLD_STATE" && w.decode(data.data(), 0, static_cast<int>(data.size())) > 0 && w.run_id == "r1")
       sent.push_back((w.paused ? "paused@" : "WORLD_STATE@") + std::to_string(w.tick));
     else
       sent.push_back(channel);
@@ -108,6 +114,8 @@ TEST_CASE("sim-time replay clock: speed, pause, step, seek, stop by SIM_CONTROL"
     m.steps = 2;
     m.utime = utime;
     m.speed_factor = factor;
+    m.request_id = 100 + action;
+    m.sender = "test";
     r.on_control(m, now_s);
   };
   auto last_tick = [&] { return r.cursor().last_world() ? r.cursor().last_world()->tick : -1; };
@@ -145,6 +153,29 @@ TEST_CASE("sim-time replay clock: speed, pause, step, seek, stop by SIM_CONTROL"
   CHECK(last_tick() == 18);
   control(sim_control_t::ACTION_STOP, 106.3);
   CHECK(r.stopped());
+
+  // Every control was answered, in order, naming its request.
+  REQUIRE(answers.size() == 6);
+  CHECK(answers[0].accepted);
+  CHECK(answers[0].request_id == 100 + sim_control_t::ACTION_PAUSE);
+  CHECK(answers[0].sender == "test");
+  CHECK(answers[0].detail == "paused at sim time 0.5 s");
+  CHECK(answers[1].detail == "stepping 2 world states, then paused");
+  CHECK(answers[2].action == "seek");
+  CHECK(answers[2].detail == "at sim time 1.5 s");
+  CHECK(answers[3].detail == "speed factor 1");
+  CHECK(answers[5].action == "stop");
+
+  SECTION("what a replay cannot do is rejected") {
+    answers.clear();
+    control(sim_control_t::ACTION_REMOVE_SHIP, 107.0);
+    control(sim_control_t::ACTION_SET_SPEED_FACTOR, 107.0, 0, -2.0);
+    REQUIRE(answers.size() == 2);
+    CHECK_FALSE(answers[0].accepted);
+    CHECK(answers[0].detail == "a replay cannot remove a ship");
+    CHECK_FALSE(answers[1].accepted);
+    CHECK(answers[1].detail == "speed factor must be > 0, got -2");
+  }
 
   SECTION("another run's control is ignored") {
     sim_control_t m{};

@@ -1,5 +1,8 @@
 #include "tools/lib/sim_time_replay.h"
 
+#include "common/control_ack.h"
+
+#include "helmsman/event_t.hpp"
 #include "helmsman/scenario_t.hpp"
 #include "helmsman/world_state_t.hpp"
 
@@ -11,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace helmsman {
@@ -20,6 +24,16 @@ const char* const kWorldState = "WORLD_STATE";
 const char* const kScenario = "SCENARIO";
 const char* const kSimControl = "SIM_CONTROL";
 const char* const kRoutePrefix = "ROUTE_";
+const char* const kEvents = "EVENTS";
+const char* const kReplaySource = "helmsman_replay";
+
+// For the answers' texts: "2" (a factor), "12.3 s" (a utime).
+std::string format_number(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+std::string format_seconds(int64_t utime) { return format_number(static_cast<double>(utime) * 1e-6) + " s"; }
 
 template <typename T>
 bool decode_event(const lcm::LogEvent& ev, T& msg) {
@@ -164,32 +178,55 @@ void Replayer::republish_paused() {
 
 void Replayer::on_control(const sim_control_t& m, double now_s) {
   if (m.run_id != log_.run_id) return;
+  auto accept = [&](const std::string& detail) { answer(m, true, detail); };
+  auto reject = [&](const std::string& why) { answer(m, false, why); };
+  const std::string at = " at sim time " + format_seconds(position_utime_);
   switch (m.action) {
     case sim_control_t::ACTION_PAUSE:
       paused_ = true;
       pending_steps_ = 0;
       next_paused_publish_s_ = now_s;
-      break;
+      return accept("paused" + at);
     case sim_control_t::ACTION_RESUME:
       paused_ = false;
       pending_steps_ = 0;
       rebase(now_s);
-      break;
+      return accept("resumed" + at);
     case sim_control_t::ACTION_STEP:
+      if (m.steps < 1) return reject("steps must be >= 1, got " + std::to_string(m.steps));
       paused_ = true;
-      pending_steps_ += std::max(1, m.steps);
-      break;
+      pending_steps_ += m.steps;
+      return accept("stepping " + std::to_string(m.steps) + " world states, then paused");
     case sim_control_t::ACTION_SET_SPEED_FACTOR:
-      if (m.speed_factor > 0 && std::isfinite(m.speed_factor)) {
-        if (!paused_) position_utime_ = anchor_utime_ + std::llround((now_s - anchor_wall_s_) * speed_ * 1e6);
-        speed_ = m.speed_factor;
-        rebase(now_s);
-      }
-      break;
-    case sim_control_t::ACTION_SEEK: start(m.utime, paused_, now_s); break;
-    case sim_control_t::ACTION_STOP: stopped_ = true; break;
-    default: break;
+      if (!(m.speed_factor > 0) || !std::isfinite(m.speed_factor))
+        return reject("speed factor must be > 0, got " + format_number(m.speed_factor));
+      if (!paused_) position_utime_ = anchor_utime_ + std::llround((now_s - anchor_wall_s_) * speed_ * 1e6);
+      speed_ = m.speed_factor;
+      rebase(now_s);
+      return accept("speed factor " + format_number(speed_));
+    case sim_control_t::ACTION_SEEK:
+      start(m.utime, paused_, now_s);
+      return accept("at sim time " + format_seconds(position_utime_));
+    case sim_control_t::ACTION_STOP:
+      stopped_ = true;
+      return accept("stopping" + at);
+    case sim_control_t::ACTION_REMOVE_SHIP: return reject("a replay cannot remove a ship");
+    default: return reject("unknown SIM_CONTROL action " + std::to_string(m.action));
   }
+}
+
+void Replayer::answer(const sim_control_t& m, bool accepted, const std::string& detail) {
+  event_t e{};
+  e.utime = position_utime_;
+  e.run_id = log_.run_id;
+  e.kind = accepted ? event_t::KIND_CONTROL_ACCEPTED : event_t::KIND_CONTROL_REJECTED;
+  e.source = kReplaySource;
+  e.ship = m.action == sim_control_t::ACTION_REMOVE_SHIP ? m.ship : "";
+  e.other = m.sender;
+  e.text = format_control_ack_text(sim_control_action_name(m.action), m.request_id, detail);
+  std::vector<uint8_t> bytes(static_cast<size_t>(e.getEncodedSize()));
+  e.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  publish_(kEvents, bytes);
 }
 
 void Replayer::update(double now_s) {

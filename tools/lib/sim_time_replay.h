@@ -85,7 +85,10 @@ class Replayer {
 
   // Seeks to `utime` (clamped to the log's world states) and starts the clock there.
   void start(int64_t utime, bool paused, double now_s);
-  // A SIM_CONTROL message; other runs' are ignored.
+  // A SIM_CONTROL message; other runs' are ignored. Each is answered like
+  // sim_process answers it (an EVENTS CONTROL_ACCEPTED / CONTROL_REJECTED,
+  // source "helmsman_replay", common/control_ack.h); REMOVE and a STEP of
+  // fewer than 1 or a speed factor <= 0 are rejected.
   void on_control(const sim_control_t& m, double now_s);
   // Plays what is due at wall time now_s; while paused republishes the last
   // world state with paused = true every kPausedRepublishS.
@@ -106,6 +109,7 @@ class Replayer {
   void send(const std::vector<const ReplayEvent*>& events);
   void rebase(double now_s);
   void republish_paused();
+  void answer(const sim_control_t& m, bool accepted, const std::string& detail);
 
   const ReplayLog& log_;
   ReplayCursor cursor_;
