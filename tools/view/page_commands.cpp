@@ -91,6 +91,7 @@ PageCommandResult page_command(const std::string& json, const std::string& run_i
         sc.utime = static_cast<int64_t>(std::llround(t_s * 1e6));
         r.summary += " " + fmt(t_s) + " s";
       }
+      stamp_request(sc, kViewSender);
       r.messages.push_back(encode("SIM_CONTROL", sc));
     } else if (cmd == "take" || cmd == "manual" || cmd == "handover") {
       const std::string ship = text(tree, "ship");
@@ -110,11 +111,13 @@ PageCommandResult page_command(const std::string& json, const std::string& run_i
         h = make_handover(run_id, ship, *m);
         r.summary = "handover " + ship + " to " + mode;
       }
+      stamp_request(h, kViewSender);
       r.messages.push_back(encode("CONTROL_HANDOVER", h));
     } else if (cmd == "goal") {
       const std::string ship = text(tree, "ship");
       const double x = number(tree, "x_m"), y = number(tree, "y_m");
-      const task_t t = make_task(run_id, ship, task_t::KIND_MOVE_TO, {x}, {y});
+      task_t t = make_task(run_id, ship, task_t::KIND_MOVE_TO, {x}, {y});
+      stamp_request(t, kViewSender);
       r.messages.push_back(encode(task_channel(ship), t));
       r.summary = "goal " + ship + " (" + fmt(x) + ", " + fmt(y) + ")";
     } else {

@@ -1,6 +1,6 @@
 // Controls sent by the page over the WebSocket, as JSON objects, turned into
 // the existing control messages (built by tools/lib/control_messages.h, the
-// same as helmsman_ctl's):
+// same as helmsman_ctl's), with sender "helmsman_view" and a fresh request id each:
 //
 //   {"cmd":"pause"} {"cmd":"resume"} {"cmd":"step","steps":N}
 //   {"cmd":"speed","factor":X}                         SIM_CONTROL

@@ -1,5 +1,7 @@
 #include "tools/view/view_state.h"
 
+#include "common/geometry.h"
+#include "tools/lib/control_messages.h"
 #include "tools/lib/csv_export.h"
 #include "tools/view/json_writer.h"
 
@@ -7,6 +9,7 @@
 #include "helmsman/heartbeat_t.hpp"
 #include "helmsman/situation_t.hpp"
 
+#include <cmath>
 #include <exception>
 
 namespace helmsman::view {
@@ -32,15 +35,6 @@ const char* role_name(int role) {
     case situation_t::ROLE_GIVE_WAY: return "give_way";
     case situation_t::ROLE_STAND_ON: return "stand_on";
     default: return "none";
-  }
-}
-
-const char* control_name(int mode) {
-  switch (mode) {
-    case ship_state_t::CONTROL_AUTONOMOUS: return "autonomous";
-    case ship_state_t::CONTROL_MANUAL: return "manual";
-    case ship_state_t::CONTROL_COURSE_KEEPING: return "course_keeping";
-    default: return "unknown";
   }
 }
 
@@ -188,7 +182,7 @@ std::string ViewState::scenario_json() const {
   w.key("ships").begin_array();
   for (const ship_info_t& s : scenario_.ships) {
     w.begin_object().key("name").value(s.name).key("class").value(s.vessel_class);
-    w.key("control").value(control_name(s.control_mode)).end_object();
+    w.key("control").value(control_mode_name(s.control_mode)).end_object();
   }
   w.end_array();
   w.end_object();
@@ -212,9 +206,12 @@ std::string ViewState::state_json() const {
     w.key("type").value(static_cast<int>(s.type));
     w.key("x_m").value(s.x_m, 2).key("y_m").value(s.y_m, 2);
     w.key("heading_rad").value(s.heading_rad, 5).key("speed_mps").value(s.speed_mps, 3);
+    // For people: nautical degrees, rounded to 0.1 (359.96 reads 0.0, not 360.0).
+    const double course_deg = std::round(heading_rad_to_nautical_deg(s.heading_rad) * 10.0) / 10.0;
+    w.key("course_deg").value(course_deg >= 360.0 ? 0.0 : course_deg, 1);
     w.key("turn_rate_radps").value(s.turn_rate_radps, 5);
     w.key("length_m").value(s.length_m, 2).key("beam_m").value(s.beam_m, 2);
-    w.key("control").value(control_name(s.control_mode)).key("collided").value(static_cast<bool>(s.collided));
+    w.key("control").value(control_mode_name(s.control_mode)).key("collided").value(static_cast<bool>(s.collided));
     w.key("trail").begin_array();
     const auto it = extras_.find(s.name);
     if (it != extras_.end())

@@ -19,11 +19,8 @@ const helm = { course_deg: 0, speed_mps: 0 };
 // ------------------------------------------------------------ conversions
 
 const deg = (rad) => rad * 180 / Math.PI;
-function courseDeg(headingRad) {
-  let c = (90 - deg(headingRad)) % 360;
-  if (c < 0) c += 360;
-  return c >= 359.95 ? 0 : c;
-}
+// Courses come from the server as course_deg (nautical, converted there by
+// the one shared function); the page never converts headings itself.
 function toScreen(x, y) {
   return [canvas.clientWidth / 2 + (x - view.cx) * view.scale, canvas.clientHeight / 2 - (y - view.cy) * view.scale];
 }
@@ -317,7 +314,7 @@ function updatePanels() {
       tr.onclick = () => select(s.name, true);
     }
     tr.className = s.name === selected ? 'sel' : '';
-    const cells = [s.name, s.control, fmt(courseDeg(s.heading_rad)), fmt(s.speed_mps * 1.943844, 1)];
+    const cells = [s.name, s.control, fmt(s.course_deg), fmt(s.speed_mps * 1.943844, 1)];
     cells.forEach((text, i) => { if (tr.cells[i].textContent !== text) tr.cells[i].textContent = text; });
     const sits = situationsHtml(state.situations[s.name]);
     if (tr.cells[4].innerHTML !== sits) tr.cells[4].innerHTML = sits;
@@ -328,7 +325,7 @@ function updatePanels() {
   if (!me) return;
   $('sel-name').textContent = me.name;
   $('sel-info').textContent = `${me.class} · ${me.control}${me.collided ? ' · COLLIDED' : ''} · ` +
-    `(${fmt(me.x_m)}, ${fmt(me.y_m)}) m · course ${fmt(courseDeg(me.heading_rad))}° · ${fmt(me.speed_mps, 1)} m/s`;
+    `(${fmt(me.x_m)}, ${fmt(me.y_m)}) m · course ${fmt(me.course_deg)}° · ${fmt(me.speed_mps, 1)} m/s`;
   $('sel-situations').innerHTML = situationsHtml(state.situations[me.name]) || '<span class="dim">no active situation</span>';
   const cpaBody = $('cpa-table').tBodies[0];
   cpaBody.textContent = '';
@@ -363,7 +360,7 @@ function select(name, fromUser) {
   selected = name;
   document.body.dataset.selected = name;
   const me = state && state.ships.find((s) => s.name === name);
-  if (me) setHelm(courseDeg(me.heading_rad), me.speed_mps);
+  if (me) setHelm(me.course_deg, me.speed_mps);
   if (fromUser && state) updatePanels();
   draw();
 }
