@@ -110,6 +110,31 @@ TEST_CASE("validate() rejects out-of-range, inconsistent and non-finite messages
   sim_control_t sc{};
   sc.action = 42;
   CHECK_THAT(validate(sc), Catch::StartsWith("action 42 out of range"));
+  sc.action = sim_control_t::ACTION_SEEK;  // passes: the simulator itself rejects it, with an answer
+  CHECK(validate(sc).empty());
+
+  event_t e{};
+  e.kind = event_t::KIND_CONTROL_REJECTED;
+  CHECK(validate(e).empty());
+  e.kind = event_t::KIND_CONTROL_REJECTED + 1;
+  CHECK_THAT(validate(e), Catch::StartsWith("kind 15 out of range"));
+
+  sim_status_t st{};
+  st.speed_factor = 1.0;
+  CHECK(validate(st).empty());
+  st.clock_mode = 2;
+  CHECK_THAT(validate(st), Catch::StartsWith("clock_mode 2 out of range"));
+  st.clock_mode = sim_status_t::CLOCK_MODE_REALTIME;
+  st.speed_factor = 0.0;
+  CHECK(validate(st) == "speed_factor must be > 0");
+  st.speed_factor = 2.0;
+  ship_status_t ss{};
+  ss.name = "alpha";
+  ss.lag_ticks = -2;
+  st.ships = {ss};
+  CHECK_THAT(validate(st), Catch::StartsWith("num_ships 0 does not match"));
+  st.num_ships = 1;
+  CHECK_THAT(validate(st), Catch::StartsWith("ships[0]: lag_ticks -2 out of range"));
 }
 
 TEST_CASE("decode_checked refuses trailing bytes and a wrong type", "[common][guard]") {
