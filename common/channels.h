@@ -16,6 +16,7 @@ constexpr const char* kEvents = "EVENTS";                    // event_t
 constexpr const char* kHeartbeat = "HEARTBEAT";              // heartbeat_t
 constexpr const char* kSimControl = "SIM_CONTROL";           // sim_control_t
 constexpr const char* kControlHandover = "CONTROL_HANDOVER"; // control_handover_t
+constexpr const char* kSimStatus = "SIM_STATUS";             // sim_status_t
 
 // Per-ship channels: <prefix><ship>. Subscribe with channel_regex()
 // (common/lcm_guard.h): LCM compiles channel names as regular expressions.
@@ -47,6 +48,7 @@ constexpr Channel kAll[] = {
     {kHeartbeat, "heartbeat_t", false},
     {kSimControl, "sim_control_t", false},
     {kControlHandover, "control_handover_t", false},
+    {kSimStatus, "sim_status_t", false},
     {kCommandPrefix, "command_t", true},
     {kRoutePrefix, "route_t", true},
     {kTaskPrefix, "task_t", true},

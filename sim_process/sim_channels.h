@@ -13,6 +13,8 @@ using channels::kHeartbeat;        // out and in: heartbeat_t
 using channels::kScenario;         // out: scenario_t
 using channels::kSimControl;       // in: sim_control_t
 using channels::kWorldState;       // out: world_state_t
+using channels::kTaskPrefix;      // in: task_t on TASK_<ship>
+using channels::kSimStatus;       // out: sim_status_t
 
 // Process name in heartbeats and event sources.
 constexpr const char* kProcessName = "sim_process";
