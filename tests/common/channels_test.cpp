@@ -15,7 +15,7 @@ TEST_CASE("channels: the names on the wire", "[channels]") {
   std::vector<std::string> names;
   for (const channels::Channel& c : channels::kAll) names.push_back(c.name);
   CHECK(names == std::vector<std::string>{"SCENARIO", "WORLD_STATE", "EVENTS", "HEARTBEAT", "SIM_CONTROL",
-                                          "CONTROL_HANDOVER", "COMMAND_", "ROUTE_", "TASK_", "PLANNER_DEBUG_"});
+                                          "CONTROL_HANDOVER", "SIM_STATUS", "COMMAND_", "ROUTE_", "TASK_", "PLANNER_DEBUG_"});
   CHECK(channels::command("alpha") == "COMMAND_alpha");
   CHECK(channels::route("alpha") == "ROUTE_alpha");
   CHECK(channels::task("alpha") == "TASK_alpha");
