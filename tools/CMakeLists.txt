@@ -19,6 +19,8 @@ foreach(src ${tool_mains})
     target_link_libraries(helmsman_${n} PRIVATE helmsman_navmesh_gen)
   endif()
 endforeach()
+# helmsman_sweep runs its cases from worker threads.
+target_link_libraries(helmsman_sweep PRIVATE Threads::Threads)
 
 # helmsman_view: the live chart in the browser (tools/view/, Boost.Beast).
 # Beast is header-only; its templates live in view_server.cpp alone.

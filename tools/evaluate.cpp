@@ -7,21 +7,18 @@
 #include "common/scenario_loader.h"
 #include "common/scenario_options.h"
 #include "tools/lib/expectations.h"
+#include "tools/lib/launcher.h"
 #include "tools/lib/run_log.h"
 #include "tools/lib/svg_plot.h"
 
 #include <yaml-cpp/yaml.h>
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
@@ -62,45 +59,10 @@ exit codes: 0 every expectation passed, 1 something failed (or a run failed),
 Example: tools/helmsman-evaluate scenarios/evaluation/
 )HELP";
 
-// The checkout and build this binary belongs to: <root>/<build>/bin/helmsman_evaluate.
-fs::path self_dir() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::current_path() : exe.parent_path();
-}
-
-fs::path find_root() {
-  for (fs::path p = self_dir(); !p.empty(); p = p.parent_path()) {
-    if (fs::exists(p / "tools" / "helmsman-run")) return p;
-    if (p == p.root_path()) break;
-  }
-  return fs::current_path();
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string o = "'";
-  for (char c : s) o += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return o + "'";
-}
-
 struct Case {
   fs::path scenario;       // the scenario file (for a run folder: its scenario.yaml)
   fs::path existing_run;   // set: check this run folder, do not run
 };
-
-// Runs the launcher; returns its exit code and the run folder it printed last.
-int launch(const std::string& command, std::string& run_dir) {
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return 1;
-  std::array<char, 4096> buf{};
-  std::string out;
-  while (std::fgets(buf.data(), static_cast<int>(buf.size()), pipe)) out += buf.data();
-  const int status = ::pclose(pipe);
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  const size_t nl = out.rfind('\n');
-  run_dir = nl == std::string::npos ? out : out.substr(nl + 1);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-}
 
 // A copy of the scenario with `combiner: name` in every vessel class, written
 // next to the runs; returns its path.
