@@ -346,10 +346,12 @@ void maybe_restricted(SweepCase& c, const SweepOptions& o, const ScaleSpec& spec
 }
 
 // Time to the meeting: the nominal range at the closing speed, at most
-// max_time_factor x nominal_range / v.
+// max_time_factor x nominal_range / v, at least min_meet_turn_times turning
+// times (a fast closing target is placed further out).
 double meeting_time(const ScaleSpec& spec, const SweepOptions& o, double v, double closing_mps) {
   const double t_nominal = spec.nominal_range_m * (v / spec.speed_mps) / closing_mps;
-  return std::min(t_nominal, o.max_time_factor * spec.nominal_range_m / spec.speed_mps);
+  return std::max(std::min(t_nominal, o.max_time_factor * spec.nominal_range_m / spec.speed_mps),
+                  o.min_meet_turn_times * spec.turn_time_s());
 }
 
 std::vector<SweepCase> single_cases(const ScaleSpec& spec, const SweepOptions& o, bool restricted,
@@ -471,7 +473,8 @@ std::vector<SweepCase> multi_cases(const ScaleSpec& spec, const SweepOptions& o,
         } while (v_rel.norm() < 0.5 * v && ++tries < 1000);
         const double spread = 1.0 + o.multi_time_spread * (2.0 * j / std::max(1, n_targets - 1) - 1.0) +
                               rng.uniform(-0.05, 0.05);
-        t.meet_time_s = std::min(meeting_time(spec, o, v, v_rel.norm()), 1.5 * t_base) * spread;
+        t.meet_time_s = std::max(std::min(meeting_time(spec, o, v, v_rel.norm()), 1.5 * t_base) * spread,
+                                 o.min_meet_turn_times * spec.turn_time_s());
         const double miss = (rng.u01() < 0.5 ? -1.0 : 1.0) * rng.uniform(0.0, o.miss_fraction) * spec.passing_distance_m;
         t.miss_m = miss;
         t.speed_ratio = k;

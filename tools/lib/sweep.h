@@ -112,6 +112,7 @@ struct SweepOptions {
   double min_closing_ratio = 0.25;    // [-] closing speed below this x v: dropped (T would be too long)
   double miss_fraction = 0.2;         // [-] straight-track CPA up to this x passing distance (seeded)
   double max_time_factor = 2.5;       // [-] T <= this x nominal_range / v (slow overtaking is shortened)
+  double min_meet_turn_times = 4.0;   // [-] T >= this many turning times: time for a whole manoeuvre
   int multi_cases = 12;               // per scale and target count (2, 3), per visibility
   double multi_time_spread = 0.35;    // [-] meeting times T (1 +- spread) apart, multi-target
   // After the encounter own goes on along its track: the goal lies this many
