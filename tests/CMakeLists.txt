@@ -62,6 +62,29 @@ add_test(NAME "spy: message view and chart of a world_state_t"
 set_tests_properties("spy: message view and chart of a world_state_t"
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
+# The COLREG encounter sweep's CI sample (tools/helmsman-sweep --sample 30):
+# about 30 cases over the three scales, every role, one to three targets and
+# both visibilities, run with the real processes two at a time (lock-step,
+# deterministic; ~8 min in Release on two cores). Fails on any collision and
+# on any failing case that tests/sweep/known_failures.txt does not list with
+# its reason, so it catches regressions while the planner is being improved.
+# Under the sanitizers the processes run several times slower: a sample of 8
+# thesis-scale cases only (the deep-sea ones alone would take ~20 min).
+if(TARGET helmsman_sweep)
+  if(HELMSMAN_SANITIZE)
+    set(sweep_sample --scales thesis --sample 8)
+  else()
+    set(sweep_sample --sample 30)
+  endif()
+  set(sweep_test "sweep: CI sample of the COLREG encounter sweep")
+  add_test(NAME ${sweep_test}
+    COMMAND ${HELMSMAN_BIN_DIR}/helmsman_sweep ${sweep_sample} --jobs 2
+      --known-failures ${CMAKE_CURRENT_SOURCE_DIR}/sweep/known_failures.txt
+      --build-dir ${CMAKE_BINARY_DIR} --run-script ${PROJECT_SOURCE_DIR}/tools/helmsman-run
+      --out ${CMAKE_BINARY_DIR}/test_runs/sweep_sample)
+  set_tests_properties(${sweep_test} PROPERTIES LABELS sweep TIMEOUT 2400 PROCESSORS 2)
+endif()
+
 # The researchers' Python package (python/helmsman) on a real lock-step run
 # made by tools/helmsman-run with this build's binaries. Debian's interpreter
 # first: tools/bootstrap installs python3-pandas for it. Exit 77 (skipped)

@@ -63,7 +63,8 @@ options:
   --run-script FILE    the launcher (default: tools/helmsman-run of the checkout)
   -h, --help           this text
 
-Writes OUT/results.tsv (one line per case) and OUT/table.txt.
+Writes OUT/results.tsv (one line per case) and OUT/table.txt at the end, and
+appends each case to OUT/progress.tsv as it finishes.
 exit codes: 0 every case passed (or failed as listed in --known-failures,
 without a collision), 1 a case failed, 2 bad option or generated case.
 )HELP";
@@ -285,6 +286,11 @@ int main(int argc, char** argv) {
       o.pass = o.error.empty() && o.failures.empty();
       o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::lock_guard<std::mutex> lock(io);
+      // One line per finished case as it comes (an interrupted sweep keeps them).
+      std::ofstream(out_dir / "progress.tsv", std::ios::app)
+          << o.id << "\t" << o.scale << "\t" << o.targets << "\t" << o.role_label << "\t"
+          << (o.restricted ? "restricted" : "in_sight") << "\t" << (o.pass ? 1 : 0) << "\t" << (o.collision ? 1 : 0)
+          << "\t" << o.min_hull_m << "\t" << o.wall_s << "\n";
       std::cerr << "helmsman_sweep: [" << ++done << "/" << cases.size() << "] " << c.id << " "
                 << (o.pass ? "pass" : (o.collision ? "COLLISION" : "FAIL")) << " ("
                 << static_cast<int>(o.wall_s + 0.5) << " s wall)\n";

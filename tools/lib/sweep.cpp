@@ -745,10 +745,12 @@ std::vector<SweepCase> sample_cases(const std::vector<SweepCase>& cases, size_t 
     }
     if (!any) break;
   }
+  // Evenly spaced in each group, from an offset of its own (so that the
+  // scales do not all get the same geometry).
   std::vector<size_t> picked;
   for (const auto& g : groups) {
-    const size_t q = quota[g.first], m = g.second.size();
-    for (size_t j = 0; j < q; ++j) picked.push_back(g.second[(2 * j + 1) * m / (2 * q)]);
+    const size_t q = quota[g.first], m = g.second.size(), offset = case_seed(0, g.first) % m;
+    for (size_t j = 0; j < q; ++j) picked.push_back(g.second[((2 * j + 1) * m / (2 * q) + offset) % m]);
   }
   std::sort(picked.begin(), picked.end());
   std::vector<SweepCase> out;
