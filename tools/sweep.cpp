@@ -59,6 +59,8 @@ options:
   --known-failures F   "CASE_ID reason" lines: listed failures do not fail
                        the exit code (a collision always does)
   --markdown           the table in Markdown (for the README)
+  --report DIRS        print the table of finished sweeps (comma separated
+                       sweep folders: results.tsv, else progress.tsv), run nothing
   --build-dir DIR      binaries from DIR/bin (default: the build this binary is in)
   --run-script FILE    the launcher (default: tools/helmsman-run of the checkout)
   -h, --help           this text
@@ -93,6 +95,34 @@ std::vector<std::string> normalize_args(int argc, char** argv) {
   return a;
 }
 
+// --report: the table of finished sweep folders.
+int report(const std::vector<std::string>& dirs, bool markdown) {
+  std::vector<helmsman::SweepOutcome> all;
+  for (const std::string& d : dirs) {
+    fs::path file = fs::path(d) / "results.tsv";
+    std::string header;
+    if (!fs::exists(file)) {
+      file = fs::path(d) / "progress.tsv";
+      header = "header\n";  // progress.tsv has none
+    }
+    std::ifstream in(file);
+    if (!in) {
+      std::cerr << "helmsman_sweep: " << d << ": no results.tsv or progress.tsv (--report)\n";
+      return 2;
+    }
+    std::stringstream text;
+    text << header << in.rdbuf();
+    try {
+      for (auto& o : helmsman::parse_results_tsv(text.str(), file.string())) all.push_back(o);
+    } catch (const std::exception& e) {
+      std::cerr << "helmsman_sweep: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  std::cout << helmsman::format_sweep_table(all, markdown);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -108,7 +138,7 @@ int main(int argc, char** argv) {
     for (std::string& s : norm) av.push_back(s.data());
     CliArgs args(static_cast<int>(av.size()), av.data(),
                  {"--seed", "--scales", "--targets", "--visibility", "--multi-cases", "--sample", "--only", "--out",
-                  "--jobs", "--known-failures", "--build-dir", "--run-script"},
+                  "--jobs", "--known-failures", "--build-dir", "--run-script", "--report"},
                  {"--help", "--autonomous-targets", "--list", "--generate-only", "--markdown"});
     const auto& pos = args.positional();
     if (args.flag("--help") || std::find(pos.begin(), pos.end(), "-h") != pos.end()) {
@@ -116,6 +146,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (!pos.empty()) throw UsageError(pos[0] + ": unexpected argument (see --help)");
+    if (args.has("--report")) return report(split(args.get("--report", "")), args.flag("--markdown"));
     const long seed = args.integer("--seed", 2026);
     if (seed < 0 || seed > 4000000000L) throw UsageError("--seed: expected 0..4000000000");
     opt.seed = static_cast<uint32_t>(seed);
@@ -286,11 +317,12 @@ int main(int argc, char** argv) {
       o.pass = o.error.empty() && o.failures.empty();
       o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::lock_guard<std::mutex> lock(io);
-      // One line per finished case as it comes (an interrupted sweep keeps them).
-      std::ofstream(out_dir / "progress.tsv", std::ios::app)
-          << o.id << "\t" << o.scale << "\t" << o.targets << "\t" << o.role_label << "\t"
-          << (o.restricted ? "restricted" : "in_sight") << "\t" << (o.pass ? 1 : 0) << "\t" << (o.collision ? 1 : 0)
-          << "\t" << o.min_hull_m << "\t" << o.wall_s << "\n";
+      // One line per finished case as it comes (an interrupted sweep keeps
+      // them; --report reads them): results.tsv's format, without the header.
+      {
+        const std::string row = results_tsv({o});
+        std::ofstream(out_dir / "progress.tsv", std::ios::app) << row.substr(row.find('\n') + 1);
+      }
       std::cerr << "helmsman_sweep: [" << ++done << "/" << cases.size() << "] " << c.id << " "
                 << (o.pass ? "pass" : (o.collision ? "COLLISION" : "FAIL")) << " ("
                 << static_cast<int>(o.wall_s + 0.5) << " s wall)\n";
@@ -321,17 +353,7 @@ int main(int argc, char** argv) {
     for (const std::string& f : o.failures) failing << "    " << f << "\n";
     failing << "    re-run: " << rerun << o.id << "\n";
   }
-  std::ostringstream tsv;
-  tsv << "id\tscale\ttargets\trole\tvisibility\tpass\tcollision\tmin_hull_m\tpassing_m\twall_s\tfailed\n";
-  for (const SweepOutcome& o : outcomes) {
-    std::string kinds;
-    for (const std::string& k : o.failed_kinds) kinds += (kinds.empty() ? "" : ",") + k;
-    if (!o.error.empty()) kinds += (kinds.empty() ? "" : ",") + std::string("(run error)");
-    tsv << o.id << "\t" << o.scale << "\t" << o.targets << "\t" << o.role_label << "\t"
-        << (o.restricted ? "restricted" : "in_sight") << "\t" << (o.pass ? 1 : 0) << "\t" << (o.collision ? 1 : 0)
-        << "\t" << o.min_hull_m << "\t" << o.passing_distance_m << "\t" << o.wall_s << "\t" << kinds << "\n";
-  }
-  std::ofstream(out_dir / "results.tsv") << tsv.str();
+  std::ofstream(out_dir / "results.tsv") << results_tsv(outcomes);
   std::ofstream(out_dir / "table.txt") << format_sweep_table(outcomes, false) << "\n" << failing.str();
   std::cout << table;
   if (!failing.str().empty()) std::cout << "\nfailing cases:\n" << failing.str();

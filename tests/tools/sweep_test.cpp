@@ -306,3 +306,26 @@ TEST_CASE("sweep: known-failures file", "[tools][sweep]") {
   CHECK_THROWS_WITH(parse_known_failures("x\n", "kf.txt"), Catch::Contains("kf.txt:1") && Catch::Contains("reason"));
   CHECK_THROWS_WITH(parse_known_failures("x a\nx b\n", "kf.txt"), Catch::Contains("kf.txt:2") && Catch::Contains("twice"));
 }
+
+TEST_CASE("sweep: results.tsv round trip and a malformed line", "[tools][sweep]") {
+  std::vector<SweepOutcome> out(2);
+  out[0] = {"a", "coastal", "stand-on rule 15", 1, false, false, false, "", 120.5, 556, 20, {"x"}, {"min_hull_distance", "stand_on"}};
+  out[1] = {"b", "thesis", "multi", 3, true, true, false, "", -1, 240, 4, {}, {}};
+  const std::vector<SweepOutcome> back = parse_results_tsv(results_tsv(out), "r.tsv");
+  REQUIRE(back.size() == 2);
+  CHECK(back[0].id == "a");
+  CHECK(back[0].role_label == "stand-on rule 15");
+  CHECK(back[0].min_hull_m == Approx(120.5));
+  CHECK(back[0].failed_kinds == std::vector<std::string>{"min_hull_distance", "stand_on"});
+  CHECK(back[1].restricted);
+  CHECK(back[1].pass);
+  CHECK(back[1].targets == 3);
+  CHECK(format_sweep_table(back, false) == format_sweep_table(
+                                               [&] {
+                                                 auto o = out;
+                                                 for (auto& x : o) x.failures.clear();
+                                                 return o;
+                                               }(),
+                                               false));
+  CHECK_THROWS_WITH(parse_results_tsv("h\na\tb\n", "r.tsv"), Catch::Contains("r.tsv:2"));
+}

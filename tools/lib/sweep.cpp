@@ -871,6 +871,59 @@ std::string format_sweep_table(const std::vector<SweepOutcome>& outcomes, bool m
   return o.str();
 }
 
+std::string results_tsv(const std::vector<SweepOutcome>& outcomes) {
+  std::ostringstream tsv;
+  tsv << "id\tscale\ttargets\trole\tvisibility\tpass\tcollision\tmin_hull_m\tpassing_m\twall_s\tfailed\n";
+  for (const SweepOutcome& o : outcomes) {
+    std::string kinds;
+    for (const std::string& k : o.failed_kinds) kinds += (kinds.empty() ? "" : ",") + k;
+    if (!o.error.empty()) kinds += (kinds.empty() ? "" : ",") + std::string("(run error)");
+    tsv << o.id << "\t" << o.scale << "\t" << o.targets << "\t" << o.role_label << "\t"
+        << (o.restricted ? "restricted" : "in_sight") << "\t" << (o.pass ? 1 : 0) << "\t" << (o.collision ? 1 : 0)
+        << "\t" << o.min_hull_m << "\t" << o.passing_distance_m << "\t" << o.wall_s << "\t" << kinds << "\n";
+  }
+  return tsv.str();
+}
+
+std::vector<SweepOutcome> parse_results_tsv(const std::string& text, const std::string& name) {
+  std::vector<SweepOutcome> out;
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (n == 1 || line.empty()) continue;  // header
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, '\t');) f.push_back(cell);
+    if (f.size() == 10) f.push_back("");
+    if (f.size() != 11) throw std::runtime_error(name + ":" + std::to_string(n) + ": expected 11 tab-separated fields");
+    SweepOutcome o;
+    try {
+      o.id = f[0];
+      o.scale = f[1];
+      o.targets = std::stoi(f[2]);
+      o.role_label = f[3];
+      o.restricted = f[4] == "restricted";
+      o.pass = f[5] == "1";
+      o.collision = f[6] == "1";
+      o.min_hull_m = std::stod(f[7]);
+      o.passing_distance_m = std::stod(f[8]);
+      o.wall_s = std::stod(f[9]);
+    } catch (const std::exception&) {
+      throw std::runtime_error(name + ":" + std::to_string(n) + ": a number field is not a number");
+    }
+    std::stringstream ks(f[10]);
+    for (std::string k; std::getline(ks, k, ',');)
+      if (k == "(run error)")
+        o.error = k;
+      else if (!k.empty())
+        o.failed_kinds.push_back(k);
+    out.push_back(o);
+  }
+  return out;
+}
+
 std::map<std::string, std::string> parse_known_failures(const std::string& text, const std::string& name) {
   std::map<std::string, std::string> out;
   std::istringstream in(text);

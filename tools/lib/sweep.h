@@ -239,6 +239,14 @@ struct SweepOutcome {
 // markdown: tables in Markdown.
 std::string format_sweep_table(const std::vector<SweepOutcome>& outcomes, bool markdown);
 
+// The results file (OUT/results.tsv): a header line, then one line per
+// outcome: id, scale, targets, role, visibility, pass, collision, min_hull_m,
+// passing_m, wall_s, failed kinds (comma separated). The failure texts are
+// not kept.
+std::string results_tsv(const std::vector<SweepOutcome>& outcomes);
+// Reads it back; throws std::runtime_error naming the line of a malformed one.
+std::vector<SweepOutcome> parse_results_tsv(const std::string& text, const std::string& name_for_errors);
+
 // Known failures: "CASE_ID  reason" per line, '#' comments, blank lines.
 // Throws std::runtime_error naming the file and line for a line without a
 // reason or a repeated id.
