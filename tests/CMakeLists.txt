@@ -73,20 +73,18 @@ set_tests_properties("spy: message view and chart of a world_state_t"
 # its reason, so it catches regressions while the planner is being improved.
 # Under the sanitizers the processes run several times slower: a sample of 8
 # thesis-scale cases only (the deep-sea ones alone would take ~20 min).
-if(TARGET helmsman_sweep)
-  if(HELMSMAN_SANITIZE)
-    set(sweep_sample --scales thesis --sample 8)
-  else()
-    set(sweep_sample --sample 30)
-  endif()
-  set(sweep_test "sweep: CI sample of the COLREG encounter sweep")
-  add_test(NAME ${sweep_test}
-    COMMAND ${HELMSMAN_BIN_DIR}/helmsman_sweep ${sweep_sample} --jobs 2
-      --known-failures ${CMAKE_CURRENT_SOURCE_DIR}/sweep/known_failures.txt
-      --build-dir ${CMAKE_BINARY_DIR} --run-script ${PROJECT_SOURCE_DIR}/tools/helmsman-run
-      --out ${CMAKE_BINARY_DIR}/test_runs/sweep_sample)
-  set_tests_properties(${sweep_test} PROPERTIES LABELS sweep TIMEOUT 2400 PROCESSORS 2)
+if(HELMSMAN_SANITIZE)
+  set(sweep_sample --scales thesis --sample 8)
+else()
+  set(sweep_sample --sample 30)
 endif()
+set(sweep_test "sweep: CI sample of the COLREG encounter sweep")
+add_test(NAME ${sweep_test}
+  COMMAND ${HELMSMAN_BIN_DIR}/helmsman_sweep ${sweep_sample} --jobs 2
+    --known-failures ${CMAKE_CURRENT_SOURCE_DIR}/sweep/known_failures.txt
+    --build-dir ${CMAKE_BINARY_DIR} --run-script ${PROJECT_SOURCE_DIR}/tools/helmsman-run
+    --out ${CMAKE_BINARY_DIR}/test_runs/sweep_sample)
+set_tests_properties(${sweep_test} PROPERTIES LABELS sweep TIMEOUT 2400 PROCESSORS 2)
 
 # The researchers' Python package (python/helmsman) on a real lock-step run
 # made by tools/helmsman-run with this build's binaries. Debian's interpreter

@@ -8,7 +8,7 @@ target_link_libraries(helmsman_tools PUBLIC helmsman_common)
 
 # The tools that load scenarios with `navmesh: auto` (common/scenario_options.h)
 # or generate meshes, and so link CGAL; the others do not.
-set(tools_with_navmesh_gen evaluate navmesh scenario)
+set(tools_with_navmesh_gen evaluate navmesh scenario sweep)
 file(GLOB tool_mains CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${tool_mains})
   get_filename_component(n ${src} NAME_WE)
