@@ -1,7 +1,7 @@
 # Scale check (scenarios/scale/): rule 14 between two 150 m ships at 10 kn,
 # first seen 6 NM apart on reciprocal courses, 100 m apart sideways. Only own
 # is autonomous; the other holds course and speed, so own alone must open the
-# passing distance (d_cpa_max = 4 x (150 + 150) m = 1.2 km, passing 1.44 km).
+# passing distance (d_cpa_max = max(3 x (150 + 150) m, 1 NM) = 1852 m, passing 2.2 km).
 name: scale_head_on
 description: Two 150 m ships at 10 kn meet head-on from 6 NM; the other keeps her course.
 map:
@@ -43,9 +43,9 @@ expectations:
   - {kind: no_collision, reason: "rule 8"}
   - {kind: passes, other: other, side: port, reason: "rule 14(a): alter to starboard, pass port to port"}
   - {kind: first_turn, direction: starboard, reason: "rule 14(a)"}
-  - {kind: early_action, other: other, min_change_deg: 20, min_tcpa_s: 600,
-     reason: "rules 8(a,b), 16: a readily apparent alteration while the CPA is at least 10 min away (a 150 m ship at 10 kn needs ~15 min to open 1.2 km)"}
-  - {kind: min_hull_distance, other: other, min_lengths: 2, reason: "open water: at least two ship lengths between hulls"}
+  - {kind: early_action, other: other, min_change_deg: 30, min_tcpa_s: 800,
+     reason: "rules 8(a,b), 16: 30 deg takes 30/0.573 = 52 s at omega_max, the new course opens 1 NM in 1852 / (5.14 sin 30) = 721 s: the latest substantial action is at t_cpa 773 s; begun by 800 s"}
+  - {kind: min_hull_distance, other: other, min_m: 1500, reason: "open water, deep-sea ships: a CPA of at least 1 NM (situation.deep_sea_cpa_m) less the hulls and the turn"}
   - {kind: speed_kept, min_frac: 0.9, reason: "rule 8(c): with sea room an alteration of course alone"}
   - {kind: no_astern, reason: "rule 8"}
   - {kind: returns_to_goal, within_s: 600, max_deg: 10, reason: "rule 8(d): once past and clear, back to the track (10 min at 10 kn)"}

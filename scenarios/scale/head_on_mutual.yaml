@@ -46,9 +46,9 @@ expectations:
   - {kind: passes, ship: other, other: own, side: port, reason: "rule 14(a)"}
   - {kind: first_turn, ship: own, direction: starboard, reason: "rule 14(a)"}
   - {kind: first_turn, ship: other, direction: starboard, reason: "rule 14(a)"}
-  - {kind: early_action, ship: own, other: other, min_change_deg: 20, min_tcpa_s: 600, reason: "rules 8(a,b), 16"}
-  - {kind: early_action, ship: other, other: own, min_change_deg: 20, min_tcpa_s: 600, reason: "rules 8(a,b), 16"}
-  - {kind: min_hull_distance, ship: own, other: other, min_lengths: 2, reason: "open water: at least two ship lengths between hulls"}
+  - {kind: early_action, ship: own, other: other, min_change_deg: 30, min_tcpa_s: 800, reason: "rules 8(a,b), 16: 30 deg takes 30/0.573 = 52 s at omega_max, the new course opens 1 NM in 1852 / (5.14 sin 30) = 721 s: the latest substantial action is at t_cpa 773 s; begun by 800 s"}
+  - {kind: early_action, ship: other, other: own, min_change_deg: 30, min_tcpa_s: 800, reason: "rules 8(a,b), 16: 30 deg takes 30/0.573 = 52 s at omega_max, the new course opens 1 NM in 1852 / (5.14 sin 30) = 721 s: the latest substantial action is at t_cpa 773 s; begun by 800 s"}
+  - {kind: min_hull_distance, ship: own, other: other, min_m: 1500, reason: "open water, deep-sea ships: a CPA of at least 1 NM (situation.deep_sea_cpa_m) less the hulls and the turn"}
   - {kind: speed_kept, ship: own, min_frac: 0.9, reason: "rule 8(c)"}
   - {kind: speed_kept, ship: other, min_frac: 0.9, reason: "rule 8(c)"}
   - {kind: returns_to_goal, ship: own, within_s: 600, max_deg: 10, reason: "rule 8(d)"}
