@@ -204,8 +204,10 @@ AutonomyOutputs AutonomyCore::on_world_state(const world_state_t& msg) {
   // 3. local planner
   LocalPlanResult plan = local_planner_->plan(view);
   for (const SituationChange& c : plan.changes) {
-    event_t e = make_event(c.started ? event_t::KIND_SITUATION_START : event_t::KIND_SITUATION_END, msg.utime,
-                           c.text);
+    event_t e = make_event(c.decision  ? event_t::KIND_INFO
+                           : c.started ? event_t::KIND_SITUATION_START
+                                       : event_t::KIND_SITUATION_END,
+                           msg.utime, c.text);
     e.other = c.other_ship;
     e.rule = c.rule;
     e.x_m = view.own.position_m.x();

@@ -50,7 +50,8 @@ LocalPlanResult LocalPlanner::plan(const WorldView& view) {
   r.command = combiner_->combine(world, r.behavior, &r.debug);
   r.situations = situations_.active_situations();
   for (const SituationEvent& e : situations_.take_events())
-    r.changes.push_back({e.kind == SituationEvent::Kind::start, e.rule, e.other_ship, e.role, e.text});
+    r.changes.push_back({e.kind == SituationEvent::Kind::start, e.kind == SituationEvent::Kind::decision, e.rule,
+                         e.other_ship, e.role, e.text});
   return r;
 }
 

@@ -30,6 +30,7 @@ namespace helmsman {
 // A situation started or ended this cycle.
 struct SituationChange {
   bool started = true;
+  bool decision = false;  // neither: a manoeuvre decision (which duty won, why)
   std::string rule;
   std::string other_ship;
   Role role = Role::none;

@@ -2,6 +2,7 @@
 
 #include "common/planner_params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -16,6 +17,8 @@ SituationConfig SituationConfig::from_params(const std::map<std::string, double>
   SituationConfig c;
   c.t_max_s = planner_param(p, "situation.t_max_s");
   c.d_cpa_max_sizes = planner_param(p, "situation.d_cpa_max_sizes");
+  c.deep_sea_cpa_m = planner_param(p, "situation.deep_sea_cpa_m");
+  c.deep_sea_length_m = planner_param(p, "situation.deep_sea_length_m");
   c.act_alteration_rad = planner_param(p, "situation.act_alteration_rad");
   c.act_time_factor = planner_param(p, "situation.act_time_factor");
   c.d_ofs_sizes = planner_param(p, "situation.d_ofs_sizes");
@@ -147,16 +150,51 @@ std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig
   return to_tgt.normalized() * v;
 }
 
+namespace {
+
+// Like clear_with, but own first turns at omega_max from its heading to the
+// course of v_own (as the combiner will steer it, within the ship's
+// manoeuvrability), then runs straight: the turn of a 150 m ship through
+// 90 deg takes 157 s and carries it 800 m on, which an instant course change
+// leaves out (the situation ended, the turn brought the other within
+// d_cpa_max again, and it started anew).
+bool clear_after_turn(const WorldView& world, const Vec2& v_own, const ShipSnapshot& other, double limit_m) {
+  const ShipSnapshot& own = world.own;
+  const double omega = own_class_or_default(world).omega_max_radps;
+  const double speed = v_own.norm();
+  const double course = std::atan2(v_own.y(), v_own.x());
+  if (!(omega > 1e-9) || !(speed > 1e-9)) return clear_with(own, v_own, other, limit_m);
+  const double dt = std::clamp(0.1 / omega, 0.25, 2.0);
+  Vec2 p = own.position_m;
+  Vec2 q = other.position_m;
+  const Vec2 vq = other.velocity_mps();
+  double psi = own.heading_rad;
+  for (int i = 0; i < 4000; ++i) {
+    const double left = normalize_angle(course - psi);
+    if (std::abs(left) < 1e-3) break;
+    const double turn = std::clamp(left, -omega * dt, omega * dt);
+    p += heading_vector(psi + 0.5 * turn) * (speed * dt);
+    q += vq * dt;
+    psi = normalize_angle(psi + turn);
+    if ((p - q).norm() < limit_m) return false;
+  }
+  const Cpa c = compute_cpa(p, heading_vector(psi) * speed, q, vq);
+  if (c.t_cpa_s <= 0.0) return (p - q).norm() >= limit_m;
+  return c.d_cpa_m >= limit_m;
+}
+
+}  // namespace
+
 bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
   const ShipSnapshot& own = world.own;
   if (is_approaching(own, other)) return false;
   const double limit = cfg.d_pass_m(world, other);
   if ((other.position_m - own.position_m).norm() < limit) return false;
   // The combiner steers for the target once the situation is gone, at about
-  // its cruise speed: that course must be clear as well, else the situation
-  // would just start again.
+  // its cruise speed: that course, reached at own's turn rate, must be clear
+  // as well, else the situation would just start again.
   const std::optional<Vec2> v = reaim_velocity(world, cfg);
-  return !v || clear_with(own, *v, other, limit);
+  return !v || clear_after_turn(world, *v, other, limit);
 }
 
 bool common_end(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {

@@ -63,6 +63,17 @@ struct SituationConfig {
   // three times what the thesis's expected paths show, and kept them off
   // goals beside another's track (5.1.8, 5.1.15).
   double d_cpa_max_sizes = 3.0;
+  // [m] [0, 20000] open water, deep-sea ships: own ships at least
+  // deep_sea_length_m long keep d_cpa_max at least this (1 NM, the CPA limit
+  // deep-sea masters set in open water when sea room allows). With 3 sizes
+  // alone two 150 m ships passed 0.5 NM apart (0.4 NM astern in a
+  // crossing), which no master signs off; small craft (the thesis's 20-40 m
+  // ships) keep the sized distance. A narrow channel still limits it
+  // (sea_room_m). Per vessel class, like every key.
+  double deep_sea_cpa_m = 1852.0;
+  // [m] [0, 1000] ... "deep-sea" means at least this long (100 m: feeders
+  // and larger; coasters of tens of metres pass at sizes).
+  double deep_sea_length_m = 100.0;
   // [rad] [0.05, 1.5] the smallest alteration of course that is readily
   // apparent to another vessel (rule 8(b)): 30 deg. Sets the time own needs
   // to manoeuvre (act_time_s) and the smallest alteration of a manoeuvre
@@ -138,7 +149,8 @@ struct SituationConfig {
     return (std::abs(own.speed_mps) + std::abs(other.speed_mps)) * t_max_s;
   }
   double d_cpa_max_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
-    return d_cpa_max_sizes * sizes_m(own, other);
+    const double floor_m = own.length_m >= deep_sea_length_m ? deep_sea_cpa_m : 0.0;
+    return std::max(d_cpa_max_sizes * sizes_m(own, other), floor_m);
   }
   // [m] the passing distance "past and clear" and a manoeuvre aim at.
   double d_pass_m(const ShipSnapshot& own, const ShipSnapshot& other) const {

@@ -52,7 +52,8 @@ const EncounterRule* SituationTracker::rule_by_tag(const std::string& tag) const
   return nullptr;
 }
 
-void SituationTracker::emit(SituationEvent::Kind kind, const Situation& s, double t_s, const std::string& why) {
+void SituationTracker::emit(SituationEvent::Kind kind, const Situation& s, double t_s, const std::string& why,
+                            const Entry* entry) {
   SituationEvent e;
   e.kind = kind;
   e.rule = s.rule;
@@ -63,10 +64,65 @@ void SituationTracker::emit(SituationEvent::Kind kind, const Situation& s, doubl
   os.setf(std::ios::fixed);
   os.precision(0);
   os << s.rule << ' ' << describe(s) << ' ' << s.other_ship << ": ";
-  if (kind == SituationEvent::Kind::start)
+  if (kind == SituationEvent::Kind::start) {
     os << to_string(s.role) << ", d_cpa " << s.d_cpa_m << " m in " << s.t_cpa_s << " s";
-  else
+    if (!why.empty()) os << "; " << why;
+  } else {
     os << "ended (" << why << ")";
+    if (entry && std::isfinite(entry->min_range_m))
+      os << ", CPA achieved " << entry->min_range_m << " m at " << entry->min_range_t_s << " s";
+  }
+  e.text = os.str();
+  events_.push_back(std::move(e));
+}
+
+void SituationTracker::emit_decision(const WorldView& world, const std::vector<ManoeuvreDemand>& demands) {
+  const ManoeuvreState& m = manoeuvre_.state();
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(0);
+  os << "rule08 manoeuvre";
+  if (m.plans > 1) os << " (leg " << m.plans << ")";
+  os << ": ";
+  if (m.alteration_rad != 0.0)
+    os << std::abs(m.alteration_rad) * 180.0 / kPi << " deg to " << (m.alteration_rad < 0.0 ? "starboard" : "port");
+  else
+    os << "course kept";
+  if (std::isfinite(m.speed_limit_mps)) {
+    os.precision(1);
+    os << " at " << m.speed_limit_mps << " m/s";
+    os.precision(0);
+  } else {
+    os << " at full speed";
+  }
+  os << ", for";
+  std::string first;
+  for (size_t i = 0; i < demands.size(); ++i) {
+    const std::string& n = demands[i].other->name;
+    if (first.empty()) first = n;
+    os << (i ? "; " : " ") << n;
+    const auto it = entries_.find(n);
+    if (it != entries_.end()) {
+      const Entry& e = it->second;
+      if (e.last_moment) {
+        os << " (" << (rule_memory(*e.last_moment, 1, 2.0) == 1.0 ? "rule 17(a)(ii)" : "rule 17(b)") << ", stand-on acts";
+      } else if (e.encounter) {
+        os << " (" << e.encounter->rule << ' ' << to_string(e.encounter->role);
+        if (e.encounter->role == Role::stand_on) os << ", rule 2(b): own gives way to another, so passes her clear too";
+      } else {
+        os << " (";
+      }
+      os << ")";
+    }
+    if (i < m.predicted_m.size() && std::isfinite(m.predicted_m[i]))
+      os << " predicted CPA " << m.predicted_m[i] << " m";
+  }
+  SituationEvent e;
+  e.kind = SituationEvent::Kind::decision;
+  e.rule = "rule08";
+  e.other_ship = demands.size() == 1 ? first : std::string();
+  e.role = Role::give_way;
+  e.t_s = world.t_s;
   e.text = os.str();
   events_.push_back(std::move(e));
 }
@@ -80,19 +136,30 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
       ++it;
       continue;
     }
-    if (it->second.encounter) emit(SituationEvent::Kind::end, *it->second.encounter, world.t_s, "ship gone");
-    if (it->second.last_moment) emit(SituationEvent::Kind::end, *it->second.last_moment, world.t_s, "ship gone");
+    if (it->second.encounter) emit(SituationEvent::Kind::end, *it->second.encounter, world.t_s, "ship gone", &it->second);
+    if (it->second.last_moment)
+      emit(SituationEvent::Kind::end, *it->second.last_moment, world.t_s, "ship gone", &it->second);
     it = entries_.erase(it);
   }
+
+  const auto* rule17 = dynamic_cast<const Rule17StandOn*>(last_moment_.get());
+  const bool rule17_manoeuvre = rule17 && rule17->config().manoeuvre;
 
   // 1. Alg. 4 start / end for every ship, and the rule-17 layer's.
   for (const ShipSnapshot& other : world.others) {
     if (other.name == world.own.name) continue;
     Entry& e = entries_[other.name];
+    if (e.encounter || e.last_moment) {
+      const double range = (other.position_m - world.own.position_m).norm();
+      if (range < e.min_range_m) {
+        e.min_range_m = range;
+        e.min_range_t_s = world.t_s;
+      }
+    }
     if (e.encounter) {
       const EncounterRule* r = rule_by_tag(e.encounter->rule);
       if (!r || r->end(world, other, *e.encounter)) {
-        emit(SituationEvent::Kind::end, *e.encounter, world.t_s, r ? "passed and clear" : "rule removed");
+        emit(SituationEvent::Kind::end, *e.encounter, world.t_s, r ? "passed and clear" : "rule removed", &e);
         e.encounter.reset();
       }
     } else {
@@ -104,6 +171,12 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
         if (s && r->end(world, other, *s)) s.reset();
         if (s) {
           e.encounter = std::move(s);
+          e.other_heading0_rad = other.heading_rad;
+          e.other_speed0_mps = other.speed_mps;
+          if (!e.last_moment) {
+            e.min_range_m = (other.position_m - world.own.position_m).norm();
+            e.min_range_t_s = world.t_s;
+          }
           emit(SituationEvent::Kind::start, *e.encounter, world.t_s, "");
           break;
         }
@@ -115,33 +188,69 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
       if (e.last_moment) {
         if (!may_act || last_moment_->end(world, other, *e.last_moment)) {
           emit(SituationEvent::Kind::end, *e.last_moment, world.t_s,
-               may_act ? "danger passed" : "own gives way");
+               may_act ? "danger passed" : "own gives way", &e);
           e.last_moment.reset();
         }
       } else if (may_act) {
+        // 17(b) first (the last moment), then 17(a)(ii) for a stand-on
+        // encounter whose give-way ship is not acting.
+        std::string why = "17(b): collision cannot be avoided by her action alone";
         std::optional<Situation> s = last_moment_->start(world, other);
+        if (!s && rule17 && e.encounter)
+          s = rule17->start_not_acting(world, other, *e.encounter, e.other_heading0_rad, e.other_speed0_mps, &why);
         if (s && last_moment_->end(world, other, *s)) s.reset();
         if (s) {
           e.last_moment = std::move(s);
-          emit(SituationEvent::Kind::start, *e.last_moment, world.t_s, "");
+          if (!e.encounter) {
+            e.min_range_m = (other.position_m - world.own.position_m).norm();
+            e.min_range_t_s = world.t_s;
+          }
+          emit(SituationEvent::Kind::start, *e.last_moment, world.t_s, why);
         }
       }
     }
     if (!e.encounter && !e.last_moment) entries_.erase(other.name);
   }
 
-  // 2. Rule 8: one manoeuvre for all give-way situations.
+  // 2. Rule 8: one manoeuvre for all give-way situations, the stand-on
+  // vessel's action (rule17.manoeuvre), and, while own gives way to one,
+  // its stand-on ships (rule 2(b), see the header).
   std::vector<ManoeuvreDemand> demands;
+  bool gives_way = false;
   for (const ShipSnapshot& other : world.others) {
     const auto it = entries_.find(other.name);
-    if (it == entries_.end() || !it->second.encounter || it->second.encounter->role != Role::give_way) continue;
-    const EncounterRule* r = rule_by_tag(it->second.encounter->rule);
+    if (it == entries_.end()) continue;
+    const Entry& e = it->second;
     ManoeuvreDemand d;
     d.other = &other;
-    if (r) d.passing = r->passing_demand(world, other, *it->second.encounter);
+    if (e.encounter && e.encounter->role == Role::give_way) {
+      const EncounterRule* r = rule_by_tag(e.encounter->rule);
+      if (r) d.passing = r->passing_demand(world, other, *e.encounter);
+      demands.push_back(d);
+      gives_way = true;
+    } else if (e.last_moment && rule17_manoeuvre) {
+      // 17(c): never to port for a vessel on own's port side.
+      d.passing.starboard_only = relative_bearing_rad(world.own, other) > 0.0;
+      demands.push_back(d);
+    }
+  }
+  for (const ShipSnapshot& other : world.others) {
+    const auto it = entries_.find(other.name);
+    if (it == entries_.end() || it->second.last_moment || !it->second.encounter ||
+        it->second.encounter->role != Role::stand_on || !(gives_way || it->second.departed))
+      continue;
+    it->second.departed = true;
+    ManoeuvreDemand d;
+    d.other = &other;
     demands.push_back(d);
   }
   manoeuvre_.process(world, demands, data);
+  if (!manoeuvre_.active()) {
+    decisions_seen_ = 0;
+  } else if (manoeuvre_.state().plans != decisions_seen_) {
+    decisions_seen_ = manoeuvre_.state().plans;
+    emit_decision(world, demands);
+  }
 
   // 3. Processing. A stand-on situation keeps its course (rule 17(a)(i))
   // unless the last-moment layer acts for it, or own is manoeuvring for
@@ -151,7 +260,7 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
     const auto it = entries_.find(other.name);
     if (it == entries_.end()) continue;
     Entry& e = it->second;
-    if (e.last_moment) last_moment_->process(world, other, *e.last_moment, data);
+    if (e.last_moment && !rule17_manoeuvre) last_moment_->process(world, other, *e.last_moment, data);
     if (!e.encounter) continue;
     const bool stand_on = e.encounter->role == Role::stand_on;
     if (stand_on && (e.last_moment || manoeuvre_.active())) continue;

@@ -29,6 +29,24 @@
 // no closer than they would come anyway).
 // Each cycle: (1) starts and ends of all situations, (2) the manoeuvre, (3)
 // the processing of every situation.
+//
+// Beyond the thesis (rules 2(b), 17(a)(ii), good seamanship at any scale):
+// - The rule-17 layer starts on 17(b) (eq. 4.17-4.19) or, for a stand-on
+//   encounter whose give-way ship has not altered course or speed since it
+//   began, on 17(a)(ii) (Rule17StandOn::start_not_acting). With
+//   rule17.manoeuvre its action is a demand of the one rule-8 manoeuvre
+//   (never to port for a ship on own's port side, 17(c)) instead of the
+//   alg. 7 lines.
+// - Several ships, rule 2(b): while own gives way to one ship it is still
+//   the stand-on vessel for others; keeping course for them is impossible
+//   while manoeuvring, so every stand-on ship becomes a demand of the same
+//   manoeuvre as well (passed at d_pass on either side), rather than only
+//   "no closer than on the base course" (which left only slowing down).
+//   Which duty won and why is reported: each new leg of the manoeuvre
+//   emits a decision event (Kind::decision) naming the ships, their rules
+//   and roles, the alteration and speed and the predicted CPA per ship;
+//   every situation's end text gives the CPA achieved (closest range
+//   between the centres while it was active, and when).
 // A ship that disappeared from the world ends its situations. Every start
 // and end is reported once as a SituationEvent (the autonomy process turns
 // them into event_t KIND_SITUATION_START / _END).
@@ -41,6 +59,7 @@
 #include "autonomy_process/local_planner/rule_module.h"
 #include "autonomy_process/local_planner/rules/rule08_manoeuvre.h"
 
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -50,7 +69,8 @@
 namespace helmsman {
 
 struct SituationEvent {
-  enum class Kind : int8_t { start = 0, end = 1 };
+  // decision: which duty the manoeuvre answers and how (an INFO event).
+  enum class Kind : int8_t { start = 0, end = 1, decision = 2 };
   Kind kind = Kind::start;
   std::string rule;        // "rule14"
   std::string other_ship;
@@ -94,15 +114,29 @@ class SituationTracker : public Module {
   struct Entry {
     std::optional<Situation> encounter;
     std::optional<Situation> last_moment;
+    // The other's heading and speed when the encounter began (17(a)(ii)).
+    double other_heading0_rad = 0.0;
+    double other_speed0_mps = 0.0;
+    // Closest range (centres) while a situation is active, and when.
+    double min_range_m = std::numeric_limits<double>::infinity();
+    double min_range_t_s = 0.0;
+    // Own departed from standing on for this ship (rule 2(b)): it stays a
+    // demand of the manoeuvre until its situation ends (keeping course
+    // again after the give-way ship was passed meant turning back towards
+    // her, then acting for her under 17(a)(ii): five reversals).
+    bool departed = false;
   };
   const EncounterRule* rule_by_tag(const std::string& tag) const;
-  void emit(SituationEvent::Kind kind, const Situation& s, double t_s, const std::string& why);
+  void emit(SituationEvent::Kind kind, const Situation& s, double t_s, const std::string& why,
+            const Entry* entry = nullptr);
+  void emit_decision(const WorldView& world, const std::vector<ManoeuvreDemand>& demands);
 
   std::vector<std::unique_ptr<EncounterRule>> rules_;
   std::unique_ptr<EncounterRule> last_moment_;
   std::map<std::string, Entry> entries_;
   std::vector<SituationEvent> events_;
   Rule08Manoeuvre manoeuvre_;
+  int decisions_seen_ = 0;  // manoeuvre_.state().plans last reported
 };
 
 }  // namespace helmsman

@@ -190,6 +190,7 @@ TEST_CASE("potential-field config comes from the registry", "[combiner]") {
   CHECK(r.ahead_angle_rad == d.ahead_angle_rad);
   CHECK(r.side_angle_rad == d.side_angle_rad);
   CHECK(r.turn_in_speed_frac == d.turn_in_speed_frac);
+  CHECK(r.turn_in_room_diameters == d.turn_in_room_diameters);
   CHECK(r.near_target_lengths == d.near_target_lengths);
   CHECK(r.stopped_speed_frac == d.stopped_speed_frac);
   CHECK(r.corner_clearance_lengths == d.corner_clearance_lengths);

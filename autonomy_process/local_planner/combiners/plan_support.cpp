@@ -28,6 +28,7 @@ TargetParams TargetParams::from_params(const std::map<std::string, double>& para
   c.ahead_angle_rad = p("combiner.ahead_angle_rad");
   c.side_angle_rad = std::max(c.ahead_angle_rad, p("combiner.side_angle_rad"));
   c.turn_in_speed_frac = p("combiner.turn_in_speed_frac");
+  c.turn_in_room_diameters = p("combiner.turn_in_room_diameters");
   c.near_target_lengths = p("combiner.near_target_lengths");
   c.stopped_speed_frac = p("combiner.stopped_speed_frac");
   c.corner_clearance_lengths = p("combiner.corner_clearance_lengths");
@@ -262,6 +263,11 @@ Step PlanContext::target_step(const PlanState& n, int aim, bool in_field, double
     // (Also far to the side while inside a source's range: the field holds
     // the ship off and it goes round; slowing to turn in would not help
     // and is the thesis's "speed drops where a course change would do".)
+    v_des = std::clamp(std::max(n.v_mps, v_turn), v_lo_, v_hi_);
+  } else if (tp_.turn_in_room_diameters > 0.0 && cls_.omega_max_radps > 1e-9 &&
+             d_aim > tp_.turn_in_room_diameters * 2.0 * cls_.v_max_mps / cls_.omega_max_radps) {
+    // Far beyond the turning circle: turning in at speed costs nothing
+    // (slowing is for a target within a few turning circles, thesis 5.1.2).
     v_des = std::clamp(std::max(n.v_mps, v_turn), v_lo_, v_hi_);
   } else {
     v_des = v_turn;

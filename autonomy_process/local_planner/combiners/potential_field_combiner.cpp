@@ -49,6 +49,7 @@ PotentialFieldConfig PotentialFieldConfig::from_params(const std::map<std::strin
   c.ahead_angle_rad = p("combiner.ahead_angle_rad");
   c.side_angle_rad = std::max(c.ahead_angle_rad, p("combiner.side_angle_rad"));
   c.turn_in_speed_frac = p("combiner.turn_in_speed_frac");
+  c.turn_in_room_diameters = p("combiner.turn_in_room_diameters");
   c.near_target_lengths = p("combiner.near_target_lengths");
   c.stopped_speed_frac = p("combiner.stopped_speed_frac");
   c.corner_clearance_lengths = p("combiner.corner_clearance_lengths");
@@ -86,6 +87,7 @@ plan::TargetParams target_params(const PotentialFieldConfig& c) {
   t.ahead_angle_rad = c.ahead_angle_rad;
   t.side_angle_rad = c.side_angle_rad;
   t.turn_in_speed_frac = c.turn_in_speed_frac;
+  t.turn_in_room_diameters = c.turn_in_room_diameters;
   t.near_target_lengths = c.near_target_lengths;
   t.stopped_speed_frac = c.stopped_speed_frac;
   t.corner_clearance_lengths = c.corner_clearance_lengths;

@@ -71,6 +71,9 @@ struct PotentialFieldConfig {
   // as a fraction of v_max, clipped to the limits (thesis: the lower limit;
   // 0.3 keeps steerage way, turning circle 30 m at 0.1 rad/s for v_max 10).
   double turn_in_speed_frac = 0.3;
+  // [turning diameters] [0, 1000]: ... unless the target is farther than
+  // this many turning diameters (2 v_max / omega_max); 0: always slow.
+  double turn_in_room_diameters = 4.0;
   // [ship lengths] > 0: d_nearTgt; a stopping plan ends within this distance
   // of the goal at speed ~ 0 (= task.arrival_radius_lengths).
   double near_target_lengths = 0.25;

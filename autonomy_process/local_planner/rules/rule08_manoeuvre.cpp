@@ -15,6 +15,8 @@ Rule08Config Rule08Config::from_params(const std::map<std::string, double>& p) {
   c.port_penalty = planner_param(p, "rule08.port_penalty");
   c.slow_speed_ratio = planner_param(p, "rule08.slow_speed_ratio");
   c.attract_strength_lengths = planner_param(p, "rule08.attract_strength_lengths");
+  c.open_rate_frac = planner_param(p, "rule08.open_rate_frac");
+  c.change_penalty = planner_param(p, "rule08.change_penalty");
   return c;
 }
 
@@ -165,7 +167,9 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
   bool resumed = !lq.resume || std::abs(normalize_angle(lq.course_rad - lq.base_course_rad)) < 1e-9;
   const double t_cap = sc.t_max_s;
   double t_open = -1.0;
+  double t_end = 0.0;
   for (double t = dt; t <= t_cap + 1e-9; t += dt) {
+    t_end = t;
     const double turn = std::clamp(normalize_angle(course - psi), -omega * dt, omega * dt);
     const double v1 = v + std::clamp(lq.v_cruise_mps - v, -a_down * dt, a_up * dt);
     pos += heading_vector(psi + 0.5 * turn) * (0.5 * (v + v1) * dt);
@@ -200,6 +204,24 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
     if (t_open >= 0.0 && t >= t_open + sc.stand_on_line_s) break;
   }
   out.t_open_s = t_open >= 0.0 ? t_open : t_cap;
+  out.opens = t_open >= 0.0;
+  if (!out.opens) {
+    // Not back on the base course within the prediction: the leg still
+    // resolves the encounter when, steady on it at the end, every demand's
+    // range opens at open_rate_frac of own's speed or more (a turn away);
+    // running alongside a ship at her speed it barely changes.
+    const bool steady = std::abs(normalize_angle(course - psi)) < 1e-6;
+    const Vec2 v_own = heading_vector(psi) * v;
+    bool opening = steady;
+    for (size_t k = 0; opening && k < tracks.size(); ++k) {
+      const Track& tr = tracks[k];
+      if (tr.demand < 0) continue;
+      const Vec2 rel = pos - (tr.p0 + tr.vel * t_end);
+      const double n = rel.norm();
+      opening = n > 1e-9 && rel.dot(v_own - tr.vel) / n >= cfg.open_rate_frac * std::max(lq.v_cruise_mps, 1e-6);
+    }
+    out.opens = opening;
+  }
   for (size_t k = 0; k < tracks.size(); ++k) {
     const Track& tr = tracks[k];
     double ratio = min_d[k] / tr.required_m;
@@ -269,11 +291,19 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
     double alteration;
     double cost;
   };
-  std::vector<Cand> cands = {{0.0, 0.0}};
+  // Re-planned in the middle of a manoeuvre (a ship joined, the leg no
+  // longer holds), a change from the present alteration costs
+  // change_penalty per radian as well: rule 8(b), no succession of
+  // alterations; the cheapest new leg was a turn back towards the old track
+  // and out again.
+  const bool in_manoeuvre = state_.phase != ManoeuvrePhase::none;
+  const double a_now = state_.phase == ManoeuvrePhase::alter ? state_.alteration_rad : 0.0;
+  const auto change = [&](double a) { return in_manoeuvre ? cfg_.change_penalty * std::abs(a - a_now) : 0.0; };
+  std::vector<Cand> cands = {{0.0, change(0.0)}};
   const double step = std::max(cfg_.alteration_step_rad, 1e-3);
   for (double a = sc.act_alteration_rad; a <= cfg_.max_alteration_rad + 1e-9; a += step) {
-    cands.push_back({-a, a});
-    if (port_ok) cands.push_back({a, cfg_.port_penalty * a});
+    cands.push_back({-a, a + change(-a)});
+    if (port_ok) cands.push_back({a, cfg_.port_penalty * a + change(a)});
   }
   // Stable: equal costs keep starboard first.
   std::stable_sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) { return x.cost < y.cost - 1e-9; });
@@ -282,6 +312,8 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
     bool found = false;
     bool feasible = false;
     double alteration = 0.0, speed = 0.0, score = -1.0, t_open = 0.0;
+    std::vector<double> min_m;
+    bool opens = false;
   };
   // Per speed: the cheapest leg that passes everyone at d_pass; when none
   // does (the other is closer than d_pass already, narrow water), the
@@ -298,12 +330,21 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
       q.resume_m = resume_distances(world, demands, c.alteration, q.v_cruise_mps);
       LegPrediction p = predict_leg(world, demands, q, cfg_);
       if (!p.in_route) continue;
-      if (p.score >= 1.0) return Best{true, true, c.alteration, ratio, p.score, p.t_open_s};
+      if (p.score >= 1.0 && p.opens) return Best{true, true, c.alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens};
       top = std::max(top, p.score);
       legs.emplace_back(&c, std::move(p));
     }
-    for (const auto& [c, p] : legs)
-      if (p.score >= 0.95 * top) return Best{true, false, c->alteration, ratio, p.score, p.t_open_s};
+    // Legs on which the ranges open rank first: one that only runs
+    // alongside (never opens) is taken when nothing else is left.
+    for (int pass = 0; pass < 2; ++pass) {
+      double best_top = -1.0;
+      for (const auto& [c, p] : legs)
+        if (p.opens || pass == 1) best_top = std::max(best_top, p.score);
+      for (const auto& [c, p] : legs)
+        if ((p.opens || pass == 1) && p.score >= 0.95 * best_top)
+          return Best{true, false, c->alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens};
+    }
+    (void)top;
     return Best{};
   };
   Best best = search(1.0);
@@ -323,7 +364,7 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
     qi.resume = state_.phase == ManoeuvrePhase::alter;
     qi.resume_m = resume_distances(world, demands, state_.alteration_rad, qi.v_cruise_mps);
     const LegPrediction inc = predict_leg(world, demands, qi, cfg_);
-    if (inc.in_route && !(best.found && best.score > inc.score + 0.1)) {
+    if (inc.in_route && !(best.found && (best.score > inc.score + 0.1 || (best.opens && !inc.opens)))) {
       state_.t_open_s = inc.t_open_s;
       state_.score = inc.score;
       return;
@@ -333,6 +374,8 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
   s.base_course_rad = base;
   s.anchor_m = own.position_m;
   s.altered = state_.altered;
+  s.plans = state_.plans + 1;
+  s.predicted_m = best.min_m;
   // A feasible leg must hold d_cpa_max; the best achievable one what it
   // holds at its first check (set then).
   s.hold_min = best.feasible ? 1.0 : std::numeric_limits<double>::quiet_NaN();
@@ -381,8 +424,12 @@ void Rule08Manoeuvre::process(const WorldView& world, const std::vector<Manoeuvr
     q.base_course_rad = state_.base_course_rad;
     q.v_cruise_mps = std::min(v_cruise, state_.speed_limit_mps);
     q.required_m = hold;
-    q.resume = state_.phase == ManoeuvrePhase::alter;
-    q.resume_m = resume_distances(world, demands, state_.alteration_rad, q.v_cruise_mps);
+    // Held on the present course, without the predicted turn back: whether
+    // and when own turns back is decided below every cycle (only once that
+    // passes at d_pass). Predicted with the turn back, the check failed
+    // whenever own had drifted off the predicted path, and the re-planned
+    // leg swapped alterations or speed mid-manoeuvre.
+    q.resume = false;
     const LegPrediction p = predict_leg(world, demands, q, cfg_);
     // A leg that was the best achievable (no leg passes at d_pass) is kept
     // while it holds what it held at first, within 0.1: re-planning it every

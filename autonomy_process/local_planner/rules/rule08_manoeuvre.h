@@ -77,9 +77,13 @@ namespace helmsman {
 
 struct Rule08Config {
   SituationConfig situation;
-  // [rad] [0.05, pi] largest alteration of course tried; 90 deg (beyond it
-  // slowing down is the better answer).
-  double max_alteration_rad = 1.5708;
+  // [rad] [0.05, pi] largest alteration of course tried; 135 deg (beyond it
+  // slowing down is the better answer). Rule 8(c), (e): a course change
+  // alone comes before slowing; with 90 deg a ship crossing at 90 deg (the
+  // stand-on vessel's 17(a)(ii) action) could only be run parallel to at
+  // equal speed, and the manoeuvre slowed to half speed; a turn away that
+  // puts her abaft the beam opens the range at full speed.
+  double max_alteration_rad = 2.3562;
   // [rad] [0.01, 0.5] resolution of the alterations tried: 5 deg.
   double alteration_step_rad = 0.0873;
   // [-] [1, 10] a port alteration of a counts like a starboard one of
@@ -92,6 +96,19 @@ struct Rule08Config {
   // rule10.attract_strength_lengths): stronger than the target's pull over
   // a plan step (200 m for a 40 m coaster).
   double attract_strength_lengths = 5.0;
+  // [-] [0, 1] a leg resolves the encounter only when the ranges open
+  // (LegPrediction::opens): back on the base course, or steady on the leg
+  // with every range growing at least at this fraction of own's speed.
+  // 0.25: own's relative course at least 14 deg off the line of sight (a
+  // turn away from a ship crossing at 90 deg opens at 0.3 v); diverging
+  // 8 deg from a ship of equal speed opens at 0.14 v, and own ran beside a
+  // restricted vessel for 25 km (the geometry barely changes).
+  double open_rate_frac = 0.25;
+  // [-] [0, 10] re-planning during a manoeuvre, a leg whose alteration
+  // differs from the present one by d costs change_penalty x d more (rule
+  // 8(b): no succession of alterations; the present leg, still good
+  // enough, is kept rather than swapped for a smaller one).
+  double change_penalty = 1.5;
 
   static Rule08Config from_params(const std::map<std::string, double>& params);
 };
@@ -120,6 +137,10 @@ struct ManoeuvreState {
   // not checked yet).
   double hold_min = 1.0;
   std::vector<std::string> ships;  // give-way ships it answers, sorted
+  int plans = 0;                   // legs chosen in this manoeuvre (1: one leg out; debug, events)
+  // Per demand (in the order given when the leg was chosen): the smallest
+  // distance to its give-way line the leg predicts (debug, events).
+  std::vector<double> predicted_m;
 };
 
 // What to predict: own turns to `course_rad` and runs at `v_cruise_mps`;
@@ -142,6 +163,10 @@ struct LegPrediction {
   bool in_route = true;       // the hull stays inside the route polygons
   double score = std::numeric_limits<double>::infinity();  // min over ships of distance / required
   double t_open_s = 0.0;      // time until own is steady and every give-way range opens
+  // The ranges open within the prediction (t_max_s). A leg on which they
+  // never do (a course parallel to a ship of equal speed: the geometry
+  // freezes, own runs alongside her) resolves nothing, however wide it passes.
+  bool opens = false;
   double t_resume_s = -1.0;   // when it turned back to the base course (-1: not)
   std::vector<double> min_distance_m;  // per demand, to the other's give-way line
   std::vector<bool> crossed_ahead;     // per demand: own crossed its track ahead of it

@@ -4,6 +4,8 @@
 #include "common/planner_params.h"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace helmsman {
 
@@ -14,6 +16,11 @@ Rule17Config Rule17Config::from_params(const std::map<std::string, double>& p) {
   c.turn_time_factor = planner_param(p, "rule17.turn_time_factor");
   c.phi_same_course_rad = planner_param(p, "rule17.phi_same_course_rad");
   c.range_distance_ratio = planner_param(p, "rule17.range_distance_ratio");
+  c.not_acting_turns = planner_param(p, "rule17.not_acting_turns");
+  c.not_acting_time_factor = planner_param(p, "rule17.not_acting_time_factor");
+  c.not_acting_course_rad = planner_param(p, "rule17.not_acting_course_rad");
+  c.not_acting_speed_frac = planner_param(p, "rule17.not_acting_speed_frac");
+  c.manoeuvre = planner_param(p, "rule17.manoeuvre") >= 0.5;
   c.phi_head_on_rad = planner_param(p, "rule15.phi_threshold_rad");
   c.abaft_beam_rad = planner_param(p, "rule13.abaft_beam_rad");
   return c;
@@ -34,10 +41,58 @@ std::optional<Situation> Rule17StandOn::start(const WorldView& world, const Ship
   // turning the ships meet.
   const double omega = std::max(own_class_or_default(world).omega_max_radps, 1e-6);
   if (e.cpa.t_cpa_s > cfg_.turn_time_factor / omega) return std::nullopt;
-  return make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
+  Situation s = make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
+  set_rule_memory(s, 1, 2.0);
+  return s;
+}
+
+double Rule17StandOn::not_acting_wait_s(const WorldView& world) const {
+  const double omega = own_class_or_default(world).omega_max_radps;
+  if (!(omega > 1e-9)) return std::numeric_limits<double>::infinity();
+  return cfg_.not_acting_turns * cfg_.situation.act_alteration_rad / omega;
+}
+
+double Rule17StandOn::not_acting_tcpa_s(const WorldView& world, const ShipSnapshot& other) const {
+  const SituationConfig& sc = cfg_.situation;
+  // act_time_s is act_time_factor x her time for a readily apparent
+  // alteration that opens d_cpa_max: take that time once.
+  const double t = sc.act_time_s(world.own, sc.d_cpa_max_m(world, other), own_class_or_default(world));
+  return sc.act_time_factor > 0.0 ? cfg_.not_acting_time_factor * t / sc.act_time_factor : 0.0;
+}
+
+std::optional<Situation> Rule17StandOn::start_not_acting(const WorldView& world, const ShipSnapshot& other,
+                                                         const Situation& stand_on, double other_heading0_rad,
+                                                         double other_speed0_mps, std::string* why) const {
+  if (stand_on.role != Role::stand_on || !(cfg_.not_acting_time_factor > 0.0)) return std::nullopt;
+  const double age = world.t_s - stand_on.start_t_s;
+  if (!(age >= not_acting_wait_s(world))) return std::nullopt;
+  const Encounter e = assess_encounter(world, other, cfg_.situation);
+  if (!(e.distance_m < e.d_max_m && e.approaching && e.cpa.d_cpa_m < e.d_cpa_max_m)) return std::nullopt;
+  const double t_limit = not_acting_tcpa_s(world, other);
+  if (!(e.cpa.t_cpa_s < t_limit)) return std::nullopt;
+  // Has she acted? A course or speed change since the situation began.
+  const double dpsi = std::isfinite(other_heading0_rad) ? std::abs(normalize_angle(other.heading_rad - other_heading0_rad)) : 0.0;
+  const double dv = std::isfinite(other_speed0_mps) ? std::abs(other.speed_mps - other_speed0_mps) : 0.0;
+  if (dpsi >= cfg_.not_acting_course_rad || dv > cfg_.not_acting_speed_frac * std::abs(other_speed0_mps))
+    return std::nullopt;
+  Situation s = make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
+  set_rule_memory(s, 1, 1.0);
+  if (why) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "17(a)(ii): %s has not acted in %.0f s (course %+.0f deg, speed %+.1f m/s), d_cpa %.0f m < %.0f m, "
+                  "t_cpa %.0f s < %.0f s",
+                  other.name.c_str(), age, dpsi * 180.0 / kPi, other.speed_mps - other_speed0_mps, e.cpa.d_cpa_m,
+                  e.d_cpa_max_m, e.cpa.t_cpa_s, t_limit);
+    *why = buf;
+  }
+  return s;
 }
 
 bool Rule17StandOn::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
+  // One manoeuvre: it lasts until past and clear; ended when the range
+  // first opened, own steered back at once and the action began again.
+  if (cfg_.manoeuvre) return common_end(world, other, cfg_.situation);
   return !is_approaching(world.own, other) || common_end(world, other, cfg_.situation);
 }
 

@@ -43,9 +43,37 @@
 //     too close, ch. 5.1.11).
 //   phi_same_course_rad [rad] [0, pi/2]: alg. 7 case 4; default 15 deg.
 //   range_distance_ratio [-] [1, 10]: line range vs distance; default 1.5.
+//   not_acting_* and manoeuvre: see Rule17Config.
+//
+// Beyond the thesis (its stand-on ship acted only at the last moment, and at
+// sea scale the alg. 7 lines made a 150 m ship reverse its heading 7 times
+// and swing its speed between 3 and 5 m/s):
+// - 17(a)(ii) start (start_not_acting): own stands on for the other (a
+//   stand-on encounter), the other has had the time to act and to show it
+//   (the situation is not_acting_turns x act_alteration / omega_max old:
+//   the time for a readily apparent alteration, three times over: to react,
+//   to turn, to be seen on radar), has not altered her course by
+//   not_acting_course_rad nor her speed by not_acting_speed_frac since the
+//   situation began, the risk is still there (d_cpa < d_cpa_max) and
+//   t_cpa < not_acting_time_factor x (act_alteration / omega_max + d_cpa_max
+//   / (v sin act_alteration)): the time she would need herself for a
+//   readily apparent alteration that opens d_cpa_max (own's manoeuvrability
+//   stands for hers). From then on she alone can no longer resolve it with
+//   a readily apparent alteration. 150 m ships at 10 kn with d_cpa_max 1 NM:
+//   52 + 720 = 772 s (1.5 NM at a 90 deg crossing); 40 m craft at 10 m/s:
+//   6.5 + 36 = 43 s, but only 20 s after the situation began.
+// - manoeuvre = 1: the action (17(a)(ii) or 17(b)) is ONE rule-8 manoeuvre
+//   (rules/rule08_manoeuvre.h, fed by the situation tracker): an alteration
+//   that passes the other at d_pass, never to port for a ship on own's port
+//   side (17(c)), at full speed unless no course alone suffices, one leg out
+//   and one back; the situation then ends once past and clear (common end),
+//   not when the range first opens (which ended the action mid-turn and
+//   started it again: the snaking). 0: the alg. 7 lines (thesis).
 #pragma once
 
 #include "autonomy_process/local_planner/rule_module.h"
+
+#include <string>
 
 namespace helmsman {
 
@@ -59,6 +87,19 @@ struct Rule17Config {
   // late the action starts (at t_cpa = 20 s two 10 m/s ships are 340 m
   // apart, beyond the give-way range).
   double range_distance_ratio = 1.5;
+  // [-] [0, 20] 17(a)(ii): the other has had her chance once the stand-on
+  // situation is this many times act_alteration / omega_max old (see above).
+  double not_acting_turns = 3.0;
+  // [-] [0, 10] 17(a)(ii) once t_cpa < factor x her time for a readily
+  // apparent alteration that opens d_cpa_max; 0 disables 17(a)(ii).
+  double not_acting_time_factor = 1.0;
+  // [rad] [0, pi/2] she counts as acting once her course differs by this
+  // from its value at the situation's start (10 deg) ...
+  double not_acting_course_rad = 0.1745;
+  // [-] [0, 1] ... or her speed by this fraction of it.
+  double not_acting_speed_frac = 0.25;
+  // [0/1] 1: the action is one rule-8 manoeuvre; 0: alg. 7 lines (thesis).
+  bool manoeuvre = true;
   double phi_head_on_rad = 0.2618;     // [rad] rule15.phi_threshold_rad
   double abaft_beam_rad = 0.3927;      // [rad] rule13.abaft_beam_rad
 
@@ -72,7 +113,17 @@ class Rule17StandOn : public EncounterRule {
  public:
   explicit Rule17StandOn(Rule17Config cfg = {}) : cfg_(cfg) {}
   const char* tag() const override { return "rule17"; }
+  // 17(b) (eq. 4.17-4.19); rule_memory(s, 1) = 2.
   std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
+  // 17(a)(ii) (see above) for the stand-on encounter `stand_on`, the other's
+  // heading and speed when it began; rule_memory(s, 1) = 1; *why says why.
+  std::optional<Situation> start_not_acting(const WorldView& world, const ShipSnapshot& other,
+                                            const Situation& stand_on, double other_heading0_rad,
+                                            double other_speed0_mps, std::string* why) const;
+  // [s] t_cpa below which 17(a)(ii) applies (infinite: cannot move or turn).
+  double not_acting_tcpa_s(const WorldView& world, const ShipSnapshot& other) const;
+  // [s] how old a stand-on situation must be before 17(a)(ii).
+  double not_acting_wait_s(const WorldView& world) const;
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
   // rule_memory(s, 0) receives the alg. 7 case (1..6) used this cycle.
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,

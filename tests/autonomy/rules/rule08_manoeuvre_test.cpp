@@ -71,6 +71,25 @@ TEST_CASE("Rule 8 prediction of a leg", "[rule08]") {
   }
 }
 
+TEST_CASE("Rule 8: a leg alongside a ship of equal speed does not open the range", "[rule08]") {
+  // The other 1 km to port on a course 37 deg to starboard of own's, at
+  // own's speed. Steering her course runs alongside her (the geometry
+  // freezes); turning away 60 deg from her opens the range.
+  const Rule08Config cfg;
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 0, 1000, -deg(37.0), 10.0)});
+  const std::vector<ManoeuvreDemand> ds = {demand(w.other())};
+  LegQuery q;
+  q.base_course_rad = 0.0;
+  q.v_cruise_mps = 10.0;
+  q.required_m = {100.0};
+  q.course_rad = -deg(37.0);
+  const LegPrediction alongside = predict_leg(w.view, ds, q, cfg);
+  CHECK(alongside.score >= 1.0);  // wide enough ...
+  CHECK_FALSE(alongside.opens);   // ... but it resolves nothing
+  q.course_rad = -deg(97.0);
+  CHECK(predict_leg(w.view, ds, q, cfg).opens);
+}
+
 TEST_CASE("Rule 8 head-on at long range: 30 deg to starboard, then back on the base course", "[rule08]") {
   Rule08Manoeuvre m;
   // t_cpa 58 s: the situation has just started (rule 14's start test).

@@ -40,14 +40,81 @@ TEST_CASE("Rule 17 start distance (eq. 4.17-4.19)", "[rule17]") {
   }
 }
 
-TEST_CASE("Rule 17 end: the range opens", "[rule17]") {
-  const Rule17StandOn r;
+TEST_CASE("Rule 17 end: the range opens (alg. 7 lines), past and clear (one manoeuvre)", "[rule17]") {
   Situation s;
   s.rule = "rule17";
   TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 100, 30, kPi, 10.0)});
-  CHECK_FALSE(r.end(w.view, w.other(), s));
-  w.view.others[0].position_m = {-20, 30};
-  CHECK(r.end(w.view, w.other(), s));
+  SECTION("thesis: ends once the range opens") {
+    Rule17Config c;
+    c.manoeuvre = false;
+    const Rule17StandOn r(c);
+    CHECK_FALSE(r.end(w.view, w.other(), s));
+    w.view.others[0].position_m = {-20, 30};
+    CHECK(r.end(w.view, w.other(), s));
+  }
+  SECTION("one manoeuvre: not while the other is still close (it would start again at once)") {
+    const Rule17StandOn r;
+    CHECK_FALSE(r.end(w.view, w.other(), s));
+    w.view.others[0].position_m = {-20, 30};
+    CHECK_FALSE(r.end(w.view, w.other(), s));  // opening, but 30 m abeam: not past and clear
+    w.view.others[0].position_m = {-400, 30};
+    CHECK(r.end(w.view, w.other(), s));
+  }
+}
+
+TEST_CASE("Rule 17(a)(ii): the give-way ship is not acting", "[rule17]") {
+  // 150 m ships at 10 kn, omega 0.01 rad/s; the other crosses from port on a
+  // collision course. d_cpa_max = 1 NM (deep-sea floor): her act time is
+  // 30 deg / 0.01 + 1852 / (5.14 sin 30 deg) = 52 + 721 = 773 s; the wait
+  // is 3 x 52 = 157 s.
+  const double v = 5.14;
+  auto world_at = [&](TestWorld& w, double t_cpa) {
+    w.view.own.position_m = {-v * t_cpa, 0.0};
+    w.view.others[0].position_m = {0.0, v * t_cpa};
+  };
+  TestWorld w(ship("own", 0, 0, 0.0, v, VesselType::power_driven, 150, 25),
+              {ship("other", 0, 0, -0.5 * kPi, v, VesselType::power_driven, 150, 25)});
+  w.own_class.omega_max_radps = 0.01;
+  w.own_class.v_max_mps = v;
+  w.goal(9000, 0);
+  const Rule17StandOn r;
+  CHECK(r.not_acting_wait_s(w.view) == Approx(3.0 * 0.5236 / 0.01));
+  CHECK(r.not_acting_tcpa_s(w.view, w.other()) == Approx(52.36 + 1852.0 / (v * 0.5)).margin(1.0));
+  Situation stand_on;
+  stand_on.rule = "rule15";
+  stand_on.role = Role::stand_on;
+  stand_on.start_t_s = 0.0;
+  std::string why;
+  SECTION("too early: she still has the time to act alone") {
+    world_at(w, 1000.0);
+    w.view.t_s = 500.0;
+    CHECK_FALSE(r.start_not_acting(w.view, w.other(), stand_on, -0.5 * kPi, v, &why));
+  }
+  SECTION("she had her chance and is still on course: act") {
+    world_at(w, 700.0);
+    w.view.t_s = 500.0;
+    const auto s = r.start_not_acting(w.view, w.other(), stand_on, -0.5 * kPi, v, &why);
+    REQUIRE(s);
+    CHECK(s->role == Role::give_way);
+    CHECK(rule_memory(*s, 1, 0.0) == 1.0);
+    CHECK(why.find("17(a)(ii)") != std::string::npos);
+  }
+  SECTION("the situation only just began: wait and watch her") {
+    world_at(w, 700.0);
+    w.view.t_s = 100.0;
+    CHECK_FALSE(r.start_not_acting(w.view, w.other(), stand_on, -0.5 * kPi, v, &why));
+  }
+  SECTION("she altered course: she is acting") {
+    world_at(w, 700.0);
+    w.view.t_s = 500.0;
+    CHECK_FALSE(r.start_not_acting(w.view, w.other(), stand_on, -0.5 * kPi + deg(20.0), v, &why));
+  }
+  SECTION("only for a stand-on encounter") {
+    world_at(w, 700.0);
+    w.view.t_s = 500.0;
+    stand_on.role = Role::give_way;
+    CHECK_FALSE(r.start_not_acting(w.view, w.other(), stand_on, -0.5 * kPi, v, &why));
+  }
 }
 
 TEST_CASE("Rule 17 processing: never to port for a crossing vessel on the port side", "[rule17]") {

@@ -1,6 +1,7 @@
 // The config structs' member defaults must equal the registry defaults
 // (common/planner_params_rules.inc), and every value must be read back.
 #include "autonomy_process/local_planner/rules/rule06_safe_speed.h"
+#include "autonomy_process/local_planner/rules/rule08_manoeuvre.h"
 #include "autonomy_process/local_planner/rules/rule09_narrow_channel.h"
 #include "autonomy_process/local_planner/rules/rule10_tsa.h"
 #include "autonomy_process/local_planner/rules/rule12_sailing.h"
@@ -23,6 +24,8 @@ TEST_CASE("Rule config defaults equal the registry", "[rules][config]") {
     const SituationConfig a, b = SituationConfig::from_params(none);
     CHECK(a.t_max_s == b.t_max_s);
     CHECK(a.d_cpa_max_sizes == b.d_cpa_max_sizes);
+    CHECK(a.deep_sea_cpa_m == b.deep_sea_cpa_m);
+    CHECK(a.deep_sea_length_m == b.deep_sea_length_m);
     CHECK(a.d_ofs_sizes == b.d_ofs_sizes);
     CHECK(a.end_clear_ratio == b.end_clear_ratio);
     CHECK(a.reaim_speed_ratio == b.reaim_speed_ratio);
@@ -34,6 +37,16 @@ TEST_CASE("Rule config defaults equal the registry", "[rules][config]") {
     CHECK(a.stand_on_line_s == b.stand_on_line_s);
     CHECK(a.stand_on_line_min_lengths == b.stand_on_line_min_lengths);
     CHECK(a.stand_on_strength_sizes == b.stand_on_strength_sizes);
+  }
+  SECTION("rule 8") {
+    const Rule08Config a, b = Rule08Config::from_params(none);
+    CHECK(a.max_alteration_rad == b.max_alteration_rad);
+    CHECK(a.alteration_step_rad == b.alteration_step_rad);
+    CHECK(a.port_penalty == b.port_penalty);
+    CHECK(a.slow_speed_ratio == b.slow_speed_ratio);
+    CHECK(a.attract_strength_lengths == b.attract_strength_lengths);
+    CHECK(a.open_rate_frac == b.open_rate_frac);
+    CHECK(a.change_penalty == b.change_penalty);
   }
   SECTION("rule 6") {
     const Rule06Config a, b = Rule06Config::from_params(none);
@@ -78,6 +91,11 @@ TEST_CASE("Rule config defaults equal the registry", "[rules][config]") {
     CHECK(a17.turn_time_factor == b17.turn_time_factor);
     CHECK(a17.phi_same_course_rad == b17.phi_same_course_rad);
     CHECK(a17.range_distance_ratio == b17.range_distance_ratio);
+    CHECK(a17.not_acting_turns == b17.not_acting_turns);
+    CHECK(a17.not_acting_time_factor == b17.not_acting_time_factor);
+    CHECK(a17.not_acting_course_rad == b17.not_acting_course_rad);
+    CHECK(a17.not_acting_speed_frac == b17.not_acting_speed_frac);
+    CHECK(a17.manoeuvre == b17.manoeuvre);
     CHECK(a17.phi_head_on_rad == b17.phi_head_on_rad);
     CHECK(a17.abaft_beam_rad == b17.abaft_beam_rad);
     const Rule18Config a18, b18 = Rule18Config::from_params(none);

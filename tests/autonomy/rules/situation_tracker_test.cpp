@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 using namespace helmsman;
 using namespace helmsman::test;
 
@@ -131,14 +133,33 @@ TEST_CASE("Tracker: the rule-17 layer", "[tracker]") {
     BehaviorData d;
     tr.process(w.view, d);
     const auto ev = tr.take_events();
-    REQUIRE(ev.size() == 2);
+    // rule17.manoeuvre (default): the action is one rule-8 manoeuvre, whose
+    // decision is reported; never to port for this ship on own's port side.
+    REQUIRE(ev.size() == 3);
     CHECK(ev[0].rule == "rule15");
     CHECK(ev[0].role == Role::stand_on);
     CHECK(ev[1].rule == "rule17");
+    CHECK(ev[1].text.find("17(b)") != std::string::npos);
+    CHECK(ev[2].kind == SituationEvent::Kind::decision);
+    CHECK(ev[2].text.find("rule 17(b)") != std::string::npos);
     REQUIRE(tr.last_moment_with("other"));
     CHECK(count_origin(d, "rule15") == 0);  // keep-course line suspended
-    CHECK(count_origin(d, "rule17") >= 1);
+    CHECK(count_origin(d, "rule17") == 0);  // no alg. 7 lines ...
+    REQUIRE(tr.manoeuvre().active());       // ... but the manoeuvre
+    CHECK(tr.manoeuvre().state().alteration_rad <= 0.0);
     CHECK(tr.active_situations().size() == 2);
+  }
+  SECTION("rule17.manoeuvre 0: the alg. 7 lines of the thesis") {
+    SituationTracker t7({{"rule17.manoeuvre", 0.0}});
+    const double t = 34.63 - 15.0;
+    const Vec2 o = Vec2(100, 300) + heading_vector(-2.0) * (10.0 * t);
+    TestWorld w(ship("own", -400 + 10.0 * t, 0, 0.0, 10.0), {ship("other", o.x(), o.y(), -2.0, 10.0)});
+    w.goal(400, 0);
+    BehaviorData d;
+    t7.process(w.view, d);
+    CHECK(t7.take_events().size() == 2);
+    CHECK(count_origin(d, "rule17") >= 1);
+    CHECK_FALSE(t7.manoeuvre().active());
   }
   SECTION("stand on first, then the last-moment layer once close") {
     TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 100, 300, -2.0, 10.0)});
@@ -207,4 +228,30 @@ TEST_CASE("Tracker: stand-on lines pause while own manoeuvres for another ship",
   int stand_on_lines = 0;
   for (const auto& s : d.sources) stand_on_lines += s.origin == "rule15" && s.kind == SourceKind::directed_line;
   CHECK(stand_on_lines == 0);
+  // Rule 2(b): the manoeuvre for bravo answers charlie too, and says so.
+  const auto& ships = tr.manoeuvre().state().ships;
+  CHECK(std::find(ships.begin(), ships.end(), "charlie") != ships.end());
+  bool told = false;
+  for (const auto& e : tr.take_events())
+    told = told || (e.kind == SituationEvent::Kind::decision && e.text.find("rule 2(b)") != std::string::npos);
+  CHECK(told);
+}
+
+TEST_CASE("Tracker: the CPA achieved is in the end text", "[tracker]") {
+  SituationTracker tr;
+  TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("bravo", 400, -40, kPi, 10.0)});
+  w.goal(2000, 0);
+  std::string end_text;
+  for (int k = 0; k < 1200 && end_text.empty(); ++k) {
+    BehaviorData d;
+    w.view.t_s = 0.1 * k;
+    tr.process(w.view, d);
+    for (const auto& e : tr.take_events())
+      if (e.kind == SituationEvent::Kind::end) end_text = e.text;
+    // Both keep course (no combiner here): they pass 40 m apart at t = 40 s.
+    w.view.own.position_m.x() += 1.0;
+    w.view.others[0].position_m.x() -= 1.0;
+  }
+  REQUIRE_FALSE(end_text.empty());
+  CHECK(end_text.find("CPA achieved 40 m at 40 s") != std::string::npos);
 }
