@@ -26,7 +26,7 @@
 {"combiner.stopped_speed_frac", 0.02, 0.0001, 1.0, "-", "speed ~0 below this fraction of v_max (0.2 m/s at 10 m/s)"},
 {"combiner.turn_in_speed_frac", 0.3, 0.0, 1.0, "-",
  "speed (fraction of v_max, within the limits) for turning in to a target far to the side or behind"},
-{"combiner.turn_in_room_diameters", 4.0, 0.0, 1000.0, "turning diameters",
+{"combiner.turn_in_room_diameters", 10.0, 0.0, 1000.0, "turning diameters",
  "no slowing to turn in when the target is farther than this many turning diameters (2 v_max / omega_max): it is reached at full speed after the turn (a 150 m ship turning back after a manoeuvre slowed to 30 % with 14 km to go); 0: always slow"},
 // Alg. 8 (combiners/potential_field_combiner.h).
 {"potential_field.dt_max_s", 10.0, 0.01, 600.0, "s", "upper bound of the plan step dt"},

@@ -62,7 +62,7 @@
 {"rule17.not_acting_time_factor", 1.0, 0.0, 10.0, "-", "17(a)(ii) once t_cpa < k x (act_alteration / omega_max + d_cpa_max / (v sin act_alteration)), her own time for a readily apparent alteration that opens d_cpa_max (772 s for 150 m ships at 10 kn, 43 s for 40 m craft); 0 disables 17(a)(ii)"},
 {"rule17.not_acting_course_rad", 0.1745, 0.0, 1.5708, "rad", "17(a)(ii): she has acted once her course differs by 10 deg from its value at the situation's start ..."},
 {"rule17.not_acting_speed_frac", 0.25, 0.0, 1.0, "-", "... or her speed by this fraction"},
-{"rule17.manoeuvre", 1.0, 0.0, 1.0, "0/1", "1: the stand-on vessel's action (17(a)(ii), 17(b)) is one rule-8 manoeuvre (one leg out, one back, never to port for a ship on own's port side); 0: alg. 7 lines (thesis)"},
+{"rule17.manoeuvre", 1.0, 0.0, 1.0, "0/1", "1: the stand-on vessel's 17(a)(ii) action is one rule-8 manoeuvre (one leg out, one back, never to port for a ship on own's port side); 0: alg. 7 lines (thesis, and always for 17(b))"},
 {"rule17.phi_same_course_rad", 0.2618, 0.0, 1.5708, "rad", "alg. 7 case 4: courses within 15 deg count as the same course"},
 {"rule18.lane_priority", 1.0, 0.0, 1.0, "0/1", "rules 9(b,c), 10(i,j): a power-driven own ship in a narrow channel or following a TSA lane stands on against sailing and fishing vessels"},
 {"rule18.lane_angle_rad", 0.7854, 0.0, 1.5708, "rad", "following a TSA lane: heading within 45 deg of the lane direction"},

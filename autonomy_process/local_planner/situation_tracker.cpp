@@ -228,7 +228,7 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
       if (r) d.passing = r->passing_demand(world, other, *e.encounter);
       demands.push_back(d);
       gives_way = true;
-    } else if (e.last_moment && rule17_manoeuvre) {
+    } else if (e.last_moment && rule17_manoeuvre && rule17->by_manoeuvre(*e.last_moment)) {
       // 17(c): never to port for a vessel on own's port side.
       d.passing.starboard_only = relative_bearing_rad(world.own, other) > 0.0;
       demands.push_back(d);
@@ -260,7 +260,8 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
     const auto it = entries_.find(other.name);
     if (it == entries_.end()) continue;
     Entry& e = it->second;
-    if (e.last_moment && !rule17_manoeuvre) last_moment_->process(world, other, *e.last_moment, data);
+    if (e.last_moment && !(rule17_manoeuvre && rule17->by_manoeuvre(*e.last_moment)))
+      last_moment_->process(world, other, *e.last_moment, data);
     if (!e.encounter) continue;
     const bool stand_on = e.encounter->role == Role::stand_on;
     if (stand_on && (e.last_moment || manoeuvre_.active())) continue;

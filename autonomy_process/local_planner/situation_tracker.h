@@ -34,9 +34,9 @@
 // - The rule-17 layer starts on 17(b) (eq. 4.17-4.19) or, for a stand-on
 //   encounter whose give-way ship has not altered course or speed since it
 //   began, on 17(a)(ii) (Rule17StandOn::start_not_acting). With
-//   rule17.manoeuvre its action is a demand of the one rule-8 manoeuvre
-//   (never to port for a ship on own's port side, 17(c)) instead of the
-//   alg. 7 lines.
+//   rule17.manoeuvre the 17(a)(ii) action is a demand of the one rule-8
+//   manoeuvre (never to port for a ship on own's port side, 17(c)) instead
+//   of the alg. 7 lines (which 17(b) keeps).
 // - Several ships, rule 2(b): while own gives way to one ship it is still
 //   the stand-on vessel for others; keeping course for them is impossible
 //   while manoeuvring, so every stand-on ship becomes a demand of the same

@@ -34,7 +34,7 @@ struct TargetParams {
   double turn_in_speed_frac = 0.3;         // [-] [0, 1] of v_max
   // [turning diameters] [0, 1000] ... but not when the target is farther than
   // this many turning diameters 2 v_max / omega_max (0: always slow).
-  double turn_in_room_diameters = 4.0;
+  double turn_in_room_diameters = 10.0;
   double near_target_lengths = 0.25;       // [ship lengths] > 0: d_nearTgt
   double stopped_speed_frac = 0.02;        // [-] (0, 1] of v_max: "speed ~ 0"
   double corner_clearance_lengths = 1.5;   // [ship lengths] >= 0

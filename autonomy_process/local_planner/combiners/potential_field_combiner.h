@@ -73,7 +73,7 @@ struct PotentialFieldConfig {
   double turn_in_speed_frac = 0.3;
   // [turning diameters] [0, 1000]: ... unless the target is farther than
   // this many turning diameters (2 v_max / omega_max); 0: always slow.
-  double turn_in_room_diameters = 4.0;
+  double turn_in_room_diameters = 10.0;
   // [ship lengths] > 0: d_nearTgt; a stopping plan ends within this distance
   // of the goal at speed ~ 0 (= task.arrival_radius_lengths).
   double near_target_lengths = 0.25;

@@ -194,7 +194,8 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
       if (tr.demand >= 0 && ((side[k] < 0.0 && sd >= 0.0) || (side[k] > 0.0 && sd <= 0.0)) && rel.dot(tr.dir) > 0.0)
         out.crossed_ahead[tr.demand] = true;
       if (sd != 0.0) side[k] = sd;
-      if (tr.demand >= 0 && rel.dot(v_own - tr.vel) < 0.0) all_open = false;
+      // A range that does not grow (alongside at equal speed) is not open.
+      if (tr.demand >= 0 && rel.dot(v_own - tr.vel) <= 0.0) all_open = false;
     }
     if (check_route && out.in_route && !hull_in(route, pos, psi, length, beam)) out.in_route = false;
     if (t_open < 0.0 && settled && all_open) t_open = t;

@@ -70,6 +70,10 @@ std::optional<Situation> Rule17StandOn::start_not_acting(const WorldView& world,
   if (!(e.distance_m < e.d_max_m && e.approaching && e.cpa.d_cpa_m < e.d_cpa_max_m)) return std::nullopt;
   const double t_limit = not_acting_tcpa_s(world, other);
   if (!(e.cpa.t_cpa_s < t_limit)) return std::nullopt;
+  // 17(a)(ii) is the window before 17(b): at the last moment (or after a
+  // 17(b) action, as the range opens) it has nothing to add.
+  const double omega = std::max(own_class_or_default(world).omega_max_radps, 1e-6);
+  if (!(e.cpa.t_cpa_s > cfg_.turn_time_factor / omega)) return std::nullopt;
   // Has she acted? A course or speed change since the situation began.
   const double dpsi = std::isfinite(other_heading0_rad) ? std::abs(normalize_angle(other.heading_rad - other_heading0_rad)) : 0.0;
   const double dv = std::isfinite(other_speed0_mps) ? std::abs(other.speed_mps - other_speed0_mps) : 0.0;
@@ -89,10 +93,14 @@ std::optional<Situation> Rule17StandOn::start_not_acting(const WorldView& world,
   return s;
 }
 
-bool Rule17StandOn::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
+bool Rule17StandOn::by_manoeuvre(const Situation& s) const {
+  return cfg_.manoeuvre && rule_memory(s, 1, 2.0) == 1.0;
+}
+
+bool Rule17StandOn::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
   // One manoeuvre: it lasts until past and clear; ended when the range
   // first opened, own steered back at once and the action began again.
-  if (cfg_.manoeuvre) return common_end(world, other, cfg_.situation);
+  if (by_manoeuvre(s)) return common_end(world, other, cfg_.situation);
   return !is_approaching(world.own, other) || common_end(world, other, cfg_.situation);
 }
 

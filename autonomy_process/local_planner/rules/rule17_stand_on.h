@@ -62,13 +62,16 @@
 //   a readily apparent alteration. 150 m ships at 10 kn with d_cpa_max 1 NM:
 //   52 + 720 = 772 s (1.5 NM at a 90 deg crossing); 40 m craft at 10 m/s:
 //   6.5 + 36 = 43 s, but only 20 s after the situation began.
-// - manoeuvre = 1: the action (17(a)(ii) or 17(b)) is ONE rule-8 manoeuvre
+// - manoeuvre = 1: the 17(a)(ii) action is ONE rule-8 manoeuvre
 //   (rules/rule08_manoeuvre.h, fed by the situation tracker): an alteration
 //   that passes the other at d_pass, never to port for a ship on own's port
 //   side (17(c)), at full speed unless no course alone suffices, one leg out
 //   and one back; the situation then ends once past and clear (common end),
 //   not when the range first opens (which ended the action mid-turn and
-//   started it again: the snaking). 0: the alg. 7 lines (thesis).
+//   started it again: the snaking). 0: the alg. 7 lines (thesis). The
+//   17(b) action at the last moment keeps the alg. 7 lines: there no leg
+//   passes at d_pass any more, and the best achievable one was a 130 deg
+//   turn that took the thesis's 5.1.11 ship 100 s off its track.
 #pragma once
 
 #include "autonomy_process/local_planner/rule_module.h"
@@ -98,7 +101,8 @@ struct Rule17Config {
   double not_acting_course_rad = 0.1745;
   // [-] [0, 1] ... or her speed by this fraction of it.
   double not_acting_speed_frac = 0.25;
-  // [0/1] 1: the action is one rule-8 manoeuvre; 0: alg. 7 lines (thesis).
+  // [0/1] 1: the 17(a)(ii) action is one rule-8 manoeuvre; 0: alg. 7
+  // lines (thesis), as for 17(b) always.
   bool manoeuvre = true;
   double phi_head_on_rad = 0.2618;     // [rad] rule15.phi_threshold_rad
   double abaft_beam_rad = 0.3927;      // [rad] rule13.abaft_beam_rad
@@ -124,6 +128,9 @@ class Rule17StandOn : public EncounterRule {
   double not_acting_tcpa_s(const WorldView& world, const ShipSnapshot& other) const;
   // [s] how old a stand-on situation must be before 17(a)(ii).
   double not_acting_wait_s(const WorldView& world) const;
+  // True when `s` is acted on by the rule-8 manoeuvre (a 17(a)(ii) action
+  // with `manoeuvre` set), false for the alg. 7 lines.
+  bool by_manoeuvre(const Situation& s) const;
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
   // rule_memory(s, 0) receives the alg. 7 case (1..6) used this cycle.
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,

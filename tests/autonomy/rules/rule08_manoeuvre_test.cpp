@@ -199,7 +199,7 @@ TEST_CASE("Rule 8 side and speed when the route is narrow to starboard", "[rule0
 TEST_CASE("Rule 8 config from the registry", "[rule08][config]") {
   const Rule08Config c = Rule08Config::from_params({{"rule08.port_penalty", 2.0}});
   CHECK(c.port_penalty == 2.0);
-  CHECK(c.max_alteration_rad == Approx(kPi / 2));
+  CHECK(c.max_alteration_rad == Approx(0.75 * kPi).margin(1e-4));  // 135 deg: turn away before slowing
   CHECK(c.alteration_step_rad == Approx(deg(5.0)).margin(1e-4));
   CHECK(c.slow_speed_ratio == 0.5);
   CHECK(c.situation.act_alteration_rad == Approx(deg(30.0)).margin(1e-4));

@@ -129,6 +129,10 @@ TEST_CASE("Rule 15 end: past and clear must not cross ahead", "[rule15]") {
   // Own heads south, away from the other, which heads north: the range
   // opens (CPA in the past), 632 m apart (> 1.2 x 120 m).
   TestWorld w(ship("own", -600, -200, -0.5 * kPi, 10.0), {ship("other", 0, 0, 0.5 * kPi, 5.0)});
+  // Turning on the spot: the course to the goal counts from here (past and
+  // clear predicts the turn at omega_max; a 160 deg turn at the default
+  // 0.1 rad/s carries own 200 m east first, which is not what this tests).
+  w.own_class.omega_max_radps = 100.0;
   REQUIRE_FALSE(is_approaching(w.view.own, w.other()));
   SECTION("goal course would cross the other's track ahead of it: not ended") {
     // Towards (600, 3000) at 10 m/s own passes 341 m from the other (clear),

@@ -52,8 +52,9 @@ TEST_CASE("Rule 17 end: the range opens (alg. 7 lines), past and clear (one mano
     w.view.others[0].position_m = {-20, 30};
     CHECK(r.end(w.view, w.other(), s));
   }
-  SECTION("one manoeuvre: not while the other is still close (it would start again at once)") {
+  SECTION("one manoeuvre (17(a)(ii)): not while the other is still close (it would start again at once)") {
     const Rule17StandOn r;
+    set_rule_memory(s, 1, 1.0);
     CHECK_FALSE(r.end(w.view, w.other(), s));
     w.view.others[0].position_m = {-20, 30};
     CHECK_FALSE(r.end(w.view, w.other(), s));  // opening, but 30 m abeam: not past and clear

@@ -126,5 +126,5 @@ TEST_CASE("Rule registry entries are well-formed", "[rules][config]") {
     CHECK(std::strlen(s.doc) > 20);
     CHECK(std::strlen(s.unit) > 0);
   }
-  CHECK(n == 54);
+  CHECK(n == 63);
 }

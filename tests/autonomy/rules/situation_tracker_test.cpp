@@ -24,6 +24,9 @@ TEST_CASE("Tracker: one situation per ship, owned by one rule", "[tracker]") {
   BehaviorData d;
   tr.process(w.view, d);
   auto ev = tr.take_events();
+  // Starts and ends only (the manoeuvre's decision events are left out).
+  ev.erase(std::remove_if(ev.begin(), ev.end(), [](const SituationEvent& e) { return e.kind == SituationEvent::Kind::decision; }),
+           ev.end());
   REQUIRE(ev.size() == 1);
   CHECK(ev[0].kind == SituationEvent::Kind::start);
   CHECK(ev[0].rule == "rule14");
@@ -50,7 +53,8 @@ TEST_CASE("Tracker: one situation per ship, owned by one rule", "[tracker]") {
     REQUIRE(Rule15Crossing().start(w.view, w.other()));
     BehaviorData d2;
     tr.process(w.view, d2);
-    CHECK(tr.take_events().empty());
+    // No start or end (the jump makes the manoeuvre re-plan: a decision).
+    for (const auto& e : tr.take_events()) CHECK(e.kind == SituationEvent::Kind::decision);
     REQUIRE(tr.encounter_with("bravo"));
     CHECK(tr.encounter_with("bravo")->rule == "rule14");
     CHECK(count_origin(d2, "rule15") == 0);
@@ -133,21 +137,47 @@ TEST_CASE("Tracker: the rule-17 layer", "[tracker]") {
     BehaviorData d;
     tr.process(w.view, d);
     const auto ev = tr.take_events();
-    // rule17.manoeuvre (default): the action is one rule-8 manoeuvre, whose
-    // decision is reported; never to port for this ship on own's port side.
-    REQUIRE(ev.size() == 3);
+    // 17(b) (t_cpa 20 s): the alg. 7 lines, also with rule17.manoeuvre.
+    REQUIRE(ev.size() == 2);
     CHECK(ev[0].rule == "rule15");
     CHECK(ev[0].role == Role::stand_on);
     CHECK(ev[1].rule == "rule17");
     CHECK(ev[1].text.find("17(b)") != std::string::npos);
-    CHECK(ev[2].kind == SituationEvent::Kind::decision);
-    CHECK(ev[2].text.find("rule 17(b)") != std::string::npos);
     REQUIRE(tr.last_moment_with("other"));
     CHECK(count_origin(d, "rule15") == 0);  // keep-course line suspended
-    CHECK(count_origin(d, "rule17") == 0);  // no alg. 7 lines ...
-    REQUIRE(tr.manoeuvre().active());       // ... but the manoeuvre
-    CHECK(tr.manoeuvre().state().alteration_rad <= 0.0);
+    CHECK(count_origin(d, "rule17") >= 1);
+    CHECK_FALSE(tr.manoeuvre().active());
     CHECK(tr.active_situations().size() == 2);
+  }
+  SECTION("17(a)(ii) (150 m ships, she is not acting): one rule-8 manoeuvre, to starboard, and its decision") {
+    const double v = 5.14;
+    TestWorld w(ship("own", -7857, 0, 0.0, v, VesselType::power_driven, 150, 25),
+                {ship("other", 0, 7857, -0.5 * kPi, v, VesselType::power_driven, 150, 25)});
+    w.own_class.omega_max_radps = 0.01;
+    w.own_class.v_max_mps = v;
+    w.goal(9000, 0);
+    std::vector<SituationEvent> ev;
+    BehaviorData d;
+    for (double t = 0.0; t <= 800.0 && !tr.last_moment_with("other"); t += 1.0) {
+      w.view.t_s = t;
+      w.view.own.position_m.x() = -7857 + v * t;
+      w.view.others[0].position_m.y() = 7857 - v * t;
+      d = BehaviorData{};
+      tr.process(w.view, d);
+      for (auto& e : tr.take_events()) ev.push_back(e);
+    }
+    REQUIRE(tr.last_moment_with("other"));
+    REQUIRE(ev.size() == 3);
+    CHECK(ev[1].rule == "rule17");
+    CHECK(ev[1].text.find("17(a)(ii)") != std::string::npos);
+    CHECK(ev[2].kind == SituationEvent::Kind::decision);
+    CHECK(ev[2].text.find("rule 17(a)(ii)") != std::string::npos);
+    // t_cpa when it acted: her act time, 52 + 721 = 773 s.
+    CHECK(7857 - v * w.view.t_s == Approx(v * 773.0).margin(v * 5.0));
+    REQUIRE(tr.manoeuvre().active());
+    CHECK(tr.manoeuvre().state().alteration_rad <= -deg(30.0));  // to starboard, readily apparent
+    CHECK(count_origin(d, "rule17") == 0);
+    CHECK(count_origin(d, "rule08") == 1);
   }
   SECTION("rule17.manoeuvre 0: the alg. 7 lines of the thesis") {
     SituationTracker t7({{"rule17.manoeuvre", 0.0}});
