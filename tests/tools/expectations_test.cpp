@@ -328,6 +328,66 @@ TEST_CASE("stand_on and no_port_turn: the stand-on vessel of case 5.1.11", "[too
   }
 }
 
+TEST_CASE("no_turn_towards: rule 19(d)(ii), no alteration towards a vessel abeam or abaft the beam",
+          "[tools][expectations]") {
+  TempFile f("towards.lcmlog");
+  RunBuilder b;
+  b.duration_s = 40;
+  // The other overtakes on a parallel track 100 m to starboard: it starts
+  // 135 deg on own's starboard quarter and comes abeam at 20 s (closest
+  // approach without alterations).
+  const TestShip overtaker = other(legs(Vec2(-500, -100), {{1e9, 0.0, 10}}));
+  SECTION("20 deg to port (away from her) at 5 s: pass") {
+    b.ships = {own(legs(Vec2(-400, 0), {{5, 0.0, 5}, {1e9, 20 * kDeg, 5}})), overtaker};
+    const auto r = check_one(b.write(f.path), "{kind: no_turn_towards, other: other, reason: r}");
+    INFO("r: " << r.measured);
+    CHECK(r.pass);
+    CHECK(contains(r.measured, "at most 0.0° towards her (abeam or abaft from 0.0 s"));
+  }
+  SECTION("20 deg to starboard (towards her) at 5 s: fail") {
+    b.ships = {own(legs(Vec2(-400, 0), {{5, 0.0, 5}, {1e9, -20 * kDeg, 5}})), overtaker};
+    const auto r = check_one(b.write(f.path), "{kind: no_turn_towards, other: other, max_deg: 5, reason: r}");
+    INFO("r: " << r.measured);
+    CHECK_FALSE(r.pass);
+    CHECK(contains(r.measured, "at most 20.0° towards her at 5.0 s"));
+  }
+  SECTION("she stays ahead: nothing to check, fail") {
+    b.ships = {own(east_from(-400, 0, 5)), other(legs(Vec2(400, 0), {{1e9, kPi, 5}}))};
+    const auto r = check_one(b.write(f.path), "{kind: no_turn_towards, other: other, reason: r}");
+    CHECK_FALSE(r.pass);
+    CHECK(contains(r.measured, "never abeam or abaft"));
+  }
+}
+
+TEST_CASE("max_speed_within: rule 19(e), steerage way at close quarters", "[tools][expectations]") {
+  TempFile f("steerage.lcmlog");
+  RunBuilder b;
+  b.duration_s = 100;
+  // Own east from (-400, 0) at 10 m/s, 2 m/s from 30 s; the other lies
+  // stopped at (0, 50): within 200 m from x = -193.6 m, i.e. from 20.7 s.
+  b.ships = {own(legs(Vec2(-400, 0), {{30, 0.0, 10}, {1e9, 0.0, 2}})), other(still(Vec2(0, 50)))};
+  const RunLog log = b.write(f.path);
+  SECTION("slowed within 10 s of closing in: pass") {
+    const auto r = check_one(log, "{kind: max_speed_within, other: other, range_m: 200, max_mps: 2.5, settle_s: 10, "
+                                  "reason: r}");
+    INFO("r: " << r.measured);
+    CHECK(r.pass);
+    CHECK(contains(r.measured, "fastest 2.00 m/s at 30.7 s (within range from 20.7 s, closest 50 m)"));
+  }
+  SECTION("5 s are not enough: still at 10 m/s") {
+    const auto r = check_one(log, "{kind: max_speed_within, other: other, range_m: 200, max_mps: 2.5, settle_s: 5, "
+                                  "reason: r}");
+    INFO("r: " << r.measured);
+    CHECK_FALSE(r.pass);
+    CHECK(contains(r.measured, "fastest 10.00 m/s at 25.7 s"));
+  }
+  SECTION("never that close: fail") {
+    const auto r = check_one(log, "{kind: max_speed_within, other: other, range_m: 20, max_mps: 2.5, reason: r}");
+    CHECK_FALSE(r.pass);
+    CHECK(contains(r.measured, "never within range (closest 50 m)"));
+  }
+}
+
 TEST_CASE("early_action: the 20 deg alteration begins while t_cpa is still large", "[tools][expectations]") {
   TempFile f("early.lcmlog");
   RunBuilder b;

@@ -102,6 +102,22 @@ KindTable make_table() {
          {txt("other", true, kOtherRequired), num("max_deg", false, 5.0, "deg", "tolerated port excursion"),
           num("from_s", false, 0.0, "s", kFromS)}},
         {kAny, kDegrees, kNonNegative});
+  t.add({"no_turn_towards",
+         false,
+         "until the closest approach, while the other lies abeam or abaft own's beam (relative bearing more than "
+         "90° - abeam_deg from the bow), own's heading never moves more than max_deg towards the other's side from "
+         "where it was when she came that far aft (rule 19(d)(ii))",
+         {txt("other", true, kOtherRequired), num("max_deg", false, 5.0, "deg", "tolerated excursion towards her"),
+          num("abeam_deg", false, 10.0, "deg", "\"abeam\" begins this far forward of the beam")}},
+        {kAny, kDegrees, kDegrees});
+  t.add({"max_speed_within",
+         false,
+         "from settle_s after the range to the other first falls below range_m, own's speed stays at most max_mps "
+         "while the range is below range_m (rule 19(e): steerage way when close quarters cannot be avoided)",
+         {txt("other", true, kOtherRequired), num("range_m", true, 0.0, "m", "the range that counts as close"),
+          num("max_mps", true, 0.0, "m/s", "highest speed within it"),
+          num("settle_s", false, 0.0, "s", "time allowed to slow down once within range_m")}},
+        {kAny, kNonNegative, kNonNegative, kNonNegative});
   t.add({"early_action",
          false,
          "own's first alteration of at least min_change_deg from its heading at from_s is begun (start of the "
@@ -742,6 +758,72 @@ void check_no_port_turn(const Expectation& e, const Context& c, std::vector<Expe
   out.push_back(r);
 }
 
+void check_no_turn_towards(const Expectation& e, const Context& c, std::vector<ExpectationResult>& out) {
+  const std::string own = own_of(e, c), other = e.text("other");
+  ExpectationResult r = result(e, own + " turns no more than " + fmtg(e.number("max_deg")) + "° towards " + other +
+                                      " while she is abeam or abaft the beam");
+  const auto ps = pair_series(c.log, own, other);
+  if (ps.empty()) return out.push_back(no_data(r, "never in the world together"));
+  const size_t kc = cpa_index(ps);
+  const double aft = 0.5 * kPi - e.number("abeam_deg") * kDeg;
+  // Each stretch with her abeam or abaft has its own reference heading: the
+  // heading when she came that far aft.
+  bool in = false;
+  double h_ref = 0.0, side = 0.0, worst = 0.0, t_worst = 0.0, t_first = -1.0;
+  for (size_t k = 0; k <= kc && k < ps.size(); ++k) {
+    const Vec2 rel = ps[k].b.p - ps[k].a.p;
+    const double b = normalize_angle(std::atan2(rel.y(), rel.x()) - ps[k].a.heading);
+    if (std::abs(b) <= aft) {
+      in = false;
+      continue;
+    }
+    if (!in) {
+      in = true;
+      h_ref = ps[k].a.heading;
+      side = b > 0.0 ? 1.0 : -1.0;
+      if (t_first < 0.0) t_first = ps[k].a.t_s;
+    }
+    const double towards = side * normalize_angle(ps[k].a.heading - h_ref);
+    if (towards > worst) {
+      worst = towards;
+      t_worst = ps[k].a.t_s;
+    }
+  }
+  if (t_first < 0.0)
+    return out.push_back(no_data(r, "she was never abeam or abaft the beam before the closest approach"));
+  r.pass = worst <= e.number("max_deg") * kDeg;
+  r.measured = "at most " + deg(worst) + " towards her" + (worst > 0.0 ? " " + at_s(t_worst) : std::string()) +
+               " (abeam or abaft from " + fmt(t_first, 1) + " s, closest approach " + at_s(ps[kc].a.t_s) + ")";
+  out.push_back(r);
+}
+
+void check_max_speed_within(const Expectation& e, const Context& c, std::vector<ExpectationResult>& out) {
+  const std::string own = own_of(e, c), other = e.text("other");
+  const double range = e.number("range_m"), vmax = e.number("max_mps");
+  ExpectationResult r = result(e, own + " at most " + fmtg(vmax) + " m/s within " + fmtg(range) + " m of " + other +
+                                      " (from " + fmtg(e.number("settle_s")) + " s after closing in)");
+  const auto ps = pair_series(c.log, own, other);
+  if (ps.empty()) return out.push_back(no_data(r, "never in the world together"));
+  double t_in = -1.0, fastest = -kInf, t_fast = 0.0, closest = kInf;
+  for (const PairSample& p : ps) {
+    const double d = (p.b.p - p.a.p).norm();
+    closest = std::min(closest, d);
+    if (!(d < range)) continue;
+    if (t_in < 0.0) t_in = p.a.t_s;
+    if (p.a.t_s + 1e-9 < t_in + e.number("settle_s")) continue;
+    if (p.a.speed > fastest) {
+      fastest = p.a.speed;
+      t_fast = p.a.t_s;
+    }
+  }
+  if (t_in < 0.0) return out.push_back(no_data(r, "never within range (closest " + fmt(closest, 0) + " m)"));
+  if (std::isinf(fastest)) return out.push_back(no_data(r, "within range for less than settle_s"));
+  r.pass = fastest <= vmax;
+  r.measured = "fastest " + fmt(fastest, 2) + " m/s " + at_s(t_fast) + " (within range from " + fmt(t_in, 1) +
+               " s, closest " + fmt(closest, 0) + " m)";
+  out.push_back(r);
+}
+
 void check_early_action(const Expectation& e, const Context& c, std::vector<ExpectationResult>& out) {
   const std::string own = own_of(e, c), other = e.text("other");
   const double change = e.number("min_change_deg") * kDeg, min_tcpa = e.number("min_tcpa_s");
@@ -1300,6 +1382,8 @@ std::vector<ExpectationResult> check_expectations(const RunLog& log, const std::
     else if (k == "stand_on") check_stand_on(e, c, out);
     else if (k == "no_port_turn") check_no_port_turn(e, c, out);
     else if (k == "early_action") check_early_action(e, c, out);
+    else if (k == "no_turn_towards") check_no_turn_towards(e, c, out);
+    else if (k == "max_speed_within") check_max_speed_within(e, c, out);
     else if (k == "returns_to_goal") check_returns_to_goal(e, c, out);
     else if (k == "no_astern") check_no_astern(e, c, out);
     else if (k == "speed_kept") check_speed_kept(e, c, out);
