@@ -116,7 +116,6 @@
 {"search_tree.w_port_turn", 1.0, 0.0, 1000.0, "steps",
  "per full-rate port step while a rule-14 ship, a rule-17 ship on the port side or (restricted visibility) any ship is ahead"},
 {"search_tree.port_turn_bias", 0.05, 0.0, 100.0, "steps", "per full-rate port step, always: symmetric ties go to starboard"},
-{"search_tree.restricted_visibility", 0.5, 0.0, 1.0, "-", "sight_ratio below this is restricted visibility (rule 19)"},
 {"search_tree.w_overshoot", 1.0, 0.0, 1000.0, "-",
  "per metre a leaf's stopping distance exceeds the distance to a stopping goal"},
 {"search_tree.extrapolate_s", 120.0, 0.0, 3600.0, "s",

@@ -26,17 +26,30 @@ struct Situation {
   std::vector<double> memory;
 };
 
+// An alteration of course a rule forbids this cycle (rule 19(d)(i), (ii)):
+// the combiners plan no step of the plan that turns that way (a step that
+// would is held straight; combiner.h, combined_turn_limits()).
+struct TurnRestriction {
+  std::string origin;       // module tag, e.g. "rule19"
+  std::string other_ship;   // the ship it is for
+  bool no_port = false;
+  bool no_starboard = false;
+};
+
 struct BehaviorData {
   // [m/s] velocity limits: the combiner uses (max of lowers, min of uppers).
   double v_lower_mps = -std::numeric_limits<double>::infinity();
   double v_upper_mps = std::numeric_limits<double>::infinity();
   std::vector<PotentialSource> sources;
+  // Forbidden alterations: the combiner honours all of them.
+  std::vector<TurnRestriction> turn_restrictions;
 
   void limit_speed(double lower_mps, double upper_mps) {
     v_lower_mps = std::max(v_lower_mps, lower_mps);
     v_upper_mps = std::min(v_upper_mps, upper_mps);
   }
   void add(PotentialSource s) { sources.push_back(std::move(s)); }
+  void forbid_turns(TurnRestriction r) { turn_restrictions.push_back(std::move(r)); }
 };
 
 }  // namespace helmsman

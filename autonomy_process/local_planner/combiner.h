@@ -66,6 +66,17 @@ struct SpeedLimits {
 };
 SpeedLimits combined_speed_limits(const BehaviorData& data, const VesselClass& cls);
 
+// Combined turn restrictions (BehaviorData::turn_restrictions): a direction
+// is forbidden when any restriction forbids it. Both combiners hold every
+// step of a plan to the allowed directions (plan::PlanContext::clamp_step:
+// a step that would turn the forbidden way keeps its heading), for the
+// whole horizon: the rules that forbid a turn recompute it every cycle.
+struct TurnLimits {
+  bool no_port = false;
+  bool no_starboard = false;
+};
+TurnLimits combined_turn_limits(const BehaviorData& data);
+
 // Names make_combiner() accepts, in documentation order.
 std::vector<std::string> combiner_names();
 // A new combiner configured from the class's params (planner_param()); null

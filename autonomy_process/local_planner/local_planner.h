@@ -9,6 +9,7 @@
 //   4. rule09        narrow channels: keep to starboard
 //   5. rule10        traffic separation areas (alg. 6)
 //   6. situations    alg. 4 over rules 13, 18, 12, 14, 15 and the rule-17 layer
+//                    for ships in sight, rule 19 for the others
 //   7. combiner      vessel class's `combiner` (potential_field: alg. 8)
 #pragma once
 

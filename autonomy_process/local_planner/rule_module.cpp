@@ -148,15 +148,18 @@ std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig
 }
 
 bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
+  return past_and_clear(world, other, cfg, cfg.d_pass_m(world, other));
+}
+
+bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m) {
   const ShipSnapshot& own = world.own;
   if (is_approaching(own, other)) return false;
-  const double limit = cfg.d_pass_m(world, other);
-  if ((other.position_m - own.position_m).norm() < limit) return false;
+  if ((other.position_m - own.position_m).norm() < limit_m) return false;
   // The combiner steers for the target once the situation is gone, at about
   // its cruise speed: that course must be clear as well, else the situation
   // would just start again.
   const std::optional<Vec2> v = reaim_velocity(world, cfg);
-  return !v || clear_with(own, *v, other, limit);
+  return !v || clear_with(own, *v, other, limit_m);
 }
 
 bool common_end(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {

@@ -1,5 +1,6 @@
 // The per-other-ship rule interface (thesis ch. 4.2.4.3, alg. 4; SPEC
-// section 3) and what the encounter rules 12, 13, 14, 15, 17 and 18 share:
+// section 3), its variant for ships not in sight (VisibilityRule, rule 19),
+// and what the encounter rules 12, 13, 14, 15, 17 and 18 share:
 // the common start test (eq. 4.12-4.16), the common end test (fig. 4.24),
 // the give-way and stand-on processing, and their configuration.
 //
@@ -219,6 +220,8 @@ bool left_behind(const WorldView& world, const ShipSnapshot& other, double d_ofs
 // velocity aimed at the next target would not bring own closer than that
 // in the future.
 bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
+// The same for another passing distance limit_m [m] (rule 19: close quarters).
+bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m);
 
 // Velocity own would take to steer straight for its next target at
 // max(v_own, reaim_speed_ratio v_max); none without a target (or on it).
@@ -339,6 +342,18 @@ class EncounterRule {
     (void)s;
     return {};
   }
+};
+
+// The rule for ships NOT in sight of one another (rule 19,
+// rules/rule19_restricted_visibility.h): an encounter rule that also decides
+// which pairs are in sight. The tracker applies the encounter rules 12-18
+// and the rule-17 layer (section II: vessels in sight of one another) only
+// to pairs in sight, and this rule only to the others.
+class VisibilityRule : public EncounterRule {
+ public:
+  // Own and `other` are in sight of one another now; `was_in_sight`: the
+  // answer of the last cycle (for hysteresis), false for a new ship.
+  virtual bool in_sight(const WorldView& world, const ShipSnapshot& other, bool was_in_sight) const = 0;
 };
 
 }  // namespace helmsman

@@ -6,8 +6,10 @@
 #include "autonomy_process/local_planner/rules/rule15_crossing.h"
 #include "autonomy_process/local_planner/rules/rule17_stand_on.h"
 #include "autonomy_process/local_planner/rules/rule18_responsibilities.h"
+#include "autonomy_process/local_planner/rules/rule19_restricted_visibility.h"
 
 #include <cmath>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -33,6 +35,7 @@ const char* describe(const Situation& s) {
   if (r == "rule15") return "crossing with";
   if (r == "rule17") return "last-moment action for";
   if (r == "rule18") return "responsibilities towards";
+  if (r == "rule19") return "restricted visibility, close quarters with";
   return "situation with";
 }
 
@@ -40,16 +43,34 @@ const char* describe(const Situation& s) {
 
 SituationTracker::SituationTracker(const std::map<std::string, double>& params)
     : SituationTracker(standard_rules(params), std::make_unique<Rule17StandOn>(Rule17Config::from_params(params)),
-                       Rule08Config::from_params(params)) {}
+                       Rule08Config::from_params(params),
+                       std::make_unique<Rule19RestrictedVisibility>(Rule19Config::from_params(params))) {}
 
 SituationTracker::SituationTracker(std::vector<std::unique_ptr<EncounterRule>> encounter_rules,
-                                   std::unique_ptr<EncounterRule> last_moment_rule, Rule08Config manoeuvre)
-    : rules_(std::move(encounter_rules)), last_moment_(std::move(last_moment_rule)), manoeuvre_(manoeuvre) {}
+                                   std::unique_ptr<EncounterRule> last_moment_rule, Rule08Config manoeuvre,
+                                   std::unique_ptr<VisibilityRule> visibility_rule)
+    : rules_(std::move(encounter_rules)),
+      last_moment_(std::move(last_moment_rule)),
+      visibility_(std::move(visibility_rule)),
+      manoeuvre_(manoeuvre) {}
 
 const EncounterRule* SituationTracker::rule_by_tag(const std::string& tag) const {
   for (const auto& r : rules_)
     if (tag == r->tag()) return r.get();
+  if (is_visibility_rule(tag)) return visibility_.get();
   return nullptr;
+}
+
+bool SituationTracker::is_visibility_rule(const std::string& tag) const {
+  return visibility_ && tag == visibility_->tag();
+}
+
+bool SituationTracker::update_sight(const WorldView& world, const ShipSnapshot& other) {
+  if (!visibility_) return true;
+  const auto it = in_sight_.find(other.name);
+  const bool sight = visibility_->in_sight(world, other, it != in_sight_.end() && it->second);
+  in_sight_[other.name] = sight;
+  return sight;
 }
 
 void SituationTracker::emit(SituationEvent::Kind kind, const Situation& s, double t_s, const std::string& why) {
@@ -75,6 +96,8 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
   // Ships that left the world end their situations.
   std::set<std::string> present;
   for (const ShipSnapshot& o : world.others) present.insert(o.name);
+  for (auto it = in_sight_.begin(); it != in_sight_.end();)
+    it = present.count(it->first) ? std::next(it) : in_sight_.erase(it);
   for (auto it = entries_.begin(); it != entries_.end();) {
     if (present.count(it->first)) {
       ++it;
@@ -88,12 +111,23 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
   // 1. Alg. 4 start / end for every ship, and the rule-17 layer's.
   for (const ShipSnapshot& other : world.others) {
     if (other.name == world.own.name) continue;
+    const bool sight = update_sight(world, other);
     Entry& e = entries_[other.name];
     if (e.encounter) {
       const EncounterRule* r = rule_by_tag(e.encounter->rule);
-      if (!r || r->end(world, other, *e.encounter)) {
-        emit(SituationEvent::Kind::end, *e.encounter, world.t_s, r ? "passed and clear" : "rule removed");
+      // Rules 12-18 bind ships in sight of one another, rule 19 the others.
+      const bool wrong_set = is_visibility_rule(e.encounter->rule) == sight;
+      if (!r || wrong_set || r->end(world, other, *e.encounter)) {
+        emit(SituationEvent::Kind::end, *e.encounter, world.t_s,
+             !r ? "rule removed" : wrong_set ? (sight ? "in sight" : "not in sight") : "passed and clear");
         e.encounter.reset();
+      }
+    } else if (!sight) {
+      std::optional<Situation> s = visibility_->start(world, other);
+      if (s && visibility_->end(world, other, *s)) s.reset();
+      if (s) {
+        e.encounter = std::move(s);
+        emit(SituationEvent::Kind::start, *e.encounter, world.t_s, "");
       }
     } else {
       for (const auto& r : rules_) {
@@ -109,13 +143,13 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
         }
       }
     }
-    // The rule-17 layer, only while own is not the give-way ship.
-    const bool may_act = !e.encounter || e.encounter->role != Role::give_way;
+    // The rule-17 layer, only in sight and while own is not the give-way ship.
+    const bool may_act = sight && (!e.encounter || e.encounter->role != Role::give_way);
     if (last_moment_) {
       if (e.last_moment) {
         if (!may_act || last_moment_->end(world, other, *e.last_moment)) {
           emit(SituationEvent::Kind::end, *e.last_moment, world.t_s,
-               may_act ? "danger passed" : "own gives way");
+               may_act ? "danger passed" : !sight ? "not in sight" : "own gives way");
           e.last_moment.reset();
         }
       } else if (may_act) {
@@ -135,6 +169,7 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
   for (const ShipSnapshot& other : world.others) {
     const auto it = entries_.find(other.name);
     if (it == entries_.end() || !it->second.encounter || it->second.encounter->role != Role::give_way) continue;
+    if (is_visibility_rule(it->second.encounter->rule)) continue;  // rule 19: see the header
     const EncounterRule* r = rule_by_tag(it->second.encounter->rule);
     ManoeuvreDemand d;
     d.other = &other;

@@ -18,6 +18,14 @@
 //     4. rule 14 head-on, then 5. rule 15 crossing (both power-driven).
 //   The type preconditions make 2-5 mutually exclusive; 13 before 14/15
 //   keeps an overtaking ship from being taken for a crossing one.
+// Sight (rule 19, rules/rule19_restricted_visibility.h): per other ship the
+// visibility rule says each cycle whether the pair is in sight (with
+// hysteresis, the last answer kept here). Rules 12-18 and the rule-17 layer
+// (COLREG section II) apply only to pairs in sight; for the others the
+// visibility rule alone starts a situation. A situation of the wrong set
+// ends when sight changes (reason "not in sight" / "in sight"; the other set
+// may start from the next cycle). Rule 19 situations are not fed to the
+// rule-8 manoeuvre: their avoiding action has turn limits it does not know.
 // On top, per other ship, the rule-17 layer (last-moment action): tried and
 // kept only while own is not giving way to that ship (it is stand-on or has
 // no situation with it); while it is active the stand-on processing of the
@@ -61,13 +69,15 @@ struct SituationEvent {
 
 class SituationTracker : public Module {
  public:
-  // The standard rule set (13, 18, 12, 14, 15 and the rule-17 layer),
-  // configured from a vessel class's params with planner_param().
+  // The standard rule set (13, 18, 12, 14, 15, the rule-17 layer and rule
+  // 19), configured from a vessel class's params with planner_param().
   explicit SituationTracker(const std::map<std::string, double>& params = {});
   // Any rule set: encounter rules in priority order, plus the optional
-  // last-moment layer (may be null), and the manoeuvre's configuration.
+  // last-moment layer (may be null), the manoeuvre's configuration and the
+  // optional visibility rule (null: every pair is in sight).
   SituationTracker(std::vector<std::unique_ptr<EncounterRule>> encounter_rules,
-                   std::unique_ptr<EncounterRule> last_moment_rule, Rule08Config manoeuvre = {});
+                   std::unique_ptr<EncounterRule> last_moment_rule, Rule08Config manoeuvre = {},
+                   std::unique_ptr<VisibilityRule> visibility_rule = nullptr);
 
   const char* tag() const override { return "situations"; }
   // Alg. 4 for all other ships; adds the situations' sources to `data` and
@@ -87,6 +97,7 @@ class SituationTracker : public Module {
   void clear() {
     entries_.clear();
     events_.clear();
+    in_sight_.clear();
     manoeuvre_.clear();
   }
 
@@ -95,12 +106,19 @@ class SituationTracker : public Module {
     std::optional<Situation> encounter;
     std::optional<Situation> last_moment;
   };
+  // The encounter rule or the visibility rule of that tag; null if none.
   const EncounterRule* rule_by_tag(const std::string& tag) const;
+  bool is_visibility_rule(const std::string& tag) const;
+  // The visibility rule's answer for `other` (true without one), kept for
+  // the next cycle's hysteresis.
+  bool update_sight(const WorldView& world, const ShipSnapshot& other);
   void emit(SituationEvent::Kind kind, const Situation& s, double t_s, const std::string& why);
 
   std::vector<std::unique_ptr<EncounterRule>> rules_;
   std::unique_ptr<EncounterRule> last_moment_;
+  std::unique_ptr<VisibilityRule> visibility_;
   std::map<std::string, Entry> entries_;
+  std::map<std::string, bool> in_sight_;  // per other ship: in sight at the last cycle
   std::vector<SituationEvent> events_;
   Rule08Manoeuvre manoeuvre_;
 };

@@ -254,7 +254,6 @@ TEST_CASE("search-tree config comes from the registry, the factory knows it", "[
   CHECK(r.cross_ahead_min_sizes == d.cross_ahead_min_sizes);
   CHECK(r.w_port_turn == d.w_port_turn);
   CHECK(r.port_turn_bias == d.port_turn_bias);
-  CHECK(r.restricted_visibility == d.restricted_visibility);
   CHECK(r.w_overshoot == d.w_overshoot);
   CHECK(r.extrapolate_s == d.extrapolate_s);
   CHECK(r.target.ahead_angle_rad == d.target.ahead_angle_rad);

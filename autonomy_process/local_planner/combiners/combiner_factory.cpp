@@ -25,6 +25,15 @@ SpeedLimits combined_speed_limits(const BehaviorData& data, const VesselClass& c
   return l;
 }
 
+TurnLimits combined_turn_limits(const BehaviorData& data) {
+  TurnLimits t;
+  for (const TurnRestriction& r : data.turn_restrictions) {
+    t.no_port = t.no_port || r.no_port;
+    t.no_starboard = t.no_starboard || r.no_starboard;
+  }
+  return t;
+}
+
 std::vector<std::string> combiner_names() { return {"potential_field", "search_tree"}; }
 
 std::unique_ptr<Combiner> make_combiner(const std::string& name, const std::map<std::string, double>& params) {

@@ -59,8 +59,8 @@ FieldSample sample_field(const std::vector<PotentialSource>& sources, const Vec2
 }
 
 PlanContext::PlanContext(const WorldView& w, const SpeedLimits& lim, const TargetParams& tp, double dt_s,
-                         double integration_step_s)
-    : world_(w), cls_(*w.own_class), tp_(tp) {
+                         double integration_step_s, const TurnLimits& turns)
+    : world_(w), cls_(*w.own_class), tp_(tp), turns_(turns) {
   length_m_ = w.own.length_m > 0.0 ? w.own.length_m : cls_.length_m;
   beam_m_ = w.own.beam_m > 0.0 ? w.own.beam_m : cls_.beam_m;
   omega_ = cls_.omega_max_radps;
@@ -216,7 +216,7 @@ bool PlanContext::near_target(int aim, const Vec2& pos, double v) const {
 
 Step PlanContext::clamp_step(double v0, double dpsi, double v) const {
   Step s;
-  s.dpsi_rad = std::clamp(dpsi, -omega_ * dt_, omega_ * dt_);
+  s.dpsi_rad = std::clamp(dpsi, turns_.no_starboard ? 0.0 : -omega_ * dt_, turns_.no_port ? 0.0 : omega_ * dt_);
   s.v_end_mps = std::clamp(std::clamp(v, v_lo_, v_hi_), v0 - a_down_ * dt_, v0 + a_up_ * dt_);
   return s;
 }

@@ -85,10 +85,11 @@ enum class Validity { none, mesh_centre, route_hull };
 // One planning cycle's ship, limits, route and aims.
 class PlanContext {
  public:
-  // dt_s: plan step; integration_step_s: kinematic sub-step inside it.
-  // world.own_class must be set.
+  // dt_s: plan step; integration_step_s: kinematic sub-step inside it;
+  // turns: the directions no step may turn (clamp_step). world.own_class
+  // must be set.
   PlanContext(const WorldView& world, const SpeedLimits& lim, const TargetParams& tp, double dt_s,
-              double integration_step_s);
+              double integration_step_s, const TurnLimits& turns = {});
 
   const WorldView& world() const { return world_; }
   const TargetParams& params() const { return tp_; }
@@ -139,8 +140,10 @@ class PlanContext {
   bool near_target(int aim, const Vec2& pos, double v) const;
 
   // --- steps ---
-  // dpsi within the turn rate, v within the plan's range and the accelerations.
+  // dpsi within the turn rate and the turn limits (a forbidden direction
+  // gives 0), v within the plan's range and the accelerations.
   Step clamp_step(double v0, double dpsi, double v) const;
+  const TurnLimits& turn_limits() const { return turns_; }
   // End speed of one step from v0 that lies on the braking curve for d.
   double braking_speed(double v0, double d) const;
   // Heading whose ground track (with drift) points along `course`.
@@ -177,6 +180,7 @@ class PlanContext {
   std::vector<const Polygon*> route_polys_;
   std::vector<Aim> aims_;
   Validity mode_ = Validity::none;
+  TurnLimits turns_;
 };
 
 }  // namespace helmsman::plan

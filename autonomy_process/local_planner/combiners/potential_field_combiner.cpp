@@ -124,7 +124,8 @@ class Planner {
       : cfg_(cfg),
         world_(w),
         data_(d),
-        ctx_(w, lim, target_params(cfg), plan_dt(cfg, *w.own_class), cfg.integration_step_s) {
+        ctx_(w, lim, target_params(cfg), plan_dt(cfg, *w.own_class), cfg.integration_step_s,
+             combined_turn_limits(d)) {
     dt_ = ctx_.dt_s();
     t_max_ = std::max(1, cfg.horizon_steps) * dt_;
     f_ignore_ = cfg.f_ignore_lengths * ctx_.length_m();
@@ -365,9 +366,12 @@ Command PotentialFieldCombiner::combine(const WorldView& world, const BehaviorDa
     // (there is no room left to come back to the track).
     std::vector<double> offsets = {0.0};
     const bool room = !w.stop_at_goal || !(planner.goal_distance(root) < cfg_.offset_min_goal_lengths * planner.length_m());
+    // A forbidden direction (rule 19(d)) has no offsets: its steps would be
+    // held straight, the plain plan again.
+    const TurnLimits turns = combined_turn_limits(data);
     for (int k = 1; room && k <= cfg_.offset_count; ++k) {
-      offsets.push_back(-k * cfg_.offset_step_rad);
-      offsets.push_back(k * cfg_.offset_step_rad);
+      if (!turns.no_starboard) offsets.push_back(-k * cfg_.offset_step_rad);
+      if (!turns.no_port) offsets.push_back(k * cfg_.offset_step_rad);
     }
     const int budget = std::max(1, cfg_.max_nodes / static_cast<int>(offsets.size()));
     // Every candidate is planned; the choice (see the header): among the

@@ -42,6 +42,10 @@
 // The effect is early, substantial course changes (rule 8, 16) that end as
 // soon as the plain course is clear again. offset_count = 0 is alg. 8 alone.
 //
+// Turn restrictions of the behaviour data (rule 19(d), combiner.h) hold for
+// every step of every plan (a step turning the forbidden way keeps its
+// heading), and the offsets in a forbidden direction are not tried.
+//
 // Also beyond the thesis, for its other defects: inside a source's range the
 // "target far to the side" case keeps speed instead of slowing (it is going
 // round, not turning in), and a field straight against the heading is

@@ -108,7 +108,6 @@ SearchTreeConfig SearchTreeConfig::from_params(const std::map<std::string, doubl
   c.cross_ahead_min_sizes = p("search_tree.cross_ahead_min_sizes");
   c.w_port_turn = p("search_tree.w_port_turn");
   c.port_turn_bias = p("search_tree.port_turn_bias");
-  c.restricted_visibility = p("search_tree.restricted_visibility");
   c.w_overshoot = p("search_tree.w_overshoot");
   c.extrapolate_s = p("search_tree.extrapolate_s");
   c.stand_on_guard_factor = p("rule17.turn_time_factor");
@@ -225,7 +224,10 @@ double fade(double x, double range) { return range > 0.0 ? std::clamp(2.0 - x / 
 class Tree {
  public:
   Tree(const SearchTreeConfig& cfg, const WorldView& w, const BehaviorData& d, const SpeedLimits& lim, double dt)
-      : cfg_(cfg), world_(w), data_(d), ctx_(w, lim, cfg.target, dt, dt / std::max(1, cfg.substeps)) {
+      : cfg_(cfg),
+        world_(w),
+        data_(d),
+        ctx_(w, lim, cfg.target, dt, dt / std::max(1, cfg.substeps), combined_turn_limits(d)) {
     dt_ = ctx_.dt_s();
     depth_ = std::max(1, cfg.horizon_steps);
     t_max_ = depth_ * dt_;
@@ -233,7 +235,6 @@ class Tree {
     unit_m_ = std::max(cls.v_max_mps, 1e-3) * dt_;
     v_top_ = std::max(ctx_.v_hi_mps(), 0.0);
     drift_ = ctx_.drift_mps().norm();
-    restricted_ = w.environment.sight_ratio < cfg.restricted_visibility;
   }
 
   const plan::PlanContext& ctx() const { return ctx_; }
@@ -278,6 +279,11 @@ class Tree {
         }
       }
     } else {
+      // A turn the behaviour data forbids (rule 19(d)) is no branch: clamped
+      // it would repeat the straight one.
+      const TurnLimits& turns = ctx_.turn_limits();
+      if ((kTurnSign[branch % 3] > 0.0 && turns.no_port) || (kTurnSign[branch % 3] < 0.0 && turns.no_starboard))
+        return false;
       st = discrete_step(p, branch);
       if (cfg_.skip_saturated && branch / 3 != 0) {
         const Step keep = discrete_step(p, branch % 3);
@@ -654,11 +660,10 @@ class Tree {
       o.pass_m = cfg_.passing_range_sizes * sizes;
       o.ahead_m = std::max(cfg_.cross_ahead_min_sizes * sizes, std::abs(s.speed_mps) * cfg_.cross_ahead_time_s);
       const bool moving = std::abs(o.speed_mps) >= ctx_.stopped_mps();
-      bool in_situation = false, keep_course = false, give_way = false, last_moment = false;
+      bool keep_course = false, give_way = false, last_moment = false;
       const bool on_port = relative_bearing(own, s.position_m) > 0.0;
       for (const PotentialSource& src : data_.sources) {
         if (src.other_ship != s.name || s.name.empty()) continue;
-        in_situation = true;
         const bool encounter = src.origin == "rule12" || src.origin == "rule13" || src.origin == "rule14" ||
                                src.origin == "rule15" || src.origin == "rule18";
         if (src.origin == "rule17") last_moment = true;
@@ -672,7 +677,6 @@ class Tree {
         if (src.origin == "rule15" && moving) o.port_side = o.no_cross_ahead = true;
       }
       const bool stand_on = keep_course && !give_way;
-      if (restricted_ && in_situation) o.no_port_turn = true;
       // Stand-on (rule 17(a)(i)): keep course and speed, so the predicted
       // clearance does not make it act early (only the hard limit holds);
       // the last-moment layer (rule17 sources) decides when it acts. Never
@@ -706,7 +710,6 @@ class Tree {
   plan::PlanContext ctx_;
   double dt_ = 1.0, t_max_ = 1.0, unit_m_ = 1.0, v_top_ = 0.0, drift_ = 0.0;
   int depth_ = 1;
-  bool restricted_ = false;
   double root_psi_ = 0.0;
   std::vector<Src> srcs_;
   std::vector<Other> others_;

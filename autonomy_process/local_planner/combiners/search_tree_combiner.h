@@ -23,8 +23,7 @@
 //     speed and turn rate, the deviation from the plain target-directed
 //     step (manoeuvres must be worth it: no snaking), speed loss (rule 8:
 //     course changes before speed changes), port turns where COLREG
-//     forbids them (rule 14 head-on, rule 17(c), rule 19(d) restricted
-//     visibility);
+//     forbids them (rule 14 head-on, rule 17(c));
 //   + once per other ship: passing it on the wrong side (give-way in rule
 //     14 / 15: the other must pass on own's port side) and crossing ahead of
 //     a stand-on vessel (give-way in rule 15), along the plan and, beyond the
@@ -43,6 +42,9 @@
 // the stand-on vessel: it keeps course and speed (no clearance cost, the
 // hard clearance only within the rule-17 window) until "rule17" sources
 // appear; never to port for a ship on its port side (17(c)).
+// Turn restrictions of the behaviour data (rule 19(d), combiner.h) are hard:
+// no branch turns a forbidden way, and the target-directed step is held
+// straight instead.
 //
 // Search (search = 0, default): beam search. Depth by depth the
 // beam_width best nodes by g + h (h = the distance to go that even full
@@ -191,15 +193,12 @@ struct SearchTreeConfig {
   double cross_ahead_time_s = 60.0;       // [s] >= 0
   double cross_ahead_min_sizes = 4.0;     // [sizes] >= 0
   // [-] >= 0 per node x (dpsi / omega_max dt) turned to port while a
-  // head-on give-way ship (rule 14), a rule-17 ship on own's port side
-  // (17(c)) or, in restricted visibility, any ship in a situation is still
-  // ahead of own's beam and not passed.
+  // head-on give-way ship (rule 14) or a rule-17 ship on own's port side
+  // (17(c)) is still ahead of own's beam and not passed.
   double w_port_turn = 1.0;
   // [-] >= 0 per node x (dpsi / omega_max dt) to port, always: breaks
   // symmetric ties to starboard (rules 8, 14, 17 practice).
   double port_turn_bias = 0.05;
-  // [-] [0, 1]: sight_ratio below this is restricted visibility (rule 19).
-  double restricted_visibility = 0.5;
   // [-] >= 0 per metre that the leaf's speed cannot be stopped before a
   // stopping goal (v^2 / 2 |a_min| beyond the distance to go).
   double w_overshoot = 1.0;

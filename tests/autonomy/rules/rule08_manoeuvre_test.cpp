@@ -20,11 +20,6 @@ ManoeuvreDemand demand(const ShipSnapshot& s, bool starboard_only = false, bool 
   return d;
 }
 
-int count_origin(const BehaviorData& d, const std::string& origin) {
-  int n = 0;
-  for (const auto& s : d.sources) n += s.origin == origin;
-  return n;
-}
 }  // namespace
 
 TEST_CASE("Rule 8 prediction of a leg", "[rule08]") {

@@ -9,6 +9,7 @@
 #include "autonomy_process/local_planner/rules/rule15_crossing.h"
 #include "autonomy_process/local_planner/rules/rule17_stand_on.h"
 #include "autonomy_process/local_planner/rules/rule18_responsibilities.h"
+#include "autonomy_process/local_planner/rules/rule19_restricted_visibility.h"
 #include "common/planner_params.h"
 
 #include <catch2/catch.hpp>
@@ -84,6 +85,18 @@ TEST_CASE("Rule config defaults equal the registry", "[rules][config]") {
     CHECK(a18.lane_priority == b18.lane_priority);
     CHECK(a18.lane_angle_rad == b18.lane_angle_rad);
   }
+  SECTION("rule 19") {
+    const Rule19Config a, b = Rule19Config::from_params(none);
+    CHECK(a.restricted_sight_ratio == b.restricted_sight_ratio);
+    CHECK(a.clear_visibility_m == b.clear_visibility_m);
+    CHECK(a.sight_hysteresis_ratio == b.sight_hysteresis_ratio);
+    CHECK(a.close_quarters_sizes == b.close_quarters_sizes);
+    CHECK(a.close_quarters_time_s == b.close_quarters_time_s);
+    CHECK(a.abeam_sector_rad == b.abeam_sector_rad);
+    CHECK(a.avoid_alteration_rad == b.avoid_alteration_rad);
+    CHECK(a.steerage_speed_frac == b.steerage_speed_frac);
+    CHECK(a.overtaking_abaft_beam_rad == b.overtaking_abaft_beam_rad);
+  }
 }
 
 TEST_CASE("Rule params are read from the class params", "[rules][config]") {
@@ -108,5 +121,5 @@ TEST_CASE("Rule registry entries are well-formed", "[rules][config]") {
     CHECK(std::strlen(s.doc) > 20);
     CHECK(std::strlen(s.unit) > 0);
   }
-  CHECK(n == 54);
+  CHECK(n == 62);
 }

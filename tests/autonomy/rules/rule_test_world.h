@@ -3,6 +3,7 @@
 // v_max 10 m/s: the VesselClass defaults, i.e. the thesis scale).
 #pragma once
 
+#include "autonomy_process/local_planner/behavior.h"
 #include "autonomy_process/local_planner/potential.h"
 #include "autonomy_process/local_planner/world_view.h"
 #include "common/geometry.h"
@@ -60,6 +61,13 @@ inline Vec2 body_force(const std::vector<PotentialSource>& sources, const ShipSn
   const Vec2 f = field_force(sources, p, t_s);
   const Vec2 h = heading_vector(own.heading_rad);
   return {f.dot(h), cross(h, f)};
+}
+
+// Number of sources in `d` of that origin (a module or rule tag).
+inline int count_origin(const BehaviorData& d, const std::string& origin) {
+  int n = 0;
+  for (const auto& s : d.sources) n += s.origin == origin;
+  return n;
 }
 
 // A point `ahead_m` ahead of own ship.

@@ -7,14 +7,6 @@
 using namespace helmsman;
 using namespace helmsman::test;
 
-namespace {
-int count_origin(const BehaviorData& d, const std::string& origin) {
-  int n = 0;
-  for (const auto& s : d.sources) n += s.origin == origin;
-  return n;
-}
-}  // namespace
-
 TEST_CASE("Tracker: one situation per ship, owned by one rule", "[tracker]") {
   SituationTracker tr;
   TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("bravo", 600, 0, kPi - 0.1, 10.0)});

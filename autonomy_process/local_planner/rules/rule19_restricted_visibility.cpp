@@ -1,0 +1,138 @@
+#include "autonomy_process/local_planner/rules/rule19_restricted_visibility.h"
+
+#include "autonomy_process/local_planner/rules/rule13_overtaking.h"
+#include "common/planner_params.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace helmsman {
+
+namespace {
+
+// Rule memory slot: 1 once 19(e) applied (kept for the situation's life).
+constexpr size_t kMemSteerage = 0;
+
+}  // namespace
+
+Rule19Config Rule19Config::from_params(const std::map<std::string, double>& p) {
+  Rule19Config c;
+  c.situation = SituationConfig::from_params(p);
+  c.restricted_sight_ratio = planner_param(p, "rule19.restricted_sight_ratio");
+  c.clear_visibility_m = planner_param(p, "rule19.clear_visibility_m");
+  c.sight_hysteresis_ratio = planner_param(p, "rule19.sight_hysteresis_ratio");
+  c.close_quarters_sizes = planner_param(p, "rule19.close_quarters_sizes");
+  c.close_quarters_time_s = planner_param(p, "rule19.close_quarters_time_s");
+  c.abeam_sector_rad = planner_param(p, "rule19.abeam_sector_rad");
+  c.avoid_alteration_rad = planner_param(p, "rule19.avoid_alteration_rad");
+  c.steerage_speed_frac = planner_param(p, "rule19.steerage_speed_frac");
+  c.overtaking_abaft_beam_rad = planner_param(p, "rule13.abaft_beam_rad");
+  return c;
+}
+
+bool Rule19Config::restricted(double sight_ratio) const {
+  return std::clamp(sight_ratio, 0.0, 1.0) < restricted_sight_ratio;
+}
+
+double Rule19Config::visibility_m(double sight_ratio) const {
+  return std::clamp(sight_ratio, 0.0, 1.0) * clear_visibility_m;
+}
+
+double Rule19Config::close_quarters_m(const WorldView& world, const ShipSnapshot& other) const {
+  // Size term: the hulls need room to turn clear of each other; time term:
+  // the range within which an alteration of the other, unseen in fog and
+  // noticed on radar only after a few plots, could no longer be met.
+  const double v_rel = (world.own.velocity_mps() - other.velocity_mps()).norm();
+  const double d = std::max(close_quarters_sizes * situation.sizes_m(world.own, other), close_quarters_time_s * v_rel);
+  return std::min(d, situation.sea_room_m(world, other));
+}
+
+bool in_sight(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool was_in_sight) {
+  const double r = world.environment.sight_ratio;
+  if (cfg.restricted(r)) return false;
+  const double limit = cfg.visibility_m(r) * (was_in_sight ? 1.0 + cfg.sight_hysteresis_ratio : 1.0);
+  return (other.position_m - world.own.position_m).norm() <= limit;
+}
+
+Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+  const double b = relative_bearing_rad(world.own, other);  // > 0 port
+  const double beam = 0.5 * kPi;
+  // The abeam sector belongs to both sides of the beam (see the header).
+  const bool forward = std::abs(b) < beam + cfg.abeam_sector_rad;
+  const bool abeam_or_abaft = std::abs(b) > beam - cfg.abeam_sector_rad;
+  Rule19Turns t;
+  // (i): no port alteration for a vessel forward of the beam, other than
+  // for a vessel being overtaken (by own).
+  if (forward && !is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad)) t.no_port = true;
+  // (ii): no alteration towards a vessel abeam or abaft the beam.
+  if (abeam_or_abaft) (b > 0.0 ? t.no_port : t.no_starboard) = true;
+  return t;
+}
+
+bool close_quarters_unavoidable(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+  if (!is_approaching(world.own, other)) return false;
+  const double d_cq = cfg.close_quarters_m(world, other);
+  const Cpa c = compute_cpa(world.own, other);
+  if (!(c.d_cpa_m < d_cq)) return false;
+  const double range = (other.position_m - world.own.position_m).norm();
+  if (range < d_cq) return true;
+  // The time own needs to open the CPA to d_cq with the largest alteration
+  // it would make: turn through it at full rate, then run the missing
+  // distance at its speed (a slowed ship comes up to speed again).
+  const VesselClass& cls = own_class_or_default(world);
+  const double v = std::max(std::abs(world.own.speed_mps), cfg.situation.reaim_speed_ratio * cls.v_max_mps);
+  if (!(v > 1e-6) || !(cls.omega_max_radps > 1e-9)) return true;
+  const double t_avoid = cfg.avoid_alteration_rad / cls.omega_max_radps + (d_cq - c.d_cpa_m) / v;
+  return c.t_cpa_s < t_avoid;
+}
+
+double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg) {
+  return cfg.steerage_speed_frac * own_class_or_default(world).v_max_mps;
+}
+
+bool Rule19RestrictedVisibility::in_sight(const WorldView& world, const ShipSnapshot& other,
+                                          bool was_in_sight) const {
+  return helmsman::in_sight(world, other, cfg_, was_in_sight);
+}
+
+std::optional<Situation> Rule19RestrictedVisibility::start(const WorldView& world, const ShipSnapshot& other) const {
+  if (helmsman::in_sight(world, other, cfg_, false)) return std::nullopt;
+  const SituationConfig& sc = cfg_.situation;
+  Encounter e = assess_encounter(world, other, sc);
+  // Close quarters, not the clear-weather CPA limit, decide (19(d)).
+  e.d_cpa_max_m = cfg_.close_quarters_m(world, other);
+  e.act_time_s = sc.act_time_s(world.own, e.d_cpa_max_m, own_class_or_default(world));
+  if (!e.risk()) return std::nullopt;
+  return make_situation(tag(), world, other, Role::give_way, e, sc);
+}
+
+bool Rule19RestrictedVisibility::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
+  // Past and clear of close quarters. Not "left behind" (fig. 4.24): a
+  // vessel coming up from astern is left behind from the start, and the
+  // situation ended before it began.
+  const SituationConfig& sc = cfg_.situation;
+  return past_and_clear(world, other, sc, sc.end_clear_ratio * cfg_.close_quarters_m(world, other));
+}
+
+void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnapshot& other, Situation& s,
+                                         BehaviorData& data) const {
+  // 19(d): keep out of close quarters: the give-way line over the other,
+  // reaching d_cq.
+  PotentialSource line = give_way_line(tag(), world, other, cfg_.situation);
+  line.strength_m = cfg_.close_quarters_m(world, other);
+  data.add(std::move(line));
+
+  // 19(d)(i), (ii).
+  const Rule19Turns t = rule19_forbidden_turns(world, other, cfg_);
+  if (t.no_port || t.no_starboard) data.forbid_turns({tag(), other.name, t.no_port, t.no_starboard});
+
+  // 19(e): steerage way once close quarters with a vessel forward of the
+  // beam cannot be avoided, until the situation ends.
+  const bool forward = std::abs(relative_bearing_rad(world.own, other)) < 0.5 * kPi + cfg_.abeam_sector_rad;
+  if (forward && close_quarters_unavoidable(world, other, cfg_)) set_rule_memory(s, kMemSteerage, 1.0);
+  if (rule_memory(s, kMemSteerage, 0.0) == 1.0)
+    data.limit_speed(-std::numeric_limits<double>::infinity(), steerage_speed_mps(world, cfg_));
+}
+
+}  // namespace helmsman

@@ -1,0 +1,146 @@
+// Rule 19 (conduct of vessels in restricted visibility). The thesis has no
+// module for it (SPEC section 3); this one is new.
+//
+// Rule text (COLREG 19): (a) applies to vessels NOT IN SIGHT of one another
+// when navigating in or near an area of restricted visibility. (d) A vessel
+// which detects by radar alone the presence of another vessel determines
+// whether a close-quarters situation is developing and/or risk of collision
+// exists; if so she takes avoiding action in ample time, which, so far as
+// possible, avoids (i) an alteration of course to port for a vessel forward
+// of the beam, other than for a vessel being overtaken; (ii) an alteration
+// of course towards a vessel abeam or abaft the beam. (e) Except where it has
+// been determined that a risk of collision does not exist, every vessel which
+// cannot avoid a close-quarters situation with another vessel forward of her
+// beam reduces her speed to the minimum at which she can be kept on her
+// course, and navigates with extreme caution until danger of collision is
+// over. Rules 11-18 (section II) apply only to vessels in sight of one
+// another (rule 11): there is no give-way or stand-on vessel in fog; each
+// keeps clear by herself.
+//
+// In sight (in_sight()): visibility is restricted when the sight ratio r is
+// below restricted_sight_ratio; then no pair is in sight (the simplification
+// of a scenario-wide sight ratio: the ships see each other on radar alone).
+// Otherwise the visibility distance is r x clear_visibility_m and a pair is
+// in sight while the range is within it; once in sight, sight is lost only
+// beyond (1 + sight_hysteresis_ratio) x that distance, so a ship on the edge
+// does not flip between rule sets every cycle. clear_visibility_m is 6 NM,
+// the range at which the masthead light of a vessel of 50 m or more must be
+// visible (COLREG 22(a)): what a lookout sees in clear weather; with the
+// default threshold 0.5 visibility is restricted below 3 NM, where a master
+// calls for fog routines (radar plotting, sound signals). In clear weather
+// (r = 1) every pair within 6 NM is in sight, which covers every encounter of
+// the evaluation's scale, so this rule changes nothing there.
+//
+// The situation tracker (situation_tracker.h) asks in_sight() per other ship:
+// in sight -> rules 12-18 and the rule-17 layer as before; not in sight ->
+// this rule instead, and a situation of the other set ends ("not in sight" /
+// "in sight"). Role: give way (every vessel takes avoiding action, 19(d));
+// rule 19 is not fed to the rule-8 manoeuvre, whose alterations do not know
+// the limits below.
+//
+// Start: not in sight, approaching, d < d_max (eq. 4.12), CPA below the
+// close-quarters distance d_cq and t_cpa within the time own needs to
+// manoeuvre for it (SituationConfig::act_time_s with d_cq: "in ample time",
+// from own's turn rate and speed). d_cq = max(close_quarters_sizes x (size_own
+// + size_other), close_quarters_time_s x |v_own - v_other|), no more than the
+// sea room of a narrow channel (SituationConfig::sea_room_m).
+// End: past and clear of close quarters (range opening, >= end_clear_ratio
+// d_cq away, the course to the next target passes that far too). Not the
+// "left behind" of fig. 4.24, which a vessel coming up from astern is from
+// the start.
+// Processing, per cycle:
+//  - 19(d) avoid close quarters: a movable repulsive line over the other
+//    (as the give-way line, rule_module.h) whose range is d_cq, not d_cpa_max;
+//  - 19(d)(i), (ii): a TurnRestriction (behaviour data, behavior.h) that both
+//    combiners honour for the whole plan: no port alteration while the other
+//    is forward of the beam (unless own is overtaking her, the rule-13 test
+//    with rule13.abaft_beam_rad), no alteration towards her (to her side)
+//    while she is abeam or abaft. "Abeam" is the sector of +-abeam_sector_rad
+//    about the beam, where both limits hold: a ship about abeam counts as
+//    forward of it and as abeam, so the limits do not swap sides in one
+//    cycle, and own is left with a speed change;
+//  - 19(e): once close quarters cannot be avoided with the other forward of
+//    the beam (CPA below d_cq and the range already below d_cq, or t_cpa
+//    shorter than the time the largest alteration own would make needs:
+//    turning through avoid_alteration_rad at omega_max, then opening the CPA
+//    to d_cq at own's speed), the upper speed limit is steerage way,
+//    steerage_speed_frac x v_max, for the rest of the situation ("until
+//    danger of collision is over").
+//
+// Config (keys "rule19.*", plus "situation.*" and rule13.abaft_beam_rad):
+//   restricted_sight_ratio [-] [0, 1]: 0.5 (3 NM with clear_visibility_m).
+//   clear_visibility_m [m] [100, 100000]: 11112 (6 NM, COLREG 22(a)).
+//   sight_hysteresis_ratio [-] [0, 1]: 0.1.
+//   close_quarters_sizes [sizes] [0.5, 50]: 5 (300 m for two 30 m craft,
+//     1.5 km = 0.8 NM for two 150 m ships; clear weather's d_cpa_max is 3).
+//   close_quarters_time_s [s] [0, 600]: 30 (two 10 m/s craft head-on: 600 m).
+//   abeam_sector_rad [rad] [0, pi/4]: 10 deg.
+//   avoid_alteration_rad [rad] [0.1, pi]: 90 deg (the fog manoeuvre that
+//     puts a ship on the bow abeam).
+//   steerage_speed_frac [-] [0, 1]: 0.2 (2 m/s = 3.9 kn at v_max 10 m/s).
+#pragma once
+
+#include "autonomy_process/local_planner/rule_module.h"
+
+namespace helmsman {
+
+struct Rule19Config {
+  SituationConfig situation;
+  double restricted_sight_ratio = 0.5;   // [-] [0, 1] visibility restricted below this sight ratio
+  double clear_visibility_m = 11112.0;   // [m] [100, 100000] visibility distance at sight ratio 1 (6 NM)
+  double sight_hysteresis_ratio = 0.1;   // [-] [0, 1] in sight -> lost beyond (1 + ratio) x visibility
+  double close_quarters_sizes = 5.0;     // [sizes] [0.5, 50] d_cq at least k (size_own + size_other)
+  double close_quarters_time_s = 30.0;   // [s] [0, 600] d_cq at least this x the relative speed
+  double abeam_sector_rad = 0.1745;      // [rad] [0, 0.7854] "abeam": within this of the beam
+  double avoid_alteration_rad = 1.5708;  // [rad] [0.1, 3.1416] largest alteration own would make (19(e) test)
+  double steerage_speed_frac = 0.2;      // [-] [0, 1] 19(e) steerage way = frac x v_max
+  double overtaking_abaft_beam_rad = 0.3927;  // [rad] rule13.abaft_beam_rad: the overtaking sector
+
+  static Rule19Config from_params(const std::map<std::string, double>& params);
+
+  // r < restricted_sight_ratio (r clamped to [0, 1]).
+  bool restricted(double sight_ratio) const;
+  // [m] r x clear_visibility_m.
+  double visibility_m(double sight_ratio) const;
+  // [m] d_cq for this pair (see the header), limited by the sea room.
+  double close_quarters_m(const WorldView& world, const ShipSnapshot& other) const;
+};
+
+// The pair own / other is in sight: visibility not restricted and the range
+// within the visibility distance; `was_in_sight` (the last cycle's answer)
+// widens that distance by the hysteresis.
+bool in_sight(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool was_in_sight);
+
+// The alterations 19(d)(i) and (ii) forbid for `other` now (see the header).
+struct Rule19Turns {
+  bool no_port = false;
+  bool no_starboard = false;
+};
+Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
+
+// 19(e): a close-quarters situation with `other` can no longer be avoided
+// (approaching, d_cpa < d_cq, and the range < d_cq or t_cpa <
+// avoid_alteration / omega_max + (d_cq - d_cpa) / v, v = max(|v_own|,
+// reaim_speed_ratio v_max)). Says nothing about the bearing.
+bool close_quarters_unavoidable(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
+
+// [m/s] 19(e) steerage way of the own class.
+double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
+
+class Rule19RestrictedVisibility : public VisibilityRule {
+ public:
+  explicit Rule19RestrictedVisibility(Rule19Config cfg = {}) : cfg_(cfg) {}
+  const char* tag() const override { return "rule19"; }
+  bool in_sight(const WorldView& world, const ShipSnapshot& other, bool was_in_sight) const override;
+  // None while the pair is in sight (without hysteresis).
+  std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
+  bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
+  void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
+               BehaviorData& data) const override;
+  const Rule19Config& config() const { return cfg_; }
+
+ private:
+  Rule19Config cfg_;
+};
+
+}  // namespace helmsman

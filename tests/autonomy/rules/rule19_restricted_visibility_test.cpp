@@ -1,0 +1,266 @@
+#include "autonomy_process/local_planner/rules/rule19_restricted_visibility.h"
+#include "autonomy_process/local_planner/combiner.h"
+#include "autonomy_process/local_planner/situation_tracker.h"
+#include "rule_test_world.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace helmsman;
+using namespace helmsman::test;
+
+namespace {
+
+// Another ship at `range_m` on relative bearing `bearing_rad` (> 0 port) of
+// own at the origin heading east, on `heading_rad` at `speed_mps`.
+ShipSnapshot at_bearing(double bearing_rad, double range_m, double heading_rad, double speed_mps) {
+  return ship("bravo", range_m * std::cos(bearing_rad), range_m * std::sin(bearing_rad), heading_rad, speed_mps);
+}
+
+// Both ships moved on along their headings by dt.
+void advance(TestWorld& w, double dt_s) {
+  w.view.t_s += dt_s;
+  w.view.own.position_m += w.view.own.velocity_mps() * dt_s;
+  for (ShipSnapshot& o : w.view.others) o.position_m += o.velocity_mps() * dt_s;
+}
+
+}  // namespace
+
+TEST_CASE("Rule 19: which pairs are in sight", "[rule19]") {
+  const Rule19Config cfg;
+  TestWorld w(ship("own", 0, 0, 0.0, 5.0), {ship("bravo", 5000, 0, kPi, 5.0)});
+  SECTION("clear weather: within the 6 NM of a masthead light") {
+    CHECK(in_sight(w.view, w.other(), cfg, false));
+    w.view.others[0].position_m = {12000, 0};
+    CHECK_FALSE(in_sight(w.view, w.other(), cfg, false));
+  }
+  SECTION("hysteresis: once in sight, lost only 10 % beyond the visibility distance") {
+    w.view.others[0].position_m = {11500, 0};  // 11112 m < 11500 m < 12223 m
+    CHECK_FALSE(in_sight(w.view, w.other(), cfg, false));
+    CHECK(in_sight(w.view, w.other(), cfg, true));
+  }
+  SECTION("moderate visibility (r 0.6): the distance shrinks with the sight ratio") {
+    w.view.environment.sight_ratio = 0.6;  // 6667 m
+    w.view.others[0].position_m = {6000, 0};
+    CHECK(in_sight(w.view, w.other(), cfg, false));
+    w.view.others[0].position_m = {7000, 0};
+    CHECK_FALSE(in_sight(w.view, w.other(), cfg, false));
+  }
+  SECTION("restricted visibility (r 0.3): not in sight even close by") {
+    w.view.environment.sight_ratio = 0.3;
+    w.view.others[0].position_m = {100, 0};
+    CHECK(cfg.restricted(0.3));
+    CHECK_FALSE(in_sight(w.view, w.other(), cfg, true));
+  }
+}
+
+TEST_CASE("Rule 19(d)(i), (ii): the alterations forbidden by the other's bearing", "[rule19]") {
+  const Rule19Config cfg;  // abeam sector 10 deg
+  auto turns = [&](double bearing_deg, double heading_rad = kPi, double speed = 5.0) {
+    TestWorld w(ship("own", 0, 0, 0.0, 5.0), {at_bearing(deg(bearing_deg), 1000, heading_rad, speed)});
+    return rule19_forbidden_turns(w.view, w.other(), cfg);
+  };
+  SECTION("forward of the beam, either side: no port alteration (i)") {
+    for (double b : {30.0, -30.0, 0.0, 75.0, -75.0}) {
+      INFO("bearing " << b);
+      const Rule19Turns t = turns(b);
+      CHECK(t.no_port);
+      CHECK_FALSE(t.no_starboard);
+    }
+  }
+  SECTION("abaft the beam: no alteration towards her (ii)") {
+    const Rule19Turns stbd = turns(-135.0, 0.0, 8.0);  // overtaking from the starboard quarter
+    CHECK(stbd.no_starboard);
+    CHECK_FALSE(stbd.no_port);
+    const Rule19Turns port = turns(135.0, 0.0, 8.0);
+    CHECK(port.no_port);
+    CHECK_FALSE(port.no_starboard);
+  }
+  SECTION("about abeam: forward and abeam at once, so on the starboard side neither way") {
+    const Rule19Turns stbd = turns(-95.0);
+    CHECK(stbd.no_port);
+    CHECK(stbd.no_starboard);
+    const Rule19Turns port = turns(85.0);
+    CHECK(port.no_port);
+    CHECK_FALSE(port.no_starboard);
+  }
+  SECTION("a vessel being overtaken by own, forward of the beam: a port alteration is allowed") {
+    const Rule19Turns t = turns(10.0, 0.0, 2.0);  // ahead, same course, slower
+    CHECK_FALSE(t.no_port);
+    CHECK_FALSE(t.no_starboard);
+  }
+}
+
+TEST_CASE("Rule 19: start, processing and the steerage way of 19(e)", "[rule19]") {
+  const Rule19RestrictedVisibility rule;
+  // Own east at 5 m/s; bravo from the port bow on a collision course at
+  // (500, 0) in 100 s (range 813 m, bearing 35.6 deg to port).
+  const double psi = -1.9;
+  const Vec2 hit(500, 0);
+  const Vec2 p0 = hit - heading_vector(psi) * 500.0;
+  TestWorld w(ship("own", 0, 0, 0.0, 5.0), {ship("bravo", p0.x(), p0.y(), psi, 5.0)});
+  w.goal(2000, 0);
+  const double d_cq = rule.config().close_quarters_m(w.view, w.other());
+  // sizes 40 m: max(5 x 40 m, 30 s x 8.13 m/s)
+  CHECK(d_cq == Approx(30.0 * (w.view.own.velocity_mps() - w.other().velocity_mps()).norm()));
+  CHECK(d_cq == Approx(244.0).margin(1.0));
+
+  SECTION("clear weather: no situation (rules 12-18 apply)") {
+    CHECK_FALSE(rule.start(w.view, w.other()));
+  }
+  w.view.environment.sight_ratio = 0.3;
+  SECTION("a crossing vessel far off the track: no close quarters, no situation") {
+    w.view.others[0].position_m += Vec2(800, 0);  // CPA 466 m
+    CHECK_FALSE(rule.start(w.view, w.other()));
+  }
+  SECTION("restricted visibility: avoid close quarters, no port alteration, speed kept") {
+    std::optional<Situation> s = rule.start(w.view, w.other());
+    REQUIRE(s);
+    CHECK(s->rule == "rule19");
+    CHECK(s->role == Role::give_way);
+    CHECK(s->t_cpa_s == Approx(100.0).margin(0.1));
+    CHECK_FALSE(rule.end(w.view, w.other(), *s));
+    BehaviorData d;
+    rule.process(w.view, w.other(), *s, d);
+    REQUIRE(count_origin(d, "rule19") == 1);
+    CHECK(d.sources[0].kind == SourceKind::movable_line);
+    CHECK(d.sources[0].strength_m == Approx(d_cq));
+    REQUIRE(d.turn_restrictions.size() == 1);
+    CHECK(d.turn_restrictions[0].origin == "rule19");
+    CHECK(d.turn_restrictions[0].other_ship == "bravo");
+    CHECK(d.turn_restrictions[0].no_port);
+    CHECK_FALSE(d.turn_restrictions[0].no_starboard);
+    CHECK(std::isinf(d.v_upper_mps));  // t_cpa 100 s > 15.7 s + 244 m / 5 m/s
+    CHECK_FALSE(close_quarters_unavoidable(w.view, w.other(), rule.config()));
+
+    SECTION("60 s on, both held on: close quarters can no longer be avoided: steerage way") {
+      advance(w, 60.0);
+      CHECK(close_quarters_unavoidable(w.view, w.other(), rule.config()));
+      BehaviorData d2;
+      rule.process(w.view, w.other(), *s, d2);
+      CHECK(d2.v_upper_mps == Approx(2.0));  // 0.2 x v_max 10 m/s
+      SECTION("... and kept for the rest of the situation") {
+        advance(w, -60.0);
+        BehaviorData d3;
+        rule.process(w.view, w.other(), *s, d3);
+        CHECK(d3.v_upper_mps == Approx(2.0));
+      }
+    }
+    SECTION("past and clear of close quarters: the situation ends") {
+      advance(w, 200.0);  // bravo 500 m beyond the crossing point, own 500 m beyond it
+      CHECK(rule.end(w.view, w.other(), *s));
+    }
+  }
+  SECTION("close quarters with a vessel abaft the beam: no steerage-way limit (19(e) is for ships forward)") {
+    // Overtaking from the starboard quarter, 180 m off, converging.
+    TestWorld q(ship("own", 0, 0, 0.0, 5.0), {at_bearing(deg(-135), 180, 0.3, 8.0)});
+    q.view.environment.sight_ratio = 0.3;
+    q.goal(2000, 0);
+    REQUIRE(close_quarters_unavoidable(q.view, q.other(), rule.config()));
+    std::optional<Situation> s = rule.start(q.view, q.other());
+    REQUIRE(s);
+    CHECK_FALSE(rule.end(q.view, q.other(), *s));  // own is "left behind" her, but she closes in
+    BehaviorData d;
+    rule.process(q.view, q.other(), *s, d);
+    CHECK(std::isinf(d.v_upper_mps));
+    REQUIRE(d.turn_restrictions.size() == 1);
+    CHECK(d.turn_restrictions[0].no_starboard);  // not towards her
+    CHECK_FALSE(d.turn_restrictions[0].no_port);
+  }
+}
+
+TEST_CASE("Tracker: rule 19 instead of rules 12-18 for ships not in sight", "[rule19][tracker]") {
+  SituationTracker tr;
+  // Head-on as in the tracker's first test: rule 14 in clear weather.
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("bravo", 600, 0, kPi - 0.1, 10.0)});
+  w.goal(1000, 0);
+  SECTION("clear weather: rule 14, no turn restriction") {
+    BehaviorData d;
+    tr.process(w.view, d);
+    REQUIRE(tr.encounter_with("bravo"));
+    CHECK(tr.encounter_with("bravo")->rule == "rule14");
+    CHECK(d.turn_restrictions.empty());
+    CHECK(count_origin(d, "rule19") == 0);
+  }
+  SECTION("restricted visibility: rule 19, give way, no port alteration, no rule-8 manoeuvre") {
+    w.view.environment.sight_ratio = 0.3;
+    BehaviorData d;
+    tr.process(w.view, d);
+    const auto ev = tr.take_events();
+    REQUIRE(ev.size() == 1);
+    CHECK(ev[0].rule == "rule19");
+    CHECK(ev[0].role == Role::give_way);
+    CHECK(ev[0].text.find("rule19 restricted visibility, close quarters with bravo: give_way") == 0);
+    REQUIRE(tr.active_situations().size() == 1);
+    CHECK(tr.active_situations()[0].rule == "rule19");
+    CHECK(count_origin(d, "rule19") == 1);
+    CHECK(count_origin(d, "rule14") == 0);
+    CHECK(count_origin(d, "rule08") == 0);
+    CHECK_FALSE(tr.manoeuvre().active());
+    REQUIRE(d.turn_restrictions.size() == 1);
+    CHECK(d.turn_restrictions[0].no_port);
+  }
+  SECTION("fog comes down during a rule-14 situation: it ends, rule 19 takes over; clear again: back") {
+    // One cycle at sim time t and sight ratio r: its single event.
+    BehaviorData last;
+    auto cycle = [&](double t, double r) {
+      w.view.t_s = t;
+      w.view.environment.sight_ratio = r;
+      last = BehaviorData{};
+      tr.process(w.view, last);
+      const auto ev = tr.take_events();
+      REQUIRE(ev.size() == 1);
+      return ev[0];
+    };
+    CHECK(cycle(0.0, 1.0).rule == "rule14");
+    SituationEvent e = cycle(0.1, 0.3);
+    CHECK(e.kind == SituationEvent::Kind::end);
+    CHECK(e.rule == "rule14");
+    CHECK(e.text.find("not in sight") != std::string::npos);
+    e = cycle(0.2, 0.3);
+    CHECK(e.kind == SituationEvent::Kind::start);
+    CHECK(e.rule == "rule19");
+    e = cycle(0.3, 1.0);
+    CHECK(e.kind == SituationEvent::Kind::end);
+    CHECK(e.rule == "rule19");
+    CHECK(e.text.find("ended (in sight)") != std::string::npos);
+    CHECK(last.turn_restrictions.empty());
+  }
+}
+
+TEST_CASE("Combiners: a turn restriction holds for every step of the plan", "[rule19][combiner]") {
+  // Open water, own east at 5 m/s, the goal 500 m abeam: the plain plan
+  // turns towards it.
+  VesselClass cls;
+  cls.length_m = 20;
+  cls.beam_m = 5;
+  WorldView w;
+  w.own_class = &cls;
+  w.own = ship("own", 0, 0, 0.0, 5.0);
+  for (const std::string& name : combiner_names()) {
+    INFO(name);
+    // The first step's alteration [rad] (> 0 port) towards a goal at
+    // (0, goal_y), with or without a restriction; every step of the chosen
+    // plan is checked against it.
+    auto first_turn = [&](double goal_y, bool no_port, bool no_starboard) {
+      w.goal_m = Vec2(0, goal_y);
+      BehaviorData d;
+      if (no_port || no_starboard) d.forbid_turns({"rule19", "bravo", no_port, no_starboard});
+      PlanDebug dbg;
+      const Command u = make_combiner(name, {})->combine(w, d, &dbg);
+      for (const PlanNode& n : dbg.nodes) {
+        if (!n.chosen || n.parent < 0) continue;
+        const double turn = normalize_angle(n.heading_rad - dbg.nodes[n.parent].heading_rad);
+        if (no_port) CHECK(turn <= 1e-9);
+        if (no_starboard) CHECK(turn >= -1e-9);
+      }
+      return normalize_angle(u.psi_target_rad - w.own.heading_rad);
+    };
+    CHECK(first_turn(500, false, false) > deg(5));
+    CHECK(first_turn(500, true, false) <= 1e-9);
+    CHECK(first_turn(-500, false, false) < -deg(5));
+    CHECK(first_turn(-500, false, true) >= -1e-9);
+    CHECK(std::abs(first_turn(500, true, true)) <= 1e-9);
+  }
+}
