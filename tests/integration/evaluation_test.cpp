@@ -22,7 +22,8 @@ using namespace helmsman::test;
 
 namespace {
 
-// Every case file, in order; the test below checks the folder holds no other.
+// Every case file: the thesis's 16 in order, then the rule-19 cases; the
+// test below checks the folder holds no other.
 const std::vector<std::string> kCases = {
     "case_5_1_01_global_planner.yaml", "case_5_1_02_approach.yaml",       "case_5_1_03_rule6.yaml",
     "case_5_1_04_rule9.yaml",          "case_5_1_05_rule10_through.yaml", "case_5_1_06_rule10_crossing.yaml",
@@ -30,6 +31,8 @@ const std::vector<std::string> kCases = {
     "case_5_1_10_rule15.yaml",         "case_5_1_11_rule17.yaml",         "case_5_1_12_rule18.yaml",
     "case_5_1_13_backtracking.yaml",   "case_5_1_14_case_a.yaml",         "case_5_1_15_case_b.yaml",
     "case_5_1_16_case_c.yaml",
+    // Beyond the thesis: rule 19, restricted visibility (sorted before 5_1).
+    "case_19_d_i_forward.yaml",        "case_19_d_ii_abaft.yaml",         "case_19_e_steerage.yaml",
 };
 
 // The autonomous ships of a scenario (the harness starts one autonomy process
@@ -78,7 +81,9 @@ TEST_CASE("evaluation: every case file of scenarios/evaluation/ has a test case"
   for (const auto& e : std::filesystem::directory_iterator(source("scenarios/evaluation")))
     if (e.path().extension() == ".yaml") files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
-  CHECK(files == kCases);
+  std::vector<std::string> cases = kCases;
+  std::sort(cases.begin(), cases.end());
+  CHECK(files == cases);
   for (const std::string& f : kCases) {
     INFO(f);
     CHECK_NOTHROW(load_expectations(source("scenarios/evaluation/" + f)));
@@ -126,4 +131,16 @@ TEST_CASE("evaluation 5.1.15: case B, overtaking and head-on", "[integration][ev
 }
 TEST_CASE("evaluation 5.1.16: case C, a stopped vessel on the track", "[integration][evaluation]") {
   evaluate_case(kCases[15]);
+}
+TEST_CASE("evaluation 19(d)(i): restricted visibility, no port alteration for a vessel forward of the beam",
+          "[integration][evaluation]") {
+  evaluate_case(kCases[16]);
+}
+TEST_CASE("evaluation 19(d)(ii): restricted visibility, no alteration towards a vessel abaft the beam",
+          "[integration][evaluation]") {
+  evaluate_case(kCases[17]);
+}
+TEST_CASE("evaluation 19(e): restricted visibility, steerage way when close quarters cannot be avoided",
+          "[integration][evaluation]") {
+  evaluate_case(kCases[18]);
 }
