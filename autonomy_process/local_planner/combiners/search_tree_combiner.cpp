@@ -675,6 +675,9 @@ class Tree {
         if (encounter) give_way = true;
         if (src.origin == "rule14") o.port_side = o.no_port_turn = true;
         if (src.origin == "rule15" && moving) o.port_side = o.no_cross_ahead = true;
+        // Rule 19(d): its keep-out reaches the close-quarters distance (centre
+        // to centre); the clearance cost starts there.
+        if (src.origin == "rule19") o.soft_m = std::max(o.soft_m, src.strength_m - o.reach_m);
       }
       const bool stand_on = keep_course && !give_way;
       // Stand-on (rule 17(a)(i)): keep course and speed, so the predicted
