@@ -187,7 +187,7 @@ TEST_CASE("Tracker: rule 19 instead of rules 12-18 for ships not in sight", "[ru
     w.view.environment.sight_ratio = 0.3;
     BehaviorData d;
     tr.process(w.view, d);
-    const auto ev = tr.take_events();
+    const auto ev = take_changes(tr);
     REQUIRE(ev.size() == 1);
     CHECK(ev[0].rule == "rule19");
     CHECK(ev[0].role == Role::give_way);
@@ -209,7 +209,7 @@ TEST_CASE("Tracker: rule 19 instead of rules 12-18 for ships not in sight", "[ru
       w.view.environment.sight_ratio = r;
       last = BehaviorData{};
       tr.process(w.view, last);
-      const auto ev = tr.take_events();
+      const auto ev = take_changes(tr);
       REQUIRE(ev.size() == 1);
       return ev[0];
     };

@@ -5,9 +5,11 @@
 
 #include "autonomy_process/local_planner/behavior.h"
 #include "autonomy_process/local_planner/potential.h"
+#include "autonomy_process/local_planner/situation_tracker.h"
 #include "autonomy_process/local_planner/world_view.h"
 #include "common/geometry.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -68,6 +70,16 @@ inline int count_origin(const BehaviorData& d, const std::string& origin) {
   int n = 0;
   for (const auto& s : d.sources) n += s.origin == origin;
   return n;
+}
+
+// The tracker's starts and ends since the last call; the rule-8 manoeuvre's
+// decision events are left out.
+inline std::vector<SituationEvent> take_changes(SituationTracker& tracker) {
+  std::vector<SituationEvent> ev = tracker.take_events();
+  ev.erase(std::remove_if(ev.begin(), ev.end(),
+                          [](const SituationEvent& e) { return e.kind == SituationEvent::Kind::decision; }),
+           ev.end());
+  return ev;
 }
 
 // A point `ahead_m` ahead of own ship.

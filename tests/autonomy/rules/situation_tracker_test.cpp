@@ -15,10 +15,7 @@ TEST_CASE("Tracker: one situation per ship, owned by one rule", "[tracker]") {
   w.goal(1000, 0);
   BehaviorData d;
   tr.process(w.view, d);
-  auto ev = tr.take_events();
-  // Starts and ends only (the manoeuvre's decision events are left out).
-  ev.erase(std::remove_if(ev.begin(), ev.end(), [](const SituationEvent& e) { return e.kind == SituationEvent::Kind::decision; }),
-           ev.end());
+  auto ev = take_changes(tr);
   REQUIRE(ev.size() == 1);
   CHECK(ev[0].kind == SituationEvent::Kind::start);
   CHECK(ev[0].rule == "rule14");
