@@ -64,6 +64,7 @@ TEST_CASE("view state: world states of the run, trails, paused flag, bad message
     const std::string json = v.state_json();
     CHECK(json.find("\"x_m\":-2700.00") != std::string::npos);
     CHECK(json.find("\"paused\":false") != std::string::npos);
+    CHECK(json.find("\"course_deg\":90.0") != std::string::npos);  // heading 0 = east = course 090
   }
   SECTION("a message that does not decode is counted and dropped") {
     std::vector<uint8_t> b = bytes_of(world("r1", 3, 1.0));
@@ -104,6 +105,8 @@ TEST_CASE("page commands become the control messages helmsman_ctl sends", "[view
     CHECK(h.mode == ship_state_t::CONTROL_MANUAL);
     CHECK(h.course_rad == Approx(-M_PI / 2));
     CHECK(h.speed_mps == 6.0);
+    CHECK(h.sender == "helmsman_view");  // so that the simulator's answer names the view
+    CHECK(h.request_id > 0);
   }
   SECTION("take keeps the course (NaN), goal is a move-to task on TASK_<ship>") {
     auto r = view::page_command(R"({"cmd":"take","ship":"alpha"})", "r1");
@@ -118,6 +121,7 @@ TEST_CASE("page commands become the control messages helmsman_ctl sends", "[view
     t.decode(r.messages[0].bytes.data(), 0, static_cast<int>(r.messages[0].bytes.size()));
     CHECK(t.kind == task_t::KIND_MOVE_TO);
     CHECK(t.x_m == std::vector<double>{100.0});
+    CHECK(t.sender == "helmsman_view");
   }
   SECTION("clock and seek on SIM_CONTROL") {
     const auto r = view::page_command(R"({"cmd":"seek","t_s":12.5})", "r1");
