@@ -4,6 +4,8 @@
 #include "tools/lib/control_messages.h"
 #include "tools/lib/ctl_client.h"
 
+#include "log_fixture.h"
+
 #include "helmsman/ship_state_t.hpp"
 
 #include <catch2/catch.hpp>
@@ -13,14 +15,7 @@ using namespace helmsman;
 namespace {
 
 event_t answer_event(int8_t kind, const std::string& sender, const std::string& text, const std::string& ship = "") {
-  event_t e{};
-  e.run_id = "r1";
-  e.kind = kind;
-  e.source = "sim_process";
-  e.other = sender;
-  e.ship = ship;
-  e.text = text;
-  return e;
+  return test::make_event("r1", kind, 0, ship, sender, 0.0, 0.0, text);
 }
 
 }  // namespace
