@@ -31,7 +31,7 @@ void write_log(const std::string& path) {
   }
 }
 
-std::vector<std::string> channels(const std::vector<const ReplayEvent*>& evs) {
+std::vector<std::string> channels_of(const std::vector<const ReplayEvent*>& evs) {
   std::vector<std::string> out;
   for (const auto* e : evs) out.push_back(e->channel + (e->tick >= 0 ? "@" + std::to_string(e->tick) : ""));
   return out;
@@ -50,29 +50,29 @@ TEST_CASE("sim-time replay: events paced by the world states' utime, not the wal
 
   SECTION("advance plays what is due, non-world messages in log order after their tick") {
     auto evs = cursor.advance(300000);  // 0.3 s
-    CHECK(channels(evs) == std::vector<std::string>{"SCENARIO", "WORLD_STATE@0", "WORLD_STATE@1", "WORLD_STATE@2",
+    CHECK(channels_of(evs) == std::vector<std::string>{"SCENARIO", "WORLD_STATE@0", "WORLD_STATE@1", "WORLD_STATE@2",
                                                     "WORLD_STATE@3", "ROUTE_alpha"});
     CHECK(cursor.next_utime() == 400000);
     evs = cursor.advance(750000);
-    CHECK(channels(evs) == std::vector<std::string>{"WORLD_STATE@4", "WORLD_STATE@5", "WORLD_STATE@6",
+    CHECK(channels_of(evs) == std::vector<std::string>{"WORLD_STATE@4", "WORLD_STATE@5", "WORLD_STATE@6",
                                                     "WORLD_STATE@7", "EVENTS"});
     evs = cursor.advance(1000000);  // the other run's world state paces nothing
-    CHECK(channels(evs) ==
+    CHECK(channels_of(evs) ==
           std::vector<std::string>{"WORLD_STATE@8", "WORLD_STATE@9", "WORLD_STATE", "WORLD_STATE@10"});
   }
   SECTION("a seek gives what a late joiner needs and moves on from there") {
     auto evs = cursor.seek(1550000);
-    CHECK(channels(evs) == std::vector<std::string>{"SCENARIO", "ROUTE_alpha", "WORLD_STATE@15"});
+    CHECK(channels_of(evs) == std::vector<std::string>{"SCENARIO", "ROUTE_alpha", "WORLD_STATE@15"});
     CHECK(cursor.last_world()->tick == 15);
-    CHECK(channels(cursor.advance(1600000)) == std::vector<std::string>{"WORLD_STATE@16"});
+    CHECK(channels_of(cursor.advance(1600000)) == std::vector<std::string>{"WORLD_STATE@16"});
     evs = cursor.seek(200000);  // and back
-    CHECK(channels(evs) == std::vector<std::string>{"SCENARIO", "WORLD_STATE@2"});
+    CHECK(channels_of(evs) == std::vector<std::string>{"SCENARIO", "WORLD_STATE@2"});
   }
   SECTION("a single step plays one world state") {
     cursor.seek(0);
-    CHECK(channels(cursor.advance(INT64_MAX, 1)) == std::vector<std::string>{"WORLD_STATE@1"});
-    CHECK(channels(cursor.advance(INT64_MAX, 1)) == std::vector<std::string>{"WORLD_STATE@2"});
-    CHECK(channels(cursor.advance(INT64_MAX, 1)) == std::vector<std::string>{"WORLD_STATE@3", "ROUTE_alpha"});
+    CHECK(channels_of(cursor.advance(INT64_MAX, 1)) == std::vector<std::string>{"WORLD_STATE@1"});
+    CHECK(channels_of(cursor.advance(INT64_MAX, 1)) == std::vector<std::string>{"WORLD_STATE@2"});
+    CHECK(channels_of(cursor.advance(INT64_MAX, 1)) == std::vector<std::string>{"WORLD_STATE@3", "ROUTE_alpha"});
   }
   SECTION("the end") {
     cursor.advance(INT64_MAX);
