@@ -29,6 +29,7 @@
 #include "autonomy_process/local_planner/modules/route_bounds.h"
 #include "autonomy_process/local_planner/modules/target.h"
 #include "autonomy_process/local_planner/rule_module.h"
+#include "common/splitmix64.h"
 
 #include <algorithm>
 #include <chrono>
@@ -47,17 +48,6 @@ using namespace helmsman;
 
 namespace {
 
-// SplitMix64: a fixed-seed generator, so every run sees the same traffic.
-struct Rng {
-  uint64_t s;
-  uint64_t next() {
-    uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * (next() >> 11) * (1.0 / 9007199254740992.0); }
-};
 
 double thread_cpu_s() {
   timespec ts{};
@@ -84,7 +74,7 @@ VesselClass machine() {
 }
 
 std::vector<ShipSnapshot> make_traffic(int n, const Vec2& own, uint64_t seed) {
-  Rng rng{seed};
+  SplitMix64 rng{seed};
   std::vector<ShipSnapshot> out;
   for (int i = 0; i < n; ++i) {
     ShipSnapshot s;

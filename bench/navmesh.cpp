@@ -23,6 +23,7 @@
 #include "common/navmesh.h"
 #include "common/navmesh_generator.h"
 #include "common/scenario_loader.h"
+#include "common/splitmix64.h"
 
 #include <algorithm>
 #include <chrono>
@@ -40,17 +41,6 @@ using namespace helmsman;
 
 namespace {
 
-// SplitMix64: a fixed-seed generator, so every run builds the same sea.
-struct Rng {
-  uint64_t s;
-  uint64_t next() {
-    uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * (next() >> 11) * (1.0 / 9007199254740992.0); }
-};
 
 struct Sea {
   Polygon area;
@@ -61,7 +51,7 @@ constexpr int kVerticesPerIsland = 100;
 constexpr double kSpacing_m = 1000.0;
 
 Sea make_sea(int total_vertices, uint64_t seed) {
-  Rng rng{seed};
+  SplitMix64 rng{seed};
   const int islands = std::max(1, total_vertices / kVerticesPerIsland);
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(islands))));
   Sea sea;
@@ -164,7 +154,7 @@ void bench_one(const std::string& label, const Polygon& area, const std::vector<
   const NavMesh mesh(std::move(polys));
   const double mesh_s = cpu_s() - c0;
 
-  Rng rng{42};
+  SplitMix64 rng{42};
   Vec2 lo = area[0], hi = area[0];
   for (const Vec2& v : area) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
   auto water_point = [&]() {

@@ -2,6 +2,7 @@
 // coverage, clearance, validation by NavMesh and routes on generated meshes.
 #include "common/navmesh.h"
 #include "common/navmesh_generator.h"
+#include "common/splitmix64.h"
 
 #include <catch2/catch.hpp>
 
@@ -362,17 +363,9 @@ TEST_CASE("degenerate maps: exact fallback and slivers", "[navmesh_gen]") {
 
 namespace {
 
-// SplitMix64, so that the property test below always sees the same maps.
-struct SeededRng {
-  uint64_t s;
-  uint64_t next() {
-    uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  int integer(int lo, int hi) { return lo + static_cast<int>(next() % static_cast<uint64_t>(hi - lo + 1)); }
+// SplitMix64 (common/splitmix64.h), so that the property test below always
+// sees the same maps; sizes on a grid of `step`.
+struct SeededRng : SplitMix64 {
   double grid(double lo, double hi, double step) { return std::round(uniform(lo, hi) / step) * step; }
 };
 
@@ -439,7 +432,7 @@ TEST_CASE("property: generated meshes of many seeded maps validate, cover the wa
   int exact_fallbacks = 0, sliver_maps = 0, meshes = 0;
   for (int seed = 0; seed < 60; ++seed) {
     for (int kind = 0; kind < 4; ++kind) {
-      SeededRng rng{static_cast<uint64_t>(seed) * 7919 + static_cast<uint64_t>(kind) * 104729 + 1};
+      SeededRng rng{{static_cast<uint64_t>(seed) * 7919 + static_cast<uint64_t>(kind) * 104729 + 1}};
       Polygon area;
       std::vector<Polygon> land;
       seeded_map(kind, rng, area, land);

@@ -4,6 +4,7 @@
 
 #include "common/scenario.h"
 #include "sim_process/simulator.h"
+#include "message_builders.h"
 
 #include <string>
 #include <vector>
@@ -72,16 +73,7 @@ inline heartbeat_t autonomy_heartbeat(const std::string& ship, int8_t state) {
 
 inline command_t make_command(const std::string& ship, int64_t tick, double v, double a, double psi, double omega,
                               const std::string& run_id = "run1") {
-  command_t m;
-  m.utime = 0;
-  m.run_id = run_id;
-  m.ship = ship;
-  m.tick = tick;
-  m.v_target_mps = v;
-  m.a_mps2 = a;
-  m.psi_target_rad = psi;
-  m.omega_radps = omega;
-  return m;
+  return test::command_msg(run_id, ship, tick, v, a, psi, omega);
 }
 
 class RecordingBus : public SimBus {

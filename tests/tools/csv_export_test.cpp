@@ -1,5 +1,6 @@
 #include "tools/lib/csv_export.h"
 
+#include "message_builders.h"
 #include "tools/log_fixture.h"
 
 #include "common/geometry.h"
@@ -96,28 +97,7 @@ namespace {
 
 command_t make_command(const std::string& run_id, const std::string& ship, int64_t tick, double psi_rad,
                        double v_mps) {
-  command_t c;
-  c.utime = tick * 100000;
-  c.run_id = run_id;
-  c.ship = ship;
-  c.tick = tick;
-  c.v_target_mps = v_mps;
-  c.a_mps2 = 0.1;
-  c.psi_target_rad = psi_rad;
-  c.omega_radps = 0.05;
-  return c;
-}
-
-control_handover_t make_handover(const std::string& run_id, const std::string& ship, int8_t mode,
-                                 double course_rad = std::nan(""), double speed_mps = std::nan("")) {
-  control_handover_t h;
-  h.utime = 0;
-  h.run_id = run_id;
-  h.ship = ship;
-  h.mode = mode;
-  h.course_rad = course_rad;
-  h.speed_mps = speed_mps;
-  return h;
+  return test::command_msg(run_id, ship, tick, v_mps, 0.1, psi_rad, 0.05, tick * 100000);
 }
 
 ship_state_t with_mode(ship_state_t s, int8_t mode) {
@@ -160,15 +140,15 @@ TEST_CASE("CSV export: control mode and the commanded course and speed", "[tools
     // Out of range: course normalized, speed clamped to the class's 10 m/s.
     w.write("COMMAND_alpha", make_command("r1", "alpha", 1, 7.0, 20));
     // Manual with a course and no speed: the speed the ship had at tick 1.
-    w.write("CONTROL_HANDOVER", make_handover("r1", "alpha", kManual, 1.0));
+    w.write("CONTROL_HANDOVER", test::handover_msg("r1", "alpha", kManual, 1.0));
     w.write("WORLD_STATE", make_world_state("r1", 2, {with_mode(make_ship("alpha", 1, 0, 0.2, 5.5), kManual), bravo}));
     w.write("WORLD_STATE", make_world_state("r1", 3, {with_mode(make_ship("alpha", 1.5, 0, 0.1, 5), kManual), bravo}));
     // A new order after tick 3 steers from tick 3 on; the speed is clamped to -2 m/s.
-    w.write("CONTROL_HANDOVER", make_handover("r1", "alpha", kManual, -1.0, -5.0));
+    w.write("CONTROL_HANDOVER", test::handover_msg("r1", "alpha", kManual, -1.0, -5.0));
     w.write("WORLD_STATE", make_world_state("r1", 4, {with_mode(make_ship("alpha", 2, 0, 0.05, 4.8), kManual), bravo}));
-    w.write("CONTROL_HANDOVER", make_handover("r1", "alpha", kKeep));
+    w.write("CONTROL_HANDOVER", test::handover_msg("r1", "alpha", kKeep));
     w.write("WORLD_STATE", make_world_state("r1", 5, {with_mode(make_ship("alpha", 2.5, 0, 0.0, 4.5), kKeep), bravo}));
-    w.write("CONTROL_HANDOVER", make_handover("r1", "alpha", kAuto));
+    w.write("CONTROL_HANDOVER", test::handover_msg("r1", "alpha", kAuto));
     // Back to the autonomy: the old command of tick 1 is not taken, the ship
     // holds its course and speed until a new command answers.
     w.write("WORLD_STATE", make_world_state("r1", 6, {make_ship("alpha", 3, 0, -0.1, 4), bravo}));
