@@ -5,7 +5,9 @@
 #include "autonomy_process/local_planner/potential.h"
 
 #include <algorithm>
+#include <any>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,8 +24,17 @@ struct Situation {
   double start_t_s = 0.0;  // sim time it started
   double t_cpa_s = 0.0;    // at start
   double d_cpa_m = 0.0;    // at start
-  // Module-specific memory (e.g. the side chosen, a helper point).
-  std::vector<double> memory;
+  // Own's pose when the situation started (make_situation(), rule_module.h):
+  // the side anchor d_side to port of own's intended course, and that
+  // course, fixed in the world for the situation's life. None for a
+  // hand-made situation: then own's present pose counts.
+  std::optional<Vec2> side_anchor_m;
+  std::optional<double> start_course_rad;
+  // What the rule that owns the situation keeps between cycles: one struct
+  // per rule, declared in its header (e.g. Rule15State), read and written
+  // with rule_state<T>() / set_rule_state() (rule_module.h). Empty when the
+  // rule keeps nothing.
+  std::any rule_state;
 };
 
 // An alteration of course a rule forbids this cycle (rule 19(d)(i), (ii)):

@@ -2,9 +2,6 @@
 
 #include "autonomy_process/local_planner/modules/route_bounds.h"
 #include "autonomy_process/local_planner/modules/target.h"
-#include "autonomy_process/local_planner/rules/rule06_safe_speed.h"
-#include "autonomy_process/local_planner/rules/rule09_narrow_channel.h"
-#include "autonomy_process/local_planner/rules/rule10_tsa.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,13 +9,13 @@
 
 namespace helmsman {
 
-LocalPlanner::LocalPlanner(const VesselClass& cls) : situations_(cls.params) {
+LocalPlanner::LocalPlanner(const VesselClass& cls) : LocalPlanner(cls, standard_rule_set(cls.params)) {}
+
+LocalPlanner::LocalPlanner(const VesselClass& cls, RuleSet rules) : situations_(std::move(rules.encounters)) {
   const auto& p = cls.params;
   modules_.push_back(std::make_unique<RouteBoundsModule>(RouteBoundsConfig::from_params(p)));
   modules_.push_back(std::make_unique<TargetModule>(TargetConfig::from_params(p)));
-  modules_.push_back(std::make_unique<Rule06SafeSpeed>(Rule06Config::from_params(p)));
-  modules_.push_back(std::make_unique<Rule09NarrowChannel>(Rule09Config::from_params(p)));
-  modules_.push_back(std::make_unique<Rule10Tsa>(Rule10Config::from_params(p)));
+  for (auto& m : rules.modules) modules_.push_back(std::move(m));
   combiner_ = make_combiner(cls.combiner, p);
   if (!combiner_) {
     std::string names;

@@ -9,14 +9,18 @@
 //   4. rule09        narrow channels: keep to starboard
 //   5. rule10        traffic separation areas (alg. 6)
 //   6. situations    alg. 4 over rules 13, 18, 12, 14, 15 and the rule-17 layer
-//                    for ships in sight, rule 19 for the others
+//                    for ships in sight, rule 19 for the others, and the
+//                    rule-8 manoeuvre
+// 3-6 are the rule set of rules/rule_set.cpp (rule_set.h), the one place
+// that names the rules.
 //   7. combiner      vessel class's `combiner` (potential_field: alg. 8)
 #pragma once
 
 #include "autonomy_process/local_planner/behavior.h"
+#include "autonomy_process/local_planner/channel_geometry.h"
 #include "autonomy_process/local_planner/combiner.h"
 #include "autonomy_process/local_planner/module.h"
-#include "autonomy_process/local_planner/rules/rule09_narrow_channel.h"
+#include "autonomy_process/local_planner/rule_set.h"
 #include "autonomy_process/local_planner/situation_tracker.h"
 #include "autonomy_process/local_planner/world_view.h"
 
@@ -56,6 +60,8 @@ class LocalPlanner {
   const ChannelSectionCache& channel_cache() const { return channel_cache_; }
 
  private:
+  LocalPlanner(const VesselClass& own_class, RuleSet rules);
+
   std::vector<std::unique_ptr<Module>> modules_;  // 1-5 above
   SituationTracker situations_;                   // 6
   std::unique_ptr<Combiner> combiner_;            // 7

@@ -1,8 +1,15 @@
-// General (non-per-ship) modules of the local planner (thesis ch. 4.1.1.5,
-// 4.2.4.2): each runs once per cycle in a fixed order and adds velocity
-// limits and potential sources to the cycle's behaviour data; the combiner
-// runs last (combiner.h). Rule modules that keep one state machine per other
-// ship (alg. 4) have their own framework in rules/.
+// CONTRACT of a general (whole-world) module of the local planner (thesis
+// ch. 4.1.1.5, 4.2.4.2): route_bounds and target (modules/), and the rules
+// that look at the whole world rather than at one other ship (rules 6, 9,
+// 10 in rules/).
+// - Called once per cycle by the local planner, in the fixed order of
+//   local_planner.h (the rules' order: rules/rule_set.cpp), before the
+//   situation tracker; the combiner runs last (combiner.h).
+// - Gets the cycle's world (world_view.h).
+// - Returns: adds velocity limits and potential sources to the cycle's
+//   behaviour data; may keep state of its own across cycles.
+// Rules about one other ship are encounter rules (rule_module.h), the
+// manoeuvre that resolves them is the manoeuvre rule (manoeuvre.h).
 //
 // A module has one config struct built from its vessel class's params with
 // planner_param() (keys registered in common/planner_params_*.inc), e.g.

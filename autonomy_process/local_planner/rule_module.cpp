@@ -33,7 +33,7 @@ SituationConfig SituationConfig::from_params(const std::map<std::string, double>
   c.stand_on_line_min_lengths = planner_param(p, "situation.stand_on_line_min_lengths");
   c.stand_on_strength_sizes = planner_param(p, "situation.stand_on_strength_sizes");
   c.channel_pass_ratio = planner_param(p, "situation.channel_pass_ratio");
-  c.narrow = Rule09Config::from_params(p);
+  c.narrow = ChannelConfig::from_params(p);
   return c;
 }
 
@@ -224,31 +224,19 @@ Situation make_situation(const char* tag, const WorldView& world, const ShipSnap
   s.d_cpa_m = e.cpa.d_cpa_m;
   const double course = intended_course(world);
   const Vec2 a = world.own.position_m + port_vector(course) * cfg.d_side_m(world.own, other);
-  s.memory = {a.x(), a.y(), course};
+  s.side_anchor_m = a;
+  s.start_course_rad = course;
   return s;
 }
 
 Vec2 side_anchor(const Situation& s, const ShipSnapshot& own, const ShipSnapshot& other,
                  const SituationConfig& cfg) {
-  if (s.memory.size() > kMemAnchorY && std::isfinite(s.memory[kMemAnchorX]) && std::isfinite(s.memory[kMemAnchorY]))
-    return {s.memory[kMemAnchorX], s.memory[kMemAnchorY]};
+  if (s.side_anchor_m && s.side_anchor_m->allFinite()) return *s.side_anchor_m;
   return own.position_m + port_vector(own.heading_rad) * cfg.d_side_m(own, other);
 }
 
 double start_heading(const Situation& s, const ShipSnapshot& own) {
-  return s.memory.size() > kMemHeading0 && std::isfinite(s.memory[kMemHeading0]) ? s.memory[kMemHeading0]
-                                                                                  : own.heading_rad;
-}
-
-double rule_memory(const Situation& s, size_t i, double fallback) {
-  return s.memory.size() > kMemRule + i ? s.memory[kMemRule + i] : fallback;
-}
-
-void set_rule_memory(Situation& s, size_t i, double value) {
-  // Shared slots a hand-made situation lacks stay NaN = unset, so
-  // side_anchor() and start_heading() fall back to the present pose.
-  if (s.memory.size() <= kMemRule + i) s.memory.resize(kMemRule + i + 1, std::nan(""));
-  s.memory[kMemRule + i] = value;
+  return s.start_course_rad && std::isfinite(*s.start_course_rad) ? *s.start_course_rad : own.heading_rad;
 }
 
 Role role_against(bool own_gives_way, const ShipSnapshot& other, const SituationConfig& cfg) {

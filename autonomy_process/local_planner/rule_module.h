@@ -1,6 +1,8 @@
-// The per-other-ship rule interface (thesis ch. 4.2.4.3, alg. 4; SPEC
-// section 3), its variant for ships not in sight (VisibilityRule, rule 19),
-// and what the encounter rules 12, 13, 14, 15, 17 and 18 share:
+// The per-other-ship rule contract (EncounterRule; thesis ch. 4.2.4.3,
+// alg. 4; SPEC section 3), its variants for ships not in sight
+// (VisibilityRule, rule 19) and for the stand-on vessel's last-moment
+// action (LastMomentRule, rule 17), and what the encounter rules 12, 13,
+// 14, 15, 17 and 18 share:
 // the common start test (eq. 4.12-4.16), the common end test (fig. 4.24),
 // the give-way and stand-on processing, and their configuration.
 //
@@ -16,7 +18,7 @@
 //
 // World anchoring: what a situation draws "to own's port side" or "along
 // own's course" uses own's pose when the situation STARTED (kept in
-// Situation::memory), not its present pose. Rebuilt every cycle from the
+// Situation::side_anchor_m, start_course_rad), not its present pose. Rebuilt every cycle from the
 // present pose (as the thesis describes) such a source rides along with the
 // ship and turns with it, so its push never fades: in closed loop the
 // head-on case 5.1.9 made a full round turn and a stand-on ship kept the
@@ -24,11 +26,12 @@
 #pragma once
 
 #include "autonomy_process/local_planner/behavior.h"
+#include "autonomy_process/local_planner/channel_geometry.h"
 #include "autonomy_process/local_planner/cpa.h"
-#include "autonomy_process/local_planner/rules/rule09_narrow_channel.h"
 #include "autonomy_process/local_planner/world_view.h"
 
 #include <algorithm>
+#include <any>
 #include <map>
 #include <optional>
 #include <string>
@@ -137,8 +140,8 @@ struct SituationConfig {
   // width. 0.4: two ships each in the middle of her starboard half pass
   // half the width apart, no risk; one in the middle of the channel is.
   double channel_pass_ratio = 0.4;
-  // Which polygons are narrow (rule09.*).
-  Rule09Config narrow;
+  // Which polygons are narrow (channel_geometry.h, keys rule09.*).
+  ChannelConfig narrow;
 
   static SituationConfig from_params(const std::map<std::string, double>& params);
 
@@ -245,13 +248,6 @@ std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig
 // (the thesis's snaking).
 bool common_end(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
 
-// Situation::memory layout shared by the encounter rules: the side anchor
-// and own heading at the start, then rule-specific values from kMemRule on.
-constexpr size_t kMemAnchorX = 0;
-constexpr size_t kMemAnchorY = 1;
-constexpr size_t kMemHeading0 = 2;
-constexpr size_t kMemRule = 3;
-
 // The course own intends: towards its next target (own's heading without
 // one, or within a ship length of it). While own turns towards its target
 // (from rest, round a corner) its heading is not its course.
@@ -270,10 +266,22 @@ Vec2 side_anchor(const Situation& s, const ShipSnapshot& own, const ShipSnapshot
                  const SituationConfig& cfg);
 // Own's (intended) course at the start of `s` (present heading when it has none).
 double start_heading(const Situation& s, const ShipSnapshot& own);
-// Rule-specific memory value i (memory[kMemRule + i]), or `fallback`.
-double rule_memory(const Situation& s, size_t i, double fallback);
-// Sets it; missing shared slots are filled with NaN (= unset).
-void set_rule_memory(Situation& s, size_t i, double value);
+// The state of type T a rule keeps in `s` (Situation::rule_state); null
+// when it holds none or another type (e.g. a hand-made situation).
+template <class T>
+const T* rule_state(const Situation& s) {
+  return std::any_cast<T>(&s.rule_state);
+}
+// The same for writing: a default T is created when `s` holds none.
+template <class T>
+T& mutable_rule_state(Situation& s) {
+  if (!std::any_cast<T>(&s.rule_state)) s.rule_state = T{};
+  return *std::any_cast<T>(&s.rule_state);
+}
+template <class T>
+void set_rule_state(Situation& s, T state) {
+  s.rule_state = std::move(state);
+}
 
 // Role helper of the start tests: a stopped other ship cannot keep out of
 // the way, so "stand on" becomes "give way" when other.speed < v_stopped.
@@ -329,14 +337,35 @@ struct PassingDemand {
   bool mutual = false;
 };
 
-// One encounter rule (12, 13, 14, 15, 17, 18): the three steps of
-// ch. 4.2.4.3 for own ship and one other ship. Implementations keep no state
-// between calls; what a situation must remember goes into Situation::memory.
+// CONTRACT of an encounter rule (rules 12, 13, 14, 15, 18; with the
+// variants below rules 17 and 19): the three steps of ch. 4.2.4.3 for own
+// ship and one other ship.
+// - Called by the situation tracker (situation_tracker.h), every cycle, for
+//   every other ship: start() while the ship has no situation (rules tried
+//   in the priority order of rules/rule_set.cpp, the first that starts one
+//   owns it for its whole life); end() and then process() while it has one
+//   this rule started.
+// - Gets the cycle's world (world_view.h), the other ship, and the
+//   situation it started.
+// - Returns: start() the new situation (make_situation(): role fixed, own's
+//   pose at the start), end() whether it is over, process() adds sources,
+//   speed limits and turn restrictions to `data` (BehaviorData) and never
+//   removes any; a give-way situation also says what passing it demands of
+//   the one rule-8 manoeuvre (passing_demand()).
+// - Keeps no state between calls: what a situation must remember is the
+//   rule's own struct in Situation::rule_state (rule_state<T>()).
+// - Registered by one line in rules/rule_set.cpp (standard_rule_set()).
 class EncounterRule {
  public:
   virtual ~EncounterRule() = default;
   // "rule14": file, class and log tag carry the rule number.
   virtual const char* tag() const = 0;
+  // What the event text calls the situation before the other's name, e.g.
+  // "head-on with" ("rule14 head-on with bravo: give_way, ...").
+  virtual const char* phrase(const Situation& s) const {
+    (void)s;
+    return "situation with";
+  }
   // Situationsbeginn: the new situation (role fixed for its whole life) when
   // the rule applies to `other` now, else none.
   virtual std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const = 0;
@@ -356,16 +385,38 @@ class EncounterRule {
   }
 };
 
-// The rule for ships NOT in sight of one another (rule 19,
-// rules/rule19_restricted_visibility.h): an encounter rule that also decides
-// which pairs are in sight. The tracker applies the encounter rules 12-18
-// and the rule-17 layer (section II: vessels in sight of one another) only
-// to pairs in sight, and this rule only to the others.
+// CONTRACT of the visibility rule (rule 19,
+// rules/rule19_restricted_visibility.h): an encounter rule for ships NOT in
+// sight of one another that also decides which pairs are in sight. Called
+// each cycle per other ship: in_sight() first; the tracker applies the
+// encounter rules 12-18 and the last-moment rule (section II: vessels in
+// sight of one another) only to pairs in sight, and this rule's start / end
+// / process only to the others. Its situations shape no rule-8 manoeuvre.
 class VisibilityRule : public EncounterRule {
  public:
   // Own and `other` are in sight of one another now; `was_in_sight`: the
   // answer of the last cycle (for hysteresis), false for a new ship.
   virtual bool in_sight(const WorldView& world, const ShipSnapshot& other, bool was_in_sight) const = 0;
+};
+
+// CONTRACT of the last-moment rule (rule 17, rules/rule17_stand_on.h): an
+// encounter rule run as a layer on top of the encounter situations, per
+// other ship in sight while own is not the give-way ship for it (a second
+// situation beside the encounter; while it is active the encounter's
+// stand-on processing pauses). start() is the last-moment start (17(b));
+// start_not_acting() the earlier one for a stand-on encounter whose
+// give-way ship is not acting (17(a)(ii)), given that encounter and the
+// other's heading and speed when it began. A situation for which
+// by_manoeuvre() holds is resolved by the rule-8 manoeuvre (a demand, never
+// to port for a ship on own's port side) instead of its process().
+class LastMomentRule : public EncounterRule {
+ public:
+  virtual std::optional<Situation> start_not_acting(const WorldView& world, const ShipSnapshot& other,
+                                                    const Situation& stand_on, double other_heading0_rad,
+                                                    double other_speed0_mps, std::string* why) const = 0;
+  virtual bool by_manoeuvre(const Situation& s) const = 0;
+  // The clause the action answers, for the decision text ("rule 17(b)").
+  virtual const char* clause(const Situation& s) const = 0;
 };
 
 }  // namespace helmsman

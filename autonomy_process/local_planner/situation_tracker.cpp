@@ -1,13 +1,5 @@
 #include "autonomy_process/local_planner/situation_tracker.h"
 
-#include "autonomy_process/local_planner/rules/rule12_sailing.h"
-#include "autonomy_process/local_planner/rules/rule13_overtaking.h"
-#include "autonomy_process/local_planner/rules/rule14_head_on.h"
-#include "autonomy_process/local_planner/rules/rule15_crossing.h"
-#include "autonomy_process/local_planner/rules/rule17_stand_on.h"
-#include "autonomy_process/local_planner/rules/rule18_responsibilities.h"
-#include "autonomy_process/local_planner/rules/rule19_restricted_visibility.h"
-
 #include <cmath>
 #include <iterator>
 #include <set>
@@ -17,48 +9,40 @@ namespace helmsman {
 
 namespace {
 
-std::vector<std::unique_ptr<EncounterRule>> standard_rules(const std::map<std::string, double>& p) {
-  std::vector<std::unique_ptr<EncounterRule>> r;
-  r.push_back(std::make_unique<Rule13Overtaking>(Rule13Config::from_params(p)));
-  r.push_back(std::make_unique<Rule18Responsibilities>(Rule18Config::from_params(p)));
-  r.push_back(std::make_unique<Rule12Sailing>(Rule12Config::from_params(p)));
-  r.push_back(std::make_unique<Rule14HeadOn>(Rule14Config::from_params(p)));
-  r.push_back(std::make_unique<Rule15Crossing>(Rule15Config::from_params(p)));
-  return r;
-}
+// Stands in for a rule set without a manoeuvre: never acts.
+class NoManoeuvre : public ManoeuvreRule {
+ public:
+  const char* tag() const override { return "none"; }
+  void process(const WorldView&, const std::vector<ManoeuvreDemand>&, BehaviorData&) override {}
+  const ManoeuvreState& state() const override { return state_; }
+  void clear() override {}
 
-const char* describe(const Situation& s) {
-  const std::string& r = s.rule;
-  if (r == "rule12") return "sailing vessels";
-  if (r == "rule13") return s.role == Role::stand_on ? "being overtaken by" : "overtaking";
-  if (r == "rule14") return "head-on with";
-  if (r == "rule15") return "crossing with";
-  if (r == "rule17") return "last-moment action for";
-  if (r == "rule18") return "responsibilities towards";
-  if (r == "rule19") return "restricted visibility, close quarters with";
-  return "situation with";
-}
+ private:
+  ManoeuvreState state_;
+};
 
 }  // namespace
 
 SituationTracker::SituationTracker(const std::map<std::string, double>& params)
-    : SituationTracker(standard_rules(params), std::make_unique<Rule17StandOn>(Rule17Config::from_params(params)),
-                       Rule08Config::from_params(params),
-                       std::make_unique<Rule19RestrictedVisibility>(Rule19Config::from_params(params))) {}
+    : SituationTracker(std::move(standard_rule_set(params).encounters)) {}
 
-SituationTracker::SituationTracker(std::vector<std::unique_ptr<EncounterRule>> encounter_rules,
-                                   std::unique_ptr<EncounterRule> last_moment_rule, Rule08Config manoeuvre,
-                                   std::unique_ptr<VisibilityRule> visibility_rule)
-    : rules_(std::move(encounter_rules)),
-      last_moment_(std::move(last_moment_rule)),
-      visibility_(std::move(visibility_rule)),
-      manoeuvre_(manoeuvre) {}
+SituationTracker::SituationTracker(EncounterRules rules)
+    : rules_(std::move(rules.encounter)),
+      last_moment_(std::move(rules.last_moment)),
+      visibility_(std::move(rules.visibility)),
+      manoeuvre_(rules.manoeuvre ? std::move(rules.manoeuvre) : std::make_unique<NoManoeuvre>()) {}
 
 const EncounterRule* SituationTracker::rule_by_tag(const std::string& tag) const {
   for (const auto& r : rules_)
     if (tag == r->tag()) return r.get();
   if (is_visibility_rule(tag)) return visibility_.get();
   return nullptr;
+}
+
+const char* SituationTracker::phrase(const Situation& s) const {
+  const EncounterRule* r = rule_by_tag(s.rule);
+  if (!r && last_moment_ && s.rule == last_moment_->tag()) r = last_moment_.get();
+  return r ? r->phrase(s) : "situation with";
 }
 
 bool SituationTracker::is_visibility_rule(const std::string& tag) const {
@@ -84,7 +68,7 @@ void SituationTracker::emit(SituationEvent::Kind kind, const Situation& s, doubl
   std::ostringstream os;
   os.setf(std::ios::fixed);
   os.precision(0);
-  os << s.rule << ' ' << describe(s) << ' ' << s.other_ship << ": ";
+  os << s.rule << ' ' << phrase(s) << ' ' << s.other_ship << ": ";
   if (kind == SituationEvent::Kind::start) {
     os << to_string(s.role) << ", d_cpa " << s.d_cpa_m << " m in " << s.t_cpa_s << " s";
     if (!why.empty()) os << "; " << why;
@@ -98,11 +82,11 @@ void SituationTracker::emit(SituationEvent::Kind kind, const Situation& s, doubl
 }
 
 void SituationTracker::emit_decision(const WorldView& world, const std::vector<ManoeuvreDemand>& demands) {
-  const ManoeuvreState& m = manoeuvre_.state();
+  const ManoeuvreState& m = manoeuvre_->state();
   std::ostringstream os;
   os.setf(std::ios::fixed);
   os.precision(0);
-  os << "rule08 manoeuvre";
+  os << manoeuvre_->tag() << " manoeuvre";
   if (m.plans > 1) os << " (leg " << m.plans << ")";
   os << ": ";
   if (m.alteration_rad != 0.0)
@@ -126,7 +110,7 @@ void SituationTracker::emit_decision(const WorldView& world, const std::vector<M
     if (it != entries_.end()) {
       const Entry& e = it->second;
       if (e.last_moment) {
-        os << " (" << (rule_memory(*e.last_moment, 1, 2.0) == 1.0 ? "rule 17(a)(ii)" : "rule 17(b)") << ", stand-on acts";
+        os << " (" << last_moment_->clause(*e.last_moment) << ", stand-on acts";
       } else if (e.encounter) {
         os << " (" << e.encounter->rule << ' ' << to_string(e.encounter->role);
         if (e.encounter->role == Role::stand_on) os << ", rule 2(b): own gives way to another, so passes her clear too";
@@ -140,7 +124,7 @@ void SituationTracker::emit_decision(const WorldView& world, const std::vector<M
   }
   SituationEvent e;
   e.kind = SituationEvent::Kind::decision;
-  e.rule = "rule08";
+  e.rule = manoeuvre_->tag();
   e.other_ship = demands.size() == 1 ? first : std::string();
   e.role = Role::give_way;
   e.t_s = world.t_s;
@@ -149,6 +133,16 @@ void SituationTracker::emit_decision(const WorldView& world, const std::vector<M
 }
 
 void SituationTracker::process(const WorldView& world, BehaviorData& data) {
+  forget_departed(world);
+  // 1. Alg. 4 start / end for every ship, and the rule-17 layer's.
+  update_situations(world);
+  // 2. Rule 8: one manoeuvre for all give-way situations.
+  run_manoeuvre(world, manoeuvre_demands(world), data);
+  // 3. Processing.
+  process_situations(world, data);
+}
+
+void SituationTracker::forget_departed(const WorldView& world) {
   // Ships that left the world end their situations.
   std::set<std::string> present;
   for (const ShipSnapshot& o : world.others) present.insert(o.name);
@@ -164,11 +158,9 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
       emit(SituationEvent::Kind::end, *it->second.last_moment, world.t_s, "ship gone", &it->second);
     it = entries_.erase(it);
   }
+}
 
-  const auto* rule17 = dynamic_cast<const Rule17StandOn*>(last_moment_.get());
-  const bool rule17_manoeuvre = rule17 && rule17->config().manoeuvre;
-
-  // 1. Alg. 4 start / end for every ship, and the rule-17 layer's.
+void SituationTracker::update_situations(const WorldView& world) {
   for (const ShipSnapshot& other : world.others) {
     if (other.name == world.own.name) continue;
     const bool sight = update_sight(world, other);
@@ -180,75 +172,86 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
         e.min_range_t_s = world.t_s;
       }
     }
-    if (e.encounter) {
-      const EncounterRule* r = rule_by_tag(e.encounter->rule);
-      // Rules 12-18 bind ships in sight of one another, rule 19 the others.
-      const bool wrong_set = is_visibility_rule(e.encounter->rule) == sight;
-      if (!r || wrong_set || r->end(world, other, *e.encounter)) {
-        emit(SituationEvent::Kind::end, *e.encounter, world.t_s,
-             !r ? "rule removed" : wrong_set ? (sight ? "in sight" : "not in sight") : "passed and clear", &e);
-        e.encounter.reset();
-      }
-    } else if (!sight) {
-      std::optional<Situation> s = visibility_->start(world, other);
-      if (s && visibility_->end(world, other, *s)) s.reset();
-      if (s) {
-        e.encounter = std::move(s);
-        emit(SituationEvent::Kind::start, *e.encounter, world.t_s, "");
-      }
-    } else {
-      for (const auto& r : rules_) {
-        std::optional<Situation> s = r->start(world, other);
-        // A situation its own end test closes at once is over before it
-        // began (e.g. a ship already left behind that still closes in from
-        // astern): started anyway it ended and began again every cycle.
-        if (s && r->end(world, other, *s)) s.reset();
-        if (s) {
-          e.encounter = std::move(s);
-          e.other_heading0_rad = other.heading_rad;
-          e.other_speed0_mps = other.speed_mps;
-          if (!e.last_moment) {
-            e.min_range_m = (other.position_m - world.own.position_m).norm();
-            e.min_range_t_s = world.t_s;
-          }
-          emit(SituationEvent::Kind::start, *e.encounter, world.t_s, "");
-          break;
-        }
-      }
-    }
-    // The rule-17 layer, only in sight and while own is not the give-way ship.
-    const bool may_act = sight && (!e.encounter || e.encounter->role != Role::give_way);
-    if (last_moment_) {
-      if (e.last_moment) {
-        if (!may_act || last_moment_->end(world, other, *e.last_moment)) {
-          emit(SituationEvent::Kind::end, *e.last_moment, world.t_s,
-               may_act ? "danger passed" : !sight ? "not in sight" : "own gives way", &e);
-          e.last_moment.reset();
-        }
-      } else if (may_act) {
-        // 17(b) first (the last moment), then 17(a)(ii) for a stand-on
-        // encounter whose give-way ship is not acting.
-        std::string why = "17(b): collision cannot be avoided by her action alone";
-        std::optional<Situation> s = last_moment_->start(world, other);
-        if (!s && rule17 && e.encounter)
-          s = rule17->start_not_acting(world, other, *e.encounter, e.other_heading0_rad, e.other_speed0_mps, &why);
-        if (s && last_moment_->end(world, other, *s)) s.reset();
-        if (s) {
-          e.last_moment = std::move(s);
-          if (!e.encounter) {
-            e.min_range_m = (other.position_m - world.own.position_m).norm();
-            e.min_range_t_s = world.t_s;
-          }
-          emit(SituationEvent::Kind::start, *e.last_moment, world.t_s, why);
-        }
-      }
-    }
+    update_encounter(world, other, sight, e);
+    update_last_moment(world, other, sight, e);
     if (!e.encounter && !e.last_moment) entries_.erase(other.name);
   }
+}
 
-  // 2. Rule 8: one manoeuvre for all give-way situations, the stand-on
-  // vessel's action (rule17.manoeuvre), and, while own gives way to one,
-  // its stand-on ships (rule 2(b), see the header).
+void SituationTracker::update_encounter(const WorldView& world, const ShipSnapshot& other, bool sight, Entry& e) {
+  if (e.encounter) {
+    const EncounterRule* r = rule_by_tag(e.encounter->rule);
+    // Rules 12-18 bind ships in sight of one another, rule 19 the others.
+    const bool wrong_set = is_visibility_rule(e.encounter->rule) == sight;
+    if (!r || wrong_set || r->end(world, other, *e.encounter)) {
+      emit(SituationEvent::Kind::end, *e.encounter, world.t_s,
+           !r ? "rule removed" : wrong_set ? (sight ? "in sight" : "not in sight") : "passed and clear", &e);
+      e.encounter.reset();
+    }
+  } else if (!sight) {
+    std::optional<Situation> s = visibility_->start(world, other);
+    if (s && visibility_->end(world, other, *s)) s.reset();
+    if (s) {
+      e.encounter = std::move(s);
+      emit(SituationEvent::Kind::start, *e.encounter, world.t_s, "");
+    }
+  } else {
+    for (const auto& r : rules_) {
+      std::optional<Situation> s = r->start(world, other);
+      // A situation its own end test closes at once is over before it
+      // began (e.g. a ship already left behind that still closes in from
+      // astern): started anyway it ended and began again every cycle.
+      if (s && r->end(world, other, *s)) s.reset();
+      if (s) {
+        e.encounter = std::move(s);
+        e.other_heading0_rad = other.heading_rad;
+        e.other_speed0_mps = other.speed_mps;
+        if (!e.last_moment) {
+          e.min_range_m = (other.position_m - world.own.position_m).norm();
+          e.min_range_t_s = world.t_s;
+        }
+        emit(SituationEvent::Kind::start, *e.encounter, world.t_s, "");
+        break;
+      }
+    }
+  }
+}
+
+void SituationTracker::update_last_moment(const WorldView& world, const ShipSnapshot& other, bool sight,
+                                          Entry& e) {
+  // The rule-17 layer, only in sight and while own is not the give-way ship.
+  if (!last_moment_) return;
+  const bool may_act = sight && (!e.encounter || e.encounter->role != Role::give_way);
+  if (e.last_moment) {
+    if (!may_act || last_moment_->end(world, other, *e.last_moment)) {
+      emit(SituationEvent::Kind::end, *e.last_moment, world.t_s,
+           may_act ? "danger passed" : !sight ? "not in sight" : "own gives way", &e);
+      e.last_moment.reset();
+    }
+    return;
+  }
+  if (!may_act) return;
+  // 17(b) first (the last moment), then 17(a)(ii) for a stand-on
+  // encounter whose give-way ship is not acting.
+  std::string why = "17(b): collision cannot be avoided by her action alone";
+  std::optional<Situation> s = last_moment_->start(world, other);
+  if (!s && e.encounter)
+    s = last_moment_->start_not_acting(world, other, *e.encounter, e.other_heading0_rad, e.other_speed0_mps, &why);
+  if (s && last_moment_->end(world, other, *s)) s.reset();
+  if (s) {
+    e.last_moment = std::move(s);
+    if (!e.encounter) {
+      e.min_range_m = (other.position_m - world.own.position_m).norm();
+      e.min_range_t_s = world.t_s;
+    }
+    emit(SituationEvent::Kind::start, *e.last_moment, world.t_s, why);
+  }
+}
+
+std::vector<ManoeuvreDemand> SituationTracker::manoeuvre_demands(const WorldView& world) {
+  // One manoeuvre for all give-way situations, the stand-on vessel's action
+  // (rule17.manoeuvre), and, while own gives way to one, its stand-on ships
+  // (rule 2(b), see the header).
   std::vector<ManoeuvreDemand> demands;
   bool gives_way = false;
   for (const ShipSnapshot& other : world.others) {
@@ -263,7 +266,7 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
       if (r) d.passing = r->passing_demand(world, other, *e.encounter);
       demands.push_back(d);
       gives_way = true;
-    } else if (e.last_moment && rule17_manoeuvre && rule17->by_manoeuvre(*e.last_moment)) {
+    } else if (e.last_moment && by_manoeuvre(*e.last_moment)) {
       // 17(c): never to port for a vessel on own's port side.
       d.passing.starboard_only = relative_bearing_rad(world.own, other) > 0.0;
       demands.push_back(d);
@@ -279,27 +282,32 @@ void SituationTracker::process(const WorldView& world, BehaviorData& data) {
     d.other = &other;
     demands.push_back(d);
   }
-  manoeuvre_.process(world, demands, data);
-  if (!manoeuvre_.active()) {
+  return demands;
+}
+
+void SituationTracker::run_manoeuvre(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
+                                     BehaviorData& data) {
+  manoeuvre_->process(world, demands, data);
+  if (!manoeuvre_->active()) {
     decisions_seen_ = 0;
-  } else if (manoeuvre_.state().plans != decisions_seen_) {
-    decisions_seen_ = manoeuvre_.state().plans;
+  } else if (manoeuvre_->state().plans != decisions_seen_) {
+    decisions_seen_ = manoeuvre_->state().plans;
     emit_decision(world, demands);
   }
+}
 
-  // 3. Processing. A stand-on situation keeps its course (rule 17(a)(i))
-  // unless the last-moment layer acts for it, or own is manoeuvring for
-  // another ship (the manoeuvre keeps that one no closer than it would come
-  // anyway).
+void SituationTracker::process_situations(const WorldView& world, BehaviorData& data) {
+  // A stand-on situation keeps its course (rule 17(a)(i)) unless the
+  // last-moment layer acts for it, or own is manoeuvring for another ship
+  // (the manoeuvre keeps that one no closer than it would come anyway).
   for (const ShipSnapshot& other : world.others) {
     const auto it = entries_.find(other.name);
     if (it == entries_.end()) continue;
     Entry& e = it->second;
-    if (e.last_moment && !(rule17_manoeuvre && rule17->by_manoeuvre(*e.last_moment)))
-      last_moment_->process(world, other, *e.last_moment, data);
+    if (e.last_moment && !by_manoeuvre(*e.last_moment)) last_moment_->process(world, other, *e.last_moment, data);
     if (!e.encounter) continue;
     const bool stand_on = e.encounter->role == Role::stand_on;
-    if (stand_on && (e.last_moment || manoeuvre_.active())) continue;
+    if (stand_on && (e.last_moment || manoeuvre_->active())) continue;
     rule_by_tag(e.encounter->rule)->process(world, other, *e.encounter, data);
   }
 }

@@ -15,7 +15,8 @@
 //        rules 4-18", and rule 18 yields to it);
 //     2. rule 18 responsibilities (the types differ, table 2.1);
 //     3. rule 12 sailing vessels (both sailing);
-//     4. rule 14 head-on, then 5. rule 15 crossing (both power-driven).
+//     4. rule 14 head-on, then 5. rule 15 crossing (both power-driven)
+//   (the order of rules/rule_set.cpp).
 //   The type preconditions make 2-5 mutually exclusive; 13 before 14/15
 //   keeps an overtaking ship from being taken for a crossing one.
 // Sight (rule 19, rules/rule19_restricted_visibility.h): per other ship the
@@ -36,7 +37,9 @@
 // do not lay their keep-course line either (the manoeuvre keeps those ships
 // no closer than they would come anyway).
 // Each cycle: (1) starts and ends of all situations, (2) the manoeuvre, (3)
-// the processing of every situation.
+// the processing of every situation. The rules are met only through their
+// contracts (rule_module.h, manoeuvre.h): the rule-17 layer is the
+// LastMomentRule, rule 19 the VisibilityRule, rule 8 the ManoeuvreRule.
 //
 // Beyond the thesis (rules 2(b), 17(a)(ii), good seamanship at any scale):
 // - The rule-17 layer starts on 17(b) (eq. 4.17-4.19) or, for a stand-on
@@ -63,9 +66,10 @@
 // are visited in the order of world.others.
 #pragma once
 
+#include "autonomy_process/local_planner/manoeuvre.h"
 #include "autonomy_process/local_planner/module.h"
 #include "autonomy_process/local_planner/rule_module.h"
-#include "autonomy_process/local_planner/rules/rule08_manoeuvre.h"
+#include "autonomy_process/local_planner/rule_set.h"
 
 #include <limits>
 #include <map>
@@ -89,15 +93,14 @@ struct SituationEvent {
 
 class SituationTracker : public Module {
  public:
-  // The standard rule set (13, 18, 12, 14, 15, the rule-17 layer and rule
-  // 19), configured from a vessel class's params with planner_param().
+  // The standard rule set (rules/rule_set.cpp: 13, 18, 12, 14, 15, the
+  // rule-17 layer, the rule-8 manoeuvre and rule 19), configured from a
+  // vessel class's params with planner_param().
   explicit SituationTracker(const std::map<std::string, double>& params = {});
-  // Any rule set: encounter rules in priority order, plus the optional
-  // last-moment layer (may be null), the manoeuvre's configuration and the
-  // optional visibility rule (null: every pair is in sight).
-  SituationTracker(std::vector<std::unique_ptr<EncounterRule>> encounter_rules,
-                   std::unique_ptr<EncounterRule> last_moment_rule, Rule08Config manoeuvre = {},
-                   std::unique_ptr<VisibilityRule> visibility_rule = nullptr);
+  // Any rule set (rule_set.h EncounterRules): encounter rules in priority
+  // order, plus the optional last-moment layer, manoeuvre and visibility
+  // rule (null: none; without a visibility rule every pair is in sight).
+  explicit SituationTracker(EncounterRules rules);
 
   const char* tag() const override { return "situations"; }
   // Alg. 4 for all other ships; adds the situations' sources to `data` and
@@ -111,14 +114,15 @@ class SituationTracker : public Module {
   std::vector<Situation> active_situations() const;
   const Situation* encounter_with(const std::string& other_ship) const;
   const Situation* last_moment_with(const std::string& other_ship) const;
-  // The rule-8 manoeuvre (debug view, tests).
-  const Rule08Manoeuvre& manoeuvre() const { return manoeuvre_; }
+  // The rule-8 manoeuvre (debug view, tests); one that never acts when the
+  // rule set has none.
+  const ManoeuvreRule& manoeuvre() const { return *manoeuvre_; }
   // Forgets every situation without events (e.g. the run restarted).
   void clear() {
     entries_.clear();
     events_.clear();
     in_sight_.clear();
-    manoeuvre_.clear();
+    manoeuvre_->clear();
   }
 
  private:
@@ -137,8 +141,21 @@ class SituationTracker : public Module {
     // her, then acting for her under 17(a)(ii): five reversals).
     bool departed = false;
   };
+  // The stages of process(), in this order.
+  void forget_departed(const WorldView& world);
+  void update_situations(const WorldView& world);
+  void update_encounter(const WorldView& world, const ShipSnapshot& other, bool sight, Entry& e);
+  void update_last_moment(const WorldView& world, const ShipSnapshot& other, bool sight, Entry& e);
+  std::vector<ManoeuvreDemand> manoeuvre_demands(const WorldView& world);
+  void run_manoeuvre(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, BehaviorData& data);
+  void process_situations(const WorldView& world, BehaviorData& data);
+  // The last-moment rule hands situation `s` to the manoeuvre.
+  bool by_manoeuvre(const Situation& s) const { return last_moment_ && last_moment_->by_manoeuvre(s); }
+
   // The encounter rule or the visibility rule of that tag; null if none.
   const EncounterRule* rule_by_tag(const std::string& tag) const;
+  // What the event text calls situation `s` (EncounterRule::phrase).
+  const char* phrase(const Situation& s) const;
   bool is_visibility_rule(const std::string& tag) const;
   // The visibility rule's answer for `other` (true without one), kept for
   // the next cycle's hysteresis.
@@ -148,12 +165,12 @@ class SituationTracker : public Module {
   void emit_decision(const WorldView& world, const std::vector<ManoeuvreDemand>& demands);
 
   std::vector<std::unique_ptr<EncounterRule>> rules_;
-  std::unique_ptr<EncounterRule> last_moment_;
+  std::unique_ptr<LastMomentRule> last_moment_;
   std::unique_ptr<VisibilityRule> visibility_;
+  std::unique_ptr<ManoeuvreRule> manoeuvre_;
   std::map<std::string, Entry> entries_;
   std::map<std::string, bool> in_sight_;  // per other ship: in sight at the last cycle
   std::vector<SituationEvent> events_;
-  Rule08Manoeuvre manoeuvre_;
   int decisions_seen_ = 0;  // manoeuvre_.state().plans last reported
 };
 

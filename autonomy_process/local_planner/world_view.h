@@ -3,6 +3,7 @@
 // process from the bus (scenario_t + world_state_t + its own route).
 #pragma once
 
+#include "autonomy_process/ship_snapshot.h"
 #include "common/navmesh.h"
 #include "common/scenario.h"
 
@@ -13,22 +14,6 @@
 namespace helmsman {
 
 class ChannelSectionCache;
-
-// One ship as seen in a world_state_t.
-struct ShipSnapshot {
-  std::string name;
-  VesselType type = VesselType::power_driven;
-  double length_m = 0.0;
-  double beam_m = 0.0;
-  Vec2 position_m = Vec2::Zero();
-  double heading_rad = 0.0;
-  double speed_mps = 0.0;         // along the heading
-  double turn_rate_radps = 0.0;   // positive = to port
-  ControlMode control = ControlMode::course_keeping;
-  bool collided = false;
-
-  Vec2 velocity_mps() const { return heading_vector(heading_rad) * speed_mps; }
-};
 
 // Read-only inputs of one planning cycle.
 struct WorldView {

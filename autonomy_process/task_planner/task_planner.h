@@ -4,7 +4,7 @@
 // (named as future modules in the thesis). A task_t message replaces the task.
 #pragma once
 
-#include "autonomy_process/local_planner/world_view.h"
+#include "autonomy_process/ship_snapshot.h"
 #include "common/scenario.h"
 
 #include <map>

@@ -20,15 +20,6 @@ Rule08Config Rule08Config::from_params(const std::map<std::string, double>& p) {
   return c;
 }
 
-const char* to_string(ManoeuvrePhase p) {
-  switch (p) {
-    case ManoeuvrePhase::none: return "none";
-    case ManoeuvrePhase::alter: return "alter";
-    case ManoeuvrePhase::resume: return "resume";
-  }
-  return "none";
-}
-
 namespace {
 
 // A ship as the prediction moves it: its give-way line (SPEC, l_pot = c

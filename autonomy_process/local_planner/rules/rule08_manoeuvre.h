@@ -66,6 +66,7 @@
 // Config (keys "rule08.*" and "situation.*"): see Rule08Config.
 #pragma once
 
+#include "autonomy_process/local_planner/manoeuvre.h"
 #include "autonomy_process/local_planner/rule_module.h"
 
 #include <limits>
@@ -113,36 +114,6 @@ struct Rule08Config {
   static Rule08Config from_params(const std::map<std::string, double>& params);
 };
 
-// One give-way situation the manoeuvre must resolve.
-struct ManoeuvreDemand {
-  const ShipSnapshot* other = nullptr;
-  PassingDemand passing;
-};
-
-enum class ManoeuvrePhase : int8_t { none = 0, alter = 1, resume = 2 };
-const char* to_string(ManoeuvrePhase p);
-
-struct ManoeuvreState {
-  ManoeuvrePhase phase = ManoeuvrePhase::none;
-  double base_course_rad = 0.0;  // course to the next target when the manoeuvre began
-  double course_rad = 0.0;       // of the present leg: base + alteration, or base when resumed
-  double alteration_rad = 0.0;   // signed: < 0 to starboard
-  double speed_limit_mps = std::numeric_limits<double>::infinity();  // finite for a slow manoeuvre
-  Vec2 anchor_m = Vec2::Zero();  // where the present leg began
-  double t_open_s = 0.0;         // predicted time to the opening of all ranges (from the last check)
-  double score = 0.0;            // predicted min distance / required distance of the present leg
-  bool altered = false;          // course or speed has been altered in this manoeuvre
-  // Score (vs d_cpa_max) the present leg must keep: 1, or for a leg that was
-  // only the best achievable what it held at its first check less 0.1 (NaN:
-  // not checked yet).
-  double hold_min = 1.0;
-  std::vector<std::string> ships;  // give-way ships it answers, sorted
-  int plans = 0;                   // legs chosen in this manoeuvre (1: one leg out; debug, events)
-  // Per demand (in the order given when the leg was chosen): the smallest
-  // distance to its give-way line the leg predicts (debug, events).
-  std::vector<double> predicted_m;
-};
-
 // What to predict: own turns to `course_rad` and runs at `v_cruise_mps`;
 // with `resume`, it turns back to `base_course_rad` as soon as that course
 // (straight, constant velocities) would pass every demand at resume_m[i]
@@ -180,17 +151,18 @@ struct LegPrediction {
 LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& q,
                           const Rule08Config& cfg);
 
-class Rule08Manoeuvre {
+// The manoeuvre rule (manoeuvre.h ManoeuvreRule).
+class Rule08Manoeuvre : public ManoeuvreRule {
  public:
   explicit Rule08Manoeuvre(Rule08Config cfg = {}) : cfg_(cfg) {}
+  const char* tag() const override { return "rule08"; }
   // One cycle: updates the manoeuvre for the give-way `demands` (empty:
   // none) and adds its line and speed limit to `data`. data.v_upper_mps
   // (the other modules' limit) sets the cruise speed of the prediction.
-  void process(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, BehaviorData& data);
-  const ManoeuvreState& state() const { return state_; }
-  bool active() const { return state_.phase != ManoeuvrePhase::none; }
+  void process(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, BehaviorData& data) override;
+  const ManoeuvreState& state() const override { return state_; }
   const Rule08Config& config() const { return cfg_; }
-  void clear() { state_ = {}; }
+  void clear() override { state_ = {}; }
 
  private:
   void plan(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, double v_cruise);

@@ -6,34 +6,9 @@
 // vessels, vessels under 20 m and fishing vessels shall not impede vessels
 // that can navigate only inside the channel; see rule 18's lane_priority.)
 //
-// A general module. The route's polygons are tested one by one: a polygon is
-// a narrow channel when its in-gate and its out-gate are narrower than
-// b_gate,max and its width is below b_poly,max.
-//
-// measure_water (off by default): the thesis assumes polygons drawn as
-// large as the water allows, so that a gate spans the water from shore to
-// shore; the default generated mesh (no Steiner points: every vertex is on
-// the shore) keeps to that. A mesh cut finer than the water does not (a
-// Steiner grid, NavMeshGenConfig::steiner_spacing_m, cuts open water into
-// pieces of a few hundred metres that pass for channels), so there the
-// widths are measured in the water instead of the polygon: across x_out
-// through the in-gate centre, the out-gate centre and halfway between them,
-// out to the first mesh edge on either side that is no gate
-// (NavMesh::water_extent_m). x_out runs from gate centre to gate centre,
-// which in a generated mesh need not follow the channel (a triangle at a
-// mouth): each chord is the shortest of those tilted up to chord_max_tilt_rad
-// either way (2 chord_tilt_steps + 1 tries), i.e. across the channel. The in/out "gate" of a section is then that
-// water chord: its centre is the channel's centre, its left end the
-// port-side limit; the width is the largest of the three chords.
-//
-// measure_water = 0, the thesis' measure on the polygon: The width is measured across
-// x_out, the vector from the in-gate centre to the out-gate centre: the
-// chords perpendicular to x_out through the leftmost and through the
-// rightmost vertex (relative to x_out) are L_left and L_right; width =
-// max(|L_left|, |L_right|). The first route polygon has no in-gate: the
-// chord through own position perpendicular to its out-gate's normal (the
-// thesis: to x_out, which tilts as own nears the gate) stands in for it;
-// the last has no out-gate: the chord through the goal.
+// A whole-world module (module.h). Which route polygons are narrow
+// channels, and how wide, is the framework's channel test
+// (channel_geometry.h, config ChannelConfig, keys "rule09.*").
 // For a narrow polygon a repulsive line joins the points halfway between
 // each gate's left end (seen along travel) and its centre, so the ship is
 // pushed into the starboard half; its range is strength_width_ratio x the
@@ -42,122 +17,25 @@
 // basin would otherwise push past the middle of the starboard half at its
 // narrow end, into the route bounds: the ship stopped there, case 5.1.4).
 //
-// Config (keys "rule09.*"):
-//   gate_max_lengths [ship lengths] [0, 1000]: b_gate,max = k l_own; 15.
-//   poly_max_lengths [ship lengths] [0, 1000]: b_poly,max = k l_own; 20.
+// Config (keys "rule09.*"): the channel test's (channel_geometry.h) and
 //   strength_width_ratio [-] [0, 2]: range of the line; 0.5.
-//   measure_water [0/1]: widths of the water (1) or of the polygon (0, default).
-//   chord_max_tilt_rad [rad] [0, 1.2]: water chords tilted up to this; 0.6.
-//   chord_tilt_steps [-] [0, 20]: tries per side; 4 (0.15 rad apart).
 #pragma once
 
+#include "autonomy_process/local_planner/channel_geometry.h"
 #include "autonomy_process/local_planner/module.h"
 
-#include <cstdint>
 #include <map>
-#include <optional>
 #include <string>
-#include <utility>
-#include <vector>
 
 namespace helmsman {
 
-struct Rule09Config {
-  double gate_max_lengths = 15.0;      // [ship lengths] [0, 1000]
-  double poly_max_lengths = 20.0;      // [ship lengths] [0, 1000]
+// The channel test's config (ChannelConfig) plus the line's range.
+struct Rule09Config : ChannelConfig {
   double strength_width_ratio = 0.5;   // [-] [0, 2]
-  bool measure_water = false;          // [0/1] widths of the water, not of the polygon
-  double chord_max_tilt_rad = 0.6;     // [rad] [0, 1.2] water chords tilted up to this either way
-  int chord_tilt_steps = 4;            // [-] [0, 20] tilted tries per side
 
   static Rule09Config from_params(const std::map<std::string, double>& params);
 };
 bool operator==(const Rule09Config& a, const Rule09Config& b);
-
-// One route polygon as rule 9 sees it.
-struct ChannelSection {
-  int route_index = -1;  // index into Route::polygons
-  Vec2 in_left_m = Vec2::Zero();    // left end of the in-gate (or stand-in chord)
-  Vec2 in_center_m = Vec2::Zero();
-  double in_width_m = 0.0;
-  Vec2 out_left_m = Vec2::Zero();
-  Vec2 out_center_m = Vec2::Zero();
-  double out_width_m = 0.0;
-  double width_m = 0.0;  // polygon width across in-centre -> out-centre
-  bool narrow = false;
-};
-
-// End points of the chord of the convex polygon on the line p + t dir
-// (ordered along dir); none when the line misses the polygon.
-std::optional<std::pair<Vec2, Vec2>> polygon_chord(const Polygon& poly, const Vec2& p_m, const Vec2& dir);
-
-// Width of a convex polygon across the direction from -> to, as described
-// above (max of the chords through the leftmost and rightmost vertex).
-double polygon_width_across(const Polygon& poly, const Vec2& from_m, const Vec2& to_m);
-
-// The water across the direction of travel through p: from the first
-// non-gate mesh edge on the starboard side to the first on the port side;
-// the shortest such chord with the cross direction tilted by up to
-// max_tilt_rad either way in tilt_steps steps per side.
-struct WaterChord {
-  Vec2 left_m = Vec2::Zero();    // port-side end, seen along travel
-  Vec2 center_m = Vec2::Zero();  // middle of the chord
-  double width_m = 0.0;
-};
-// None when p lies outside the mesh or travel is zero.
-std::optional<WaterChord> water_chord(const NavMesh& mesh, const Vec2& p_m, const Vec2& travel,
-                                     double max_tilt_rad = 0.0, int tilt_steps = 0);
-
-// Sections of every route polygon, in route order; `own_m` stands in for the
-// missing in-gate of the first polygon. Empty for an invalid route.
-std::vector<ChannelSection> channel_sections(const NavMesh& mesh, const Route& route, const Vec2& own_m,
-                                             double own_length_m, const Rule09Config& cfg);
-
-// Memo of channel_sections() for one ship across cycles (the local planner
-// owns one and lends it through WorldView::channel_cache). Every section but
-// the first depends only on the mesh, the route and the config, so those are
-// computed once per route; the first (its in-gate is the chord through own
-// position) once per own position, i.e. once per cycle however many callers
-// ask (rule 9, rule 18 per encounter, the sea room of every encounter). The
-// memo returns exactly what channel_sections() would: trajectories do not
-// change, only the number of NavMesh::water_extent_m walks.
-class ChannelSectionCache {
- public:
-  struct Stats {
-    uint64_t route_builds = 0;  // routes (or configs) seen: all sections computed
-    uint64_t head_builds = 0;   // first section recomputed for a new own position
-    uint64_t hits = 0;          // answered from the memo alone
-  };
-  const std::vector<ChannelSection>& sections(const NavMesh& mesh, const Route& route, const Vec2& own_m,
-                                              double own_length_m, const Rule09Config& cfg);
-  const Stats& stats() const { return stats_; }
-
- private:
-  struct Entry {
-    Rule09Config cfg;
-    double own_length_m = 0.0;
-    const NavMesh* mesh = nullptr;
-    Route route;  // the inputs the sections were computed from (no paths)
-    bool route_built = false;
-    bool head_present = false;  // route polygon 0 is in the mesh: sections[0] is its section
-    bool head_built = false;
-    Vec2 own_m = Vec2::Zero();
-    std::vector<ChannelSection> sections;
-    bool same_route(const NavMesh& mesh, const Route& route) const;
-  };
-  // One entry per config in use; rules that read the rule-9 keys all build
-  // the same config, so one entry is the normal case.
-  static constexpr size_t kMaxEntries = 4;
-  std::vector<Entry> entries_;
-  Stats stats_;
-};
-
-// channel_sections() of the world's mesh, route and own ship, through
-// world.channel_cache when there is one.
-std::vector<ChannelSection> channel_sections(const WorldView& world, const Rule09Config& cfg);
-
-// True when own ship is inside a route polygon that is a narrow channel.
-bool in_narrow_channel(const WorldView& world, const Rule09Config& cfg);
 
 class Rule09NarrowChannel : public Module {
  public:

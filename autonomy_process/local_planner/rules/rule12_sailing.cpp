@@ -55,8 +55,8 @@ std::optional<Situation> Rule12Sailing::start(const WorldView& world, const Ship
   if (!e.risk()) return std::nullopt;
   const bool give_way = rule12_own_gives_way(world.own, other, world.environment.wind_mps, cfg_);
   Situation s = make_situation(tag(), world, other, role_against(give_way, other, cfg_.situation), e, cfg_.situation);
-  set_rule_memory(s, 0, static_cast<double>(tack_of(world.own.heading_rad, world.environment.wind_mps, cfg_)));
-  set_rule_memory(s, 1, static_cast<double>(tack_of(other.heading_rad, world.environment.wind_mps, cfg_)));
+  set_rule_state(s, Rule12State{tack_of(world.own.heading_rad, world.environment.wind_mps, cfg_),
+                                tack_of(other.heading_rad, world.environment.wind_mps, cfg_)});
   return s;
 }
 

@@ -47,10 +47,19 @@ Tack tack_of(double heading_rad, const Vec2& wind_mps, const Rule12Config& cfg);
 bool rule12_own_gives_way(const ShipSnapshot& own, const ShipSnapshot& other, const Vec2& wind_mps,
                           const Rule12Config& cfg);
 
+// What a rule-12 situation keeps (Situation::rule_state): the tacks at its
+// start, which fixed the role.
+struct Rule12State {
+  Tack own_tack = Tack::unknown;
+  Tack other_tack = Tack::unknown;
+};
+
+// An encounter rule (rule_module.h EncounterRule).
 class Rule12Sailing : public EncounterRule {
  public:
   explicit Rule12Sailing(Rule12Config cfg = {}) : cfg_(cfg) {}
   const char* tag() const override { return "rule12"; }
+  const char* phrase(const Situation&) const override { return "sailing vessels"; }
   std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,

@@ -42,10 +42,14 @@ struct Rule13Config {
 // abaft_beam_rad abaft `overtaken`'s beam and is the faster of the two.
 bool is_overtaking(const ShipSnapshot& overtaker, const ShipSnapshot& overtaken, double abaft_beam_rad);
 
+// An encounter rule (rule_module.h EncounterRule).
 class Rule13Overtaking : public EncounterRule {
  public:
   explicit Rule13Overtaking(Rule13Config cfg = {}) : cfg_(cfg) {}
   const char* tag() const override { return "rule13"; }
+  const char* phrase(const Situation& s) const override {
+    return s.role == Role::stand_on ? "being overtaken by" : "overtaking";
+  }
   std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,

@@ -40,10 +40,12 @@ struct Rule14Config {
 // Reciprocal within phi: |norm(psi_own - norm(psi_other + pi))| < phi.
 bool is_head_on(double own_heading_rad, double other_heading_rad, double phi_threshold_rad);
 
+// An encounter rule (rule_module.h EncounterRule).
 class Rule14HeadOn : public EncounterRule {
  public:
   explicit Rule14HeadOn(Rule14Config cfg = {}) : cfg_(cfg) {}
   const char* tag() const override { return "rule14"; }
+  const char* phrase(const Situation&) const override { return "head-on with"; }
   std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,

@@ -37,6 +37,11 @@ std::optional<Vec2> crossing_helper_point(const ShipSnapshot& own, const ShipSna
   return x;
 }
 
+bool rule15_passes_astern(const Situation& s) {
+  const Rule15State* st = rule_state<Rule15State>(s);
+  return st && st->pass_astern;
+}
+
 std::optional<Situation> Rule15Crossing::start(const WorldView& world, const ShipSnapshot& other) const {
   if (!power_driven_pair(world.own.type, other.type)) return std::nullopt;
   const CrossingGeometry g = crossing_geometry(world.own, other, cfg_.phi_threshold_rad, cfg_.abaft_beam_rad);
@@ -47,7 +52,7 @@ std::optional<Situation> Rule15Crossing::start(const WorldView& world, const Shi
   if (!g.other_on_starboard && g.own_on_others_starboard && !stopped)
     return make_situation(tag(), world, other, Role::stand_on, e, cfg_.situation);
   Situation s = make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
-  set_rule_memory(s, 0, g.other_on_starboard && !stopped ? kPassAstern : kGeneric);
+  set_rule_state(s, Rule15State{g.other_on_starboard && !stopped});
   return s;
 }
 
@@ -55,7 +60,7 @@ bool Rule15Crossing::end(const WorldView& world, const ShipSnapshot& other, cons
   const SituationConfig& sc = cfg_.situation;
   if (left_behind(world, other, sc.d_ofs_m(world.own, other))) return true;
   if (!past_and_clear(world, other, sc)) return false;
-  if (s.role != Role::give_way || rule_memory(s, 0, kGeneric) != kPassAstern) return true;
+  if (s.role != Role::give_way || !rule15_passes_astern(s)) return true;
   // Rule 15: do not cross ahead. Steering for the target must not take own
   // across the other's track ahead of it: where the course to the target
   // meets the other's track line, the other must already be past.
@@ -73,7 +78,7 @@ PassingDemand Rule15Crossing::passing_demand(const WorldView&, const ShipSnapsho
   PassingDemand d;
   // The other on the starboard side: alter to starboard and pass astern of
   // it (15(a)); a turn to port would cross ahead. In doubt, either side.
-  if (s.role == Role::give_way && rule_memory(s, 0, kGeneric) == kPassAstern) {
+  if (s.role == Role::give_way && rule15_passes_astern(s)) {
     d.starboard_only = true;
     d.pass_astern = true;
   }
@@ -87,7 +92,7 @@ void Rule15Crossing::process(const WorldView& world, const ShipSnapshot& other, 
     add_stand_on(tag(), world, other, s, sc, data);
     return;
   }
-  const bool pass_astern = rule_memory(s, 0, kGeneric) == kPassAstern;
+  const bool pass_astern = rule15_passes_astern(s);
   const Vec2 anchor = side_anchor(s, world.own, other, sc);
   const std::optional<Vec2> x_aux =
       pass_astern ? crossing_helper_point(world.own, other, anchor, start_heading(s, world.own)) : std::nullopt;

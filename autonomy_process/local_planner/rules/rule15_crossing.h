@@ -59,14 +59,22 @@ CrossingGeometry crossing_geometry(const ShipSnapshot& own, const ShipSnapshot& 
 std::optional<Vec2> crossing_helper_point(const ShipSnapshot& own, const ShipSnapshot& other,
                                           const Vec2& anchor_m, double heading0_rad);
 
+// What a give-way rule-15 situation keeps (Situation::rule_state).
+struct Rule15State {
+  // true: the other on the starboard side, pass astern of her (helper-point
+  // lines); false: doubt, the generic give-way.
+  bool pass_astern = false;
+};
+// True for a give-way situation that passes astern (Rule15State).
+bool rule15_passes_astern(const Situation& s);
+
+// An encounter rule (rule_module.h EncounterRule).
 class Rule15Crossing : public EncounterRule {
  public:
-  // rule_memory(s, 0) of a give-way situation.
-  static constexpr double kPassAstern = 1.0;  // other on starboard: helper-point lines
-  static constexpr double kGeneric = 0.0;     // doubt: generic give-way
 
   explicit Rule15Crossing(Rule15Config cfg = {}) : cfg_(cfg) {}
   const char* tag() const override { return "rule15"; }
+  const char* phrase(const Situation&) const override { return "crossing with"; }
   std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,

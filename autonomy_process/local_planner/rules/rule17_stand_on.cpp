@@ -42,7 +42,7 @@ std::optional<Situation> Rule17StandOn::start(const WorldView& world, const Ship
   const double omega = std::max(own_class_or_default(world).omega_max_radps, 1e-6);
   if (e.cpa.t_cpa_s > cfg_.turn_time_factor / omega) return std::nullopt;
   Situation s = make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
-  set_rule_memory(s, 1, 2.0);
+  set_rule_state(s, Rule17State{Rule17State::Start::last_moment});
   return s;
 }
 
@@ -80,7 +80,7 @@ std::optional<Situation> Rule17StandOn::start_not_acting(const WorldView& world,
   if (dpsi >= cfg_.not_acting_course_rad || dv > cfg_.not_acting_speed_frac * std::abs(other_speed0_mps))
     return std::nullopt;
   Situation s = make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
-  set_rule_memory(s, 1, 1.0);
+  set_rule_state(s, Rule17State{Rule17State::Start::not_acting});
   if (why) {
     char buf[200];
     std::snprintf(buf, sizeof buf,
@@ -94,7 +94,13 @@ std::optional<Situation> Rule17StandOn::start_not_acting(const WorldView& world,
 }
 
 bool Rule17StandOn::by_manoeuvre(const Situation& s) const {
-  return cfg_.manoeuvre && rule_memory(s, 1, 2.0) == 1.0;
+  const Rule17State* st = rule_state<Rule17State>(s);
+  return cfg_.manoeuvre && st && st->start == Rule17State::Start::not_acting;
+}
+
+const char* Rule17StandOn::clause(const Situation& s) const {
+  const Rule17State* st = rule_state<Rule17State>(s);
+  return st && st->start == Rule17State::Start::not_acting ? "rule 17(a)(ii)" : "rule 17(b)";
 }
 
 bool Rule17StandOn::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
@@ -200,7 +206,7 @@ void Rule17StandOn::process(const WorldView& world, const ShipSnapshot& other, S
       out = {line(tag(), other, c, anchor, anchor + h0 * len)};
     }
   }
-  set_rule_memory(s, 0, static_cast<double>(kase));
+  mutable_rule_state<Rule17State>(s).alg7_case = kase;
   for (PotentialSource& p : out) data.add(std::move(p));
 }
 

@@ -113,26 +113,36 @@ struct Rule17Config {
 // [m] eq. 4.17 threshold: max(l_own, w_own) + max(l_other, w_other) + d_safety.
 double rule17_d_cpa_limit_m(const ShipSnapshot& own, const ShipSnapshot& other, const Rule17Config& cfg);
 
-class Rule17StandOn : public EncounterRule {
+// What a rule-17 situation keeps (Situation::rule_state).
+struct Rule17State {
+  enum class Start : int8_t { last_moment, not_acting };
+  Start start = Start::last_moment;  // 17(b), or 17(a)(ii)
+  int alg7_case = 0;                 // alg. 7 case (1..6) of the last process(), 0 before
+};
+
+// The last-moment rule (rule_module.h LastMomentRule).
+class Rule17StandOn : public LastMomentRule {
  public:
   explicit Rule17StandOn(Rule17Config cfg = {}) : cfg_(cfg) {}
   const char* tag() const override { return "rule17"; }
-  // 17(b) (eq. 4.17-4.19); rule_memory(s, 1) = 2.
+  const char* phrase(const Situation&) const override { return "last-moment action for"; }
+  const char* clause(const Situation& s) const override;
+  // 17(b) (eq. 4.17-4.19); Rule17State::start = last_moment.
   std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
   // 17(a)(ii) (see above) for the stand-on encounter `stand_on`, the other's
-  // heading and speed when it began; rule_memory(s, 1) = 1; *why says why.
+  // heading and speed when it began; Rule17State::start = not_acting; *why says why.
   std::optional<Situation> start_not_acting(const WorldView& world, const ShipSnapshot& other,
                                             const Situation& stand_on, double other_heading0_rad,
-                                            double other_speed0_mps, std::string* why) const;
+                                            double other_speed0_mps, std::string* why) const override;
   // [s] t_cpa below which 17(a)(ii) applies (infinite: cannot move or turn).
   double not_acting_tcpa_s(const WorldView& world, const ShipSnapshot& other) const;
   // [s] how old a stand-on situation must be before 17(a)(ii).
   double not_acting_wait_s(const WorldView& world) const;
   // True when `s` is acted on by the rule-8 manoeuvre (a 17(a)(ii) action
   // with `manoeuvre` set), false for the alg. 7 lines.
-  bool by_manoeuvre(const Situation& s) const;
+  bool by_manoeuvre(const Situation& s) const override;
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
-  // rule_memory(s, 0) receives the alg. 7 case (1..6) used this cycle.
+  // Rule17State::alg7_case receives the alg. 7 case (1..6) used this cycle.
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                BehaviorData& data) const override;
   const Rule17Config& config() const { return cfg_; }

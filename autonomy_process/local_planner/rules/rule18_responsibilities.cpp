@@ -8,7 +8,7 @@ namespace helmsman {
 Rule18Config Rule18Config::from_params(const std::map<std::string, double>& p) {
   Rule18Config c;
   c.situation = SituationConfig::from_params(p);
-  c.narrow = Rule09Config::from_params(p);
+  c.narrow = ChannelConfig::from_params(p);
   c.lane_priority = planner_param(p, "rule18.lane_priority") >= 0.5;
   c.lane_angle_rad = planner_param(p, "rule18.lane_angle_rad");
   return c;

@@ -25,14 +25,14 @@
 //     the lane direction; default 45 deg.
 #pragma once
 
+#include "autonomy_process/local_planner/channel_geometry.h"
 #include "autonomy_process/local_planner/rule_module.h"
-#include "autonomy_process/local_planner/rules/rule09_narrow_channel.h"
 
 namespace helmsman {
 
 struct Rule18Config {
   SituationConfig situation;
-  Rule09Config narrow;          // narrow-channel test of rule 9
+  ChannelConfig narrow;         // narrow-channel test of rule 9 (channel_geometry.h)
   bool lane_priority = true;    // [0/1]
   double lane_angle_rad = 0.7854;  // [rad] [0, 1.5708]
 
@@ -43,10 +43,12 @@ struct Rule18Config {
 // way of one of type `b`. False for equal types.
 bool gives_way_to(VesselType a, VesselType b);
 
+// An encounter rule (rule_module.h EncounterRule).
 class Rule18Responsibilities : public EncounterRule {
  public:
   explicit Rule18Responsibilities(Rule18Config cfg = {}) : cfg_(cfg) {}
   const char* tag() const override { return "rule18"; }
+  const char* phrase(const Situation&) const override { return "responsibilities towards"; }
   std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,

@@ -9,13 +9,6 @@
 
 namespace helmsman {
 
-namespace {
-
-// Rule memory slot: 1 once 19(e) applied (kept for the situation's life).
-constexpr size_t kMemSteerage = 0;
-
-}  // namespace
-
 Rule19Config Rule19Config::from_params(const std::map<std::string, double>& p) {
   Rule19Config c;
   c.situation = SituationConfig::from_params(p);
@@ -130,8 +123,9 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   // 19(e): steerage way once close quarters with a vessel forward of the
   // beam cannot be avoided, until the situation ends.
   const bool forward = std::abs(relative_bearing_rad(world.own, other)) < 0.5 * kPi + cfg_.abeam_sector_rad;
-  if (forward && close_quarters_unavoidable(world, other, cfg_)) set_rule_memory(s, kMemSteerage, 1.0);
-  if (rule_memory(s, kMemSteerage, 0.0) == 1.0)
+  if (forward && close_quarters_unavoidable(world, other, cfg_)) mutable_rule_state<Rule19State>(s).steerage = true;
+  const Rule19State* st = rule_state<Rule19State>(s);
+  if (st && st->steerage)
     data.limit_speed(-std::numeric_limits<double>::infinity(), steerage_speed_mps(world, cfg_));
 }
 

@@ -127,10 +127,17 @@ bool close_quarters_unavoidable(const WorldView& world, const ShipSnapshot& othe
 // [m/s] 19(e) steerage way of the own class.
 double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 
+// What a rule-19 situation keeps (Situation::rule_state).
+struct Rule19State {
+  bool steerage = false;  // 19(e) applied: steerage way until the situation ends
+};
+
+// A visibility rule (rule_module.h VisibilityRule).
 class Rule19RestrictedVisibility : public VisibilityRule {
  public:
   explicit Rule19RestrictedVisibility(Rule19Config cfg = {}) : cfg_(cfg) {}
   const char* tag() const override { return "rule19"; }
+  const char* phrase(const Situation&) const override { return "restricted visibility, close quarters with"; }
   bool in_sight(const WorldView& world, const ShipSnapshot& other, bool was_in_sight) const override;
   // None while the pair is in sight (without hysteresis).
   std::optional<Situation> start(const WorldView& world, const ShipSnapshot& other) const override;

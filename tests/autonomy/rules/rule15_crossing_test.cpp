@@ -13,7 +13,7 @@ TEST_CASE("Rule 15 start and roles", "[rule15]") {
     const auto s = r.start(w.view, w.other());
     REQUIRE(s);
     CHECK(s->role == Role::give_way);
-    CHECK(rule_memory(*s, 0, -1.0) == Rule15Crossing::kPassAstern);
+    CHECK(rule15_passes_astern(*s));
     // Side anchor: own position + 40 m to port at the start, and its heading.
     CHECK(side_anchor(*s, w.view.own, w.other(), r.config().situation).y() == Approx(40.0));
     CHECK(start_heading(*s, w.view.own) == 0.0);
@@ -38,7 +38,8 @@ TEST_CASE("Rule 15 start and roles", "[rule15]") {
     const auto s = r.start(w.view, w.other());
     REQUIRE(s);
     CHECK(s->role == Role::give_way);
-    CHECK(rule_memory(*s, 0, -1.0) == Rule15Crossing::kGeneric);
+    REQUIRE(rule_state<Rule15State>(*s));
+    CHECK_FALSE(rule_state<Rule15State>(*s)->pass_astern);
   }
   SECTION("a stopped ship on the port side: own gives way") {
     TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 0, 20, -2.5, 0.0)});
@@ -125,7 +126,7 @@ TEST_CASE("Rule 15 end: past and clear must not cross ahead", "[rule15]") {
   Situation s;
   s.rule = "rule15";
   s.role = Role::give_way;
-  set_rule_memory(s, 0, Rule15Crossing::kPassAstern);
+  set_rule_state(s, Rule15State{true});
   // Own heads south, away from the other, which heads north: the range
   // opens (CPA in the past), 632 m apart (> 1.2 x 120 m).
   TestWorld w(ship("own", -600, -200, -0.5 * kPi, 10.0), {ship("other", 0, 0, 0.5 * kPi, 5.0)});
@@ -141,7 +142,7 @@ TEST_CASE("Rule 15 end: past and clear must not cross ahead", "[rule15]") {
     w.goal(600, 3000);
     CHECK_FALSE(r.end(w.view, w.other(), s));
     Situation generic = s;
-    set_rule_memory(generic, 0, Rule15Crossing::kGeneric);
+    set_rule_state(generic, Rule15State{false});
     CHECK(r.end(w.view, w.other(), generic));  // no side prescribed: may end
   }
   SECTION("goal course passes astern of the other: ended") {

@@ -6,6 +6,14 @@
 using namespace helmsman;
 using namespace helmsman::test;
 
+namespace {
+// The alg. 7 case the last process() used (-1: no rule-17 state).
+int alg7_case(const Situation& s) {
+  const Rule17State* st = rule_state<Rule17State>(s);
+  return st ? st->alg7_case : -1;
+}
+}  // namespace
+
 TEST_CASE("Rule 17 start distance (eq. 4.17-4.19)", "[rule17]") {
   const Rule17StandOn r;
   const ShipSnapshot own = ship("own", 0, 0, 0.0, 10.0);
@@ -54,7 +62,7 @@ TEST_CASE("Rule 17 end: the range opens (alg. 7 lines), past and clear (one mano
   }
   SECTION("one manoeuvre (17(a)(ii)): not while the other is still close (it would start again at once)") {
     const Rule17StandOn r;
-    set_rule_memory(s, 1, 1.0);
+    set_rule_state(s, Rule17State{Rule17State::Start::not_acting});
     CHECK_FALSE(r.end(w.view, w.other(), s));
     w.view.others[0].position_m = {-20, 30};
     CHECK_FALSE(r.end(w.view, w.other(), s));  // opening, but 30 m abeam: not past and clear
@@ -97,7 +105,8 @@ TEST_CASE("Rule 17(a)(ii): the give-way ship is not acting", "[rule17]") {
     const auto s = r.start_not_acting(w.view, w.other(), stand_on, -0.5 * kPi, v, &why);
     REQUIRE(s);
     CHECK(s->role == Role::give_way);
-    CHECK(rule_memory(*s, 1, 0.0) == 1.0);
+    REQUIRE(rule_state<Rule17State>(*s));
+    CHECK(rule_state<Rule17State>(*s)->start == Rule17State::Start::not_acting);
     CHECK(why.find("17(a)(ii)") != std::string::npos);
   }
   SECTION("the situation only just began: wait and watch her") {
@@ -128,7 +137,7 @@ TEST_CASE("Rule 17 processing: never to port for a crossing vessel on the port s
     REQUIRE(s);
     BehaviorData d;
     r.process(w.view, w.other(), *s, d);
-    CHECK(rule_memory(*s, 0, -1.0) == 2.0);
+    CHECK(alg7_case(*s) == 2);
     REQUIRE_FALSE(d.sources.empty());
     for (double ahead : {0.0, 10.0, 50.0, 100.0}) {
       const Vec2 f = body_force(d.sources, w.view.own, ahead_of(w.view.own, ahead));
@@ -147,7 +156,7 @@ TEST_CASE("Rule 17 processing: never to port for a crossing vessel on the port s
     s.rule = "rule17";
     BehaviorData d;
     r.process(w.view, w.other(), s, d);
-    CHECK(rule_memory(s, 0, -1.0) == 1.0);
+    CHECK(alg7_case(s) == 1);
     REQUIRE(d.sources.size() == 1);
     CHECK(d.sources[0].points_m[0].y() == Approx(40.0));  // d_side to port, along the heading
     CHECK(d.sources[0].points_m[1].y() == Approx(40.0));
@@ -159,7 +168,7 @@ TEST_CASE("Rule 17 processing: never to port for a crossing vessel on the port s
     Situation s;
     BehaviorData d;
     r.process(w.view, w.other(), s, d);
-    CHECK(rule_memory(s, 0, -1.0) == 4.0);
+    CHECK(alg7_case(s) == 4);
     const Vec2 f = body_force(d.sources, w.view.own, w.view.own.position_m);
     CHECK(f.y() < 0.0);  // overtaker to port: away to starboard
   }
@@ -168,7 +177,7 @@ TEST_CASE("Rule 17 processing: never to port for a crossing vessel on the port s
     Situation s;
     BehaviorData d;
     r.process(w.view, w.other(), s, d);
-    CHECK(rule_memory(s, 0, -1.0) == 6.0);
+    CHECK(alg7_case(s) == 6);
     CHECK(body_force(d.sources, w.view.own, ahead_of(w.view.own, 10.0)).y() < 0.0);
   }
 }

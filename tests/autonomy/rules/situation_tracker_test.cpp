@@ -220,7 +220,9 @@ struct AlwaysOver : EncounterRule {
 TEST_CASE("Tracker: a situation its own end test closes at once is not started", "[tracker]") {
   std::vector<std::unique_ptr<EncounterRule>> rules;
   rules.push_back(std::make_unique<AlwaysOver>());
-  SituationTracker tr(std::move(rules), nullptr);
+  EncounterRules set;
+  set.encounter = std::move(rules);
+  SituationTracker tr(std::move(set));
   TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("bravo", 600, 0, kPi, 10.0)});
   for (int k = 0; k < 3; ++k) {
     BehaviorData d;
@@ -273,4 +275,42 @@ TEST_CASE("Tracker: the CPA achieved is in the end text", "[tracker]") {
   }
   REQUIRE_FALSE(end_text.empty());
   CHECK(end_text.find("CPA achieved 40 m at 40 s") != std::string::npos);
+}
+
+TEST_CASE("Rule set: the standard rules by contract, in their order", "[tracker]") {
+  const RuleSet r = standard_rule_set({});
+  std::vector<std::string> modules, encounter;
+  for (const auto& m : r.modules) modules.push_back(m->tag());
+  for (const auto& e : r.encounters.encounter) encounter.push_back(e->tag());
+  CHECK(modules == std::vector<std::string>{"rule06", "rule09", "rule10"});
+  CHECK(encounter == std::vector<std::string>{"rule13", "rule18", "rule12", "rule14", "rule15"});
+  REQUIRE(r.encounters.last_moment);
+  CHECK(std::string(r.encounters.last_moment->tag()) == "rule17");
+  REQUIRE(r.encounters.manoeuvre);
+  CHECK(std::string(r.encounters.manoeuvre->tag()) == "rule08");
+  REQUIRE(r.encounters.visibility);
+  CHECK(std::string(r.encounters.visibility->tag()) == "rule19");
+}
+
+namespace {
+struct StateA {
+  int n = 0;
+};
+struct StateB {
+  double x = 0.0;
+};
+}  // namespace
+
+TEST_CASE("Situation state: typed, one struct per rule", "[tracker]") {
+  Situation s;
+  CHECK(rule_state<StateA>(s) == nullptr);  // a hand-made situation holds none
+  mutable_rule_state<StateA>(s).n = 3;
+  REQUIRE(rule_state<StateA>(s));
+  CHECK(rule_state<StateA>(s)->n == 3);
+  CHECK(rule_state<StateB>(s) == nullptr);  // another rule's type is not read as this one
+  set_rule_state(s, StateB{2.5});
+  CHECK(rule_state<StateA>(s) == nullptr);
+  CHECK(rule_state<StateB>(s)->x == 2.5);
+  const Situation copy = s;  // copies with the situation
+  CHECK(rule_state<StateB>(copy)->x == 2.5);
 }
