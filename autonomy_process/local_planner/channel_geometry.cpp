@@ -1,6 +1,7 @@
 #include "autonomy_process/local_planner/channel_geometry.h"
 
 #include "autonomy_process/local_planner/cpa.h"
+#include "common/geometry_tolerances.h"
 #include "common/planner_params.h"
 
 #include <algorithm>
@@ -61,7 +62,7 @@ namespace {
 // direction of travel `travel`; left end = the one to port of travel.
 bool chord_gate(const Polygon& poly, const Vec2& p, const Vec2& travel, Vec2* left, Vec2* center,
                 double* width) {
-  if (travel.norm() <= 1e-9) return false;
+  if (travel.norm() <= tol::kLength_m) return false;
   const Vec2 u = travel.normalized();
   const auto c = polygon_chord(poly, p, Vec2(-u.y(), u.x()));  // ordered right -> left
   if (!c) return false;
@@ -75,7 +76,7 @@ bool chord_gate(const Polygon& poly, const Vec2& p, const Vec2& travel, Vec2* le
 
 std::optional<WaterChord> water_chord(const NavMesh& mesh, const Vec2& p_m, const Vec2& travel,
                                      double max_tilt_rad, int tilt_steps) {
-  if (!(travel.norm() > 1e-9)) return std::nullopt;
+  if (!(travel.norm() > tol::kLength_m)) return std::nullopt;
   const Vec2 u = travel.normalized();
   std::optional<WaterChord> best;
   const int n = std::max(0, tilt_steps);

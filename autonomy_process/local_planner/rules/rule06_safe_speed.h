@@ -6,7 +6,8 @@
 // considering visibility, traffic density, manoeuvrability, background
 // light, wind, sea and current, and draught versus depth.
 //
-// A general module, the only one that limits the speed (upper bound):
+// A whole-world module (module.h Module), the only one that limits the
+// speed (upper bound):
 //  - visibility r in [0, 1] (world.environment.sight_ratio), eq. 4.11:
 //      v_limit = v_max - (1 - r)^2 v_max
 //    (scenario 5.1.3: v_max 10 -> 7.5 m/s at r = 0.5, 4.375 m/s at r = 0.25);

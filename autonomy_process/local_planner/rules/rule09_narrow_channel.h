@@ -6,7 +6,7 @@
 // vessels, vessels under 20 m and fishing vessels shall not impede vessels
 // that can navigate only inside the channel; see rule 18's lane_priority.)
 //
-// A whole-world module (module.h). Which route polygons are narrow
+// A whole-world module (module.h Module). Which route polygons are narrow
 // channels, and how wide, is the framework's channel test
 // (channel_geometry.h, config ChannelConfig, keys "rule09.*").
 // For a narrow polygon a repulsive line joins the points halfway between

@@ -9,8 +9,9 @@
 // angles to the general direction of traffic flow (10(c)); a vessel not
 // using a TSA keeps as wide a margin from it as practicable (10(h)).
 //
-// A general module. Lanes (scenario.h Tsa): lane 1 lies to the right of the
-// centre line seen along angle_rad and carries traffic along angle_rad,
+// A whole-world module (module.h Module). Lanes (scenario.h Tsa): lane 1
+// lies to the right of the centre line seen along angle_rad and carries
+// traffic along angle_rad,
 // lane 2 the other side, traffic along angle_rad + pi; the separation zone of
 // separation_width_m lies between them.
 // First, per TSA, whether it concerns own ship at all: its intended path
