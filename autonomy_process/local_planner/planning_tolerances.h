@@ -23,4 +23,19 @@ inline constexpr double kStepFloor_s = 1e-3;
 // A force (field gradient) with a squared norm below this is none [1/m^2].
 inline constexpr double kForceSq = 1e-12;
 
+// Floor of the alteration step of the rule-8 manoeuvre search [rad]: the
+// candidate loop always advances.
+inline constexpr double kAlterationStepFloor_rad = 1e-3;
+// Floor of a distance used as a divisor, and the length below which a
+// direction is undefined, in manoeuvre planning [m] (1 um).
+inline constexpr double kDistanceFloor_m = 1e-6;
+// A predicted heading within this of its course is steady on it [rad].
+inline constexpr double kHeadingSettled_rad = 1e-6;
+// The cross product of a unit direction and a velocity below this: the
+// track and the motion are parallel (they never cross) [m/s].
+inline constexpr double kParallelRate_mps = 1e-9;
+// A component of a unit vector below this is none (a push neither to port
+// nor to starboard) [-].
+inline constexpr double kUnitComponent = 1e-6;
+
 }  // namespace helmsman::tol

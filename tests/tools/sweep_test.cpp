@@ -7,6 +7,8 @@
 
 #include "tools/lib/expectations.h"
 
+#include "autonomy_process/local_planner/rules/rule17_not_acting_time.h"
+
 #include "common/scenario_loader.h"
 
 #include <catch2/catch.hpp>
@@ -328,4 +330,30 @@ TEST_CASE("sweep: results.tsv round trip and a malformed line", "[tools][sweep]"
                                                }(),
                                                false));
   CHECK_THROWS_WITH(parse_results_tsv("h\na\tb\n", "r.tsv"), Catch::Contains("r.tsv:2"));
+}
+
+TEST_CASE("sweep: the stand-on window ends at the planner's 17(a)(ii) time", "[tools][sweep]") {
+  // Deep sea, a 250 m ship at 7.5 m/s meeting a 250 m one: the planner's
+  // rule17_not_acting_tcpa_s with d_cpa_max 1 NM (>= 3 x 500 m) is
+  // 30 deg / omega + 1852 m / (7.5 m/s sin 30 deg) = 61.1 + 493.9 s.
+  const SweepCase& c = find_case("deep_sea-b015-c270-k0.5-power");
+  const ScaleSpec& spec = scale_spec(c.scale);
+  const double t_na = rule17_not_acting_tcpa_s(1.0, 0.5236, spec.own.omega_max_radps, 7.5, 1852.0);
+  CHECK(t_na == Approx(555.0).margin(1.0));
+  bool found = false;
+  for (const SweepExpectation& e : c.expectations) {
+    if (e.kind != "stand_on") continue;
+    found = true;
+    for (const auto& [k, v] : e.fields)
+      if (k == "until_tcpa_s") CHECK(std::stod(v) == Approx(std::ceil(t_na)));
+  }
+  CHECK(found);
+  // Thesis scale (40 m craft, 10 m/s, omega 0.1 rad/s, a 40 m target):
+  // d_cpa_max 3 x 80 m: 5.2 + 48 s, later than the last moment (pi /
+  // omega = 31.4 s), so the window ends there.
+  const SweepCase& t = find_case("thesis-b060-c270-k1.5-power");
+  for (const SweepExpectation& e : t.expectations)
+    if (e.kind == "stand_on")
+      for (const auto& [k, v] : e.fields)
+        if (k == "until_tcpa_s") CHECK(std::stod(v) == Approx(std::ceil(0.5236 / 0.1 + 240.0 / (10.0 * std::sin(0.5236)))));
 }

@@ -1,5 +1,8 @@
 #include "tools/lib/sweep.h"
 
+#include "autonomy_process/local_planner/rules/rule17_not_acting_time.h"
+#include "common/planner_params.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -198,6 +201,26 @@ SweepExpectation ex(std::string kind, std::string other, std::vector<std::pair<s
   return {std::move(kind), std::move(other), std::move(fields), std::move(reason)};
 }
 
+// [s] the t_cpa from which the stand-on vessel may act for target t (rule
+// 17(a)(ii)): the planner's own time (rule17_not_acting_time.h, with the
+// planner's defaults, which the sweep's scenarios do not change), or the
+// last-moment phase when that comes earlier. Own stands on while t_cpa is
+// above it.
+double stand_on_until_tcpa_s(const ScaleSpec& spec, const SweepTarget& t, double own_speed_mps) {
+  const std::map<std::string, double> defaults;
+  const auto param = [&](const char* key) { return planner_param(defaults, key); };
+  const double size_own = std::max(spec.own.length_m, spec.own.beam_m);
+  const double size_other = std::max(t.cls.length_m, t.cls.beam_m);
+  // SituationConfig::d_cpa_max_m in open water.
+  const double floor_m = spec.own.length_m >= param("situation.deep_sea_length_m") ? param("situation.deep_sea_cpa_m") : 0.0;
+  const double d_cpa_max = std::max(param("situation.d_cpa_max_sizes") * (size_own + size_other), floor_m);
+  const double v = std::max(std::fabs(own_speed_mps), param("situation.reaim_speed_ratio") * spec.speed_mps);
+  const double t_na = rule17_not_acting_tcpa_s(param("rule17.not_acting_time_factor"),
+                                               param("situation.act_alteration_rad"), spec.own.omega_max_radps, v,
+                                               d_cpa_max);
+  return std::max(spec.last_moment_tcpa_s(), std::isfinite(t_na) ? t_na : 0.0);
+}
+
 bool crossing_from_starboard(const EncounterRole& r) {
   return r.target_on_starboard && !r.head_on && !r.own_overtaking && !r.target_overtaking;
 }
@@ -247,9 +270,12 @@ void add_expectations(SweepCase& c, const ScaleSpec& spec) {
     // own manoeuvre before it (own's way back to its goal afterwards may lie
     // to port of its start heading).
     const bool met_first = !first_act || first_act == &t || t.meet_time_s <= first_act->meet_time_s;
-    if (r.role == SweepRole::stand_on && !first_act)
-      out.push_back(ex("stand_on", t.name, {{"until_tcpa_s", lm}},
-                       "rule 17(a)(i): keep course and speed until the last-moment phase (t_cpa " + lm + " s)"));
+    if (r.role == SweepRole::stand_on && !first_act) {
+      const std::string until = f0(std::ceil(stand_on_until_tcpa_s(spec, t, c.own_speed_mps)));
+      out.push_back(ex("stand_on", t.name, {{"until_tcpa_s", until}},
+                       "rule 17(a)(i): keep course and speed until the give-way vessel can no longer act alone "
+                       "(17(a)(ii): t_cpa " + until + " s, the planner's own time; last moment " + lm + " s)"));
+    }
     if (r.role == SweepRole::stand_on && !r.target_on_starboard && !r.target_overtaking && met_first)
       out.push_back(ex("no_port_turn", t.name, {},
                        "rule 17(c): no alteration to port for a vessel on own's port side"));

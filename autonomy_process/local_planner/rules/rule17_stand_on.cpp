@@ -1,6 +1,9 @@
 #include "autonomy_process/local_planner/rules/rule17_stand_on.h"
 
+#include "autonomy_process/local_planner/planning_tolerances.h"
 #include "autonomy_process/local_planner/rules/rule15_crossing.h"
+#include "autonomy_process/local_planner/rules/rule17_not_acting_time.h"
+#include "common/geometry_tolerances.h"
 #include "common/planner_params.h"
 
 #include <cmath>
@@ -39,7 +42,7 @@ std::optional<Situation> Rule17StandOn::start(const WorldView& world, const Ship
   if (!(e.cpa.d_cpa_m < limit)) return std::nullopt;
   // eq. 4.18-4.19 in time form (see header): within k radians of full-rudder
   // turning the ships meet.
-  const double omega = std::max(own_class_or_default(world).omega_max_radps, 1e-6);
+  const double omega = std::max(own_class_or_default(world).omega_max_radps, tol::kRateFloor_radps);
   if (e.cpa.t_cpa_s > cfg_.turn_time_factor / omega) return std::nullopt;
   Situation s = make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
   set_rule_memory(s, 1, 2.0);
@@ -48,16 +51,19 @@ std::optional<Situation> Rule17StandOn::start(const WorldView& world, const Ship
 
 double Rule17StandOn::not_acting_wait_s(const WorldView& world) const {
   const double omega = own_class_or_default(world).omega_max_radps;
-  if (!(omega > 1e-9)) return std::numeric_limits<double>::infinity();
+  if (!(omega > tol::kRateFloor_radps)) return std::numeric_limits<double>::infinity();
   return cfg_.not_acting_turns * cfg_.situation.act_alteration_rad / omega;
 }
 
 double Rule17StandOn::not_acting_tcpa_s(const WorldView& world, const ShipSnapshot& other) const {
   const SituationConfig& sc = cfg_.situation;
-  // act_time_s is act_time_factor x her time for a readily apparent
-  // alteration that opens d_cpa_max: take that time once.
-  const double t = sc.act_time_s(world.own, sc.d_cpa_max_m(world, other), own_class_or_default(world));
-  return sc.act_time_factor > 0.0 ? cfg_.not_acting_time_factor * t / sc.act_time_factor : 0.0;
+  const VesselClass& cls = own_class_or_default(world);
+  // Her time for a readily apparent alteration that opens d_cpa_max, once
+  // (act_time_s is act_time_factor times it); a slowed ship counts at
+  // reaim_speed_ratio v_max as act_time_s does.
+  const double v = std::max(std::abs(world.own.speed_mps), sc.reaim_speed_ratio * cls.v_max_mps);
+  return rule17_not_acting_tcpa_s(cfg_.not_acting_time_factor, sc.act_alteration_rad, cls.omega_max_radps, v,
+                                  sc.d_cpa_max_m(world, other));
 }
 
 std::optional<Situation> Rule17StandOn::start_not_acting(const WorldView& world, const ShipSnapshot& other,
@@ -72,7 +78,7 @@ std::optional<Situation> Rule17StandOn::start_not_acting(const WorldView& world,
   if (!(e.cpa.t_cpa_s < t_limit)) return std::nullopt;
   // 17(a)(ii) is the window before 17(b): at the last moment (or after a
   // 17(b) action, as the range opens) it has nothing to add.
-  const double omega = std::max(own_class_or_default(world).omega_max_radps, 1e-6);
+  const double omega = std::max(own_class_or_default(world).omega_max_radps, tol::kRateFloor_radps);
   if (!(e.cpa.t_cpa_s > cfg_.turn_time_factor / omega)) return std::nullopt;
   // Has she acted? A course or speed change since the situation began.
   const double dpsi = std::isfinite(other_heading0_rad) ? std::abs(normalize_angle(other.heading_rad - other_heading0_rad)) : 0.0;
@@ -123,8 +129,8 @@ PotentialSource line(const char* tag, const ShipSnapshot& other, double strength
 bool pushes_to_port(const ShipSnapshot& own, const Vec2& a, const Vec2& b) {
   const Vec2 q = closest_point_on_segment(own.position_m, a, b);
   const Vec2 f = own.position_m - q;
-  if (f.norm() < 1e-9) return false;
-  return f.normalized().dot(port_vector(own.heading_rad)) > 1e-6;
+  if (f.norm() < tol::kLength_m) return false;
+  return f.normalized().dot(port_vector(own.heading_rad)) > tol::kUnitComponent;
 }
 
 }  // namespace

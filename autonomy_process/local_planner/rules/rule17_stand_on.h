@@ -124,7 +124,9 @@ class Rule17StandOn : public EncounterRule {
   std::optional<Situation> start_not_acting(const WorldView& world, const ShipSnapshot& other,
                                             const Situation& stand_on, double other_heading0_rad,
                                             double other_speed0_mps, std::string* why) const;
-  // [s] t_cpa below which 17(a)(ii) applies (infinite: cannot move or turn).
+  // [s] t_cpa below which 17(a)(ii) applies (infinite: cannot move or turn):
+  // rule17_not_acting_tcpa_s (rules/rule17_not_acting_time.h), the function
+  // the encounter sweep's stand-on expectation uses too.
   double not_acting_tcpa_s(const WorldView& world, const ShipSnapshot& other) const;
   // [s] how old a stand-on situation must be before 17(a)(ii).
   double not_acting_wait_s(const WorldView& world) const;
