@@ -1,5 +1,7 @@
 #include "autonomy_process/local_planner/rules/rule08_manoeuvre.h"
 
+#include "autonomy_process/local_planner/planning_tolerances.h"
+#include "common/geometry_tolerances.h"
 #include "common/planner_params.h"
 
 #include <algorithm>
@@ -51,7 +53,7 @@ Track make_track(const ShipSnapshot& s, const Vec2& vel, double heading_rad, dou
   t.vel = vel;
   t.dir = heading_vector(heading_rad);
   t.half_m = 0.5 * sc.give_way_line_factor * s.length_m;
-  t.required_m = std::max(required_m, 1e-6);
+  t.required_m = std::max(required_m, tol::kDistanceFloor_m);
   return t;
 }
 
@@ -73,7 +75,7 @@ double course_to_target(const WorldView& world) {
   const std::optional<Vec2> tgt = next_target(world);
   if (!tgt) return world.own.heading_rad;
   const Vec2 d = *tgt - world.own.position_m;
-  return d.norm() > 1e-6 ? std::atan2(d.y(), d.x()) : world.own.heading_rad;
+  return d.norm() > tol::kDistanceFloor_m ? std::atan2(d.y(), d.x()) : world.own.heading_rad;
 }
 
 // True when own at p, steering `course` at speed v from now on, passes the
@@ -93,7 +95,7 @@ bool course_passes(const Vec2& p, double course, double v, const std::vector<Tra
     if (tr.astern) {
       // Where own's new track crosses the other's track line: ahead of it?
       const double den = cross(tr.dir, v_own);
-      if (std::abs(den) > 1e-9) {
+      if (std::abs(den) > tol::kParallelRate_mps) {
         const double s = -cross(tr.dir, p - q) / den;
         if (s > 0.0 && (p + v_own * s - q - tr.vel * s).dot(tr.dir) > 0.0) return false;
       }
@@ -102,24 +104,10 @@ bool course_passes(const Vec2& p, double course, double v, const std::vector<Tra
   return true;
 }
 
-}  // namespace
-
-LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& lq,
-                          const Rule08Config& cfg) {
-  const SituationConfig& sc = cfg.situation;
-  const ShipSnapshot& own = world.own;
-  const VesselClass& cls = own_class_or_default(world);
-  const double length = own.length_m > 0.0 ? own.length_m : cls.length_m;
-  const double beam = own.beam_m > 0.0 ? own.beam_m : cls.beam_m;
-  const double omega = std::max(cls.omega_max_radps, 1e-6);
-  const double a_up = std::max(cls.a_max_mps2, 1e-6);
-  const double a_down = std::max(std::abs(cls.a_min_mps2), 1e-6);
-  // Step: 0.1 rad of full-rate turn, 0.25 .. 2 s (1 s for 0.1 rad/s): a
-  // passing distance of hundreds of metres is sampled to a few metres.
-  const double dt = std::clamp(0.1 / omega, 0.25, 2.0);
-  const std::vector<const ShipSnapshot*> none;
-  const std::vector<const ShipSnapshot*>& others = lq.others ? *lq.others : none;
-
+// The ships the prediction moves: each demand (a mutual one also on the
+// reciprocal of the base course), then the other ships.
+std::vector<Track> leg_tracks(const std::vector<ManoeuvreDemand>& demands, const LegQuery& lq,
+                              const std::vector<const ShipSnapshot*>& others, const SituationConfig& sc) {
   std::vector<Track> tracks;
   for (size_t i = 0; i < demands.size(); ++i) {
     const ShipSnapshot& o = *demands[i].other;
@@ -142,6 +130,28 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
     t.other = static_cast<int>(j);
     tracks.push_back(t);
   }
+  return tracks;
+}
+
+}  // namespace
+
+LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& lq,
+                          const Rule08Config& cfg) {
+  const SituationConfig& sc = cfg.situation;
+  const ShipSnapshot& own = world.own;
+  const VesselClass& cls = own_class_or_default(world);
+  const double length = own.length_m > 0.0 ? own.length_m : cls.length_m;
+  const double beam = own.beam_m > 0.0 ? own.beam_m : cls.beam_m;
+  const double omega = std::max(cls.omega_max_radps, tol::kRateFloor_radps);
+  const double a_up = std::max(cls.a_max_mps2, tol::kAccelFloor_mps2);
+  const double a_down = std::max(std::abs(cls.a_min_mps2), tol::kAccelFloor_mps2);
+  // Step: 0.1 rad of full-rate turn, 0.25 .. 2 s (1 s for 0.1 rad/s): a
+  // passing distance of hundreds of metres is sampled to a few metres.
+  const double dt = std::clamp(0.1 / omega, 0.25, 2.0);
+  const std::vector<const ShipSnapshot*> none;
+  const std::vector<const ShipSnapshot*>& others = lq.others ? *lq.others : none;
+
+  const std::vector<Track> tracks = leg_tracks(demands, lq, others, sc);
 
   std::vector<const Polygon*> route;
   if (world.route && world.route->valid && world.navmesh)
@@ -164,11 +174,11 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
   double psi = own.heading_rad;
   double v = own.speed_mps;
   double course = lq.course_rad;
-  bool resumed = !lq.resume || std::abs(normalize_angle(lq.course_rad - lq.base_course_rad)) < 1e-9;
+  bool resumed = !lq.resume || std::abs(normalize_angle(lq.course_rad - lq.base_course_rad)) < tol::kAngle_rad;
   const double t_cap = sc.t_max_s;
   double t_open = -1.0;
   double t_end = 0.0;
-  for (double t = dt; t <= t_cap + 1e-9; t += dt) {
+  for (double t = dt; t <= t_cap + tol::kTime_s; t += dt) {
     t_end = t;
     const double turn = std::clamp(normalize_angle(course - psi), -omega * dt, omega * dt);
     const double v1 = v + std::clamp(lq.v_cruise_mps - v, -a_down * dt, a_up * dt);
@@ -181,8 +191,8 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
       out.t_resume_s = t;
     }
     const Vec2 v_own = heading_vector(psi) * v;
-    const bool settled = resumed && std::abs(normalize_angle(course - psi)) < 1e-6 &&
-                         std::abs(v - lq.v_cruise_mps) < 1e-6;
+    const bool settled = resumed && std::abs(normalize_angle(course - psi)) < tol::kHeadingSettled_rad &&
+                         std::abs(v - lq.v_cruise_mps) < tol::kSpeed_mps;
     bool all_open = true;
     for (size_t k = 0; k < tracks.size(); ++k) {
       const Track& tr = tracks[k];
@@ -211,7 +221,7 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
     // resolves the encounter when, steady on it at the end, every demand's
     // range opens at open_rate_frac of own's speed or more (a turn away);
     // running alongside a ship at her speed it barely changes.
-    const bool steady = std::abs(normalize_angle(course - psi)) < 1e-6;
+    const bool steady = std::abs(normalize_angle(course - psi)) < tol::kHeadingSettled_rad;
     const Vec2 v_own = heading_vector(psi) * v;
     bool opening = steady;
     for (size_t k = 0; opening && k < tracks.size(); ++k) {
@@ -219,7 +229,8 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
       if (tr.demand < 0) continue;
       const Vec2 rel = pos - (tr.p0 + tr.vel * t_end);
       const double n = rel.norm();
-      opening = n > 1e-9 && rel.dot(v_own - tr.vel) / n >= cfg.open_rate_frac * std::max(lq.v_cruise_mps, 1e-6);
+      opening = n > tol::kLength_m &&
+                rel.dot(v_own - tr.vel) / n >= cfg.open_rate_frac * std::max(lq.v_cruise_mps, tol::kSpeed_mps);
     }
     out.opens = opening;
   }
@@ -244,37 +255,19 @@ std::vector<double> Rule08Manoeuvre::resume_distances(const WorldView& world,
   // cos a) towards its old track (r = v / omega_max): the course back must
   // pass that much wider than d_pass for the whole leg to pass at d_pass.
   const VesselClass& cls = own_class_or_default(world);
-  const double r = std::abs(v_mps) / std::max(cls.omega_max_radps, 1e-6);
+  const double r = std::abs(v_mps) / std::max(cls.omega_max_radps, tol::kRateFloor_radps);
   const double swing = r * (1.0 - std::cos(std::min(std::abs(alteration_rad), 0.5 * kPi)));
   std::vector<double> out;
   for (const ManoeuvreDemand& d : demands) out.push_back(cfg_.situation.d_pass_m(world, *d.other) + swing);
   return out;
 }
 
-void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, double v_cruise) {
+LegQuery Rule08Manoeuvre::plan_query(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, double base,
+                                     double v_cruise, const std::vector<const ShipSnapshot*>& others) const {
   const SituationConfig& sc = cfg_.situation;
-  const ShipSnapshot& own = world.own;
-  const double base = state_.phase == ManoeuvrePhase::none ? course_to_target(world) : state_.base_course_rad;
-
-  std::vector<double> required;
-  bool port_ok = true;
-  for (const ManoeuvreDemand& d : demands) {
-    required.push_back(sc.d_pass_m(world, *d.other));
-    if (d.passing.starboard_only) port_ok = false;
-  }
-  // Other ships within eq. 4.12 range: a manoeuvre must not bring them
-  // closer than d_cpa_max, or than they come on the base course anyway.
-  std::vector<const ShipSnapshot*> others;
-  for (const ShipSnapshot& o : world.others) {
-    if (o.name == own.name) continue;
-    bool demanded = false;
-    for (const ManoeuvreDemand& d : demands) demanded = demanded || d.other->name == o.name;
-    if (demanded || (o.position_m - own.position_m).norm() > sc.d_max_m(own, o)) continue;
-    others.push_back(&o);
-  }
   LegQuery q;
   q.base_course_rad = base;
-  q.required_m = required;
+  for (const ManoeuvreDemand& d : demands) q.required_m.push_back(sc.d_pass_m(world, *d.other));
   q.others = &others;
   q.others_required_m.assign(others.size(), 1.0);
   if (!others.empty()) {
@@ -283,15 +276,15 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
     q.v_cruise_mps = v_cruise;
     const LegPrediction b = predict_leg(world, demands, q, cfg_);
     for (size_t j = 0; j < others.size(); ++j)
-      q.others_required_m[j] = std::min(sc.d_cpa_max_m(world, *others[j]), 0.999 * b.others_min_distance_m[j]);
+      q.others_required_m[j] =
+          std::min(sc.d_cpa_max_m(world, *others[j]), kOthersNoCloserRatio * b.others_min_distance_m[j]);
   }
+  return q;
+}
 
+std::vector<Rule08Manoeuvre::Candidate> Rule08Manoeuvre::plan_candidates(bool port_ok) const {
   // Candidates by cost: 0, then act_alteration .. max_alteration to
   // starboard (cost a) and, where allowed, to port (cost penalty x a).
-  struct Cand {
-    double alteration;
-    double cost;
-  };
   // Re-planned in the middle of a manoeuvre (a ship joined, the leg no
   // longer holds), a change from the present alteration costs
   // change_penalty per radian as well: rule 8(b), no succession of
@@ -300,80 +293,78 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
   const bool in_manoeuvre = state_.phase != ManoeuvrePhase::none;
   const double a_now = state_.phase == ManoeuvrePhase::alter ? state_.alteration_rad : 0.0;
   const auto change = [&](double a) { return in_manoeuvre ? cfg_.change_penalty * std::abs(a - a_now) : 0.0; };
-  std::vector<Cand> cands = {{0.0, change(0.0)}};
-  const double step = std::max(cfg_.alteration_step_rad, 1e-3);
-  for (double a = sc.act_alteration_rad; a <= cfg_.max_alteration_rad + 1e-9; a += step) {
+  std::vector<Candidate> cands = {{0.0, change(0.0)}};
+  const double step = std::max(cfg_.alteration_step_rad, tol::kAlterationStepFloor_rad);
+  for (double a = cfg_.situation.act_alteration_rad; a <= cfg_.max_alteration_rad + tol::kAngle_rad; a += step) {
     cands.push_back({-a, a + change(-a)});
     if (port_ok) cands.push_back({a, cfg_.port_penalty * a + change(a)});
   }
   // Stable: equal costs keep starboard first.
-  std::stable_sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) { return x.cost < y.cost - 1e-9; });
+  std::stable_sort(cands.begin(), cands.end(),
+                   [](const Candidate& x, const Candidate& y) { return x.cost < y.cost - tol::kCostTie; });
+  return cands;
+}
 
-  struct Best {
-    bool found = false;
-    bool feasible = false;
-    double alteration = 0.0, speed = 0.0, score = -1.0, t_open = 0.0;
-    std::vector<double> min_m;
-    bool opens = false;
-  };
-  // Per speed: the cheapest leg that passes everyone at d_pass; when none
-  // does (the other is closer than d_pass already, narrow water), the
-  // cheapest that comes within 5 % of the best achievable score, so that the
+Rule08Manoeuvre::LegChoice Rule08Manoeuvre::search_legs(const WorldView& world,
+                                                        const std::vector<ManoeuvreDemand>& demands,
+                                                        const std::vector<Candidate>& cands, LegQuery& q,
+                                                        double v_cruise, double ratio) const {
+  // The cheapest leg that passes everyone at d_pass; when none does (the
+  // other is closer than d_pass already, narrow water), the cheapest that
+  // comes within kNearBestFrac of the best achievable score, so that the
   // alteration stays what is needed rather than the largest that scores a
   // little better.
-  const auto search = [&](double ratio) {
-    q.v_cruise_mps = v_cruise * ratio;
-    std::vector<std::pair<const Cand*, LegPrediction>> legs;
-    double top = -1.0;
-    for (const Cand& c : cands) {
-      q.course_rad = base + c.alteration;
-      q.resume = true;
-      q.resume_m = resume_distances(world, demands, c.alteration, q.v_cruise_mps);
-      LegPrediction p = predict_leg(world, demands, q, cfg_);
-      if (!p.in_route) continue;
-      if (p.score >= 1.0 && p.opens) return Best{true, true, c.alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens};
-      top = std::max(top, p.score);
-      legs.emplace_back(&c, std::move(p));
-    }
-    // Legs on which the ranges open rank first: one that only runs
-    // alongside (never opens) is taken when nothing else is left.
-    for (int pass = 0; pass < 2; ++pass) {
-      double best_top = -1.0;
-      for (const auto& [c, p] : legs)
-        if (p.opens || pass == 1) best_top = std::max(best_top, p.score);
-      for (const auto& [c, p] : legs)
-        if ((p.opens || pass == 1) && p.score >= 0.95 * best_top)
-          return Best{true, false, c->alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens};
-    }
-    (void)top;
-    return Best{};
-  };
-  Best best = search(1.0);
-  // Rule 8(e): slacken speed only when no course alteration suffices and
-  // that helps: the slow leg passes at d_pass, or 0.1 of it wider.
-  if (!best.feasible && cfg_.slow_speed_ratio < 1.0) {
-    const Best slow = search(cfg_.slow_speed_ratio);
-    if (slow.found && (!best.found || slow.feasible || slow.score > best.score + 0.1)) best = slow;
+  q.v_cruise_mps = v_cruise * ratio;
+  std::vector<std::pair<const Candidate*, LegPrediction>> legs;
+  for (const Candidate& c : cands) {
+    q.course_rad = q.base_course_rad + c.alteration;
+    q.resume = true;
+    q.resume_m = resume_distances(world, demands, c.alteration, q.v_cruise_mps);
+    LegPrediction p = predict_leg(world, demands, q, cfg_);
+    if (!p.in_route) continue;
+    if (p.score >= 1.0 && p.opens)
+      return LegChoice{true, true, c.alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens};
+    legs.emplace_back(&c, std::move(p));
   }
-  if (state_.phase != ManoeuvrePhase::none && !best.feasible) {
-    // Nothing passes at d_pass (narrow water, several ships): keep the leg
-    // in hand unless another is clearly better (0.1 of d_pass), rather than
-    // a new "best" every cycle (rule 8(b): no succession of alterations).
-    LegQuery qi = q;
-    qi.course_rad = state_.course_rad;
-    qi.v_cruise_mps = std::min(v_cruise, state_.speed_limit_mps);
-    qi.resume = state_.phase == ManoeuvrePhase::alter;
-    qi.resume_m = resume_distances(world, demands, state_.alteration_rad, qi.v_cruise_mps);
-    const LegPrediction inc = predict_leg(world, demands, qi, cfg_);
-    if (inc.in_route && !(best.found && (best.score > inc.score + 0.1 || (best.opens && !inc.opens)))) {
-      state_.t_open_s = inc.t_open_s;
-      state_.score = inc.score;
-      return;
-    }
+  // Legs on which the ranges open rank first: one that only runs
+  // alongside (never opens) is taken when nothing else is left.
+  for (int pass = 0; pass < 2; ++pass) {
+    double best_top = -1.0;
+    for (const auto& [c, p] : legs)
+      if (p.opens || pass == 1) best_top = std::max(best_top, p.score);
+    for (const auto& [c, p] : legs)
+      if ((p.opens || pass == 1) && p.score >= kNearBestFrac * best_top)
+        return LegChoice{true, false, c->alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens};
   }
+  return LegChoice{};
+}
+
+bool Rule08Manoeuvre::keep_present_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
+                                       const LegQuery& q, double v_cruise, const LegChoice& best) {
+  if (state_.phase == ManoeuvrePhase::none || best.feasible) return false;
+  // Nothing passes at d_pass (narrow water, several ships): keep the leg
+  // in hand unless another is clearly better (kScoreHysteresis of d_pass),
+  // rather than a new "best" every cycle (rule 8(b): no succession of
+  // alterations).
+  LegQuery qi = q;
+  qi.course_rad = state_.course_rad;
+  qi.v_cruise_mps = std::min(v_cruise, state_.speed_limit_mps);
+  qi.resume = state_.phase == ManoeuvrePhase::alter;
+  qi.resume_m = resume_distances(world, demands, state_.alteration_rad, qi.v_cruise_mps);
+  const LegPrediction inc = predict_leg(world, demands, qi, cfg_);
+  if (inc.in_route &&
+      !(best.found && (best.score > inc.score + kScoreHysteresis || (best.opens && !inc.opens)))) {
+    state_.t_open_s = inc.t_open_s;
+    state_.score = inc.score;
+    return true;
+  }
+  return false;
+}
+
+void Rule08Manoeuvre::start_leg(const WorldView& world, double base, double v_cruise, const LegChoice& best) {
   ManoeuvreState s;
   s.base_course_rad = base;
-  s.anchor_m = own.position_m;
+  s.anchor_m = world.own.position_m;
   s.altered = state_.altered;
   s.plans = state_.plans + 1;
   s.predicted_m = best.min_m;
@@ -395,6 +386,36 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
     s.score = best.score;
   }
   state_ = s;
+}
+
+void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, double v_cruise) {
+  const SituationConfig& sc = cfg_.situation;
+  const ShipSnapshot& own = world.own;
+  const double base = state_.phase == ManoeuvrePhase::none ? course_to_target(world) : state_.base_course_rad;
+  bool port_ok = true;
+  for (const ManoeuvreDemand& d : demands)
+    if (d.passing.starboard_only) port_ok = false;
+  // Other ships within eq. 4.12 range: a manoeuvre must not bring them
+  // closer than d_cpa_max, or than they come on the base course anyway.
+  std::vector<const ShipSnapshot*> others;
+  for (const ShipSnapshot& o : world.others) {
+    if (o.name == own.name) continue;
+    bool demanded = false;
+    for (const ManoeuvreDemand& d : demands) demanded = demanded || d.other->name == o.name;
+    if (demanded || (o.position_m - own.position_m).norm() > sc.d_max_m(own, o)) continue;
+    others.push_back(&o);
+  }
+  LegQuery q = plan_query(world, demands, base, v_cruise, others);
+  const std::vector<Candidate> cands = plan_candidates(port_ok);
+  LegChoice best = search_legs(world, demands, cands, q, v_cruise, 1.0);
+  // Rule 8(e): slacken speed only when no course alteration suffices and
+  // that helps: the slow leg passes at d_pass, or kScoreHysteresis of it wider.
+  if (!best.feasible && cfg_.slow_speed_ratio < 1.0) {
+    const LegChoice slow = search_legs(world, demands, cands, q, v_cruise, cfg_.slow_speed_ratio);
+    if (slow.found && (!best.found || slow.feasible || slow.score > best.score + kScoreHysteresis)) best = slow;
+  }
+  if (keep_present_leg(world, demands, q, v_cruise, best)) return;
+  start_leg(world, base, v_cruise, best);
 }
 
 void Rule08Manoeuvre::process(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
@@ -433,9 +454,9 @@ void Rule08Manoeuvre::process(const WorldView& world, const std::vector<Manoeuvr
     q.resume = false;
     const LegPrediction p = predict_leg(world, demands, q, cfg_);
     // A leg that was the best achievable (no leg passes at d_pass) is kept
-    // while it holds what it held at first, within 0.1: re-planning it every
+    // while it holds what it held at first, within kScoreHysteresis: re-planning it every
     // cycle would cost the whole search each time and gain nothing.
-    if (std::isnan(state_.hold_min)) state_.hold_min = std::min(1.0, p.score - 0.1);
+    if (std::isnan(state_.hold_min)) state_.hold_min = std::min(1.0, p.score - kScoreHysteresis);
     const bool holds = p.score >= state_.hold_min;
     if (!p.in_route || !holds) {
       need_plan = true;

@@ -192,8 +192,50 @@ class Rule08Manoeuvre {
   const Rule08Config& config() const { return cfg_; }
   void clear() { state_ = {}; }
 
+  // Hysteresis of the choice between legs, in units of the score (predicted
+  // distance / required distance, 1 = passes at the required distance):
+  // When no leg passes at d_pass, a new leg replaces the one in hand, and a
+  // slow leg a full-speed one, only when it scores this much more; a leg that
+  // was only the best achievable is kept while it holds what it held at its
+  // first check less this. 0.1 of d_pass: about one alteration step's worth
+  // of passing distance, so that no new "best" is taken every cycle (rule
+  // 8(b): no succession of alterations).
+  static constexpr double kScoreHysteresis = 0.1;
+  // When no leg passes at d_pass: the cheapest leg scoring at least this
+  // fraction of the best achievable score is taken (the alteration that is
+  // needed, not the largest that scores a little better).
+  static constexpr double kNearBestFrac = 0.95;
+  // Ships that are no demand must not come closer than on the base course:
+  // their required distance is this fraction of that distance (just below
+  // it, so that the base course itself scores at least 1 for them).
+  static constexpr double kOthersNoCloserRatio = 0.999;
+
  private:
+  struct Candidate {
+    double alteration;  // [rad] signed, < 0 to starboard
+    double cost;        // [rad] alteration, penalties included
+  };
+  struct LegChoice {
+    bool found = false;     // some leg stays inside the route
+    bool feasible = false;  // it passes every demand at d_pass and opens
+    double alteration = 0.0, speed = 0.0, score = -1.0, t_open = 0.0;
+    std::vector<double> min_m;
+    bool opens = false;
+  };
+  // The re-plan in stages: the query (required distances, the other ships'
+  // distances on the base course), the candidate alterations by cost, the
+  // search at one speed ratio, keeping the present leg when nothing passes
+  // at d_pass, and starting the chosen leg.
   void plan(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, double v_cruise);
+  LegQuery plan_query(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, double base,
+                      double v_cruise, const std::vector<const ShipSnapshot*>& others) const;
+  std::vector<Candidate> plan_candidates(bool port_ok) const;
+  LegChoice search_legs(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
+                        const std::vector<Candidate>& cands, LegQuery& q, double v_cruise, double ratio) const;
+  // True (and the state updated) when the present leg is kept.
+  bool keep_present_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& q,
+                        double v_cruise, const LegChoice& best);
+  void start_leg(const WorldView& world, double base, double v_cruise, const LegChoice& best);
   // Per demand: d_pass plus the swing of turning back through the
   // alteration at speed v (where the prediction resumes the base course).
   std::vector<double> resume_distances(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
