@@ -104,10 +104,18 @@ bool Rule17StandOn::by_manoeuvre(const Situation& s) const {
 }
 
 bool Rule17StandOn::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
+  // "Left behind" (fig. 4.24: own ahead of the other by d_ofs) ends the
+  // danger only once the range opens. A faster ship closing from astern or
+  // the quarter is "behind" own all the way to the CPA: that test ended the
+  // 17(a)(ii) action the cycle it began, and let 17(b) start only with her
+  // within d_ofs of own's stern, where own's turn left 1-1.6 lengths.
+  const bool approaching = is_approaching(world.own, other);
+  const bool clear = past_and_clear(world, other, cfg_.situation) ||
+                     (!approaching && left_behind(world, other, cfg_.situation.d_ofs_m(world.own, other)));
   // One manoeuvre: it lasts until past and clear; ended when the range
   // first opened, own steered back at once and the action began again.
-  if (by_manoeuvre(s)) return common_end(world, other, cfg_.situation);
-  return !is_approaching(world.own, other) || common_end(world, other, cfg_.situation);
+  if (by_manoeuvre(s)) return clear;
+  return !approaching || clear;
 }
 
 namespace {

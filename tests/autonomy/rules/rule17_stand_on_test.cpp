@@ -61,6 +61,21 @@ TEST_CASE("Rule 17 end: the range opens (alg. 7 lines), past and clear (one mano
     w.view.others[0].position_m = {-400, 30};
     CHECK(r.end(w.view, w.other(), s));
   }
+  SECTION("a faster ship closing from astern: own is ahead of her, but nothing has passed") {
+    // 15 m/s from 300 m astern on own's track line (own 10 m/s): own is
+    // "ahead by d_ofs" all the way to the CPA; the range still closes.
+    TestWorld astern(ship("own", 0, 0, 0.0, 10.0), {ship("other", -300, -10, 0.0, 15.0)});
+    Rule17Config c;
+    c.manoeuvre = false;
+    CHECK_FALSE(Rule17StandOn(c).end(astern.view, astern.other(), s));
+    set_rule_memory(s, 1, 1.0);
+    CHECK_FALSE(Rule17StandOn().end(astern.view, astern.other(), s));
+    // 17(b) starts 20 s (k / omega_max) before the CPA and is not ended at once.
+    TestWorld close(ship("own", 0, 0, 0.0, 10.0), {ship("other", -90, -10, 0.0, 15.0)});
+    const auto s17 = Rule17StandOn().start(close.view, close.other());
+    REQUIRE(s17);
+    CHECK_FALSE(Rule17StandOn().end(close.view, close.other(), *s17));
+  }
 }
 
 TEST_CASE("Rule 17(a)(ii): the give-way ship is not acting", "[rule17]") {
