@@ -175,7 +175,9 @@ TEST_CASE("sweep: each role brings its expectations", "[tools][sweep]") {
     CHECK(has_kind(c, "goal_reached"));
     if (r.label == "give-way rule 15") {
       CHECK(has_kind(c, "passes_astern", "t1"));
-      CHECK(has_kind(c, "first_turn"));
+      // Starboard for a ship forward of the beam; abaft it no side (a turn
+      // away, to port, is the practice there).
+      CHECK(has_kind(c, "first_turn") == r.target_forward_of_beam);
       CHECK(has_kind(c, "early_action", "t1"));
       CHECK(has_kind(c, "no_snaking"));
       CHECK(has_kind(c, "returns_to_goal", "t1"));

@@ -227,9 +227,17 @@ bool crossing_from_starboard(const EncounterRole& r) {
 
 // Own must alter to starboard for this target (rule 14; rule 15 give way;
 // rule 18 with the target on the starboard side or ahead, rule 8 practice).
+// Not for a target abaft own's beam (a faster ship crossing from the
+// starboard quarter): a turn to starboard heads towards her, crossing her
+// bow or running alongside. The seamanlike action is a substantial
+// alteration away from her, to port: it keeps her abaft the beam, opens the
+// range at once and lets her cross ahead (own passes astern of her, as rule
+// 15 asks); rule 19(d)(ii) forbids only a turn towards a ship abaft the
+// beam. So no side is prescribed there; early_action (a 30 deg alteration)
+// and passes_astern still apply.
 bool demands_starboard(const EncounterRole& r) {
   if (r.role != SweepRole::give_way || r.own_overtaking) return false;
-  return r.head_on || r.target_on_starboard;
+  return r.head_on || (r.target_on_starboard && r.target_forward_of_beam);
 }
 
 // Own manoeuvres for this target (gives way, or rule 19 avoiding action).
