@@ -76,7 +76,7 @@ TEST_CASE("Rule 17 end: the range opens (alg. 7 lines), past and clear (one mano
     Rule17Config c;
     c.manoeuvre = false;
     CHECK_FALSE(Rule17StandOn(c).end(astern.view, astern.other(), s));
-    set_rule_memory(s, 1, 1.0);
+    set_rule_state(s, Rule17State{Rule17State::Start::not_acting});
     CHECK_FALSE(Rule17StandOn().end(astern.view, astern.other(), s));
     // 17(b) starts 20 s (k / omega_max) before the CPA and is not ended at once.
     TestWorld close(ship("own", 0, 0, 0.0, 10.0), {ship("other", -90, -10, 0.0, 15.0)});
