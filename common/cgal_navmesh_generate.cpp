@@ -819,7 +819,7 @@ std::vector<std::vector<int>> repair_for_validation(std::vector<std::vector<int>
     for (const auto& p : polys)
       for (int id : p) lo = lo.cwiseMin(vpos[id]), hi = hi.cwiseMax(vpos[id]);
     if (!(lo.x() <= hi.x())) return 0.0;
-    return NavMesh::kRelativeTolerance * std::max((hi - lo).norm(), 1.0);
+    return tol::mesh_tolerance_m((hi - lo).norm());
   };
   const double eps0 = tolerance();
   if (eps0 == 0.0) return polys;
@@ -1079,7 +1079,7 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
     grid.keep_off_m = cfg.steiner_keep_off_ratio * grid.spacing_m;
   }
   // The NavMesh tolerance of any mesh inside the area is at most this.
-  const double sliver_tol_m = NavMesh::kRelativeTolerance * std::max((hi - lo).norm(), 1.0);
+  const double sliver_tol_m = tol::mesh_tolerance_m((hi - lo).norm());
   WaterTriangles wt = triangulate<FastCDT>(sorted, rule, tol_m, sliver_tol_m, grid);
   const bool exact = !wt.faithful;
   if (exact) wt = triangulate<ExactCDT>(sorted, rule, tol_m, sliver_tol_m, grid);

@@ -1,4 +1,5 @@
 #include "common/geometry.h"
+#include "common/geometry_tolerances.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -107,7 +108,7 @@ bool is_convex(const Polygon& poly) {
 
 Vec2 centroid(const Polygon& poly) {
   const double a = signed_area(poly);
-  if (std::abs(a) < 1e-12) {
+  if (std::abs(a) < tol::kCentroidArea_m2) {
     Vec2 m = Vec2::Zero();
     for (const Vec2& p : poly) m += p;
     return poly.empty() ? m : Vec2(m / static_cast<double>(poly.size()));

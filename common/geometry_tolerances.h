@@ -21,4 +21,29 @@ inline constexpr double kAngle_rad = 1e-9;
 // a whole number as that number, so rounding does not add a piece [-].
 inline constexpr double kCeilSlack = 1e-9;
 
+// A parameter along a segment within this of [0, 1] is on the segment, its
+// ends included, so a crossing exactly at a vertex is not missed [-].
+inline constexpr double kSegmentParam = 1e-9;
+// Two points (waypoints, polyline or coast vertices) closer than this are
+// one [m]. 1 um: far below any ship, far above the rounding at 100 km.
+inline constexpr double kPoint_m = 1e-6;
+// A point within this fraction of a rectangle's size from its edge is on
+// the edge (clipping a coast to the sea rectangle) [-].
+inline constexpr double kEdgeRelative = 1e-6;
+// A polygon with |area| below this has no area centroid; the mean of its
+// vertices stands in [m^2].
+inline constexpr double kCentroidArea_m2 = 1e-12;
+// Two times closer than this are the same [s] (1 ns): times of a log, a
+// scenario or a tick count, compared after sums of steps that round.
+inline constexpr double kSimTime_s = 1e-9;
+// Two ratios (or lengths relative to each other) within this are a tie [-].
+inline constexpr double kRelativeTie = 1e-9;
+// A velocity difference with a squared norm below this is none: two ships
+// on the same velocity have no closest approach [m^2/s^2].
+inline constexpr double kVelocitySq_m2ps2 = 1e-12;
+
+// Slack of a time taken from a utime [s]: utimes round tick * dt to the
+// microsecond, so a time 1 us short of a multiple still reaches it.
+inline constexpr double kUtimeRounding_s = 1e-6;
+
 }  // namespace helmsman::tol

@@ -18,4 +18,9 @@ inline double mesh_tolerance_m(double bbox_diagonal_m) {
   return kMeshRelative * std::max(bbox_diagonal_m, 1.0);
 }
 
+// Slack of snapping a route or a plan to the mesh [m]: a thousand mesh
+// tolerances (so still 1e-6 of the mesh size), at least 1 um for a mesh
+// without size (or no mesh, tolerance 0).
+inline double snap_slack_m(double mesh_tolerance_m) { return std::max(1e3 * mesh_tolerance_m, 1e-6); }
+
 }  // namespace helmsman::tol

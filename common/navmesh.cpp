@@ -199,7 +199,7 @@ NavMesh::NavMesh(std::vector<Polygon> polygons) : polygons_(std::move(polygons))
     }
   }
   if (!(lo.x() <= hi.x())) lo = hi = Vec2::Zero();
-  eps_m_ = kRelativeTolerance * std::max((hi - lo).norm(), 1.0);
+  eps_m_ = tol::mesh_tolerance_m((hi - lo).norm());
 
   // 1. Each polygon on its own; clockwise ones are reversed. orig_index maps
   //    a normalised vertex index back to the user's for error messages.

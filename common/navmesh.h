@@ -5,6 +5,7 @@
 #pragma once
 
 #include "common/geometry.h"
+#include "common/mesh_tolerances.h"
 
 #include <cstdint>
 #include <stdexcept>
@@ -63,9 +64,7 @@ class NavMesh {
  public:
   // Geometric tolerance of validation, vertex matching and point location,
   // relative to the mesh size (diagonal of its bounding box): [-] > 0.
-  // 1e-9 of a 10 km sea is 10 um, far below any drawing or ship scale, far
-  // above the rounding of double coordinates (~1e-16 relative).
-  static constexpr double kRelativeTolerance = 1e-9;
+  static constexpr double kRelativeTolerance = tol::kMeshRelative;
 
   NavMesh() = default;
   // Validates (each polygon convex with >= 3 points, counter-clockwise after

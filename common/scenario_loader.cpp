@@ -2,6 +2,7 @@
 
 #include "common/navmesh.h"
 #include "common/planner_params.h"
+#include "common/geometry_tolerances.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -184,7 +185,7 @@ double read_sight_ratio(const Field& f, double dflt) {
 Polygon read_polygon(const Field& f) {
   Polygon poly = f.points(3);
   if (const auto problem = polygon_simplicity_problem(poly)) f.fail("polygon is not simple: " + *problem);
-  if (std::abs(signed_area(poly)) <= 1e-9) f.fail("polygon has zero area");
+  if (std::abs(signed_area(poly)) <= tol::kArea_m2) f.fail("polygon has zero area");
   if (signed_area(poly) < 0.0) std::reverse(poly.begin(), poly.end());
   return poly;
 }

@@ -5,6 +5,7 @@
 #include "helmsman/heartbeat_t.hpp"
 #include "helmsman/scenario_t.hpp"
 #include "helmsman/world_state_t.hpp"
+#include "common/messages.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -140,7 +141,7 @@ void BusLogger::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& ch
     world_state_t ws;
     if (guard_.decode(channel, rbuf->data, rbuf->data_size, ws)) {
       status_.tick = ws.tick;
-      status_.sim_time_s = static_cast<double>(ws.utime) * 1e-6;
+      status_.sim_time_s = to_seconds(ws.utime);
       if (!ack_run_id_.empty() && ws.run_id == ack_run_id_) {
         last_tick_ = ws.tick;
         publish_heartbeat(heartbeat_t::STATE_RUNNING);

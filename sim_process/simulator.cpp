@@ -2,6 +2,7 @@
 
 #include "common/control_ack.h"
 #include "common/lag_stats.h"
+#include "common/geometry_tolerances.h"
 #include "common/messages.h"
 #include "sim_process/sim_channels.h"
 
@@ -91,7 +92,7 @@ Simulator::Simulator(Scenario scenario, SimConfig config, SimBus& bus)
   speed_factor_ = run.speed_factor;
   // Ticks until run.duration_s; the small tolerance keeps 300 s / 0.1 s at
   // 3000 ticks despite rounding.
-  final_tick_ = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(run.duration_s / dt_s_ - 1e-9)));
+  final_tick_ = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(run.duration_s / dt_s_ - tol::kCeilSlack)));
   land_ = LandModel(scenario_.area_length_m, scenario_.area_width_m, scenario_.land);
 
   for (const auto& [name, c] : scenario_.classes) check_class(c, name);
@@ -475,7 +476,7 @@ bool Simulator::check_autonomy_alive(double now_s) {
 
 void Simulator::measure_lag() {
   const RunSettings& run = scenario_.run;
-  const int64_t after_ticks = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(run.lag_warning_after_s / dt_s_ - 1e-9)));
+  const int64_t after_ticks = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(run.lag_warning_after_s / dt_s_ - tol::kCeilSlack)));
   for (SimShip& s : ships_) {
     if (!autonomy_drives(s) || s.collided) continue;
     const int64_t answered = s.last_command_tick >= 0 ? s.last_command_tick : s.driven_since_tick;
@@ -701,7 +702,7 @@ void Simulator::phase_environment(TickContext& ctx) {
 
 bool Simulator::apply_due_environment_changes(double t_s, std::string* what) {
   const auto& changes = scenario_.environment_changes;
-  const double tolerance_s = 1e-9 * dt_s_;  // a change at 1.0 s is due at tick 10 despite 10 * 0.1 != 1.0
+  const double tolerance_s = tol::kCeilSlack * dt_s_;  // a change at 1.0 s is due at tick 10 despite 10 * 0.1 != 1.0
   bool any = false;
   while (next_env_change_ < changes.size() && changes[next_env_change_].t_s <= t_s + tolerance_s) {
     const EnvironmentChange& c = changes[next_env_change_++];

@@ -7,6 +7,7 @@
 
 #include "helmsman/heartbeat_t.hpp"
 #include "helmsman/sim_control_t.hpp"
+#include "common/messages.h"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
     lcm::Subscription* sub = lcm.subscribeFunction(channels::kSimControl, &on_control, &ctx);
     if (!args.flag("--quiet"))
       std::cout << "helmsman_replay: run " << log.run_id << ", " << log.events.size() << " events, sim time "
-                << log.first_utime * 1e-6 << " to " << log.last_utime * 1e-6 << " s, speed " << speed << std::endl;
+                << to_seconds(log.first_utime) << " to " << to_seconds(log.last_utime) << " s, speed " << speed << std::endl;
     r.start(start_s >= 0 ? static_cast<int64_t>(std::llround(start_s * 1e6)) : log.first_utime, args.flag("--paused"),
             now_s());
     heartbeat_t hb{};
@@ -102,7 +103,7 @@ int main(int argc, char** argv) {
     }
     lcm.unsubscribe(sub);
     if (!args.flag("--quiet"))
-      std::cout << "helmsman_replay: done at sim time " << r.position_utime() * 1e-6 << " s" << std::endl;
+      std::cout << "helmsman_replay: done at sim time " << to_seconds(r.position_utime()) << " s" << std::endl;
     return 0;
   } catch (const UsageError& e) {
     std::cerr << "helmsman_replay: " << e.what() << "\n";

@@ -1,4 +1,5 @@
 #include "autonomy_process/local_planner/cpa.h"
+#include "common/geometry_tolerances.h"
 
 #include <cmath>
 
@@ -58,8 +59,9 @@ Vec2 to_body(const Vec2& origin_m, double heading_rad, const Vec2& p_m) {
 std::optional<Vec2> line_intersection(const Vec2& p1, const Vec2& d1, const Vec2& p2, const Vec2& d2,
                                       double* s1, double* s2) {
   const double den = cross(d1, d2);
-  // Parallel within ~1e-9 of the product of the lengths: no usable point.
-  if (std::abs(den) <= 1e-9 * d1.norm() * d2.norm()) return std::nullopt;
+  // Parallel within kAngle_rad (den is the sine of the angle times the
+  // product of the lengths): no usable point.
+  if (std::abs(den) <= tol::kAngle_rad * d1.norm() * d2.norm()) return std::nullopt;
   const Vec2 w = p2 - p1;
   const double s = cross(w, d2) / den;
   const double r = cross(w, d1) / den;

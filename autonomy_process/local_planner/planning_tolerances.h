@@ -23,4 +23,32 @@ inline constexpr double kStepFloor_s = 1e-3;
 // A force (field gradient) with a squared norm below this is none [1/m^2].
 inline constexpr double kForceSq = 1e-12;
 
+// A speed or velocity norm (own, drift, wind) below this is none: no
+// direction can be taken from it [m/s].
+inline constexpr double kSpeedZero_mps = 1e-9;
+// Floor of the turn rate in the approach distance of a traffic separation
+// scheme, coarser than kRateFloor_radps: a ship that cannot turn gets a
+// finite, very long approach [rad/s].
+inline constexpr double kApproachRateFloor_radps = 1e-6;
+// Segment forces summing to less than this fraction of the source strength
+// cancel: the probe has no direction (midway in a channel) [-].
+inline constexpr double kForceCancel = 1e-12;
+// A direction component of a segment below this is parallel to that axis
+// of a rectangle (slab clipping) [m].
+inline constexpr double kSlab_m = 1e-12;
+// Two goals closer than this are the same goal (a route stays valid) [m].
+inline constexpr double kGoalSame_m = 1e-3;
+// A turn simulated step by step has reached its course within this [rad].
+inline constexpr double kTurnDone_rad = 1e-3;
+// The sine of an alteration below this is no alteration: it cannot open a
+// passing distance sideways [-].
+inline constexpr double kSineFloor = 1e-6;
+// Relative stretch of a time before it is cut into periods, so that
+// t = k * period stays in period k despite rounding (0.1 * 10) [-].
+inline constexpr double kPeriodStretch = 1e-12;
+
+// A dot product of two unit vectors (a heading and a line's normal) below
+// this in size picks no side of the line [-].
+inline constexpr double kSideOf = 1e-6;
+
 }  // namespace helmsman::tol

@@ -13,6 +13,8 @@
 //   acceleration and turn rate), so the field at time t does not depend on a
 //   step size and is cheap enough for the combiner's many probes.
 #include "autonomy_process/local_planner/potential.h"
+#include "common/geometry_tolerances.h"
+#include "autonomy_process/local_planner/planning_tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +24,7 @@ namespace helmsman {
 
 namespace {
 
-constexpr double kDegenerate_m = 1e-9;  // probe "on" the source below this distance
+constexpr double kDegenerate_m = tol::kLength_m;  // probe "on" the source below this distance
 
 bool is_movable(SourceKind k) { return k == SourceKind::movable_point || k == SourceKind::movable_line; }
 
@@ -88,7 +90,7 @@ Probe line_probe(double c, const Vec2& a, const Vec2& b, const Vec2& p, const Ve
     if (c <= 0.0) return r;
     Vec2 n = right_of(ab).normalized();
     const double side = n.dot(behind);
-    if (std::abs(side) > 1e-6) n *= side > 0.0 ? 1.0 : -1.0;
+    if (std::abs(side) > tol::kSideOf) n *= side > 0.0 ? 1.0 : -1.0;
     r.force = n * m;
     return r;
   }
@@ -108,7 +110,7 @@ Probe polyline_probe(double c, const std::vector<Vec2>& pts, const Vec2& p, cons
   const double m = source_magnitude(c, r.distance_m);
   const double n = sum.norm();
   // Cancelling segment forces (e.g. midway in a channel) leave no direction.
-  if (m != 0.0 && n > 1e-12 * std::abs(c)) r.force = sum / n * std::abs(m);
+  if (m != 0.0 && n > tol::kForceCancel * std::abs(c)) r.force = sum / n * std::abs(m);
   return r;
 }
 

@@ -1,6 +1,8 @@
 #include "autonomy_process/local_planner/rule_module.h"
 
 #include "common/planner_params.h"
+#include "common/geometry_tolerances.h"
+#include "autonomy_process/local_planner/planning_tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,7 +46,7 @@ double SituationConfig::act_time_s(const ShipSnapshot& own, double d_cpa_max, co
   // speed, so at least reaim_speed_ratio v_max counts.
   const double v = std::max(std::abs(own.speed_mps), reaim_speed_ratio * cls.v_max_mps);
   const double s = std::sin(act_alteration_rad);
-  if (!(v > 1e-6) || !(cls.omega_max_radps > 1e-9) || !(s > 1e-6)) return std::numeric_limits<double>::infinity();
+  if (!(v > tol::kSpeed_mps) || !(cls.omega_max_radps > tol::kRateFloor_radps) || !(s > tol::kSineFloor)) return std::numeric_limits<double>::infinity();
   return act_time_factor * (act_alteration_rad / cls.omega_max_radps + d_cpa_max / (v * s));
 }
 
@@ -82,7 +84,7 @@ std::vector<Vec2> intended_path(const WorldView& world) {
   const Route* r = world.route;
   // A route planned for another goal (the task changed) does not count.
   const bool route_ok = r && r->valid && r->path_m.size() >= 2 &&
-                        (!world.goal_m || (r->goal_m - *world.goal_m).norm() <= 1e-3);
+                        (!world.goal_m || (r->goal_m - *world.goal_m).norm() <= tol::kGoalSame_m);
   if (route_ok) {
     const std::vector<Vec2>& p = r->path_m;
     // The segment nearest own; on a tie (at a corner) the later one.
@@ -103,7 +105,7 @@ std::vector<Vec2> intended_path(const WorldView& world) {
   }
   std::vector<Vec2> dedup;
   for (const Vec2& q : out)
-    if (dedup.empty() || (q - dedup.back()).norm() > 1e-6) dedup.push_back(q);
+    if (dedup.empty() || (q - dedup.back()).norm() > tol::kPoint_m) dedup.push_back(q);
   return dedup;
 }
 
@@ -123,7 +125,7 @@ bool left_behind(const WorldView& world, const ShipSnapshot& other, double d_ofs
   const Vec2 to_tgt = *tgt - own.position_m;
   const double n = to_tgt.norm();
   // At the target there is no direction: the heading test decides alone.
-  if (n < 1e-6) return true;
+  if (n < tol::kPoint_m) return true;
   // d_tgt of fig. 4.24: the same along the direction to the next target.
   return away.dot(to_tgt / n) >= d_ofs_m;
 }
@@ -144,7 +146,7 @@ std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig
   const std::optional<Vec2> tgt = next_target(world);
   if (!tgt) return std::nullopt;
   const Vec2 to_tgt = *tgt - world.own.position_m;
-  if (to_tgt.norm() < 1e-6) return std::nullopt;
+  if (to_tgt.norm() < tol::kPoint_m) return std::nullopt;
   const double v = std::max(std::abs(world.own.speed_mps),
                             cfg.reaim_speed_ratio * own_class_or_default(world).v_max_mps);
   return to_tgt.normalized() * v;
@@ -163,7 +165,7 @@ bool clear_after_turn(const WorldView& world, const Vec2& v_own, const ShipSnaps
   const double omega = own_class_or_default(world).omega_max_radps;
   const double speed = v_own.norm();
   const double course = std::atan2(v_own.y(), v_own.x());
-  if (!(omega > 1e-9) || !(speed > 1e-9)) return clear_with(own, v_own, other, limit_m);
+  if (!(omega > tol::kRateFloor_radps) || !(speed > tol::kSpeedZero_mps)) return clear_with(own, v_own, other, limit_m);
   const double dt = std::clamp(0.1 / omega, 0.25, 2.0);
   Vec2 p = own.position_m;
   Vec2 q = other.position_m;
@@ -171,7 +173,7 @@ bool clear_after_turn(const WorldView& world, const Vec2& v_own, const ShipSnaps
   double psi = own.heading_rad;
   for (int i = 0; i < 4000; ++i) {
     const double left = normalize_angle(course - psi);
-    if (std::abs(left) < 1e-3) break;
+    if (std::abs(left) < tol::kTurnDone_rad) break;
     const double turn = std::clamp(left, -omega * dt, omega * dt);
     p += heading_vector(psi + 0.5 * turn) * (speed * dt);
     q += vq * dt;
@@ -318,7 +320,7 @@ void add_stand_on(const char* tag, const WorldView& world, const ShipSnapshot& o
   std::optional<Vec2> stop_goal;
   if (world.stop_at_goal && world.goal_m) stop_goal = world.goal_m;
   PotentialSource line = stand_on_line(tag, world.own, other, start_heading(s, world.own), cfg, stop_goal);
-  if ((line.points_m[1] - line.points_m[0]).norm() > 1e-6) data.add(std::move(line));
+  if ((line.points_m[1] - line.points_m[0]).norm() > tol::kPoint_m) data.add(std::move(line));
 }
 
 }  // namespace helmsman

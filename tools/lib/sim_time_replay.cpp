@@ -6,6 +6,7 @@
 #include "helmsman/event_t.hpp"
 #include "helmsman/scenario_t.hpp"
 #include "helmsman/world_state_t.hpp"
+#include "common/messages.h"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -34,7 +35,7 @@ std::string format_number(double v) {
   os << v;
   return os.str();
 }
-std::string format_seconds(int64_t utime) { return format_number(static_cast<double>(utime) * 1e-6) + " s"; }
+std::string format_seconds(int64_t utime) { return format_number(to_seconds(utime)) + " s"; }
 
 template <typename T>
 bool decode_event(const lcm::LogEvent& ev, T& msg) {
@@ -254,7 +255,7 @@ void Replayer::update(double now_s) {
 double Replayer::wait_s(double now_s) const {
   if (pending_steps_ > 0) return 0.0;
   if (paused_) return std::clamp(next_paused_publish_s_ - now_s, 0.0, 0.1);
-  const double due_s = static_cast<double>(cursor_.next_utime() - position_utime_) * 1e-6 / speed_;
+  const double due_s = to_seconds(cursor_.next_utime() - position_utime_) / speed_;
   return std::clamp(due_s, 0.0, 0.05);
 }
 

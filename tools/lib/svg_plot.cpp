@@ -1,6 +1,7 @@
 #include "tools/lib/svg_plot.h"
 
 #include "tools/lib/run_summary.h"
+#include "common/geometry_tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -180,9 +181,9 @@ class Plotter {
         info.beam_m = s.beam_m;
         // History points at the first tick at or after each multiple of the
         // interval (a 1 us tolerance absorbs utime rounding of tick * dt).
-        if (t + 1e-6 >= next_history[i]) {
+        if (t + tol::kUtimeRounding_s >= next_history[i]) {
           info.history.push_back(&s);
-          next_history[i] = (std::floor((t + 1e-6) / interval) + 1.0) * interval;
+          next_history[i] = (std::floor((t + tol::kUtimeRounding_s) / interval) + 1.0) * interval;
         }
       }
     }
@@ -740,7 +741,7 @@ std::vector<double> linear_ticks(double lo, double hi) {
   if (!(hi > lo)) hi = lo + 1.0;
   const double step = round_scale_length((hi - lo) / 4.0);
   std::vector<double> t;
-  for (double v = std::floor(lo / step) * step; v <= hi + step * 1e-9; v += step) t.push_back(v);
+  for (double v = std::floor(lo / step) * step; v <= hi + step * tol::kCeilSlack; v += step) t.push_back(v);
   if (t.front() > lo) t.insert(t.begin(), t.front() - step);
   if (t.back() < hi) t.push_back(t.back() + step);
   return t;
@@ -772,7 +773,7 @@ void line_chart(std::ostringstream& o, const LineChart& c, double left, double t
   const std::vector<double> xt = linear_ticks(x0, x1);
   std::vector<double> yt;
   if (c.log_y) {
-    for (double e = std::floor(std::log10(y0)); e <= std::ceil(std::log10(y1)) + 1e-9; e += 1.0)
+    for (double e = std::floor(std::log10(y0)); e <= std::ceil(std::log10(y1)) + tol::kCeilSlack; e += 1.0)
       yt.push_back(std::pow(10.0, e));
     if (yt.size() < 2) yt.push_back(yt.back() * 10.0);
   } else {

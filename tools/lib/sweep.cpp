@@ -1,4 +1,5 @@
 #include "tools/lib/sweep.h"
+#include "common/geometry_tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -328,7 +329,7 @@ void finish_case(SweepCase& c, const ScaleSpec& spec, const SweepOptions& o) {
 
 std::string band_of(double k, const SweepOptions& o) {
   for (double centre : o.speed_ratios)
-    if (std::fabs(k - centre) <= o.speed_band_half_width + 1e-9) return f1(centre);
+    if (std::fabs(k - centre) <= o.speed_band_half_width + tol::kRelativeTie) return f1(centre);
   return "";
 }
 
@@ -367,8 +368,8 @@ std::vector<SweepCase> single_cases(const ScaleSpec& spec, const SweepOptions& o
       // Speed ratios that close on own from bearing beta at course chi.
       std::vector<double> ks;
       const double den = std::sin(beta - chi);
-      if (std::fabs(den) < 1e-9) {
-        if (std::fabs(std::sin(beta)) > 1e-9) {
+      if (std::fabs(den) < tol::kAngle_rad) {
+        if (std::fabs(std::sin(beta)) > tol::kAngle_rad) {
           ++dropped["no collision course (abeam or parallel to the line of sight)"];
           continue;
         }
@@ -575,7 +576,7 @@ int SweepSet::dropped_total() const {
 StraightCpa straight_cpa(const SweepShipState& a, const SweepShipState& b) {
   const Vec2 r = b.position_m - a.position_m, w = velocity(b) - velocity(a);
   const double ww = w.squaredNorm();
-  double t = ww > 1e-12 ? -r.dot(w) / ww : 0.0;
+  double t = ww > tol::kVelocitySq_m2ps2 ? -r.dot(w) / ww : 0.0;
   if (t < 0.0) t = 0.0;
   return {(r + w * t).norm(), t};
 }

@@ -9,6 +9,7 @@
 #include "helmsman/event_t.hpp"
 #include "helmsman/heartbeat_t.hpp"
 #include "helmsman/situation_t.hpp"
+#include "common/messages.h"
 
 #include <cmath>
 #include <exception>
@@ -105,7 +106,7 @@ void ViewState::on_world(const world_state_t& m) {
   const bool jumped_back = has_world_ && m.tick < world_.tick;  // a replay seeked backwards
   world_ = m;
   has_world_ = true;
-  const double t_s = static_cast<double>(m.utime) * 1e-6;
+  const double t_s = to_seconds(m.utime);
   for (const ship_state_t& s : m.ships) {
     ShipExtras& e = extras_[s.name];
     if (jumped_back) {
@@ -196,7 +197,7 @@ std::string ViewState::state_json() const {
   w.begin_object().key("type").value("state").key("run_id").value(run_id_);
   w.key("has_world").value(has_world_);
   w.key("tick").value(static_cast<long long>(world_.tick));
-  w.key("t_s").value(static_cast<double>(world_.utime) * 1e-6, 2);
+  w.key("t_s").value(to_seconds(world_.utime), 2);
   w.key("paused").value(static_cast<bool>(world_.paused));
   w.key("replay").value(replay_);
   w.key("controls_allowed").value(config_.controls_allowed);
@@ -222,7 +223,7 @@ std::string ViewState::state_json() const {
   }
   w.end_array();
 
-  const double now_s = static_cast<double>(world_.utime) * 1e-6;
+  const double now_s = to_seconds(world_.utime);
   w.key("routes").begin_object();
   for (const auto& [name, e] : extras_) {
     if (!e.has_route) continue;
@@ -244,7 +245,7 @@ std::string ViewState::state_json() const {
   w.end_object();
   w.key("situations").begin_object();
   for (const auto& [name, e] : extras_) {
-    const bool fresh = e.debug_utime >= 0 && now_s - static_cast<double>(e.debug_utime) * 1e-6 <= config_.debug_fresh_s;
+    const bool fresh = e.debug_utime >= 0 && now_s - to_seconds(e.debug_utime) <= config_.debug_fresh_s;
     w.key(name).begin_array();
     auto write = [&](const Situation& s) {
       w.begin_object().key("rule").value(s.rule).key("other").value(s.other).key("role").value(role_name(s.role));
@@ -261,7 +262,7 @@ std::string ViewState::state_json() const {
   w.key("events_total").value(static_cast<long long>(events_total_));
   w.key("events").begin_array();
   for (const event_t& e : events_) {
-    w.begin_object().key("t_s").value(static_cast<double>(e.utime) * 1e-6, 1);
+    w.begin_object().key("t_s").value(to_seconds(e.utime), 1);
     w.key("kind").value(helmsman::event_kind_name(e.kind)).key("source").value(e.source);
     w.key("ship").value(e.ship).key("other").value(e.other).key("rule").value(e.rule).key("text").value(e.text);
     w.end_object();

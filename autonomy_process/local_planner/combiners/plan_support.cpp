@@ -16,6 +16,8 @@
 #include "autonomy_process/local_planner/combiners/plan_support.h"
 
 #include "common/planner_params.h"
+#include "common/geometry_tolerances.h"
+#include "common/mesh_tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -68,7 +70,7 @@ PlanContext::PlanContext(const WorldView& w, const SpeedLimits& lim, const Targe
   a_up_ = cls_.a_max_mps2;
   a_down_ = std::abs(cls_.a_min_mps2);
   dt_ = dt_s;
-  substeps_ = std::max(1, static_cast<int>(std::ceil(dt_ / std::max(integration_step_s, 1e-3) - 1e-9)));
+  substeps_ = std::max(1, static_cast<int>(std::ceil(dt_ / std::max(integration_step_s, tol::kStepFloor_s) - tol::kCeilSlack)));
   v_hi_ = lim.upper_mps;
   v_lo_ = std::max(lim.lower_mps, tp.astern_speed_frac * std::min(0.0, cls_.v_min_mps));
   if (v_lo_ > v_hi_) v_lo_ = v_hi_;
@@ -97,7 +99,7 @@ void PlanContext::build_aims() {
     path = {world_.own.position_m, *world_.goal_m};  // no mesh at all: open water
   }
   if (path.size() < 2) return;  // no goal or no route: hold
-  const double tol = std::max(1e-6, world_.navmesh ? 1e3 * world_.navmesh->tolerance_m() : 0.0);
+  const double tol = tol::snap_slack_m(world_.navmesh ? world_.navmesh->tolerance_m() : 0.0);
   for (size_t i = 1; i + 1 < path.size(); ++i) {
     Aim a;
     const Vec2 c = path[i];
@@ -116,7 +118,7 @@ void PlanContext::build_aims() {
     const Vec2 in = c - path[i - 1], out = path[i + 1] - c;
     const double theta = std::abs(normalize_angle(std::atan2(out.y(), out.x()) - std::atan2(in.y(), in.x())));
     const double bend = 1.0 - std::cos(theta);
-    if (std::isfinite(width) && bend > 1e-9) a.corner_speed_mps = omega_ * tp_.corner_width_frac * width / bend;
+    if (std::isfinite(width) && bend > tol::kAngle_rad) a.corner_speed_mps = omega_ * tp_.corner_width_frac * width / bend;
     aims_.push_back(a);
   }
   Aim goal;
@@ -226,7 +228,7 @@ Step PlanContext::clamp_step(double v0, double dpsi, double v) const {
 // on the braking curve v^2 = 2 |a_min| (d - travelled), travelled = (v0 +
 // v) dt / 2 (linear ramp): v^2 + b dt v + (b dt v0 - 2 b d) = 0.
 double PlanContext::braking_speed(double v0, double d) const {
-  const double b = std::max(a_down_, 1e-9);
+  const double b = std::max(a_down_, tol::kAccelFloor_mps2);
   if (d <= 0.0) return 0.0;
   const double q = b * dt_ * v0 - 2.0 * b * d;
   const double disc = b * b * dt_ * dt_ - 4.0 * q;
@@ -235,7 +237,7 @@ double PlanContext::braking_speed(double v0, double d) const {
 }
 
 double PlanContext::crab(double course, double v) const {
-  if (drift_.norm() < 1e-9 || v <= 1e-6) return course;
+  if (drift_.norm() < tol::kSpeedZero_mps || v <= tol::kSpeed_mps) return course;
   const double w_left = cross(heading_vector(course), drift_);
   const double s = std::clamp(-w_left / v, -std::sin(tp_.max_crab_rad), std::sin(tp_.max_crab_rad));
   return course + std::asin(s);
@@ -250,7 +252,7 @@ Step PlanContext::target_step(const PlanState& n, int aim, bool in_field, double
   const Aim& a = aims_[aim];
   const Vec2 to = a.p_m - n.pos_m;
   const double d_aim = to.norm();
-  const double course = (d_aim > 1e-9 ? std::atan2(to.y(), to.x()) : n.psi_rad) + offset_rad;
+  const double course = (d_aim > tol::kLength_m ? std::atan2(to.y(), to.x()) : n.psi_rad) + offset_rad;
   const double psi_des = crab(course, n.v_mps);
   const double rel = std::abs(normalize_angle(psi_des - n.psi_rad));
   // Keep speed at the side, but not below the turn-in speed: a ship slowed
@@ -264,7 +266,7 @@ Step PlanContext::target_step(const PlanState& n, int aim, bool in_field, double
     // the ship off and it goes round; slowing to turn in would not help
     // and is the thesis's "speed drops where a course change would do".)
     v_des = std::clamp(std::max(n.v_mps, v_turn), v_lo_, v_hi_);
-  } else if (tp_.turn_in_room_diameters > 0.0 && cls_.omega_max_radps > 1e-9 &&
+  } else if (tp_.turn_in_room_diameters > 0.0 && cls_.omega_max_radps > tol::kRateFloor_radps &&
              d_aim > tp_.turn_in_room_diameters * 2.0 * cls_.v_max_mps / cls_.omega_max_radps) {
     // Far beyond the turning circle: turning in at speed costs nothing
     // (slowing is for a target within a few turning circles, thesis 5.1.2).
@@ -274,7 +276,7 @@ Step PlanContext::target_step(const PlanState& n, int aim, bool in_field, double
   }
   // Corners ahead: arrive at each no faster than its corner speed.
   double along = d_aim;
-  const double b = std::max(a_down_, 1e-9);
+  const double b = std::max(a_down_, tol::kAccelFloor_mps2);
   for (size_t k = aim; k + 1 < aims_.size(); ++k) {
     if (k > static_cast<size_t>(aim)) along += (aims_[k].p_m - aims_[k - 1].p_m).norm();
     const double vc = aims_[k].corner_speed_mps;
@@ -297,7 +299,7 @@ Step PlanContext::target_step(const PlanState& n, int aim, bool in_field, double
 
 double PlanContext::approach_speed_cap(int aim, const Vec2& pos) const {
   if (aims_.empty()) return kInf;
-  const double b = std::max(a_down_, 1e-9);
+  const double b = std::max(a_down_, tol::kAccelFloor_mps2);
   double cap = kInf;
   double along = (aims_[aim].p_m - pos).norm();
   for (size_t k = aim; k + 1 < aims_.size(); ++k) {

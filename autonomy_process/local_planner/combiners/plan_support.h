@@ -16,6 +16,7 @@
 #pragma once
 
 #include "autonomy_process/local_planner/combiner.h"
+#include "autonomy_process/local_planner/planning_tolerances.h"
 
 #include <limits>
 #include <map>
@@ -113,7 +114,7 @@ class PlanContext {
   // Speed of a ship holding position (no goal): 0 within the limits.
   double hold_speed() const { return std::clamp(0.0, v_lo_, v_hi_); }
   // Time to stop from v plus two steps.
-  double stop_time_s(double v) const { return std::abs(v) / std::max(a_down_, 1e-9) + 2.0 * dt_; }
+  double stop_time_s(double v) const { return std::abs(v) / std::max(a_down_, tol::kAccelFloor_mps2) + 2.0 * dt_; }
 
   // --- route and validity ---
   bool has_route_polygons() const { return !route_polys_.empty(); }

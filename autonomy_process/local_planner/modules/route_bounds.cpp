@@ -13,6 +13,7 @@
 #include "autonomy_process/local_planner/modules/route_bounds.h"
 
 #include "common/planner_params.h"
+#include "common/mesh_tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -75,7 +76,7 @@ std::vector<std::vector<Vec2>> route_boundary(const NavMesh& mesh, const Route& 
                                               const std::vector<int>& route_indices) {
   std::vector<std::vector<Vec2>> chains;
   if (!route.valid) return chains;
-  const double tol = std::max(1e3 * mesh.tolerance_m(), 1e-6);
+  const double tol = tol::snap_slack_m(mesh.tolerance_m());
   const int n = static_cast<int>(route.polygons.size());
   std::vector<Piece> pieces;
   for (int k : route_indices) {

@@ -2,6 +2,7 @@
 
 #include "autonomy_process/local_planner/cpa.h"
 #include "common/planner_params.h"
+#include "common/geometry_tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +31,7 @@ std::optional<std::pair<Vec2, Vec2>> polygon_chord(const Polygon& poly, const Ve
     const Vec2& b = poly[(i + 1) % poly.size()];
     double t = 0.0, u = 0.0;
     if (!line_intersection(p_m, d, a, b - a, &t, &u)) continue;
-    if (u < -1e-9 || u > 1.0 + 1e-9) continue;
+    if (u < -tol::kSegmentParam || u > 1.0 + tol::kSegmentParam) continue;
     t_min = std::min(t_min, t);
     t_max = std::max(t_max, t);
   }
@@ -62,7 +63,7 @@ namespace {
 // direction of travel `travel`; left end = the one to port of travel.
 bool chord_gate(const Polygon& poly, const Vec2& p, const Vec2& travel, Vec2* left, Vec2* center,
                 double* width) {
-  if (travel.norm() <= 1e-9) return false;
+  if (travel.norm() <= tol::kLength_m) return false;
   const Vec2 u = travel.normalized();
   const auto c = polygon_chord(poly, p, Vec2(-u.y(), u.x()));  // ordered right -> left
   if (!c) return false;
@@ -76,7 +77,7 @@ bool chord_gate(const Polygon& poly, const Vec2& p, const Vec2& travel, Vec2* le
 
 std::optional<WaterChord> water_chord(const NavMesh& mesh, const Vec2& p_m, const Vec2& travel,
                                      double max_tilt_rad, int tilt_steps) {
-  if (!(travel.norm() > 1e-9)) return std::nullopt;
+  if (!(travel.norm() > tol::kLength_m)) return std::nullopt;
   const Vec2 u = travel.normalized();
   std::optional<WaterChord> best;
   const int n = std::max(0, tilt_steps);
@@ -90,7 +91,7 @@ std::optional<WaterChord> water_chord(const NavMesh& mesh, const Vec2& p_m, cons
     // Strictly shorter only: the untilted chord wins ties (k = 0 comes
     // after the negative tilts, so compare with a margin of its own).
     const double w = to_port + to_starboard;
-    if (best && !(w < best->width_m * (1.0 - 1e-9)) && !(k == 0 && w <= best->width_m * (1.0 + 1e-9))) continue;
+    if (best && !(w < best->width_m * (1.0 - tol::kRelativeTie)) && !(k == 0 && w <= best->width_m * (1.0 + tol::kRelativeTie))) continue;
     WaterChord c;
     c.left_m = p_m + to_port * port;
     c.center_m = p_m + 0.5 * (to_port - to_starboard) * port;

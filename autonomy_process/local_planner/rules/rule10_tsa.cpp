@@ -3,6 +3,8 @@
 #include "autonomy_process/local_planner/cpa.h"
 #include "autonomy_process/local_planner/rule_module.h"
 #include "common/planner_params.h"
+#include "common/geometry_tolerances.h"
+#include "autonomy_process/local_planner/planning_tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -165,7 +167,7 @@ std::optional<TsaPathClip> clip_path_to_tsa(const std::vector<Vec2>& path, const
     const double lo[2] = {-f.half_length_m, -f.half_width_m}, hi[2] = {f.half_length_m, f.half_width_m};
     for (int k = 0; k < 2; ++k) {
       const double pk = p[k], dk = d[k];
-      if (std::abs(dk) < 1e-12) {
+      if (std::abs(dk) < tol::kSlab_m) {
         if (pk < lo[k] || pk > hi[k]) return false;
         continue;
       }
@@ -208,7 +210,7 @@ double tsa_distance(const Vec2& own_m, const Vec2& target_m, const Tsa& tsa) {
   if (f.inside(own_m)) return 0.0;
   const Vec2 x = target_m - own_m;
   const Polygon rect = tsa.outline();
-  if (x.norm() < 1e-9) return distance_to_rect(own_m, rect);
+  if (x.norm() < tol::kLength_m) return distance_to_rect(own_m, rect);
   const Vec2 xu = x.normalized();
   // The x-values of alg. 6: the TSA's two end points in a frame along the
   // direction to the target (> 0 ahead, < 0 behind).
@@ -266,7 +268,7 @@ Rule10Tsa::ThroughLegs Rule10Tsa::through_legs(const WorldView& world, const Tsa
   // tangent of its fillet), r the turning radius at full speed.
   const VesselClass& cls = own_class_or_default(world);
   const double r = cfg_.approach_radii *
-                   std::max(cls.omega_max_radps > 1e-9 ? cls.v_max_mps / cls.omega_max_radps : 0.0, world.own.length_m);
+                   std::max(cls.omega_max_radps > tol::kRateFloor_radps ? cls.v_max_mps / cls.omega_max_radps : 0.0, world.own.length_m);
   double s_exit = len;
   const double s_b = s_of(beyond);
   if (s_b < len)
@@ -287,10 +289,10 @@ Rule10Tsa::ThroughLegs Rule10Tsa::through_legs(const WorldView& world, const Tsa
     // entry would enter at the angle of approach).
     const Vec2 to_entry = at(0.0, l_c) - own;
     const double n = to_entry.norm();
-    if (n > 1e-6 && to_entry.dot(uL) < n * std::cos(cfg_.join_angle_rad)) {
+    if (n > tol::kPoint_m && to_entry.dot(uL) < n * std::cos(cfg_.join_angle_rad)) {
       const double side = dl_own >= 0.0 ? 1.0 : -1.0;
       const Vec2 pre = at(0.0, l_c) - (uL * std::cos(cfg_.join_angle_rad) + nL * (side * std::sin(cfg_.join_angle_rad))) * r;
-      if (s_of(pre) > s_own + 1e-6) {
+      if (s_of(pre) > s_own + tol::kPoint_m) {
         legs.pre_m = pre;
       } else {
         // Beside the entry already: join from the side at join_angle.
@@ -320,8 +322,8 @@ void Rule10Tsa::add_through(const WorldView& world, const Tsa& tsa, int lane, co
       data.add(directed(tag(), attract, own, *legs.pre_m));
       from = *legs.pre_m;
     }
-    if ((legs.join_m - from).norm() > 1e-6) data.add(directed(tag(), attract, from, legs.join_m));
-    if ((legs.exit_m - legs.join_m).norm() > 1e-6) data.add(directed(tag(), attract, legs.join_m, legs.exit_m));
+    if ((legs.join_m - from).norm() > tol::kPoint_m) data.add(directed(tag(), attract, from, legs.join_m));
+    if ((legs.exit_m - legs.join_m).norm() > tol::kPoint_m) data.add(directed(tag(), attract, legs.join_m, legs.exit_m));
   }
   // Forbidden: separation zone and opposite lane, lL in [-half_sep, half_width].
   const Polygon forbidden = {at(0.0, -f.half_separation_m), at(len, -f.half_separation_m),
@@ -394,7 +396,7 @@ bool Rule10Tsa::add_crossing(const WorldView& world, const Tsa& tsa, const Vec2&
   // Rule 10(c): crossing is avoided as far as practicable.
   if (round_len <= cfg_.go_round_ratio * cross_len) return go_round();
   if (attract <= 0.0) return true;
-  const double omega = std::max(own_class_or_default(world).omega_max_radps, 1e-6);
+  const double omega = std::max(own_class_or_default(world).omega_max_radps, tol::kApproachRateFloor_radps);
   const double approach = cfg_.approach_radii * std::max(std::abs(own.speed_mps) / omega, own.length_m);
   if (std::abs(q_own.y()) - f.half_width_m > approach) {
     const Vec2 pre = f.world(s_cross, side_own * (f.half_width_m + approach));
@@ -409,7 +411,7 @@ bool Rule10Tsa::add_crossing(const WorldView& world, const Tsa& tsa, const Vec2&
 
 double Rule10Tsa::margin_m(const WorldView& world) const {
   const VesselClass& cls = own_class_or_default(world);
-  const double radius = cls.omega_max_radps > 1e-9 ? cls.v_max_mps / cls.omega_max_radps : 0.0;
+  const double radius = cls.omega_max_radps > tol::kRateFloor_radps ? cls.v_max_mps / cls.omega_max_radps : 0.0;
   return cfg_.margin_lengths * world.own.length_m + cfg_.margin_radii * radius;
 }
 
@@ -463,11 +465,11 @@ void Rule10Tsa::process(const WorldView& world, BehaviorData& data) {
   const std::optional<TsaPathClip>& clip = clips[d.tsa_index];
   Vec2 dir = goal - world.own.position_m;
   Vec2 beyond = goal;
-  if (clip && (clip->exit_m - clip->entry_m).norm() > 1e-6) {
+  if (clip && (clip->exit_m - clip->entry_m).norm() > tol::kPoint_m) {
     dir = clip->exit_m - clip->entry_m;
     if (clip->after_exit < path.size()) beyond = path[clip->after_exit];
   }
-  if (dir.norm() < 1e-6) return;
+  if (dir.norm() < tol::kPoint_m) return;
   const double c = dir.normalized().dot(f.u);
   if (std::abs(c) >= std::cos(cfg_.through_max_angle_rad)) {
     const int lane = c > 0.0 ? 1 : 2;
@@ -478,7 +480,7 @@ void Rule10Tsa::process(const WorldView& world, BehaviorData& data) {
     // that by backtracking (ch. 5.1.13).
     const ThroughLegs legs = through_legs(world, tsa, lane, beyond);
     const auto began = joining_.find(d.tsa_index);
-    const bool joining = began != joining_.end() && (began->second - goal).norm() < 1e-6;
+    const bool joining = began != joining_.end() && (began->second - goal).norm() < tol::kPoint_m;
     if (!d.on_path && ((!legs.before_entry && !joining) || obstructed(world, tsa, lane, legs))) {
       // Own's path keeps clear of it already (10(h)); a block's field would
       // only push the ship off its path (and off a goal beside the TSA).

@@ -1,6 +1,7 @@
 #include "autonomy_process/local_planner/rules/rule12_sailing.h"
 
 #include "common/planner_params.h"
+#include "autonomy_process/local_planner/planning_tolerances.h"
 
 #include <cmath>
 
@@ -24,7 +25,7 @@ const char* to_string(Tack t) {
 }
 
 Tack tack_of(double heading_rad, const Vec2& wind_mps, const Rule12Config& cfg) {
-  if (wind_mps.norm() < std::max(cfg.wind_min_mps, 1e-9)) return Tack::unknown;
+  if (wind_mps.norm() < std::max(cfg.wind_min_mps, tol::kSpeedZero_mps)) return Tack::unknown;
   const Vec2 from = -wind_mps;  // where the wind comes from
   const double a = normalize_angle(std::atan2(from.y(), from.x()) - heading_rad);
   // In irons or dead before the wind the boom may be on either side.

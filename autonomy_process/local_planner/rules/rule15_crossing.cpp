@@ -2,6 +2,7 @@
 
 #include "autonomy_process/local_planner/rules/rule14_head_on.h"
 #include "common/planner_params.h"
+#include "autonomy_process/local_planner/planning_tolerances.h"
 
 #include <cmath>
 
@@ -63,7 +64,7 @@ bool Rule15Crossing::end(const WorldView& world, const ShipSnapshot& other, cons
   if (!v) return true;
   const Vec2 h = heading_vector(other.heading_rad);
   const double den = cross(h, *v);
-  if (std::abs(den) < 1e-9) return true;  // parallel: never crosses
+  if (std::abs(den) < tol::kSpeedZero_mps) return true;  // parallel: never crosses
   const Vec2 rel = world.own.position_m - other.position_m;
   const double t = -cross(h, rel) / den;
   return t <= 0.0 || (rel + (*v - other.velocity_mps()) * t).dot(h) < 0.0;

@@ -2,6 +2,7 @@
 
 #include "autonomy_process/local_planner/rules/rule13_overtaking.h"
 #include "common/planner_params.h"
+#include "autonomy_process/local_planner/planning_tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -82,7 +83,7 @@ bool close_quarters_unavoidable(const WorldView& world, const ShipSnapshot& othe
   // distance at its speed (a slowed ship comes up to speed again).
   const VesselClass& cls = own_class_or_default(world);
   const double v = std::max(std::abs(world.own.speed_mps), cfg.situation.reaim_speed_ratio * cls.v_max_mps);
-  if (!(v > 1e-6) || !(cls.omega_max_radps > 1e-9)) return true;
+  if (!(v > tol::kSpeed_mps) || !(cls.omega_max_radps > tol::kRateFloor_radps)) return true;
   const double t_avoid = cfg.avoid_alteration_rad / cls.omega_max_radps + (d_cq - c.d_cpa_m) / v;
   return c.t_cpa_s < t_avoid;
 }
