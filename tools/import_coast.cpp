@@ -29,6 +29,7 @@
 // given points, to place ships and TSAs.
 #include "common/cli.h"
 #include "common/geometry.h"
+#include "common/geometry_tolerances.h"
 
 #include <algorithm>
 #include <array>
@@ -167,7 +168,7 @@ std::vector<std::vector<std::array<double, 2>>> join_pieces(std::vector<Piece> p
 // south-west corner: [0, 2 (L + W)).
 double edge_param(const Vec2& p, double hx, double hy) {
   const double L = 2 * hx, W = 2 * hy;
-  const double eps = 1e-6 * (L + W);
+  const double eps = tol::kEdgeRelative * (L + W);
   if (std::abs(p.y() + hy) <= eps && p.x() < hx - eps) return p.x() + hx;              // south, eastwards
   if (std::abs(p.x() - hx) <= eps && p.y() < hy - eps) return L + p.y() + hy;          // east, northwards
   if (std::abs(p.y() - hy) <= eps && p.x() > -hx + eps) return L + W + hx - p.x();     // north, westwards
@@ -231,7 +232,7 @@ std::vector<Polygon> land_polygons(const std::vector<std::vector<Vec2>>& chains,
     }
     for (Polygon& piece : clip_polyline(c, hx, hy)) {
       auto on_edge = [&](const Vec2& p) {
-        const double eps = 1e-6 * (hx + hy);
+        const double eps = tol::kEdgeRelative * (hx + hy);
         return std::abs(std::abs(p.x()) - hx) <= eps || std::abs(std::abs(p.y()) - hy) <= eps;
       };
       if (!on_edge(piece.front()) || !on_edge(piece.back()))
@@ -283,8 +284,8 @@ std::vector<Polygon> land_polygons(const std::vector<std::vector<Vec2>>& chains,
     // Drop repeated points.
     Polygon clean;
     for (const Vec2& p : ring)
-      if (clean.empty() || (p - clean.back()).norm() > 1e-6) clean.push_back(p);
-    while (clean.size() > 1 && (clean.front() - clean.back()).norm() <= 1e-6) clean.pop_back();
+      if (clean.empty() || (p - clean.back()).norm() > tol::kPoint_m) clean.push_back(p);
+    while (clean.size() > 1 && (clean.front() - clean.back()).norm() <= tol::kPoint_m) clean.pop_back();
     if (clean.size() >= 3 && std::abs(signed_area(clean)) > 0.0) land.push_back(std::move(clean));
   }
   return land;
@@ -309,6 +310,147 @@ std::string run_gmt(const std::string& cmd) {
   return out;
 }
 
+// The options of an import (not --project).
+struct Import {
+  double lon0 = 0.0, lat0 = 0.0;  // [deg] the area's centre
+  double length_m = 0.0, width_m = 0.0;
+  std::string out_path, resolution;
+  double min_area_m2 = 0.0;
+};
+
+// The GSHHG shoreline text (gmt coast -W -M format) and where it came from.
+struct Shoreline {
+  std::string text, source;
+};
+
+// From --coast, else from `gmt coast` over a lon/lat box around the area.
+Shoreline read_shoreline(const CliArgs& args, const Import& im) {
+  Shoreline sh;
+  if (args.has("--coast")) {
+    const std::string path = args.get("--coast", "");
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    sh.text = ss.str();
+    sh.source = "GSHHG shoreline (gmt coast -W -M format) read from " + path;
+    return sh;
+  }
+  // The lon/lat box: the rectangle's half sizes over the radii of
+  // curvature, +20 % and 0.02 deg, so that GMT's cut ends lie outside.
+  const double hx = 0.5 * im.length_m, hy = 0.5 * im.width_m;
+  const double phi = im.lat0 * kDeg, s2 = std::sin(phi) * std::sin(phi);
+  const double m_m = kA_m * (1.0 - kE2) / std::pow(1.0 - kE2 * s2, 1.5);
+  const double n_m = kA_m / std::sqrt(1.0 - kE2 * s2);
+  const double dlat = 1.2 * hy / m_m / kDeg + 0.02, dlon = 1.2 * hx / (n_m * std::cos(phi)) / kDeg + 0.02;
+  std::ostringstream cmd;
+  cmd << "gmt coast -R" << fmt(im.lon0 - dlon, 4) << "/" << fmt(im.lon0 + dlon, 4) << "/" << fmt(im.lat0 - dlat, 4)
+      << "/" << fmt(im.lat0 + dlat, 4) << " -D" << im.resolution << " -W -M";
+  // -V reports the GSHHG version on standard error.
+  std::string version = "(version unknown)";
+  const std::string info = run_gmt(cmd.str() + " -V 2>&1 >/dev/null");
+  const size_t at = info.find("GSHHG version ");
+  if (at != std::string::npos) version = info.substr(at + 14, info.find_first_of("\r\n", at) - at - 14);
+  sh.text = run_gmt(cmd.str());
+  sh.source = "GSHHG " + version + " (Global Self-consistent, Hierarchical, High-resolution Geography, " +
+              "Wessel and Smith), resolution " + im.resolution + ", via '" + cmd.str() + "'";
+  return sh;
+}
+
+// The land polygons of the shoreline in the area's plane [m].
+std::vector<Polygon> land_of(const Shoreline& sh, const std::string& what, const Import& im) {
+  const Enu enu(im.lat0, im.lon0);
+  std::istringstream gin(sh.text);
+  const auto chains_ll = join_pieces(parse_gmt(gin, what));
+  std::vector<std::vector<Vec2>> chains;
+  for (const auto& c : chains_ll) {
+    std::vector<Vec2> pts;
+    for (const auto& ll : c) pts.push_back(enu(ll[1], ll[0]));
+    chains.push_back(std::move(pts));
+  }
+  return land_polygons(chains, 0.5 * im.length_m, 0.5 * im.width_m, im.min_area_m2);
+}
+
+// The scenario file: provenance, the map, then --append's text or a default
+// vessel class. Returns the number of land vertices written.
+size_t write_scenario(std::ostream& out, const CliArgs& args, const std::string& cmdline, const Import& im,
+                      const std::string& source, const std::vector<Polygon>& land) {
+  const std::string name = args.get("--name", "imported_coast");
+  out << "# Generated by helmsman_import_coast (tools/import_coast.cpp):\n#   " << cmdline << "\n";
+  out << "name: " << name << "\n";
+  out << "description: >\n  " << args.get("--description", "Imported coast, " + fmt(im.length_m / 1000, 1) + " x " +
+                                               fmt(im.width_m / 1000, 1) + " km around " + fmt(im.lon0, 4) + " E, " +
+                                               fmt(im.lat0, 4) + " N.")
+      << "\n";
+  out << "source:\n"
+      << "  data: \"" << source << "\"\n"
+      << "  licence: \"GSHHG is released under the GNU Lesser General Public License, version 3 or later "
+         "(LGPL-3.0-or-later)\"\n"
+      << "  projection: \"local WGS84 east-north-up tangent plane at the area's centre (geodetic -> ECEF -> ENU); "
+         "x east, y north, metres\"\n"
+      << "  center_lon_deg: " << fmt(im.lon0, 6) << "\n  center_lat_deg: " << fmt(im.lat0, 6) << "\n";
+  out << "map:\n  area: {length_m: " << fmt(im.length_m, 1) << ", width_m: " << fmt(im.width_m, 1) << "}\n  land:\n";
+  size_t vertices = 0;
+  for (const Polygon& p : land) {
+    out << "    - [";
+    for (size_t i = 0; i < p.size(); ++i) {
+      if (i > 0) out << (i % 6 == 0 ? ",\n       " : ", ");
+      out << "[" << fmt(p[i].x(), 1) << ", " << fmt(p[i].y(), 1) << "]";
+    }
+    out << "]\n";
+    vertices += p.size();
+  }
+  if (land.empty()) out << "    []\n";
+  out << "  navmesh: auto\n";
+  if (args.has("--append")) {
+    std::ifstream app(args.get("--append", ""));
+    if (!app) throw std::runtime_error("cannot read " + args.get("--append", ""));
+    out << app.rdbuf();
+  } else {
+    out << "vessel_classes:\n"
+           "  ship:\n"
+           "    type: power_driven\n"
+           "    length_m: 150\n"
+           "    beam_m: 25\n"
+           "    v_max_mps: 7\n"
+           "    a_max_mps2: 0.05\n"
+           "    a_min_mps2: -0.08\n"
+           "    omega_max_radps: 0.01\n"
+           "    clearance_margin_m: 50\n"
+           "ships: []\n";
+  }
+  return vertices;
+}
+
+// --project: prints LON,LAT pairs in the area's plane.
+void project(const std::string& list, const Enu& enu) {
+  const std::vector<double> pts = numbers(list, "--project");
+  if (pts.empty() || pts.size() % 2 != 0) throw UsageError("--project: LON,LAT pairs");
+  for (size_t i = 0; i < pts.size(); i += 2) {
+    const Vec2 p = enu(pts[i + 1], pts[i]);
+    std::cout << fmt(pts[i], 6) << "," << fmt(pts[i + 1], 6) << " -> " << fmt(p.x(), 2) << " " << fmt(p.y(), 2)
+              << "\n";
+  }
+}
+
+// The import's options (after --center). Throws UsageError.
+Import parse_import(const CliArgs& args, double lon0, double lat0) {
+  Import im;
+  im.lon0 = lon0;
+  im.lat0 = lat0;
+  const std::vector<double> size = numbers(args.require("--size"), "--size");
+  if (size.size() != 2 || !(size[0] > 0.0 && size[1] > 0.0 && size[0] <= 2e6 && size[1] <= 2e6))
+    throw UsageError("--size: LENGTH_M,WIDTH_M, each in (0, 2000000]");
+  im.length_m = size[0];
+  im.width_m = size[1];
+  im.out_path = args.require("--out");
+  im.resolution = args.get("--resolution", "h");
+  if (im.resolution.size() != 1 || std::string("clihf").find(im.resolution) == std::string::npos)
+    throw UsageError("--resolution: one of c, l, i, h, f");
+  im.min_area_m2 = args.number_in("--min-area", 0.0, 0.0, 1e15);
+  return im;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -326,117 +468,21 @@ int main(int argc, char** argv) {
     const std::vector<double> center = numbers(args.require("--center"), "--center");
     if (center.size() != 2 || std::abs(center[1]) > 85.0 || std::abs(center[0]) > 180.0)
       throw UsageError("--center: LON,LAT in degrees, |lat| <= 85");
-    const double lon0 = center[0], lat0 = center[1];
-    const Enu enu(lat0, lon0);
     if (args.has("--project")) {
-      const std::vector<double> pts = numbers(args.get("--project", ""), "--project");
-      if (pts.empty() || pts.size() % 2 != 0) throw UsageError("--project: LON,LAT pairs");
-      for (size_t i = 0; i < pts.size(); i += 2) {
-        const Vec2 p = enu(pts[i + 1], pts[i]);
-        std::cout << fmt(pts[i], 6) << "," << fmt(pts[i + 1], 6) << " -> " << fmt(p.x(), 2) << " " << fmt(p.y(), 2)
-                  << "\n";
-      }
+      project(args.get("--project", ""), Enu(center[1], center[0]));
       return 0;
     }
-    const std::vector<double> size = numbers(args.require("--size"), "--size");
-    if (size.size() != 2 || !(size[0] > 0.0 && size[1] > 0.0 && size[0] <= 2e6 && size[1] <= 2e6))
-      throw UsageError("--size: LENGTH_M,WIDTH_M, each in (0, 2000000]");
-    const double hx = 0.5 * size[0], hy = 0.5 * size[1];
-    const std::string out_path = args.require("--out");
-    const std::string resolution = args.get("--resolution", "h");
-    if (resolution.size() != 1 || std::string("clihf").find(resolution) == std::string::npos)
-      throw UsageError("--resolution: one of c, l, i, h, f");
-    const double min_area = args.number_in("--min-area", 0.0, 0.0, 1e15);
-
-    // The lon/lat box: the rectangle's half sizes over the radii of
-    // curvature, +20 % and 0.02 deg, so that GMT's cut ends lie outside.
-    const double phi = lat0 * kDeg, s2 = std::sin(phi) * std::sin(phi);
-    const double m_m = kA_m * (1.0 - kE2) / std::pow(1.0 - kE2 * s2, 1.5);
-    const double n_m = kA_m / std::sqrt(1.0 - kE2 * s2);
-    const double dlat = 1.2 * hy / m_m / kDeg + 0.02, dlon = 1.2 * hx / (n_m * std::cos(phi)) / kDeg + 0.02;
-    std::string source_data, gmt_text;
-    if (args.has("--coast")) {
-      const std::string path = args.get("--coast", "");
-      std::ifstream in(path);
-      if (!in) throw std::runtime_error("cannot read " + path);
-      std::ostringstream ss;
-      ss << in.rdbuf();
-      gmt_text = ss.str();
-      source_data = "GSHHG shoreline (gmt coast -W -M format) read from " + path;
-    } else {
-      std::ostringstream cmd;
-      cmd << "gmt coast -R" << fmt(lon0 - dlon, 4) << "/" << fmt(lon0 + dlon, 4) << "/" << fmt(lat0 - dlat, 4) << "/"
-          << fmt(lat0 + dlat, 4) << " -D" << resolution << " -W -M";
-      // -V reports the GSHHG version on standard error.
-      std::string version = "(version unknown)";
-      const std::string info = run_gmt(cmd.str() + " -V 2>&1 >/dev/null");
-      const size_t at = info.find("GSHHG version ");
-      if (at != std::string::npos) version = info.substr(at + 14, info.find_first_of("\r\n", at) - at - 14);
-      gmt_text = run_gmt(cmd.str());
-      source_data = "GSHHG " + version + " (Global Self-consistent, Hierarchical, High-resolution Geography, " +
-                    "Wessel and Smith), resolution " + resolution + ", via '" + cmd.str() + "'";
-    }
-    std::istringstream gin(gmt_text);
-    const auto chains_ll = join_pieces(parse_gmt(gin, args.get("--coast", "gmt output")));
-    std::vector<std::vector<Vec2>> chains;
-    for (const auto& c : chains_ll) {
-      std::vector<Vec2> pts;
-      for (const auto& ll : c) pts.push_back(enu(ll[1], ll[0]));
-      chains.push_back(std::move(pts));
-    }
-    const std::vector<Polygon> land = land_polygons(chains, hx, hy, min_area);
-
-    std::ofstream out(out_path);
-    if (!out) throw std::runtime_error("cannot write " + out_path);
+    const Import im = parse_import(args, center[0], center[1]);
+    const Shoreline sh = read_shoreline(args, im);
+    const std::vector<Polygon> land = land_of(sh, args.get("--coast", "gmt output"), im);
+    std::ofstream out(im.out_path);
+    if (!out) throw std::runtime_error("cannot write " + im.out_path);
     std::ostringstream cmdline;
     for (int i = 0; i < argc; ++i) cmdline << (i ? " " : "") << argv[i];
-    const std::string name = args.get("--name", "imported_coast");
-    out << "# Generated by helmsman_import_coast (tools/import_coast.cpp):\n#   " << cmdline.str() << "\n";
-    out << "name: " << name << "\n";
-    out << "description: >\n  " << args.get("--description", "Imported coast, " + fmt(size[0] / 1000, 1) + " x " +
-                                                 fmt(size[1] / 1000, 1) + " km around " + fmt(lon0, 4) + " E, " +
-                                                 fmt(lat0, 4) + " N.")
-        << "\n";
-    out << "source:\n"
-        << "  data: \"" << source_data << "\"\n"
-        << "  licence: \"GSHHG is released under the GNU Lesser General Public License, version 3 or later "
-           "(LGPL-3.0-or-later)\"\n"
-        << "  projection: \"local WGS84 east-north-up tangent plane at the area's centre (geodetic -> ECEF -> ENU); "
-           "x east, y north, metres\"\n"
-        << "  center_lon_deg: " << fmt(lon0, 6) << "\n  center_lat_deg: " << fmt(lat0, 6) << "\n";
-    out << "map:\n  area: {length_m: " << fmt(size[0], 1) << ", width_m: " << fmt(size[1], 1) << "}\n  land:\n";
-    size_t vertices = 0;
-    for (const Polygon& p : land) {
-      out << "    - [";
-      for (size_t i = 0; i < p.size(); ++i) {
-        if (i > 0) out << (i % 6 == 0 ? ",\n       " : ", ");
-        out << "[" << fmt(p[i].x(), 1) << ", " << fmt(p[i].y(), 1) << "]";
-      }
-      out << "]\n";
-      vertices += p.size();
-    }
-    if (land.empty()) out << "    []\n";
-    out << "  navmesh: auto\n";
-    if (args.has("--append")) {
-      std::ifstream app(args.get("--append", ""));
-      if (!app) throw std::runtime_error("cannot read " + args.get("--append", ""));
-      out << app.rdbuf();
-    } else {
-      out << "vessel_classes:\n"
-             "  ship:\n"
-             "    type: power_driven\n"
-             "    length_m: 150\n"
-             "    beam_m: 25\n"
-             "    v_max_mps: 7\n"
-             "    a_max_mps2: 0.05\n"
-             "    a_min_mps2: -0.08\n"
-             "    omega_max_radps: 0.01\n"
-             "    clearance_margin_m: 50\n"
-             "ships: []\n";
-    }
-    if (!out) throw std::runtime_error("error writing " + out_path);
+    const size_t vertices = write_scenario(out, args, cmdline.str(), im, sh.source, land);
+    if (!out) throw std::runtime_error("error writing " + im.out_path);
     std::cout << "helmsman_import_coast: " << land.size() << " land polygons, " << vertices << " vertices -> "
-              << out_path << "\n";
+              << im.out_path << "\n";
     return 0;
   } catch (const UsageError& e) {
     std::cerr << "helmsman_import_coast: " << e.what() << "\n" << kUsage;

@@ -20,6 +20,8 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
+#include <stdexcept>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -123,131 +125,142 @@ int report(const std::vector<std::string>& dirs, bool markdown) {
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  using namespace helmsman;
-  SweepOptions opt;
-  fs::path root, build_dir, out_dir, run_script, known_file;
+// The command line, read.
+struct SweepRun {
+  helmsman::SweepOptions opt;
+  fs::path build_dir, out_dir, run_script, known_file;
   bool markdown = false, list = false, generate_only = false;
   long jobs = 2, sample = 0;
   std::set<std::string> only;
+  std::vector<std::string> report_dirs;  // --report: print these, run nothing
+};
+
+void parse_scales(const std::string& list, helmsman::SweepOptions& opt) {
+  using helmsman::SweepScale;
+  opt.scales.clear();
+  for (const std::string& s : split(list)) {
+    if (s == "thesis") opt.scales.push_back(SweepScale::thesis);
+    else if (s == "coastal") opt.scales.push_back(SweepScale::coastal);
+    else if (s == "deep_sea" || s == "deep") opt.scales.push_back(SweepScale::deep_sea);
+    else throw helmsman::UsageError("--scales: expected thesis, coastal or deep_sea, got '" + s + "'");
+  }
+  if (opt.scales.empty()) throw helmsman::UsageError("--scales: empty list");
+}
+
+void parse_target_counts(const std::string& list, helmsman::SweepOptions& opt) {
+  opt.target_counts.clear();
+  for (const std::string& s : split(list)) {
+    if (s != "1" && s != "2" && s != "3")
+      throw helmsman::UsageError("--targets: expected 1, 2 or 3, got '" + s + "'");
+    opt.target_counts.push_back(std::stoi(s));
+  }
+  if (opt.target_counts.empty()) throw helmsman::UsageError("--targets: empty list");
+}
+
+// Throws UsageError; nullopt for --help (printed).
+std::optional<SweepRun> parse_options(int argc, char** argv) {
+  using namespace helmsman;
+  SweepRun r;
+  std::vector<std::string> norm = normalize_args(argc, argv);
+  std::vector<char*> av;
+  for (std::string& s : norm) av.push_back(s.data());
+  CliArgs args(static_cast<int>(av.size()), av.data(),
+               {"--seed", "--scales", "--targets", "--visibility", "--multi-cases", "--sample", "--only", "--out",
+                "--jobs", "--known-failures", "--build-dir", "--run-script", "--report"},
+               {"--help", "--autonomous-targets", "--list", "--generate-only", "--markdown"});
+  const auto& pos = args.positional();
+  if (args.flag("--help") || std::find(pos.begin(), pos.end(), "-h") != pos.end()) {
+    std::cout << kHelp;
+    return std::nullopt;
+  }
+  if (!pos.empty()) throw UsageError(pos[0] + ": unexpected argument (see --help)");
+  r.markdown = args.flag("--markdown");
+  if (args.has("--report")) {
+    r.report_dirs = split(args.get("--report", ""));
+    return r;
+  }
+  SweepOptions& opt = r.opt;
+  const long seed = args.integer("--seed", 2026);
+  if (seed < 0 || seed > 4000000000L) throw UsageError("--seed: expected 0..4000000000");
+  opt.seed = static_cast<uint32_t>(seed);
+  if (args.has("--scales")) parse_scales(args.get("--scales", ""), opt);
+  if (args.has("--targets")) parse_target_counts(args.get("--targets", ""), opt);
+  const std::string vis = args.get("--visibility", "both");
+  if (vis != "good" && vis != "restricted" && vis != "both")
+    throw UsageError("--visibility: expected good, restricted or both, got '" + vis + "'");
+  opt.good_visibility = vis != "restricted";
+  opt.restricted_visibility = vis != "good";
+  opt.multi_cases = static_cast<int>(args.integer("--multi-cases", opt.multi_cases));
+  if (opt.multi_cases < 0 || opt.multi_cases > 1000) throw UsageError("--multi-cases: expected 0..1000");
+  r.sample = args.integer("--sample", 0);
+  if (r.sample < 0) throw UsageError("--sample: expected a positive number of cases");
+  for (const std::string& id : split(args.get("--only", ""))) r.only.insert(id);
+  opt.autonomous_targets = args.flag("--autonomous-targets");
+  r.list = args.flag("--list");
+  r.generate_only = args.flag("--generate-only");
+  r.jobs = args.integer("--jobs", 2);
+  if (r.jobs < 1 || r.jobs > 64) throw UsageError("--jobs: expected 1..64");
+  const fs::path root = find_root();
+  r.build_dir = args.has("--build-dir") ? fs::path(args.get("--build-dir", "")) : self_dir().parent_path();
+  r.out_dir = args.has("--out") ? fs::path(args.get("--out", "")) : root / "runs" / ("sweep-" + std::to_string(seed));
+  r.run_script = args.has("--run-script") ? fs::path(args.get("--run-script", "")) : root / "tools" / "helmsman-run";
+  r.known_file = args.get("--known-failures", "");
+  if (!r.list && !r.generate_only && !fs::exists(r.run_script))
+    throw UsageError(r.run_script.string() + ": launcher not found (--run-script)");
+  return r;
+}
+
+// Bad input: an error (exit code 2).
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::map<std::string, std::string> read_known_failures(const fs::path& file) {
+  if (file.empty()) return {};
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot read (--known-failures)");
+  std::stringstream text;
+  text << in.rdbuf();
   try {
-    std::vector<std::string> norm = normalize_args(argc, argv);
-    std::vector<char*> av;
-    for (std::string& s : norm) av.push_back(s.data());
-    CliArgs args(static_cast<int>(av.size()), av.data(),
-                 {"--seed", "--scales", "--targets", "--visibility", "--multi-cases", "--sample", "--only", "--out",
-                  "--jobs", "--known-failures", "--build-dir", "--run-script", "--report"},
-                 {"--help", "--autonomous-targets", "--list", "--generate-only", "--markdown"});
-    const auto& pos = args.positional();
-    if (args.flag("--help") || std::find(pos.begin(), pos.end(), "-h") != pos.end()) {
-      std::cout << kHelp;
-      return 0;
-    }
-    if (!pos.empty()) throw UsageError(pos[0] + ": unexpected argument (see --help)");
-    if (args.has("--report")) return report(split(args.get("--report", "")), args.flag("--markdown"));
-    const long seed = args.integer("--seed", 2026);
-    if (seed < 0 || seed > 4000000000L) throw UsageError("--seed: expected 0..4000000000");
-    opt.seed = static_cast<uint32_t>(seed);
-    if (args.has("--scales")) {
-      opt.scales.clear();
-      for (const std::string& s : split(args.get("--scales", ""))) {
-        if (s == "thesis") opt.scales.push_back(SweepScale::thesis);
-        else if (s == "coastal") opt.scales.push_back(SweepScale::coastal);
-        else if (s == "deep_sea" || s == "deep") opt.scales.push_back(SweepScale::deep_sea);
-        else throw UsageError("--scales: expected thesis, coastal or deep_sea, got '" + s + "'");
-      }
-      if (opt.scales.empty()) throw UsageError("--scales: empty list");
-    }
-    if (args.has("--targets")) {
-      opt.target_counts.clear();
-      for (const std::string& s : split(args.get("--targets", ""))) {
-        if (s != "1" && s != "2" && s != "3") throw UsageError("--targets: expected 1, 2 or 3, got '" + s + "'");
-        opt.target_counts.push_back(std::stoi(s));
-      }
-      if (opt.target_counts.empty()) throw UsageError("--targets: empty list");
-    }
-    const std::string vis = args.get("--visibility", "both");
-    if (vis != "good" && vis != "restricted" && vis != "both")
-      throw UsageError("--visibility: expected good, restricted or both, got '" + vis + "'");
-    opt.good_visibility = vis != "restricted";
-    opt.restricted_visibility = vis != "good";
-    opt.multi_cases = static_cast<int>(args.integer("--multi-cases", opt.multi_cases));
-    if (opt.multi_cases < 0 || opt.multi_cases > 1000) throw UsageError("--multi-cases: expected 0..1000");
-    sample = args.integer("--sample", 0);
-    if (sample < 0) throw UsageError("--sample: expected a positive number of cases");
-    for (const std::string& id : split(args.get("--only", ""))) only.insert(id);
-    opt.autonomous_targets = args.flag("--autonomous-targets");
-    list = args.flag("--list");
-    generate_only = args.flag("--generate-only");
-    markdown = args.flag("--markdown");
-    jobs = args.integer("--jobs", 2);
-    if (jobs < 1 || jobs > 64) throw UsageError("--jobs: expected 1..64");
-    root = find_root();
-    build_dir = args.has("--build-dir") ? fs::path(args.get("--build-dir", "")) : self_dir().parent_path();
-    out_dir = args.has("--out") ? fs::path(args.get("--out", "")) : root / "runs" / ("sweep-" + std::to_string(seed));
-    run_script = args.has("--run-script") ? fs::path(args.get("--run-script", "")) : root / "tools" / "helmsman-run";
-    known_file = args.get("--known-failures", "");
-    if (!list && !generate_only && !fs::exists(run_script))
-      throw UsageError(run_script.string() + ": launcher not found (--run-script)");
-  } catch (const UsageError& e) {
-    std::cerr << "helmsman_sweep: " << e.what() << "\n";
-    return 2;
+    return helmsman::parse_known_failures(text.str(), file.string());
+  } catch (const std::exception& e) {
+    throw InputError(e.what());
   }
+}
 
-  std::map<std::string, std::string> known;
-  if (!known_file.empty()) {
-    std::ifstream in(known_file);
-    if (!in) {
-      std::cerr << "helmsman_sweep: " << known_file.string() << ": cannot read (--known-failures)\n";
-      return 2;
-    }
-    std::stringstream text;
-    text << in.rdbuf();
-    try {
-      known = parse_known_failures(text.str(), known_file.string());
-    } catch (const std::exception& e) {
-      std::cerr << "helmsman_sweep: " << e.what() << "\n";
-      return 2;
-    }
-  }
-
+// The cases of the seed that the options pick (--only, else --sample).
+std::vector<helmsman::SweepCase> select_cases(const SweepRun& r) {
+  using namespace helmsman;
   SweepSet set;
   try {
-    set = generate_sweep(opt);
+    set = generate_sweep(r.opt);
   } catch (const std::exception& e) {
-    std::cerr << "helmsman_sweep: " << e.what() << "\n";
-    return 2;
+    throw InputError(e.what());
   }
   std::vector<SweepCase> cases = set.cases;
-  if (!only.empty()) {
+  if (!r.only.empty()) {
     std::vector<SweepCase> kept;
     for (const SweepCase& c : cases)
-      if (only.count(c.id)) kept.push_back(c);
-    for (const std::string& id : only)
-      if (std::none_of(kept.begin(), kept.end(), [&](const SweepCase& c) { return c.id == id; })) {
-        std::cerr << "helmsman_sweep: --only: no case '" << id << "' for seed " << opt.seed
-                  << " (see --list; --scales, --targets and --visibility must include it)\n";
-        return 2;
-      }
+      if (r.only.count(c.id)) kept.push_back(c);
+    for (const std::string& id : r.only)
+      if (std::none_of(kept.begin(), kept.end(), [&](const SweepCase& c) { return c.id == id; }))
+        throw InputError("--only: no case '" + id + "' for seed " + std::to_string(r.opt.seed) +
+                         " (see --list; --scales, --targets and --visibility must include it)");
     cases = kept;
-  } else if (sample > 0) {
-    cases = sample_cases(cases, static_cast<size_t>(sample));
+  } else if (r.sample > 0) {
+    cases = sample_cases(cases, static_cast<size_t>(r.sample));
   }
-  std::cerr << "helmsman_sweep: seed " << opt.seed << ": " << set.cases.size() << " cases generated, "
+  std::cerr << "helmsman_sweep: seed " << r.opt.seed << ": " << set.cases.size() << " cases generated, "
             << set.dropped_total() << " combinations dropped";
   for (const auto& kv : set.dropped) std::cerr << "\n  dropped " << kv.second << ": " << kv.first;
   std::cerr << "\nhelmsman_sweep: " << cases.size() << " to run\n";
-  if (list) {
-    for (const SweepCase& c : cases)
-      std::cout << c.id << "\t" << to_string(c.scale) << "\t" << c.targets.size() << "\t" << c.role_label
-                << (c.restricted ? "\trestricted" : "\tin sight") << "\n";
-    return 0;
-  }
+  return cases;
+}
 
-  // Write and validate every case before anything runs.
-  const fs::path case_dir = out_dir / "cases", runs_dir = out_dir / "runs";
+// Writes and validates every case before anything runs; their expectations.
+std::vector<std::vector<helmsman::Expectation>> write_cases(const std::vector<helmsman::SweepCase>& cases,
+                                                            const fs::path& case_dir, const fs::path& runs_dir) {
+  using namespace helmsman;
   std::vector<std::vector<Expectation>> expectations(cases.size());
   try {
     fs::create_directories(case_dir);
@@ -260,82 +273,105 @@ int main(int argc, char** argv) {
       validate_expectations(expectations[i], sc);
     }
   } catch (const std::exception& e) {
-    std::cerr << "helmsman_sweep: generated case invalid: " << e.what() << "\n";
-    return 2;
+    throw InputError(std::string("generated case invalid: ") + e.what());
   }
-  if (generate_only) {
-    std::cout << case_dir.string() << "\n";
-    return 0;
-  }
+  return expectations;
+}
 
+// Checks a finished run's log into the outcome (and its evaluation.txt).
+void check_run(const helmsman::SweepCase& c, const std::string& run_dir,
+               const std::vector<helmsman::Expectation>& expectations, helmsman::SweepOutcome& o) {
+  using namespace helmsman;
+  const RunLog log = read_run_log((fs::path(run_dir) / "run.lcmlog").string());
+  CaseResult cr;
+  cr.name = c.id;
+  cr.run_dir = run_dir;
+  cr.results = check_expectations(log, expectations);
+  std::ofstream(fs::path(run_dir) / "evaluation.txt") << format_results_table({cr}, true);
+  for (const ExpectationResult& r : cr.results) {
+    if (r.kind == "min_hull_distance") {
+      const double d = std::strtod(r.measured.c_str(), nullptr);
+      if (o.min_hull_m < 0 || d < o.min_hull_m) o.min_hull_m = d;
+    }
+    if (r.pass) continue;
+    if (r.kind == "no_collision") o.collision = true;
+    o.failed_kinds.push_back(r.kind);
+    o.failures.push_back(r.kind + ": " + r.description + ": " + r.measured);
+  }
+}
+
+// Runs one case with the launcher and checks it.
+helmsman::SweepOutcome run_case(const SweepRun& r, const helmsman::SweepCase& c,
+                                const std::vector<helmsman::Expectation>& expectations, const fs::path& case_dir,
+                                const fs::path& runs_dir) {
+  using namespace helmsman;
+  SweepOutcome o;
+  o.id = c.id;
+  o.scale = to_string(c.scale);
+  o.role_label = c.role_label;
+  o.targets = static_cast<int>(c.targets.size());
+  o.restricted = c.restricted;
+  o.passing_distance_m = scale_spec(c.scale).passing_distance_m;
+  const auto t0 = std::chrono::steady_clock::now();  // reported only; results do not depend on it
+  const std::string cmd = shell_quote(r.run_script.string()) + " --no-build --quiet --build-dir " +
+                          shell_quote(r.build_dir.string()) + " --runs-dir " + shell_quote(runs_dir.string()) + " " +
+                          shell_quote((case_dir / (c.id + ".yaml")).string()) + " 2>/dev/null";
+  std::string run_dir;
+  const int rc = launch(cmd, run_dir);
+  if (rc != 0) o.error = "helmsman-run exited with " + std::to_string(rc) + " (" + run_dir + ")";
+  if (run_dir.empty() || !fs::exists(fs::path(run_dir) / "run.lcmlog")) {
+    if (o.error.empty()) o.error = "no run folder";
+  } else {
+    try {
+      check_run(c, run_dir, expectations, o);
+    } catch (const std::exception& e) {
+      o.error += (o.error.empty() ? "" : "; ") + std::string(e.what());
+    }
+  }
+  o.pass = o.error.empty() && o.failures.empty();
+  o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return o;
+}
+
+// Runs the cases, r.jobs at a time, appending each to progress.tsv as it
+// finishes (an interrupted sweep keeps them; --report reads them).
+std::vector<helmsman::SweepOutcome> run_cases(const SweepRun& r, const std::vector<helmsman::SweepCase>& cases,
+                                              const std::vector<std::vector<helmsman::Expectation>>& expectations,
+                                              const fs::path& case_dir, const fs::path& runs_dir) {
+  using namespace helmsman;
   std::vector<SweepOutcome> outcomes(cases.size());
   std::atomic<size_t> next{0};
   std::atomic<size_t> done{0};
   std::mutex io;
   auto worker = [&] {
     for (size_t i = next++; i < cases.size(); i = next++) {
-      const SweepCase& c = cases[i];
       SweepOutcome& o = outcomes[i];
-      o.id = c.id;
-      o.scale = to_string(c.scale);
-      o.role_label = c.role_label;
-      o.targets = static_cast<int>(c.targets.size());
-      o.restricted = c.restricted;
-      o.passing_distance_m = scale_spec(c.scale).passing_distance_m;
-      const auto t0 = std::chrono::steady_clock::now();  // reported only; results do not depend on it
-      const std::string cmd = shell_quote(run_script.string()) + " --no-build --quiet --build-dir " +
-                              shell_quote(build_dir.string()) + " --runs-dir " + shell_quote(runs_dir.string()) + " " +
-                              shell_quote((case_dir / (c.id + ".yaml")).string()) + " 2>/dev/null";
-      std::string run_dir;
-      const int rc = launch(cmd, run_dir);
-      if (rc != 0) o.error = "helmsman-run exited with " + std::to_string(rc) + " (" + run_dir + ")";
-      const fs::path log_file = fs::path(run_dir) / "run.lcmlog";
-      if (run_dir.empty() || !fs::exists(log_file)) {
-        if (o.error.empty()) o.error = "no run folder";
-      } else {
-        try {
-          const RunLog log = read_run_log(log_file.string());
-          CaseResult cr;
-          cr.name = c.id;
-          cr.run_dir = run_dir;
-          cr.results = check_expectations(log, expectations[i]);
-          std::ofstream(fs::path(run_dir) / "evaluation.txt") << format_results_table({cr}, true);
-          for (const ExpectationResult& r : cr.results) {
-            if (r.kind == "min_hull_distance") {
-              const double d = std::strtod(r.measured.c_str(), nullptr);
-              if (o.min_hull_m < 0 || d < o.min_hull_m) o.min_hull_m = d;
-            }
-            if (r.pass) continue;
-            if (r.kind == "no_collision") o.collision = true;
-            o.failed_kinds.push_back(r.kind);
-            o.failures.push_back(r.kind + ": " + r.description + ": " + r.measured);
-          }
-        } catch (const std::exception& e) {
-          o.error += (o.error.empty() ? "" : "; ") + std::string(e.what());
-        }
-      }
-      o.pass = o.error.empty() && o.failures.empty();
-      o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      o = run_case(r, cases[i], expectations[i], case_dir, runs_dir);
       std::lock_guard<std::mutex> lock(io);
-      // One line per finished case as it comes (an interrupted sweep keeps
-      // them; --report reads them): results.tsv's format, without the header.
+      // results.tsv's format, without the header.
       {
         const std::string row = results_tsv({o});
-        std::ofstream(out_dir / "progress.tsv", std::ios::app) << row.substr(row.find('\n') + 1);
+        std::ofstream(r.out_dir / "progress.tsv", std::ios::app) << row.substr(row.find('\n') + 1);
       }
-      std::cerr << "helmsman_sweep: [" << ++done << "/" << cases.size() << "] " << c.id << " "
+      std::cerr << "helmsman_sweep: [" << ++done << "/" << cases.size() << "] " << cases[i].id << " "
                 << (o.pass ? "pass" : (o.collision ? "COLLISION" : "FAIL")) << " ("
                 << static_cast<int>(o.wall_s + 0.5) << " s wall)\n";
     }
   };
   std::vector<std::thread> pool;
-  for (long j = 0; j < std::min<long>(jobs, static_cast<long>(cases.size())); ++j) pool.emplace_back(worker);
+  for (long j = 0; j < std::min<long>(r.jobs, static_cast<long>(cases.size())); ++j) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
+  return outcomes;
+}
 
-  const std::string table = format_sweep_table(outcomes, markdown);
+// Prints and writes the table and the failing cases; the exit code.
+int report_outcomes(const SweepRun& r, const std::vector<helmsman::SweepOutcome>& outcomes,
+                    const std::map<std::string, std::string>& known) {
+  using namespace helmsman;
+  const std::string table = format_sweep_table(outcomes, r.markdown);
   std::ostringstream failing;
-  const std::string rerun = "tools/helmsman-sweep --seed " + std::to_string(opt.seed) +
-                            (opt.autonomous_targets ? " --autonomous-targets" : "") + " --only ";
+  const std::string rerun = "tools/helmsman-sweep --seed " + std::to_string(r.opt.seed) +
+                            (r.opt.autonomous_targets ? " --autonomous-targets" : "") + " --only ";
   int unexpected = 0, collisions = 0, known_failed = 0;
   for (const SweepOutcome& o : outcomes) {
     if (o.collision) ++collisions;
@@ -353,15 +389,53 @@ int main(int argc, char** argv) {
     for (const std::string& f : o.failures) failing << "    " << f << "\n";
     failing << "    re-run: " << rerun << o.id << "\n";
   }
-  std::ofstream(out_dir / "results.tsv") << results_tsv(outcomes);
-  std::ofstream(out_dir / "table.txt") << format_sweep_table(outcomes, false) << "\n" << failing.str();
+  std::ofstream(r.out_dir / "results.tsv") << results_tsv(outcomes);
+  std::ofstream(r.out_dir / "table.txt") << format_sweep_table(outcomes, false) << "\n" << failing.str();
   std::cout << table;
   if (!failing.str().empty()) std::cout << "\nfailing cases:\n" << failing.str();
-  std::cout << "\n" << out_dir.string() << "\n";
-  if (!known_file.empty()) {
+  std::cout << "\n" << r.out_dir.string() << "\n";
+  if (!r.known_file.empty()) {
     std::cerr << "helmsman_sweep: " << unexpected << " unexpected failure(s), " << known_failed
               << " known, " << collisions << " collision(s)\n";
     return unexpected == 0 && collisions == 0 ? 0 : 1;
   }
   return std::all_of(outcomes.begin(), outcomes.end(), [](const SweepOutcome& o) { return o.pass; }) ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace helmsman;
+  std::optional<SweepRun> r;
+  try {
+    r = parse_options(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "helmsman_sweep: " << e.what() << "\n";
+    return 2;
+  }
+  if (!r) return 0;
+  if (!r->report_dirs.empty()) return report(r->report_dirs, r->markdown);
+  std::map<std::string, std::string> known;
+  std::vector<SweepCase> cases;
+  const fs::path case_dir = r->out_dir / "cases", runs_dir = r->out_dir / "runs";
+  std::vector<std::vector<Expectation>> expectations;
+  try {
+    known = read_known_failures(r->known_file);
+    cases = select_cases(*r);
+    if (r->list) {
+      for (const SweepCase& c : cases)
+        std::cout << c.id << "\t" << to_string(c.scale) << "\t" << c.targets.size() << "\t" << c.role_label
+                  << (c.restricted ? "\trestricted" : "\tin sight") << "\n";
+      return 0;
+    }
+    expectations = write_cases(cases, case_dir, runs_dir);
+  } catch (const InputError& e) {
+    std::cerr << "helmsman_sweep: " << e.what() << "\n";
+    return 2;
+  }
+  if (r->generate_only) {
+    std::cout << case_dir.string() << "\n";
+    return 0;
+  }
+  return report_outcomes(*r, run_cases(*r, cases, expectations, case_dir, runs_dir), known);
 }
