@@ -30,6 +30,7 @@
 #include "autonomy_process/local_planner/modules/target.h"
 #include "autonomy_process/local_planner/rule_module.h"
 #include "common/splitmix64.h"
+#include "tests/autonomy/closed_loop.h"
 
 #include <algorithm>
 #include <chrono>
@@ -114,9 +115,9 @@ Result run(const std::string& name, const std::function<std::unique_ptr<Combiner
   const NavMesh mesh({{{-3000, -2000}, {3000, -2000}, {3000, 2000}, {-3000, 2000}}});
   const VesselClass cls = machine();
   const Vec2 goal(1500, 0);
-  Vec2 pos(0, 0);
-  double psi = 0.0, v = 8.0;
-  std::vector<ShipSnapshot> others = make_traffic(ships, pos, 0xC0FFEEULL + static_cast<uint64_t>(ships));
+  test::TestShip own;
+  own.v = 8.0;
+  std::vector<ShipSnapshot> others = make_traffic(ships, own.pos, 0xC0FFEEULL + static_cast<uint64_t>(ships));
   std::unique_ptr<Combiner> comb = make();
   const SituationConfig sit;
   Result r;
@@ -124,20 +125,10 @@ Result run(const std::string& name, const std::function<std::unique_ptr<Combiner
   r.ships = ships;
   r.cycles = cycles;
   std::vector<double> wall, cpu, nodes;
-  Route route = mesh.plan(pos, goal);
+  Route route = mesh.plan(own.pos, goal);
   for (int k = 0; k < cycles; ++k) {
-    WorldView w;
+    WorldView w = test::single_view(&mesh, &route, cls, own.pos, own.psi, own.v, goal);
     w.t_s = 0.1 * k;
-    w.own_class = &cls;
-    w.navmesh = &mesh;
-    w.route = &route;
-    w.goal_m = goal;
-    w.own.name = "own";
-    w.own.length_m = cls.length_m;
-    w.own.beam_m = cls.beam_m;
-    w.own.position_m = pos;
-    w.own.heading_rad = psi;
-    w.own.speed_mps = v;
     w.others = others;
     BehaviorData data;
     RouteBoundsModule().process(w, data);
@@ -153,16 +144,10 @@ Result run(const std::string& name, const std::function<std::unique_ptr<Combiner
     cpu.push_back(1e3 * (c1 - c0));
     nodes.push_back(dbg.nodes_expanded);
     if (!dbg.plan_valid) ++r.invalid;
-    // 0.1 s of the simulator's kinematics (SPEC section 1).
+    // 0.1 s of the simulator's kinematics (SPEC section 1), as the
+    // combiners' closed-loop tests step it.
     const double dt = 0.1;
-    const double vt = std::clamp(u.v_target_mps, cls.v_min_mps, cls.v_max_mps);
-    const double acc = vt > v ? std::min(u.a_mps2, cls.a_max_mps2) : std::min(u.a_mps2, -cls.a_min_mps2);
-    const double nv = vt > v ? std::min(vt, v + acc * dt) : std::max(vt, v - acc * dt);
-    const double dm = std::min(u.omega_radps, cls.omega_max_radps) * dt;
-    const double dp = std::clamp(normalize_angle(u.psi_target_rad - psi), -dm, dm);
-    pos += heading_vector(psi + 0.5 * dp) * 0.5 * (v + nv) * dt;
-    v = nv;
-    psi = normalize_angle(psi + dp);
+    own = test::step(own, u, cls, Environment{}, dt);
     for (ShipSnapshot& o : others) o.position_m += o.velocity_mps() * dt;
   }
   r.wall_med_ms = median(wall);
