@@ -21,25 +21,26 @@ if(text MATCHES "helmsman: decoders hardened")
   return()
 endif()
 
-string(REGEX MATCHALL "if\\(__[A-Za-z0-9_]+_len__ > maxlen - pos\\) return -1" string_checks "${text}")
-string(REGEX MATCHALL "\\.assign\\(\\(\\(const char\\*\\)buf\\)" string_assigns "${text}")
-list(LENGTH string_checks n_string_checks)
-list(LENGTH string_assigns n_string_assigns)
-if(NOT n_string_checks EQUAL n_string_assigns)
-  message(FATAL_ERROR "${HEADER}: ${n_string_assigns} string decodes but ${n_string_checks} length checks of the "
-                      "expected form; lcm-gen's output changed, update lcmtypes/harden_decoders.cmake")
-endif()
+# Fails unless every match of all_regex (what) in the header has the form
+# form_regex expects (form): the rewrite below relies on it.
+function(require_expected_form all_regex what form_regex form)
+  string(REGEX MATCHALL "${all_regex}" all "${text}")
+  string(REGEX MATCHALL "${form_regex}" of_form "${text}")
+  list(LENGTH all n_all)
+  list(LENGTH of_form n_of_form)
+  if(NOT n_all EQUAL n_of_form)
+    message(FATAL_ERROR "${HEADER}: ${n_all} ${what} but ${n_of_form} ${form}; lcm-gen's output changed, "
+                        "update lcmtypes/harden_decoders.cmake")
+  endif()
+endfunction()
+
+require_expected_form("\\.assign\\(\\(\\(const char\\*\\)buf\\)" "string decodes"
+                      "if\\(__[A-Za-z0-9_]+_len__ > maxlen - pos\\) return -1" "length checks of the expected form")
 string(REGEX REPLACE "if\\(__([A-Za-z0-9_]+)_len__ > maxlen - pos\\) return -1;"
        "if(__\\1_len__ < 1 || __\\1_len__ > maxlen - pos) return -1;" text "${text}")
 
-string(REGEX MATCHALL "resize\\(" resizes "${text}")
-string(REGEX MATCHALL "this->[A-Za-z0-9_]+\\.resize\\(this->[A-Za-z0-9_]+\\)" count_resizes "${text}")
-list(LENGTH resizes n_resizes)
-list(LENGTH count_resizes n_count_resizes)
-if(NOT n_resizes EQUAL n_count_resizes)
-  message(FATAL_ERROR "${HEADER}: ${n_resizes} resize calls but ${n_count_resizes} of the form "
-                      "this->a.resize(this->n); update lcmtypes/harden_decoders.cmake")
-endif()
+require_expected_form("resize\\(" "resize calls" "this->[A-Za-z0-9_]+\\.resize\\(this->[A-Za-z0-9_]+\\)"
+                      "of the form this->a.resize(this->n)")
 string(REGEX REPLACE "([ ]*)this->([A-Za-z0-9_]+)\\.resize\\(this->([A-Za-z0-9_]+)\\);"
        "\\1if(this->\\3 < 0 || this->\\3 > maxlen - pos) return -1;\n\\1this->\\2.resize(this->\\3);" text "${text}")
 
