@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
+#include <iostream>
 #include <sys/prctl.h>
 
 namespace helmsman {
@@ -98,6 +100,19 @@ long CliArgs::integer(const std::string& opt, long dflt) const {
   const long v = std::strtol(it->second.c_str(), &end, 10);
   if (it->second.empty() || *end != '\0') throw UsageError(opt + ": expected an integer, got '" + it->second + "'");
   return v;
+}
+
+bool asks_for_help(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return true;
+  return false;
+}
+
+int usage_error(const std::string& program, const char* usage, const std::string& message) {
+  const char* eol = std::strchr(usage, '\n');
+  std::cerr << program << ": " << message << "\n"
+            << (eol ? std::string(usage, eol + 1) : std::string(usage) + "\n") << "(--help for more)\n";
+  return 2;
 }
 
 std::string lcm_url_from(const CliArgs& args) {

@@ -63,6 +63,15 @@ class CliArgs {
   std::vector<std::string> given_;
 };
 
+// --help or -h anywhere among the arguments (checked before parsing, so that
+// help works beside options that are missing or wrong).
+bool asks_for_help(int argc, char** argv);
+
+// Prints "program: message", the first line of `usage` (the synopsis) and
+// "(--help for more)" to standard error; returns 2, the exit code of a bad
+// command line.
+int usage_error(const std::string& program, const char* usage, const std::string& message);
+
 // The LCM URL: --lcm-url, else $LCM_DEFAULT_URL, else LCM's default.
 std::string lcm_url_from(const CliArgs& args);
 

@@ -6,7 +6,6 @@
 #include "tools/lib/run_summary.h"
 
 #include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -37,11 +36,7 @@ const char* const kUsage =
     "COMMAND_<ship>, CONTROL_HANDOVER.\n"
     "Example: helmsman_export_csv runs/head_on.lcmlog -o head_on.csv --summary\n";
 
-int usage_error(const std::string& msg) {
-  std::cerr << "helmsman_export_csv: " << msg << "\n"
-            << std::string(kUsage, std::strchr(kUsage, '\n') + 1) << "(--help for more)\n";
-  return 2;
-}
+int usage_error(const std::string& msg) { return helmsman::usage_error("helmsman_export_csv", kUsage, msg); }
 
 }  // namespace
 

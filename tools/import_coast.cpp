@@ -455,11 +455,9 @@ Import parse_import(const CliArgs& args, double lon0, double lat0) {
 
 int main(int argc, char** argv) {
   try {
-    for (int i = 1; i < argc; ++i) {
-      if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
-        std::cout << kUsage;
-        return 0;
-      }
+    if (asks_for_help(argc, argv)) {
+      std::cout << kUsage;
+      return 0;
     }
     const CliArgs args(argc, argv,
                        {"--center", "--size", "--out", "--name", "--description", "--append", "--coast",

@@ -96,11 +96,9 @@ void write_svg(const std::string& path, const Scenario& sc, const std::vector<Po
 
 int main(int argc, char** argv) {
   try {
-    for (int i = 1; i < argc; ++i) {
-      if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
-        std::cout << kUsage;
-        return 0;
-      }
+    if (asks_for_help(argc, argv)) {
+      std::cout << kUsage;
+      return 0;
     }
     const CliArgs args(argc, argv, {"--scenario", "--class", "--out", "--svg", "--clearance", "--max-vertices", "--steiner", "--overshoot", "--merge"},
                        {"--exact"});

@@ -6,7 +6,6 @@
 
 #include <cerrno>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -34,11 +33,7 @@ const char* const kUsage =
     "PLANNER_DEBUG_<ship> (with --at).\n"
     "Example: helmsman_plot runs/head_on.lcmlog -o head_on.svg --at 30,60\n";
 
-int usage_error(const std::string& msg) {
-  std::cerr << "helmsman_plot: " << msg << "\n"
-            << std::string(kUsage, std::strchr(kUsage, '\n') + 1) << "(--help for more)\n";
-  return 2;
-}
+int usage_error(const std::string& msg) { return helmsman::usage_error("helmsman_plot", kUsage, msg); }
 
 bool parse_double(const std::string& s, double& v) {
   if (s.empty()) return false;

@@ -18,12 +18,6 @@ using namespace helmsman::test;
 
 namespace {
 
-const ship_state_t* find_ship(const world_state_t& ws, const std::string& name) {
-  for (const ship_state_t& s : ws.ships)
-    if (s.name == name) return &s;
-  return nullptr;
-}
-
 RunOptions with_autonomy(std::vector<std::string> ships) {
   RunOptions o;
   o.autonomous_ships = std::move(ships);

@@ -22,12 +22,6 @@ using namespace helmsman::test;
 
 namespace {
 
-const ship_state_t* find_ship(const world_state_t& ws, const std::string& name) {
-  for (const ship_state_t& s : ws.ships)
-    if (s.name == name) return &s;
-  return nullptr;
-}
-
 RunOptions no_autonomy() {
   RunOptions o;
   o.autonomy = false;

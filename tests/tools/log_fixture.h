@@ -74,6 +74,18 @@ class LogWriter {
   lcm::LogFile log_;
 };
 
+// A vessel class of that name, type and size (the rest: VesselClass's defaults).
+inline VesselClass make_class(const std::string& name, VesselType type, double length_m, double beam_m,
+                              double v_max_mps = VesselClass{}.v_max_mps) {
+  VesselClass c;
+  c.name = name;
+  c.type = type;
+  c.length_m = length_m;
+  c.beam_m = beam_m;
+  c.v_max_mps = v_max_mps;
+  return c;
+}
+
 inline polygon_t make_polygon(const std::vector<std::pair<double, double>>& pts) {
   polygon_t p;
   for (const auto& [x, y] : pts) {
@@ -106,18 +118,8 @@ inline scenario_t make_scenario(const std::string& run_id, double area_length_m 
   t.width_m = 300 * s;
   t.separation_width_m = 60 * s;
   sc.tsas.push_back(t);
-  VesselClass cargo;
-  cargo.name = "cargo";
-  cargo.type = VesselType::power_driven;
-  cargo.length_m = 100;
-  cargo.beam_m = 20;
-  sc.classes["cargo"] = cargo;
-  VesselClass yacht;
-  yacht.name = "yacht";
-  yacht.type = VesselType::sailing;
-  yacht.length_m = 12;
-  yacht.beam_m = 4;
-  sc.classes["yacht"] = yacht;
+  sc.classes["cargo"] = make_class("cargo", VesselType::power_driven, 100, 20);
+  sc.classes["yacht"] = make_class("yacht", VesselType::sailing, 12, 4);
   Ship a;
   a.name = "alpha";
   a.vessel_class = "cargo";

@@ -116,6 +116,13 @@ struct RunLog {
 // the value the CSV prints.
 inline double utime_to_s(int64_t utime) { return static_cast<double>(utime) / 1e6; }
 
+// The ship of that name in a world state, or nullptr.
+inline const ship_state_t* find_ship(const world_state_t& ws, const std::string& name) {
+  for (const ship_state_t& s : ws.ships)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
 // Reads `path`. A truncated last event (log of a killed run) is tolerated:
 // everything before it is read and trailing_bytes says how much was left.
 // One bad event never fails the run: an event that does not decode or
