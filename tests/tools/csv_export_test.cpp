@@ -100,18 +100,6 @@ command_t make_command(const std::string& run_id, const std::string& ship, int64
   return test::command_msg(run_id, ship, tick, v_mps, 0.1, psi_rad, 0.05, tick * 100000);
 }
 
-control_handover_t make_handover(const std::string& run_id, const std::string& ship, int8_t mode,
-                                 double course_rad = std::nan(""), double speed_mps = std::nan("")) {
-  control_handover_t h{};
-  h.utime = 0;
-  h.run_id = run_id;
-  h.ship = ship;
-  h.mode = mode;
-  h.course_rad = course_rad;
-  h.speed_mps = speed_mps;
-  return h;
-}
-
 ship_state_t with_mode(ship_state_t s, int8_t mode) {
   s.control_mode = mode;
   return s;
