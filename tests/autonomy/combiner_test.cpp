@@ -246,34 +246,6 @@ TEST_CASE("closed loop: approach across a current (crab angle, drift in the plan
   CHECK(loop.invalid_plans == 0);
 }
 
-TEST_CASE("closed loop: an obstacle dead ahead is passed early to starboard at speed", "[combiner][closed_loop]") {
-  // Case 5.1.16 in miniature: a stationary repulsive point (what a rule lays
-  // on a stationary vessel) on the track (-400, 0) -> (400, 0). The thesis
-  // braked and reversed; alg. 8 alone swerves at the range's edge. The
-  // course offsets turn early, to starboard (south), keep the speed and
-  // keep out of the range.
-  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
-  for (const double c : {100.0, 240.0}) {
-    DYNAMIC_SECTION("range " << c << " m") {
-      Loop loop(mesh, {400, 0});
-      loop.extra = {point_source(c, {0, 0})};
-      loop.probe = Vec2(0, 0);
-      TestShip s;
-      s.pos = {-400, 0};
-      s.v = 10.0;
-      const TestShip end = loop.run(s, 2000);
-      INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") min d " << loop.min_probe_distance << " min v "
-                   << loop.min_speed_moving << " y at x=0 " << loop.y_at_probe_x);
-      CHECK((end.pos - Vec2(400, 0)).norm() < 5.0);
-      CHECK(loop.y_at_probe_x < -0.9 * c);              // south of it: a starboard pass
-      CHECK(loop.min_probe_distance > 0.9 * c);         // kept (nearly) out of its range
-      CHECK(loop.min_speed_moving > 0.7 * 10.0);        // a course change, not a stop
-      CHECK(loop.invalid_plans == 0);
-      CHECK_FALSE(loop.nan);
-    }
-  }
-}
-
 TEST_CASE("closed loop: alg. 8 alone (no course offsets) swerves late, inside the range", "[combiner][closed_loop]") {
   // The same obstacle with offset_count = 0: the field and the backtracking
   // alone still avoid it, but only once inside its range (the thesis's

@@ -1,6 +1,7 @@
 // What both combiners (potential field and search tree) must do alike: the
-// safest command when no plan is valid, and the closed loops of case 5.1.2
-// and an L-shaped corridor, on the kinematic ship of closed_loop.h.
+// safest command when no plan is valid, and the closed loops of case 5.1.2,
+// an L-shaped corridor and an obstacle dead ahead, on the kinematic ship of
+// closed_loop.h.
 #include "autonomy_process/local_planner/combiners/potential_field_combiner.h"
 #include "autonomy_process/local_planner/combiners/search_tree_combiner.h"
 
@@ -12,6 +13,24 @@
 
 using namespace helmsman;
 using namespace helmsman::test;
+
+namespace {
+
+// How well each combiner passes an obstacle dead ahead, as fractions of the
+// obstacle's range: the potential field's course offsets keep (nearly) out
+// of it; the search tree passes it mostly outside.
+template <class C>
+struct ObstaclePass;
+template <>
+struct ObstaclePass<PotentialFieldCombiner> {
+  static constexpr double side = 0.9, distance = 0.9;
+};
+template <>
+struct ObstaclePass<SearchTreeCombiner> {
+  static constexpr double side = 0.8, distance = 0.7;
+};
+
+}  // namespace
 
 TEMPLATE_TEST_CASE("no valid plan: slow down and turn away from the strongest repulsion", "[combiner][search_tree]",
                    PotentialFieldCombiner, SearchTreeCombiner) {
@@ -79,4 +98,33 @@ TEMPLATE_TEST_CASE("closed loop: an L-shaped corridor of three polygons", "[comb
   CHECK(std::abs(end.v) < 0.25);
   CHECK_FALSE(loop.left_mesh);
   CHECK_FALSE(loop.nan);
+}
+
+TEMPLATE_TEST_CASE("closed loop: an obstacle dead ahead is passed early to starboard at speed",
+                   "[combiner][search_tree][closed_loop]", PotentialFieldCombiner, SearchTreeCombiner) {
+  // Case 5.1.16 in miniature: a stationary repulsive point (what a rule lays
+  // on a stationary vessel) on the track (-400, 0) -> (400, 0). The thesis
+  // braked and reversed; alg. 8 alone swerves at the range's edge. Both
+  // combiners turn early, to starboard (south), keep the speed and keep
+  // (mostly) out of the range.
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  for (const double c : {100.0, 240.0}) {
+    DYNAMIC_SECTION("range " << c << " m") {
+      ClosedLoop<TestType> loop(mesh, {400, 0});
+      loop.extra = {point_source(c, {0, 0})};
+      loop.probe = Vec2(0, 0);
+      TestShip s;
+      s.pos = {-400, 0};
+      s.v = 10.0;
+      const TestShip end = loop.run(s, 2000);
+      INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") min d " << loop.min_probe_distance << " min v "
+                   << loop.min_speed_moving << " y at x=0 " << loop.y_at_probe_x);
+      CHECK((end.pos - Vec2(400, 0)).norm() < 5.0);
+      CHECK(loop.y_at_probe_x < -ObstaclePass<TestType>::side * c);          // south of it: a starboard pass
+      CHECK(loop.min_probe_distance > ObstaclePass<TestType>::distance * c);  // kept out of its range
+      CHECK(loop.min_speed_moving > 0.7 * 10.0);                            // a course change, not a stop
+      CHECK(loop.invalid_plans == 0);
+      CHECK_FALSE(loop.nan);
+    }
+  }
 }

@@ -368,31 +368,6 @@ TEST_CASE("search tree: deterministic", "[search_tree]") {
   }
 }
 
-TEST_CASE("search tree, closed loop: an obstacle dead ahead is passed early to starboard at speed", "[search_tree][closed_loop]") {
-  // Case 5.1.16 in miniature: a stationary repulsive point on the track
-  // (-400, 0) -> (400, 0); the thesis braked and reversed.
-  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
-  for (const double c : {100.0, 240.0}) {
-    DYNAMIC_SECTION("range " << c << " m") {
-      Loop loop(mesh, {400, 0});
-      loop.extra = {point_source(c, {0, 0})};
-      loop.probe = Vec2(0, 0);
-      TestShip s;
-      s.pos = {-400, 0};
-      s.v = 10.0;
-      const TestShip end = loop.run(s, 2000);
-      INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") min d " << loop.min_probe_distance << " min v "
-                   << loop.min_speed_moving << " y at x=0 " << loop.y_at_probe_x);
-      CHECK((end.pos - Vec2(400, 0)).norm() < 5.0);
-      CHECK(loop.y_at_probe_x < -0.8 * c);         // south of it: a starboard pass
-      CHECK(loop.min_probe_distance > 0.7 * c);    // kept mostly out of its range
-      CHECK(loop.min_speed_moving > 0.7 * 10.0);   // a course change, not a stop
-      CHECK(loop.invalid_plans == 0);
-      CHECK_FALSE(loop.nan);
-    }
-  }
-}
-
 TEST_CASE("search tree, closed loop with the rule modules: head-on (case 5.1.9) passes port to port", "[search_tree][closed_loop]") {
   // Own at rest at (-450, 0) heading east, goal (500, 0); a power-driven
   // vessel at (200, 0) heading 3.0 rad at 10 m/s, 0.14 rad off reciprocal
