@@ -159,8 +159,7 @@ void check_stand_on(const Expectation& e, const Context& c, std::vector<Expectat
                                       fmtg(100.0 * e.number("speed_tol_frac")) + "%) while t_cpa to " + other +
                                       " >= " + fmtg(until) + " s");
   const auto ps = pair_series(c.log, own, other);
-  size_t k0 = 0;
-  while (k0 < ps.size() && ps[k0].a.t_s + tol::kSimTime_s < e.number("from_s")) ++k0;
+  const size_t k0 = first_pair_at_or_after(ps, e.number("from_s"));
   if (k0 >= ps.size()) return out.push_back(no_data(r, "never in the world together"));
   const size_t kc = cpa_index(ps);
   const double h0 = ps[k0].a.heading, v0 = ps[k0].a.speed;
@@ -187,8 +186,7 @@ void check_no_port_turn(const Expectation& e, const Context& c, std::vector<Expe
   ExpectationResult r =
       result(e, own + " turns no more than " + fmtg(e.number("max_deg")) + "° to port before passing " + other);
   const auto ps = pair_series(c.log, own, other);
-  size_t k0 = 0;
-  while (k0 < ps.size() && ps[k0].a.t_s + tol::kSimTime_s < e.number("from_s")) ++k0;
+  const size_t k0 = first_pair_at_or_after(ps, e.number("from_s"));
   if (k0 >= ps.size()) return out.push_back(no_data(r, "never in the world together"));
   const size_t kc = cpa_index(ps);
   const double h0 = ps[k0].a.heading;
@@ -276,8 +274,7 @@ void check_early_action(const Expectation& e, const Context& c, std::vector<Expe
   ExpectationResult r = result(e, own + " alters >= " + fmtg(e.number("min_change_deg")) + "° while t_cpa to " +
                                       other + " >= " + fmtg(min_tcpa) + " s");
   const auto ps = pair_series(c.log, own, other);
-  size_t k0 = 0;
-  while (k0 < ps.size() && ps[k0].a.t_s + tol::kSimTime_s < e.number("from_s")) ++k0;
+  const size_t k0 = first_pair_at_or_after(ps, e.number("from_s"));
   if (k0 >= ps.size()) return out.push_back(no_data(r, "never in the world together"));
   const size_t kc = cpa_index(ps);
   const double h0 = ps[k0].a.heading;

@@ -86,7 +86,9 @@ double tcpa_s(const PairSample& s);
 size_t cpa_index(const std::vector<PairSample>& ps);
 // > 0: `p` lies to port of a ship at `from` heading `heading`.
 double side_of(const Vec2& from, double heading, const Vec2& p);
+// The first sample (pair sample) at or after t [s], or size() when none.
 size_t first_at_or_after(const std::vector<Sample>& s, double t);
+size_t first_pair_at_or_after(const std::vector<PairSample>& ps, double t);
 
 // ---------------------------------------------------------------------------
 // Checking.

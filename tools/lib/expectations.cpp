@@ -260,6 +260,12 @@ size_t first_at_or_after(const std::vector<Sample>& s, double t) {
   return s.size();
 }
 
+size_t first_pair_at_or_after(const std::vector<PairSample>& ps, double t) {
+  for (size_t i = 0; i < ps.size(); ++i)
+    if (ps[i].a.t_s + tol::kSimTime_s >= t) return i;
+  return ps.size();
+}
+
 // ---------------------------------------------------------------------------
 // Checking.
 
