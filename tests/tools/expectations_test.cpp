@@ -141,6 +141,22 @@ ExpectationResult check_one(const RunLog& log, const std::string& entry) {
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
+// Checks one entry's outcome: whether it passes and what it measured.
+void check_result(const RunLog& log, const std::string& entry, bool pass, const std::string& measured) {
+  const ExpectationResult r = check_one(log, entry);
+  INFO(entry << ": " << r.measured);
+  CHECK(r.pass == pass);
+  CHECK(r.measured == measured);
+}
+
+// The same when only part of the measured text matters.
+void check_result_contains(const RunLog& log, const std::string& entry, bool pass, const std::string& part) {
+  const ExpectationResult r = check_one(log, entry);
+  INFO(entry << ": " << r.measured);
+  CHECK(r.pass == pass);
+  CHECK(contains(r.measured, part));
+}
+
 constexpr double kDeg = kPi / 180.0;
 
 // Own runs east along y = 0 from (-500, 0) at 10 m/s for 100 s.
@@ -155,17 +171,11 @@ TEST_CASE("no_collision: a collision event naming an autonomous ship fails", "[t
              {"third", "machine", false, Vec2::Zero(), still(Vec2(0, -500))}};
   b.duration_s = 10;
   SECTION("no event: pass") {
-    const auto r = check_one(b.write(f.path), "{kind: no_collision, reason: r}");
-    INFO("r: " << r.measured);
-    CHECK(r.pass);
-    CHECK(r.measured == "none in 10.0 s");
+    check_result(b.write(f.path), "{kind: no_collision, reason: r}", true, "none in 10.0 s");
   }
   SECTION("own hits other: fail, naming both and the time") {
     b.events = {make_event("r1", event_t::KIND_COLLISION, 5000000, "own", "other")};
-    const auto r = check_one(b.write(f.path), "{kind: no_collision, reason: r}");
-    INFO("r: " << r.measured);
-    CHECK_FALSE(r.pass);
-    CHECK(r.measured == "own x other at 5.0 s");
+    check_result(b.write(f.path), "{kind: no_collision, reason: r}", false, "own x other at 5.0 s");
   }
   SECTION("two course-keeping ships collide: no autonomous ship involved, pass") {
     b.events = {make_event("r1", event_t::KIND_COLLISION, 5000000, "third", "other")};
@@ -238,10 +248,7 @@ TEST_CASE("first_turn: direction of the first alteration beyond min_deg", "[tool
     CHECK(r.pass);
     CHECK(r.measured == "starboard (-17.2°) at 10.0 s");
     CHECK_FALSE(check_one(log, "{kind: first_turn, direction: port, reason: r}").pass);
-    const auto big = check_one(log, "{kind: first_turn, direction: starboard, min_deg: 20, reason: r}");
-    INFO("big: " << big.measured);
-    CHECK_FALSE(big.pass);
-    CHECK(big.measured == "no alteration that large (largest 17.2°)");
+    check_result(log, "{kind: first_turn, direction: starboard, min_deg: 20, reason: r}", false, "no alteration that large (largest 17.2°)");
   }
   SECTION("port first, starboard later: port") {
     b.ships = {own(legs(Vec2(-400, 0), {{10, 0.0, 10}, {10, 0.3, 10}, {1e9, -0.5, 10}}))};
@@ -259,17 +266,11 @@ TEST_CASE("passes_astern: own never crosses the other's heading line ahead of it
   const Motion north = legs(Vec2(0, -300), {{1e9, kPi / 2, 10}});
   SECTION("own reaches x = 0 at 40 s, the other is at y = 100 by then: 100 m astern") {
     b.ships = {own(east_from(-400)), other(north)};
-    const auto r = check_one(b.write(f.path), "{kind: passes_astern, other: other, reason: r}");
-    INFO("r: " << r.measured);
-    CHECK(r.pass);
-    CHECK(contains(r.measured, "crossed its track 100 m astern at 40.0 s"));
+    check_result_contains(b.write(f.path), "{kind: passes_astern, other: other, reason: r}", true, "crossed its track 100 m astern at 40.0 s");
   }
   SECTION("own reaches x = 0 at 20 s, the other is at y = -100: 100 m ahead") {
     b.ships = {own(east_from(-200)), other(north)};
-    const auto r = check_one(b.write(f.path), "{kind: passes_astern, other: other, reason: r}");
-    INFO("r: " << r.measured);
-    CHECK_FALSE(r.pass);
-    CHECK(contains(r.measured, "crossed 100 m AHEAD at 20.0 s"));
+    check_result_contains(b.write(f.path), "{kind: passes_astern, other: other, reason: r}", false, "crossed 100 m AHEAD at 20.0 s");
   }
   SECTION("own never reaches the line: pass") {
     b.ships = {own(east_from(-2000)), other(north)};
@@ -295,24 +296,15 @@ TEST_CASE("stand_on and no_port_turn: the stand-on vessel of case 5.1.11", "[too
     CHECK(contains(r.measured, "course within 0.0°"));
     CHECK(contains(r.measured, "from 0.0 to 19.6 s"));  // t_cpa 34.63 s - t
     CHECK_FALSE(check_one(log, "{kind: stand_on, other: other, until_tcpa_s: 10, reason: r}").pass);
-    const auto p = check_one(log, "{kind: no_port_turn, other: other, reason: r}");
-    INFO("p: " << p.measured);
-    CHECK(p.pass);
-    CHECK(contains(p.measured, "at most 0.0° to port (30.0° to starboard)"));
+    check_result_contains(log, "{kind: no_port_turn, other: other, reason: r}", true, "at most 0.0° to port (30.0° to starboard)");
   }
   SECTION("speed dropped to 8 m/s at 5 s: 20% off") {
     b.ships = {own(legs(Vec2(-400, 0), {{5, 0.0, 10}, {1e9, 0.0, 8}})), crossing};
-    const auto r = check_one(b.write(f.path), "{kind: stand_on, other: other, until_tcpa_s: 20, reason: r}");
-    INFO("r: " << r.measured);
-    CHECK_FALSE(r.pass);
-    CHECK(contains(r.measured, "speed within 2.00 m/s (20.0%)"));
+    check_result_contains(b.write(f.path), "{kind: stand_on, other: other, until_tcpa_s: 20, reason: r}", false, "speed within 2.00 m/s (20.0%)");
   }
   SECTION("a port turn before the closest approach fails no_port_turn") {
     b.ships = {own(legs(Vec2(-400, 0), {{20, 0.0, 10}, {1e9, 0.3, 10}})), crossing};
-    const auto r = check_one(b.write(f.path), "{kind: no_port_turn, other: other, max_deg: 5, reason: r}");
-    INFO("r: " << r.measured);
-    CHECK_FALSE(r.pass);
-    CHECK(contains(r.measured, "at most 17.2° to port"));
+    check_result_contains(b.write(f.path), "{kind: no_port_turn, other: other, max_deg: 5, reason: r}", false, "at most 17.2° to port");
   }
 }
 
@@ -327,17 +319,11 @@ TEST_CASE("no_turn_towards: rule 19(d)(ii), no alteration towards a vessel abeam
   const TestShip overtaker = other(legs(Vec2(-500, -100), {{1e9, 0.0, 10}}));
   SECTION("20 deg to port (away from her) at 5 s: pass") {
     b.ships = {own(legs(Vec2(-400, 0), {{5, 0.0, 5}, {1e9, 20 * kDeg, 5}})), overtaker};
-    const auto r = check_one(b.write(f.path), "{kind: no_turn_towards, other: other, reason: r}");
-    INFO("r: " << r.measured);
-    CHECK(r.pass);
-    CHECK(contains(r.measured, "at most 0.0° towards her (abeam or abaft from 0.0 s"));
+    check_result_contains(b.write(f.path), "{kind: no_turn_towards, other: other, reason: r}", true, "at most 0.0° towards her (abeam or abaft from 0.0 s");
   }
   SECTION("20 deg to starboard (towards her) at 5 s: fail") {
     b.ships = {own(legs(Vec2(-400, 0), {{5, 0.0, 5}, {1e9, -20 * kDeg, 5}})), overtaker};
-    const auto r = check_one(b.write(f.path), "{kind: no_turn_towards, other: other, max_deg: 5, reason: r}");
-    INFO("r: " << r.measured);
-    CHECK_FALSE(r.pass);
-    CHECK(contains(r.measured, "at most 20.0° towards her at 5.0 s"));
+    check_result_contains(b.write(f.path), "{kind: no_turn_towards, other: other, max_deg: 5, reason: r}", false, "at most 20.0° towards her at 5.0 s");
   }
   SECTION("she stays ahead: nothing to check, fail") {
     b.ships = {own(east_from(-400, 0, 5)), other(legs(Vec2(400, 0), {{1e9, kPi, 5}}))};
@@ -393,18 +379,12 @@ TEST_CASE("early_action: the 20 deg alteration begins while t_cpa is still large
   }
   SECTION("only 10 deg: not readily apparent") {
     b.ships = {own(legs(Vec2(-400, 0), {{10, 0.0, 10}, {1e9, -0.1745, 10}})), oncoming};
-    const auto r = check_one(b.write(f.path), "{kind: early_action, other: other, min_tcpa_s: 25, reason: r}");
-    INFO("r: " << r.measured);
-    CHECK_FALSE(r.pass);
-    CHECK(contains(r.measured, "largest 10.0°"));
+    check_result_contains(b.write(f.path), "{kind: early_action, other: other, min_tcpa_s: 25, reason: r}", false, "largest 10.0°");
   }
   SECTION("altered only after the closest approach") {
     // Offset 100 m so that they pass; own alters at 45 s, after the CPA at 40 s.
     b.ships = {own(legs(Vec2(-400, -100), {{45, 0.0, 10}, {1e9, -0.5236, 10}})), oncoming};
-    const auto r = check_one(b.write(f.path), "{kind: early_action, other: other, min_tcpa_s: 5, reason: r}");
-    INFO("r: " << r.measured);
-    CHECK_FALSE(r.pass);
-    CHECK(contains(r.measured, "after the closest approach (40.0 s)"));
+    check_result_contains(b.write(f.path), "{kind: early_action, other: other, min_tcpa_s: 5, reason: r}", false, "after the closest approach (40.0 s)");
   }
 }
 
@@ -435,10 +415,7 @@ TEST_CASE("returns_to_goal: heading for the goal soon after the closest approach
   SECTION("the goal reached within the time counts") {
     b.ships = {own(legs(Vec2(-400, 0), {{20, 0.0, 10}, {1e9, -kPi / 6, 10}})), other(still(Vec2(0, -10)))};
     b.events = {make_event("r1", event_t::KIND_GOAL_REACHED, 50000000, "own")};
-    const auto r = check_one(b.write(f.path), "{kind: returns_to_goal, within_s: 30, reason: r}");
-    INFO("r: " << r.measured);
-    CHECK(r.pass);
-    CHECK(contains(r.measured, "goal reached"));
+    check_result_contains(b.write(f.path), "{kind: returns_to_goal, within_s: 30, reason: r}", true, "goal reached");
   }
 }
 
@@ -451,18 +428,12 @@ TEST_CASE("no_astern and speed_kept: rule 8 speed", "[tools][expectations]") {
     b.ships = {own(east_from(-400)), abeam};
     const RunLog log = b.write(f.path);
     CHECK(check_one(log, "{kind: no_astern, reason: r}").measured == "least speed 10.00 m/s at 0.0 s");
-    const auto k = check_one(log, "{kind: speed_kept, reason: r}");
-    INFO("k: " << k.measured);
-    CHECK(k.pass);
-    CHECK(contains(k.measured, "least 10.00 m/s = 100% of 10.00 m/s"));
+    check_result_contains(log, "{kind: speed_kept, reason: r}", true, "least 10.00 m/s = 100% of 10.00 m/s");
   }
   SECTION("slowed to 4 m/s from 20 s: 40% of the approach speed") {
     b.ships = {own(legs(Vec2(-400, 0), {{20, 0.0, 10}, {1e9, 0.0, 4}})), abeam};
     const RunLog log = b.write(f.path);
-    const auto k = check_one(log, "{kind: speed_kept, min_frac: 0.5, reason: r}");
-    INFO("k: " << k.measured);
-    CHECK_FALSE(k.pass);
-    CHECK(contains(k.measured, "least 4.00 m/s = 40% of 10.00 m/s"));
+    check_result_contains(log, "{kind: speed_kept, min_frac: 0.5, reason: r}", false, "least 4.00 m/s = 40% of 10.00 m/s");
     CHECK(check_one(log, "{kind: speed_kept, min_frac: 0.4, reason: r}").pass);
   }
   SECTION("slowing to stop at the goal is left out") {
@@ -480,10 +451,7 @@ TEST_CASE("no_astern and speed_kept: rule 8 speed", "[tools][expectations]") {
   SECTION("going astern") {
     b.ships = {own(legs(Vec2(-400, 0), {{20, 0.0, 10}, {5, 0.0, -0.5}, {1e9, 0.0, 5}})), abeam};
     const RunLog log = b.write(f.path);
-    const auto a = check_one(log, "{kind: no_astern, reason: r}");
-    INFO("a: " << a.measured);
-    CHECK_FALSE(a.pass);
-    CHECK(contains(a.measured, "least speed -0.50 m/s"));
+    check_result_contains(log, "{kind: no_astern, reason: r}", false, "least speed -0.50 m/s");
     CHECK(check_one(log, "{kind: no_astern, tolerance_mps: 0.5, reason: r}").pass);
   }
 }
@@ -522,64 +490,37 @@ TEST_CASE("tsa_lane, tsa_zone, tsa_avoided, tsa_crossing: rule 10", "[tools][exp
   SECTION("eastbound in lane 1 (y 210) end to end") {
     b.ships = {own(east_from(-600, 210), Vec2(600, 210))};
     const RunLog log = b.write(f.path);
-    const auto l = check_one(log, "{kind: tsa_lane, tsa: tss, min_fraction: 0.75, reason: r}");
-    INFO("l: " << l.measured);
-    CHECK(l.pass);
-    CHECK(contains(l.measured, "lane 1 (0°) over 100% of 800 m, heading within 0.0° of the flow"));
-    const auto z = check_one(log, "{kind: tsa_zone, tsa: tss, reason: r}");
-    INFO("z: " << z.measured);
-    CHECK(z.pass);
-    CHECK(contains(z.measured, "clear by 56.0 m"));  // 270 - (210 + 4)
+    check_result_contains(log, "{kind: tsa_lane, tsa: tss, min_fraction: 0.75, reason: r}", true, "lane 1 (0°) over 100% of 800 m, heading within 0.0° of the flow");
+    check_result_contains(log, "{kind: tsa_zone, tsa: tss, reason: r}", true, "clear by 56.0 m");  // 270 - (210 + 4)
     CHECK_FALSE(check_one(log, "{kind: tsa_avoided, tsa: tss, reason: r}").pass);
   }
   SECTION("eastbound in the westbound lane: against the flow") {
     b.ships = {own(east_from(-600, 390), Vec2(600, 390))};
-    const auto l = check_one(b.write(f.path), "{kind: tsa_lane, tsa: tss, min_fraction: 0.75, reason: r}");
-    INFO("l: " << l.measured);
-    CHECK_FALSE(l.pass);
-    CHECK(contains(l.measured, "heading within 180.0° of the flow"));
+    check_result_contains(b.write(f.path), "{kind: tsa_lane, tsa: tss, min_fraction: 0.75, reason: r}", false, "heading within 180.0° of the flow");
   }
   SECTION("along the separation zone") {
     b.ships = {own(east_from(-600, 300), Vec2(600, 300))};
-    const auto z = check_one(b.write(f.path), "{kind: tsa_zone, tsa: tss, reason: r}");
-    INFO("z: " << z.measured);
-    CHECK_FALSE(z.pass);
-    CHECK(contains(z.measured, "entered at"));
+    check_result_contains(b.write(f.path), "{kind: tsa_zone, tsa: tss, reason: r}", false, "entered at");
   }
   SECTION("passing south of the TSA: avoided by 46 m") {
     b.ships = {own(east_from(-600, 100), Vec2(600, 100))};
-    const auto a = check_one(b.write(f.path), "{kind: tsa_avoided, tsa: tss, reason: r}");
-    INFO("a: " << a.measured);
-    CHECK(a.pass);
-    CHECK(contains(a.measured, "clear by 46.0 m"));  // 150 - (100 + 4)
+    check_result_contains(b.write(f.path), "{kind: tsa_avoided, tsa: tss, reason: r}", true, "clear by 46.0 m");  // 150 - (100 + 4)
   }
   SECTION("crossing at right angles, at 30 deg off, and turning back inside") {
     b.ships = {own(legs(Vec2(0, 0), {{1e9, kPi / 2, 10}}), Vec2(0, 600))};
-    const auto ok = check_one(b.write(f.path), "{kind: tsa_crossing, tsa: tss, reason: r}");
-    INFO("ok: " << ok.measured);
-    CHECK(ok.pass);
-    CHECK(contains(ok.measured, "crossed in 15.0-45.0 s, heading within 0.0° of perpendicular"));
+    check_result_contains(b.write(f.path), "{kind: tsa_crossing, tsa: tss, reason: r}", true, "crossed in 15.0-45.0 s, heading within 0.0° of perpendicular");
     b.ships = {own(legs(Vec2(0, 0), {{1e9, kPi / 3, 10}}), Vec2(300, 600))};
-    const auto skew = check_one(b.write(f.path), "{kind: tsa_crossing, tsa: tss, reason: r}");
-    INFO("skew: " << skew.measured);
-    CHECK_FALSE(skew.pass);
-    CHECK(contains(skew.measured, "within 30.0° of perpendicular"));
+    check_result_contains(b.write(f.path), "{kind: tsa_crossing, tsa: tss, reason: r}", false, "within 30.0° of perpendicular");
     CHECK(check_one(b.write(f.path), "{kind: tsa_crossing, tsa: tss, max_deg: 31, reason: r}").pass);
     b.ships = {own(legs(Vec2(0, 0), {{25, kPi / 2, 10}, {1e9, -kPi / 2, 10}}), Vec2(0, -100))};
-    const auto back = check_one(b.write(f.path), "{kind: tsa_crossing, tsa: tss, max_deg: 90, reason: r}");
-    INFO("back: " << back.measured);
-    CHECK_FALSE(back.pass);
-    CHECK(contains(back.measured, "did NOT cross"));
+    check_result_contains(b.write(f.path), "{kind: tsa_crossing, tsa: tss, max_deg: 90, reason: r}", false, "did NOT cross");
   }
   SECTION("joining from the side: coverage counts the part alongside the passage") {
     // Start at (-100, 100) south of the TSA, goal (500, 210) beyond its end:
     // alongside are u -100..400 = 500 m, all of it in the lane (north into it
     // at x = -100, then east).
     b.ships = {own(legs(Vec2(-100, 100), {{10, kPi / 2, 11}, {1e9, 0.0, 10}}), Vec2(500, 210))};
-    const auto l = check_one(b.write(f.path), "{kind: tsa_lane, tsa: tss, max_deg: 90, min_fraction: 0.75, reason: r}");
-    INFO("l: " << l.measured);
-    CHECK(l.pass);
-    CHECK(contains(l.measured, "of 500 m"));
+    check_result_contains(b.write(f.path), "{kind: tsa_lane, tsa: tss, max_deg: 90, min_fraction: 0.75, reason: r}", true, "of 500 m");
   }
 }
 
@@ -620,10 +561,7 @@ TEST_CASE("goal_reached and route_found", "[tools][expectations]") {
     CHECK(r.pass);
     CHECK(r.measured == "at 50.0 s, 0.0 m from it at 0.00 m/s");
     CHECK_FALSE(check_one(log, "{kind: goal_reached, within_s: 40, reason: r}").pass);
-    const auto rt = check_one(log, "{kind: route_found, reason: r}");
-    INFO("rt: " << rt.measured);
-    CHECK(rt.pass);
-    CHECK(rt.measured == "valid at 0.0 s: 1 polygons, path 0.50 km");
+    check_result(log, "{kind: route_found, reason: r}", true, "valid at 0.0 s: 1 polygons, path 0.50 km");
   }
   SECTION("never reached, no valid route") {
     route_t bad = make_route("r1", 0, "own", {});
@@ -635,10 +573,7 @@ TEST_CASE("goal_reached and route_found", "[tools][expectations]") {
     INFO("r: " << r.measured);
     CHECK_FALSE(r.pass);
     CHECK(r.measured == "not reached; 0 m short at the end (60 s)");
-    const auto rt = check_one(log, "{kind: route_found, reason: r}");
-    INFO("rt: " << rt.measured);
-    CHECK_FALSE(rt.pass);
-    CHECK(rt.measured == "no valid route (goal on land)");
+    check_result(log, "{kind: route_found, reason: r}", false, "no valid route (goal on land)");
   }
 }
 
