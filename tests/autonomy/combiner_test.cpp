@@ -184,22 +184,6 @@ TEST_CASE("single cycle decisions in open water", "[combiner]") {
     CHECK(dbg.plan_valid);
     CHECK(u.psi_target_rad < -0.05);
   }
-  SECTION("deterministic: the same input gives the same plan") {
-    const Route route = mesh.plan({0, 0}, {300, 400});
-    BehaviorData data;
-    data.add(point_source(60.0, {100, 120}));
-    PotentialFieldCombiner a, b;
-    PlanDebug da, db;
-    const auto w = single_view(&mesh, &route, cls, {0, 0}, 0.3, 6.0, Vec2(300, 400));
-    const Command ua = a.combine(w, data, &da), ub = b.combine(w, data, &db);
-    CHECK(ua.v_target_mps == ub.v_target_mps);
-    CHECK(ua.psi_target_rad == ub.psi_target_rad);
-    REQUIRE(da.nodes.size() == db.nodes.size());
-    for (size_t i = 0; i < da.nodes.size(); ++i) {
-      CHECK(da.nodes[i].x_m == db.nodes[i].x_m);
-      CHECK(da.nodes[i].chosen == db.nodes[i].chosen);
-    }
-  }
 }
 
 TEST_CASE("backtracking takes the mirrored alternative when the improved step fails", "[combiner]") {

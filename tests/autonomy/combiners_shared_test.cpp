@@ -1,5 +1,5 @@
 // What both combiners (potential field and search tree) must do alike: the
-// safest command when no plan is valid, and the closed loops of case 5.1.2,
+// same plan for the same input, the safest command when no plan is valid, and the closed loops of case 5.1.2,
 // an L-shaped corridor and an obstacle dead ahead, on the kinematic ship of
 // closed_loop.h.
 #include "autonomy_process/local_planner/combiners/potential_field_combiner.h"
@@ -31,6 +31,27 @@ struct ObstaclePass<SearchTreeCombiner> {
 };
 
 }  // namespace
+
+TEMPLATE_TEST_CASE("deterministic: the same input gives the same plan", "[combiner][search_tree]",
+                   PotentialFieldCombiner, SearchTreeCombiner) {
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  VesselClass cls;
+  const Route route = mesh.plan({0, 0}, {300, 400});
+  BehaviorData data;
+  data.add(point_source(60.0, {100, 120}));
+  TestType a, b;
+  PlanDebug da, db;
+  const auto w = single_view(&mesh, &route, cls, {0, 0}, 0.3, 6.0, Vec2(300, 400));
+  const Command ua = a.combine(w, data, &da), ub = b.combine(w, data, &db);
+  CHECK(ua.v_target_mps == ub.v_target_mps);
+  CHECK(ua.psi_target_rad == ub.psi_target_rad);
+  CHECK(ua.omega_radps == ub.omega_radps);
+  REQUIRE(da.nodes.size() == db.nodes.size());
+  for (size_t i = 0; i < da.nodes.size(); ++i) {
+    CHECK(da.nodes[i].x_m == db.nodes[i].x_m);
+    CHECK(da.nodes[i].chosen == db.nodes[i].chosen);
+  }
+}
 
 TEMPLATE_TEST_CASE("no valid plan: slow down and turn away from the strongest repulsion", "[combiner][search_tree]",
                    PotentialFieldCombiner, SearchTreeCombiner) {

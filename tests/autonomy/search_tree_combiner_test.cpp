@@ -330,23 +330,6 @@ TEST_CASE("search tree: the best-first search finds the exhaustive tree's optimu
 TEST_CASE("search tree: deterministic", "[search_tree]") {
   const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
   VesselClass cls;
-  SECTION("the same input gives the same plan") {
-    const Route route = mesh.plan({0, 0}, {300, 400});
-    BehaviorData data;
-    data.add(point_source(60.0, {100, 120}));
-    SearchTreeCombiner a, b;
-    PlanDebug da, db;
-    const auto w = single_view(&mesh, &route, cls, {0, 0}, 0.3, 6.0, Vec2(300, 400));
-    const Command ua = a.combine(w, data, &da), ub = b.combine(w, data, &db);
-    CHECK(ua.v_target_mps == ub.v_target_mps);
-    CHECK(ua.psi_target_rad == ub.psi_target_rad);
-    CHECK(ua.omega_radps == ub.omega_radps);
-    REQUIRE(da.nodes.size() == db.nodes.size());
-    for (size_t i = 0; i < da.nodes.size(); ++i) {
-      CHECK(da.nodes[i].x_m == db.nodes[i].x_m);
-      CHECK(da.nodes[i].chosen == db.nodes[i].chosen);
-    }
-  }
   SECTION("the same closed loop twice gives the same track") {
     auto run = [&mesh, &cls] {
       Loop loop(mesh, {400, 0});
