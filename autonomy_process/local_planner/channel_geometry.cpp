@@ -30,7 +30,7 @@ std::optional<std::pair<Vec2, Vec2>> polygon_chord(const Polygon& poly, const Ve
     const Vec2& b = poly[(i + 1) % poly.size()];
     double t = 0.0, u = 0.0;
     if (!line_intersection(p_m, d, a, b - a, &t, &u)) continue;
-    if (u < -1e-9 || u > 1.0 + 1e-9) continue;
+    if (u < -tol::kSegmentParam || u > 1.0 + tol::kSegmentParam) continue;
     t_min = std::min(t_min, t);
     t_max = std::max(t_max, t);
   }
@@ -90,7 +90,7 @@ std::optional<WaterChord> water_chord(const NavMesh& mesh, const Vec2& p_m, cons
     // Strictly shorter only: the untilted chord wins ties (k = 0 comes
     // after the negative tilts, so compare with a margin of its own).
     const double w = to_port + to_starboard;
-    if (best && !(w < best->width_m * (1.0 - 1e-9)) && !(k == 0 && w <= best->width_m * (1.0 + 1e-9))) continue;
+    if (best && !(w < best->width_m * (1.0 - tol::kRelativeTie)) && !(k == 0 && w <= best->width_m * (1.0 + tol::kRelativeTie))) continue;
     WaterChord c;
     c.left_m = p_m + to_port * port;
     c.center_m = p_m + 0.5 * (to_port - to_starboard) * port;

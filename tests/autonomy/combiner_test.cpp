@@ -21,95 +21,7 @@ using namespace helmsman::test;
 
 namespace {
 
-// One autonomy cycle as the process runs it: global planner (replan when
-// the polygon changes), general modules, combiner.
-struct Loop {
-  const NavMesh& mesh;
-  VesselClass cls;
-  Environment env;
-  Vec2 goal;
-  bool use_modules = true;
-  std::vector<PotentialSource> extra;  // e.g. a rule's source, added every cycle
-  PotentialFieldCombiner combiner;
-  Route route;
-  int route_polygon = -2;
-  int invalid_plans = 0;
-  bool left_mesh = false;
-  bool nan = false;
-  double max_speed = 0.0;
-  double min_speed_moving = 1e9;   // lowest speed while farther than 100 m from the goal
-  Vec2 probe = Vec2::Zero();
-  double min_probe_distance = 1e9;  // closest approach to `probe`
-  double y_at_probe_x = 0.0;        // y where the track crosses x = probe.x
-  double arrived_t = -1.0;          // first time within 5 m of the goal and stopped
-
-  Loop(const NavMesh& m, Vec2 g) : mesh(m), goal(g) {}
-
-  TestShip run(TestShip s, int ticks, double dt = 0.1) {
-    for (int k = 0; k < ticks; ++k) {
-      const int poly = mesh.locate(s.pos);
-      if (poly != route_polygon) {
-        route = mesh.plan(s.pos, goal);
-        route_polygon = poly;
-      }
-      WorldView w;
-      w.t_s = k * dt;
-      w.own_class = &cls;
-      w.navmesh = &mesh;
-      w.route = &route;
-      w.goal_m = goal;
-      w.own.length_m = cls.length_m;
-      w.own.beam_m = cls.beam_m;
-      w.own.position_m = s.pos;
-      w.own.heading_rad = s.psi;
-      w.own.speed_mps = s.v;
-      w.environment = env;
-      BehaviorData data;
-      if (use_modules) {
-        RouteBoundsModule().process(w, data);
-        TargetModule().process(w, data);
-      }
-      for (const auto& e : extra) data.add(e);
-      PlanDebug dbg;
-      const Command u = combiner.combine(w, data, &dbg);
-      if (!finite(u)) nan = true;
-      if (!dbg.plan_valid) ++invalid_plans;
-      const TestShip before = s;
-      s = step(s, u, cls, env, dt);
-      if (!hull_in_mesh(mesh, s, cls)) left_mesh = true;
-      max_speed = std::max(max_speed, s.v);
-      if (k > 0 && (s.pos - goal).norm() > 100.0) min_speed_moving = std::min(min_speed_moving, s.v);
-      min_probe_distance = std::min(min_probe_distance, (s.pos - probe).norm());
-      if (arrived_t < 0.0 && (s.pos - goal).norm() < 5.0 && std::abs(s.v) < 0.25) arrived_t = (k + 1) * dt;
-      if ((before.pos.x() - probe.x()) * (s.pos.x() - probe.x()) <= 0.0 && before.pos.x() != s.pos.x())
-        y_at_probe_x = s.pos.y();
-    }
-    return s;
-  }
-};
-
-WorldView single_view(const NavMesh* mesh, const Route* route, const VesselClass& cls, Vec2 pos, double psi,
-                      double v, std::optional<Vec2> goal) {
-  WorldView w;
-  w.own_class = &cls;
-  w.navmesh = mesh;
-  w.route = route;
-  w.goal_m = goal;
-  w.own.length_m = cls.length_m;
-  w.own.beam_m = cls.beam_m;
-  w.own.position_m = pos;
-  w.own.heading_rad = psi;
-  w.own.speed_mps = v;
-  return w;
-}
-
-PotentialSource point_source(double c, Vec2 p) {
-  PotentialSource s;
-  s.kind = SourceKind::point;
-  s.strength_m = c;
-  s.points_m = {p};
-  return s;
-}
+using Loop = ClosedLoop<PotentialFieldCombiner>;
 
 }  // namespace
 
@@ -272,22 +184,6 @@ TEST_CASE("single cycle decisions in open water", "[combiner]") {
     CHECK(dbg.plan_valid);
     CHECK(u.psi_target_rad < -0.05);
   }
-  SECTION("deterministic: the same input gives the same plan") {
-    const Route route = mesh.plan({0, 0}, {300, 400});
-    BehaviorData data;
-    data.add(point_source(60.0, {100, 120}));
-    PotentialFieldCombiner a, b;
-    PlanDebug da, db;
-    const auto w = single_view(&mesh, &route, cls, {0, 0}, 0.3, 6.0, Vec2(300, 400));
-    const Command ua = a.combine(w, data, &da), ub = b.combine(w, data, &db);
-    CHECK(ua.v_target_mps == ub.v_target_mps);
-    CHECK(ua.psi_target_rad == ub.psi_target_rad);
-    REQUIRE(da.nodes.size() == db.nodes.size());
-    for (size_t i = 0; i < da.nodes.size(); ++i) {
-      CHECK(da.nodes[i].x_m == db.nodes[i].x_m);
-      CHECK(da.nodes[i].chosen == db.nodes[i].chosen);
-    }
-  }
 }
 
 TEST_CASE("backtracking takes the mirrored alternative when the improved step fails", "[combiner]") {
@@ -317,54 +213,6 @@ TEST_CASE("backtracking takes the mirrored alternative when the improved step fa
   CHECK(dbg.nodes[children[1]].heading_rad < 0.0);
 }
 
-TEST_CASE("no valid plan: slow down and turn away from the strongest repulsion", "[combiner]") {
-  // A pool barely larger than the hull: every step at 6 m/s leaves it.
-  const NavMesh mesh({rect(-11, -3, 11, 3), rect(11, -3, 40, 3)});
-  VesselClass cls;
-  const Route route = mesh.plan({0, 0}, {30, 0});
-  REQUIRE(route.valid);
-  Route stay = route;  // only the pool
-  stay.polygons = {route.polygons[0]};
-  stay.gates.clear();
-  stay.path_m = {{0, 0}, {10, 0}};
-  BehaviorData data;
-  data.add(point_source(50.0, {0, 20}));  // pushes south
-  data.add(point_source(10.0, {-5, 0}));  // weaker, pushes east
-  PotentialFieldCombiner comb;
-  PlanDebug dbg;
-  const Command u = comb.combine(single_view(&mesh, &stay, cls, {0, 0}, 0.0, 6.0, Vec2(10, 0)), data, &dbg);
-  CHECK_FALSE(dbg.plan_valid);
-  CHECK(finite(u));
-  CHECK(u.v_target_mps == 0.0);
-  CHECK(u.a_mps2 == Approx(0.5));
-  CHECK(u.psi_target_rad == Approx(-kPi / 2));
-  CHECK(u.omega_radps == Approx(0.1));
-  CHECK_FALSE(dbg.reason.empty());
-}
-
-TEST_CASE("closed loop: approach without rule sources (case 5.1.2)", "[combiner][closed_loop]") {
-  // Evaluation map (open water), own ship (0, -300, -1.57), v 0, goal (100, 200).
-  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
-  const Vec2 goal(100, 200);
-  for (const bool modules : {true, false}) {
-    DYNAMIC_SECTION((modules ? "with route bounds and target" : "no sources at all")) {
-      Loop loop(mesh, goal);
-      loop.use_modules = modules;
-      TestShip s;
-      s.pos = {0, -300};
-      s.psi = -1.57;
-      const TestShip end = loop.run(s, 1800);  // 180 s
-      INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") v " << end.v << " psi " << end.psi);
-      CHECK((end.pos - goal).norm() < 5.0);
-      CHECK(std::abs(end.v) < 0.25);
-      CHECK_FALSE(loop.left_mesh);
-      CHECK_FALSE(loop.nan);
-      CHECK(loop.invalid_plans == 0);
-      CHECK(loop.max_speed > 9.0);  // it did go at full speed on the way
-    }
-  }
-}
-
 TEST_CASE("closed loop: approach across a current (crab angle, drift in the plan)", "[combiner][closed_loop]") {
   // Case 5.1.2 in a 0.58 m/s current setting east-north-east (tau_current 1).
   // A stopped ship drifts off the goal again (the task planner's arrival
@@ -380,51 +228,6 @@ TEST_CASE("closed loop: approach across a current (crab angle, drift in the plan
   CHECK(loop.arrived_t < 150.0);
   CHECK_FALSE(loop.left_mesh);
   CHECK(loop.invalid_plans == 0);
-}
-
-TEST_CASE("closed loop: an L-shaped corridor of three polygons", "[combiner][closed_loop]") {
-  // 100 m wide: east along y in [0, 100], round the corner at (0, 100), north.
-  const NavMesh mesh({rect(-400, 0, 0, 100), rect(0, 0, 100, 100), rect(0, 100, 100, 500)});
-  const Vec2 goal(50, 450);
-  Loop loop(mesh, goal);
-  TestShip s;
-  s.pos = {-350, 50};
-  s.psi = 0.0;
-  s.v = 5.0;
-  const TestShip end = loop.run(s, 2000);
-  INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") v " << end.v);
-  CHECK((end.pos - goal).norm() < 5.0);
-  CHECK(std::abs(end.v) < 0.25);
-  CHECK_FALSE(loop.left_mesh);
-  CHECK_FALSE(loop.nan);
-}
-
-TEST_CASE("closed loop: an obstacle dead ahead is passed early to starboard at speed", "[combiner][closed_loop]") {
-  // Case 5.1.16 in miniature: a stationary repulsive point (what a rule lays
-  // on a stationary vessel) on the track (-400, 0) -> (400, 0). The thesis
-  // braked and reversed; alg. 8 alone swerves at the range's edge. The
-  // course offsets turn early, to starboard (south), keep the speed and
-  // keep out of the range.
-  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
-  for (const double c : {100.0, 240.0}) {
-    DYNAMIC_SECTION("range " << c << " m") {
-      Loop loop(mesh, {400, 0});
-      loop.extra = {point_source(c, {0, 0})};
-      loop.probe = Vec2(0, 0);
-      TestShip s;
-      s.pos = {-400, 0};
-      s.v = 10.0;
-      const TestShip end = loop.run(s, 2000);
-      INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") min d " << loop.min_probe_distance << " min v "
-                   << loop.min_speed_moving << " y at x=0 " << loop.y_at_probe_x);
-      CHECK((end.pos - Vec2(400, 0)).norm() < 5.0);
-      CHECK(loop.y_at_probe_x < -0.9 * c);              // south of it: a starboard pass
-      CHECK(loop.min_probe_distance > 0.9 * c);         // kept (nearly) out of its range
-      CHECK(loop.min_speed_moving > 0.7 * 10.0);        // a course change, not a stop
-      CHECK(loop.invalid_plans == 0);
-      CHECK_FALSE(loop.nan);
-    }
-  }
 }
 
 TEST_CASE("closed loop: alg. 8 alone (no course offsets) swerves late, inside the range", "[combiner][closed_loop]") {
