@@ -23,4 +23,27 @@ inline constexpr double kStepFloor_s = 1e-3;
 // A force (field gradient) with a squared norm below this is none [1/m^2].
 inline constexpr double kForceSq = 1e-12;
 
+// Two plan steps whose end speeds differ by less than this are the same
+// step (a saturated branch repeats another) [m/s]. Finer than kSpeed_mps:
+// the steps come out of the same arithmetic, only rounding separates them.
+inline constexpr double kStepSpeed_mps = 1e-9;
+// A normalised field penetration that falls by less than this has not
+// fallen (the escape rule needs real progress out of a source) [-].
+inline constexpr double kPenetration = 1e-9;
+// Floors of the full-rate turn [rad] and speed change [m/s] of one plan
+// step, used as divisors to normalise a step's deviation.
+inline constexpr double kTurnStepFloor_rad = 1e-12;
+inline constexpr double kSpeedStepFloor_mps = 1e-12;
+// Smallest dedup bin of the search tree's heading [rad]; its speed bin
+// uses kSpeed_mps.
+inline constexpr double kHeadingBin_rad = 1e-6;
+
+// A field force (sum or strongest repulsion) with a norm below this is
+// none: no direction to turn away along [-].
+inline constexpr double kForce = 1e-9;
+// A squared relative speed below this is none: no closest approach [m^2/s^2].
+inline constexpr double kSpeedSq_m2ps2 = 1e-12;
+// A rate of change of an offset below this never closes it [m/s].
+inline constexpr double kClosingSpeed_mps = 1e-9;
+
 }  // namespace helmsman::tol

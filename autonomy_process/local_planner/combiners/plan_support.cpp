@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace helmsman::plan {
 
@@ -324,6 +325,59 @@ PlanState PlanContext::integrate(const PlanState& n, const Step& s) const {
   }
   x.psi_rad = normalize_angle(psi);
   return x;
+}
+
+void command_first_step(Command& cmd, const Step& first, const ShipSnapshot& own, double dt_s) {
+  cmd.v_target_mps = first.v_end_mps;
+  cmd.psi_target_rad = normalize_angle(own.heading_rad + first.dpsi_rad);
+  cmd.a_mps2 = std::abs(first.v_end_mps - own.speed_mps) / dt_s;
+  cmd.omega_radps = std::abs(first.dpsi_rad) / dt_s;
+}
+
+void command_full_rate(Command& cmd, const ShipSnapshot& own, const VesselClass& cls) {
+  cmd.a_mps2 = cmd.v_target_mps > own.speed_mps ? cls.a_max_mps2 : std::abs(cls.a_min_mps2);
+}
+
+void sanitize_command(Command& cmd, const ShipSnapshot& own) {
+  if (!std::isfinite(cmd.v_target_mps)) cmd.v_target_mps = 0.0;
+  if (!std::isfinite(cmd.a_mps2)) cmd.a_mps2 = 0.0;
+  if (!std::isfinite(cmd.omega_radps)) cmd.omega_radps = 0.0;
+  if (!std::isfinite(cmd.psi_target_rad)) cmd.psi_target_rad = std::isfinite(own.heading_rad) ? own.heading_rad : 0.0;
+}
+
+std::string partial_plan_reason(double valid_s, bool exhausted) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "partial plan, valid for %.1f s%s", valid_s,
+                exhausted ? " (node budget exhausted)" : "");
+  return buf;
+}
+
+std::string no_plan_reason(bool exhausted) {
+  return exhausted ? "no valid plan (node budget exhausted)" : "no valid plan";
+}
+
+void begin_plan_debug(PlanDebug& debug, const char* combiner, bool valid, const std::string& reason,
+                      const SpeedLimits& lim, int nodes_expanded) {
+  debug.combiner = combiner;
+  debug.plan_valid = valid;
+  debug.reason = reason;
+  debug.v_lower_mps = lim.lower_mps;
+  debug.v_upper_mps = lim.upper_mps;
+  debug.nodes_expanded = nodes_expanded;
+  debug.nodes.clear();
+}
+
+PlanNode plan_node(int parent, double t_s, const PlanState& s, bool invalid, bool chosen) {
+  PlanNode p;
+  p.parent = parent;
+  p.t_s = t_s;
+  p.x_m = s.pos_m.x();
+  p.y_m = s.pos_m.y();
+  p.heading_rad = s.psi_rad;
+  p.speed_mps = s.v_mps;
+  p.chosen = chosen;
+  p.invalid = invalid;
+  return p;
 }
 
 }  // namespace helmsman::plan

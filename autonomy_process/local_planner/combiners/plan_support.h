@@ -186,4 +186,26 @@ class PlanContext {
   TurnLimits turns_;
 };
 
+// The tail of a planning cycle, the same for both combiners: from the
+// chosen plan to the Command and the debug output.
+
+// Flies a plan's first step at its own rates: the simulator approaches the
+// step's end heading and speed at what the plan assumed, so a plan that
+// eases off by 0.03 m/s over dt does not brake at |a_min| every 0.1 s tick.
+void command_first_step(Command& cmd, const Step& first, const ShipSnapshot& own, double dt_s);
+// Without a step to fly (holding, or the fallback): full rate towards
+// cmd.v_target_mps.
+void command_full_rate(Command& cmd, const ShipSnapshot& own, const VesselClass& cls);
+// Never NaN (Combiner::combine's contract): a non-finite speed, rate or
+// acceleration becomes 0, a non-finite heading the ship's own (or 0).
+void sanitize_command(Command& cmd, const ShipSnapshot& own);
+// The reasons of a partial plan (valid for valid_s [s]) and of none.
+std::string partial_plan_reason(double valid_s, bool exhausted);
+std::string no_plan_reason(bool exhausted);
+// Resets debug and fills what does not depend on the plan tree's shape.
+void begin_plan_debug(PlanDebug& debug, const char* combiner, bool valid, const std::string& reason,
+                      const SpeedLimits& lim, int nodes_expanded);
+// One debug node: the state t_s [s] into the plan.
+PlanNode plan_node(int parent, double t_s, const PlanState& s, bool invalid, bool chosen);
+
 }  // namespace helmsman::plan
