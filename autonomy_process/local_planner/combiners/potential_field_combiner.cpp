@@ -34,6 +34,8 @@
 #include "autonomy_process/local_planner/combiners/potential_field_combiner.h"
 
 #include "autonomy_process/local_planner/combiners/plan_support.h"
+#include "autonomy_process/local_planner/planning_tolerances.h"
+#include "common/geometry_tolerances.h"
 #include "common/planner_params.h"
 
 #include <algorithm>
@@ -100,7 +102,7 @@ plan::TargetParams target_params(const PotentialFieldConfig& c) {
 }
 
 double plan_dt(const PotentialFieldConfig& cfg, const VesselClass& cls) {
-  return std::clamp(cfg.dt_turn_rad / std::max(cls.omega_max_radps, 1e-9), cfg.dt_min_s, cfg.dt_max_s);
+  return std::clamp(cfg.dt_turn_rad / std::max(cls.omega_max_radps, tol::kRateFloor_radps), cfg.dt_min_s, cfg.dt_max_s);
 }
 
 struct Node {
@@ -332,6 +334,129 @@ class Planner {
   int leaf_ = -1;
 };
 
+// Course offsets to plan (see the header): 0 (alg. 8 itself), then
+// starboard before port, growing. None close to a stopping goal: an offset
+// course would only lead past it (there is no room left to come back to the
+// track). A forbidden direction (rule 19(d)) has none: its steps would be
+// held straight, the plain plan again.
+std::vector<double> course_offsets(const PotentialFieldConfig& cfg, const Planner& planner, const Node& root,
+                                   const WorldView& w, const BehaviorData& data) {
+  std::vector<double> offsets = {0.0};
+  const bool room = !w.stop_at_goal || !(planner.goal_distance(root) < cfg.offset_min_goal_lengths * planner.length_m());
+  const TurnLimits turns = combined_turn_limits(data);
+  for (int k = 1; room && k <= cfg.offset_count; ++k) {
+    if (!turns.no_starboard) offsets.push_back(-k * cfg.offset_step_rad);
+    if (!turns.no_port) offsets.push_back(k * cfg.offset_step_rad);
+  }
+  return offsets;
+}
+
+// A planned course offset: its leaf, the peak penetration on the way and
+// the progress towards the goal [m].
+struct Candidate {
+  double offset;
+  int leaf;
+  double peak;
+  double progress;
+};
+
+// Plans every offset, each within an equal share of the node budget; the
+// offsets that found a leaf, in offset order.
+std::vector<Candidate> plan_offsets(const PotentialFieldConfig& cfg, Planner& planner, const Node& root,
+                                    const std::vector<double>& offsets) {
+  const int budget = std::max(1, cfg.max_nodes / static_cast<int>(offsets.size()));
+  std::vector<Candidate> found;
+  const double d0 = planner.goal_distance(root);
+  for (double off : offsets) {
+    const int l = planner.search(root, off, budget);
+    if (l < 0) continue;
+    const Node& n = planner.nodes()[l];
+    const double progress = std::isfinite(d0) ? d0 - planner.goal_distance(n) : 0.0;
+    found.push_back({off, l, n.peak, progress});
+  }
+  return found;
+}
+
+// The choice (see the header): among the clear plans (never deeper in a
+// source's range than now, within clear_margin) the first in offset order
+// whose progress is within progress_slack of the best clear one; without a
+// clear plan the smallest peak. Returns the chosen leaf (-1: none) and its
+// offset.
+int choose_candidate(const PotentialFieldConfig& cfg, const std::vector<Candidate>& found, double root_penetration,
+                     double& offset_rad) {
+  offset_rad = 0.0;
+  double best_progress = -kInf;
+  for (const Candidate& c : found)
+    if (c.peak <= root_penetration + cfg.clear_margin) best_progress = std::max(best_progress, c.progress);
+  if (std::isfinite(best_progress)) {
+    const double need = best_progress - cfg.progress_slack * std::max(0.0, best_progress);
+    for (const Candidate& c : found) {
+      if (c.peak <= root_penetration + cfg.clear_margin && c.progress >= need - tol::kLength_m) {
+        offset_rad = c.offset;
+        return c.leaf;
+      }
+    }
+    return -1;
+  }
+  int leaf = -1;
+  double best_peak = kInf;
+  for (const Candidate& c : found) {
+    if (c.peak < best_peak - tol::kPenetration) {
+      best_peak = c.peak;
+      leaf = c.leaf;
+      offset_rad = c.offset;
+    }
+  }
+  return leaf;
+}
+
+// What a cycle chose: the node whose chain from the root is the plan (-1:
+// none), whether it is a usable plan, and why.
+struct Choice {
+  int leaf = -1;
+  bool valid = false;
+  std::string reason;
+};
+
+// Plans the offsets and chooses; without a full plan a partial one that
+// reaches at least the stopping time; else none, and cmd becomes the
+// fallback: slow down, turn away from the strongest repulsion.
+Choice plan_and_choose(const PotentialFieldConfig& cfg, Planner& planner, const Node& root, const WorldView& w,
+                       const BehaviorData& data, Command& cmd) {
+  const std::vector<Candidate> found = plan_offsets(cfg, planner, root, course_offsets(cfg, planner, root, w, data));
+  double offset_rad = 0.0;
+  const int leaf = choose_candidate(cfg, found, root.penetration, offset_rad);
+  if (leaf >= 0) {
+    Choice ch{leaf, true, ""};
+    if (offset_rad != 0.0) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "course offset %.0f deg", offset_rad * 180.0 / kPi);
+      ch.reason = buf;
+    }
+    return ch;
+  }
+  const int deep = planner.deepest();
+  if (deep >= 0 && planner.nodes()[deep].parent >= 0 &&
+      planner.nodes()[deep].t_s >= planner.stop_time_s(w.own.speed_mps))
+    return {deep, true, plan::partial_plan_reason(planner.nodes()[deep].t_s, planner.exhausted())};
+  Choice ch;
+  ch.reason = plan::no_plan_reason(planner.exhausted());
+  cmd.v_target_mps = planner.hold_speed();
+  const Vec2 away = planner.strongest_repulsion();
+  if (away.norm() > tol::kForce) cmd.psi_target_rad = std::atan2(away.y(), away.x());
+  return ch;
+}
+
+// The debug tree: every node of the forest in creation order, the plan
+// marked chosen (just the root without a plan: the fallback starts there).
+void write_debug(const std::vector<Node>& nodes, int leaf, PlanDebug& debug) {
+  debug.nodes.reserve(nodes.size());
+  for (const Node& n : nodes)
+    debug.nodes.push_back(plan::plan_node(n.parent, n.t_s, {n.pos_m, n.psi_rad, n.v_mps}, n.invalid, false));
+  for (int k = leaf; k >= 0; k = nodes[k].parent) debug.nodes[k].chosen = true;
+  if (leaf < 0 && !debug.nodes.empty()) debug.nodes[0].chosen = true;
+}
+
 }  // namespace
 
 Command PotentialFieldCombiner::combine(const WorldView& world, const BehaviorData& data, PlanDebug* debug) {
@@ -354,138 +479,33 @@ Command PotentialFieldCombiner::combine(const WorldView& world, const BehaviorDa
   Command cmd;
   cmd.omega_radps = cls.omega_max_radps;
   cmd.psi_target_rad = w.own.heading_rad;
-  std::string reason;
-  bool valid = false;
-  int leaf = -1;
+  Choice choice;
   if (planner.is_leaf(root)) {
     planner.nodes().push_back(root);
-    valid = true;
-    reason = planner.aims().empty() ? "no goal: holding" : "at the goal";
+    choice.valid = true;
+    choice.reason = planner.aims().empty() ? "no goal: holding" : "at the goal";
     cmd.v_target_mps = planner.hold_speed();
   } else {
-    // Course offsets: 0 (alg. 8 itself), then starboard before port, growing.
-    // Not close to a stopping goal: an offset course would only lead past it
-    // (there is no room left to come back to the track).
-    std::vector<double> offsets = {0.0};
-    const bool room = !w.stop_at_goal || !(planner.goal_distance(root) < cfg_.offset_min_goal_lengths * planner.length_m());
-    // A forbidden direction (rule 19(d)) has no offsets: its steps would be
-    // held straight, the plain plan again.
-    const TurnLimits turns = combined_turn_limits(data);
-    for (int k = 1; room && k <= cfg_.offset_count; ++k) {
-      if (!turns.no_starboard) offsets.push_back(-k * cfg_.offset_step_rad);
-      if (!turns.no_port) offsets.push_back(k * cfg_.offset_step_rad);
-    }
-    const int budget = std::max(1, cfg_.max_nodes / static_cast<int>(offsets.size()));
-    // Every candidate is planned; the choice (see the header): among the
-    // clear plans (never deeper in a source's range than now) the first in
-    // offset order whose progress towards the goal is within progress_slack
-    // of the best clear one; without a clear plan the smallest peak.
-    struct Candidate {
-      double offset;
-      int leaf;
-      double peak;
-      double progress;
-    };
-    std::vector<Candidate> found;
-    const double d0 = planner.goal_distance(root);
-    for (double off : offsets) {
-      const int l = planner.search(root, off, budget);
-      if (l < 0) continue;
-      const Node& n = planner.nodes()[l];
-      const double progress = std::isfinite(d0) ? d0 - planner.goal_distance(n) : 0.0;
-      found.push_back({off, l, n.peak, progress});
-    }
-    double best_progress = -kInf;
-    for (const Candidate& c : found)
-      if (c.peak <= root.penetration + cfg_.clear_margin) best_progress = std::max(best_progress, c.progress);
-    double best_offset = 0.0;
-    if (std::isfinite(best_progress)) {
-      const double need = best_progress - cfg_.progress_slack * std::max(0.0, best_progress);
-      for (const Candidate& c : found) {
-        if (c.peak <= root.penetration + cfg_.clear_margin && c.progress >= need - 1e-9) {
-          leaf = c.leaf;
-          best_offset = c.offset;
-          break;
-        }
-      }
-    } else {
-      double best_peak = kInf;
-      for (const Candidate& c : found) {
-        if (c.peak < best_peak - 1e-9) {
-          best_peak = c.peak;
-          leaf = c.leaf;
-          best_offset = c.offset;
-        }
-      }
-    }
-    if (leaf >= 0) {
-      valid = true;
-      if (best_offset != 0.0) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "course offset %.0f deg", best_offset * 180.0 / kPi);
-        reason = buf;
-      }
-    } else {
-      const int deep = planner.deepest();
-      if (deep >= 0 && planner.nodes()[deep].parent >= 0 &&
-          planner.nodes()[deep].t_s >= planner.stop_time_s(w.own.speed_mps)) {
-        valid = true;
-        leaf = deep;
-        char buf[96];
-        std::snprintf(buf, sizeof buf, "partial plan, valid for %.1f s%s", planner.nodes()[deep].t_s,
-                      planner.exhausted() ? " (node budget exhausted)" : "");
-        reason = buf;
-      } else {
-        // No usable plan: slow down, turn away from the strongest repulsion.
-        reason = planner.exhausted() ? "no valid plan (node budget exhausted)" : "no valid plan";
-        cmd.v_target_mps = planner.hold_speed();
-        const Vec2 away = planner.strongest_repulsion();
-        if (away.norm() > 1e-9) cmd.psi_target_rad = std::atan2(away.y(), away.x());
-      }
-    }
+    choice = plan_and_choose(cfg_, planner, root, w, data, cmd);
   }
+
   auto& nodes = planner.nodes();
+  const int leaf = choice.leaf;
   if (leaf >= 0 && nodes[leaf].parent >= 0) {
     int first = leaf;
     for (int k = leaf; nodes[k].parent >= 0; k = nodes[k].parent) {
       nodes[k].invalid = false;  // on the plan (a partial plan's ancestors were marked on backtracking)
       first = k;
     }
-    // The first step at its own rates (see integrate()): a plan that eases
-    // off by 0.03 m/s over dt must not brake at |a_min| every 0.1 s tick.
-    const Node& n1 = nodes[first];
-    cmd.v_target_mps = n1.step.v_end_mps;
-    cmd.psi_target_rad = normalize_angle(w.own.heading_rad + n1.step.dpsi_rad);
-    cmd.a_mps2 = std::abs(n1.step.v_end_mps - w.own.speed_mps) / planner.dt();
-    cmd.omega_radps = std::abs(n1.step.dpsi_rad) / planner.dt();
+    plan::command_first_step(cmd, nodes[first].step, w.own, planner.dt());
   } else {
-    cmd.a_mps2 = cmd.v_target_mps > w.own.speed_mps ? cls.a_max_mps2 : std::abs(cls.a_min_mps2);
+    plan::command_full_rate(cmd, w.own, cls);
   }
-  if (!std::isfinite(cmd.v_target_mps)) cmd.v_target_mps = 0.0;
-  if (!std::isfinite(cmd.psi_target_rad)) cmd.psi_target_rad = std::isfinite(w.own.heading_rad) ? w.own.heading_rad : 0.0;
+  plan::sanitize_command(cmd, w.own);
 
   if (debug) {
-    debug->combiner = name();
-    debug->plan_valid = valid;
-    debug->reason = reason;
-    debug->v_lower_mps = lim.lower_mps;
-    debug->v_upper_mps = lim.upper_mps;
-    debug->nodes_expanded = planner.expanded();
-    debug->nodes.clear();
-    debug->nodes.reserve(nodes.size());
-    for (const Node& n : nodes) {
-      PlanNode p;
-      p.parent = n.parent;
-      p.t_s = n.t_s;
-      p.x_m = n.pos_m.x();
-      p.y_m = n.pos_m.y();
-      p.heading_rad = n.psi_rad;
-      p.speed_mps = n.v_mps;
-      p.invalid = n.invalid;
-      debug->nodes.push_back(p);
-    }
-    for (int k = leaf; k >= 0; k = nodes[k].parent) debug->nodes[k].chosen = true;
-    if (leaf < 0 && !debug->nodes.empty()) debug->nodes[0].chosen = true;  // the fallback starts here
+    plan::begin_plan_debug(*debug, name(), choice.valid, choice.reason, lim, planner.expanded());
+    write_debug(nodes, leaf, *debug);
   }
   return cmd;
 }
