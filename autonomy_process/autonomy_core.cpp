@@ -113,59 +113,34 @@ std::string point_text(const char* what, const Vec2& p) {
 
 }  // namespace
 
-AutonomyOutputs AutonomyCore::on_world_state(const world_state_t& msg) {
-  AutonomyOutputs out;
-  if (!scenario_ || msg.run_id != run_id_) return out;
-  for (event_t& e : pending_events_) {
-    e.utime = msg.utime;  // sim time; the task's utime is the sender's word
-    out.events.push_back(std::move(e));
-  }
-  pending_events_.clear();
-  if (msg.tick < last_tick_) return out;  // stale
-  if (msg.tick == last_tick_) {           // resent while the simulator waits: answer again
-    out.command = last_command_;
-    return out;
-  }
-
-  const ship_state_t* own_msg = nullptr;
-  for (const ship_state_t& s : msg.ships)
-    if (s.name == ship_) own_msg = &s;
-  if (!own_msg) {
-    out.own_ship_gone = true;
-    out.events.push_back(make_event(event_t::KIND_INFO, msg.utime, "own ship removed from the world: stopping"));
-    return out;
-  }
-  last_tick_ = msg.tick;
-  last_command_.reset();
-
-  const double t_s = to_seconds(msg.utime);
+WorldView AutonomyCore::world_view(const world_state_t& msg, const ship_state_t& own_msg) const {
   WorldView view;
-  view.t_s = t_s;
+  view.t_s = to_seconds(msg.utime);
   view.scenario = scenario_.get();
   view.own_class = own_class_;
   view.navmesh = navmesh_.get();
-  view.own = snapshot(*own_msg);
+  view.own = snapshot(own_msg);
   for (const ship_state_t& s : msg.ships)
     if (s.name != ship_) view.others.push_back(snapshot(s));
   view.environment.wind_mps = Vec2(msg.environment.wind_x_mps, msg.environment.wind_y_mps);
   view.environment.current_mps = Vec2(msg.environment.current_x_mps, msg.environment.current_y_mps);
   view.environment.sight_ratio = msg.environment.sight_ratio;
+  return view;
+}
 
-  if (view.own.control != ControlMode::autonomous) return out;  // manual / course keeping: not ours to steer
-
-  // 1. task planner
+void AutonomyCore::run_task_planner(WorldView& view, int64_t utime, AutonomyOutputs& out) {
   std::vector<TaskEvent> task_events;
   const Vec2 drift_mps = view.environment.wind_mps * own_class_->tau_wind +
                          view.environment.current_mps * own_class_->tau_current;
-  const std::optional<Goal> goal = task_planner_.update(view.own, t_s, task_events, drift_mps);
+  const std::optional<Goal> goal = task_planner_.update(view.own, view.t_s, task_events, drift_mps);
   for (const TaskEvent& te : task_events) {
     if (te.kind == TaskEvent::goal_reached) {
-      event_t e = make_event(event_t::KIND_GOAL_REACHED, msg.utime, te.text);
+      event_t e = make_event(event_t::KIND_GOAL_REACHED, utime, te.text);
       e.x_m = te.point_m.x();
       e.y_m = te.point_m.y();
       out.events.push_back(e);
     } else if (!task_done_reported_) {
-      event_t e = make_event(event_t::KIND_TASK_DONE, msg.utime, te.text);
+      event_t e = make_event(event_t::KIND_TASK_DONE, utime, te.text);
       e.x_m = te.point_m.x();
       e.y_m = te.point_m.y();
       out.events.push_back(e);
@@ -176,14 +151,15 @@ AutonomyOutputs AutonomyCore::on_world_state(const world_state_t& msg) {
     view.goal_m = goal->point_m;
     view.stop_at_goal = goal->stop_here;
   }
+}
 
-  // 2. global planner
+void AutonomyCore::run_global_planner(WorldView& view, int64_t utime, AutonomyOutputs& out) {
   if (global_planner_->update(view.own.position_m, view.goal_m)) {
     const Route& r = global_planner_->route();
-    out.route = route_message(r, msg.utime);
+    out.route = route_message(r, utime);
     if (!r.valid && view.goal_m) {
       if (last_route_valid_) {
-        event_t e = make_event(event_t::KIND_ROUTE_FAILED, msg.utime,
+        event_t e = make_event(event_t::KIND_ROUTE_FAILED, utime,
                                point_text("no route to goal", *view.goal_m) + ": " + r.reason +
                                    "; holding position inside the current polygon");
         e.x_m = view.own.position_m.x();
@@ -200,8 +176,9 @@ AutonomyOutputs AutonomyCore::on_world_state(const world_state_t& msg) {
     view.goal_m = global_planner_->planning_route()->goal_m;
     view.stop_at_goal = true;
   }
+}
 
-  // 3. local planner
+void AutonomyCore::run_local_planner(const WorldView& view, const world_state_t& msg, AutonomyOutputs& out) {
   LocalPlanResult plan = local_planner_->plan(view);
   for (const SituationChange& c : plan.changes) {
     event_t e = make_event(c.decision  ? event_t::KIND_INFO
@@ -237,8 +214,40 @@ AutonomyOutputs AutonomyCore::on_world_state(const world_state_t& msg) {
   for (const Situation& s : plan.situations)
     for (const ShipSnapshot& o : view.others)
       if (o.name == s.other_ship) situation_t_cpa_s.push_back(compute_cpa(view.own, o).t_cpa_s);
-  if (debug_schedule_.due(t_s, !plan.changes.empty(), situation_t_cpa_s))
+  if (debug_schedule_.due(view.t_s, !plan.changes.empty(), situation_t_cpa_s))
     out.debug = to_message(plan, ship_, run_id_, msg.utime, msg.tick, debug_schedule_.config().plan_tree);
+}
+
+AutonomyOutputs AutonomyCore::on_world_state(const world_state_t& msg) {
+  AutonomyOutputs out;
+  if (!scenario_ || msg.run_id != run_id_) return out;
+  for (event_t& e : pending_events_) {
+    e.utime = msg.utime;  // sim time; the task's utime is the sender's word
+    out.events.push_back(std::move(e));
+  }
+  pending_events_.clear();
+  if (msg.tick < last_tick_) return out;  // stale
+  if (msg.tick == last_tick_) {           // resent while the simulator waits: answer again
+    out.command = last_command_;
+    return out;
+  }
+
+  const ship_state_t* own_msg = nullptr;
+  for (const ship_state_t& s : msg.ships)
+    if (s.name == ship_) own_msg = &s;
+  if (!own_msg) {
+    out.own_ship_gone = true;
+    out.events.push_back(make_event(event_t::KIND_INFO, msg.utime, "own ship removed from the world: stopping"));
+    return out;
+  }
+  last_tick_ = msg.tick;
+  last_command_.reset();
+
+  WorldView view = world_view(msg, *own_msg);
+  if (view.own.control != ControlMode::autonomous) return out;  // manual / course keeping: not ours to steer
+  run_task_planner(view, msg.utime, out);
+  run_global_planner(view, msg.utime, out);
+  run_local_planner(view, msg, out);
   return out;
 }
 

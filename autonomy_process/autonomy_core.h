@@ -79,6 +79,19 @@ class AutonomyCore {
  private:
   event_t make_event(int8_t kind, int64_t utime, const std::string& text) const;
   route_t route_message(const Route& r, int64_t utime) const;
+  // The stages of on_world_state, in order; each adds its events to out.
+  // The planners' view of the world state for own ship (own_msg).
+  WorldView world_view(const world_state_t& msg, const ship_state_t& own_msg) const;
+  // Task planner: sets view.goal_m and view.stop_at_goal; GOAL_REACHED
+  // events, TASK_DONE once per task.
+  void run_task_planner(WorldView& view, int64_t utime, AutonomyOutputs& out);
+  // Global planner: sets view.route (the route to plan along; while holding
+  // after a failed route, the goal where it failed); a route_t when the
+  // route changed, ROUTE_FAILED when a valid route was lost.
+  void run_global_planner(WorldView& view, int64_t utime, AutonomyOutputs& out);
+  // Local planner: the command (also kept to answer a resent tick),
+  // situation and plan-validity events, the debug view when due.
+  void run_local_planner(const WorldView& view, const world_state_t& msg, AutonomyOutputs& out);
 
   std::string ship_;
   std::string run_id_;
