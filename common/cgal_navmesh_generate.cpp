@@ -66,6 +66,7 @@
 // and the grid give 23 polygons, median minimum width 690 m, narrowest 23 m.
 #include "common/navmesh_generator.h"
 
+#include "common/geometry_tolerances.h"
 #include "common/mesh_tolerances.h"
 #include "common/navmesh.h"
 #include "common/navmesh_repair.h"
@@ -153,7 +154,7 @@ bool lex_less(const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == 
 int disc_corners(const NavMeshGenConfig& cfg) {
   // Circumscribed m-gon: corner distance r / cos(pi/m) = r (1 + overshoot).
   const double m = kPi / std::acos(1.0 / (1.0 + cfg.disc_overshoot_ratio));
-  return std::max(8, 8 * static_cast<int>(std::ceil(m / 8.0 - 1e-9)));
+  return std::max(8, 8 * static_cast<int>(std::ceil(m / 8.0 - tol::kCeilSlack)));
 }
 
 EPolygon to_exact(const Polygon& p) {
@@ -882,7 +883,7 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
         const Vec2& a = pts[k];
         const Vec2& b = pts[(k + 1) % pts.size()];
         split.push_back(a);
-        const int pieces = static_cast<int>(std::ceil((b - a).norm() / spacing_m - 1e-9));
+        const int pieces = static_cast<int>(std::ceil((b - a).norm() / spacing_m - tol::kCeilSlack));
         for (int q = 1; q < pieces; ++q) split.push_back(a + (b - a) * (static_cast<double>(q) / pieces));
       }
       pts.swap(split);

@@ -46,4 +46,8 @@ inline constexpr double kSpeedSq_m2ps2 = 1e-12;
 // A rate of change of an offset below this never closes it [m/s].
 inline constexpr double kClosingSpeed_mps = 1e-9;
 
+// Two plan steps whose heading changes differ by less than this turn the
+// same (the alg. 8 correction or backtracking changed nothing) [rad].
+inline constexpr double kStepTurn_rad = 1e-6;
+
 }  // namespace helmsman::tol

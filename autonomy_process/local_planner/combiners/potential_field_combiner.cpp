@@ -192,7 +192,7 @@ class Planner {
   // first, then the mirrored alternative.
   bool expand(int i) {
     const Node n = nodes_[i];
-    if (n.t_s >= t_max_ - 1e-9 || (n.parent >= 0 && near_target(n))) {
+    if (n.t_s >= t_max_ - tol::kTime_s || (n.parent >= 0 && near_target(n))) {
       leaf_ = i;
       return true;
     }
@@ -211,7 +211,7 @@ class Planner {
     // Backtracking (alg. 8, "alternativer Folgezustand").
     const double dpsi = st.dpsi_rad - td.dpsi_rad;
     const double dv = st.v_end_mps - td.v_end_mps;
-    if (std::abs(dpsi) < 1e-6 && std::abs(dv) < 1e-6) return false;
+    if (std::abs(dpsi) < tol::kStepTurn_rad && std::abs(dv) < tol::kSpeed_mps) return false;
     if (static_cast<int>(nodes_.size()) >= budget_end_) {
       exhausted_ = true;
       return false;
@@ -231,7 +231,7 @@ class Planner {
     x.penetration = f.penetration;
     x.peak = std::max(p.peak, f.penetration);
     x.held = held(x.pos_m, x.t_s);
-    const bool force_ok = x.penetration <= f_threshold_ || x.penetration < p.penetration - 1e-9;
+    const bool force_ok = x.penetration <= f_threshold_ || x.penetration < p.penetration - tol::kPenetration;
     x.invalid = !(force_ok && ctx_.valid(x.pos_m, x.psi_rad));
     nodes_.push_back(x);
     const int c = static_cast<int>(nodes_.size()) - 1;
@@ -260,7 +260,8 @@ class Planner {
   // which only holds a ship near its goal) pulls at p.
   bool held(const Vec2& p, double t) const {
     for (const PotentialSource& s : data_.sources)
-      if (s.strength_m < 0.0 && s.origin != "target" && source_force(s, p, t).squaredNorm() > 1e-12) return true;
+      if (s.strength_m < 0.0 && s.origin != "target" && source_force(s, p, t).squaredNorm() > tol::kForceSq)
+        return true;
     return false;
   }
 
@@ -298,7 +299,8 @@ class Planner {
       Step next = ctx_.clamp_step(n.v_mps, st.dpsi_rad + 2.0 * std::atan2(lat, std::max(len, half_length)),
                                   st.v_end_mps + 2.0 * lon / dt_);
       if (approaching) next.v_end_mps = std::min(next.v_end_mps, std::max(td.v_end_mps, st.v_end_mps));
-      if (std::abs(next.dpsi_rad - st.dpsi_rad) < 1e-6 && std::abs(next.v_end_mps - st.v_end_mps) < 1e-6)
+      if (std::abs(next.dpsi_rad - st.dpsi_rad) < tol::kStepTurn_rad &&
+          std::abs(next.v_end_mps - st.v_end_mps) < tol::kSpeed_mps)
         return;  // both limits saturated: the turn rate cannot follow the force
       // The correction turned back on itself: the state oscillates about the
       // balance of two fields (a bank and rule 9's line, a range's edge),
@@ -342,7 +344,8 @@ class Planner {
 std::vector<double> course_offsets(const PotentialFieldConfig& cfg, const Planner& planner, const Node& root,
                                    const WorldView& w, const BehaviorData& data) {
   std::vector<double> offsets = {0.0};
-  const bool room = !w.stop_at_goal || !(planner.goal_distance(root) < cfg.offset_min_goal_lengths * planner.length_m());
+  const bool room =
+      !w.stop_at_goal || !(planner.goal_distance(root) < cfg.offset_min_goal_lengths * planner.length_m());
   const TurnLimits turns = combined_turn_limits(data);
   for (int k = 1; room && k <= cfg.offset_count; ++k) {
     if (!turns.no_starboard) offsets.push_back(-k * cfg.offset_step_rad);

@@ -97,7 +97,8 @@ inline bool in_box(const std::array<double, 4>& b, const Vec2& p) {
 // distances), a lower bound of their distance; negative when they overlap
 // along it.
 // h, ho: unit heading vectors.
-inline double hull_gap(const Vec2& p, const Vec2& h, double l, double b, const Vec2& q, const Vec2& ho, double lo, double bo) {
+inline double hull_gap(const Vec2& p, const Vec2& h, double l, double b, const Vec2& q, const Vec2& ho, double lo,
+                       double bo) {
   const Vec2 r = q - p;
   const double d = r.norm();
   if (d < tol::kLength_m) return -0.5 * (std::min(l, b) + std::min(lo, bo));
@@ -630,8 +631,8 @@ class Tree {
       // to port for a vessel on its own port side (17(c)).
       if (stand_on && !last_moment) {
         o.soft_m = o.hard_m;
-        o.hard_depth = static_cast<int>(std::ceil(cfg_.stand_on_guard_factor /
-                                                  std::max(ctx_.omega_radps(), tol::kRateFloor_radps) / dt_ - tol::kCeilSlack));
+        o.hard_depth = static_cast<int>(std::ceil(
+            cfg_.stand_on_guard_factor / std::max(ctx_.omega_radps(), tol::kRateFloor_radps) / dt_ - tol::kCeilSlack));
       }
       if ((stand_on || last_moment) && on_port) o.no_port_turn = true;
       if (bits < kMaxBits) {
