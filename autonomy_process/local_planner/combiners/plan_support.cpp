@@ -327,6 +327,21 @@ PlanState PlanContext::integrate(const PlanState& n, const Step& s) const {
   return x;
 }
 
+WorldView with_own_class(const WorldView& world) {
+  static const VesselClass fallback_class;
+  WorldView w = world;
+  if (!w.own_class) w.own_class = &fallback_class;
+  return w;
+}
+
+void keep_corner_memo(const WorldView& w, std::vector<Vec2>& memo_path_m, int& memo_aim) {
+  const std::vector<Vec2> path = (w.route && w.route->valid) ? w.route->path_m : std::vector<Vec2>{};
+  if (path != memo_path_m) {
+    memo_path_m = path;
+    memo_aim = 0;
+  }
+}
+
 void command_first_step(Command& cmd, const Step& first, const ShipSnapshot& own, double dt_s) {
   cmd.v_target_mps = first.v_end_mps;
   cmd.psi_target_rad = normalize_angle(own.heading_rad + first.dpsi_rad);

@@ -186,6 +186,15 @@ class PlanContext {
   TurnLimits turns_;
 };
 
+// The start of a planning cycle, the same for both combiners.
+
+// The world with an own class: world's, or (a contract violation: plan
+// with defaults, never crash) a default VesselClass.
+WorldView with_own_class(const WorldView& world);
+// The corner memory (memo_aim, the aim already reached) survives only while
+// the route's path is the same: a new path (kept in memo_path_m) resets it.
+void keep_corner_memo(const WorldView& w, std::vector<Vec2>& memo_path_m, int& memo_aim);
+
 // The tail of a planning cycle, the same for both combiners: from the
 // chosen plan to the Command and the debug output.
 

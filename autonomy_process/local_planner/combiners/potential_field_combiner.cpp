@@ -463,19 +463,12 @@ void write_debug(const std::vector<Node>& nodes, int leaf, PlanDebug& debug) {
 }  // namespace
 
 Command PotentialFieldCombiner::combine(const WorldView& world, const BehaviorData& data, PlanDebug* debug) {
-  const VesselClass fallback_class;
-  WorldView w = world;
-  if (!w.own_class) w.own_class = &fallback_class;  // contract violation: plan with defaults, never crash
+  const WorldView w = plan::with_own_class(world);
   const VesselClass& cls = *w.own_class;
   const SpeedLimits lim = combined_speed_limits(data, cls);
 
   Planner planner(cfg_, w, data, lim);
-  // Corner memory survives only while the path is the same.
-  const std::vector<Vec2> path = (w.route && w.route->valid) ? w.route->path_m : std::vector<Vec2>{};
-  if (path != memo_path_m_) {
-    memo_path_m_ = path;
-    memo_aim_ = 0;
-  }
+  plan::keep_corner_memo(w, memo_path_m_, memo_aim_);
   const Node root = planner.make_root(memo_aim_);
   memo_aim_ = root.aim;
 

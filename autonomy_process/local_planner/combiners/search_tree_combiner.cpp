@@ -192,20 +192,14 @@ void seed_warm_start(Search& search, const std::vector<int8_t>* memo) {
 }  // namespace
 
 Command SearchTreeCombiner::combine(const WorldView& world, const BehaviorData& data, PlanDebug* debug) {
-  const VesselClass fallback_class;
-  WorldView w = world;
-  if (!w.own_class) w.own_class = &fallback_class;  // contract violation: plan with defaults, never crash
+  const WorldView w = plan::with_own_class(world);
   const VesselClass& cls = *w.own_class;
   const SpeedLimits lim = combined_speed_limits(data, cls);
   const double dt = std::clamp(cfg_.dt_turn_rad / std::max(cls.omega_max_radps, tol::kRateFloor_radps),
                                cfg_.dt_min_s, cfg_.dt_max_s);
 
   Tree tree(cfg_, w, data, lim, dt);
-  const std::vector<Vec2> path = (w.route && w.route->valid) ? w.route->path_m : std::vector<Vec2>{};
-  if (path != memo_path_m_) {
-    memo_path_m_ = path;
-    memo_aim_ = 0;
-  }
+  plan::keep_corner_memo(w, memo_path_m_, memo_aim_);
   Search search(cfg_, tree);
   search.nodes.reserve(static_cast<size_t>(std::max(cfg_.max_nodes, 1)) + 4 * (tree.depth() + 1));
   search.nodes.push_back(tree.make_root(memo_aim_));
