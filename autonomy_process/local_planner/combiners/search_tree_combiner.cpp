@@ -1,5 +1,8 @@
 // Search-tree combiner (thesis ch. 4.1.1.5 "Kombinationsansatz: Suchbaum",
-// eq. 4.6, ch. 6.1-6.2; SPEC section 4).
+// eq. 4.6, ch. 6.1-6.2; SPEC section 4). Here: the config and combine(), a
+// list of stages; the cycle's model (nodes, Tree: validity and cost of a
+// child) is in search_tree_model.h, the search strategies in
+// search_tree_search.{h,cpp}.
 //
 // Why it is built the way it is:
 // - The thesis built all 9^5 nodes, then scored them, and needed ~10 s.
@@ -114,7 +117,6 @@ SearchTreeConfig SearchTreeConfig::from_params(const std::map<std::string, doubl
 
 namespace {
 
-using plan::Step;
 using search_tree::Node;
 using search_tree::Search;
 using search_tree::SearchMode;
