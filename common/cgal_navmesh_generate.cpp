@@ -797,12 +797,10 @@ std::vector<std::vector<int>> merge_convex(const WaterTriangles& wt, std::size_t
   return out;
 }
 
-}  // namespace
+// The stages of generate_navmesh, in order.
 
-Polygon clearance_disc(double r_m, const NavMeshGenConfig& cfg) { return disc_in_index_order(r_m, cfg); }
-
-std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<Polygon>& land_in,
-                                      const NavMeshGenConfig& cfg, NavMeshGenStats* stats) {
+// Stage 1, the config: throws NavMeshGenError on a value out of range.
+void check_config(const NavMeshGenConfig& cfg) {
   if (!(cfg.clearance_m >= 0.0) || !std::isfinite(cfg.clearance_m))
     throw NavMeshGenError("navmesh generation: clearance_m must be >= 0, got " + std::to_string(cfg.clearance_m));
   if (cfg.max_polygon_vertices != 0 && cfg.max_polygon_vertices < 3)
@@ -810,21 +808,116 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
   if (!(cfg.disc_overshoot_ratio > 0.0 && cfg.disc_overshoot_ratio <= 0.5))
     throw NavMeshGenError("navmesh generation: disc_overshoot_ratio must be in (0, 0.5]");
   if (!(cfg.cleanup_ratio > 0.0)) throw NavMeshGenError("navmesh generation: cleanup_ratio must be > 0");
-  if (stats) *stats = NavMeshGenStats{};
+}
 
-  // Simple rings (exact predicates), counter-clockwise.
-  auto checked_ring = [](const Polygon& p, const std::string& what) {
-    if (p.size() < 3) throw NavMeshGenError("navmesh generation: " + what + " has fewer than 3 points");
-    for (const Vec2& v : p)
-      if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
-        throw NavMeshGenError("navmesh generation: " + what + " has a non-finite coordinate");
-    IPolygon e;
-    for (const Vec2& v : p) e.push_back(IPoint(v.x(), v.y()));
-    if (!e.is_simple()) throw NavMeshGenError("navmesh generation: " + what + " is not simple");
-    const CGAL::Orientation o = e.orientation();
-    if (o == CGAL::COLLINEAR) throw NavMeshGenError("navmesh generation: " + what + " has zero area");
-    return o == CGAL::CLOCKWISE ? Polygon(p.rbegin(), p.rend()) : p;
-  };
+// Stage 2, the input rings: guarantees a simple ring (exact predicates)
+// of >= 3 finite points with non-zero area, counter-clockwise; throws
+// NavMeshGenError naming `what` otherwise.
+Polygon checked_ring(const Polygon& p, const std::string& what) {
+  if (p.size() < 3) throw NavMeshGenError("navmesh generation: " + what + " has fewer than 3 points");
+  for (const Vec2& v : p)
+    if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
+      throw NavMeshGenError("navmesh generation: " + what + " has a non-finite coordinate");
+  IPolygon e;
+  for (const Vec2& v : p) e.push_back(IPoint(v.x(), v.y()));
+  if (!e.is_simple()) throw NavMeshGenError("navmesh generation: " + what + " is not simple");
+  const CGAL::Orientation o = e.orientation();
+  if (o == CGAL::COLLINEAR) throw NavMeshGenError("navmesh generation: " + what + " has zero area");
+  return o == CGAL::CLOCKWISE ? Polygon(p.rbegin(), p.rend()) : p;
+}
+
+// Boundary cycles with their kind, as triangulate() takes them.
+using KindedCycles = std::vector<std::pair<std::vector<Vec2>, int>>;
+
+// Stage 4, canonical cycles: cleaned (tolerance tol_m), empty ones
+// dropped, each starting at its lexicographically smallest point. Moves
+// the points out of `cycles`.
+KindedCycles canonical_cycles(Cycles& cycles, double tol_m) {
+  KindedCycles sorted;
+  for (size_t c = 0; c < cycles.points.size(); ++c) {
+    std::vector<Vec2> pts = clean_cycle(std::move(cycles.points[c]), tol_m);
+    if (pts.empty()) continue;
+    std::rotate(pts.begin(), std::min_element(pts.begin(), pts.end(), lex_less), pts.end());
+    sorted.emplace_back(std::move(pts), cycles.kind[c]);
+  }
+  return sorted;
+}
+
+// Stage 5, the Steiner grid spacing [m] (0: none) for the area's bounding
+// box [lo, hi]. Auto spacing: none without land (the fans come from land;
+// open water stays one polygon), else steiner_clearance_ratio x the
+// clearance but at least 1/16 of the area's diagonal: a small clearance (a
+// 4 m margin-free beam) must not chop a sea into pieces that rule 9 would
+// take for narrow channels (evaluation case 5.1.8 did with a 160 m grid).
+// At most kMaxSteinerPoints grid points: a coarser grid on huge areas.
+double steiner_spacing_m(const NavMeshGenConfig& cfg, bool no_land, const Vec2& lo, const Vec2& hi) {
+  const double r = cfg.clearance_m;
+  double spacing_m = cfg.steiner_spacing_m;
+  if (spacing_m < 0.0)
+    spacing_m = no_land || r <= 0.0 ? 0.0 : std::max(cfg.steiner_clearance_ratio * r, (hi - lo).norm() / 16.0);
+  if (spacing_m > 0.0) {
+    constexpr double kMaxSteinerPoints = 262144.0;
+    spacing_m = std::max(spacing_m, std::sqrt((hi.x() - lo.x()) * (hi.y() - lo.y()) / kMaxSteinerPoints));
+  }
+  return spacing_m;
+}
+
+// Stage 6, with a Steiner grid: cycle edges longer than its spacing are
+// cut into equal pieces no longer than it, so that open water next to long
+// straight coasts and the area's edge gets the grid's piece size too.
+void split_long_edges(KindedCycles& cycles, double spacing_m) {
+  for (auto& [pts, kind] : cycles) {
+    std::vector<Vec2> split;
+    split.reserve(pts.size());
+    for (size_t k = 0; k < pts.size(); ++k) {
+      const Vec2& a = pts[k];
+      const Vec2& b = pts[(k + 1) % pts.size()];
+      split.push_back(a);
+      const int pieces = static_cast<int>(std::ceil((b - a).norm() / spacing_m - tol::kCeilSlack));
+      for (int q = 1; q < pieces; ++q) split.push_back(a + (b - a) * (static_cast<double>(q) / pieces));
+    }
+    pts.swap(split);
+  }
+}
+
+// Stage 7, the Steiner grid of that spacing (none at 0), centred in the
+// area's bounding box.
+SteinerGrid steiner_grid(const NavMeshGenConfig& cfg, double spacing_m, const Vec2& lo, const Vec2& hi) {
+  SteinerGrid grid;
+  if (spacing_m > 0.0) {
+    grid.spacing_m = spacing_m;
+    grid.nx = static_cast<int>(std::floor((hi.x() - lo.x()) / grid.spacing_m));
+    grid.ny = static_cast<int>(std::floor((hi.y() - lo.y()) / grid.spacing_m));
+    grid.origin_m = 0.5 * (lo + hi) - 0.5 * grid.spacing_m * Vec2(grid.nx - 1, grid.ny - 1);
+    grid.keep_off_m = cfg.steiner_keep_off_ratio * grid.spacing_m;
+  }
+  return grid;
+}
+
+// Stage 10, canonical output: each polygon starts at its smallest vertex
+// id, polygons sorted by their id sequences, ids replaced by points.
+std::vector<Polygon> canonical_polygons(std::vector<std::vector<int>> merged, const std::vector<Vec2>& vpos) {
+  for (std::vector<int>& ids : merged) std::rotate(ids.begin(), std::min_element(ids.begin(), ids.end()), ids.end());
+  std::sort(merged.begin(), merged.end());
+  std::vector<Polygon> out;
+  out.reserve(merged.size());
+  for (const std::vector<int>& ids : merged) {
+    Polygon p;
+    p.reserve(ids.size());
+    for (int id : ids) p.push_back(vpos[id]);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace
+
+Polygon clearance_disc(double r_m, const NavMeshGenConfig& cfg) { return disc_in_index_order(r_m, cfg); }
+
+std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<Polygon>& land_in,
+                                      const NavMeshGenConfig& cfg, NavMeshGenStats* stats) {
+  check_config(cfg);
+  if (stats) *stats = NavMeshGenStats{};
   const Polygon area = checked_ring(area_in, "the area");
   std::vector<Polygon> land;
   land.reserve(land_in.size());
@@ -840,6 +933,7 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
   if (hi.x() - lo.x() <= 2.0 * r || hi.y() - lo.y() <= 2.0 * r) return {};
   const std::vector<Vec2> disc = disc_in_index_order(r, cfg);
 
+  // Stage 3, the boundary cycles of the water.
   Cycles cycles;
   WaterRule rule;
   if (cfg.exact_booleans) {
@@ -849,62 +943,18 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
     convolution_cycles(area, land, r, disc, cycles);
     rule = WaterRule::shrunk_area_minus_land;
   }
-
-  // Canonical cycles: cleaned, each starting at its lexicographically
-  // smallest point, sorted.
-  std::vector<std::pair<std::vector<Vec2>, int>> sorted;
-  for (size_t c = 0; c < cycles.points.size(); ++c) {
-    std::vector<Vec2> pts = clean_cycle(std::move(cycles.points[c]), tol_m);
-    if (pts.empty()) continue;
-    std::rotate(pts.begin(), std::min_element(pts.begin(), pts.end(), lex_less), pts.end());
-    sorted.emplace_back(std::move(pts), cycles.kind[c]);
-  }
-  // Auto spacing: none without land (the fans come from land; open water
-  // stays one polygon), else steiner_clearance_ratio x the clearance but at
-  // least 1/16 of the area's diagonal: a small clearance (a 4 m margin-free
-  // beam) must not chop a sea into pieces that rule 9 would take for
-  // narrow channels (evaluation case 5.1.8 did with a 160 m grid).
-  double spacing_m = cfg.steiner_spacing_m;
-  if (spacing_m < 0.0)
-    spacing_m = land.empty() || r <= 0.0 ? 0.0 : std::max(cfg.steiner_clearance_ratio * r, (hi - lo).norm() / 16.0);
-  if (spacing_m > 0.0) {
-    // At most kMaxSteinerPoints grid points: a coarser grid on huge areas.
-    constexpr double kMaxSteinerPoints = 262144.0;
-    spacing_m = std::max(spacing_m, std::sqrt((hi.x() - lo.x()) * (hi.y() - lo.y()) / kMaxSteinerPoints));
-  }
-  // With a Steiner grid, cycle edges longer than its spacing are cut into
-  // pieces no longer than it, so that open water next to long straight
-  // coasts and the area's edge gets the grid's piece size too.
-  if (spacing_m > 0.0) {
-    for (auto& [pts, kind] : sorted) {
-      std::vector<Vec2> split;
-      split.reserve(pts.size());
-      for (size_t k = 0; k < pts.size(); ++k) {
-        const Vec2& a = pts[k];
-        const Vec2& b = pts[(k + 1) % pts.size()];
-        split.push_back(a);
-        const int pieces = static_cast<int>(std::ceil((b - a).norm() / spacing_m - tol::kCeilSlack));
-        for (int q = 1; q < pieces; ++q) split.push_back(a + (b - a) * (static_cast<double>(q) / pieces));
-      }
-      pts.swap(split);
-    }
-  }
+  KindedCycles sorted = canonical_cycles(cycles, tol_m);
+  const double spacing_m = steiner_spacing_m(cfg, land.empty(), lo, hi);
+  if (spacing_m > 0.0) split_long_edges(sorted, spacing_m);
   std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
     if (a.second != b.second) return a.second < b.second;
     return std::lexicographical_compare(a.first.begin(), a.first.end(), b.first.begin(), b.first.end(), lex_less);
   });
   if (sorted.empty()) return {};
 
-  // Fast triangulation; exact cut points when it moved a constraint.
-  SteinerGrid grid;
-  if (spacing_m > 0.0) {
-    grid.spacing_m = spacing_m;
-    grid.nx = static_cast<int>(std::floor((hi.x() - lo.x()) / grid.spacing_m));
-    grid.ny = static_cast<int>(std::floor((hi.y() - lo.y()) / grid.spacing_m));
-    // Centred in the area's bounding box.
-    grid.origin_m = 0.5 * (lo + hi) - 0.5 * grid.spacing_m * Vec2(grid.nx - 1, grid.ny - 1);
-    grid.keep_off_m = cfg.steiner_keep_off_ratio * grid.spacing_m;
-  }
+  // Stage 8, fast triangulation; exact cut points when it moved a
+  // constraint.
+  const SteinerGrid grid = steiner_grid(cfg, spacing_m, lo, hi);
   // The NavMesh tolerance of any mesh inside the area is at most this.
   const double sliver_tol_m = tol::mesh_tolerance_m((hi - lo).norm());
   WaterTriangles wt = triangulate<FastCDT>(sorted, rule, tol_m, sliver_tol_m, grid);
@@ -922,22 +972,11 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
   }
   if (wt.tris.empty()) return {};
 
+  // Stage 9, convex merge and repair for validation.
   const size_t cap = cfg.max_polygon_vertices > 0 ? static_cast<size_t>(cfg.max_polygon_vertices) : SIZE_MAX;
-  std::vector<std::vector<int>> merged =
-      repair_for_validation(merge_convex(wt, cap, cfg.merge_order), wt.vpos, wt.near_sliver, stats ? &stats->dropped_slivers : nullptr);
-
-  // Canonical output: each polygon starts at its smallest vertex id,
-  // polygons sorted by their id sequences.
-  for (std::vector<int>& ids : merged) std::rotate(ids.begin(), std::min_element(ids.begin(), ids.end()), ids.end());
-  std::sort(merged.begin(), merged.end());
-  std::vector<Polygon> out;
-  out.reserve(merged.size());
-  for (const std::vector<int>& ids : merged) {
-    Polygon p;
-    p.reserve(ids.size());
-    for (int id : ids) p.push_back(wt.vpos[id]);
-    out.push_back(std::move(p));
-  }
+  std::vector<std::vector<int>> merged = repair_for_validation(merge_convex(wt, cap, cfg.merge_order), wt.vpos,
+                                                               wt.near_sliver, stats ? &stats->dropped_slivers : nullptr);
+  std::vector<Polygon> out = canonical_polygons(std::move(merged), wt.vpos);
   if (stats) stats->polygons = out.size();
   return out;
 }
