@@ -66,7 +66,10 @@
 // and the grid give 23 polygons, median minimum width 690 m, narrowest 23 m.
 #include "common/navmesh_generator.h"
 
+#include "common/geometry_tolerances.h"
+#include "common/mesh_tolerances.h"
 #include "common/navmesh.h"
+#include "common/navmesh_repair.h"
 
 // GCC 12 reports -Wmaybe-uninitialized inside CGAL's Epic_converter when the
 // TU is built with -fsanitize=address,undefined (std::pair of a kernel
@@ -100,6 +103,9 @@
 namespace helmsman {
 
 namespace {
+
+using navmesh_repair::find_root;
+using navmesh_repair::repair_for_validation;
 
 using EK = CGAL::Exact_predicates_exact_constructions_kernel;
 using EPoint = EK::Point_2;
@@ -145,18 +151,10 @@ enum class WaterRule { winding_one, shrunk_area_minus_land };
 
 bool lex_less(const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); }
 
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
 int disc_corners(const NavMeshGenConfig& cfg) {
   // Circumscribed m-gon: corner distance r / cos(pi/m) = r (1 + overshoot).
   const double m = kPi / std::acos(1.0 / (1.0 + cfg.disc_overshoot_ratio));
-  return std::max(8, 8 * static_cast<int>(std::ceil(m / 8.0 - 1e-9)));
+  return std::max(8, 8 * static_cast<int>(std::ceil(m / 8.0 - tol::kCeilSlack)));
 }
 
 EPolygon to_exact(const Polygon& p) {
@@ -739,7 +737,7 @@ std::vector<std::vector<int>> merge_convex(const WaterTriangles& wt, std::size_t
     keys.reserve(wt.diagonals.size());
     double longest = 0.0;
     for (const auto& d : wt.diagonals) longest = std::max(longest, d.length_m);
-    const double quantum = std::max(longest, 1.0) * 1e-9;
+    const double quantum = std::max(longest, 1.0) * tol::kRelativeTie;
     for (size_t k = 0; k < wt.diagonals.size(); ++k) {
       const auto& d = wt.diagonals[k];
       const Vec2 e = wt.vpos[d.v] - wt.vpos[d.u];
@@ -799,175 +797,117 @@ std::vector<std::vector<int>> merge_convex(const WaterTriangles& wt, std::size_t
   return out;
 }
 
-// Makes the merged polygons pass NavMesh validation, whose tolerance eps
-// (NavMesh::kRelativeTolerance of the mesh's bounding box diagonal) is
-// computed here the same way. Slivers thinner than eps can survive the
-// triangulation (nearly collinear points of different cycles, cut points
-// rounded to double) and break validation in three ways, each repaired:
-// - a water polygon thinner than eps (2 area / longest edge <= eps, the
-//   validator's test): dropped, no hull fits through it;
-// - distinct vertices closer than eps (the validator would snap one onto the
-//   other): merged into one; repeated vertices of a polygon removed;
-// - a vertex of one polygon within eps of the inside of another's edge
-//   (T-junction, typically across a land sliver of width < eps): inserted
-//   into that edge, so the two share whole edges. The polygon stays convex
-//   within eps (the inserted vertex is at most eps off the edge).
-std::vector<std::vector<int>> repair_for_validation(std::vector<std::vector<int>> polys, const std::vector<Vec2>& vpos,
-                                                    const std::vector<char>& near_sliver, std::size_t* dropped) {
-  auto tolerance = [&]() {
-    Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (const auto& p : polys)
-      for (int id : p) lo = lo.cwiseMin(vpos[id]), hi = hi.cwiseMax(vpos[id]);
-    if (!(lo.x() <= hi.x())) return 0.0;
-    return tol::mesh_tolerance_m((hi - lo).norm());
-  };
-  const double eps0 = tolerance();
-  if (eps0 == 0.0) return polys;
+// The stages of generate_navmesh, in order.
 
-  // Vertices closer than eps: one representative (the smallest id, moved
-  // nowhere) per chain of close vertices; a hash grid of cell eps finds the
-  // candidates. Representatives are then pairwise farther than eps apart.
-  {
-    std::vector<int> used;
-    for (const auto& p : polys)
-      for (int id : p)
-        if (near_sliver[id]) used.push_back(id);
-    std::sort(used.begin(), used.end());
-    used.erase(std::unique(used.begin(), used.end()), used.end());
-    std::map<std::pair<int64_t, int64_t>, std::vector<int>> cells;
-    auto cell = [&](const Vec2& p) {
-      return std::make_pair(static_cast<int64_t>(std::floor(p.x() / eps0)),
-                            static_cast<int64_t>(std::floor(p.y() / eps0)));
-    };
-    std::vector<int> rep(vpos.size());
-    std::iota(rep.begin(), rep.end(), 0);
-    bool any = false;
-    for (int id : used) {
-      const auto [cx, cy] = cell(vpos[id]);
-      for (int64_t dx = -1; dx <= 1; ++dx)
-        for (int64_t dy = -1; dy <= 1; ++dy) {
-          auto it = cells.find({cx + dx, cy + dy});
-          if (it == cells.end()) continue;
-          for (int o : it->second)
-            if ((vpos[o] - vpos[id]).norm() <= eps0) {
-              const int ra = find_root(rep, o), rb = find_root(rep, id);
-              if (ra != rb) rep[std::max(ra, rb)] = std::min(ra, rb);
-              any = true;
-            }
-        }
-      cells[{cx, cy}].push_back(id);
-    }
-    if (any) {
-      std::vector<std::vector<int>> next;
-      for (auto& p : polys) {
-        std::vector<int> q;
-        for (int id : p) {
-          const int r = find_root(rep, id);
-          if (q.empty() || q.back() != r) q.push_back(r);
-        }
-        while (q.size() > 1 && q.front() == q.back()) q.pop_back();
-        // A vertex used twice pinches the polygon into loops: keep each loop.
-        std::vector<int> stack;
-        for (int id : q) {
-          auto at = std::find(stack.begin(), stack.end(), id);
-          if (at != stack.end()) {
-            next.emplace_back(at, stack.end());
-            stack.erase(at + 1, stack.end());
-          } else {
-            stack.push_back(id);
-          }
-        }
-        next.push_back(std::move(stack));
-      }
-      polys.swap(next);
-    }
-  }
+// Stage 1, the config: throws NavMeshGenError on a value out of range.
+void check_config(const NavMeshGenConfig& cfg) {
+  if (!(cfg.clearance_m >= 0.0) || !std::isfinite(cfg.clearance_m))
+    throw NavMeshGenError("navmesh generation: clearance_m must be >= 0, got " + std::to_string(cfg.clearance_m));
+  if (cfg.max_polygon_vertices != 0 && cfg.max_polygon_vertices < 3)
+    throw NavMeshGenError("navmesh generation: max_polygon_vertices must be 0 or >= 3");
+  if (!(cfg.disc_overshoot_ratio > 0.0 && cfg.disc_overshoot_ratio <= 0.5))
+    throw NavMeshGenError("navmesh generation: disc_overshoot_ratio must be in (0, 0.5]");
+  if (!(cfg.cleanup_ratio > 0.0)) throw NavMeshGenError("navmesh generation: cleanup_ratio must be > 0");
+}
 
-  // Polygons thinner than eps (validator: 2 |A| / longest edge <= eps).
-  {
-    std::vector<std::vector<int>> kept;
-    for (auto& p : polys) {
-      if (p.size() >= 3) {
-        double area2 = 0.0, longest = 0.0;
-        for (size_t k = 0; k < p.size(); ++k) {
-          const Vec2& a = vpos[p[k]];
-          const Vec2& b = vpos[p[(k + 1) % p.size()]];
-          area2 += cross(a, b);
-          longest = std::max(longest, (b - a).norm());
-        }
-        if (area2 > 0.0 && area2 / longest > eps0) {
-          kept.push_back(std::move(p));
-          continue;
-        }
-      }
-      if (dropped) ++*dropped;
-    }
-    polys.swap(kept);
-  }
+// Stage 2, the input rings: guarantees a simple ring (exact predicates)
+// of >= 3 finite points with non-zero area, counter-clockwise; throws
+// NavMeshGenError naming `what` otherwise.
+Polygon checked_ring(const Polygon& p, const std::string& what) {
+  if (p.size() < 3) throw NavMeshGenError("navmesh generation: " + what + " has fewer than 3 points");
+  for (const Vec2& v : p)
+    if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
+      throw NavMeshGenError("navmesh generation: " + what + " has a non-finite coordinate");
+  IPolygon e;
+  for (const Vec2& v : p) e.push_back(IPoint(v.x(), v.y()));
+  if (!e.is_simple()) throw NavMeshGenError("navmesh generation: " + what + " is not simple");
+  const CGAL::Orientation o = e.orientation();
+  if (o == CGAL::COLLINEAR) throw NavMeshGenError("navmesh generation: " + what + " has zero area");
+  return o == CGAL::CLOCKWISE ? Polygon(p.rbegin(), p.rend()) : p;
+}
 
-  // T-junctions: near-sliver vertices within eps of the inside of another
-  // polygon's edge, found through a grid over those vertices.
-  const double eps = tolerance();
-  if (eps == 0.0) return polys;
-  std::vector<std::pair<int, int>> owner;  // (vertex id, polygon) of near-sliver vertices
-  for (size_t i = 0; i < polys.size(); ++i)
-    for (int id : polys[i])
-      if (near_sliver[id]) owner.emplace_back(id, static_cast<int>(i));
-  if (owner.empty()) return polys;
-  std::sort(owner.begin(), owner.end());
-  std::vector<int> ids;
-  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const auto& [id, poly] : owner)
-    if (ids.empty() || ids.back() != id) {
-      ids.push_back(id);
-      lo = lo.cwiseMin(vpos[id]), hi = hi.cwiseMax(vpos[id]);
-    }
-  const Vec2 size = (hi - lo).cwiseMax(Vec2::Constant(eps));
-  const double cell_m = std::max(std::sqrt(size.x() * size.y() / static_cast<double>(ids.size())), 4.0 * eps);
-  const int nx = std::max(1, std::min(1024, static_cast<int>(size.x() / cell_m) + 1));
-  const int ny = std::max(1, std::min(1024, static_cast<int>(size.y() / cell_m) + 1));
-  const double cx_m = size.x() / nx + eps, cy_m = size.y() / ny + eps;
-  auto cell_x = [&](double x) { return static_cast<int>(std::floor((x - lo.x()) / cx_m)); };
-  auto cell_y = [&](double y) { return static_cast<int>(std::floor((y - lo.y()) / cy_m)); };
-  std::vector<std::vector<int>> grid(static_cast<size_t>(nx) * ny);
-  for (int id : ids)
-    grid[static_cast<size_t>(std::clamp(cell_y(vpos[id].y()), 0, ny - 1)) * nx +
-         std::clamp(cell_x(vpos[id].x()), 0, nx - 1)]
-        .push_back(id);
-  auto in_polygon = [&](int id, int poly) {
-    return std::binary_search(owner.begin(), owner.end(), std::make_pair(id, poly));
-  };
-  for (size_t i = 0; i < polys.size(); ++i) {
-    std::vector<int>& p = polys[i];
-    std::vector<int> out;
-    bool changed = false;
-    for (size_t k = 0; k < p.size(); ++k) {
-      const int u = p[k], v = p[(k + 1) % p.size()];
-      const Vec2 a = vpos[u], b = vpos[v];
-      out.push_back(u);
-      const int x0 = std::max(0, cell_x(std::min(a.x(), b.x()) - eps));
-      const int x1 = std::min(nx - 1, cell_x(std::max(a.x(), b.x()) + eps));
-      const int y0 = std::max(0, cell_y(std::min(a.y(), b.y()) - eps));
-      const int y1 = std::min(ny - 1, cell_y(std::max(a.y(), b.y()) + eps));
-      if (x0 > x1 || y0 > y1) continue;
-      std::vector<std::pair<double, int>> inside;
-      const Vec2 d = b - a;
-      for (int gy = y0; gy <= y1; ++gy)
-        for (int gx = x0; gx <= x1; ++gx)
-          for (int w : grid[static_cast<size_t>(gy) * nx + gx]) {
-            if (w == u || w == v || in_polygon(w, static_cast<int>(i))) continue;
-            const Vec2& q = vpos[w];
-            if (distance_point_segment(q, a, b) > eps) continue;
-            if ((q - a).norm() <= eps || (q - b).norm() <= eps) continue;
-            inside.emplace_back(d.dot(q - a), w);
-          }
-      std::sort(inside.begin(), inside.end());
-      for (const auto& [t, w] : inside) out.push_back(w);
-      changed = changed || !inside.empty();
-    }
-    if (changed) p.swap(out);
+// Boundary cycles with their kind, as triangulate() takes them.
+using KindedCycles = std::vector<std::pair<std::vector<Vec2>, int>>;
+
+// Stage 4, canonical cycles: cleaned (tolerance tol_m), empty ones
+// dropped, each starting at its lexicographically smallest point. Moves
+// the points out of `cycles`.
+KindedCycles canonical_cycles(Cycles& cycles, double tol_m) {
+  KindedCycles sorted;
+  for (size_t c = 0; c < cycles.points.size(); ++c) {
+    std::vector<Vec2> pts = clean_cycle(std::move(cycles.points[c]), tol_m);
+    if (pts.empty()) continue;
+    std::rotate(pts.begin(), std::min_element(pts.begin(), pts.end(), lex_less), pts.end());
+    sorted.emplace_back(std::move(pts), cycles.kind[c]);
   }
-  return polys;
+  return sorted;
+}
+
+// Stage 5, the Steiner grid spacing [m] (0: none) for the area's bounding
+// box [lo, hi]. Auto spacing: none without land (the fans come from land;
+// open water stays one polygon), else steiner_clearance_ratio x the
+// clearance but at least 1/16 of the area's diagonal: a small clearance (a
+// 4 m margin-free beam) must not chop a sea into pieces that rule 9 would
+// take for narrow channels (evaluation case 5.1.8 did with a 160 m grid).
+// At most kMaxSteinerPoints grid points: a coarser grid on huge areas.
+double steiner_spacing_m(const NavMeshGenConfig& cfg, bool no_land, const Vec2& lo, const Vec2& hi) {
+  const double r = cfg.clearance_m;
+  double spacing_m = cfg.steiner_spacing_m;
+  if (spacing_m < 0.0)
+    spacing_m = no_land || r <= 0.0 ? 0.0 : std::max(cfg.steiner_clearance_ratio * r, (hi - lo).norm() / 16.0);
+  if (spacing_m > 0.0) {
+    constexpr double kMaxSteinerPoints = 262144.0;
+    spacing_m = std::max(spacing_m, std::sqrt((hi.x() - lo.x()) * (hi.y() - lo.y()) / kMaxSteinerPoints));
+  }
+  return spacing_m;
+}
+
+// Stage 6, with a Steiner grid: cycle edges longer than its spacing are
+// cut into equal pieces no longer than it, so that open water next to long
+// straight coasts and the area's edge gets the grid's piece size too.
+void split_long_edges(KindedCycles& cycles, double spacing_m) {
+  for (auto& [pts, kind] : cycles) {
+    std::vector<Vec2> split;
+    split.reserve(pts.size());
+    for (size_t k = 0; k < pts.size(); ++k) {
+      const Vec2& a = pts[k];
+      const Vec2& b = pts[(k + 1) % pts.size()];
+      split.push_back(a);
+      const int pieces = static_cast<int>(std::ceil((b - a).norm() / spacing_m - tol::kCeilSlack));
+      for (int q = 1; q < pieces; ++q) split.push_back(a + (b - a) * (static_cast<double>(q) / pieces));
+    }
+    pts.swap(split);
+  }
+}
+
+// Stage 7, the Steiner grid of that spacing (none at 0), centred in the
+// area's bounding box.
+SteinerGrid steiner_grid(const NavMeshGenConfig& cfg, double spacing_m, const Vec2& lo, const Vec2& hi) {
+  SteinerGrid grid;
+  if (spacing_m > 0.0) {
+    grid.spacing_m = spacing_m;
+    grid.nx = static_cast<int>(std::floor((hi.x() - lo.x()) / grid.spacing_m));
+    grid.ny = static_cast<int>(std::floor((hi.y() - lo.y()) / grid.spacing_m));
+    grid.origin_m = 0.5 * (lo + hi) - 0.5 * grid.spacing_m * Vec2(grid.nx - 1, grid.ny - 1);
+    grid.keep_off_m = cfg.steiner_keep_off_ratio * grid.spacing_m;
+  }
+  return grid;
+}
+
+// Stage 10, canonical output: each polygon starts at its smallest vertex
+// id, polygons sorted by their id sequences, ids replaced by points.
+std::vector<Polygon> canonical_polygons(std::vector<std::vector<int>> merged, const std::vector<Vec2>& vpos) {
+  for (std::vector<int>& ids : merged) std::rotate(ids.begin(), std::min_element(ids.begin(), ids.end()), ids.end());
+  std::sort(merged.begin(), merged.end());
+  std::vector<Polygon> out;
+  out.reserve(merged.size());
+  for (const std::vector<int>& ids : merged) {
+    Polygon p;
+    p.reserve(ids.size());
+    for (int id : ids) p.push_back(vpos[id]);
+    out.push_back(std::move(p));
+  }
+  return out;
 }
 
 }  // namespace
@@ -976,28 +916,8 @@ Polygon clearance_disc(double r_m, const NavMeshGenConfig& cfg) { return disc_in
 
 std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<Polygon>& land_in,
                                       const NavMeshGenConfig& cfg, NavMeshGenStats* stats) {
-  if (!(cfg.clearance_m >= 0.0) || !std::isfinite(cfg.clearance_m))
-    throw NavMeshGenError("navmesh generation: clearance_m must be >= 0, got " + std::to_string(cfg.clearance_m));
-  if (cfg.max_polygon_vertices != 0 && cfg.max_polygon_vertices < 3)
-    throw NavMeshGenError("navmesh generation: max_polygon_vertices must be 0 or >= 3");
-  if (!(cfg.disc_overshoot_ratio > 0.0 && cfg.disc_overshoot_ratio <= 0.5))
-    throw NavMeshGenError("navmesh generation: disc_overshoot_ratio must be in (0, 0.5]");
-  if (!(cfg.cleanup_ratio > 0.0)) throw NavMeshGenError("navmesh generation: cleanup_ratio must be > 0");
+  check_config(cfg);
   if (stats) *stats = NavMeshGenStats{};
-
-  // Simple rings (exact predicates), counter-clockwise.
-  auto checked_ring = [](const Polygon& p, const std::string& what) {
-    if (p.size() < 3) throw NavMeshGenError("navmesh generation: " + what + " has fewer than 3 points");
-    for (const Vec2& v : p)
-      if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
-        throw NavMeshGenError("navmesh generation: " + what + " has a non-finite coordinate");
-    IPolygon e;
-    for (const Vec2& v : p) e.push_back(IPoint(v.x(), v.y()));
-    if (!e.is_simple()) throw NavMeshGenError("navmesh generation: " + what + " is not simple");
-    const CGAL::Orientation o = e.orientation();
-    if (o == CGAL::COLLINEAR) throw NavMeshGenError("navmesh generation: " + what + " has zero area");
-    return o == CGAL::CLOCKWISE ? Polygon(p.rbegin(), p.rend()) : p;
-  };
   const Polygon area = checked_ring(area_in, "the area");
   std::vector<Polygon> land;
   land.reserve(land_in.size());
@@ -1013,6 +933,7 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
   if (hi.x() - lo.x() <= 2.0 * r || hi.y() - lo.y() <= 2.0 * r) return {};
   const std::vector<Vec2> disc = disc_in_index_order(r, cfg);
 
+  // Stage 3, the boundary cycles of the water.
   Cycles cycles;
   WaterRule rule;
   if (cfg.exact_booleans) {
@@ -1022,62 +943,18 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
     convolution_cycles(area, land, r, disc, cycles);
     rule = WaterRule::shrunk_area_minus_land;
   }
-
-  // Canonical cycles: cleaned, each starting at its lexicographically
-  // smallest point, sorted.
-  std::vector<std::pair<std::vector<Vec2>, int>> sorted;
-  for (size_t c = 0; c < cycles.points.size(); ++c) {
-    std::vector<Vec2> pts = clean_cycle(std::move(cycles.points[c]), tol_m);
-    if (pts.empty()) continue;
-    std::rotate(pts.begin(), std::min_element(pts.begin(), pts.end(), lex_less), pts.end());
-    sorted.emplace_back(std::move(pts), cycles.kind[c]);
-  }
-  // Auto spacing: none without land (the fans come from land; open water
-  // stays one polygon), else steiner_clearance_ratio x the clearance but at
-  // least 1/16 of the area's diagonal: a small clearance (a 4 m margin-free
-  // beam) must not chop a sea into pieces that rule 9 would take for
-  // narrow channels (evaluation case 5.1.8 did with a 160 m grid).
-  double spacing_m = cfg.steiner_spacing_m;
-  if (spacing_m < 0.0)
-    spacing_m = land.empty() || r <= 0.0 ? 0.0 : std::max(cfg.steiner_clearance_ratio * r, (hi - lo).norm() / 16.0);
-  if (spacing_m > 0.0) {
-    // At most kMaxSteinerPoints grid points: a coarser grid on huge areas.
-    constexpr double kMaxSteinerPoints = 262144.0;
-    spacing_m = std::max(spacing_m, std::sqrt((hi.x() - lo.x()) * (hi.y() - lo.y()) / kMaxSteinerPoints));
-  }
-  // With a Steiner grid, cycle edges longer than its spacing are cut into
-  // pieces no longer than it, so that open water next to long straight
-  // coasts and the area's edge gets the grid's piece size too.
-  if (spacing_m > 0.0) {
-    for (auto& [pts, kind] : sorted) {
-      std::vector<Vec2> split;
-      split.reserve(pts.size());
-      for (size_t k = 0; k < pts.size(); ++k) {
-        const Vec2& a = pts[k];
-        const Vec2& b = pts[(k + 1) % pts.size()];
-        split.push_back(a);
-        const int pieces = static_cast<int>(std::ceil((b - a).norm() / spacing_m - 1e-9));
-        for (int q = 1; q < pieces; ++q) split.push_back(a + (b - a) * (static_cast<double>(q) / pieces));
-      }
-      pts.swap(split);
-    }
-  }
+  KindedCycles sorted = canonical_cycles(cycles, tol_m);
+  const double spacing_m = steiner_spacing_m(cfg, land.empty(), lo, hi);
+  if (spacing_m > 0.0) split_long_edges(sorted, spacing_m);
   std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
     if (a.second != b.second) return a.second < b.second;
     return std::lexicographical_compare(a.first.begin(), a.first.end(), b.first.begin(), b.first.end(), lex_less);
   });
   if (sorted.empty()) return {};
 
-  // Fast triangulation; exact cut points when it moved a constraint.
-  SteinerGrid grid;
-  if (spacing_m > 0.0) {
-    grid.spacing_m = spacing_m;
-    grid.nx = static_cast<int>(std::floor((hi.x() - lo.x()) / grid.spacing_m));
-    grid.ny = static_cast<int>(std::floor((hi.y() - lo.y()) / grid.spacing_m));
-    // Centred in the area's bounding box.
-    grid.origin_m = 0.5 * (lo + hi) - 0.5 * grid.spacing_m * Vec2(grid.nx - 1, grid.ny - 1);
-    grid.keep_off_m = cfg.steiner_keep_off_ratio * grid.spacing_m;
-  }
+  // Stage 8, fast triangulation; exact cut points when it moved a
+  // constraint.
+  const SteinerGrid grid = steiner_grid(cfg, spacing_m, lo, hi);
   // The NavMesh tolerance of any mesh inside the area is at most this.
   const double sliver_tol_m = tol::mesh_tolerance_m((hi - lo).norm());
   WaterTriangles wt = triangulate<FastCDT>(sorted, rule, tol_m, sliver_tol_m, grid);
@@ -1095,22 +972,11 @@ std::vector<Polygon> generate_navmesh(const Polygon& area_in, const std::vector<
   }
   if (wt.tris.empty()) return {};
 
+  // Stage 9, convex merge and repair for validation.
   const size_t cap = cfg.max_polygon_vertices > 0 ? static_cast<size_t>(cfg.max_polygon_vertices) : SIZE_MAX;
-  std::vector<std::vector<int>> merged =
-      repair_for_validation(merge_convex(wt, cap, cfg.merge_order), wt.vpos, wt.near_sliver, stats ? &stats->dropped_slivers : nullptr);
-
-  // Canonical output: each polygon starts at its smallest vertex id,
-  // polygons sorted by their id sequences.
-  for (std::vector<int>& ids : merged) std::rotate(ids.begin(), std::min_element(ids.begin(), ids.end()), ids.end());
-  std::sort(merged.begin(), merged.end());
-  std::vector<Polygon> out;
-  out.reserve(merged.size());
-  for (const std::vector<int>& ids : merged) {
-    Polygon p;
-    p.reserve(ids.size());
-    for (int id : ids) p.push_back(wt.vpos[id]);
-    out.push_back(std::move(p));
-  }
+  std::vector<std::vector<int>> merged = repair_for_validation(merge_convex(wt, cap, cfg.merge_order), wt.vpos,
+                                                               wt.near_sliver, stats ? &stats->dropped_slivers : nullptr);
+  std::vector<Polygon> out = canonical_polygons(std::move(merged), wt.vpos);
   if (stats) stats->polygons = out.size();
   return out;
 }

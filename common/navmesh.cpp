@@ -1,14 +1,8 @@
-// Navigation mesh: validation, gates, point location, A* and funnel
-// (SPEC section 2, thesis ch. 4.1.1.4, 4.2.3, alg. 2-3).
+// Navigation mesh queries: point location, A* and funnel, water extent
+// (SPEC section 2, thesis ch. 4.1.1.4, 4.2.3, alg. 2-3). Validation and the
+// build of the gates are in navmesh_build.cpp.
 //
 // Why it is built the way it is:
-// - The thesis (alg. 2) finds gates by testing every polygon pair, O(n^2).
-//   Here shared vertices are first matched to canonical vertices (within a
-//   tolerance relative to the mesh size, so that hand-drawn meshes whose
-//   coordinates differ by rounding still join), then gates are the edges
-//   that appear in two polygons with opposite directions: O(n log n).
-// - Overlap and T-junction checks only look at polygon pairs that share a
-//   cell of the point-location grid, so validation stays near-linear.
 // - A* (alg. 3) runs on an implicit graph whose nodes are the gate
 //   midpoints plus start and goal; the nodes are numbered per query in the
 //   order A* discovers them, so a query touches only the part of the mesh it
@@ -18,6 +12,7 @@
 //   the local planner gets the corner points of the shortest path inside
 //   the corridor of route polygons.
 #include "common/navmesh.h"
+#include "common/geometry_tolerances.h"
 
 #include <boost/graph/astar_search.hpp>
 #include <boost/graph/graph_traits.hpp>
@@ -30,7 +25,6 @@
 #include <functional>
 #include <limits>
 #include <sstream>
-#include <unordered_map>
 #include <utility>
 
 namespace helmsman {
@@ -42,133 +36,6 @@ double Route::length_m() const {
 }
 
 namespace {
-
-std::string polygon_error(int i, const std::string& reason) {
-  std::ostringstream os;
-  os << "navmesh polygon " << i << ": " << reason;
-  return os.str();
-}
-
-std::string pair_error(int i, int j, const std::string& reason) {
-  std::ostringstream os;
-  os << "navmesh polygons " << i << " and " << j << reason;
-  return os.str();
-}
-
-// Distance of p from the infinite line through a and b (a != b).
-double distance_to_line(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len = ab.norm();
-  return len > 0.0 ? std::abs(cross(ab, p - a)) / len : (p - a).norm();
-}
-
-// Per-polygon checks on the raw input (indices as the user wrote them).
-// Returns true when the polygon is clockwise and must be reversed.
-bool check_polygon(int index, const Polygon& poly, double eps_m) {
-  const int n = static_cast<int>(poly.size());
-  if (n < 3) {
-    throw NavMeshError(index, polygon_error(index, "fewer than 3 points (" + std::to_string(n) + ")"));
-  }
-  for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(poly[i].x()) || !std::isfinite(poly[i].y())) {
-      throw NavMeshError(index, polygon_error(index, "non-finite coordinate at vertex " + std::to_string(i)));
-    }
-  }
-  double max_edge_m = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    const double len = (poly[j] - poly[i]).norm();
-    if (len <= eps_m) {
-      throw NavMeshError(index, polygon_error(index, "vertices " + std::to_string(i) + " and " +
-                                                          std::to_string(j) + " coincide"));
-    }
-    max_edge_m = std::max(max_edge_m, len);
-  }
-  const double area = signed_area(poly);
-  // 2 A / longest edge bounds the polygon's width from below (up to a
-  // factor 2): a sliver thinner than the tolerance is degenerate.
-  if (2.0 * std::abs(area) / max_edge_m <= eps_m) {
-    throw NavMeshError(index, polygon_error(index, "degenerate (zero area)"));
-  }
-  const double s = area > 0.0 ? 1.0 : -1.0;
-  double turning_rad = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const Vec2& prev = poly[(i + n - 1) % n];
-    const Vec2& p = poly[i];
-    const Vec2& next = poly[(i + 1) % n];
-    const Vec2 e1 = p - prev, e2 = next - p;
-    const double c = s * cross(e1, e2);
-    const double off_m = distance_to_line(p, prev, next);
-    if (e1.dot(e2) < 0.0 && off_m <= eps_m) {
-      throw NavMeshError(index, polygon_error(index, "edge folds back at vertex " + std::to_string(i)));
-    }
-    // A reflex corner deeper than the tolerance; flatter ones are rounding
-    // noise of collinear points (which are allowed).
-    if (c < 0.0 && off_m > eps_m) {
-      throw NavMeshError(index, polygon_error(index, "not convex at vertex " + std::to_string(i)));
-    }
-    turning_rad += std::atan2(c, e1.dot(e2));
-  }
-  // All turns agree, so the boundary is simple exactly when it turns once.
-  if (turning_rad > 3.0 * kPi) {
-    throw NavMeshError(index, polygon_error(index, "not simple (its boundary winds around more than once)"));
-  }
-  return area < 0.0;
-}
-
-// Canonical vertices: input points closer than eps are one vertex (the
-// first one seen). A hash grid of cell eps finds candidates in the 3x3 cells
-// around a point; lookups only, so the result does not depend on hashing.
-class VertexIndex {
- public:
-  VertexIndex(const Vec2& origin, double eps_m) : origin_(origin), eps_m_(eps_m) {}
-  int id_of(const Vec2& p) {
-    const int64_t cx = cell(p.x() - origin_.x()), cy = cell(p.y() - origin_.y());
-    int best = -1;
-    for (int64_t dx = -1; dx <= 1; ++dx) {
-      for (int64_t dy = -1; dy <= 1; ++dy) {
-        auto it = cells_.find(key(cx + dx, cy + dy));
-        if (it == cells_.end()) continue;
-        for (int v : it->second) {
-          if ((points_[v] - p).norm() <= eps_m_ && (best < 0 || v < best)) best = v;
-        }
-      }
-    }
-    if (best >= 0) return best;
-    points_.push_back(p);
-    cells_[key(cx, cy)].push_back(static_cast<int>(points_.size()) - 1);
-    return static_cast<int>(points_.size()) - 1;
-  }
-  const Vec2& point(int id) const { return points_[id]; }
-
- private:
-  int64_t cell(double d) const { return static_cast<int64_t>(std::floor(d / eps_m_)); }
-  static uint64_t key(int64_t x, int64_t y) {
-    return (static_cast<uint64_t>(x) << 32) ^ (static_cast<uint64_t>(y) & 0xffffffffULL);
-  }
-  Vec2 origin_;
-  double eps_m_;
-  std::vector<Vec2> points_;
-  std::unordered_map<uint64_t, std::vector<int>> cells_;
-};
-
-// Interiors of two convex counter-clockwise polygons overlap by more than
-// eps: no edge normal of either separates them (separating axis theorem).
-bool convex_interiors_overlap(const Polygon& a, const Polygon& b, double eps_m) {
-  auto separated_by_edges_of = [eps_m](const Polygon& p, const Polygon& q) {
-    const size_t n = p.size();
-    for (size_t i = 0; i < n; ++i) {
-      const Vec2 e = p[(i + 1) % n] - p[i];
-      const Vec2 normal = Vec2(e.y(), -e.x()) / e.norm();  // outward for CCW
-      const double p_max = normal.dot(p[i]);
-      double q_min = std::numeric_limits<double>::infinity();
-      for (const Vec2& v : q) q_min = std::min(q_min, normal.dot(v));
-      if (q_min >= p_max - eps_m) return true;
-    }
-    return false;
-  };
-  return !separated_by_edges_of(a, b) && !separated_by_edges_of(b, a);
-}
 
 // Point in convex CCW polygon, boundary (widened by eps) counts.
 bool convex_contains(const Polygon& poly, const Vec2& p, double eps_m) {
@@ -182,246 +49,6 @@ bool convex_contains(const Polygon& poly, const Vec2& p, double eps_m) {
 }
 
 }  // namespace
-
-NavMesh::NavMesh(std::vector<Polygon> polygons) : polygons_(std::move(polygons)) {
-  const int n_poly = static_cast<int>(polygons_.size());
-  gates_of_.assign(n_poly, {});
-  if (n_poly == 0) return;
-
-  // Mesh size -> tolerance. Non-finite points are reported per polygon below.
-  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
-  Vec2 hi = -lo;
-  for (const Polygon& poly : polygons_) {
-    for (const Vec2& p : poly) {
-      if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-  }
-  if (!(lo.x() <= hi.x())) lo = hi = Vec2::Zero();
-  eps_m_ = tol::mesh_tolerance_m((hi - lo).norm());
-
-  // 1. Each polygon on its own; clockwise ones are reversed. orig_index maps
-  //    a normalised vertex index back to the user's for error messages.
-  std::vector<char> reversed(n_poly, 0);
-  for (int i = 0; i < n_poly; ++i) {
-    reversed[i] = check_polygon(i, polygons_[i], eps_m_);
-    if (reversed[i]) std::reverse(polygons_[i].begin(), polygons_[i].end());
-  }
-  auto orig_index = [&](int poly, int v) {
-    const int n = static_cast<int>(polygons_[poly].size());
-    return reversed[poly] ? n - 1 - v : v;
-  };
-
-  // 2. Canonical vertices; polygons are snapped onto them so that gate end
-  //    points are bit-identical in both neighbours.
-  VertexIndex vindex(lo, eps_m_);
-  std::vector<std::vector<int>> vid(n_poly);
-  for (int i = 0; i < n_poly; ++i) {
-    Polygon& poly = polygons_[i];
-    const int n = static_cast<int>(poly.size());
-    vid[i].resize(n);
-    for (int v = 0; v < n; ++v) {
-      vid[i][v] = vindex.id_of(poly[v]);
-      poly[v] = vindex.point(vid[i][v]);
-    }
-    std::vector<int> sorted = vid[i];
-    std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
-      throw NavMeshError(i, polygon_error(i, "not simple (a vertex is used twice)"));
-    }
-  }
-
-  // 3. Point-location grid: about two cells per polygon over the bounding
-  //    box; each polygon is entered in every cell its (eps-widened) outline
-  //    touches, row by row from the polygon's x extent within the row.
-  {
-    const Vec2 size = (hi - lo).cwiseMax(Vec2::Constant(eps_m_));
-    const double target_cells = 2.0 * n_poly;
-    cell_m_ = std::sqrt(size.x() * size.y() / target_cells);
-    constexpr int kMaxCellsPerAxis = 4096;
-    cell_m_ = std::max({cell_m_, size.x() / kMaxCellsPerAxis, size.y() / kMaxCellsPerAxis, eps_m_});
-    grid_origin_m_ = lo - Vec2::Constant(2.0 * eps_m_);
-    grid_nx_ = std::max(1, static_cast<int>(std::ceil((size.x() + 4.0 * eps_m_) / cell_m_)));
-    grid_ny_ = std::max(1, static_cast<int>(std::ceil((size.y() + 4.0 * eps_m_) / cell_m_)));
-    grid_.assign(static_cast<size_t>(grid_nx_) * grid_ny_, {});
-    auto clamp_ix = [&](double x) {
-      return std::clamp(static_cast<int>(std::floor((x - grid_origin_m_.x()) / cell_m_)), 0, grid_nx_ - 1);
-    };
-    auto clamp_iy = [&](double y) {
-      return std::clamp(static_cast<int>(std::floor((y - grid_origin_m_.y()) / cell_m_)), 0, grid_ny_ - 1);
-    };
-    for (int i = 0; i < n_poly; ++i) {
-      const Polygon& poly = polygons_[i];
-      double y_min = poly[0].y(), y_max = poly[0].y();
-      for (const Vec2& p : poly) y_min = std::min(y_min, p.y()), y_max = std::max(y_max, p.y());
-      const int iy0 = clamp_iy(y_min - eps_m_), iy1 = clamp_iy(y_max + eps_m_);
-      const size_t n = poly.size();
-      for (int iy = iy0; iy <= iy1; ++iy) {
-        const double s0 = grid_origin_m_.y() + iy * cell_m_ - eps_m_;
-        const double s1 = s0 + cell_m_ + 2.0 * eps_m_;
-        double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
-        for (size_t k = 0; k < n; ++k) {
-          const Vec2& a = poly[k];
-          const Vec2& b = poly[(k + 1) % n];
-          // Clip edge [a, b] to the slab s0 <= y <= s1.
-          double t0 = 0.0, t1 = 1.0;
-          const double dy = b.y() - a.y();
-          if (dy == 0.0) {
-            if (a.y() < s0 || a.y() > s1) continue;
-          } else {
-            double ta = (s0 - a.y()) / dy, tb = (s1 - a.y()) / dy;
-            if (ta > tb) std::swap(ta, tb);
-            t0 = std::max(t0, ta);
-            t1 = std::min(t1, tb);
-            if (t0 > t1) continue;
-          }
-          const double xa = a.x() + t0 * (b.x() - a.x()), xb = a.x() + t1 * (b.x() - a.x());
-          x_min = std::min({x_min, xa, xb});
-          x_max = std::max({x_max, xa, xb});
-        }
-        if (x_min > x_max) continue;
-        const int ix0 = clamp_ix(x_min - eps_m_), ix1 = clamp_ix(x_max + eps_m_);
-        for (int ix = ix0; ix <= ix1; ++ix) grid_[static_cast<size_t>(iy) * grid_nx_ + ix].push_back(i);
-      }
-    }
-  }
-
-  // 4. Shared edges: an undirected edge used by two polygons in opposite
-  //    directions (more uses, or the same direction, is an overlap).
-  struct EdgeUse {
-    int lo, hi, polygon, edge;
-    bool operator<(const EdgeUse& o) const {
-      return std::tie(lo, hi, polygon, edge) < std::tie(o.lo, o.hi, o.polygon, o.edge);
-    }
-  };
-  std::vector<EdgeUse> uses;
-  for (int i = 0; i < n_poly; ++i) {
-    const int n = static_cast<int>(vid[i].size());
-    for (int e = 0; e < n; ++e) {
-      const int u = vid[i][e], v = vid[i][(e + 1) % n];
-      uses.push_back({std::min(u, v), std::max(u, v), i, e});
-    }
-  }
-  std::sort(uses.begin(), uses.end());
-  // (polygon_a, polygon_b) -> shared edges of polygon_a (as edge indices).
-  std::vector<std::pair<std::pair<int, int>, int>> shared;
-  for (size_t k = 0; k < uses.size();) {
-    size_t m = k + 1;
-    while (m < uses.size() && uses[m].lo == uses[k].lo && uses[m].hi == uses[k].hi) ++m;
-    if (m - k > 2) {
-      throw NavMeshError(uses[k].polygon, pair_error(uses[k].polygon, uses[k + 1].polygon, " overlap"));
-    }
-    if (m - k == 2) {
-      const EdgeUse& a = uses[k];
-      const EdgeUse& b = uses[k + 1];
-      if (vid[a.polygon][a.edge] == vid[b.polygon][b.edge]) {  // same direction
-        throw NavMeshError(a.polygon, pair_error(a.polygon, b.polygon, " overlap"));
-      }
-      shared.push_back({{a.polygon, b.polygon}, a.edge});  // a.polygon < b.polygon by sort order
-    }
-    k = m;
-  }
-  // 5. Pairs that share a grid cell: overlap (SAT) and T-junctions (a vertex
-  //    of one polygon strictly inside an edge of the other). Two convex
-  //    polygons that share an edge in opposite directions lie on the two
-  //    sides of its line and cannot overlap; bounding boxes reject most of
-  //    the rest cheaply.
-  std::vector<std::pair<int, int>> neighbours;
-  for (const auto& sh : shared) neighbours.push_back(sh.first);
-  std::sort(neighbours.begin(), neighbours.end());
-  std::vector<Vec2> box_lo(n_poly), box_hi(n_poly);
-  for (int i = 0; i < n_poly; ++i) {
-    box_lo[i] = box_hi[i] = polygons_[i][0];
-    for (const Vec2& p : polygons_[i]) box_lo[i] = box_lo[i].cwiseMin(p), box_hi[i] = box_hi[i].cwiseMax(p);
-  }
-  std::vector<std::pair<int, int>> pairs;
-  for (const std::vector<int>& cell : grid_) {
-    for (size_t a = 0; a < cell.size(); ++a) {
-      for (size_t b = a + 1; b < cell.size(); ++b) pairs.emplace_back(cell[a], cell[b]);
-    }
-  }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  for (const auto& [i, j] : pairs) {
-    const bool boxes_overlap = box_lo[i].x() < box_hi[j].x() - eps_m_ && box_lo[j].x() < box_hi[i].x() - eps_m_ &&
-                               box_lo[i].y() < box_hi[j].y() - eps_m_ && box_lo[j].y() < box_hi[i].y() - eps_m_;
-    if (boxes_overlap && !std::binary_search(neighbours.begin(), neighbours.end(), std::make_pair(i, j)) &&
-        convex_interiors_overlap(polygons_[i], polygons_[j], eps_m_)) {
-      throw NavMeshError(i, pair_error(i, j, " overlap"));
-    }
-    auto check_t = [&](int p, int q) {
-      const Polygon& pv = polygons_[p];
-      const Polygon& qe = polygons_[q];
-      const int nq = static_cast<int>(qe.size());
-      const Vec2 qlo = box_lo[q] - Vec2::Constant(eps_m_), qhi = box_hi[q] + Vec2::Constant(eps_m_);
-      for (int v = 0; v < static_cast<int>(pv.size()); ++v) {
-        if (pv[v].x() < qlo.x() || pv[v].y() < qlo.y() || pv[v].x() > qhi.x() || pv[v].y() > qhi.y()) continue;
-        for (int e = 0; e < nq; ++e) {
-          const int e1 = (e + 1) % nq;
-          if (vid[p][v] == vid[q][e] || vid[p][v] == vid[q][e1]) continue;
-          if (distance_point_segment(pv[v], qe[e], qe[e1]) > eps_m_) continue;
-          if ((pv[v] - qe[e]).norm() <= eps_m_ || (pv[v] - qe[e1]).norm() <= eps_m_) continue;
-          std::ostringstream os;
-          os << ": vertex " << orig_index(p, v) << " of polygon " << p << " lies inside edge "
-             << orig_index(q, e) << "-" << orig_index(q, e1) << " of polygon " << q
-             << " (T-junction: neighbours must share whole edges)";
-          throw NavMeshError(std::min(p, q), pair_error(i, j, os.str()));
-        }
-      }
-    };
-    check_t(i, j);
-    check_t(j, i);
-  }
-
-  // 6. Gates, one per neighbour pair.
-  std::sort(shared.begin(), shared.end());
-  for (size_t k = 0; k < shared.size();) {
-    size_t m = k;
-    const auto key = shared[k].first;
-    // Two convex polygons share one boundary segment; several edges of a
-    // pair are collinear pieces of it (split by a flat vertex): merge them.
-    const Polygon& pa = polygons_[key.first];
-    const int n = static_cast<int>(pa.size());
-    const Vec2 dir = pa[(shared[k].second + 1) % n] - pa[shared[k].second];
-    Vec2 right = pa[shared[k].second], left = pa[(shared[k].second + 1) % n];
-    while (m < shared.size() && shared[m].first == key) {
-      const Vec2& u = pa[shared[m].second];
-      const Vec2& v = pa[(shared[m].second + 1) % n];
-      if (dir.dot(u - right) < 0.0) right = u;
-      if (dir.dot(v - left) > 0.0) left = v;
-      ++m;
-    }
-    Gate g;
-    g.polygon_a = key.first;
-    g.polygon_b = key.second;
-    // Leaving counter-clockwise polygon_a through its edge u -> v, the end
-    // v is on the left and u on the right.
-    g.a_m = left;
-    g.b_m = right;
-    const int gi = static_cast<int>(gates_.size());
-    gates_.push_back(g);
-    gates_of_[g.polygon_a].push_back(gi);
-    gates_of_[g.polygon_b].push_back(gi);
-    k = m;
-  }
-
-  // 7. Gate graph (alg. 3's edges between the gates of one polygon).
-  const int n_gates = static_cast<int>(gates_.size());
-  gate_mid_m_.resize(n_gates);
-  for (int g = 0; g < n_gates; ++g) gate_mid_m_[g] = gates_[g].midpoint();
-  adj_begin_.assign(n_gates + 1, 0);
-  for (int g = 0; g < n_gates; ++g) {
-    adj_begin_[g + 1] = adj_begin_[g];
-    for (int p : {gates_[g].polygon_a, gates_[g].polygon_b})
-      for (int h : gates_of_[p])
-        if (h != g) {
-          adj_gate_.push_back(h);
-          adj_len_m_.push_back((gate_mid_m_[h] - gate_mid_m_[g]).norm());
-          ++adj_begin_[g + 1];
-        }
-  }
-}
 
 const std::vector<int>* NavMesh::cell_of(const Vec2& p) const {
   if (polygons_.empty() || !std::isfinite(p.x()) || !std::isfinite(p.y())) return nullptr;
@@ -455,7 +82,7 @@ bool line_span(const Polygon& poly, const Vec2& p, const Vec2& d, double eps_m, 
     const Vec2 out = Vec2(e.y(), -e.x()).normalized();  // outward normal (CCW)
     const double h = out.dot(p - a);                    // > 0: p outside this edge
     const double s = out.dot(d);
-    if (std::abs(s) < 1e-12) {
+    if (std::abs(s) < tol::kParallel) {
       if (h > eps_m) return false;
       continue;
     }
