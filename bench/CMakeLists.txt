@@ -3,7 +3,7 @@
 # helmsman_bench_<name>, linked with the libraries listed for it.
 set(bench_libs_combiner helmsman_autonomy)
 set(bench_libs_guard helmsman_common)
-set(bench_libs_navmesh helmsman_navmesh_gen)
+set(bench_libs_navmesh helmsman_navmesh_gen helmsman_planner_params)
 set(bench_libs_pingpong helmsman_tools)
 set(bench_libs_report helmsman_tools)
 set(bench_libs_sim_step helmsman_sim)

@@ -22,6 +22,7 @@
 //                          [--scenario FILE]... [--narrow M]
 #include "common/navmesh.h"
 #include "common/navmesh_generator.h"
+#include "autonomy_process/planner_params.h"
 #include "common/scenario_loader.h"
 #include "common/splitmix64.h"
 
@@ -231,7 +232,7 @@ int main(int argc, char** argv) {
     // Load without generating: the stub hands back one triangle (the loader
     // validates it) and records the clearance of every class.
     std::vector<double> clearances;
-    LoadOptions lo;
+    LoadOptions lo = with_planner_params({});
     lo.navmesh_generator = [&clearances](const Polygon& area, const std::vector<Polygon>&, double c) {
       clearances.push_back(c);
       return std::vector<Polygon>{{area[0], area[1], area[2]}};

@@ -63,9 +63,11 @@ struct VesselClass {
   double clearance_margin_m = 0.0; // [m] >= 0: auto navmesh keeps beam/2 + this from land
   // Navmesh generated for this class (navmesh: auto); empty: use Scenario::navmesh.
   std::vector<Polygon> navmesh;
-  std::string combiner = "potential_field";  // local planner's combiner (combiner.h)
+  // Local planner's combiner by name; empty: the autonomy's default. The
+  // loader fills in the default of the names LoadOptions::combiner_names.
+  std::string combiner;
   // Planner tunables by key (documented in scenarios/FORMAT.md); unknown keys
-  // are rejected by the loader via the registry in planner_params.h.
+  // are rejected by the loader via LoadOptions::check_autonomy_param.
   std::map<std::string, double> params;
 };
 

@@ -1,7 +1,6 @@
 #include "common/scenario_loader.h"
 
 #include "common/navmesh.h"
-#include "common/planner_params.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -224,7 +223,37 @@ Task read_task(const Field& f) {
   return t;
 }
 
-VesselClass read_class(const std::string& name, const Field& f) {
+// A class's combiner: one of the names the autonomy injected; absent, the first.
+std::string read_combiner(const Field& f, const std::vector<std::string>& names) {
+  if (!f.present()) return names.empty() ? std::string() : names.front();
+  const std::string name = f.text();
+  if (names.empty()) f.fail("this program knows no combiners (load options without the planner's names)");
+  if (std::find(names.begin(), names.end(), name) != names.end()) return name;
+  std::string expected;
+  for (size_t i = 0; i < names.size(); ++i)
+    expected += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  f.fail("expected " + expected + ", got '" + name + "'");
+  return name;
+}
+
+// A class's `autonomy:` map, each key and value checked by the autonomy's registry.
+std::map<std::string, double> read_autonomy_params(
+    const Field& autonomy, const std::function<std::optional<std::string>(const std::string&, double)>& check) {
+  std::map<std::string, double> params;
+  if (!autonomy.present()) return params;
+  if (!autonomy.node().IsMap()) autonomy.fail("expected a mapping of planner parameters");
+  for (const auto& kv : autonomy.node()) {
+    const std::string key = kv.first.as<std::string>();
+    const Field pf = autonomy[key];
+    const double v = pf.number();
+    if (!check) pf.fail("this program cannot check planner parameters (load options without the planner's registry)");
+    if (const auto err = check(key, v)) pf.fail(*err);
+    params[key] = v;
+  }
+  return params;
+}
+
+VesselClass read_class(const std::string& name, const Field& f, const LoadOptions& options) {
   f.only_keys({"type", "length_m", "beam_m", "height_m", "v_min_mps", "v_max_mps", "a_max_mps2", "a_min_mps2",
                "omega_max_radps", "tau_wind", "tau_current", "clearance_margin_m", "combiner", "autonomy"});
   VesselClass c;
@@ -250,20 +279,8 @@ VesselClass read_class(const std::string& name, const Field& f) {
   c.tau_wind = f["tau_wind"].number_in_or(c.tau_wind, 0.0, kMaxDriftFactor);
   c.tau_current = f["tau_current"].number_in_or(c.tau_current, 0.0, kMaxDriftFactor);
   c.clearance_margin_m = f["clearance_margin_m"].number_in_or(c.clearance_margin_m, 0.0, kMaxClearanceMargin_m);
-  c.combiner = f["combiner"].text_or(c.combiner);
-  if (c.combiner != "potential_field" && c.combiner != "search_tree")
-    f["combiner"].fail("expected potential_field or search_tree, got '" + c.combiner + "'");
-  const Field autonomy = f["autonomy"];
-  if (autonomy.present()) {
-    if (!autonomy.node().IsMap()) autonomy.fail("expected a mapping of planner parameters");
-    for (const auto& kv : autonomy.node()) {
-      const std::string key = kv.first.as<std::string>();
-      const Field pf = autonomy[key];
-      const double v = pf.number();
-      if (const auto err = check_planner_param(key, v)) pf.fail(*err);
-      c.params[key] = v;
-    }
-  }
+  c.combiner = read_combiner(f["combiner"], options.combiner_names);
+  c.params = read_autonomy_params(f["autonomy"], options.check_autonomy_param);
   return c;
 }
 
@@ -364,27 +381,9 @@ void check_routes(const Scenario& sc, const Field& ships, std::vector<std::strin
   }
 }
 
-Scenario parse(const YAML::Node& root, const std::string& file, const LoadOptions& opts) {
-  const Field top(root, "", &file, YAML::Mark());
-  if (!root.IsMap()) top.fail("expected a mapping at the top level");
-  top.only_keys({"name", "description", "map", "tsas", "environment", "vessel_classes", "ships", "run",
-                 "expectations", "source"});
-  Scenario sc;
-  sc.source_file = file;
-  sc.name = top["name"].text();
-  if (const auto problem = scenario_name_problem(sc.name)) top["name"].fail(*problem);
-  sc.description = top["description"].text_or("");
+// Stages of parse(), in file order.
 
-  Field navmesh_field = top;
-  read_map(top["map"], opts, sc, navmesh_field);
-
-  const Field tsas = top["tsas"];
-  if (tsas.present()) {
-    tsas.sequence();
-    for (size_t i = 0; i < tsas.size(); ++i) sc.tsas.push_back(read_tsa(tsas[i], i));
-  }
-
-  const Field env = top["environment"];
+void read_environment(const Field& env, Scenario& sc) {
   env.only_keys({"wind", "current", "sight_ratio", "changes"});
   if (env["wind"].present()) sc.environment.wind_mps = read_flow(env["wind"], kMaxWind_mps);
   if (env["current"].present()) sc.environment.current_mps = read_flow(env["current"], kMaxCurrent_mps);
@@ -406,16 +405,18 @@ Scenario parse(const YAML::Node& root, const std::string& file, const LoadOption
       sc.environment_changes.push_back(ec);
     }
   }
+}
 
-  const Field classes = top["vessel_classes"];
+void read_classes(const Field& classes, const LoadOptions& opts, Scenario& sc) {
   classes.require();
   if (!classes.node().IsMap() || classes.size() == 0) classes.fail("expected a mapping of class name -> definition");
   for (const auto& kv : classes.node()) {
     const std::string name = kv.first.as<std::string>();
-    sc.classes[name] = read_class(name, classes[name]);
+    sc.classes[name] = read_class(name, classes[name], opts);
   }
+}
 
-  const Field ships = top["ships"];
+void read_ships(const Field& ships, Scenario& sc) {
   ships.sequence();
   std::set<std::string> names;
   for (size_t i = 0; i < ships.size(); ++i) {
@@ -447,12 +448,12 @@ Scenario parse(const YAML::Node& root, const std::string& file, const LoadOption
     }
     sc.ships.push_back(s);
   }
+}
 
-  const Field run = top["run"];
+void read_run(const Field& run, RunSettings& r) {
   run.only_keys({"duration_s", "dt_s", "stop_when_goals_reached", "clock", "speed_factor", "command_timeout_s",
                  "command_resend_s", "startup_timeout_s", "history_interval_s", "autonomy_lost_s",
                  "on_autonomy_lost", "lag_warning_ticks", "lag_warning_after_s"});
-  RunSettings& r = sc.run;
   r.duration_s = run["duration_s"].positive_or(r.duration_s);
   r.dt_s = run["dt_s"].positive_or(r.dt_s);
   r.stop_when_goals_reached = run["stop_when_goals_reached"].boolean_or(r.stop_when_goals_reached);
@@ -478,15 +479,11 @@ Scenario parse(const YAML::Node& root, const std::string& file, const LoadOption
   r.startup_timeout_s = run["startup_timeout_s"].positive_or(r.startup_timeout_s);
   r.history_interval_s = run["history_interval_s"].positive_or(r.history_interval_s);
 
-  if (top["expectations"].present()) {
-    YAML::Emitter out;
-    out << top["expectations"].node();
-    sc.expectations_yaml = out.c_str();
-  }
-
   check_run_ranges(run, r);
+}
 
-  // Navmesh: generate per class, or validate the hand-drawn one.
+// Generates a navmesh per class for `navmesh: auto`, and validates the meshes.
+void finish_navmesh(Scenario& sc, const LoadOptions& opts, const Field& navmesh_field) {
   if (sc.navmesh_auto) {
     const Polygon area = sc.area_polygon();
     double smallest_clearance = 1e300;
@@ -515,6 +512,42 @@ Scenario parse(const YAML::Node& root, const std::string& file, const LoadOption
       navmesh_field[e.polygon_index].fail(e.what());
     navmesh_field.fail(e.what());
   }
+}
+
+Scenario parse(const YAML::Node& root, const std::string& file, const LoadOptions& opts) {
+  const Field top(root, "", &file, YAML::Mark());
+  if (!root.IsMap()) top.fail("expected a mapping at the top level");
+  top.only_keys({"name", "description", "map", "tsas", "environment", "vessel_classes", "ships", "run",
+                 "expectations", "source"});
+  Scenario sc;
+  sc.source_file = file;
+  sc.name = top["name"].text();
+  if (const auto problem = scenario_name_problem(sc.name)) top["name"].fail(*problem);
+  sc.description = top["description"].text_or("");
+
+  Field navmesh_field = top;
+  read_map(top["map"], opts, sc, navmesh_field);
+
+  const Field tsas = top["tsas"];
+  if (tsas.present()) {
+    tsas.sequence();
+    for (size_t i = 0; i < tsas.size(); ++i) sc.tsas.push_back(read_tsa(tsas[i], i));
+  }
+
+  read_environment(top["environment"], sc);
+  read_classes(top["vessel_classes"], opts, sc);
+  const Field ships = top["ships"];
+  read_ships(ships, sc);
+
+  read_run(top["run"], sc.run);
+
+  if (top["expectations"].present()) {
+    YAML::Emitter out;
+    out << top["expectations"].node();
+    sc.expectations_yaml = out.c_str();
+  }
+
+  finish_navmesh(sc, opts, navmesh_field);
   if (opts.check_routes) {
     std::vector<std::string> problems;
     check_routes(sc, ships, problems);

@@ -6,6 +6,7 @@
 #include "common/scenario.h"
 
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,6 +31,14 @@ struct LoadOptions {
   // expected` (and then at least one must be out of reach). All such points
   // are reported, one line each. `helmsman_scenario check` turns this on.
   bool check_routes = false;
+  // The autonomy's parameter registry and combiner names, injected so that
+  // common/ knows neither (autonomy_process/planner_params.h:
+  // with_planner_params() fills both). check_autonomy_param returns empty
+  // for an acceptable key and value, else the reason. Without it, a class
+  // with `autonomy:` keys is an error; without combiner_names, one with
+  // `combiner:` is. The first name is the default of a class without one.
+  std::function<std::optional<std::string>(const std::string& key, double value)> check_autonomy_param;
+  std::vector<std::string> combiner_names;
 };
 
 // Throws ScenarioError. Rejects duplicate keys and a second YAML document.

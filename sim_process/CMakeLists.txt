@@ -8,6 +8,9 @@ target_link_libraries(helmsman_sim PUBLIC helmsman_common Threads::Threads)
 add_executable(sim_process main.cpp)
 helmsman_target_flags(sim_process)
 target_link_libraries(sim_process PRIVATE helmsman_sim)
+# The autonomy's parameter registry, so the simulator rejects the same
+# unknown `autonomy:` keys as every other program.
+target_link_libraries(sim_process PRIVATE helmsman_planner_params)
 # The simulator publishes the scenario, navmeshes included, so it needs
 # the CGAL generator to load a scenario with `navmesh: auto`.
 target_link_libraries(sim_process PRIVATE helmsman_navmesh_gen)

@@ -1,6 +1,7 @@
 // sim_process: wiring only (options, scenario, LCM, loop). The simulator is
 // in simulator.h, its LCM adapter in sim_lcm.h, the options in sim_options.h.
 #include "common/cli.h"
+#include "autonomy_process/planner_params.h"
 #include "common/scenario_loader.h"
 #include "sim_process/sim_lcm.h"
 #include "sim_process/sim_options.h"
@@ -29,9 +30,9 @@ int main(int argc, char** argv) {
   Scenario scenario;
   try {
 #ifdef HELMSMAN_SIM_NAVMESH_GEN
-    scenario = load_scenario(opt.scenario_path, scenario_load_options());  // `navmesh: auto` works
+    scenario = load_scenario(opt.scenario_path, with_planner_params(scenario_load_options()));  // `navmesh: auto` works
 #else
-    scenario = load_scenario(opt.scenario_path);
+    scenario = load_scenario(opt.scenario_path, with_planner_params({}));
 #endif
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << "\n";

@@ -16,7 +16,8 @@ foreach(src ${tool_mains})
   helmsman_target_flags(helmsman_${n})
   target_link_libraries(helmsman_${n} PRIVATE helmsman_tools)
   if(n IN_LIST tools_with_navmesh_gen)
-    target_link_libraries(helmsman_${n} PRIVATE helmsman_navmesh_gen)
+    # These load scenarios: the autonomy's registry checks their `autonomy:` keys.
+    target_link_libraries(helmsman_${n} PRIVATE helmsman_navmesh_gen helmsman_planner_params)
   endif()
 endforeach()
 # helmsman_sweep runs its cases from worker threads.

@@ -4,6 +4,7 @@
 // (tools/lib/expectations.h), redraws the run's plot with the expected path
 // and the local planner's plans, and prints one table.
 #include "common/cli.h"
+#include "autonomy_process/planner_params.h"
 #include "common/scenario_loader.h"
 #include "common/scenario_options.h"
 #include "tools/lib/expectations.h"
@@ -158,7 +159,7 @@ int main(int argc, char** argv) {
   std::vector<Prepared> prepared;
   try {
     for (const Case& c : cases) {
-      Prepared p{c, load_scenario(c.scenario.string(), scenario_load_options()),
+      Prepared p{c, load_scenario(c.scenario.string(), with_planner_params(scenario_load_options())),
                  load_expectations(c.scenario.string())};
       validate_expectations(p.expectations, p.scenario);
       if (p.expectations.empty())

@@ -17,6 +17,7 @@
 #include "common/cli.h"
 #include "common/navmesh.h"
 #include "common/navmesh_generator.h"
+#include "autonomy_process/planner_params.h"
 #include "common/scenario_loader.h"
 
 #include <algorithm>
@@ -122,7 +123,7 @@ int main(int argc, char** argv) {
       throw UsageError("--max-vertices: 0 or >= 3, got " + std::to_string(cfg.max_polygon_vertices));
 
     // `navmesh: auto` in the file needs a generator to load at all.
-    LoadOptions opts;
+    LoadOptions opts = with_planner_params({});
     opts.navmesh_generator = [cfg](const Polygon& area, const std::vector<Polygon>& land, double clearance_m) {
       NavMeshGenConfig c = cfg;
       c.clearance_m = clearance_m;

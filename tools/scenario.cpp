@@ -1,11 +1,13 @@
 // helmsman_scenario: check a scenario file and answer questions about it
 // (used by the launcher before it starts any process).
+#include "autonomy_process/planner_params.h"
 #include "common/cli.h"
-#include "common/planner_params.h"
 #include "common/scenario_loader.h"
 #include "common/scenario_options.h"
 
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace {
 const char* kHelp = R"HELP(helmsman_scenario: check a scenario file and list its parts.
@@ -20,30 +22,63 @@ usage: helmsman_scenario check FILE        load and validate (ranges, names, pol
        helmsman_scenario duration FILE     print run.duration_s
        helmsman_scenario params            list the planner tunables (vessel_classes.*.autonomy)
                                            as a Markdown table: key, default, range, unit, meaning
+       helmsman_scenario params --check-doc MD   exit 1 unless MD's table (between the markers
+                                           <!-- params:begin --> and <!-- params:end -->) is that
+                                           table (ctest runs it on scenarios/FORMAT.md)
+       helmsman_scenario params --update-doc MD  rewrite MD's table between the markers
 
 exit codes: 0 ok, 2 bad file or bad arguments (one line naming file, line and field; check
             prints one such line per unreachable task point)
 )HELP";
+const char* kBegin = "<!-- params:begin -->\n";
+const char* kEnd = "<!-- params:end -->";
+
+// `text` with the table between the markers replaced; throws when a marker is missing.
+std::string with_table(const std::string& text, const std::string& path) {
+  const size_t b = text.find(kBegin);
+  const size_t e = b == std::string::npos ? b : text.find(kEnd, b);
+  if (e == std::string::npos)
+    throw helmsman::UsageError(path + ": no lines '<!-- params:begin -->' ... '<!-- params:end -->'");
+  const size_t from = b + std::string(kBegin).size();
+  return text.substr(0, from) + helmsman::planner_params_markdown() + text.substr(e);
+}
+
+// `params --check-doc/--update-doc MD`: exit code.
+int table_in_doc(const std::string& path, bool update) {
+  std::ifstream in(path);
+  if (!in) throw helmsman::UsageError(path + ": cannot read");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string want = with_table(ss.str(), path);
+  if (want == ss.str()) return 0;
+  if (update) {
+    std::ofstream(path) << want;
+    std::cout << path << ": parameter table updated\n";
+    return 0;
+  }
+  std::cerr << path << ": the parameter table differs from the registry; run\n  build/bin/helmsman_scenario "
+            << "params --update-doc " << path << "\n";
+  return 1;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace helmsman;
   try {
-    CliArgs args(argc, argv, {"--control"}, {"--help"});
+    CliArgs args(argc, argv, {"--control", "--check-doc", "--update-doc"}, {"--help"});
     const auto& p = args.positional();
     if (args.flag("--help")) {
       std::cout << kHelp;
       return 0;
     }
     if (p.size() == 1 && p[0] == "params") {
-      std::cout << "| key | default | range | unit | meaning |\n|---|---|---|---|---|\n";
-      for (const PlannerParamSpec& s : planner_param_specs())
-        std::cout << "| `" << s.key << "` | " << s.default_value << " | [" << s.min_value << ", " << s.max_value
-                  << "] | " << s.unit << " | " << s.doc << " |\n";
+      if (args.has("--check-doc")) return table_in_doc(args.get("--check-doc", ""), false);
+      if (args.has("--update-doc")) return table_in_doc(args.get("--update-doc", ""), true);
+      std::cout << planner_params_markdown();
       return 0;
     }
     if (p.size() != 2) throw UsageError("expected COMMAND FILE (see --help)");
-    LoadOptions options = scenario_load_options();
+    LoadOptions options = with_planner_params(scenario_load_options());
     options.check_routes = p[0] == "check";  // the other commands only read the file
     const Scenario sc = load_scenario(p[1], options);
     if (p[0] == "check") {

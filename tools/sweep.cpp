@@ -5,6 +5,7 @@
 // and prints the pass rates per role, scale, target count and visibility,
 // and the failing cases with the command that re-runs each.
 #include "common/cli.h"
+#include "autonomy_process/planner_params.h"
 #include "common/scenario_loader.h"
 #include "common/scenario_options.h"
 #include "tools/lib/expectations.h"
@@ -255,7 +256,7 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < cases.size(); ++i) {
       const fs::path file = case_dir / (cases[i].id + ".yaml");
       std::ofstream(file) << sweep_case_yaml(cases[i]);
-      const Scenario sc = load_scenario(file.string(), scenario_load_options());
+      const Scenario sc = load_scenario(file.string(), with_planner_params(scenario_load_options()));
       expectations[i] = load_expectations(file.string());
       validate_expectations(expectations[i], sc);
     }

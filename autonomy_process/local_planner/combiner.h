@@ -8,6 +8,7 @@
 
 #include "autonomy_process/local_planner/behavior.h"
 #include "autonomy_process/local_planner/world_view.h"
+#include "autonomy_process/planner_params.h"
 
 #include <map>
 #include <memory>
@@ -78,10 +79,9 @@ struct TurnLimits {
 };
 TurnLimits combined_turn_limits(const BehaviorData& data);
 
-// Names make_combiner() accepts, in documentation order.
-std::vector<std::string> combiner_names();
-// A new combiner configured from the class's params (planner_param()); null
-// for an unknown name.
+// make_combiner() accepts the names combiner_names() lists (planner_params.h).
+// A new combiner configured from the class's params (its config's
+// from_params); "" is the first of combiner_names(); null for an unknown name.
 std::unique_ptr<Combiner> make_combiner(const std::string& name, const std::map<std::string, double>& params);
 
 }  // namespace helmsman

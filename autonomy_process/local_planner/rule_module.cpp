@@ -1,6 +1,6 @@
 #include "autonomy_process/local_planner/rule_module.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,26 +14,7 @@ const VesselClass& own_class_or_default(const WorldView& world) {
 }
 
 SituationConfig SituationConfig::from_params(const std::map<std::string, double>& p) {
-  SituationConfig c;
-  c.t_max_s = planner_param(p, "situation.t_max_s");
-  c.d_cpa_max_sizes = planner_param(p, "situation.d_cpa_max_sizes");
-  c.deep_sea_cpa_m = planner_param(p, "situation.deep_sea_cpa_m");
-  c.deep_sea_length_m = planner_param(p, "situation.deep_sea_length_m");
-  c.act_alteration_rad = planner_param(p, "situation.act_alteration_rad");
-  c.act_time_factor = planner_param(p, "situation.act_time_factor");
-  c.d_ofs_sizes = planner_param(p, "situation.d_ofs_sizes");
-  c.end_clear_ratio = planner_param(p, "situation.end_clear_ratio");
-  c.reaim_speed_ratio = planner_param(p, "situation.reaim_speed_ratio");
-  c.v_stopped_mps = planner_param(p, "situation.v_stopped_mps");
-  c.d_side_sizes = planner_param(p, "situation.d_side_sizes");
-  c.give_way_line_factor = planner_param(p, "situation.give_way_line_factor");
-  c.give_way_range_sizes = planner_param(p, "situation.give_way_range_sizes");
-  c.starboard_bias = planner_param(p, "situation.starboard_bias") >= 0.5;
-  c.stand_on_line_s = planner_param(p, "situation.stand_on_line_s");
-  c.stand_on_line_min_lengths = planner_param(p, "situation.stand_on_line_min_lengths");
-  c.stand_on_strength_sizes = planner_param(p, "situation.stand_on_strength_sizes");
-  c.channel_pass_ratio = planner_param(p, "situation.channel_pass_ratio");
-  c.narrow = Rule09Config::from_params(p);
+  SituationConfig c = read_params<SituationConfig>(p);
   return c;
 }
 

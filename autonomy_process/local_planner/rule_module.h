@@ -140,6 +140,63 @@ struct SituationConfig {
   // Which polygons are narrow (rule09.*).
   Rule09Config narrow;
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v.nested(narrow);
+    v(t_max_s, "situation.t_max_s", 10.0, 7200.0, "s",
+      "eq. 4.12 outer bound, d_max = (v_own + v_other) t_max (30 min: two 10 kn ships from 10 NM); when a "
+      "situation starts is set by act_time_factor");
+    v(d_cpa_max_sizes, "situation.d_cpa_max_sizes", 0.5, 50.0, "sizes",
+      "risk of collision when d_cpa < k sizes: two 30 m craft 180 m (6 lengths), two 150 m ships 900 m (0.5 NM,"
+      " coastal CPA limit; 6-8 for open ocean)");
+    v(deep_sea_cpa_m, "situation.deep_sea_cpa_m", 0.0, 20000.0, "m",
+      "open water: an own ship at least deep_sea_length_m long keeps d_cpa_max >= this (1 NM, the deep-sea "
+      "master's CPA limit when sea room allows); a narrow channel still limits it");
+    v(deep_sea_length_m, "situation.deep_sea_length_m", 0.0, 1000.0, "m",
+      "own ships at least this long are deep-sea ships for deep_sea_cpa_m (the thesis's 20-40 m craft pass at "
+      "d_cpa_max_sizes)");
+    v(act_alteration_rad, "situation.act_alteration_rad", 0.05, 1.5, "rad",
+      "smallest readily apparent alteration (rule 8(b)), 30 deg: the smallest alteration of a manoeuvre, and it"
+      " sets the time own needs to manoeuvre");
+    v(act_time_factor, "situation.act_time_factor", 0.5, 10.0, "-",
+      "a situation starts once t_cpa < factor x (act_alteration / omega_max + d_cpa_max / (v sin "
+      "act_alteration)), v >= reaim_speed_ratio v_max: ~1.8 min for 30 m craft at 10 m/s, ~17 min for 150 m "
+      "ships at 10 kn");
+    v(d_ofs_sizes, "situation.d_ofs_sizes", 0.0, 20.0, "sizes",
+      "fig. 4.24 end: own has left the other behind by k sizes along its heading and towards its target (about "
+      "two ship lengths clear)");
+    v(end_clear_ratio, "situation.end_clear_ratio", 1.0, 10.0, "-",
+      "past and clear: range opening, >= ratio d_cpa_max away and the course to the target passes that far too;"
+      " also the passing distance d_pass of a manoeuvre (20% hysteresis to the start)");
+    v(reaim_speed_ratio, "situation.reaim_speed_ratio", 0.0, 1.0, "-",
+      "speed assumed for the course to the target in the early-end test: max(v_own, ratio v_max), a slowed ship"
+      " speeds up again");
+    v(v_stopped_mps, "situation.v_stopped_mps", 0.0, 5.0, "m/s",
+      "another ship slower than this (0.5 kn) is stopped and cannot keep out of the way: own gives way instead "
+      "of standing on");
+    v(d_side_sizes, "situation.d_side_sizes", 0.0, 20.0, "sizes",
+      "offset of the rule 14/15/17 lines to own's port side (thesis d_offset), and the reach of the side lines "
+      "(a fence against passing on the wrong side)");
+    v(give_way_line_factor, "situation.give_way_line_factor", 0.5, 20.0, "-",
+      "c of l_pot = c l_other: the movable give-way line covers the other's hull and one of its lengths ahead "
+      "and astern");
+    v(give_way_range_sizes, "situation.give_way_range_sizes", 0.5, 50.0, "sizes",
+      "strength = range of the give-way sources: the field reaches the safe passing distance d_cpa_max");
+    v(starboard_bias, "situation.starboard_bias", 0.0, 1.0, "0/1",
+      "1: give-way without a prescribed side (rules 12, 13, 18) also lays a line to own's port side, alter to "
+      "starboard (rule 8 practice, no stall in case C); 0: thesis");
+    v(stand_on_line_s, "situation.stand_on_line_s", 1.0, 1800.0, "s",
+      "stand-on directed line along the course at the start is v_own t long: one minute of keeping course ahead");
+    v(stand_on_line_min_lengths, "situation.stand_on_line_min_lengths", 0.0, 100.0, "ship lengths",
+      "minimum length of the stand-on line (slow or stopped own ship)");
+    v(stand_on_strength_sizes, "situation.stand_on_strength_sizes", 0.0, 50.0, "sizes",
+      "|c| of the stand-on line: holds course against weak fields, yields to give-way-sized ones; 0 disables it");
+    v(channel_pass_ratio, "situation.channel_pass_ratio", 0.05, 1.0, "-",
+      "in a narrow channel (rule 9) the passing distance (and the reach of the encounter fields) is at most "
+      "this fraction of its width: each in her starboard half is no risk");
+  }
   static SituationConfig from_params(const std::map<std::string, double>& params);
 
   double sizes_m(const ShipSnapshot& own, const ShipSnapshot& other) const {

@@ -1,6 +1,6 @@
 #include "autonomy_process/task_planner/task_planner.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 #include <sstream>
@@ -8,11 +8,7 @@
 namespace helmsman {
 
 TaskPlannerConfig TaskPlannerConfig::from_params(const std::map<std::string, double>& p) {
-  TaskPlannerConfig c;
-  c.arrival_radius_lengths = planner_param(p, "task.arrival_radius_lengths");
-  c.arrival_min_m = planner_param(p, "task.arrival_min_m");
-  c.stopped_speed_mps = planner_param(p, "task.stopped_speed_mps");
-  c.waypoint_radius_lengths = planner_param(p, "task.waypoint_radius_lengths");
+  TaskPlannerConfig c = read_params<TaskPlannerConfig>(p);
   return c;
 }
 

@@ -26,6 +26,19 @@ struct TaskPlannerConfig {
   // [ship lengths] > 0: a pass-through waypoint counts as passed within this distance.
   double waypoint_radius_lengths = 2.0;
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v(arrival_radius_lengths, "task.arrival_radius_lengths", 0.01, 10.0, "ship lengths",
+      "a stopping goal is reached within this many own lengths (10 m for a 40 m coaster)");
+    v(arrival_min_m, "task.arrival_min_m", 0.0, 1000.0, "m", "floor of the arrival radius, for small craft");
+    v(stopped_speed_mps, "task.stopped_speed_mps", 0.01, 5.0, "m/s",
+      "a ship slower than this through the water, or over the ground (through the water plus the drift of wind "
+      "and current), counts as stopped at its goal");
+    v(waypoint_radius_lengths, "task.waypoint_radius_lengths", 0.1, 50.0, "ship lengths",
+      "a pass-through waypoint counts as passed within this many own lengths");
+  }
   static TaskPlannerConfig from_params(const std::map<std::string, double>& params);
   double arrival_radius_m(double length_m) const;
 };

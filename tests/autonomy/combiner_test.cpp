@@ -8,7 +8,7 @@
 #include "autonomy_process/local_planner/modules/target.h"
 
 #include "autonomy/closed_loop.h"
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <catch2/catch.hpp>
 
@@ -148,39 +148,11 @@ TEST_CASE("combiner factory by name", "[combiner]") {
   for (const auto& n : names) CHECK(make_combiner(n, {}));
 }
 
-TEST_CASE("potential-field config comes from the registry", "[combiner]") {
-  const PotentialFieldConfig d, r = PotentialFieldConfig::from_params({});
-  CHECK(r.ahead_angle_rad == d.ahead_angle_rad);
-  CHECK(r.side_angle_rad == d.side_angle_rad);
-  CHECK(r.turn_in_speed_frac == d.turn_in_speed_frac);
-  CHECK(r.turn_in_room_diameters == d.turn_in_room_diameters);
-  CHECK(r.near_target_lengths == d.near_target_lengths);
-  CHECK(r.stopped_speed_frac == d.stopped_speed_frac);
-  CHECK(r.corner_clearance_lengths == d.corner_clearance_lengths);
-  CHECK(r.corner_reach_lengths == d.corner_reach_lengths);
-  CHECK(r.corner_width_frac == d.corner_width_frac);
-  CHECK(r.stop_margin_lengths == d.stop_margin_lengths);
-  CHECK(r.astern_speed_frac == d.astern_speed_frac);
-  CHECK(r.max_crab_rad == d.max_crab_rad);
-  CHECK(r.offset_step_rad == d.offset_step_rad);
-  CHECK(r.offset_count == d.offset_count);
-  CHECK(r.offset_min_goal_lengths == d.offset_min_goal_lengths);
-  CHECK(r.dt_turn_rad == d.dt_turn_rad);
-  CHECK(r.dt_min_s == d.dt_min_s);
-  CHECK(r.dt_max_s == d.dt_max_s);
-  CHECK(r.horizon_steps == d.horizon_steps);
-  CHECK(r.integration_step_s == d.integration_step_s);
-  CHECK(r.n_max == d.n_max);
-  CHECK(r.potential_gain == d.potential_gain);
-  CHECK(r.f_ignore_lengths == d.f_ignore_lengths);
-  CHECK(r.force_threshold == d.force_threshold);
-  CHECK(r.clear_margin == d.clear_margin);
-  CHECK(r.progress_slack == d.progress_slack);
-  CHECK(r.head_on_cone_rad == d.head_on_cone_rad);
-  CHECK(r.max_nodes == d.max_nodes);
+// Defaults and every key: tests/autonomy/planner_params_test.cpp.
+TEST_CASE("potential-field config reads its own keys and the shared target keys", "[combiner]") {
   const auto c = PotentialFieldConfig::from_params({{"potential_field.horizon_steps", 12.0}, {"combiner.ahead_angle_rad", 0.3}});
   CHECK(c.horizon_steps == 12);
-  CHECK(c.ahead_angle_rad == 0.3);
+  CHECK(c.target.ahead_angle_rad == 0.3);
 }
 
 TEST_CASE("single cycle decisions in open water", "[combiner]") {

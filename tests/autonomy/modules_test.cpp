@@ -3,7 +3,7 @@
 #include "autonomy_process/local_planner/modules/route_bounds.h"
 #include "autonomy_process/local_planner/modules/target.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <catch2/catch.hpp>
 
@@ -51,14 +51,6 @@ WorldView view(const NavMesh& mesh, const Route& route, const VesselClass& cls, 
 }  // namespace
 
 TEST_CASE("module configs read their registered params", "[modules]") {
-  SECTION("defaults of the registry equal the struct defaults") {
-    const RouteBoundsConfig d, r = RouteBoundsConfig::from_params({});
-    CHECK(r.lookahead_s == d.lookahead_s);
-    CHECK(r.min_distance_lengths == d.min_distance_lengths);
-    CHECK(r.strength_beams == d.strength_beams);
-    CHECK(r.strength_lengths == d.strength_lengths);
-    CHECK(TargetConfig::from_params({}).strength_lengths == TargetConfig{}.strength_lengths);
-  }
   SECTION("a class's params override") {
     const auto r = RouteBoundsConfig::from_params({{"route_bounds.lookahead_s", 12.0}});
     CHECK(r.lookahead_s == 12.0);

@@ -8,9 +8,10 @@
 #include "autonomy_process/local_planner/local_planner.h"
 #include "autonomy_process/local_planner/modules/route_bounds.h"
 #include "autonomy_process/local_planner/modules/target.h"
+#include "autonomy_process/local_planner/rules/rule17_stand_on.h"
 
 #include "autonomy/closed_loop.h"
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <catch2/catch.hpp>
 
@@ -182,48 +183,11 @@ std::vector<const PlanNode*> chosen_path(const PlanDebug& d) {
 
 }  // namespace
 
-TEST_CASE("search-tree config comes from the registry, the factory knows it", "[search_tree]") {
-  const SearchTreeConfig d, r = SearchTreeConfig::from_params({});
-  CHECK(r.dt_turn_rad == d.dt_turn_rad);
-  CHECK(r.dt_min_s == d.dt_min_s);
-  CHECK(r.dt_max_s == d.dt_max_s);
-  CHECK(r.horizon_steps == d.horizon_steps);
-  CHECK(r.substeps == d.substeps);
-  CHECK(r.target_branch == d.target_branch);
-  CHECK(r.skip_saturated == d.skip_saturated);
-  CHECK(r.search == d.search);
-  CHECK(r.max_nodes == d.max_nodes);
-  CHECK(r.beam_width == d.beam_width);
-  CHECK(r.heuristic_weight == d.heuristic_weight);
-  CHECK(r.dedup_cell_frac == d.dedup_cell_frac);
-  CHECK(r.dedup_heading_rad == d.dedup_heading_rad);
-  CHECK(r.dedup_speed_frac == d.dedup_speed_frac);
-  CHECK(r.warm_start == d.warm_start);
-  CHECK(r.threads == d.threads);
-  CHECK(r.debug_nodes == d.debug_nodes);
-  CHECK(r.w_field == d.w_field);
-  CHECK(r.w_route_bounds == d.w_route_bounds);
-  CHECK(r.w_attract == d.w_attract);
-  CHECK(r.w_lane == d.w_lane);
-  CHECK(r.w_lane_heading == d.w_lane_heading);
-  CHECK(r.slow_turn_goal_lengths == d.slow_turn_goal_lengths);
-  CHECK(r.force_threshold == d.force_threshold);
-  CHECK(r.w_speed_loss == d.w_speed_loss);
-  CHECK(r.w_deviation == d.w_deviation);
-  CHECK(r.w_clearance == d.w_clearance);
-  CHECK(r.clearance_soft_lengths == d.clearance_soft_lengths);
-  CHECK(r.clearance_hard_lengths == d.clearance_hard_lengths);
-  CHECK(r.w_wrong_side == d.w_wrong_side);
-  CHECK(r.passing_range_sizes == d.passing_range_sizes);
-  CHECK(r.w_cross_ahead == d.w_cross_ahead);
-  CHECK(r.cross_ahead_time_s == d.cross_ahead_time_s);
-  CHECK(r.cross_ahead_min_sizes == d.cross_ahead_min_sizes);
-  CHECK(r.w_port_turn == d.w_port_turn);
-  CHECK(r.port_turn_bias == d.port_turn_bias);
-  CHECK(r.w_overshoot == d.w_overshoot);
-  CHECK(r.extrapolate_s == d.extrapolate_s);
-  CHECK(r.target.ahead_angle_rad == d.target.ahead_angle_rad);
-  CHECK(r.target.max_crab_rad == d.target.max_crab_rad);
+// Defaults and every key: tests/autonomy/planner_params_test.cpp.
+TEST_CASE("search-tree config reads the shared keys, the factory knows it", "[search_tree]") {
+  // The stand-on guard is rule 17's turn-time factor, declared by Rule17Config.
+  CHECK(SearchTreeConfig{}.stand_on_guard_factor == Rule17Config{}.turn_time_factor);
+  CHECK(SearchTreeConfig::from_params({{"rule17.turn_time_factor", 3.0}}).stand_on_guard_factor == 3.0);
   const auto c = SearchTreeConfig::from_params({{"search_tree.horizon_steps", 5.0}, {"combiner.ahead_angle_rad", 0.3}});
   CHECK(c.horizon_steps == 5);
   CHECK(c.target.ahead_angle_rad == 0.3);

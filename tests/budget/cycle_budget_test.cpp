@@ -5,7 +5,7 @@
 // README's default scenario (whose coasters measure rule 9 in the water).
 #include "autonomy_process/autonomy_core.h"
 #include "common/messages.h"
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 #include "common/scenario_options.h"
 #include "sim_process/simulator.h"
 
@@ -80,7 +80,7 @@ std::map<std::string, ShipCount> run_closed_loop(const std::string& scenario_pat
     const Ship* own = nullptr;
     for (const Ship& s : sc.ships)
       if (s.name == c->ship()) own = &s;
-    n.chord_tilt_steps = static_cast<int>(planner_param(sc.classes.at(own->vessel_class).params, "rule09.chord_tilt_steps"));
+    n.chord_tilt_steps = Rule09Config::from_params(sc.classes.at(own->vessel_class).params).chord_tilt_steps;
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <regex>
 #include <string>
@@ -70,9 +71,9 @@ std::string replace(const std::string& text, const std::string& from, const std:
 }
 
 // The loader's message for a broken variant of kValid.
-std::string error_of(const std::string& yaml) {
+std::string error_of(const std::string& yaml, const LoadOptions& opts = {}) {
   try {
-    load_scenario_from_string(yaml, "bad.yaml");
+    load_scenario_from_string(yaml, "bad.yaml", opts);
   } catch (const ScenarioError& e) {
     return e.what();
   }
@@ -183,10 +184,40 @@ TEST_CASE("malformed scenarios give one error naming file, line and field", "[lo
                                            "[[100, 100], [300, 300], [300, 100], [100, 400]]"));
     CHECK_THAT(e, Catch::Contains("map.land[0]: polygon is not simple"));
   }
-  SECTION("an unknown planner parameter") {
+  SECTION("planner parameters without the autonomy's registry") {
     const std::string e =
         error_of(replace(kValid, "    omega_max_radps: 0.06\n", "    omega_max_radps: 0.06\n    autonomy: {rule99.x: 1}\n"));
-    CHECK_THAT(e, Catch::Contains("vessel_classes.coaster.autonomy.rule99.x: unknown planner parameter 'rule99.x'"));
+    CHECK_THAT(e, Catch::Contains("vessel_classes.coaster.autonomy.rule99.x: this program cannot check planner "
+                                  "parameters"));
+  }
+  SECTION("the injected registry's reason names file, line and field") {
+    // The real registry: tests/autonomy/planner_params_test.cpp.
+    LoadOptions opts;
+    opts.check_autonomy_param = [](const std::string& key, double) -> std::optional<std::string> {
+      if (key == "known.x") return std::nullopt;
+      return "unknown planner parameter '" + key + "'";
+    };
+    const std::string with = "    omega_max_radps: 0.06\n    autonomy: {known.x: 2, rule99.x: 1}\n";
+    CHECK(error_of(replace(kValid, "    omega_max_radps: 0.06\n", with), opts) ==
+          "bad.yaml:28:38: vessel_classes.coaster.autonomy.rule99.x: unknown planner parameter 'rule99.x'");
+    const std::string ok = "    omega_max_radps: 0.06\n    autonomy: {known.x: 2}\n";
+    CHECK(load_scenario_from_string(replace(kValid, "    omega_max_radps: 0.06\n", ok), "ok.yaml", opts)
+              .classes.at("coaster")
+              .params.at("known.x") == 2.0);
+  }
+  SECTION("combiner names come from the autonomy") {
+    const std::string with = "    omega_max_radps: 0.06\n    combiner: b\n";
+    CHECK_THAT(error_of(replace(kValid, "    omega_max_radps: 0.06\n", with)),
+               Catch::Contains("vessel_classes.coaster.combiner: this program knows no combiners"));
+    LoadOptions opts;
+    opts.combiner_names = {"a", "b", "c"};
+    CHECK(load_scenario_from_string(replace(kValid, "    omega_max_radps: 0.06\n", with), "ok.yaml", opts)
+              .classes.at("coaster")
+              .combiner == "b");
+    CHECK(load_scenario_from_string(kValid, "ok.yaml", opts).classes.at("coaster").combiner == "a");
+    CHECK_THAT(error_of(replace(kValid, "    omega_max_radps: 0.06\n", "    omega_max_radps: 0.06\n    combiner: d\n"),
+                        opts),
+               Catch::Contains("vessel_classes.coaster.combiner: expected a, b or c, got 'd'"));
   }
   SECTION("a YAML syntax error") {
     const std::string e = error_of(replace(kValid, "area: {length_m: 2000, width_m: 1000}", "area: {length_m: 2000"));

@@ -34,9 +34,8 @@ TurnLimits combined_turn_limits(const BehaviorData& data) {
   return t;
 }
 
-std::vector<std::string> combiner_names() { return {"potential_field", "search_tree"}; }
-
-std::unique_ptr<Combiner> make_combiner(const std::string& name, const std::map<std::string, double>& params) {
+std::unique_ptr<Combiner> make_combiner(const std::string& requested, const std::map<std::string, double>& params) {
+  const std::string name = requested.empty() ? combiner_names().front() : requested;
   if (name == "potential_field")
     return std::make_unique<PotentialFieldCombiner>(PotentialFieldConfig::from_params(params));
   if (name == "search_tree") return std::make_unique<SearchTreeCombiner>(SearchTreeConfig::from_params(params));

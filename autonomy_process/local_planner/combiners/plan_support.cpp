@@ -15,7 +15,7 @@
 //   wall, when it is too late to brake).
 #include "autonomy_process/local_planner/combiners/plan_support.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,20 +23,8 @@
 namespace helmsman::plan {
 
 TargetParams TargetParams::from_params(const std::map<std::string, double>& params) {
-  TargetParams c;
-  auto p = [&params](const char* key) { return planner_param(params, key); };
-  c.ahead_angle_rad = p("combiner.ahead_angle_rad");
-  c.side_angle_rad = std::max(c.ahead_angle_rad, p("combiner.side_angle_rad"));
-  c.turn_in_speed_frac = p("combiner.turn_in_speed_frac");
-  c.turn_in_room_diameters = p("combiner.turn_in_room_diameters");
-  c.near_target_lengths = p("combiner.near_target_lengths");
-  c.stopped_speed_frac = p("combiner.stopped_speed_frac");
-  c.corner_clearance_lengths = p("combiner.corner_clearance_lengths");
-  c.corner_reach_lengths = p("combiner.corner_reach_lengths");
-  c.corner_width_frac = p("combiner.corner_width_frac");
-  c.stop_margin_lengths = p("combiner.stop_margin_lengths");
-  c.astern_speed_frac = p("combiner.astern_speed_frac");
-  c.max_crab_rad = p("combiner.max_crab_rad");
+  TargetParams c = read_params<TargetParams>(params);
+  c.side_angle_rad = std::max(c.ahead_angle_rad, c.side_angle_rad);
   return c;
 }
 

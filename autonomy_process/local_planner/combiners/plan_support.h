@@ -26,24 +26,74 @@ namespace helmsman::plan {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Target-directed behaviour of the combiners (keys "combiner.*"; documented
-// in combiners/potential_field_combiner.h, PotentialFieldConfig).
+// Target-directed behaviour of the combiners (keys "combiner.*"), shared by
+// the potential field (PotentialFieldConfig::target) and the search tree.
 struct TargetParams {
-  double ahead_angle_rad = 0.5236;         // [rad] (0, pi]
-  double side_angle_rad = 1.0472;          // [rad] [ahead, pi]
-  double turn_in_speed_frac = 0.3;         // [-] [0, 1] of v_max
-  // [turning diameters] [0, 1000] ... but not when the target is farther than
-  // this many turning diameters 2 v_max / omega_max (0: always slow).
+  double ahead_angle_rad = 0.5236;   // [rad] (0, pi]: target "ahead" below this (30 deg, alg. 8)
+  double side_angle_rad = 1.0472;    // [rad] [ahead, pi]: "at the side" below this (60 deg)
+  // [-] [0, 1]: speed for turning in to a target far to the side or behind,
+  // as a fraction of v_max, clipped to the limits (thesis: the lower limit;
+  // 0.3 keeps steerage way, turning circle 30 m at 0.1 rad/s for v_max 10).
+  double turn_in_speed_frac = 0.3;
+  // [turning diameters] [0, 1000]: ... unless the target is farther than
+  // this many turning diameters (2 v_max / omega_max); 0: always slow.
   double turn_in_room_diameters = 10.0;
-  double near_target_lengths = 0.25;       // [ship lengths] > 0: d_nearTgt
-  double stopped_speed_frac = 0.02;        // [-] (0, 1] of v_max: "speed ~ 0"
-  double corner_clearance_lengths = 1.5;   // [ship lengths] >= 0
-  double corner_reach_lengths = 1.0;       // [ship lengths] > 0
-  double corner_width_frac = 0.5;          // [-] > 0
-  double stop_margin_lengths = 0.05;       // [ship lengths] >= 0
-  double astern_speed_frac = 0.0;          // [-] [0, 1] of v_min
-  double max_crab_rad = 0.7854;            // [rad] [0, pi/2]
+  // [ship lengths] > 0: d_nearTgt; a stopping plan ends within this distance
+  // of the goal at speed ~ 0 (= task.arrival_radius_lengths).
+  double near_target_lengths = 0.25;
+  // [-] (0, 1]: "speed ~ 0" below this fraction of v_max (0.2 m/s at 10 m/s).
+  double stopped_speed_frac = 0.02;
+  // [ship lengths] >= 0: aim this far from a path corner into the water,
+  // along its gate (at most half the gate), not at the coast's vertex.
+  double corner_clearance_lengths = 1.5;
+  // [ship lengths] > 0: a corner counts as reached within this distance
+  // (or once the ship is past its gate); a pass-through goal likewise.
+  double corner_reach_lengths = 1.0;
+  // [-] > 0: a corner turning through angle theta is taken no faster than
+  // omega_max * r with r (1 - cos theta) = frac * gate width, i.e. the turn
+  // drifts out by at most frac of the gate (half of it by default).
+  double corner_width_frac = 0.5;
+  // [ship lengths] >= 0: aim to stop this much short of the goal (braking margin).
+  double stop_margin_lengths = 0.05;
+  // [-] [0, 1]: plans may go astern down to frac * v_min (0: never astern;
+  // the thesis's case C reversed, a defect).
+  double astern_speed_frac = 0.0;
+  // [rad] [0, pi/2]: drift (wind, current) is compensated by a crab angle up to this.
+  double max_crab_rad = 0.7854;
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v(ahead_angle_rad, "combiner.ahead_angle_rad", 0.0, 3.1416, "rad",
+      "target within this angle of the heading counts as ahead: go at the upper speed limit (30 deg, alg. 8)");
+    v(astern_speed_frac, "combiner.astern_speed_frac", 0.0, 1.0, "-",
+      "plans may go astern down to this fraction of v_min (0: never astern)");
+    v(corner_clearance_lengths, "combiner.corner_clearance_lengths", 0.0, 100.0, "ship lengths",
+      "aim this far from a route corner (a coast vertex) into the water, along its gate, at most half the gate");
+    v(corner_reach_lengths, "combiner.corner_reach_lengths", 0.01, 100.0, "ship lengths",
+      "a route corner (or pass-through goal) counts as reached within this distance, or once past its gate");
+    v(corner_width_frac, "combiner.corner_width_frac", 0.01, 10.0, "-",
+      "corner speed limit: a turn through theta drifts out r (1 - cos theta) <= this fraction of the corner's "
+      "gate");
+    v(max_crab_rad, "combiner.max_crab_rad", 0.0, 1.5708, "rad",
+      "largest crab angle used to compensate wind and current drift");
+    v(near_target_lengths, "combiner.near_target_lengths", 0.01, 100.0, "ship lengths",
+      "d_nearTgt: a stopping plan ends within this distance of the goal at speed ~0 (= "
+      "task.arrival_radius_lengths)");
+    v(side_angle_rad, "combiner.side_angle_rad", 0.0, 3.1416, "rad",
+      "target within this angle (and beyond ahead_angle) is at the side: keep speed while turning in (60 deg)");
+    v(stop_margin_lengths, "combiner.stop_margin_lengths", 0.0, 10.0, "ship lengths",
+      "brake to stop this much short of the goal");
+    v(stopped_speed_frac, "combiner.stopped_speed_frac", 0.0001, 1.0, "-",
+      "speed ~0 below this fraction of v_max (0.2 m/s at 10 m/s)");
+    v(turn_in_speed_frac, "combiner.turn_in_speed_frac", 0.0, 1.0, "-",
+      "speed (fraction of v_max, within the limits) for turning in to a target far to the side or behind");
+    v(turn_in_room_diameters, "combiner.turn_in_room_diameters", 0.0, 1000.0, "turning diameters",
+      "no slowing to turn in when the target is farther than this many turning diameters (2 v_max / omega_max):"
+      " it is reached at full speed after the turn (a 150 m ship turning back after a manoeuvre slowed to 30 % "
+      "with 14 km to go); 0: always slow");
+  }
   static TargetParams from_params(const std::map<std::string, double>& params);
 };
 

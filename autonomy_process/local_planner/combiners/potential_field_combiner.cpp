@@ -34,7 +34,7 @@
 #include "autonomy_process/local_planner/combiners/potential_field_combiner.h"
 
 #include "autonomy_process/local_planner/combiners/plan_support.h"
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,36 +44,8 @@
 namespace helmsman {
 
 PotentialFieldConfig PotentialFieldConfig::from_params(const std::map<std::string, double>& params) {
-  PotentialFieldConfig c;
-  auto p = [&params](const char* key) { return planner_param(params, key); };
-  c.ahead_angle_rad = p("combiner.ahead_angle_rad");
-  c.side_angle_rad = std::max(c.ahead_angle_rad, p("combiner.side_angle_rad"));
-  c.turn_in_speed_frac = p("combiner.turn_in_speed_frac");
-  c.turn_in_room_diameters = p("combiner.turn_in_room_diameters");
-  c.near_target_lengths = p("combiner.near_target_lengths");
-  c.stopped_speed_frac = p("combiner.stopped_speed_frac");
-  c.corner_clearance_lengths = p("combiner.corner_clearance_lengths");
-  c.corner_reach_lengths = p("combiner.corner_reach_lengths");
-  c.corner_width_frac = p("combiner.corner_width_frac");
-  c.stop_margin_lengths = p("combiner.stop_margin_lengths");
-  c.astern_speed_frac = p("combiner.astern_speed_frac");
-  c.max_crab_rad = p("combiner.max_crab_rad");
-  c.offset_step_rad = p("combiner.offset_step_rad");
-  c.offset_count = static_cast<int>(std::lround(p("combiner.offset_count")));
-  c.offset_min_goal_lengths = p("combiner.offset_min_goal_lengths");
-  c.dt_turn_rad = p("potential_field.dt_turn_rad");
-  c.dt_min_s = p("potential_field.dt_min_s");
-  c.dt_max_s = std::max(c.dt_min_s, p("potential_field.dt_max_s"));
-  c.horizon_steps = static_cast<int>(std::lround(p("potential_field.horizon_steps")));
-  c.integration_step_s = p("potential_field.integration_step_s");
-  c.n_max = static_cast<int>(std::lround(p("potential_field.n_max")));
-  c.potential_gain = p("potential_field.potential_gain");
-  c.f_ignore_lengths = p("potential_field.f_ignore_lengths");
-  c.force_threshold = p("potential_field.force_threshold");
-  c.clear_margin = p("potential_field.clear_margin");
-  c.progress_slack = p("potential_field.progress_slack");
-  c.head_on_cone_rad = p("potential_field.head_on_cone_rad");
-  c.max_nodes = static_cast<int>(std::lround(p("potential_field.max_nodes")));
+  PotentialFieldConfig c = read_params<PotentialFieldConfig>(params);
+  c.dt_max_s = std::max(c.dt_min_s, c.dt_max_s);
   return c;
 }
 
@@ -81,23 +53,6 @@ namespace {
 
 using plan::kInf;
 using plan::Step;
-
-plan::TargetParams target_params(const PotentialFieldConfig& c) {
-  plan::TargetParams t;
-  t.ahead_angle_rad = c.ahead_angle_rad;
-  t.side_angle_rad = c.side_angle_rad;
-  t.turn_in_speed_frac = c.turn_in_speed_frac;
-  t.turn_in_room_diameters = c.turn_in_room_diameters;
-  t.near_target_lengths = c.near_target_lengths;
-  t.stopped_speed_frac = c.stopped_speed_frac;
-  t.corner_clearance_lengths = c.corner_clearance_lengths;
-  t.corner_reach_lengths = c.corner_reach_lengths;
-  t.corner_width_frac = c.corner_width_frac;
-  t.stop_margin_lengths = c.stop_margin_lengths;
-  t.astern_speed_frac = c.astern_speed_frac;
-  t.max_crab_rad = c.max_crab_rad;
-  return t;
-}
 
 double plan_dt(const PotentialFieldConfig& cfg, const VesselClass& cls) {
   return std::clamp(cfg.dt_turn_rad / std::max(cls.omega_max_radps, 1e-9), cfg.dt_min_s, cfg.dt_max_s);
@@ -126,7 +81,7 @@ class Planner {
       : cfg_(cfg),
         world_(w),
         data_(d),
-        ctx_(w, lim, target_params(cfg), plan_dt(cfg, *w.own_class), cfg.integration_step_s,
+        ctx_(w, lim, cfg.target, plan_dt(cfg, *w.own_class), cfg.integration_step_s,
              combined_turn_limits(d)) {
     dt_ = ctx_.dt_s();
     t_max_ = std::max(1, cfg.horizon_steps) * dt_;

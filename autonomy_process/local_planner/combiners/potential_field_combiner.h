@@ -56,6 +56,7 @@
 #pragma once
 
 #include "autonomy_process/local_planner/combiner.h"
+#include "autonomy_process/local_planner/combiners/plan_support.h"
 
 #include <map>
 #include <string>
@@ -68,38 +69,8 @@ namespace helmsman {
 // ships of tens of metres at ~10 m/s, expressed in ship lengths, turn
 // angles and seconds so they scale.
 struct PotentialFieldConfig {
-  // --- target-directed step (combiner.*) ---
-  double ahead_angle_rad = 0.5236;   // [rad] (0, pi]: target "ahead" below this (30 deg, alg. 8)
-  double side_angle_rad = 1.0472;    // [rad] [ahead, pi]: "at the side" below this (60 deg)
-  // [-] [0, 1]: speed for turning in to a target far to the side or behind,
-  // as a fraction of v_max, clipped to the limits (thesis: the lower limit;
-  // 0.3 keeps steerage way, turning circle 30 m at 0.1 rad/s for v_max 10).
-  double turn_in_speed_frac = 0.3;
-  // [turning diameters] [0, 1000]: ... unless the target is farther than
-  // this many turning diameters (2 v_max / omega_max); 0: always slow.
-  double turn_in_room_diameters = 10.0;
-  // [ship lengths] > 0: d_nearTgt; a stopping plan ends within this distance
-  // of the goal at speed ~ 0 (= task.arrival_radius_lengths).
-  double near_target_lengths = 0.25;
-  // [-] (0, 1]: "speed ~ 0" below this fraction of v_max (0.2 m/s at 10 m/s).
-  double stopped_speed_frac = 0.02;
-  // [ship lengths] >= 0: aim this far from a path corner into the water,
-  // along its gate (at most half the gate), not at the coast's vertex.
-  double corner_clearance_lengths = 1.5;
-  // [ship lengths] > 0: a corner counts as reached within this distance
-  // (or once the ship is past its gate); a pass-through goal likewise.
-  double corner_reach_lengths = 1.0;
-  // [-] > 0: a corner turning through angle theta is taken no faster than
-  // omega_max * r with r (1 - cos theta) = frac * gate width, i.e. the turn
-  // drifts out by at most frac of the gate (half of it by default).
-  double corner_width_frac = 0.5;
-  // [ship lengths] >= 0: aim to stop this much short of the goal (braking margin).
-  double stop_margin_lengths = 0.05;
-  // [-] [0, 1]: plans may go astern down to frac * v_min (0: never astern;
-  // the thesis's case C reversed, a defect).
-  double astern_speed_frac = 0.0;
-  // [rad] [0, pi/2]: drift (wind, current) is compensated by a crab angle up to this.
-  double max_crab_rad = 0.7854;
+  // --- target-directed step (combiner.*, shared with the search tree) ---
+  plan::TargetParams target;
   // Course offsets (extension of alg. 8, see the class comment): besides the
   // plain plan, plans whose target-directed course is offset by k * step,
   // k = 1..offset_count, starboard before port. 15 deg steps up to 60 deg;
@@ -145,6 +116,41 @@ struct PotentialFieldConfig {
   double head_on_cone_rad = 0.2618;
   int max_nodes = 4000;               // [-] >= 1: search budget per cycle (nodes created)
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v.nested(target);
+    v(offset_count, "combiner.offset_count", 0.0, 12.0, "offsets per side",
+      "course offsets tried besides the plain plan (0: alg. 8 alone), starboard first");
+    v(offset_min_goal_lengths, "combiner.offset_min_goal_lengths", 0.0, 1000.0, "ship lengths",
+      "no course offsets within this distance of a stopping goal (they would only lead past it)");
+    v(offset_step_rad, "combiner.offset_step_rad", 0.01, 1.5708, "rad", "step between course offsets (15 deg)");
+    v(dt_max_s, "potential_field.dt_max_s", 0.01, 600.0, "s", "upper bound of the plan step dt");
+    v(dt_min_s, "potential_field.dt_min_s", 0.01, 600.0, "s", "lower bound of the plan step dt");
+    v(dt_turn_rad, "potential_field.dt_turn_rad", 0.001, 3.1416, "rad",
+      "plan step dt = this / omega_max (2 s at 0.1 rad/s: one step turns ~11 deg)");
+    v(f_ignore_lengths, "potential_field.f_ignore_lengths", 0.0, 100.0, "ship lengths",
+      "|F_ignore|: a weaker field does not move a planned state (1 m for a 20 m ship)");
+    v(clear_margin, "potential_field.clear_margin", 0.0, 10.0, "-",
+      "a plan is clear when its peak normalised repulsion exceeds the present one by at most this");
+    v(force_threshold, "potential_field.force_threshold", 0.001, 100.0, "-",
+      "F_threshold on sum |F_i|/|c_i| of the repulsive sources but the route bounds: above it a planned state "
+      "is invalid (unless escaping)");
+    v(head_on_cone_rad, "potential_field.head_on_cone_rad", 0.0, 1.5708, "rad",
+      "a field pushing within this angle of straight against the motion is deflected to starboard by this angle");
+    v(horizon_steps, "potential_field.horizon_steps", 1.0, 1000.0, "steps",
+      "t_max = horizon_steps * dt (60 s at dt 2 s)");
+    v(integration_step_s, "potential_field.integration_step_s", 0.001, 60.0, "s",
+      "sub-step of the kinematics inside one plan step");
+    v(max_nodes, "potential_field.max_nodes", 1.0, 1000000.0, "nodes", "search budget per cycle (backtracking)");
+    v(n_max, "potential_field.n_max", 0.0, 100.0, "iterations", "n_max: iterations of improveByPotential per step");
+    v(progress_slack, "potential_field.progress_slack", 0.0, 1.0, "-",
+      "the first clear plan (offset order) wins whose progress to the goal is >= (1 - slack) of the best clear "
+      "one");
+    v(potential_gain, "potential_field.potential_gain", 0.0, 2.0, "-",
+      "a planned state moves by gain * F [m] per iteration of improveByPotential");
+  }
   static PotentialFieldConfig from_params(const std::map<std::string, double>& params);
 };
 

@@ -54,7 +54,8 @@
 //   full-rate steps of 5 s cannot; in open water it is the plain plan.
 #include "autonomy_process/local_planner/combiners/search_tree_combiner.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/local_planner/rules/rule17_stand_on.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 #include <array>
@@ -68,49 +69,10 @@
 namespace helmsman {
 
 SearchTreeConfig SearchTreeConfig::from_params(const std::map<std::string, double>& params) {
-  SearchTreeConfig c;
-  c.target = plan::TargetParams::from_params(params);
-  auto p = [&params](const char* key) { return planner_param(params, key); };
-  auto i = [&p](const char* key) { return static_cast<int>(std::lround(p(key))); };
-  c.dt_turn_rad = p("search_tree.dt_turn_rad");
-  c.dt_min_s = p("search_tree.dt_min_s");
-  c.dt_max_s = std::max(c.dt_min_s, p("search_tree.dt_max_s"));
-  c.horizon_steps = i("search_tree.horizon_steps");
-  c.substeps = i("search_tree.substeps");
-  c.target_branch = p("search_tree.target_branch") != 0.0;
-  c.skip_saturated = p("search_tree.skip_saturated") != 0.0;
-  c.search = i("search_tree.search");
-  c.beam_width = i("search_tree.beam_width");
-  c.max_nodes = i("search_tree.max_nodes");
-  c.heuristic_weight = p("search_tree.heuristic_weight");
-  c.dedup_cell_frac = p("search_tree.dedup_cell_frac");
-  c.dedup_heading_rad = p("search_tree.dedup_heading_rad");
-  c.dedup_speed_frac = p("search_tree.dedup_speed_frac");
-  c.warm_start = p("search_tree.warm_start") != 0.0;
-  c.threads = i("search_tree.threads");
-  c.debug_nodes = i("search_tree.debug_nodes");
-  c.w_field = p("search_tree.w_field");
-  c.w_route_bounds = p("search_tree.w_route_bounds");
-  c.w_attract = p("search_tree.w_attract");
-  c.w_lane = p("search_tree.w_lane");
-  c.w_lane_heading = p("search_tree.w_lane_heading");
-  c.slow_turn_goal_lengths = p("search_tree.slow_turn_goal_lengths");
-  c.force_threshold = p("search_tree.force_threshold");
-  c.w_speed_loss = p("search_tree.w_speed_loss");
-  c.w_deviation = p("search_tree.w_deviation");
-  c.w_clearance = p("search_tree.w_clearance");
-  c.clearance_hard_lengths = p("search_tree.clearance_hard_lengths");
-  c.clearance_soft_lengths = std::max(c.clearance_hard_lengths, p("search_tree.clearance_soft_lengths"));
-  c.w_wrong_side = p("search_tree.w_wrong_side");
-  c.passing_range_sizes = p("search_tree.passing_range_sizes");
-  c.w_cross_ahead = p("search_tree.w_cross_ahead");
-  c.cross_ahead_time_s = p("search_tree.cross_ahead_time_s");
-  c.cross_ahead_min_sizes = p("search_tree.cross_ahead_min_sizes");
-  c.w_port_turn = p("search_tree.w_port_turn");
-  c.port_turn_bias = p("search_tree.port_turn_bias");
-  c.w_overshoot = p("search_tree.w_overshoot");
-  c.extrapolate_s = p("search_tree.extrapolate_s");
-  c.stand_on_guard_factor = p("rule17.turn_time_factor");
+  SearchTreeConfig c = read_params<SearchTreeConfig>(params);
+  c.dt_max_s = std::max(c.dt_min_s, c.dt_max_s);
+  c.clearance_soft_lengths = std::max(c.clearance_hard_lengths, c.clearance_soft_lengths);
+  c.stand_on_guard_factor = read_params<Rule17Config>(params).turn_time_factor;  // declared by Rule17Config
   return c;
 }
 

@@ -103,7 +103,7 @@ struct SearchTreeConfig {
   double dt_turn_rad = 0.52;
   double dt_min_s = 0.5;              // [s] > 0: ... but at least
   double dt_max_s = 30.0;             // [s] >= dt_min_s: ... and at most
-  // [-] [1, 20]: t_max = horizon_steps dt; 8 steps = 41.6 s, 420 m at 10 m/s:
+  // [steps] [1, 20]: t_max = horizon_steps dt; 8 steps = 41.6 s, 420 m at 10 m/s:
   // two 10 m/s ships closing head-on from 830 m meet within the horizon.
   int horizon_steps = 8;
   // [-] [1, 100]: kinematic sub-steps per plan step; 2: each turns at most
@@ -132,21 +132,21 @@ struct SearchTreeConfig {
   int debug_nodes = 400;              // [-] >= 0: explored nodes sampled into PlanDebug (besides the plan)
 
   // --- scores (weights in full-speed steps v_max dt per unit) ---
-  // [-] >= 0 per node x sum |F_i| / |c_i| of the repulsive sources but the
+  // [steps] >= 0 per node x sum |F_i| / |c_i| of the repulsive sources but the
   // route bounds (a line crossed between two nodes counts 1): crossing a
   // point source's range through its centre costs about one range of
   // detour. More keeps wider off, but in narrow water (rule 9 channel with
   // traffic) and when overtaking the ship then waits outside the ranges.
   double w_field = 1.0;
-  double w_route_bounds = 1.0;        // [-] >= 0 per node x the route bounds' sum |F_i| / |c_i|
-  // [-] >= 0 per node x min(d / |c|, 1) for each attractive source (0 past
+  double w_route_bounds = 1.0;        // [steps] >= 0 per node x the route bounds' sum |F_i| / |c_i|
+  // [steps] >= 0 per node x min(d / |c|, 1) for each attractive source (0 past
   // a directed line's end): being away from a stand-on line, a manoeuvre
   // line or the goal costs this much per step.
   double w_attract = 0.5;
-  // [-] >= 0 the same for rule 10's lines (lane entry -> exit, crossing at
+  // [steps] >= 0 the same for rule 10's lines (lane entry -> exit, crossing at
   // right angles): they prescribe the track (rule 10(b), (c)).
   double w_lane = 3.0;
-  // [-] >= 0 per node x |sin| of the angle between own's heading and the
+  // [steps] >= 0 per node x |sin| of the angle between own's heading and the
   // first rule-10 directed line within its range (not past its end; the
   // lines are a chain, lead-in -> entry -> along the lane): rule 10 sets
   // headings as well as tracks (join at a small angle, 10(b)(iii); cross at
@@ -168,7 +168,7 @@ struct SearchTreeConfig {
   // round it at speed (evaluation 5.1.8). 3 L: about the turning circle's
   // diameter at the approach speeds there.
   double slow_turn_goal_lengths = 3.0;
-  // [-] >= 0 per node x the step's deviation from the plain target-directed
+  // [steps] >= 0 per node x the step's deviation from the plain target-directed
   // step (the larger of turn / full-rate turn and speed change / full-rate
   // change, in [0, 2]): a manoeuvre must be worth more than this, so that
   // nearly equal plans do not alternate (snaking) and the plain plan wins
@@ -178,25 +178,25 @@ struct SearchTreeConfig {
   // speed and turn rate): cost w_clearance per node, linear from 0 at
   // clearance_soft_lengths to w at clearance_hard_lengths x the longer
   // ship's length; closer is invalid unless it is closer now already.
-  double w_clearance = 4.0;               // [-] >= 0
+  double w_clearance = 4.0;               // [steps] >= 0
   double clearance_soft_lengths = 3.0;    // [ship lengths] >= hard
   double clearance_hard_lengths = 1.0;    // [ship lengths] >= 0
-  // [-] >= 0 once per ship, for passing a give-way rule 14 / 15 ship on
+  // [steps] >= 0 once per ship, for passing a give-way rule 14 / 15 ship on
   // own's starboard side (CPA within passing_range_sizes sizes, fading out
   // to twice that).
   double w_wrong_side = 10.0;
   double passing_range_sizes = 4.0;       // [sizes] > 0 (= situation.d_cpa_max_sizes)
-  // [-] >= 0 once per ship, for crossing a rule-15 stand-on vessel's track
+  // [steps] >= 0 once per ship, for crossing a rule-15 stand-on vessel's track
   // ahead of it, by less than max(cross_ahead_min_sizes sizes, its speed x
   // cross_ahead_time_s), fading out to twice that.
   double w_cross_ahead = 10.0;
   double cross_ahead_time_s = 60.0;       // [s] >= 0
   double cross_ahead_min_sizes = 4.0;     // [sizes] >= 0
-  // [-] >= 0 per node x (dpsi / omega_max dt) turned to port while a
+  // [steps] >= 0 per node x (dpsi / omega_max dt) turned to port while a
   // head-on give-way ship (rule 14) or a rule-17 ship on own's port side
   // (17(c)) is still ahead of own's beam and not passed.
   double w_port_turn = 1.0;
-  // [-] >= 0 per node x (dpsi / omega_max dt) to port, always: breaks
+  // [steps] >= 0 per node x (dpsi / omega_max dt) to port, always: breaks
   // symmetric ties to starboard (rules 8, 14, 17 practice).
   double port_turn_bias = 0.05;
   // [-] >= 0 per metre that the leaf's speed cannot be stopped before a
@@ -211,6 +211,97 @@ struct SearchTreeConfig {
   // last-moment window of rule 17, where that layer takes over).
   double stand_on_guard_factor = 2.0;
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v.nested(target);
+    v(dt_turn_rad, "search_tree.dt_turn_rad", 0.001, 3.1416, "rad",
+      "plan step dt = this / omega_max: one step turns ~30 deg at full rate (5.2 s at 0.1 rad/s)");
+    v(dt_min_s, "search_tree.dt_min_s", 0.01, 600.0, "s", "lower bound of the plan step dt");
+    v(dt_max_s, "search_tree.dt_max_s", 0.01, 600.0, "s", "upper bound of the plan step dt");
+    v(horizon_steps, "search_tree.horizon_steps", 1.0, 20.0, "steps",
+      "t_max = horizon_steps * dt (41.6 s at dt 5.2 s)");
+    v(substeps, "search_tree.substeps", 1.0, 100.0, "sub-steps",
+      "kinematic sub-steps per plan step (2: each turns at most 15 deg)");
+    v(target_branch, "search_tree.target_branch", 0.0, 1.0, "0/1",
+      "the alg. 8 target-directed step as a 10th branch (exact stop at the goal, corner speeds); 0: the "
+      "thesis's b = 9");
+    v(skip_saturated, "search_tree.skip_saturated", 0.0, 1.0, "0/1",
+      "drop accelerate/decelerate branches that the speed limits make equal to keeping speed (thesis); 0: the "
+      "full b^d tree");
+    v(search, "search_tree.search", 0.0, 2.0, "mode",
+      "0 beam search (default), 1 exhaustive tree (benchmark), 2 best-first branch and bound (the tree's "
+      "optimum; test oracle)");
+    v(beam_width, "search_tree.beam_width", 1.0, 10000.0, "nodes",
+      "beam search: nodes kept per depth (48 x 8 steps x ~9.5 branches ~ 3700 nodes)");
+    v(max_nodes, "search_tree.max_nodes", 11.0, 10000000.0, "nodes",
+      "budget per cycle (nodes created), beam and best-first");
+    v(heuristic_weight, "search_tree.heuristic_weight", 1.0, 5.0, "-",
+      "f = g + w h; 1 keeps the estimate optimistic (the tree's optimum), more finds a good plan with fewer "
+      "nodes");
+    v(dedup_cell_frac, "search_tree.dedup_cell_frac", 0.0, 10.0, "-",
+      "of a full-speed step v_max dt: nodes of one depth in one cell (with heading and speed bins) keep only "
+      "the better; 0: off");
+    v(dedup_heading_rad, "search_tree.dedup_heading_rad", 0.001, 3.1416, "rad", "heading bin of the dedup cells");
+    v(dedup_speed_frac, "search_tree.dedup_speed_frac", 0.001, 10.0, "-",
+      "speed bin of the dedup cells, as a fraction of a_max dt");
+    v(warm_start, "search_tree.warm_start", 0.0, 1.0, "0/1",
+      "score the previous best plan (as it is and shifted by one step) first, as the incumbent of the bound");
+    v(threads, "search_tree.threads", 1.0, 64.0, "threads", "exhaustive search: threads over the root's branches");
+    v(debug_nodes, "search_tree.debug_nodes", 0.0, 100000.0, "nodes",
+      "explored nodes sampled into the debug message besides the plan");
+    v(w_field, "search_tree.w_field", 0.0, 1000.0, "steps",
+      "per node x sum |F_i|/|c_i| of the repulsive sources but the route bounds (through a point's centre ~1 "
+      "range)");
+    v(w_route_bounds, "search_tree.w_route_bounds", 0.0, 1000.0, "steps",
+      "per node x the route bounds' sum |F_i|/|c_i|");
+    v(w_attract, "search_tree.w_attract", 0.0, 1000.0, "steps",
+      "per node x min(d/|c|, 1) for each attractive source (0 past a directed line's end): stand-on line, "
+      "manoeuvre line, goal");
+    v(w_lane, "search_tree.w_lane", 0.0, 1000.0, "steps",
+      "the same for rule 10's lines (lane entry -> exit, crossing at right angles): they prescribe the track");
+    v(w_lane_heading, "search_tree.w_lane_heading", 0.0, 1000.0, "steps",
+      "per node x |sin| of own's heading against a rule-10 directed line in range: join at a small angle, cross"
+      " at right angles");
+    v(force_threshold, "search_tree.force_threshold", 0.001, 100.0, "-",
+      "hard limit on the normalised repulsion of a node (as alg. 8's F_threshold), unless lower than at its "
+      "parent");
+    v(slow_turn_goal_lengths, "search_tree.slow_turn_goal_lengths", 0.0, 100.0, "ship lengths",
+      "within this of a stopping goal the speed-loss reference x cos(goal bearing), >= 0: turn towards a goal "
+      "abeam slowly, no loop");
+    v(w_speed_loss, "search_tree.w_speed_loss", 0.0, 1000.0, "-",
+      "per metre of progress lost below the reachable reference speed, on top of the distance to go (rule 8)");
+    v(w_deviation, "search_tree.w_deviation", 0.0, 1000.0, "steps",
+      "per node x the step's deviation from the plain target-directed step (full-rate turn = 1): manoeuvres "
+      "must be worth it");
+    v(w_clearance, "search_tree.w_clearance", 0.0, 1000.0, "steps",
+      "per node, linear from 0 at the soft to this at the hard hull-to-hull clearance to a predicted other ship");
+    v(clearance_soft_lengths, "search_tree.clearance_soft_lengths", 0.0, 100.0, "ship lengths",
+      "soft hull-to-hull clearance (longer ship's length)");
+    v(clearance_hard_lengths, "search_tree.clearance_hard_lengths", 0.0, 100.0, "ship lengths",
+      "closer is invalid (unless closer now already: then 0.8 of the present clearance)");
+    v(w_wrong_side, "search_tree.w_wrong_side", 0.0, 1000.0, "steps",
+      "once per ship: a give-way rule 14/15 ship passed on own's starboard side (CPA within the passing range)");
+    v(passing_range_sizes, "search_tree.passing_range_sizes", 0.01, 100.0, "sizes",
+      "passing side counts fully at a CPA within this (= situation.d_cpa_max_sizes), fading out at twice");
+    v(w_cross_ahead, "search_tree.w_cross_ahead", 0.0, 1000.0, "steps",
+      "once per ship: crossing a rule-15 stand-on vessel's track ahead of it");
+    v(cross_ahead_time_s, "search_tree.cross_ahead_time_s", 0.0, 3600.0, "s",
+      "crossing ahead counts fully within max(min sizes, its speed x this) ahead of it, fading out at twice");
+    v(cross_ahead_min_sizes, "search_tree.cross_ahead_min_sizes", 0.0, 100.0, "sizes",
+      "see search_tree.cross_ahead_time_s");
+    v(w_port_turn, "search_tree.w_port_turn", 0.0, 1000.0, "steps",
+      "per full-rate port step while a rule-14 ship, a rule-17 ship on the port side or (restricted visibility)"
+      " any ship is ahead");
+    v(port_turn_bias, "search_tree.port_turn_bias", 0.0, 100.0, "steps",
+      "per full-rate port step, always: symmetric ties go to starboard");
+    v(w_overshoot, "search_tree.w_overshoot", 0.0, 1000.0, "-",
+      "per metre a leaf's stopping distance exceeds the distance to a stopping goal");
+    v(extrapolate_s, "search_tree.extrapolate_s", 0.0, 3600.0, "s",
+      "passing side and crossing ahead are also judged on the leaf's course (both straight on) up to this "
+      "beyond the horizon");
+  }
   static SearchTreeConfig from_params(const std::map<std::string, double>& params);
 };
 

@@ -12,7 +12,7 @@
 //   corridor pushes once, not twice.
 #include "autonomy_process/local_planner/modules/route_bounds.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,11 +21,7 @@
 namespace helmsman {
 
 RouteBoundsConfig RouteBoundsConfig::from_params(const std::map<std::string, double>& params) {
-  RouteBoundsConfig c;
-  c.lookahead_s = planner_param(params, "route_bounds.lookahead_s");
-  c.min_distance_lengths = planner_param(params, "route_bounds.min_distance_lengths");
-  c.strength_beams = planner_param(params, "route_bounds.strength_beams");
-  c.strength_lengths = planner_param(params, "route_bounds.strength_lengths");
+  RouteBoundsConfig c = read_params<RouteBoundsConfig>(params);
   return c;
 }
 

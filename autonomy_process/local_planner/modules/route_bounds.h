@@ -31,6 +31,19 @@ struct RouteBoundsConfig {
   double strength_beams = 0.5;    // [beams] [0, 100]
   double strength_lengths = 1.5;  // [ship lengths] [0, 100]; beams + lengths > 0
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v(lookahead_s, "route_bounds.lookahead_s", 0.0, 3600.0, "s",
+      "route polygons within lookahead x current speed of the ship repel (default = the combiner's horizon)");
+    v(min_distance_lengths, "route_bounds.min_distance_lengths", 0.0, 1000.0, "ship lengths",
+      "... but at least within this distance");
+    v(strength_beams, "route_bounds.strength_beams", 0.0, 100.0, "beams",
+      "route bound strength (= range) c = strength_beams * beam + strength_lengths * length");
+    v(strength_lengths, "route_bounds.strength_lengths", 0.0, 100.0, "ship lengths",
+      "see route_bounds.strength_beams (32.5 m for 20 x 5 m)");
+  }
   static RouteBoundsConfig from_params(const std::map<std::string, double>& params);
   double strength_m(double length_m, double beam_m) const {
     return strength_beams * beam_m + strength_lengths * length_m;

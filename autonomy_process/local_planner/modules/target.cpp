@@ -4,13 +4,12 @@
 // repulsion.
 #include "autonomy_process/local_planner/modules/target.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 namespace helmsman {
 
 TargetConfig TargetConfig::from_params(const std::map<std::string, double>& params) {
-  TargetConfig c;
-  c.strength_lengths = planner_param(params, "target.strength_lengths");
+  TargetConfig c = read_params<TargetConfig>(params);
   return c;
 }
 

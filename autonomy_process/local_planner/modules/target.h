@@ -17,6 +17,14 @@ struct TargetConfig {
   // to cancel its push at the goal: 2 lengths = 40 m for a 20 m ship.
   double strength_lengths = 2.0;
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v(strength_lengths, "target.strength_lengths", 0.01, 100.0, "ship lengths",
+      "|c| of the weak attractive point at the goal; must exceed the route bound strength to hold a goal near a"
+      " coast");
+  }
   static TargetConfig from_params(const std::map<std::string, double>& params);
 };
 

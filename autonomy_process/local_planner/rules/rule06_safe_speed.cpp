@@ -1,7 +1,8 @@
 #include "autonomy_process/local_planner/rules/rule06_safe_speed.h"
 
 #include "autonomy_process/local_planner/cpa.h"
-#include "common/planner_params.h"
+#include "autonomy_process/local_planner/rule_module.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,13 +11,8 @@
 namespace helmsman {
 
 Rule06Config Rule06Config::from_params(const std::map<std::string, double>& p) {
-  Rule06Config c;
-  c.density_horizon_s = planner_param(p, "rule06.density_horizon_s");
-  c.density_min_lengths = planner_param(p, "rule06.density_min_lengths");
-  c.b_lower = planner_param(p, "rule06.b_lower");
-  c.b_upper = planner_param(p, "rule06.b_upper");
-  c.v_density_min_ratio = planner_param(p, "rule06.v_density_min_ratio");
-  c.v_stopped_mps = planner_param(p, "situation.v_stopped_mps");
+  Rule06Config c = read_params<Rule06Config>(p);
+  c.v_stopped_mps = read_params<SituationConfig>(p).v_stopped_mps;  // declared by SituationConfig
   return c;
 }
 

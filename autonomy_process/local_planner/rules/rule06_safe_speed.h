@@ -41,6 +41,22 @@ struct Rule06Config {
   double v_density_min_ratio = 0.5;    // [-] [0, 1]
   double v_stopped_mps = 0.25;         // [m/s] situation.v_stopped_mps
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v(density_horizon_s, "rule06.density_horizon_s", 0.0, 3600.0, "s",
+      "alg. 5 traffic-density radius d_max = max(t v_max, min_lengths l_own): ships within 3 min of own travel "
+      "count");
+    v(density_min_lengths, "rule06.density_min_lengths", 0.0, 1000.0, "ship lengths",
+      "alg. 5 radius at least this many own lengths (400 m for 20 m craft, 3 km for 150 m ships)");
+    v(b_lower, "rule06.b_lower", 0.0, 100.0, "-",
+      "alg. 5 weighted ship count above which the speed limit starts to drop (thesis value)");
+    v(b_upper, "rule06.b_upper", 0.0, 100.0, "-",
+      "alg. 5 weighted ship count at which the limit reaches v_b,min (thesis value); must exceed b_lower");
+    v(v_density_min_ratio, "rule06.v_density_min_ratio", 0.0, 1.0, "-",
+      "alg. 5 v_b,min = ratio v_max: half speed in the densest traffic still leaves steerage way");
+  }
   static Rule06Config from_params(const std::map<std::string, double>& params);
 };
 

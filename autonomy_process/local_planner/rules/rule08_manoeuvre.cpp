@@ -1,6 +1,6 @@
 #include "autonomy_process/local_planner/rules/rule08_manoeuvre.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,15 +8,7 @@
 namespace helmsman {
 
 Rule08Config Rule08Config::from_params(const std::map<std::string, double>& p) {
-  Rule08Config c;
-  c.situation = SituationConfig::from_params(p);
-  c.max_alteration_rad = planner_param(p, "rule08.max_alteration_rad");
-  c.alteration_step_rad = planner_param(p, "rule08.alteration_step_rad");
-  c.port_penalty = planner_param(p, "rule08.port_penalty");
-  c.slow_speed_ratio = planner_param(p, "rule08.slow_speed_ratio");
-  c.attract_strength_lengths = planner_param(p, "rule08.attract_strength_lengths");
-  c.open_rate_frac = planner_param(p, "rule08.open_rate_frac");
-  c.change_penalty = planner_param(p, "rule08.change_penalty");
+  Rule08Config c = read_params<Rule08Config>(p);
   return c;
 }
 

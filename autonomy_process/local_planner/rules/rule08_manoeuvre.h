@@ -110,6 +110,31 @@ struct Rule08Config {
   // enough, is kept rather than swapped for a smaller one).
   double change_penalty = 1.5;
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v.nested(situation);
+    v(max_alteration_rad, "rule08.max_alteration_rad", 0.05, 3.1416, "rad",
+      "largest alteration of course a manoeuvre tries (beyond it, slow down): 135 deg, a turn away that puts "
+      "the other abaft the beam comes before slowing (rule 8(c), (e)); 90 deg left a ship crossing at 90 deg "
+      "parallel at equal speed");
+    v(alteration_step_rad, "rule08.alteration_step_rad", 0.01, 0.5, "rad",
+      "resolution of the alterations tried (5 deg)");
+    v(port_penalty, "rule08.port_penalty", 1.0, 10.0, "-",
+      "a port alteration of a counts like a starboard one of penalty x a (rules 12, 13, 18 prescribe no side)");
+    v(slow_speed_ratio, "rule08.slow_speed_ratio", 0.0, 1.0, "-",
+      "rule 8(e): no alteration suffices at full speed -> the same at this fraction of the cruise speed");
+    v(open_rate_frac, "rule08.open_rate_frac", 0.0, 1.0, "-",
+      "a leg resolves an encounter only when the ranges open: back on the base course, or steady on the leg "
+      "with every range growing at >= this fraction of own's speed (alongside a ship of equal speed it barely "
+      "grows)");
+    v(change_penalty, "rule08.change_penalty", 0.0, 10.0, "-",
+      "re-planning during a manoeuvre: a leg whose alteration differs from the present one by d costs penalty x"
+      " d more (rule 8(b): no succession of alterations)");
+    v(attract_strength_lengths, "rule08.attract_strength_lengths", 0.0, 100.0, "ship lengths",
+      "|c| of the directed line along the manoeuvre's course");
+  }
   static Rule08Config from_params(const std::map<std::string, double>& params);
 };
 

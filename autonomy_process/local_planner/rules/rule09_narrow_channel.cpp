@@ -1,7 +1,7 @@
 #include "autonomy_process/local_planner/rules/rule09_narrow_channel.h"
 
 #include "autonomy_process/local_planner/cpa.h"
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,13 +10,7 @@
 namespace helmsman {
 
 Rule09Config Rule09Config::from_params(const std::map<std::string, double>& p) {
-  Rule09Config c;
-  c.gate_max_lengths = planner_param(p, "rule09.gate_max_lengths");
-  c.poly_max_lengths = planner_param(p, "rule09.poly_max_lengths");
-  c.strength_width_ratio = planner_param(p, "rule09.strength_width_ratio");
-  c.measure_water = planner_param(p, "rule09.measure_water") != 0.0;
-  c.chord_max_tilt_rad = planner_param(p, "rule09.chord_max_tilt_rad");
-  c.chord_tilt_steps = static_cast<int>(planner_param(p, "rule09.chord_tilt_steps"));
+  Rule09Config c = read_params<Rule09Config>(p);
   return c;
 }
 

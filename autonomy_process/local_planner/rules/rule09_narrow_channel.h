@@ -70,6 +70,27 @@ struct Rule09Config {
   double chord_max_tilt_rad = 0.6;     // [rad] [0, 1.2] water chords tilted up to this either way
   int chord_tilt_steps = 4;            // [-] [0, 20] tilted tries per side
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v(gate_max_lengths, "rule09.gate_max_lengths", 0.0, 1000.0, "ship lengths",
+      "narrow channel: both gates narrower than k l_own (300 m for 20 m craft, 2.25 km = 1.2 NM for 150 m "
+      "ships)");
+    v(poly_max_lengths, "rule09.poly_max_lengths", 0.0, 1000.0, "ship lengths",
+      "narrow channel: polygon width across the in->out gate direction below k l_own");
+    v(measure_water, "rule09.measure_water", 0.0, 1.0, "0/1",
+      "1: gate and polygon widths measured in the water out to the first non-gate mesh edge, for meshes cut "
+      "finer than the water (a Steiner grid); 0: on the polygon (the thesis; meshes drawn or generated as large"
+      " as the water allows)");
+    v(chord_max_tilt_rad, "rule09.chord_max_tilt_rad", 0.0, 1.2, "rad",
+      "measure_water: each water chord is the shortest of those tilted up to this either way from across x_out "
+      "(across the channel, not the gate-to-gate line)");
+    v(chord_tilt_steps, "rule09.chord_tilt_steps", 0.0, 20.0, "-", "measure_water: tilted chords tried per side");
+    v(strength_width_ratio, "rule09.strength_width_ratio", 0.0, 2.0, "-",
+      "range of the keep-to-starboard line = ratio mean gate width: it fades at the middle of the starboard "
+      "half");
+  }
   static Rule09Config from_params(const std::map<std::string, double>& params);
 };
 bool operator==(const Rule09Config& a, const Rule09Config& b);

@@ -2,7 +2,7 @@
 
 #include "autonomy_process/local_planner/cpa.h"
 #include "autonomy_process/local_planner/rule_module.h"
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,19 +11,8 @@
 namespace helmsman {
 
 Rule10Config Rule10Config::from_params(const std::map<std::string, double>& p) {
-  Rule10Config c;
-  c.through_max_angle_rad = planner_param(p, "rule10.through_max_angle_rad");
-  c.join_angle_rad = planner_param(p, "rule10.join_angle_rad");
-  c.go_round_ratio = planner_param(p, "rule10.go_round_ratio");
-  c.attract_strength_lengths = planner_param(p, "rule10.attract_strength_lengths");
-  c.repulse_lane_ratio = planner_param(p, "rule10.repulse_lane_ratio");
-  c.block_strength_lengths = planner_param(p, "rule10.block_strength_lengths");
-  c.approach_radii = planner_param(p, "rule10.approach_radii");
-  c.end_margin_lengths = planner_param(p, "rule10.end_margin_lengths");
-  c.margin_lengths = planner_param(p, "rule10.margin_lengths");
-  c.margin_radii = planner_param(p, "rule10.margin_radii");
-  c.obstruction_sizes = planner_param(p, "rule10.obstruction_sizes");
-  c.stopped_mps = planner_param(p, "situation.v_stopped_mps");
+  Rule10Config c = read_params<Rule10Config>(p);
+  c.stopped_mps = read_params<SituationConfig>(p).v_stopped_mps;  // declared by SituationConfig
   return c;
 }
 

@@ -102,6 +102,36 @@ struct Rule10Config {
   // (situation.v_stopped_mps).
   double stopped_mps = 0.25;
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v(through_max_angle_rad, "rule10.through_max_angle_rad", 0.0, 1.5708, "rad",
+      "intended direction within 45 deg of a lane direction: pass through the lane, else cross");
+    v(join_angle_rad, "rule10.join_angle_rad", 0.05, 1.5, "rad",
+      "rule 10(b)(iii): join a lane from the side at no more than 30 deg to its direction");
+    v(go_round_ratio, "rule10.go_round_ratio", 1.0, 10.0, "-",
+      "rule 10(c) avoid crossing: go round the TSA when that path is at most 1.25 x the crossing path");
+    v(attract_strength_lengths, "rule10.attract_strength_lengths", 0.0, 100.0, "ship lengths",
+      "|c| of the attractive directed lines into / through the lane or across the TSA");
+    v(repulse_lane_ratio, "rule10.repulse_lane_ratio", 0.0, 2.0, "-",
+      "range of the lines round the separation zone and opposite lane = ratio lane width: they fade at the lane"
+      " centre");
+    v(block_strength_lengths, "rule10.block_strength_lengths", 0.0, 100.0, "ship lengths",
+      "range of the four lines round a blocked TSA (partly in the route, or behind the ship)");
+    v(approach_radii, "rule10.approach_radii", 0.0, 20.0, "turning radii",
+      "crossing: be lined up at right angles this many turning radii (v/omega_max) before the edge");
+    v(end_margin_lengths, "rule10.end_margin_lengths", 0.0, 100.0, "ship lengths",
+      "crossing point at least this far inside the TSA ends, else go round");
+    v(margin_lengths, "rule10.margin_lengths", 0.0, 100.0, "ship lengths",
+      "a TSA the intended path does not enter is ignored unless own or its path comes within margin_lengths "
+      "l_own + margin_radii v_max/omega_max of it (then joined along it by choice, or kept clear of)");
+    v(margin_radii, "rule10.margin_radii", 0.0, 20.0, "turning radii",
+      "see rule10.margin_lengths (250 m for a 40 m coaster at 10 m/s, 0.06 rad/s)");
+    v(obstruction_sizes, "rule10.obstruction_sizes", 0.0, 50.0, "sizes",
+      "a lane close to (not on) the path is not joined when a ship not proceeding with its flow is within k "
+      "(size_own + size_other) of the way in");
+  }
   static Rule10Config from_params(const std::map<std::string, double>& params);
 };
 

@@ -1,16 +1,13 @@
 #include "autonomy_process/local_planner/rules/rule12_sailing.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <cmath>
 
 namespace helmsman {
 
 Rule12Config Rule12Config::from_params(const std::map<std::string, double>& p) {
-  Rule12Config c;
-  c.situation = SituationConfig::from_params(p);
-  c.phi_wind_unknown_rad = planner_param(p, "rule12.phi_wind_unknown_rad");
-  c.wind_min_mps = planner_param(p, "rule12.wind_min_mps");
+  Rule12Config c = read_params<Rule12Config>(p);
   return c;
 }
 

@@ -32,6 +32,16 @@ struct Rule12Config {
   double phi_wind_unknown_rad = 0.0873;  // [rad] [0, 0.7854]
   double wind_min_mps = 0.5;             // [m/s] [0, 20]
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v.nested(situation);
+    v(phi_wind_unknown_rad, "rule12.phi_wind_unknown_rad", 0.0, 0.7854, "rad",
+      "wind within 5 deg of dead ahead or astern: the tack cannot be told, give way (rule 12(a)(iii))");
+    v(wind_min_mps, "rule12.wind_min_mps", 0.0, 20.0, "m/s",
+      "below 1 kn of wind there is no windward side: give way");
+  }
   static Rule12Config from_params(const std::map<std::string, double>& params);
 };
 

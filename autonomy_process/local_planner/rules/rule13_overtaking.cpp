@@ -1,13 +1,11 @@
 #include "autonomy_process/local_planner/rules/rule13_overtaking.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 namespace helmsman {
 
 Rule13Config Rule13Config::from_params(const std::map<std::string, double>& p) {
-  Rule13Config c;
-  c.situation = SituationConfig::from_params(p);
-  c.abaft_beam_rad = planner_param(p, "rule13.abaft_beam_rad");
+  Rule13Config c = read_params<Rule13Config>(p);
   return c;
 }
 

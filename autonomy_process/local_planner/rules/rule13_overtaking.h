@@ -35,6 +35,14 @@ struct Rule13Config {
   SituationConfig situation;
   double abaft_beam_rad = 0.3927;  // [rad] [0, 1.5708] 22.5 deg
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v.nested(situation);
+    v(abaft_beam_rad, "rule13.abaft_beam_rad", 0.0, 1.5708, "rad",
+      "COLREG 13(b): overtaking when coming up from more than 22.5 deg abaft the beam");
+  }
   static Rule13Config from_params(const std::map<std::string, double>& params);
 };
 

@@ -1,15 +1,13 @@
 #include "autonomy_process/local_planner/rules/rule14_head_on.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <cmath>
 
 namespace helmsman {
 
 Rule14Config Rule14Config::from_params(const std::map<std::string, double>& p) {
-  Rule14Config c;
-  c.situation = SituationConfig::from_params(p);
-  c.phi_threshold_rad = planner_param(p, "rule14.phi_threshold_rad");
+  Rule14Config c = read_params<Rule14Config>(p);
   return c;
 }
 

@@ -34,6 +34,15 @@ struct Rule14Config {
   SituationConfig situation;
   double phi_threshold_rad = 0.2618;  // [rad] [0, 1] 15 deg
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v.nested(situation);
+    v(phi_threshold_rad, "rule14.phi_threshold_rad", 0.0, 1.0, "rad",
+      "head-on when the headings are reciprocal within 15 deg (masthead lights nearly in line; in doubt assume "
+      "head-on, 14(c))");
+  }
   static Rule14Config from_params(const std::map<std::string, double>& params);
 };
 

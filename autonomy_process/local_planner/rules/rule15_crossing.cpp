@@ -1,17 +1,16 @@
 #include "autonomy_process/local_planner/rules/rule15_crossing.h"
 
 #include "autonomy_process/local_planner/rules/rule14_head_on.h"
-#include "common/planner_params.h"
+#include "autonomy_process/local_planner/rules/rule13_overtaking.h"
+#include "autonomy_process/planner_params.h"
 
 #include <cmath>
 
 namespace helmsman {
 
 Rule15Config Rule15Config::from_params(const std::map<std::string, double>& p) {
-  Rule15Config c;
-  c.situation = SituationConfig::from_params(p);
-  c.phi_threshold_rad = planner_param(p, "rule15.phi_threshold_rad");
-  c.abaft_beam_rad = planner_param(p, "rule13.abaft_beam_rad");
+  Rule15Config c = read_params<Rule15Config>(p);
+  c.abaft_beam_rad = read_params<Rule13Config>(p).abaft_beam_rad;  // declared by Rule13Config
   return c;
 }
 

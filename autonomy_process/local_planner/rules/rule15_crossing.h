@@ -40,6 +40,15 @@ struct Rule15Config {
   double phi_threshold_rad = 0.2618;  // [rad] [0, 1]
   double abaft_beam_rad = 0.3927;     // [rad] [0, 1.5708] (rule13.abaft_beam_rad)
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v.nested(situation);
+    v(phi_threshold_rad, "rule15.phi_threshold_rad", 0.0, 1.0, "rad",
+      "crossing only outside this reciprocal cone; keep equal to rule14.phi_threshold_rad so no geometry falls "
+      "between");
+  }
   static Rule15Config from_params(const std::map<std::string, double>& params);
 };
 

@@ -1,7 +1,8 @@
 #include "autonomy_process/local_planner/rules/rule17_stand_on.h"
 
 #include "autonomy_process/local_planner/rules/rule15_crossing.h"
-#include "common/planner_params.h"
+#include "autonomy_process/local_planner/rules/rule13_overtaking.h"
+#include "autonomy_process/planner_params.h"
 
 #include <cmath>
 #include <cstdio>
@@ -10,19 +11,9 @@
 namespace helmsman {
 
 Rule17Config Rule17Config::from_params(const std::map<std::string, double>& p) {
-  Rule17Config c;
-  c.situation = SituationConfig::from_params(p);
-  c.d_safety_sizes = planner_param(p, "rule17.d_safety_sizes");
-  c.turn_time_factor = planner_param(p, "rule17.turn_time_factor");
-  c.phi_same_course_rad = planner_param(p, "rule17.phi_same_course_rad");
-  c.range_distance_ratio = planner_param(p, "rule17.range_distance_ratio");
-  c.not_acting_turns = planner_param(p, "rule17.not_acting_turns");
-  c.not_acting_time_factor = planner_param(p, "rule17.not_acting_time_factor");
-  c.not_acting_course_rad = planner_param(p, "rule17.not_acting_course_rad");
-  c.not_acting_speed_frac = planner_param(p, "rule17.not_acting_speed_frac");
-  c.manoeuvre = planner_param(p, "rule17.manoeuvre") >= 0.5;
-  c.phi_head_on_rad = planner_param(p, "rule15.phi_threshold_rad");
-  c.abaft_beam_rad = planner_param(p, "rule13.abaft_beam_rad");
+  Rule17Config c = read_params<Rule17Config>(p);
+  c.phi_head_on_rad = read_params<Rule15Config>(p).phi_threshold_rad;  // declared by Rule15Config
+  c.abaft_beam_rad = read_params<Rule13Config>(p).abaft_beam_rad;  // declared by Rule13Config
   return c;
 }
 

@@ -107,6 +107,36 @@ struct Rule17Config {
   double phi_head_on_rad = 0.2618;     // [rad] rule15.phi_threshold_rad
   double abaft_beam_rad = 0.3927;      // [rad] rule13.abaft_beam_rad
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v.nested(situation);
+    v(d_safety_sizes, "rule17.d_safety_sizes", 0.0, 20.0, "sizes",
+      "eq. 4.17 d_cpa < size_own + size_other + d_safety, d_safety = k sizes: the hulls would pass within one "
+      "more pair of ship sizes");
+    v(turn_time_factor, "rule17.turn_time_factor", 0.1, 20.0, "-",
+      "eq. 4.19 |x_cpa,own - x_own| <= k v / omega_max, i.e. t_cpa <= k / omega_max: room for a full-rudder "
+      "turn of k rad (1 = thesis, passed too close)");
+    v(range_distance_ratio, "rule17.range_distance_ratio", 1.0, 10.0, "-",
+      "range of the alg. 7 lines = max(give-way range, ratio x distance): they reach own at once, however late "
+      "the action starts");
+    v(not_acting_turns, "rule17.not_acting_turns", 0.0, 20.0, "-",
+      "17(a)(ii) only once the stand-on situation is k x act_alteration / omega_max old: time for her to react,"
+      " to alter 30 deg and to be seen doing it (157 s for 150 m ships, 20 s for 40 m craft)");
+    v(not_acting_time_factor, "rule17.not_acting_time_factor", 0.0, 10.0, "-",
+      "17(a)(ii) once t_cpa < k x (act_alteration / omega_max + d_cpa_max / (v sin act_alteration)), her own "
+      "time for a readily apparent alteration that opens d_cpa_max (772 s for 150 m ships at 10 kn, 43 s for 40"
+      " m craft); 0 disables 17(a)(ii)");
+    v(not_acting_course_rad, "rule17.not_acting_course_rad", 0.0, 1.5708, "rad",
+      "17(a)(ii): she has acted once her course differs by 10 deg from its value at the situation's start ...");
+    v(not_acting_speed_frac, "rule17.not_acting_speed_frac", 0.0, 1.0, "-", "... or her speed by this fraction");
+    v(manoeuvre, "rule17.manoeuvre", 0.0, 1.0, "0/1",
+      "1: the stand-on vessel's 17(a)(ii) action is one rule-8 manoeuvre (one leg out, one back, never to port "
+      "for a ship on own's port side); 0: alg. 7 lines (thesis, and always for 17(b))");
+    v(phi_same_course_rad, "rule17.phi_same_course_rad", 0.0, 1.5708, "rad",
+      "alg. 7 case 4: courses within 15 deg count as the same course");
+  }
   static Rule17Config from_params(const std::map<std::string, double>& params);
 };
 

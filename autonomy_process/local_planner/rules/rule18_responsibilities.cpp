@@ -1,16 +1,12 @@
 #include "autonomy_process/local_planner/rules/rule18_responsibilities.h"
 
 #include "autonomy_process/local_planner/rules/rule10_tsa.h"
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 namespace helmsman {
 
 Rule18Config Rule18Config::from_params(const std::map<std::string, double>& p) {
-  Rule18Config c;
-  c.situation = SituationConfig::from_params(p);
-  c.narrow = Rule09Config::from_params(p);
-  c.lane_priority = planner_param(p, "rule18.lane_priority") >= 0.5;
-  c.lane_angle_rad = planner_param(p, "rule18.lane_angle_rad");
+  Rule18Config c = read_params<Rule18Config>(p);
   return c;
 }
 

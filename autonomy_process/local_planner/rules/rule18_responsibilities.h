@@ -36,6 +36,18 @@ struct Rule18Config {
   bool lane_priority = true;    // [0/1]
   double lane_angle_rad = 0.7854;  // [rad] [0, 1.5708]
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v.nested(situation);
+    v.nested(narrow);
+    v(lane_priority, "rule18.lane_priority", 0.0, 1.0, "0/1",
+      "rules 9(b,c), 10(i,j): a power-driven own ship in a narrow channel or following a TSA lane stands on "
+      "against sailing and fishing vessels");
+    v(lane_angle_rad, "rule18.lane_angle_rad", 0.0, 1.5708, "rad",
+      "following a TSA lane: heading within 45 deg of the lane direction");
+  }
   static Rule18Config from_params(const std::map<std::string, double>& params);
 };
 

@@ -1,7 +1,7 @@
 #include "autonomy_process/local_planner/rules/rule19_restricted_visibility.h"
 
 #include "autonomy_process/local_planner/rules/rule13_overtaking.h"
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,17 +17,8 @@ constexpr size_t kMemSteerage = 0;
 }  // namespace
 
 Rule19Config Rule19Config::from_params(const std::map<std::string, double>& p) {
-  Rule19Config c;
-  c.situation = SituationConfig::from_params(p);
-  c.restricted_sight_ratio = planner_param(p, "rule19.restricted_sight_ratio");
-  c.clear_visibility_m = planner_param(p, "rule19.clear_visibility_m");
-  c.sight_hysteresis_ratio = planner_param(p, "rule19.sight_hysteresis_ratio");
-  c.close_quarters_sizes = planner_param(p, "rule19.close_quarters_sizes");
-  c.close_quarters_time_s = planner_param(p, "rule19.close_quarters_time_s");
-  c.abeam_sector_rad = planner_param(p, "rule19.abeam_sector_rad");
-  c.avoid_alteration_rad = planner_param(p, "rule19.avoid_alteration_rad");
-  c.steerage_speed_frac = planner_param(p, "rule19.steerage_speed_frac");
-  c.overtaking_abaft_beam_rad = planner_param(p, "rule13.abaft_beam_rad");
+  Rule19Config c = read_params<Rule19Config>(p);
+  c.overtaking_abaft_beam_rad = read_params<Rule13Config>(p).abaft_beam_rad;  // declared by Rule13Config
   return c;
 }
 

@@ -96,6 +96,36 @@ struct Rule19Config {
   double steerage_speed_frac = 0.2;      // [-] [0, 1] 19(e) steerage way = frac x v_max
   double overtaking_abaft_beam_rad = 0.3927;  // [rad] rule13.abaft_beam_rad: the overtaking sector
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    v.nested(situation);
+    v(restricted_sight_ratio, "rule19.restricted_sight_ratio", 0.0, 1.0, "-",
+      "rule 19: visibility is restricted below this sight ratio (3 NM with clear_visibility_m): no pair is in "
+      "sight, rule 19 replaces rules 12-18");
+    v(clear_visibility_m, "rule19.clear_visibility_m", 100.0, 100000.0, "m",
+      "rule 19: visibility distance at sight ratio 1, scaled by the ratio; 6 NM, the masthead light range of a "
+      "vessel >= 50 m (COLREG 22(a)); a pair is in sight within it");
+    v(sight_hysteresis_ratio, "rule19.sight_hysteresis_ratio", 0.0, 1.0, "-",
+      "rule 19: a pair in sight loses sight only beyond (1 + ratio) x the visibility distance, so a ship at the"
+      " edge does not flip between rule sets");
+    v(close_quarters_sizes, "rule19.close_quarters_sizes", 0.5, 50.0, "sizes",
+      "rule 19(d): close-quarters distance at least k sizes (300 m for two 30 m craft, 0.8 NM for two 150 m "
+      "ships; clear weather's d_cpa_max is 3)");
+    v(close_quarters_time_s, "rule19.close_quarters_time_s", 0.0, 600.0, "s",
+      "rule 19(d): close-quarters distance at least this x the relative speed (an unseen alteration of the "
+      "other must still be met: 600 m for two 10 m/s craft head-on)");
+    v(abeam_sector_rad, "rule19.abeam_sector_rad", 0.0, 0.7854, "rad",
+      "rule 19(d): within 10 deg of the beam a ship counts as forward of it (i) and abeam (ii) at once: the "
+      "limits do not swap sides at the beam");
+    v(avoid_alteration_rad, "rule19.avoid_alteration_rad", 0.1, 3.1416, "rad",
+      "rule 19(e): close quarters cannot be avoided once t_cpa < this / omega_max + (d_cq - d_cpa) / v (a 90 "
+      "deg alteration, the classic fog manoeuvre, comes too late)");
+    v(steerage_speed_frac, "rule19.steerage_speed_frac", 0.0, 1.0, "-",
+      "rule 19(e): steerage way = frac x v_max (2 m/s = 3.9 kn at 10 m/s), the upper speed limit once close "
+      "quarters with a ship forward of the beam cannot be avoided");
+  }
   static Rule19Config from_params(const std::map<std::string, double>& params);
 
   // r < restricted_sight_ratio (r clamped to [0, 1]).
