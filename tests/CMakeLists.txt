@@ -57,6 +57,11 @@ add_test(NAME "help: every program and script prints its usage"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help/help_test.sh ${HELMSMAN_BIN_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("help: every program and script prints its usage" PROPERTIES TIMEOUT 600)
 
+# The parameter table of scenarios/FORMAT.md is the one the registry
+# generates (update: helmsman_scenario params --update-doc scenarios/FORMAT.md).
+add_test(NAME "docs: scenarios/FORMAT.md parameter table matches the registry (format_md_params)"
+  COMMAND ${HELMSMAN_BIN_DIR}/helmsman_scenario params --check-doc ${PROJECT_SOURCE_DIR}/scenarios/FORMAT.md)
+
 # lcm-spy (tools/helmsman-spy's class path) under Xvfb: the message view of a
 # world_state_t and a field's chart open without exceptions. Skipped (77)
 # only when java or javac is missing.
