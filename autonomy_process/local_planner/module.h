@@ -4,8 +4,8 @@
 // runs last (combiner.h). Rule modules that keep one state machine per other
 // ship (alg. 4) have their own framework in rules/.
 //
-// A module has one config struct built from its vessel class's params with
-// planner_param() (keys registered in common/planner_params_*.inc), e.g.
+// A module has one config struct built from its vessel class's params
+// (fields and keys declared in its visit member, planner_params.h), e.g.
 //   RouteBoundsConfig::from_params(cls.params)
 #pragma once
 

@@ -1,6 +1,7 @@
 // AutonomyCore and TASK_<ship> messages: a task that cannot run (NaN, off
 // the area, on land, no points) is rejected with a WARNING event naming the
 // ship, and the ship keeps its previous task.
+#include "autonomy_process/planner_params.h"
 #include "autonomy_process/autonomy_core.h"
 #include "common/messages.h"
 #include "common/scenario_loader.h"
@@ -71,7 +72,7 @@ std::vector<event_t> warnings(const AutonomyOutputs& out) {
 }  // namespace
 
 TEST_CASE("a TASK with a bad goal is rejected with a warning naming the ship", "[autonomy][task]") {
-  const Scenario sc = load_scenario_from_string(kScenario, "task_check.yaml");
+  const Scenario sc = load_scenario_from_string(kScenario, "task_check.yaml", with_planner_params({}));
   AutonomyCore core("alpha", "r1");
   core.on_scenario(to_message(sc, "r1", 0));
   AutonomyOutputs out = core.on_world_state(world(0, -500));

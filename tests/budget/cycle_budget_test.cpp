@@ -4,8 +4,8 @@
 // AutonomyCore per autonomous ship run in-process in lock-step on the
 // README's default scenario (whose coasters measure rule 9 in the water).
 #include "autonomy_process/autonomy_core.h"
-#include "common/messages.h"
 #include "autonomy_process/planner_params.h"
+#include "common/messages.h"
 #include "common/scenario_options.h"
 #include "sim_process/simulator.h"
 
@@ -39,7 +39,7 @@ struct ShipCount {
 // Runs `ticks` lock-step ticks with every autonomous ship planned by its
 // own AutonomyCore; returns the counts per ship.
 std::map<std::string, ShipCount> run_closed_loop(const std::string& scenario_path, int ticks) {
-  Scenario sc = load_scenario(scenario_path, scenario_load_options());
+  Scenario sc = load_scenario(scenario_path, with_planner_params(scenario_load_options()));
   const std::string run_id = "budget";
   const scenario_t sc_msg = to_message(sc, run_id, 0);
   std::vector<std::unique_ptr<AutonomyCore>> cores;

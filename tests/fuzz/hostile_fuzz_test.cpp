@@ -8,6 +8,7 @@
 //
 // HELMSMAN_FUZZ_SEED and HELMSMAN_FUZZ_MESSAGES override the seed and the
 // number of messages per target (default 100000).
+#include "autonomy_process/planner_params.h"
 #include "autonomy_process/autonomy_app.h"
 #include "common/lcm_guard.h"
 #include "common/messages.h"
@@ -86,7 +87,7 @@ run:
   clock: lockstep
 )YAML";
 
-Scenario fuzz_scenario() { return load_scenario_from_string(kScenarioYaml, "fuzz scenario"); }
+Scenario fuzz_scenario() { return load_scenario_from_string(kScenarioYaml, "fuzz scenario", with_planner_params({})); }
 
 class RecordingBus : public SimBus {
  public:

@@ -2,6 +2,7 @@
 // projection and the import of a small shoreline file (the format of
 // `gmt coast -W -M`, committed in tests/navmesh/data, so no GMT is needed)
 // into a scenario that loads, with `navmesh: auto`.
+#include "autonomy_process/planner_params.h"
 #include "common/navmesh.h"
 #include "common/scenario_options.h"
 
@@ -76,7 +77,7 @@ TEST_CASE("import_coast turns a small shoreline file into a valid scenario", "[i
                   scenario,
               &out) == 0);
   INFO(out);
-  const Scenario sc = load_scenario(scenario, scenario_load_options());
+  const Scenario sc = load_scenario(scenario, with_planner_params(scenario_load_options()));
   CHECK(sc.name == "tiny_coast");
   CHECK(sc.area_length_m == 4000.0);
   CHECK(sc.area_width_m == 3000.0);

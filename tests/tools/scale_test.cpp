@@ -1,6 +1,7 @@
 // The scale benchmark's pieces that need no processes: the scenario
 // generator (deterministic, the committed files up to date, loadable) and the
 // report (CSV round trip, derived figures, table, errors).
+#include "autonomy_process/planner_params.h"
 #include "tools/lib/scale_report.h"
 #include "tools/lib/scale_scenarios.h"
 
@@ -62,7 +63,7 @@ TEST_CASE("scale scenarios are deterministic and the committed files are up to d
 
 TEST_CASE("a generated sea scenario loads: N autonomous ships, spaced, routes 9-16 km", "[tools][scale]") {
   const std::string path = std::string(HELMSMAN_SOURCE_DIR) + "/scenarios/scale/sea_25.yaml";
-  const Scenario sc = load_scenario(path);
+  const Scenario sc = load_scenario(path, with_planner_params({}));
   REQUIRE(sc.ships.size() == 25);
   const ScaleLayout layout;
   for (size_t i = 0; i < sc.ships.size(); ++i) {

@@ -3,6 +3,7 @@
 // distance), the roles of textbook geometries, the expectations each role
 // brings, loadable case files, determinism for a seed, the sample, the
 // table and the known-failures file.
+#include "autonomy_process/planner_params.h"
 #include "tools/lib/sweep.h"
 
 #include "tools/lib/expectations.h"
@@ -230,7 +231,7 @@ TEST_CASE("sweep: every case file loads and its expectations validate", "[tools]
   for (const SweepCase& c : sample_cases(full_set().cases, 40)) {
     INFO(c.id);
     const std::string yaml = sweep_case_yaml(c);
-    const Scenario sc = load_scenario_from_string(yaml, c.id + ".yaml");
+    const Scenario sc = load_scenario_from_string(yaml, c.id + ".yaml", with_planner_params({}));
     CHECK(sc.name == c.id);
     CHECK(sc.ships.size() == c.targets.size() + 1);
     CHECK(sc.environment.sight_ratio == Approx(c.sight_ratio));
