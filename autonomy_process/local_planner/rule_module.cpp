@@ -14,8 +14,7 @@ const VesselClass& own_class_or_default(const WorldView& world) {
 }
 
 SituationConfig SituationConfig::from_params(const std::map<std::string, double>& p) {
-  SituationConfig c = read_params<SituationConfig>(p);
-  return c;
+  return read_params<SituationConfig>(p);
 }
 
 double SituationConfig::act_time_s(const ShipSnapshot& own, double d_cpa_max, const VesselClass& cls) const {

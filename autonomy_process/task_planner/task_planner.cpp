@@ -8,8 +8,7 @@
 namespace helmsman {
 
 TaskPlannerConfig TaskPlannerConfig::from_params(const std::map<std::string, double>& p) {
-  TaskPlannerConfig c = read_params<TaskPlannerConfig>(p);
-  return c;
+  return read_params<TaskPlannerConfig>(p);
 }
 
 double TaskPlannerConfig::arrival_radius_m(double length_m) const {

@@ -21,8 +21,7 @@
 namespace helmsman {
 
 RouteBoundsConfig RouteBoundsConfig::from_params(const std::map<std::string, double>& params) {
-  RouteBoundsConfig c = read_params<RouteBoundsConfig>(params);
-  return c;
+  return read_params<RouteBoundsConfig>(params);
 }
 
 double distance_to_polygon(const Vec2& p, const Polygon& poly) {

@@ -9,8 +9,7 @@
 namespace helmsman {
 
 TargetConfig TargetConfig::from_params(const std::map<std::string, double>& params) {
-  TargetConfig c = read_params<TargetConfig>(params);
-  return c;
+  return read_params<TargetConfig>(params);
 }
 
 void TargetModule::process(const WorldView& world, BehaviorData& data) {

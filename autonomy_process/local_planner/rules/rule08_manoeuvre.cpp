@@ -8,8 +8,7 @@
 namespace helmsman {
 
 Rule08Config Rule08Config::from_params(const std::map<std::string, double>& p) {
-  Rule08Config c = read_params<Rule08Config>(p);
-  return c;
+  return read_params<Rule08Config>(p);
 }
 
 const char* to_string(ManoeuvrePhase p) {

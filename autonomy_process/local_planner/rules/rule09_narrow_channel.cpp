@@ -10,8 +10,7 @@
 namespace helmsman {
 
 Rule09Config Rule09Config::from_params(const std::map<std::string, double>& p) {
-  Rule09Config c = read_params<Rule09Config>(p);
-  return c;
+  return read_params<Rule09Config>(p);
 }
 
 std::optional<std::pair<Vec2, Vec2>> polygon_chord(const Polygon& poly, const Vec2& p_m, const Vec2& dir) {

@@ -7,8 +7,7 @@
 namespace helmsman {
 
 Rule12Config Rule12Config::from_params(const std::map<std::string, double>& p) {
-  Rule12Config c = read_params<Rule12Config>(p);
-  return c;
+  return read_params<Rule12Config>(p);
 }
 
 const char* to_string(Tack t) {

@@ -5,8 +5,7 @@
 namespace helmsman {
 
 Rule13Config Rule13Config::from_params(const std::map<std::string, double>& p) {
-  Rule13Config c = read_params<Rule13Config>(p);
-  return c;
+  return read_params<Rule13Config>(p);
 }
 
 bool is_overtaking(const ShipSnapshot& overtaker, const ShipSnapshot& overtaken, double abaft_beam_rad) {

@@ -7,8 +7,7 @@
 namespace helmsman {
 
 Rule14Config Rule14Config::from_params(const std::map<std::string, double>& p) {
-  Rule14Config c = read_params<Rule14Config>(p);
-  return c;
+  return read_params<Rule14Config>(p);
 }
 
 bool is_head_on(double own_heading_rad, double other_heading_rad, double phi_threshold_rad) {

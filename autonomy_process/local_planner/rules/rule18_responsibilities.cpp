@@ -6,8 +6,7 @@
 namespace helmsman {
 
 Rule18Config Rule18Config::from_params(const std::map<std::string, double>& p) {
-  Rule18Config c = read_params<Rule18Config>(p);
-  return c;
+  return read_params<Rule18Config>(p);
 }
 
 bool gives_way_to(VesselType a, VesselType b) {
