@@ -11,8 +11,8 @@ target_link_libraries(helmsman_catch_main PUBLIC Catch2::Catch2)
 set(area_libs_common helmsman_common)
 set(area_libs_sim helmsman_sim)
 set(area_libs_autonomy helmsman_autonomy)
-set(area_libs_tools helmsman_tools)
-set(area_libs_navmesh helmsman_navmesh_gen)
+set(area_libs_tools helmsman_tools helmsman_planner_params)
+set(area_libs_navmesh helmsman_navmesh_gen helmsman_planner_params)
 set(area_libs_integration helmsman_tools)
 # in-process closed loops (simulator + autonomy cores) for per-cycle budgets
 set(area_libs_budget helmsman_sim helmsman_autonomy helmsman_navmesh_gen)
@@ -56,6 +56,11 @@ set_tests_properties("multihost: autonomy processes in another network namespace
 add_test(NAME "help: every program and script prints its usage"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help/help_test.sh ${HELMSMAN_BIN_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("help: every program and script prints its usage" PROPERTIES TIMEOUT 600)
+
+# The parameter table of scenarios/FORMAT.md is the one the registry
+# generates (update: helmsman_scenario params --update-doc scenarios/FORMAT.md).
+add_test(NAME "docs: scenarios/FORMAT.md parameter table matches the registry (format_md_params)"
+  COMMAND ${HELMSMAN_BIN_DIR}/helmsman_scenario params --check-doc ${PROJECT_SOURCE_DIR}/scenarios/FORMAT.md)
 
 # lcm-spy (tools/helmsman-spy's class path) under Xvfb: the message view of a
 # world_state_t and a field's chart open without exceptions. Skipped (77)

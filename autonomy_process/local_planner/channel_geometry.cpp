@@ -2,7 +2,7 @@
 
 #include "autonomy_process/local_planner/cpa.h"
 #include "common/geometry_tolerances.h"
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,13 +11,7 @@
 namespace helmsman {
 
 ChannelConfig ChannelConfig::from_params(const std::map<std::string, double>& p) {
-  ChannelConfig c;
-  c.gate_max_lengths = planner_param(p, "rule09.gate_max_lengths");
-  c.poly_max_lengths = planner_param(p, "rule09.poly_max_lengths");
-  c.measure_water = planner_param(p, "rule09.measure_water") != 0.0;
-  c.chord_max_tilt_rad = planner_param(p, "rule09.chord_max_tilt_rad");
-  c.chord_tilt_steps = static_cast<int>(planner_param(p, "rule09.chord_tilt_steps"));
-  return c;
+  return read_params<ChannelConfig>(p);
 }
 
 std::optional<std::pair<Vec2, Vec2>> polygon_chord(const Polygon& poly, const Vec2& p_m, const Vec2& dir) {

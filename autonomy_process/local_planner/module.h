@@ -11,8 +11,8 @@
 // Rules about one other ship are encounter rules (rule_module.h), the
 // manoeuvre that resolves them is the manoeuvre rule (manoeuvre.h).
 //
-// A module has one config struct built from its vessel class's params with
-// planner_param() (keys registered in common/planner_params_*.inc), e.g.
+// A module has one config struct built from its vessel class's params
+// (fields and keys declared in its visit member, planner_params.h), e.g.
 //   RouteBoundsConfig::from_params(cls.params)
 #pragma once
 

@@ -2,7 +2,7 @@
 #include "common/geometry_tolerances.h"
 
 #include "autonomy_process/local_planner/rules/rule17_not_acting_time.h"
-#include "common/planner_params.h"
+#include "autonomy_process/local_planner/rules/rule17_stand_on.h"
 
 #include <algorithm>
 #include <cmath>
@@ -208,17 +208,16 @@ SweepExpectation ex(std::string kind, std::string other, std::vector<std::pair<s
 // last-moment phase when that comes earlier. Own stands on while t_cpa is
 // above it.
 double stand_on_until_tcpa_s(const ScaleSpec& spec, const SweepTarget& t, double own_speed_mps) {
-  const std::map<std::string, double> defaults;
-  const auto param = [&](const char* key) { return planner_param(defaults, key); };
+  const SituationConfig sit;  // the planner's defaults
+  const Rule17Config r17;
   const double size_own = std::max(spec.own.length_m, spec.own.beam_m);
   const double size_other = std::max(t.cls.length_m, t.cls.beam_m);
   // SituationConfig::d_cpa_max_m in open water.
-  const double floor_m = spec.own.length_m >= param("situation.deep_sea_length_m") ? param("situation.deep_sea_cpa_m") : 0.0;
-  const double d_cpa_max = std::max(param("situation.d_cpa_max_sizes") * (size_own + size_other), floor_m);
-  const double v = std::max(std::fabs(own_speed_mps), param("situation.reaim_speed_ratio") * spec.speed_mps);
-  const double t_na = rule17_not_acting_tcpa_s(param("rule17.not_acting_time_factor"),
-                                               param("situation.act_alteration_rad"), spec.own.omega_max_radps, v,
-                                               d_cpa_max);
+  const double floor_m = spec.own.length_m >= sit.deep_sea_length_m ? sit.deep_sea_cpa_m : 0.0;
+  const double d_cpa_max = std::max(sit.d_cpa_max_sizes * (size_own + size_other), floor_m);
+  const double v = std::max(std::fabs(own_speed_mps), sit.reaim_speed_ratio * spec.speed_mps);
+  const double t_na = rule17_not_acting_tcpa_s(r17.not_acting_time_factor, sit.act_alteration_rad,
+                                               spec.own.omega_max_radps, v, d_cpa_max);
   return std::max(spec.last_moment_tcpa_s(), std::isfinite(t_na) ? t_na : 0.0);
 }
 

@@ -12,7 +12,7 @@
 //   corridor pushes once, not twice.
 #include "autonomy_process/local_planner/modules/route_bounds.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/planner_params.h"
 #include "common/mesh_tolerances.h"
 
 #include <algorithm>
@@ -22,12 +22,7 @@
 namespace helmsman {
 
 RouteBoundsConfig RouteBoundsConfig::from_params(const std::map<std::string, double>& params) {
-  RouteBoundsConfig c;
-  c.lookahead_s = planner_param(params, "route_bounds.lookahead_s");
-  c.min_distance_lengths = planner_param(params, "route_bounds.min_distance_lengths");
-  c.strength_beams = planner_param(params, "route_bounds.strength_beams");
-  c.strength_lengths = planner_param(params, "route_bounds.strength_lengths");
-  return c;
+  return read_params<RouteBoundsConfig>(params);
 }
 
 double distance_to_polygon(const Vec2& p, const Polygon& poly) {

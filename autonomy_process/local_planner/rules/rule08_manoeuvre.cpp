@@ -1,8 +1,8 @@
 #include "autonomy_process/local_planner/rules/rule08_manoeuvre.h"
 
+#include "autonomy_process/planner_params.h"
 #include "autonomy_process/local_planner/planning_tolerances.h"
 #include "common/geometry_tolerances.h"
-#include "common/planner_params.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,16 +10,7 @@
 namespace helmsman {
 
 Rule08Config Rule08Config::from_params(const std::map<std::string, double>& p) {
-  Rule08Config c;
-  c.situation = SituationConfig::from_params(p);
-  c.max_alteration_rad = planner_param(p, "rule08.max_alteration_rad");
-  c.alteration_step_rad = planner_param(p, "rule08.alteration_step_rad");
-  c.port_penalty = planner_param(p, "rule08.port_penalty");
-  c.slow_speed_ratio = planner_param(p, "rule08.slow_speed_ratio");
-  c.attract_strength_lengths = planner_param(p, "rule08.attract_strength_lengths");
-  c.open_rate_frac = planner_param(p, "rule08.open_rate_frac");
-  c.change_penalty = planner_param(p, "rule08.change_penalty");
-  return c;
+  return read_params<Rule08Config>(p);
 }
 
 namespace {

@@ -1,16 +1,14 @@
 #include "autonomy_process/local_planner/rules/rule09_narrow_channel.h"
 
-#include "common/planner_params.h"
+#include "autonomy_process/local_planner/cpa.h"
+#include "autonomy_process/planner_params.h"
 
 #include <algorithm>
 
 namespace helmsman {
 
 Rule09Config Rule09Config::from_params(const std::map<std::string, double>& p) {
-  Rule09Config c;
-  static_cast<ChannelConfig&>(c) = ChannelConfig::from_params(p);
-  c.strength_width_ratio = planner_param(p, "rule09.strength_width_ratio");
-  return c;
+  return read_params<Rule09Config>(p);
 }
 
 bool operator==(const Rule09Config& a, const Rule09Config& b) {

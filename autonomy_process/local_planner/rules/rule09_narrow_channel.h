@@ -33,6 +33,15 @@ namespace helmsman {
 struct Rule09Config : ChannelConfig {
   double strength_width_ratio = 0.5;   // [-] [0, 2]
 
+  // Each field once more with its key, range, unit and doc (the default is
+  // its initializer): autonomy_process/planner_params.h.
+  template <class V>
+  void visit(V& v) {
+    ChannelConfig::visit(v);  // the channel test's keys, rule09.*
+    v(strength_width_ratio, "rule09.strength_width_ratio", 0.0, 2.0, "-",
+      "range of the keep-to-starboard line = ratio mean gate width: it fades at the middle of the starboard "
+      "half");
+  }
   static Rule09Config from_params(const std::map<std::string, double>& params);
 };
 bool operator==(const Rule09Config& a, const Rule09Config& b);
