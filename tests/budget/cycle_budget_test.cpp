@@ -4,6 +4,7 @@
 // AutonomyCore per autonomous ship run in-process in lock-step on the
 // README's default scenario (whose coasters measure rule 9 in the water).
 #include "autonomy_process/autonomy_core.h"
+#include "autonomy_process/local_planner/channel_geometry.h"
 #include "autonomy_process/planner_params.h"
 #include "common/messages.h"
 #include "common/scenario_options.h"
@@ -80,7 +81,7 @@ std::map<std::string, ShipCount> run_closed_loop(const std::string& scenario_pat
     const Ship* own = nullptr;
     for (const Ship& s : sc.ships)
       if (s.name == c->ship()) own = &s;
-    n.chord_tilt_steps = Rule09Config::from_params(sc.classes.at(own->vessel_class).params).chord_tilt_steps;
+    n.chord_tilt_steps = ChannelConfig::from_params(sc.classes.at(own->vessel_class).params).chord_tilt_steps;
   }
   return out;
 }
