@@ -329,6 +329,11 @@ struct PassingDemand {
   // Only alterations to starboard (rule 14; rule 15 with the other on the
   // starboard side). Else both sides, starboard preferred.
   bool starboard_only = false;
+  // Only alterations to port: never turn towards a ship abaft the starboard
+  // beam (rule 15 with her coming up from the starboard quarter: turning
+  // away lets her pass ahead). A demand's starboard_only wins over another's
+  // port_only (the ship forward of the beam is the one in the way).
+  bool port_only = false;
   // Own must not cross the other's track ahead of it (rule 15(a)).
   bool pass_astern = false;
   // The other has to manoeuvre as well (rule 14) and will return to its

@@ -19,6 +19,10 @@ constexpr double kDeg = kPi / 180.0;
 // COLREG 13(b): more than 22.5 deg abaft the beam (the planner's
 // rule13.abaft_beam_rad default).
 constexpr double kAbaftBeam_rad = 22.5 * kDeg;
+// "About abeam": within this of the beam (the planner's
+// rule19.abeam_sector_rad default, which rule 15 also uses: a give-way ship
+// turns away, to port, from a ship abeam or abaft the starboard beam).
+constexpr double kAbeamSector_rad = 10.0 * kDeg;
 // Rule 14's reciprocal cone (the planner's rule14.phi_threshold_rad default:
 // masthead lights nearly in line).
 constexpr double kHeadOn_rad = 15.0 * kDeg;
@@ -233,11 +237,14 @@ bool crossing_from_starboard(const EncounterRole& r) {
 // alteration away from her, to port: it keeps her abaft the beam, opens the
 // range at once and lets her cross ahead (own passes astern of her, as rule
 // 15 asks); rule 19(d)(ii) forbids only a turn towards a ship abaft the
-// beam. So no side is prescribed there; early_action (a 30 deg alteration)
-// and passes_astern still apply.
+// beam. So no side is prescribed there, nor for a target about abeam (within
+// kAbeamSector_rad of it: a starboard turn heads towards her as well, and
+// the planner turns away); early_action (a 30 deg alteration) and
+// passes_astern still apply.
 bool demands_starboard(const EncounterRole& r) {
   if (r.role != SweepRole::give_way || r.own_overtaking) return false;
-  return r.head_on || (r.target_on_starboard && r.target_forward_of_beam);
+  const bool well_forward = std::fabs(r.bearing_deg * kDeg) < 0.5 * kPi - kAbeamSector_rad;
+  return r.head_on || (r.target_on_starboard && well_forward);
 }
 
 // Own manoeuvres for this target (gives way, or rule 19 avoiding action).

@@ -214,7 +214,20 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
     // running alongside a ship at her speed it barely changes.
     const bool steady = std::abs(normalize_angle(course - psi)) < tol::kHeadingSettled_rad;
     const Vec2 v_own = heading_vector(psi) * v;
-    bool opening = steady;
+    // Back on the base course, which passes every demand at its resume
+    // distance: the encounter is resolved even though a slow closing speed
+    // (a ship converging at a fine angle, her speed along own's course
+    // equal to own's) puts the closest approach beyond the prediction. The
+    // rest is straight at constant velocities: its CPA is folded in.
+    if (steady && out.t_resume_s >= 0.0) {
+      for (size_t k = 0; k < tracks.size(); ++k) {
+        const Track& tr = tracks[k];
+        const Cpa c = compute_cpa(pos, v_own, tr.p0 + tr.vel * t_end, tr.vel);
+        if (c.t_cpa_s > 0.0) min_d[k] = std::min(min_d[k], std::max(0.0, c.d_cpa_m - tr.half_m));
+      }
+      out.opens = true;
+    }
+    bool opening = steady && !out.opens;
     for (size_t k = 0; opening && k < tracks.size(); ++k) {
       const Track& tr = tracks[k];
       if (tr.demand < 0) continue;
@@ -223,7 +236,7 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
       opening = n > tol::kLength_m &&
                 rel.dot(v_own - tr.vel) / n >= cfg.open_rate_frac * std::max(lq.v_cruise_mps, tol::kSpeed_mps);
     }
-    out.opens = opening;
+    out.opens = out.opens || opening;
   }
   for (size_t k = 0; k < tracks.size(); ++k) {
     const Track& tr = tracks[k];
@@ -273,9 +286,9 @@ LegQuery Rule08Manoeuvre::plan_query(const WorldView& world, const std::vector<M
   return q;
 }
 
-std::vector<Rule08Manoeuvre::Candidate> Rule08Manoeuvre::plan_candidates(bool port_ok) const {
+std::vector<Rule08Manoeuvre::Candidate> Rule08Manoeuvre::plan_candidates(bool port_ok, bool starboard_ok) const {
   // Candidates by cost: 0, then act_alteration .. max_alteration to
-  // starboard (cost a) and, where allowed, to port (cost penalty x a).
+  // starboard (cost a) and to port (cost penalty x a), each where allowed.
   // Re-planned in the middle of a manoeuvre (a ship joined, the leg no
   // longer holds), a change from the present alteration costs
   // change_penalty per radian as well: rule 8(b), no succession of
@@ -287,7 +300,7 @@ std::vector<Rule08Manoeuvre::Candidate> Rule08Manoeuvre::plan_candidates(bool po
   std::vector<Candidate> cands = {{0.0, change(0.0)}};
   const double step = std::max(cfg_.alteration_step_rad, tol::kAlterationStepFloor_rad);
   for (double a = cfg_.situation.act_alteration_rad; a <= cfg_.max_alteration_rad + tol::kAngle_rad; a += step) {
-    cands.push_back({-a, a + change(-a)});
+    if (starboard_ok) cands.push_back({-a, a + change(-a)});
     if (port_ok) cands.push_back({a, cfg_.port_penalty * a + change(a)});
   }
   // Stable: equal costs keep starboard first.
@@ -383,9 +396,11 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
   const SituationConfig& sc = cfg_.situation;
   const ShipSnapshot& own = world.own;
   const double base = state_.phase == ManoeuvrePhase::none ? course_to_target(world) : state_.base_course_rad;
-  bool port_ok = true;
-  for (const ManoeuvreDemand& d : demands)
+  bool port_ok = true, port_only = false;
+  for (const ManoeuvreDemand& d : demands) {
     if (d.passing.starboard_only) port_ok = false;
+    if (d.passing.port_only) port_only = true;
+  }
   // Other ships within eq. 4.12 range: a manoeuvre must not bring them
   // closer than d_cpa_max, or than they come on the base course anyway.
   std::vector<const ShipSnapshot*> others;
@@ -397,7 +412,7 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
     others.push_back(&o);
   }
   LegQuery q = plan_query(world, demands, base, v_cruise, others);
-  const std::vector<Candidate> cands = plan_candidates(port_ok);
+  const std::vector<Candidate> cands = plan_candidates(port_ok, !(port_only && port_ok));
   LegChoice best = search_legs(world, demands, cands, q, v_cruise, 1.0);
   // Rule 8(e): slacken speed only when no course alteration suffices and
   // that helps: the slow leg passes at d_pass, or kScoreHysteresis of it wider.

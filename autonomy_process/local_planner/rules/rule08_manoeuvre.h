@@ -53,6 +53,11 @@
 // range; simulated until the range to every give-way ship opens with own
 // steady on the leg (from then on the distances only grow), plus
 // stand_on_line_s (the leg's length beyond; the route is checked that far).
+// A leg that is back and steady on its base course by the end of the
+// prediction, that course passing every demand at its resume distance,
+// resolves the encounter too: a ship converging at a fine angle at own's
+// speed along its course closes so slowly that the closest approach comes
+// after t_max; the straight run's CPA is folded into the distances.
 // When no leg passes at d_pass (narrow water, several ships) the leg in
 // hand is kept while it holds what it held at first (within 0.1), and on
 // re-planning unless another is better by 0.1 of d_pass (8(b): no
@@ -201,7 +206,7 @@ class Rule08Manoeuvre : public ManoeuvreRule {
   void plan(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, double v_cruise);
   LegQuery plan_query(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, double base,
                       double v_cruise, const std::vector<const ShipSnapshot*>& others) const;
-  std::vector<Candidate> plan_candidates(bool port_ok) const;
+  std::vector<Candidate> plan_candidates(bool port_ok, bool starboard_ok) const;
   LegChoice search_legs(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
                         const std::vector<Candidate>& cands, LegQuery& q, double v_cruise, double ratio) const;
   // True (and the state updated) when the present leg is kept.

@@ -12,6 +12,7 @@ Rule15Config Rule15Config::from_params(const std::map<std::string, double>& p) {
   c.situation = SituationConfig::from_params(p);
   c.phi_threshold_rad = planner_param(p, "rule15.phi_threshold_rad");
   c.abaft_beam_rad = planner_param(p, "rule13.abaft_beam_rad");
+  c.abeam_sector_rad = planner_param(p, "rule19.abeam_sector_rad");
   return c;
 }
 
@@ -52,7 +53,9 @@ std::optional<Situation> Rule15Crossing::start(const WorldView& world, const Shi
   if (!g.other_on_starboard && g.own_on_others_starboard && !stopped)
     return make_situation(tag(), world, other, Role::stand_on, e, cfg_.situation);
   Situation s = make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
-  set_rule_state(s, Rule15State{g.other_on_starboard && !stopped});
+  const bool astern = g.other_on_starboard && !stopped;
+  const bool abeam_or_abaft = std::abs(relative_bearing_rad(world.own, other)) > 0.5 * kPi - cfg_.abeam_sector_rad;
+  set_rule_state(s, Rule15State{astern, astern && abeam_or_abaft});
   return s;
 }
 
@@ -78,8 +81,10 @@ PassingDemand Rule15Crossing::passing_demand(const WorldView&, const ShipSnapsho
   PassingDemand d;
   // The other on the starboard side: alter to starboard and pass astern of
   // it (15(a)); a turn to port would cross ahead. In doubt, either side.
+  // Abeam or abaft the starboard beam: to port, away from her.
   if (s.role == Role::give_way && rule15_passes_astern(s)) {
-    d.starboard_only = true;
+    const Rule15State* st = rule_state<Rule15State>(s);
+    (st->turn_away ? d.port_only : d.starboard_only) = true;
     d.pass_astern = true;
   }
   return d;
@@ -96,14 +101,20 @@ void Rule15Crossing::process(const WorldView& world, const ShipSnapshot& other, 
   const Vec2 anchor = side_anchor(s, world.own, other, sc);
   const std::optional<Vec2> x_aux =
       pass_astern ? crossing_helper_point(world.own, other, anchor, start_heading(s, world.own)) : std::nullopt;
-  if (!x_aux) {
+  const Rule15State* st = rule_state<Rule15State>(s);
+  const bool turn_away = st && st->turn_away;
+  if (!x_aux && !turn_away) {
     add_give_way(tag(), world, other, s, sc, data);
     return;
   }
+  // Turning away to port: the give-way line over her and, while it lies
+  // ahead, her track ahead of her; no fence to starboard.
+  if (turn_away) data.add(give_way_line(tag(), world, other, sc));
+  if (!x_aux) return;
   // Fig. 4.27a: the first line keeps own off the water to port of its track
   // up to where the other will cross, the second lies on the other's track
   // ahead of it. Together they leave the way open only astern of the other.
-  data.add(side_line(tag(), world, other, *x_aux, anchor, sc));
+  if (!turn_away) data.add(side_line(tag(), world, other, *x_aux, anchor, sc));
   PotentialSource track;
   track.kind = SourceKind::line;
   track.origin = tag();

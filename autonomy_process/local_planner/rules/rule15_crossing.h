@@ -23,12 +23,29 @@
 // start heading), fixed in the world: drawn from own's present pose it turns
 // with own and keeps pushing it round. When x_aux does not lie ahead of both
 // ships the generic give-way is used.
+// A give-way ship with the other abeam or abaft her starboard beam (a
+// faster ship coming up from the starboard quarter on a course converging
+// from starboard, within rule 15's sector): an alteration to starboard
+// would turn towards her, and from there a ship crossing ahead at a fine
+// angle and a higher speed can only be passed astern by turning across her
+// bow. The seamanlike action is a substantial, readily apparent alteration
+// away, to port, that lets her pass ahead (the same practice rule 19(d)(ii)
+// makes a rule in fog: no alteration towards a ship abeam or abaft the
+// beam); a clear reduction of speed only when no course change opens the
+// passing (the rule-8 manoeuvre's 8(e) fallback). So such a situation
+// demands a port alteration (PassingDemand::port_only, still not crossing
+// ahead of her), and its fences follow that side: the give-way line over
+// her and the line on her track ahead of her, no port-offset line (that
+// pushes to starboard and fought the manoeuvre's port turn). "Abeam" is
+// rule 19's sector (rule19.abeam_sector_rad, 10 deg about the beam), fixed
+// at the situation's start.
 // Stand on: directed line along own heading.
 //
 // Config (keys "rule15.*", "rule13.abaft_beam_rad", "situation.*"):
 //   phi_threshold_rad [rad] [0, 1]: head-on cone excluded; default 15 deg,
 //     equal to rule 14's so that no geometry falls between the two.
 //   abaft_beam_rad [rad]: 22.5 deg, shared with rule 13.
+//   abeam_sector_rad [rad]: 10 deg, shared with rule 19 (rule19.abeam_sector_rad).
 #pragma once
 
 #include "autonomy_process/local_planner/rule_module.h"
@@ -39,6 +56,7 @@ struct Rule15Config {
   SituationConfig situation;
   double phi_threshold_rad = 0.2618;  // [rad] [0, 1]
   double abaft_beam_rad = 0.3927;     // [rad] [0, 1.5708] (rule13.abaft_beam_rad)
+  double abeam_sector_rad = 0.1745;   // [rad] [0, 0.7854] (rule19.abeam_sector_rad)
 
   static Rule15Config from_params(const std::map<std::string, double>& params);
 };
@@ -64,6 +82,9 @@ struct Rule15State {
   // true: the other on the starboard side, pass astern of her (helper-point
   // lines); false: doubt, the generic give-way.
   bool pass_astern = false;
+  // With pass_astern: she was abeam or abaft the starboard beam at the
+  // start; alter to port, away from her (see the file comment).
+  bool turn_away = false;
 };
 // True for a give-way situation that passes astern (Rule15State).
 bool rule15_passes_astern(const Situation& s);

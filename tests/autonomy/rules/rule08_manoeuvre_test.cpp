@@ -199,3 +199,31 @@ TEST_CASE("Rule 8 config from the registry", "[rule08][config]") {
   CHECK(c.slow_speed_ratio == 0.5);
   CHECK(c.situation.act_alteration_rad == Approx(deg(30.0)).margin(1e-4));
 }
+
+TEST_CASE("Rule 8: back on a base course that passes clear resolves the encounter beyond the prediction",
+          "[rule08]") {
+  // The other 15 km abeam to starboard, converging at 30 deg with her speed
+  // along own's course equal to own's: on the base course she closes at
+  // 5.8 m/s only (2600 s, beyond the 1800 s prediction). Turning away 40 deg
+  // to port and back, own is steady on its base course long before the
+  // closest approach (she crosses ahead).
+  const Rule08Config cfg;
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 0, -15000, deg(30.0), 10.0 / std::cos(deg(30.0)))});
+  const std::vector<ManoeuvreDemand> ds = {demand(w.other(), false, true)};
+  LegQuery q;
+  q.base_course_rad = 0.0;
+  q.v_cruise_mps = 10.0;
+  q.required_m = {144.0};
+  q.course_rad = deg(40.0);
+  q.resume = true;
+  q.resume_m = {300.0};
+  const LegPrediction p = predict_leg(w.view, ds, q, cfg);
+  REQUIRE(p.t_resume_s > 0.0);
+  CHECK(p.opens);
+  CHECK_FALSE(p.crossed_ahead[0]);
+  // The straight run after the prediction is folded in: she passes ahead at
+  // the resume distance (less half her give-way line), not at the range
+  // left at the end of the prediction.
+  CHECK(p.min_distance_m[0] >= 300.0 - 30.0 - 1.0);
+  CHECK(p.min_distance_m[0] < 1000.0);
+}

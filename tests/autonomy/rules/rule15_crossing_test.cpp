@@ -96,6 +96,38 @@ TEST_CASE("Rule 15 give-way processing fences off the water ahead of the other",
   }
 }
 
+TEST_CASE("Rule 15 give way to a faster ship from abaft the starboard beam: turn away, to port", "[rule15]") {
+  // The other 15 deg abaft the starboard beam, 1.5 x own's speed, on a
+  // course 30 deg to port of own's: she comes up from the quarter and
+  // crosses ahead. A starboard turn heads towards her.
+  const Rule15Crossing r;
+  const double b = -deg(105.0);
+  const Vec2 p = Vec2(std::cos(b), std::sin(b)) * 400.0;
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", p.x(), p.y(), deg(30.0), 15.0)});
+  auto s = r.start(w.view, w.other());
+  REQUIRE(s);
+  CHECK(s->role == Role::give_way);
+  const PassingDemand pd = r.passing_demand(w.view, w.other(), *s);
+  CHECK(pd.port_only);
+  CHECK_FALSE(pd.starboard_only);
+  CHECK(pd.pass_astern);
+  BehaviorData d;
+  r.process(w.view, w.other(), *s, d);
+  // No port-offset fence: nothing pushes own to starboard ahead of it.
+  for (const PotentialSource& src : d.sources)
+    CHECK((src.kind != SourceKind::line || src.points_m[0] == w.other().position_m));
+  SECTION("forward of the beam by more than 10 deg: starboard only, as before") {
+    const double b2 = -deg(45.0);  // crossing at 90 deg, equal speed
+    const Vec2 p2 = Vec2(std::cos(b2), std::sin(b2)) * 400.0;
+    TestWorld w2(ship("own", 0, 0, 0.0, 10.0), {ship("other", p2.x(), p2.y(), deg(90.0), 10.0)});
+    const auto s2 = r.start(w2.view, w2.other());
+    REQUIRE(s2);
+    const PassingDemand pd2 = r.passing_demand(w2.view, w2.other(), *s2);
+    CHECK(pd2.starboard_only);
+    CHECK_FALSE(pd2.port_only);
+  }
+}
+
 TEST_CASE("Rule 15 stand-on processing keeps the course", "[rule15]") {
   const Rule15Crossing r;
   TestWorld w(ship("own", -400, 0, 0.0, 10.0), {ship("other", 100, 300, -2.0, 10.0)});
