@@ -314,7 +314,8 @@ void add_expectations(SweepCase& c, const ScaleSpec& spec) {
                      "distance's run)"));
   }
   out.push_back(ex("goal_reached", "", {{"within_s", f0(c.goal_within_s)}},
-                   "the passage is made: distance / speed x " + f2(1.25) + " plus turning and stopping"));
+                   "the passage is made: distance / speed x " + f2(1.25) +
+                       " plus turning and stopping (and a stand-on ship's 17(a)(ii) detour)"));
 }
 
 std::string describe_target(const SweepTarget& t) {
@@ -326,6 +327,22 @@ std::string describe_target(const SweepTarget& t) {
          f0(t.meet_time_s) + " s, straight-track CPA " + f0(std::fabs(t.miss_m)) + " m): " + r.why;
 }
 
+// [s] what a stand-on ship's 17(a)(ii) action for target t may add to the
+// passage (the give-way target holds course and speed): one decisive
+// alteration of up to 90 deg (the turn away that lets a ship crossing at
+// right angles pass; rule08.max_alteration_rad allows more) from the
+// planner's 17(a)(ii) time, held until she has passed at the passing
+// distance (t_cpa then plus the passing distance at the relative speed),
+// then back. Out and back at an alteration A for a time T costs 2 T (1 -
+// cos A) of the passage's time, plus the two turns.
+double stand_on_detour_s(const ScaleSpec& spec, const SweepTarget& t, double own_speed_mps) {
+  constexpr double kDetourAlteration_rad = 0.5 * kPi;
+  const double v_rel = (velocity(t.state) - Vec2(own_speed_mps, 0.0)).norm();
+  const double hold_s = stand_on_until_tcpa_s(spec, t, own_speed_mps) +
+                        spec.passing_distance_m / std::max(v_rel, 0.1 * own_speed_mps);
+  return 2.0 * hold_s * (1.0 - std::cos(kDetourAlteration_rad)) + 2.0 * spec.turn_time_s();
+}
+
 void finish_case(SweepCase& c, const ScaleSpec& spec, const SweepOptions& o) {
   const double v = c.own_speed_mps;
   double t_last = 0.0;
@@ -334,7 +351,10 @@ void finish_case(SweepCase& c, const ScaleSpec& spec, const SweepOptions& o) {
   const double goal_x = v * t_last + after_m;
   c.goal_m = Vec2(goal_x, 0.0);
   const double stop_s = v / -spec.own.a_min_mps2;
-  c.goal_within_s = goal_x / v * o.time_margin + 2.0 * spec.turn_time_s() + stop_s;
+  double detour_s = 0.0;
+  for (const SweepTarget& t : c.targets)
+    if (t.role.role == SweepRole::stand_on) detour_s = std::max(detour_s, stand_on_detour_s(spec, t, v));
+  c.goal_within_s = goal_x / v * o.time_margin + 2.0 * spec.turn_time_s() + stop_s + detour_s;
   c.duration_s = std::ceil(c.goal_within_s * 1.1 / 10.0) * 10.0;
   // The area holds every straight track for the whole run, plus a margin.
   double max_x = goal_x, max_y = 0.0;
