@@ -175,9 +175,9 @@ TEST_CASE("sweep: each role brings its expectations", "[tools][sweep]") {
     CHECK(has_kind(c, "goal_reached"));
     if (r.label == "give-way rule 15") {
       CHECK(has_kind(c, "passes_astern", "t1"));
-      // Starboard for a ship forward of the beam; abaft it no side (a turn
-      // away, to port, is the practice there).
-      CHECK(has_kind(c, "first_turn") == r.target_forward_of_beam);
+      // Starboard for a ship more than 10 deg forward of the beam; about
+      // abeam or abaft it no side (a turn away, to port, is the practice).
+      CHECK(has_kind(c, "first_turn") == (std::fabs(r.bearing_deg) < 80.0));
       CHECK(has_kind(c, "early_action", "t1"));
       CHECK(has_kind(c, "no_snaking"));
       CHECK(has_kind(c, "returns_to_goal", "t1"));
