@@ -109,23 +109,6 @@ const char* Rule17StandOn::clause(const Situation& s) const {
   return st && st->start == Rule17State::Start::not_acting ? "rule 17(a)(ii)" : "rule 17(b)";
 }
 
-namespace {
-
-// "Past" for the end of the stand-on ship's manoeuvre: on the course back
-// to its goal (reaim_velocity) the range to her opens at once. Past and
-// clear alone asks only that course to keep the passing distance: after a
-// starboard action the goal lies to port, and the turn back, made while she
-// was still closing on that course, was an alteration to port towards a
-// vessel on the port side (17(c)) that brought her closer than the action
-// had (the closest approach came after it).
-bool past_on_return(const WorldView& world, const ShipSnapshot& other, const SituationConfig& sc) {
-  const std::optional<Vec2> v = reaim_velocity(world, sc);
-  if (!v) return true;
-  return compute_cpa(world.own.position_m, *v, other.position_m, other.velocity_mps()).t_cpa_s <= 0.0;
-}
-
-}  // namespace
-
 bool Rule17StandOn::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
   // "Left behind" (fig. 4.24: own ahead of the other by d_ofs) ends the
   // danger only once the range opens. A faster ship closing from astern or
@@ -137,7 +120,7 @@ bool Rule17StandOn::end(const WorldView& world, const ShipSnapshot& other, const
                      (!approaching && left_behind(world, other, cfg_.situation.d_ofs_m(world.own, other)));
   // One manoeuvre: it lasts until past and clear; ended when the range
   // first opened, own steered back at once and the action began again.
-  if (by_manoeuvre(s)) return clear && past_on_return(world, other, cfg_.situation);
+  if (by_manoeuvre(s)) return clear;
   return !approaching || clear;
 }
 
