@@ -20,6 +20,10 @@ constexpr double kDeg = kPi / 180.0;
 // COLREG 13(b): more than 22.5 deg abaft the beam (the planner's
 // rule13.abaft_beam_rad default).
 constexpr double kAbaftBeam_rad = 22.5 * kDeg;
+// "About abeam": within this of the beam (the planner's
+// rule19.abeam_sector_rad default, which rule 15 also uses: a give-way ship
+// turns away, to port, from a ship abeam or abaft the starboard beam).
+constexpr double kAbeamSector_rad = 10.0 * kDeg;
 // Rule 14's reciprocal cone (the planner's rule14.phi_threshold_rad default:
 // masthead lights nearly in line).
 constexpr double kHeadOn_rad = 15.0 * kDeg;
@@ -233,11 +237,14 @@ bool crossing_from_starboard(const EncounterRole& r) {
 // alteration away from her, to port: it keeps her abaft the beam, opens the
 // range at once and lets her cross ahead (own passes astern of her, as rule
 // 15 asks); rule 19(d)(ii) forbids only a turn towards a ship abaft the
-// beam. So no side is prescribed there; early_action (a 30 deg alteration)
-// and passes_astern still apply.
+// beam. So no side is prescribed there, nor for a target about abeam (within
+// kAbeamSector_rad of it: a starboard turn heads towards her as well, and
+// the planner turns away); early_action (a 30 deg alteration) and
+// passes_astern still apply.
 bool demands_starboard(const EncounterRole& r) {
   if (r.role != SweepRole::give_way || r.own_overtaking) return false;
-  return r.head_on || (r.target_on_starboard && r.target_forward_of_beam);
+  const bool well_forward = std::fabs(r.bearing_deg * kDeg) < 0.5 * kPi - kAbeamSector_rad;
+  return r.head_on || (r.target_on_starboard && well_forward);
 }
 
 // Own manoeuvres for this target (gives way, or rule 19 avoiding action).
@@ -307,7 +314,8 @@ void add_expectations(SweepCase& c, const ScaleSpec& spec) {
                      "distance's run)"));
   }
   out.push_back(ex("goal_reached", "", {{"within_s", f0(c.goal_within_s)}},
-                   "the passage is made: distance / speed x " + f2(1.25) + " plus turning and stopping"));
+                   "the passage is made: distance / speed x " + f2(1.25) +
+                       " plus turning and stopping (and a stand-on ship's 17(a)(ii) detour)"));
 }
 
 std::string describe_target(const SweepTarget& t) {
@@ -319,6 +327,22 @@ std::string describe_target(const SweepTarget& t) {
          f0(t.meet_time_s) + " s, straight-track CPA " + f0(std::fabs(t.miss_m)) + " m): " + r.why;
 }
 
+// [s] what a stand-on ship's 17(a)(ii) action for target t may add to the
+// passage (the give-way target holds course and speed): one decisive
+// alteration of up to 90 deg (the turn away that lets a ship crossing at
+// right angles pass; rule08.max_alteration_rad allows more) from the
+// planner's 17(a)(ii) time, held until she has passed at the passing
+// distance (t_cpa then plus the passing distance at the relative speed),
+// then back. Out and back at an alteration A for a time T costs 2 T (1 -
+// cos A) of the passage's time, plus the two turns.
+double stand_on_detour_s(const ScaleSpec& spec, const SweepTarget& t, double own_speed_mps) {
+  constexpr double kDetourAlteration_rad = 0.5 * kPi;
+  const double v_rel = (velocity(t.state) - Vec2(own_speed_mps, 0.0)).norm();
+  const double hold_s = stand_on_until_tcpa_s(spec, t, own_speed_mps) +
+                        spec.passing_distance_m / std::max(v_rel, 0.1 * own_speed_mps);
+  return 2.0 * hold_s * (1.0 - std::cos(kDetourAlteration_rad)) + 2.0 * spec.turn_time_s();
+}
+
 void finish_case(SweepCase& c, const ScaleSpec& spec, const SweepOptions& o) {
   const double v = c.own_speed_mps;
   double t_last = 0.0;
@@ -327,7 +351,10 @@ void finish_case(SweepCase& c, const ScaleSpec& spec, const SweepOptions& o) {
   const double goal_x = v * t_last + after_m;
   c.goal_m = Vec2(goal_x, 0.0);
   const double stop_s = v / -spec.own.a_min_mps2;
-  c.goal_within_s = goal_x / v * o.time_margin + 2.0 * spec.turn_time_s() + stop_s;
+  double detour_s = 0.0;
+  for (const SweepTarget& t : c.targets)
+    if (t.role.role == SweepRole::stand_on) detour_s = std::max(detour_s, stand_on_detour_s(spec, t, v));
+  c.goal_within_s = goal_x / v * o.time_margin + 2.0 * spec.turn_time_s() + stop_s + detour_s;
   c.duration_s = std::ceil(c.goal_within_s * 1.1 / 10.0) * 10.0;
   // The area holds every straight track for the whole run, plus a margin.
   double max_x = goal_x, max_y = 0.0;
