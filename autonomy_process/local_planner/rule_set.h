@@ -30,7 +30,7 @@ struct RuleSet {
 };
 
 // The standard rules, configured from a vessel class's params with
-// planner_param() (rules/rule_set.cpp).
+// each config's from_params() (rules/rule_set.cpp).
 RuleSet standard_rule_set(const std::map<std::string, double>& params);
 
 }  // namespace helmsman

@@ -95,7 +95,7 @@ class SituationTracker : public Module {
  public:
   // The standard rule set (rules/rule_set.cpp: 13, 18, 12, 14, 15, the
   // rule-17 layer, the rule-8 manoeuvre and rule 19), configured from a
-  // vessel class's params with planner_param().
+  // vessel class's params through each config's from_params().
   explicit SituationTracker(const std::map<std::string, double>& params = {});
   // Any rule set (rule_set.h EncounterRules): encounter rules in priority
   // order, plus the optional last-moment layer, manoeuvre and visibility
