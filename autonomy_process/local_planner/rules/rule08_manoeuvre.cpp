@@ -115,6 +115,60 @@ std::vector<Track> leg_tracks(const std::vector<ManoeuvreDemand>& demands, const
   return tracks;
 }
 
+// Not back on the base course within the prediction: does the leg still
+// resolve the encounter? Own's state at the prediction's end is pos, psi, v
+// steering `course` at t_end; min_d receives the CPA of the straight rest.
+bool opens_beyond_horizon(const Vec2& pos, double psi, double v, double course, double t_end,
+                          const std::vector<Track>& tracks, const LegQuery& lq, const Rule08Config& cfg,
+                          const LegPrediction& out, std::vector<double>& min_d) {
+  bool opens = false;
+  // The leg resolves the encounter when, steady on it at the end, every demand's
+  // range opens at open_rate_frac of own's speed or more (a turn away);
+  // running alongside a ship at her speed it barely changes.
+  const bool steady = std::abs(normalize_angle(course - psi)) < tol::kHeadingSettled_rad;
+  const Vec2 v_own = heading_vector(psi) * v;
+  // Back on the base course, which passes every demand at its resume
+  // distance: the encounter is resolved even though a slow closing speed
+  // (a ship converging at a fine angle, her speed along own's course
+  // equal to own's) puts the closest approach beyond the prediction. The
+  // rest is straight at constant velocities: its CPA is folded in.
+  if (steady && out.t_resume_s >= 0.0) {
+    for (size_t k = 0; k < tracks.size(); ++k) {
+      const Track& tr = tracks[k];
+      const Cpa c = compute_cpa(pos, v_own, tr.p0 + tr.vel * t_end, tr.vel);
+      if (c.t_cpa_s > 0.0) min_d[k] = std::min(min_d[k], std::max(0.0, c.d_cpa_m - tr.half_m));
+    }
+    opens = true;
+  }
+  bool opening = steady && !opens;
+  for (size_t k = 0; opening && k < tracks.size(); ++k) {
+    const Track& tr = tracks[k];
+    if (tr.demand < 0) continue;
+    const Vec2 rel = pos - (tr.p0 + tr.vel * t_end);
+    const double n = rel.norm();
+    opening = n > tol::kLength_m &&
+              rel.dot(v_own - tr.vel) / n >= cfg.open_rate_frac * std::max(lq.v_cruise_mps, tol::kSpeed_mps);
+  }
+  return opens || opening;
+}
+
+// The leg's score: the smallest ratio of predicted to required passing
+// distance over every track (0 for crossing ahead of a ship it must pass
+// astern of); fills out's per-demand and per-other distances.
+void score_leg(const std::vector<Track>& tracks, const std::vector<double>& min_d, LegPrediction& out) {
+  for (size_t k = 0; k < tracks.size(); ++k) {
+    const Track& tr = tracks[k];
+    double ratio = min_d[k] / tr.required_m;
+    if (tr.demand >= 0) {
+      out.min_distance_m[tr.demand] = std::min(out.min_distance_m[tr.demand], min_d[k]);
+      if (tr.astern && out.crossed_ahead[tr.demand]) ratio = 0.0;
+    } else {
+      out.others_min_distance_m[tr.other] = min_d[k];
+    }
+    out.score = std::min(out.score, ratio);
+  }
+}
+
 }  // namespace
 
 LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& lq,
@@ -197,49 +251,8 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
     if (t_open >= 0.0 && t >= t_open + sc.stand_on_line_s) break;
   }
   out.t_open_s = t_open >= 0.0 ? t_open : t_cap;
-  out.opens = t_open >= 0.0;
-  if (!out.opens) {
-    // Not back on the base course within the prediction: the leg still
-    // resolves the encounter when, steady on it at the end, every demand's
-    // range opens at open_rate_frac of own's speed or more (a turn away);
-    // running alongside a ship at her speed it barely changes.
-    const bool steady = std::abs(normalize_angle(course - psi)) < tol::kHeadingSettled_rad;
-    const Vec2 v_own = heading_vector(psi) * v;
-    // Back on the base course, which passes every demand at its resume
-    // distance: the encounter is resolved even though a slow closing speed
-    // (a ship converging at a fine angle, her speed along own's course
-    // equal to own's) puts the closest approach beyond the prediction. The
-    // rest is straight at constant velocities: its CPA is folded in.
-    if (steady && out.t_resume_s >= 0.0) {
-      for (size_t k = 0; k < tracks.size(); ++k) {
-        const Track& tr = tracks[k];
-        const Cpa c = compute_cpa(pos, v_own, tr.p0 + tr.vel * t_end, tr.vel);
-        if (c.t_cpa_s > 0.0) min_d[k] = std::min(min_d[k], std::max(0.0, c.d_cpa_m - tr.half_m));
-      }
-      out.opens = true;
-    }
-    bool opening = steady && !out.opens;
-    for (size_t k = 0; opening && k < tracks.size(); ++k) {
-      const Track& tr = tracks[k];
-      if (tr.demand < 0) continue;
-      const Vec2 rel = pos - (tr.p0 + tr.vel * t_end);
-      const double n = rel.norm();
-      opening = n > tol::kLength_m &&
-                rel.dot(v_own - tr.vel) / n >= cfg.open_rate_frac * std::max(lq.v_cruise_mps, tol::kSpeed_mps);
-    }
-    out.opens = out.opens || opening;
-  }
-  for (size_t k = 0; k < tracks.size(); ++k) {
-    const Track& tr = tracks[k];
-    double ratio = min_d[k] / tr.required_m;
-    if (tr.demand >= 0) {
-      out.min_distance_m[tr.demand] = std::min(out.min_distance_m[tr.demand], min_d[k]);
-      if (tr.astern && out.crossed_ahead[tr.demand]) ratio = 0.0;
-    } else {
-      out.others_min_distance_m[tr.other] = min_d[k];
-    }
-    out.score = std::min(out.score, ratio);
-  }
+  out.opens = t_open >= 0.0 || opens_beyond_horizon(pos, psi, v, course, t_end, tracks, lq, cfg, out, min_d);
+  score_leg(tracks, min_d, out);
   return out;
 }
 
