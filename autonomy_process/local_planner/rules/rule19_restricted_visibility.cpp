@@ -25,12 +25,7 @@ double Rule19Config::visibility_m(double sight_ratio) const {
 }
 
 double Rule19Config::close_quarters_m(const WorldView& world, const ShipSnapshot& other) const {
-  // Size term: the hulls need room to turn clear of each other; time term:
-  // the range within which an alteration of the other, unseen in fog and
-  // noticed on radar only after a few plots, could no longer be met.
-  const double v_rel = (world.own.velocity_mps() - other.velocity_mps()).norm();
-  const double d = std::max(close_quarters_sizes * situation.sizes_m(world.own, other), close_quarters_time_s * v_rel);
-  return std::min(d, situation.sea_room_m(world, other));
+  return std::min(close_quarters_open_water_m(world.own, other), situation.sea_room_m(world, other));
 }
 
 bool in_sight(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool was_in_sight) {
@@ -50,8 +45,16 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
   // (i): no port alteration for a vessel forward of the beam, other than
   // for a vessel being overtaken (by own).
   if (forward && !is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad)) t.no_port = true;
-  // (ii): no alteration towards a vessel abeam or abaft the beam.
-  if (abeam_or_abaft) (b > 0.0 ? t.no_port : t.no_starboard) = true;
+  // (ii): no alteration towards a vessel abeam or abaft the beam while she
+  // closes, or while the turn would lead into close quarters. Once she is
+  // past (the range opening, at least d_cq) and own's course back to its
+  // next target, reached at its turn rate, keeps d_cq from her as well
+  // (past_and_clear with d_cq), that turn heads into no close quarters:
+  // forbidding it would hold own on its avoiding course (and slowed) until
+  // the range had opened to the situation's end, long after the danger
+  // was over.
+  const bool past = past_and_clear(world, other, cfg.situation, cfg.close_quarters_m(world, other));
+  if (abeam_or_abaft && !past) (b > 0.0 ? t.no_port : t.no_starboard) = true;
   return t;
 }
 

@@ -77,13 +77,35 @@ TEST_CASE("Rule 19(d)(i), (ii): the alterations forbidden by the other's bearing
     CHECK(port.no_port);
     CHECK_FALSE(port.no_starboard);
   }
-  SECTION("about abeam: forward and abeam at once, so on the starboard side neither way") {
-    const Rule19Turns stbd = turns(-95.0);
+  SECTION("about abeam, not past: forward and abeam at once, so on the starboard side neither way") {
+    const Rule19Turns stbd = turns(-95.0, 0.0, 8.0);  // closing from just abaft the starboard beam
     CHECK(stbd.no_port);
     CHECK(stbd.no_starboard);
-    const Rule19Turns port = turns(85.0);
+    const Rule19Turns port = turns(85.0, 0.0, 8.0);
     CHECK(port.no_port);
     CHECK_FALSE(port.no_starboard);
+  }
+  SECTION("abaft the beam and past (opening, beyond d_cq, the way back clear): own may turn back") {
+    // On the port quarter on the reciprocal course, drawing away: 1000 m
+    // is beyond d_cq (max(5 x 40 m, 30 s x 10 m/s) = 300 m).
+    const Rule19Turns past = turns(135.0, kPi, 5.0);
+    CHECK_FALSE(past.no_port);
+    CHECK_FALSE(past.no_starboard);
+    // The same ship closing (she overtakes own from the quarter): (ii) holds.
+    const Rule19Turns closing = turns(135.0, 0.0, 8.0);
+    CHECK(closing.no_port);
+    // Drawing away but still within close quarters: (ii) holds too.
+    TestWorld near(ship("own", 0, 0, 0.0, 5.0), {at_bearing(deg(135.0), 250, kPi, 5.0)});
+    REQUIRE(cfg.close_quarters_m(near.view, near.other()) > 250.0);
+    CHECK(rule19_forbidden_turns(near.view, near.other(), cfg).no_port);
+    // Beyond d_cq (max(200 m, 30 s x 3 m/s)) and drawing away (she follows
+    // on own's course, slower), but the course back to a goal to the north
+    // would cross close ahead of her: (ii) holds.
+    TestWorld back(ship("own", 0, 0, 0.0, 5.0), {at_bearing(deg(135.0), 400, 0.0, 2.0)});
+    back.goal(0, 3000);
+    CHECK(rule19_forbidden_turns(back.view, back.other(), cfg).no_port);
+    back.goal(3000, 0);  // ahead: the way on keeps clear of her
+    CHECK_FALSE(rule19_forbidden_turns(back.view, back.other(), cfg).no_port);
   }
   SECTION("a vessel being overtaken by own, forward of the beam: a port alteration is allowed") {
     const Rule19Turns t = turns(10.0, 0.0, 2.0);  // ahead, same course, slower
@@ -106,6 +128,14 @@ TEST_CASE("Rule 19: start, processing and the steerage way of 19(e)", "[rule19]"
   CHECK(d_cq == Approx(30.0 * (w.view.own.velocity_mps() - w.other().velocity_mps()).norm()));
   CHECK(d_cq == Approx(244.0).margin(1.0));
 
+  SECTION("d_cq is never below clear weather's d_cpa_max (a deep-sea ship and a small craft: 1 NM)") {
+    TestWorld deep(ship("own", 0, 0, 0.0, 7.5, VesselType::power_driven, 250.0, 40.0),
+                   {ship("bravo", 5000, 0, kPi, 2.0, VesselType::fishing, 70.0, 14.0)});
+    const Rule19Config& c = rule.config();
+    CHECK(c.situation.d_cpa_max_m(deep.view, deep.other()) == Approx(1852.0));
+    // 5 sizes = 1600 m, 30 s x 9.5 m/s = 285 m: the floor decides.
+    CHECK(c.close_quarters_m(deep.view, deep.other()) == Approx(1852.0));
+  }
   SECTION("clear weather: no situation (rules 12-18 apply)") {
     CHECK_FALSE(rule.start(w.view, w.other()));
   }
