@@ -3,6 +3,7 @@
 
 #include "autonomy_process/local_planner/rules/rule17_not_acting_time.h"
 #include "autonomy_process/local_planner/rules/rule17_stand_on.h"
+#include "autonomy_process/local_planner/rules/rule19_restricted_visibility.h"
 
 #include <algorithm>
 #include <cmath>
@@ -225,6 +226,37 @@ double stand_on_until_tcpa_s(const ScaleSpec& spec, const SweepTarget& t, double
   return std::max(spec.last_moment_tcpa_s(), std::isfinite(t_na) ? t_na : 0.0);
 }
 
+// [m] the passing distance rule 19 keeps for target t: the planner's
+// situation end, end_clear_ratio x d_cq (the planner's d_cq,
+// Rule19Config::close_quarters_open_water_m, with its defaults, at the
+// start: own at own_speed_mps heading east, open water). In fog the ship keeps out of close quarters, not
+// just clear weather's passing distance (thesis: 480 m for two 40 m craft,
+// against 240 m).
+double rule19_passing_m(const ScaleSpec& spec, const SweepTarget& t, double own_speed_mps) {
+  const Rule19Config cfg;
+  ShipSnapshot own;
+  own.name = "own";
+  own.length_m = spec.own.length_m;
+  own.beam_m = spec.own.beam_m;
+  own.speed_mps = own_speed_mps;
+  ShipSnapshot other;
+  other.name = t.name;
+  other.type = t.state.type;
+  other.length_m = t.cls.length_m;
+  other.beam_m = t.cls.beam_m;
+  other.position_m = t.state.position_m;
+  other.heading_rad = t.state.heading_rad;
+  other.speed_mps = t.state.speed_mps;
+  return cfg.situation.end_clear_ratio * cfg.close_quarters_open_water_m(own, other);
+}
+
+// [m] the passing distance own keeps for target t: rule 19's in restricted
+// visibility, else the scale's.
+double kept_passing_m(const ScaleSpec& spec, const SweepTarget& t, double own_speed_mps) {
+  return t.role.role == SweepRole::rule19 ? std::max(spec.passing_distance_m, rule19_passing_m(spec, t, own_speed_mps))
+                                          : spec.passing_distance_m;
+}
+
 bool crossing_from_starboard(const EncounterRole& r) {
   return r.target_on_starboard && !r.head_on && !r.own_overtaking && !r.target_overtaking;
 }
@@ -308,14 +340,22 @@ void add_expectations(SweepCase& c, const ScaleSpec& spec) {
     const int reversals = std::max(2, 2 * acting);
     out.push_back(ex("no_snaking", "", {{"max_reversals", std::to_string(reversals)}},
                      "one alteration out and one back per ship avoided; more is snaking"));
-    const double within = 3.0 * th.turn_time_s + th.passing_m / th.v_mps;
+    // In restricted visibility the passing distance is rule 19's (the
+    // planner's end of the situation, end_clear_ratio x d_cq), which the
+    // range must open to before own resumes its passage.
+    double passing_m = th.passing_m;
+    for (const SweepTarget& t : c.targets)
+      if (own_acts(t.role)) passing_m = std::max(passing_m, kept_passing_m(spec, t, th.v_mps));
+    const double within = 3.0 * th.turn_time_s + passing_m / th.v_mps;
     out.push_back(ex("returns_to_goal", multi ? "" : c.targets.front().name, {{"within_s", f0(within)}},
                      "rule 8(d): back on passage once past and clear (three turning times plus a passing "
-                     "distance's run)"));
+                     "distance's run, " + f0(passing_m) + " m" +
+                         (passing_m > th.passing_m ? ": rule 19's end_clear_ratio x d_cq" : "") + ")"));
   }
   out.push_back(ex("goal_reached", "", {{"within_s", f0(c.goal_within_s)}},
                    "the passage is made: distance / speed x " + f2(1.25) +
-                       " plus turning and stopping (and a stand-on ship's 17(a)(ii) detour)"));
+                       " plus turning and stopping (and a stand-on ship's 17(a)(ii) detour, or rule 19's wider "
+                       "one in restricted visibility)"));
 }
 
 std::string describe_target(const SweepTarget& t) {
@@ -343,6 +383,18 @@ double stand_on_detour_s(const ScaleSpec& spec, const SweepTarget& t, double own
   return 2.0 * hold_s * (1.0 - std::cos(kDetourAlteration_rad)) + 2.0 * spec.turn_time_s();
 }
 
+// [s] what rule 19's avoiding action for target t may add to the passage
+// beyond clear weather's: own opens the CPA to rule 19's passing distance
+// (rule19_passing_m) instead of the scale's, sideways from a straight track
+// through her at worst, out and back at the largest alteration the planner
+// makes in fog (rule19.avoid_alteration_rad): the offset D costs 2 D tan(A /
+// 2) of path.
+double rule19_detour_s(const ScaleSpec& spec, const SweepTarget& t, double own_speed_mps) {
+  const Rule19Config cfg;
+  const double extra_m = std::max(0.0, rule19_passing_m(spec, t, own_speed_mps) - spec.passing_distance_m);
+  return 2.0 * extra_m * std::tan(0.5 * cfg.avoid_alteration_rad) / std::max(own_speed_mps, 0.1 * spec.speed_mps);
+}
+
 void finish_case(SweepCase& c, const ScaleSpec& spec, const SweepOptions& o) {
   const double v = c.own_speed_mps;
   double t_last = 0.0;
@@ -354,6 +406,7 @@ void finish_case(SweepCase& c, const ScaleSpec& spec, const SweepOptions& o) {
   double detour_s = 0.0;
   for (const SweepTarget& t : c.targets)
     if (t.role.role == SweepRole::stand_on) detour_s = std::max(detour_s, stand_on_detour_s(spec, t, v));
+    else if (t.role.role == SweepRole::rule19) detour_s = std::max(detour_s, rule19_detour_s(spec, t, v));
   c.goal_within_s = goal_x / v * o.time_margin + 2.0 * spec.turn_time_s() + stop_s + detour_s;
   c.duration_s = std::ceil(c.goal_within_s * 1.1 / 10.0) * 10.0;
   // The area holds every straight track for the whole run, plus a margin.
