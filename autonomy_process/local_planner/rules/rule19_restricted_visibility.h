@@ -42,9 +42,8 @@
 // close-quarters distance d_cq and t_cpa within the time own needs to
 // manoeuvre for it (SituationConfig::act_time_s with d_cq: "in ample time",
 // from own's turn rate and speed). d_cq = max(close_quarters_sizes x (size_own
-// + size_other), close_quarters_time_s x |v_own - v_other|, the clear-weather
-// d_cpa_max: in fog a master passes no closer than in clear weather), no
-// more than the sea room of a narrow channel (SituationConfig::sea_room_m).
+// + size_other), close_quarters_time_s x |v_own - v_other|), no more than the
+// sea room of a narrow channel (SituationConfig::sea_room_m).
 // End: past and clear of close quarters (range opening, >= end_clear_ratio
 // d_cq away, the course to the next target passes that far too). Not the
 // "left behind" of fig. 4.24, which a vessel coming up from astern is from
@@ -75,8 +74,7 @@
 //   clear_visibility_m [m] [100, 100000]: 11112 (6 NM, COLREG 22(a)).
 //   sight_hysteresis_ratio [-] [0, 1]: 0.1.
 //   close_quarters_sizes [sizes] [0.5, 50]: 5 (300 m for two 30 m craft,
-//     1.5 km = 0.8 NM for two 150 m ships; clear weather's d_cpa_max is 3;
-//     d_cq is never below d_cpa_max, 1 NM for a deep-sea ship).
+//     1.5 km = 0.8 NM for two 150 m ships; clear weather's d_cpa_max is 3).
 //   close_quarters_time_s [s] [0, 600]: 30 (two 10 m/s craft head-on: 600 m).
 //   abeam_sector_rad [rad] [0, pi/4]: 10 deg.
 //   avoid_alteration_rad [rad] [0.1, pi]: 90 deg (the fog manoeuvre that
@@ -118,7 +116,7 @@ struct Rule19Config {
       " edge does not flip between rule sets");
     v(close_quarters_sizes, "rule19.close_quarters_sizes", 0.5, 50.0, "sizes",
       "rule 19(d): close-quarters distance at least k sizes (300 m for two 30 m craft, 0.8 NM for two 150 m "
-      "ships; clear weather's d_cpa_max is 3), and never below that d_cpa_max (deep sea 1 NM)");
+      "ships; clear weather's d_cpa_max is 3)");
     v(close_quarters_time_s, "rule19.close_quarters_time_s", 0.0, 600.0, "s",
       "rule 19(d): close-quarters distance at least this x the relative speed (an unseen alteration of the "
       "other must still be met: 600 m for two 10 m/s craft head-on)");
@@ -144,13 +142,10 @@ struct Rule19Config {
   // expectations from it). Size term: the hulls need room to turn clear of
   // each other; time term: the range within which an alteration of the
   // other, unseen in fog and noticed on radar only after a few plots, could
-  // no longer be met; never closer than clear weather's passing limit
-  // d_cpa_max: in fog a master widens the CPA (deep sea: 1 NM clear, where 5
-  // sizes of a 250 m ship and a 70 m trawler would be only 1.6 km).
+  // no longer be met.
   double close_quarters_open_water_m(const ShipSnapshot& own, const ShipSnapshot& other) const {
     const double v_rel = (own.velocity_mps() - other.velocity_mps()).norm();
-    return std::max({close_quarters_sizes * situation.sizes_m(own, other), close_quarters_time_s * v_rel,
-                     situation.d_cpa_max_m(own, other)});
+    return std::max(close_quarters_sizes * situation.sizes_m(own, other), close_quarters_time_s * v_rel);
   }
 };
 

@@ -128,14 +128,6 @@ TEST_CASE("Rule 19: start, processing and the steerage way of 19(e)", "[rule19]"
   CHECK(d_cq == Approx(30.0 * (w.view.own.velocity_mps() - w.other().velocity_mps()).norm()));
   CHECK(d_cq == Approx(244.0).margin(1.0));
 
-  SECTION("d_cq is never below clear weather's d_cpa_max (a deep-sea ship and a small craft: 1 NM)") {
-    TestWorld deep(ship("own", 0, 0, 0.0, 7.5, VesselType::power_driven, 250.0, 40.0),
-                   {ship("bravo", 5000, 0, kPi, 2.0, VesselType::fishing, 70.0, 14.0)});
-    const Rule19Config& c = rule.config();
-    CHECK(c.situation.d_cpa_max_m(deep.view, deep.other()) == Approx(1852.0));
-    // 5 sizes = 1600 m, 30 s x 9.5 m/s = 285 m: the floor decides.
-    CHECK(c.close_quarters_m(deep.view, deep.other()) == Approx(1852.0));
-  }
   SECTION("clear weather: no situation (rules 12-18 apply)") {
     CHECK_FALSE(rule.start(w.view, w.other()));
   }
