@@ -221,6 +221,24 @@ TEST_CASE("sweep: multi-target cases keep one role per target and no contradicti
     }
     // Own cannot both keep its course and give way.
     if (gives_way) CHECK_FALSE(has_kind(c, "stand_on"));
+    // Nor keep its course for a second stand-on ship while it makes the
+    // 17(a)(ii) manoeuvre for the first: one stand_on, one port-turn ban
+    // for a ship on the port side.
+    int stand_ons = 0, port_bans = 0;
+    for (const SweepExpectation& e : c.expectations) {
+      stand_ons += e.kind == "stand_on";
+      port_bans += e.kind == "no_port_turn";
+    }
+    if (!gives_way) {
+      CHECK(stand_ons == 1);
+      CHECK(port_bans <= 1);
+    }
+    // Every ship own avoids (those it stands on for too: their give-way
+    // ship holds on) allows one alteration out and one back.
+    for (const SweepExpectation& e : c.expectations)
+      if (e.kind == "no_snaking")
+        for (const auto& [key, value] : e.fields)
+          if (key == "max_reversals") CHECK(value == std::to_string(2 * c.targets.size()));
     // The targets' own tracks keep clear of each other.
     for (size_t i = 0; i < c.targets.size(); ++i)
       for (size_t j = i + 1; j < c.targets.size(); ++j)

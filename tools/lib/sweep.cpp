@@ -261,10 +261,33 @@ void add_expectations(SweepCase& c, const ScaleSpec& spec) {
   const SweepTarget* first_act = nullptr;
   for (const SweepTarget& t : c.targets)
     if (own_acts(t.role) && (!first_act || t.meet_time_s < first_act->meet_time_s)) first_act = &t;
+  // With no give-way duty, the stand-on target own must act for first:
+  // the earliest 17(a)(ii) time (meeting less the planner's stand-on
+  // window). Own's one hull cannot keep course and speed for a second
+  // stand-on target (17(a)(i)) while it makes that manoeuvre, and its way
+  // back to the goal afterwards may lie to port of its start heading: the
+  // stand-on and port-turn constraints hold for the first one only.
+  const SweepTarget* first_stand_on = nullptr;
+  double first_stand_on_s = 0.0;
+  if (!first_act)
+    for (const SweepTarget& t : c.targets) {
+      if (t.role.role != SweepRole::stand_on) continue;
+      const double act_s = t.meet_time_s - stand_on_until_tcpa_s(spec, t, c.own_speed_mps);
+      if (!first_stand_on || act_s < first_stand_on_s) {
+        first_stand_on = &t;
+        first_stand_on_s = act_s;
+      }
+    }
   int acting = 0;
+  // Ships own avoids by a manoeuvre of its own: those it gives way to (or
+  // avoids under rule 19), and, while the targets hold course and speed,
+  // the ships it stands on for: their give-way ship never acts, so rule
+  // 17(a)(ii) allows and 17(b) demands own's manoeuvre for them too.
+  int avoided = 0;
   for (const SweepTarget& t : c.targets) {
     const EncounterRole& r = t.role;
     if (own_acts(r)) ++acting;
+    if (own_acts(r) || (r.role == SweepRole::stand_on && !c.autonomous_targets)) ++avoided;
     if (r.role == SweepRole::stand_on) {
       out.push_back(ex("min_hull_distance", t.name, {{"min_lengths", f0(kStandOnMinLengths)}},
                        "rule 17(b): the stand-on ship's last-moment action keeps at least two lengths"));
@@ -284,8 +307,9 @@ void add_expectations(SweepCase& c, const ScaleSpec& spec) {
     // Heading constraints of one target hold only while no other target makes
     // own manoeuvre before it (own's way back to its goal afterwards may lie
     // to port of its start heading).
-    const bool met_first = !first_act || first_act == &t || t.meet_time_s <= first_act->meet_time_s;
-    if (r.role == SweepRole::stand_on && !first_act) {
+    const bool met_first = first_act ? (first_act == &t || t.meet_time_s <= first_act->meet_time_s)
+                                     : (!first_stand_on || first_stand_on == &t || r.role != SweepRole::stand_on);
+    if (r.role == SweepRole::stand_on && !first_act && met_first) {
       const std::string until = f0(std::ceil(stand_on_until_tcpa_s(spec, t, c.own_speed_mps)));
       out.push_back(ex("stand_on", t.name, {{"until_tcpa_s", until}},
                        "rule 17(a)(i): keep course and speed until the give-way vessel can no longer act alone "
@@ -304,10 +328,13 @@ void add_expectations(SweepCase& c, const ScaleSpec& spec) {
                      multi ? "rules 14, 15, 17(c) practice: the first alteration, for " + first_act->name +
                                  ", goes to starboard"
                            : "rules 14, 15 practice: alter to starboard"));
-  if (acting > 0) {
-    const int reversals = std::max(2, 2 * acting);
+  if (avoided > 0) {
+    const int reversals = std::max(2, 2 * avoided);
     out.push_back(ex("no_snaking", "", {{"max_reversals", std::to_string(reversals)}},
-                     "one alteration out and one back per ship avoided; more is snaking"));
+                     "one alteration out and one back per ship avoided (given way to, or stood on for while "
+                     "her give-way ship holds on: rule 17(a)(ii), (b)); more is snaking"));
+  }
+  if (acting > 0) {
     const double within = 3.0 * th.turn_time_s + th.passing_m / th.v_mps;
     out.push_back(ex("returns_to_goal", multi ? "" : c.targets.front().name, {{"within_s", f0(within)}},
                      "rule 8(d): back on passage once past and clear (three turning times plus a passing "
@@ -380,8 +407,14 @@ void finish_case(SweepCase& c, const ScaleSpec& spec, const SweepOptions& o) {
     bool any_acting = false;
     for (const SweepTarget& t : c.targets)
       if (own_acts(t.role)) any_acting = true;
+    int stand_on_targets = 0;
+    for (const SweepTarget& t : c.targets)
+      if (t.role.role == SweepRole::stand_on) ++stand_on_targets;
     if (dropped_stand_on && any_acting)
       d += ". stand_on is not expected: own gives way to another target at the same time";
+    else if (stand_on_targets > 1)
+      d += ". stand_on and no_port_turn are expected for the stand-on target own must act for first (rule "
+           "17(a)(ii)) only: its manoeuvre leaves the others' course";
   }
   c.description = d + ".";
   add_expectations(c, spec);
