@@ -100,6 +100,18 @@ const char* Rule17StandOn::clause(const Situation& s) const {
   return st && st->start == Rule17State::Start::not_acting ? "rule 17(a)(ii)" : "rule 17(b)";
 }
 
+bool Rule17StandOn::closes_on_passage(const WorldView& world, const ShipSnapshot& other) {
+  // Own at its present speed on the course to its next target (where it
+  // steers once the action ends): does the range close again?
+  const ShipSnapshot& own = world.own;
+  const std::optional<Vec2> tgt = next_target(world);
+  if (!tgt) return false;
+  const Vec2 d = *tgt - own.position_m;
+  if (d.norm() < tol::kPoint_m) return false;
+  const Vec2 v_own = d.normalized() * std::abs(own.speed_mps);
+  return range_rate_mps(own.position_m, v_own, other.position_m, other.velocity_mps()) < -tol::kSpeed_mps;
+}
+
 bool Rule17StandOn::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
   // "Left behind" (fig. 4.24: own ahead of the other by d_ofs) ends the
   // danger only once the range opens. A faster ship closing from astern or
@@ -108,7 +120,8 @@ bool Rule17StandOn::end(const WorldView& world, const ShipSnapshot& other, const
   // within d_ofs of own's stern, where own's turn left 1-1.6 lengths.
   const bool approaching = is_approaching(world.own, other);
   const bool clear = past_and_clear(world, other, cfg_.situation) ||
-                     (!approaching && left_behind(world, other, cfg_.situation.d_ofs_m(world.own, other)));
+                     (!approaching && left_behind(world, other, cfg_.situation.d_ofs_m(world.own, other)) &&
+                      !(by_manoeuvre(s) && closes_on_passage(world, other)));
   // One manoeuvre: it lasts until past and clear; ended when the range
   // first opened, own steered back at once and the action began again.
   if (by_manoeuvre(s)) return clear;

@@ -173,7 +173,16 @@ class Rule17StandOn : public LastMomentRule {
   // True when `s` is acted on by the rule-8 manoeuvre (a 17(a)(ii) action
   // with `manoeuvre` set), false for the alg. 7 lines.
   bool by_manoeuvre(const Situation& s) const override;
+  // A 17(a)(ii) action (by_manoeuvre) lasts until past and clear; "left
+  // behind" (the range no longer closes with own ahead of her) ends it only
+  // when the range would not close again with own back on the course to its
+  // next target: turned away from a faster ship coming up from astern, the
+  // range stops closing for a while, and ending then brought own back
+  // towards her and 17(b) on and off every few seconds.
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
+  // True when own, at its present speed on the course to its next target,
+  // would close the range to `other` again.
+  static bool closes_on_passage(const WorldView& world, const ShipSnapshot& other);
   // Rule17State::alg7_case receives the alg. 7 case (1..6) used this cycle.
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                BehaviorData& data) const override;

@@ -86,6 +86,30 @@ TEST_CASE("Rule 17 end: the range opens (alg. 7 lines), past and clear (one mano
   }
 }
 
+TEST_CASE("Rule 17 end: a 17(a)(ii) turn away from a faster ship astern is not 'left behind'", "[rule17]") {
+  // Own (10 m/s) has turned 30 deg away from a ship coming up from astern
+  // at 15 m/s on own's old track; she is 164 m off on the quarter, own
+  // ahead of her by more than d_ofs, and the range has stopped closing.
+  const ShipSnapshot own = ship("own", 0, 0, 30.0 * kPi / 180.0, 10.0);
+  const ShipSnapshot other = ship("other", -100, -130, 0.0, 15.0);
+  Situation s;
+  s.rule = "rule17";
+  set_rule_state(s, Rule17State{Rule17State::Start::not_acting});
+  REQUIRE_FALSE(is_approaching(own, other));
+  SECTION("back on the course to its goal (east) the range would close again: the action goes on") {
+    TestWorld w(own, {other});
+    w.goal(3000, 0);
+    CHECK(Rule17StandOn::closes_on_passage(w.view, w.other()));
+    CHECK_FALSE(Rule17StandOn().end(w.view, w.other(), s));
+  }
+  SECTION("its goal along the present heading: she is left behind, the action ends") {
+    TestWorld w(own, {other});
+    w.goal(2598, 1500);
+    CHECK_FALSE(Rule17StandOn::closes_on_passage(w.view, w.other()));
+    CHECK(Rule17StandOn().end(w.view, w.other(), s));
+  }
+}
+
 TEST_CASE("Rule 17(a)(ii): the give-way ship is not acting", "[rule17]") {
   // 150 m ships at 10 kn, omega 0.01 rad/s; the other crosses from port on a
   // collision course. d_cpa_max = 1 NM (deep-sea floor): her act time is
