@@ -324,15 +324,29 @@ Rule08Manoeuvre::LegChoice Rule08Manoeuvre::search_legs(const WorldView& world,
   // little better.
   q.v_cruise_mps = v_cruise * ratio;
   std::vector<std::pair<const Candidate*, LegPrediction>> legs;
+  // Every candidate is predicted: the cheapest leg that passes everyone at
+  // d_pass is taken unless it holds own off its course much longer than
+  // another that does (hold_ratio): a small alteration onto a course
+  // nearly parallel to a crossing ship of about own's speed passes her
+  // wide, but the geometry hardly changes and own runs beside her for
+  // most of the prediction, far off its passage.
+  const double omega = std::max(own_class_or_default(world).omega_max_radps, tol::kRateFloor_radps);
+  const auto hold_s = [](const LegPrediction& p) { return p.t_resume_s >= 0.0 ? p.t_resume_s : p.t_open_s; };
+  double quickest_s = std::numeric_limits<double>::infinity();
   for (const Candidate& c : cands) {
     q.course_rad = q.base_course_rad + c.alteration;
     q.resume = true;
     q.resume_m = resume_distances(world, demands, c.alteration, q.v_cruise_mps);
     LegPrediction p = predict_leg(world, demands, q, cfg_);
     if (!p.in_route) continue;
-    if (p.score >= 1.0 && p.opens)
-      return LegChoice{true, true, c.alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens};
+    if (p.score >= 1.0 && p.opens) quickest_s = std::min(quickest_s, hold_s(p));
     legs.emplace_back(&c, std::move(p));
+  }
+  for (const auto& [c, p] : legs) {
+    // The slack of one turn out and back through the alteration at full rate.
+    const double allowed_s = cfg_.hold_ratio * quickest_s + 2.0 * std::abs(c->alteration) / omega;
+    if (p.score >= 1.0 && p.opens && hold_s(p) <= allowed_s)
+      return LegChoice{true, true, c->alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens};
   }
   // Legs on which the ranges open rank first: one that only runs
   // alongside (never opens) is taken when nothing else is left.

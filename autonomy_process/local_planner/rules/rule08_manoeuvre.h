@@ -115,6 +115,13 @@ struct Rule08Config {
   // 8(b): no succession of alterations; the present leg, still good
   // enough, is kept rather than swapped for a smaller one).
   double change_penalty = 1.5;
+  // [-] [1, 100] the cheapest leg that passes every demand at d_pass is
+  // taken unless it holds own off its course (until it turns back, or the
+  // ranges open) longer than this many times the quickest such leg, plus a
+  // turn out and back through its alteration: 2. Onto a course 5-10 deg off
+  // that of a crossing ship of about own's speed, own ran beside her for
+  // 300-1700 s while a larger alteration let her pass in a fraction of it.
+  double hold_ratio = 2.0;
 
   // Each field once more with its key, range, unit and doc (the default is
   // its initializer): autonomy_process/planner_params.h.
@@ -138,6 +145,10 @@ struct Rule08Config {
     v(change_penalty, "rule08.change_penalty", 0.0, 10.0, "-",
       "re-planning during a manoeuvre: a leg whose alteration differs from the present one by d costs penalty x"
       " d more (rule 8(b): no succession of alterations)");
+    v(hold_ratio, "rule08.hold_ratio", 1.0, 100.0, "-",
+      "the cheapest leg passing every give-way ship at d_pass is not taken if it keeps own off its course more "
+      "than this many times as long as the quickest such leg (plus a turn out and back through its alteration):"
+      " a course nearly parallel to a crossing ship of own's speed runs beside her");
     v(attract_strength_lengths, "rule08.attract_strength_lengths", 0.0, 100.0, "ship lengths",
       "|c| of the directed line along the manoeuvre's course");
   }

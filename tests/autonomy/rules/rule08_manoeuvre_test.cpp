@@ -227,3 +227,39 @@ TEST_CASE("Rule 8: back on a base course that passes clear resolves the encounte
   CHECK(p.min_distance_m[0] >= 300.0 - 30.0 - 1.0);
   CHECK(p.min_distance_m[0] < 1000.0);
 }
+
+TEST_CASE("Rule 8: no small alteration that runs beside a crossing ship for most of the prediction",
+          "[rule08]") {
+  // The stand-on ship's 17(a)(ii) action (to starboard only) for a ship
+  // crossing from abeam to port, 15 % faster, on a course 35 deg to
+  // starboard of own's: 35-40 deg to starboard puts own nearly parallel to
+  // her; she passes wide but the geometry hardly changes.
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 0, 250, -35.0 * kPi / 180.0, 11.5)});
+  w.goal(3000, 0);
+  const std::vector<ManoeuvreDemand> ds = {demand(w.other(), true)};
+  const auto hold = [&](const Rule08Manoeuvre& m) {
+    LegQuery q;
+    q.base_course_rad = 0.0;
+    q.v_cruise_mps = 10.0;
+    q.required_m = {144.0};
+    q.course_rad = m.state().course_rad;
+    q.resume = true;
+    q.resume_m = {144.0 + 100.0 * (1.0 - std::cos(std::min(std::abs(m.state().alteration_rad), 0.5 * kPi)))};
+    const LegPrediction p = predict_leg(w.view, ds, q, m.config());
+    CHECK(p.score >= 1.0);
+    return p.t_resume_s >= 0.0 ? p.t_resume_s : p.t_open_s;
+  };
+  Rule08Config cheapest;
+  cheapest.hold_ratio = 100.0;  // the cheapest leg that passes, however long it holds
+  Rule08Manoeuvre m_cheapest(cheapest), m;
+  BehaviorData d1, d2;
+  m_cheapest.process(w.view, ds, d1);
+  m.process(w.view, ds, d2);
+  REQUIRE(m_cheapest.active());
+  REQUIRE(m.active());
+  INFO("cheapest " << m_cheapest.state().alteration_rad * 180.0 / kPi << " deg, held " << hold(m_cheapest)
+                   << " s; chosen " << m.state().alteration_rad * 180.0 / kPi << " deg, held " << hold(m));
+  CHECK(m.state().alteration_rad < 0.0);  // to starboard
+  CHECK(m.state().alteration_rad < m_cheapest.state().alteration_rad);
+  CHECK(hold(m) < 0.5 * hold(m_cheapest));
+}
