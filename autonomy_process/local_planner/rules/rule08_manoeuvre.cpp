@@ -332,6 +332,9 @@ Rule08Manoeuvre::LegChoice Rule08Manoeuvre::search_legs(const WorldView& world,
   // most of the prediction, far off its passage.
   const double omega = std::max(own_class_or_default(world).omega_max_radps, tol::kRateFloor_radps);
   const auto hold_s = [](const LegPrediction& p) { return p.t_resume_s >= 0.0 ? p.t_resume_s : p.t_open_s; };
+  // The side is the cheapest passing leg's (port_penalty, the rules'
+  // demands): only legs to that side are compared.
+  const Candidate* cheapest = nullptr;
   double quickest_s = std::numeric_limits<double>::infinity();
   for (const Candidate& c : cands) {
     q.course_rad = q.base_course_rad + c.alteration;
@@ -339,10 +342,15 @@ Rule08Manoeuvre::LegChoice Rule08Manoeuvre::search_legs(const WorldView& world,
     q.resume_m = resume_distances(world, demands, c.alteration, q.v_cruise_mps);
     LegPrediction p = predict_leg(world, demands, q, cfg_);
     if (!p.in_route) continue;
-    if (p.score >= 1.0 && p.opens) quickest_s = std::min(quickest_s, hold_s(p));
+    const bool passes = p.score >= 1.0 && p.opens;
+    if (passes && !cheapest) cheapest = &c;
+    if (passes && cheapest->alteration * c.alteration > 0.0) quickest_s = std::min(quickest_s, hold_s(p));
     legs.emplace_back(&c, std::move(p));
   }
+  // The base course passes: it holds own off nothing; kept.
+  if (cheapest && cheapest->alteration == 0.0) quickest_s = std::numeric_limits<double>::infinity();
   for (const auto& [c, p] : legs) {
+    if (cheapest && cheapest->alteration * c->alteration < 0.0) continue;
     // The slack of one turn out and back through the alteration at full rate.
     const double allowed_s = cfg_.hold_ratio * quickest_s + 2.0 * std::abs(c->alteration) / omega;
     if (p.score >= 1.0 && p.opens && hold_s(p) <= allowed_s)
