@@ -98,27 +98,30 @@ void Rule15Crossing::process(const WorldView& world, const ShipSnapshot& other, 
     add_stand_on(tag(), world, other, s, sc, data);
     return;
   }
-  const bool pass_astern = rule15_passes_astern(s);
+  const Rule15State* st = rule_state<Rule15State>(s);
+  add_give_way_astern(tag(), world, other, s, sc, rule15_passes_astern(s), st && st->turn_away, data);
+}
+
+void add_give_way_astern(const char* tag, const WorldView& world, const ShipSnapshot& other, const Situation& s,
+                         const SituationConfig& sc, bool pass_astern, bool turn_away, BehaviorData& data) {
   const Vec2 anchor = side_anchor(s, world.own, other, sc);
   const std::optional<Vec2> x_aux =
       pass_astern ? crossing_helper_point(world.own, other, anchor, start_heading(s, world.own)) : std::nullopt;
-  const Rule15State* st = rule_state<Rule15State>(s);
-  const bool turn_away = st && st->turn_away;
   if (!x_aux && !turn_away) {
-    add_give_way(tag(), world, other, s, sc, data);
+    add_give_way(tag, world, other, s, sc, data);
     return;
   }
   // Turning away to port: the give-way line over her and, while it lies
   // ahead, her track ahead of her; no fence to starboard.
-  if (turn_away) data.add(give_way_line(tag(), world, other, sc));
+  if (turn_away) data.add(give_way_line(tag, world, other, sc));
   if (!x_aux) return;
   // Fig. 4.27a: the first line keeps own off the water to port of its track
   // up to where the other will cross, the second lies on the other's track
   // ahead of it. Together they leave the way open only astern of the other.
-  if (!turn_away) data.add(side_line(tag(), world, other, *x_aux, anchor, sc));
+  if (!turn_away) data.add(side_line(tag, world, other, *x_aux, anchor, sc));
   PotentialSource track;
   track.kind = SourceKind::line;
-  track.origin = tag();
+  track.origin = tag;
   track.other_ship = other.name;
   track.strength_m = sc.give_way_range_m(world, other);
   track.points_m = {other.position_m, *x_aux};

@@ -98,6 +98,15 @@ struct Rule15State {
 // True for a give-way situation that passes astern (Rule15State).
 bool rule15_passes_astern(const Situation& s);
 
+// The give-way fields of a crossing (see the file comment): with
+// pass_astern the fences of fig. 4.27a that leave the way open only astern
+// of the other (turn_away: her give-way line and her track ahead, no
+// port-offset line); else, or when her track does not cross ahead of both,
+// the generic give-way (add_give_way()). Rule 18 uses the same for a ship
+// forward of own's starboard beam.
+void add_give_way_astern(const char* tag, const WorldView& world, const ShipSnapshot& other, const Situation& s,
+                         const SituationConfig& sc, bool pass_astern, bool turn_away, BehaviorData& data);
+
 // An encounter rule (rule_module.h EncounterRule).
 class Rule15Crossing : public EncounterRule {
  public:

@@ -1,12 +1,17 @@
 #include "autonomy_process/local_planner/rules/rule18_responsibilities.h"
 
 #include "autonomy_process/local_planner/rules/rule10_tsa.h"
+#include "autonomy_process/local_planner/rules/rule13_overtaking.h"
+#include "autonomy_process/local_planner/rules/rule15_crossing.h"
 #include "autonomy_process/planner_params.h"
 
 namespace helmsman {
 
 Rule18Config Rule18Config::from_params(const std::map<std::string, double>& p) {
-  return read_params<Rule18Config>(p);
+  Rule18Config c = read_params<Rule18Config>(p);
+  c.phi_threshold_rad = read_params<Rule15Config>(p).phi_threshold_rad;  // declared by Rule15Config
+  c.abaft_beam_rad = read_params<Rule13Config>(p).abaft_beam_rad;        // declared by Rule13Config
+  return c;
 }
 
 bool gives_way_to(VesselType a, VesselType b) {
@@ -39,8 +44,27 @@ std::optional<Situation> Rule18Responsibilities::start(const WorldView& world, c
       (other.type == VesselType::sailing || other.type == VesselType::fishing) &&
       (in_narrow_channel(world, cfg_.narrow) || following_tsa_lane(world, cfg_.lane_angle_rad)))
     own_gives_way = false;
-  return make_situation(tag(), world, other, role_against(own_gives_way, other, cfg_.situation), e,
-                        cfg_.situation);
+  Situation s =
+      make_situation(tag(), world, other, role_against(own_gives_way, other, cfg_.situation), e, cfg_.situation);
+  // Crossing from forward of the starboard beam (the side the fields'
+  // starboard bias fences, add_give_way()) and under way: she crosses ahead
+  // of own's track, pass astern of her.
+  const CrossingGeometry g = crossing_geometry(own, other, cfg_.phi_threshold_rad, cfg_.abaft_beam_rad);
+  const bool forward = relative_bearing_rad(own, other) > -0.5 * kPi;
+  const bool moving = std::abs(other.speed_mps) >= cfg_.situation.v_stopped_mps;
+  set_rule_state(s, Rule18State{s.role == Role::give_way && moving && g.crossing && g.other_on_starboard && forward});
+  return s;
+}
+
+PassingDemand Rule18Responsibilities::passing_demand(const WorldView&, const ShipSnapshot&,
+                                                     const Situation& s) const {
+  PassingDemand d;
+  const Rule18State* st = rule_state<Rule18State>(s);
+  if (s.role == Role::give_way && st && st->pass_astern) {
+    d.starboard_only = true;
+    d.pass_astern = true;
+  }
+  return d;
 }
 
 bool Rule18Responsibilities::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
@@ -49,8 +73,10 @@ bool Rule18Responsibilities::end(const WorldView& world, const ShipSnapshot& oth
 
 void Rule18Responsibilities::process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                                      BehaviorData& data) const {
-  if (s.role == Role::give_way) add_give_way(tag(), world, other, s, cfg_.situation, data);
-  else add_stand_on(tag(), world, other, s, cfg_.situation, data);
+  if (s.role == Role::give_way) {
+    const Rule18State* st = rule_state<Rule18State>(s);
+    add_give_way_astern(tag(), world, other, s, cfg_.situation, st && st->pass_astern, false, data);
+  } else add_stand_on(tag(), world, other, s, cfg_.situation, data);
 }
 
 }  // namespace helmsman

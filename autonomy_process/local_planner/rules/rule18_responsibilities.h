@@ -18,6 +18,17 @@
 // 10(i,j)). Rule 13 precedes this rule in the tracker.
 // End: common end. Processing as rule 12: give way -> movable line over the
 // other (+ starboard bias); stand on -> directed line along own heading.
+// Passing demand of the give-way manoeuvre (rule 8): with the other forward
+// of own's starboard beam at the start, under way and crossing (rule 15's
+// geometry: outside the head-on cone, neither abaft the other's beam), alter to starboard
+// and pass astern of her, as rule 15(a) asks of a power-driven pair: the
+// fields say the same, and a port leg (running parallel to her course, the
+// cheapest by cost when she converges at a fine angle) fought them and was
+// replaced mid-manoeuvre by a starboard one. The fields are then rule 15's
+// pass-astern fences (fig. 4.27a, add_give_way_astern()): the starboard
+// bias line from her to own's port side lay along the track of a large
+// starboard alteration, and own stopped inside its reach. Else no side is
+// prescribed (starboard preferred) and the fields are rule 12's.
 //
 // Config (keys "rule18.*", "rule09.*" for the channel test, "situation.*"):
 //   lane_priority [0/1]: default 1.
@@ -35,6 +46,11 @@ struct Rule18Config {
   ChannelConfig narrow;         // narrow-channel test of rule 9 (channel_geometry.h)
   bool lane_priority = true;    // [0/1]
   double lane_angle_rad = 0.7854;  // [rad] [0, 1.5708]
+  // The crossing test of the pass-astern demand (crossing_geometry()), read
+  // from the keys that declare them: rule15.phi_threshold_rad (head-on
+  // cone) and rule13.abaft_beam_rad.
+  double phi_threshold_rad = 0.2618;  // [rad] [0, 1]
+  double abaft_beam_rad = 0.3927;     // [rad] [0, 1.5708]
 
   // Each field once more with its key, range, unit and doc (the default is
   // its initializer): autonomy_process/planner_params.h.
@@ -51,6 +67,13 @@ struct Rule18Config {
   static Rule18Config from_params(const std::map<std::string, double>& params);
 };
 
+// What a rule-18 situation keeps: true when own gives way to a ship that was
+// forward of its starboard beam, under way and crossing at the start (see
+// above).
+struct Rule18State {
+  bool pass_astern = false;
+};
+
 // Table 2.1 (+ rule 18(d)): true when a vessel of type `a` keeps out of the
 // way of one of type `b`. False for equal types.
 bool gives_way_to(VesselType a, VesselType b);
@@ -65,6 +88,8 @@ class Rule18Responsibilities : public EncounterRule {
   bool end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const override;
   void process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                BehaviorData& data) const override;
+  PassingDemand passing_demand(const WorldView& world, const ShipSnapshot& other,
+                               const Situation& s) const override;
   const Rule18Config& config() const { return cfg_; }
 
  private:

@@ -1,4 +1,5 @@
 #include "autonomy_process/local_planner/rules/rule18_responsibilities.h"
+#include "autonomy_process/local_planner/rules/rule08_manoeuvre.h"
 #include "rule_test_world.h"
 
 #include <catch2/catch.hpp>
@@ -137,5 +138,49 @@ TEST_CASE("Rule 18 give-way processing alters to starboard", "[rule18]") {
     const PassingDemand pd = r.passing_demand(w.view, w.other(), *s);
     CHECK_FALSE(pd.starboard_only);
     CHECK_FALSE(pd.pass_astern);
+  }
+}
+
+TEST_CASE("Rule 18 give way to a vessel crossing from the starboard bow: starboard, astern of her", "[rule18]") {
+  // A restricted vessel 62 deg on the starboard bow, on a course 30 deg to
+  // port of own's at 0.87 x own's speed: she crosses ahead at a fine angle,
+  // closing at 5 m/s (40 m ships, d_cpa_max 240 m: the thesis-scale sweep
+  // case at its start). Running parallel to her (a 30 deg port turn) was the
+  // cheapest leg; the seamanlike answer is a large turn to starboard that
+  // passes astern of her, as rule 15 asks of two power-driven vessels.
+  const Rule18Responsibilities r;
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0, VesselType::power_driven, 40.0, 10.0),
+              {ship("ram", 253, -468, deg(30.0), 8.66, VesselType::restricted, 40.0, 10.0)});
+  auto s = r.start(w.view, w.other());
+  REQUIRE(s);
+  REQUIRE(s->role == Role::give_way);
+  const PassingDemand pd = r.passing_demand(w.view, w.other(), *s);
+  CHECK(pd.starboard_only);
+  CHECK(pd.pass_astern);
+  SECTION("the manoeuvre: one starboard leg of at least 30 deg") {
+    Rule08Manoeuvre m;
+    ManoeuvreDemand d;
+    d.other = &w.other();
+    d.passing = pd;
+    BehaviorData data;
+    m.process(w.view, {d}, data);
+    CHECK(m.state().phase == ManoeuvrePhase::alter);
+    CHECK(m.state().alteration_rad <= -deg(30.0) + 1e-6);
+  }
+  SECTION("the fields: the crossing fences, no port-side line from her (it lay along the starboard leg)") {
+    BehaviorData d;
+    r.process(w.view, w.other(), *s, d);
+    REQUIRE(d.sources.size() == 2);
+    // From own's port offset to where she crosses, and along her track ahead.
+    CHECK(d.sources[1].points_m[0] == w.other().position_m);
+    CHECK(d.sources[0].points_m[0] != w.other().position_m);
+  }
+  SECTION("the same ship dead ahead on the reciprocal course: no side prescribed (not a crossing)") {
+    TestWorld h(ship("own", 0, 0, 0.0, 10.0), {ship("ram", 800, -1, kPi, 5.0, VesselType::restricted)});
+    auto sh = r.start(h.view, h.other());
+    REQUIRE(sh);
+    const PassingDemand ph = r.passing_demand(h.view, h.other(), *sh);
+    CHECK_FALSE(ph.starboard_only);
+    CHECK_FALSE(ph.pass_astern);
   }
 }
