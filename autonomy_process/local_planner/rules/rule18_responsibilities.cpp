@@ -4,6 +4,7 @@
 #include "autonomy_process/local_planner/rules/rule13_overtaking.h"
 #include "autonomy_process/local_planner/rules/rule15_crossing.h"
 #include "autonomy_process/planner_params.h"
+#include "autonomy_process/local_planner/rules/rule19_restricted_visibility.h"
 
 namespace helmsman {
 
@@ -11,6 +12,7 @@ Rule18Config Rule18Config::from_params(const std::map<std::string, double>& p) {
   Rule18Config c = read_params<Rule18Config>(p);
   c.phi_threshold_rad = read_params<Rule15Config>(p).phi_threshold_rad;  // declared by Rule15Config
   c.abaft_beam_rad = read_params<Rule13Config>(p).abaft_beam_rad;        // declared by Rule13Config
+  c.abeam_sector_rad = read_params<Rule19Config>(p).abeam_sector_rad;    // declared by Rule19Config
   return c;
 }
 
@@ -46,13 +48,21 @@ std::optional<Situation> Rule18Responsibilities::start(const WorldView& world, c
     own_gives_way = false;
   Situation s =
       make_situation(tag(), world, other, role_against(own_gives_way, other, cfg_.situation), e, cfg_.situation);
-  // Crossing from forward of the starboard beam (the side the fields'
-  // starboard bias fences, add_give_way()) and under way: she crosses ahead
-  // of own's track, pass astern of her.
+  // Crossing from forward of the beam and under way: she crosses ahead of
+  // own's track, pass astern of her; from the starboard side (the side the
+  // fields' starboard bias fences, add_give_way()) by a starboard turn.
   const CrossingGeometry g = crossing_geometry(own, other, cfg_.phi_threshold_rad, cfg_.abaft_beam_rad);
-  const bool forward = relative_bearing_rad(own, other) > -0.5 * kPi;
+  const bool forward = std::abs(relative_bearing_rad(own, other)) < 0.5 * kPi;
   const bool moving = std::abs(other.speed_mps) >= cfg_.situation.v_stopped_mps;
-  set_rule_state(s, Rule18State{s.role == Role::give_way && moving && g.crossing && g.other_on_starboard && forward});
+  // From port only when she converges, her course at most abeam_sector
+  // more than 90 deg off own's (at right angles or going own's way: a
+  // starboard leg ran alongside her and then crossed ahead); one coming
+  // from ahead on the port bow is passed port to port.
+  const bool converging =
+      std::abs(normalize_angle(other.heading_rad - own.heading_rad)) <= 0.5 * kPi + cfg_.abeam_sector_rad;
+  const bool astern = s.role == Role::give_way && moving && g.crossing && forward &&
+                      (g.other_on_starboard || converging);
+  set_rule_state(s, Rule18State{astern, astern && g.other_on_starboard});
   return s;
 }
 
@@ -60,9 +70,9 @@ PassingDemand Rule18Responsibilities::passing_demand(const WorldView&, const Shi
                                                      const Situation& s) const {
   PassingDemand d;
   const Rule18State* st = rule_state<Rule18State>(s);
-  if (s.role == Role::give_way && st && st->pass_astern) {
-    d.starboard_only = true;
-    d.pass_astern = true;
+  if (s.role == Role::give_way && st) {
+    d.starboard_only = st->starboard;
+    d.pass_astern = st->pass_astern;
   }
   return d;
 }
@@ -75,7 +85,11 @@ void Rule18Responsibilities::process(const WorldView& world, const ShipSnapshot&
                                      BehaviorData& data) const {
   if (s.role == Role::give_way) {
     const Rule18State* st = rule_state<Rule18State>(s);
-    add_give_way_astern(tag(), world, other, s, cfg_.situation, st && st->pass_astern, false, data);
+    // Crossing from port: passing astern of her leaves her to starboard, so
+    // no starboard-bias fence to own's port side (it fought the port leg of
+    // the manoeuvre and the heading snaked): her give-way line alone.
+    if (st && st->pass_astern && !st->starboard) data.add(give_way_line(tag(), world, other, cfg_.situation));
+    else add_give_way_astern(tag(), world, other, s, cfg_.situation, st && st->starboard, false, data);
   } else add_stand_on(tag(), world, other, s, cfg_.situation, data);
 }
 

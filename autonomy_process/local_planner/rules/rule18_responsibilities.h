@@ -20,15 +20,22 @@
 // other (+ starboard bias); stand on -> directed line along own heading.
 // Passing demand of the give-way manoeuvre (rule 8): with the other forward
 // of own's starboard beam at the start, under way and crossing (rule 15's
-// geometry: outside the head-on cone, neither abaft the other's beam), alter to starboard
-// and pass astern of her, as rule 15(a) asks of a power-driven pair: the
-// fields say the same, and a port leg (running parallel to her course, the
-// cheapest by cost when she converges at a fine angle) fought them and was
-// replaced mid-manoeuvre by a starboard one. The fields are then rule 15's
-// pass-astern fences (fig. 4.27a, add_give_way_astern()): the starboard
-// bias line from her to own's port side lay along the track of a large
-// starboard alteration, and own stopped inside its reach. Else no side is
-// prescribed (starboard preferred) and the fields are rule 12's.
+// geometry: outside the head-on cone, neither abaft the other's beam),
+// alter to starboard and pass astern of her, as rule 15(a) asks of a
+// power-driven pair: the fields say the same, and a port leg (running
+// parallel to her course, the cheapest by cost when she converges at a
+// fine angle) fought them and was replaced mid-manoeuvre by a starboard
+// one. The fields are then rule 15's pass-astern fences (fig. 4.27a,
+// add_give_way_astern()): the starboard bias line from her to own's port
+// side lay along the track of a large starboard alteration, and own
+// stopped inside its reach. Forward of the port beam, crossing and
+// converging (her course at most 90 deg + rule19.abeam_sector_rad off
+// own's): pass astern of her too, either side. A starboard leg ran
+// alongside her (own 25 km beside a restricted vessel at sea scale) and
+// crossed ahead of her on resuming; passing astern of her leaves her to
+// starboard, so the fields are her give-way line alone, without the bias
+// fence to own's port side (it fought the port leg: snaking). Else no side
+// is prescribed (starboard preferred) and the fields are rule 12's.
 //
 // Config (keys "rule18.*", "rule09.*" for the channel test, "situation.*"):
 //   lane_priority [0/1]: default 1.
@@ -48,9 +55,11 @@ struct Rule18Config {
   double lane_angle_rad = 0.7854;  // [rad] [0, 1.5708]
   // The crossing test of the pass-astern demand (crossing_geometry()), read
   // from the keys that declare them: rule15.phi_threshold_rad (head-on
-  // cone) and rule13.abaft_beam_rad.
+  // cone), rule13.abaft_beam_rad, and rule19.abeam_sector_rad (a course
+  // "at right angles" to own's, for a ship converging from port).
   double phi_threshold_rad = 0.2618;  // [rad] [0, 1]
   double abaft_beam_rad = 0.3927;     // [rad] [0, 1.5708]
+  double abeam_sector_rad = 0.1745;   // [rad] [0, 0.7854]
 
   // Each field once more with its key, range, unit and doc (the default is
   // its initializer): autonomy_process/planner_params.h.
@@ -67,11 +76,11 @@ struct Rule18Config {
   static Rule18Config from_params(const std::map<std::string, double>& params);
 };
 
-// What a rule-18 situation keeps: true when own gives way to a ship that was
-// forward of its starboard beam, under way and crossing at the start (see
-// above).
+// What a rule-18 situation keeps: the passing demand fixed at its start
+// (see above).
 struct Rule18State {
-  bool pass_astern = false;
+  bool pass_astern = false;  // crossing from forward of the beam: never cross ahead of her
+  bool starboard = false;    // ... from the starboard side: starboard only, rule 15's fences
 };
 
 // Table 2.1 (+ rule 18(d)): true when a vessel of type `a` keeps out of the

@@ -184,3 +184,43 @@ TEST_CASE("Rule 18 give way to a vessel crossing from the starboard bow: starboa
     CHECK_FALSE(ph.pass_astern);
   }
 }
+
+TEST_CASE("Rule 18 give way to a vessel converging from the port bow: pass astern of her", "[rule18]") {
+  // A fishing vessel 66 deg on the port bow, on a course 30 deg to starboard
+  // of own's at 0.87 x own's speed (40 m ships, the thesis-scale sweep case
+  // at its start). A 30 deg starboard leg ran parallel to her, then crossed
+  // ahead of her when it resumed its course, 750 m off track.
+  const Rule18Responsibilities r;
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0, VesselType::power_driven, 40.0, 10.0),
+              {ship("fisher", 168, 379, -deg(30.0), 8.66, VesselType::fishing, 40.0, 10.0)});
+  auto s = r.start(w.view, w.other());
+  REQUIRE(s);
+  REQUIRE(s->role == Role::give_way);
+  const PassingDemand pd = r.passing_demand(w.view, w.other(), *s);
+  CHECK(pd.pass_astern);
+  CHECK_FALSE(pd.starboard_only);
+  // Her give-way line alone: no fence to own's port side against passing
+  // astern of her.
+  BehaviorData d;
+  r.process(w.view, w.other(), *s, d);
+  REQUIRE(d.sources.size() == 1);
+  CHECK(body_force(d.sources, w.view.own, ahead_of(w.view.own, 10.0) + Vec2(0.0, 20.0)).norm() ==
+        Approx(0.0).margin(1e-9));
+  // The manoeuvre's leg, turned back as planned, never crosses ahead of her.
+  Rule08Manoeuvre m;
+  ManoeuvreDemand md;
+  md.other = &w.other();
+  md.passing = pd;
+  BehaviorData data;
+  m.process(w.view, {md}, data);
+  REQUIRE(m.state().phase == ManoeuvrePhase::alter);
+  CHECK(std::abs(m.state().alteration_rad) >= deg(30.0) - 1e-6);
+  LegQuery q;
+  q.course_rad = m.state().course_rad;
+  q.base_course_rad = m.state().base_course_rad;
+  q.v_cruise_mps = 10.0;
+  q.required_m = {288.0};
+  q.resume = true;
+  q.resume_m = {288.0};
+  CHECK_FALSE(predict_leg(w.view, {md}, q, m.config()).crossed_ahead[0]);
+}
