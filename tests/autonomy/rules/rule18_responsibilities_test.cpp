@@ -141,6 +141,18 @@ TEST_CASE("Rule 18 give-way processing alters to starboard", "[rule18]") {
   }
 }
 
+namespace {
+// The rule-8 manoeuvre's first cycle for the world's other ship with demand pd.
+ManoeuvreDemand first_leg(Rule08Manoeuvre& m, const TestWorld& w, const PassingDemand& pd) {
+  ManoeuvreDemand d;
+  d.other = &w.other();
+  d.passing = pd;
+  BehaviorData data;
+  m.process(w.view, {d}, data);
+  return d;
+}
+}  // namespace
+
 TEST_CASE("Rule 18 give way to a vessel crossing from the starboard bow: starboard, astern of her", "[rule18]") {
   // A restricted vessel 62 deg on the starboard bow, on a course 30 deg to
   // port of own's at 0.87 x own's speed: she crosses ahead at a fine angle,
@@ -159,11 +171,7 @@ TEST_CASE("Rule 18 give way to a vessel crossing from the starboard bow: starboa
   CHECK(pd.pass_astern);
   SECTION("the manoeuvre: one starboard leg of at least 30 deg") {
     Rule08Manoeuvre m;
-    ManoeuvreDemand d;
-    d.other = &w.other();
-    d.passing = pd;
-    BehaviorData data;
-    m.process(w.view, {d}, data);
+    first_leg(m, w, pd);
     CHECK(m.state().phase == ManoeuvrePhase::alter);
     CHECK(m.state().alteration_rad <= -deg(30.0) + 1e-6);
   }
@@ -208,11 +216,7 @@ TEST_CASE("Rule 18 give way to a vessel converging from the port bow: pass aster
         Approx(0.0).margin(1e-9));
   // The manoeuvre's leg, turned back as planned, never crosses ahead of her.
   Rule08Manoeuvre m;
-  ManoeuvreDemand md;
-  md.other = &w.other();
-  md.passing = pd;
-  BehaviorData data;
-  m.process(w.view, {md}, data);
+  const ManoeuvreDemand md = first_leg(m, w, pd);
   REQUIRE(m.state().phase == ManoeuvrePhase::alter);
   CHECK(std::abs(m.state().alteration_rad) >= deg(30.0) - 1e-6);
   LegQuery q;
