@@ -30,6 +30,12 @@ struct Situation {
   // hand-made situation: then own's present pose counts.
   std::optional<Vec2> side_anchor_m;
   std::optional<double> start_course_rad;
+  // [m] Closest range between the centres since the situation began (the
+  // "CPA achieved"): make_situation() starts it at the range then, the
+  // situation tracker lowers it every cycle before the end tests. Infinite
+  // for a hand-made situation (no history: past_and_clear then asks only
+  // for the passing distance).
+  double min_range_m = std::numeric_limits<double>::infinity();
   // What the rule that owns the situation keeps between cycles: one struct
   // per rule, declared in its header (e.g. Rule15State), read and written
   // with rule_state<T>() / set_rule_state() (rule_module.h). Empty when the

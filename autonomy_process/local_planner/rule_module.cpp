@@ -110,18 +110,6 @@ bool left_behind(const WorldView& world, const ShipSnapshot& other, double d_ofs
   return away.dot(to_tgt / n) >= d_ofs_m;
 }
 
-namespace {
-
-// True when a ship moving with v_own from own's position never comes closer
-// to `other` than limit_m (present motion of the other).
-bool clear_with(const ShipSnapshot& own, const Vec2& v_own, const ShipSnapshot& other, double limit_m) {
-  const Cpa c = compute_cpa(own.position_m, v_own, other.position_m, other.velocity_mps());
-  if (c.t_cpa_s <= 0.0) return (own.position_m - other.position_m).norm() >= limit_m;
-  return c.d_cpa_m >= limit_m;
-}
-
-}  // namespace
-
 std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig& cfg) {
   const std::optional<Vec2> tgt = next_target(world);
   if (!tgt) return std::nullopt;
@@ -134,56 +122,90 @@ std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig
 
 namespace {
 
-// Like clear_with, but own first turns at omega_max from its heading to the
-// course of v_own (as the combiner will steer it, within the ship's
+// The closest range to `other` (present motion) of a ship that, from own's
+// position, first turns at omega_max from its heading to the course of
+// v_own (as the combiner will steer it, within the ship's
 // manoeuvrability), then runs straight: the turn of a 150 m ship through
 // 90 deg takes 157 s and carries it 800 m on, which an instant course change
 // leaves out (the situation ended, the turn brought the other within
-// d_cpa_max again, and it started anew).
-bool clear_after_turn(const WorldView& world, const Vec2& v_own, const ShipSnapshot& other, double limit_m) {
+// d_cpa_max again, and it started anew). The range now when it only opens.
+// turn_speed_mps: own's speed through the turn (the combiner may slow down
+// to turn tighter), v_own's after it.
+double closest_after_turn(const WorldView& world, const Vec2& v_own, const ShipSnapshot& other,
+                          double turn_speed_mps) {
   const ShipSnapshot& own = world.own;
   const double omega = own_class_or_default(world).omega_max_radps;
   const double speed = v_own.norm();
+  const double turn_speed = std::min(speed, std::max(turn_speed_mps, 0.0));
   const double course = std::atan2(v_own.y(), v_own.x());
-  if (!(omega > tol::kRateFloor_radps) || !(speed > tol::kSpeedZero_mps)) return clear_with(own, v_own, other, limit_m);
-  const double dt = std::clamp(0.1 / omega, 0.25, 2.0);
   Vec2 p = own.position_m;
   Vec2 q = other.position_m;
   const Vec2 vq = other.velocity_mps();
+  double closest = (p - q).norm();
   double psi = own.heading_rad;
-  for (int i = 0; i < 4000; ++i) {
-    const double left = normalize_angle(course - psi);
-    if (std::abs(left) < tol::kTurnDone_rad) break;
-    const double turn = std::clamp(left, -omega * dt, omega * dt);
-    p += heading_vector(psi + 0.5 * turn) * (speed * dt);
-    q += vq * dt;
-    psi = normalize_angle(psi + turn);
-    if ((p - q).norm() < limit_m) return false;
+  if (omega > tol::kRateFloor_radps && turn_speed > tol::kSpeedZero_mps) {
+    const double dt = std::clamp(0.1 / omega, 0.25, 2.0);
+    for (int i = 0; i < 4000; ++i) {
+      const double left = normalize_angle(course - psi);
+      if (std::abs(left) < tol::kTurnDone_rad) break;
+      const double turn = std::clamp(left, -omega * dt, omega * dt);
+      p += heading_vector(psi + 0.5 * turn) * (turn_speed * dt);
+      q += vq * dt;
+      psi = normalize_angle(psi + turn);
+      closest = std::min(closest, (p - q).norm());
+    }
+  } else {
+    psi = course;
   }
   const Cpa c = compute_cpa(p, heading_vector(psi) * speed, q, vq);
-  if (c.t_cpa_s <= 0.0) return (p - q).norm() >= limit_m;
-  return c.d_cpa_m >= limit_m;
+  return c.t_cpa_s <= 0.0 ? std::min(closest, (p - q).norm()) : std::min(closest, c.d_cpa_m);
 }
 
 }  // namespace
 
-bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
-  return past_and_clear(world, other, cfg, cfg.d_pass_m(world, other));
+bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Situation& s,
+                    const SituationConfig& cfg) {
+  return past_and_clear(world, other, s, cfg, cfg.d_pass_m(world, other));
 }
 
-bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m) {
+bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Situation& s,
+                    const SituationConfig& cfg, double limit_m) {
   const ShipSnapshot& own = world.own;
   if (is_approaching(own, other)) return false;
-  if ((other.position_m - own.position_m).norm() < limit_m) return false;
+  const double range = (other.position_m - own.position_m).norm();
+  if (range < limit_m) return false;
   // The combiner steers for the target once the situation is gone, at about
   // its cruise speed: that course, reached at own's turn rate, must be clear
-  // as well, else the situation would just start again.
-  const std::optional<Vec2> v = reaim_velocity(world, cfg);
-  return !v || clear_after_turn(world, *v, other, limit_m);
+  // as well, else the situation would just start again. Nor may it close on
+  // her below the CPA already achieved (while she is near): the closest
+  // approach must stay behind own, not come after the turn back.
+  double need_m = limit_m;
+  if (std::isfinite(s.min_range_m) && range < cfg.end_return_far_ratio * limit_m)
+    need_m = std::max(need_m, (1.0 + cfg.end_return_margin) * s.min_range_m);
+  return way_back_passes(world, other, cfg, need_m);
 }
 
-bool common_end(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
-  return left_behind(world, other, cfg.d_ofs_m(world.own, other)) || past_and_clear(world, other, cfg);
+bool way_back_passes(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m) {
+  const std::optional<Vec2> v = reaim_velocity(world, cfg);
+  if (!v) return true;
+  // The combiner may take the turn slowly (tighter, she comes on meanwhile):
+  // at the cruise speed and at the slowest speed it steers back with.
+  const double v_slow = cfg.reaim_speed_ratio * own_class_or_default(world).v_max_mps;
+  return closest_after_turn(world, *v, other, v->norm()) >= limit_m &&
+         closest_after_turn(world, *v, other, v_slow) >= limit_m;
+}
+
+bool no_new_risk_back(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
+  const double range = (other.position_m - world.own.position_m).norm();
+  if (range >= cfg.end_return_far_ratio * cfg.d_pass_m(world, other)) return true;
+  // Within d_cpa_max already (left behind close by): the way back must only
+  // keep the range opening.
+  return way_back_passes(world, other, cfg, std::min(cfg.d_cpa_max_m(world, other), range));
+}
+
+bool common_end(const WorldView& world, const ShipSnapshot& other, const Situation& s, const SituationConfig& cfg) {
+  return (left_behind(world, other, cfg.d_ofs_m(world.own, other)) && no_new_risk_back(world, other, cfg)) ||
+         past_and_clear(world, other, s, cfg);
 }
 
 double intended_course(const WorldView& world) {
@@ -204,6 +226,7 @@ Situation make_situation(const char* tag, const WorldView& world, const ShipSnap
   s.start_t_s = world.t_s;
   s.t_cpa_s = e.cpa.t_cpa_s;
   s.d_cpa_m = e.cpa.d_cpa_m;
+  s.min_range_m = e.distance_m;
   const double course = intended_course(world);
   const Vec2 a = world.own.position_m + port_vector(course) * cfg.d_side_m(world.own, other);
   s.side_anchor_m = a;

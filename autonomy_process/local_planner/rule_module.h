@@ -105,6 +105,20 @@ struct SituationConfig {
   // for the manoeuvre time of a slow ship: max(v_own, ratio x v_max) (a ship
   // that slowed down will speed up again).
   double reaim_speed_ratio = 0.5;
+  // [-] [0, 1] past and clear, the closest approach already made (rule 8(d),
+  // 17(c)): the way back to the target, turning at omega_max and then
+  // straight, must not bring own closer than (1 + margin) x the CPA achieved
+  // in the situation. Turning back while she is still on own's quarter,
+  // closing, made the real closest approach come after the turn (a turn to
+  // port towards a ship on the port side: 371 m achieved, 269 m on the way
+  // back). The margin is the turn model's error: it turns at the target
+  // speed, the combiner slows down in the turn (at a_min, 10 -> 8 m/s for
+  // the thesis's 40 m craft), which lets her come ~10 % closer.
+  double end_return_margin = 0.1;
+  // [-] [1, 20] ... unless she is at least this many passing distances
+  // d_pass away: then the way back need only keep d_pass (a situation
+  // cannot last for ever, and an achieved CPA far above d_pass asks nothing).
+  double end_return_far_ratio = 3.0;
   // [m/s] [0, 5] another ship slower than this (0.5 kn) is stopped: it cannot
   // keep out of the way, so own gives way instead of standing on.
   double v_stopped_mps = 0.25;
@@ -176,6 +190,11 @@ struct SituationConfig {
     v(reaim_speed_ratio, "situation.reaim_speed_ratio", 0.0, 1.0, "-",
       "speed assumed for the course to the target in the early-end test: max(v_own, ratio v_max), a slowed ship"
       " speeds up again");
+    v(end_return_margin, "situation.end_return_margin", 0.0, 1.0, "-",
+      "past and clear: the way back to the target (turn at omega_max, then straight) passes at least (1 + margin)"
+      " x the CPA achieved, so the closest approach stays the one made (margin: the combiner slows in the turn)");
+    v(end_return_far_ratio, "situation.end_return_far_ratio", 1.0, 20.0, "-",
+      "... unless the other is at least ratio x d_pass away: then the way back need only pass at d_pass");
     v(v_stopped_mps, "situation.v_stopped_mps", 0.0, 5.0, "m/s",
       "another ship slower than this (0.5 kn) is stopped and cannot keep out of the way: own gives way instead "
       "of standing on");
@@ -288,22 +307,43 @@ std::optional<Vec2> next_target(const WorldView& world);
 bool left_behind(const WorldView& world, const ShipSnapshot& other, double d_ofs_m);
 
 // "Past and clear" (SituationConfig::end_clear_ratio): the range is opening
-// (present velocities), the other is at least ratio d_cpa_max away, and a
-// velocity aimed at the next target would not bring own closer than that
-// in the future.
-bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
+// (present velocities), the other is at least d_pass away, and steering for
+// the next target (turn at omega_max, then straight) would not bring own
+// closer than d_pass in the future, nor closer than (1 + end_return_margin)
+// x the situation's CPA achieved (s.min_range_m) while she is within
+// end_return_far_ratio x d_pass: the closest approach is the one already
+// made, own does not turn back towards a ship still closing on its quarter.
+bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Situation& s,
+                    const SituationConfig& cfg);
 // The same for another passing distance limit_m [m] (rule 19: close quarters).
-bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m);
+bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Situation& s,
+                    const SituationConfig& cfg, double limit_m);
+
+// True when steering for the next target (reaim_velocity: turn at
+// omega_max, at that speed and at reaim_speed_ratio v_max, then straight)
+// keeps own at least limit_m [m] from `other` (present motion); true
+// without a target.
+bool way_back_passes(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m);
+// The end of a situation by geometry alone (left behind, rule 13(d) finally
+// past): the way back to the target does not bring own within d_cpa_max of
+// her (closer than now, when she is nearer already), i.e. does not start a
+// new risk of collision with the same ship (it
+// did: overtaking a slow ship converging from port, the turn back crossed
+// her bow, a rule-15 situation began and own acted again). Not asked once
+// she is end_return_far_ratio x d_pass away (a new situation then is a
+// new encounter).
+bool no_new_risk_back(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
 
 // Velocity own would take to steer straight for its next target at
 // max(v_own, reaim_speed_ratio v_max); none without a target (or on it).
 std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig& cfg);
 
-// The end test the rules share: left_behind(d_ofs) or past_and_clear. Never
+// The end test the rules share: left_behind(d_ofs) with no_new_risk_back,
+// or past_and_clear. Never
 // before the closest point of approach: a manoeuvre that ended early would
 // let both ships steer back for their tracks at once, into a new situation
 // (the thesis's snaking).
-bool common_end(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
+bool common_end(const WorldView& world, const ShipSnapshot& other, const Situation& s, const SituationConfig& cfg);
 
 // The course own intends: towards its next target (own's heading without
 // one, or within a ship length of it). While own turns towards its target

@@ -1,5 +1,6 @@
 #include "autonomy_process/local_planner/situation_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <set>
@@ -171,6 +172,9 @@ void SituationTracker::update_situations(const WorldView& world) {
         e.min_range_m = range;
         e.min_range_t_s = world.t_s;
       }
+      // Each situation's own CPA achieved, for its end test (past_and_clear).
+      for (std::optional<Situation>* s : {&e.encounter, &e.last_moment})
+        if (*s) (*s)->min_range_m = std::min((*s)->min_range_m, range);
     }
     update_encounter(world, other, sight, e);
     update_last_moment(world, other, sight, e);

@@ -57,8 +57,8 @@ std::optional<Situation> Rule12Sailing::start(const WorldView& world, const Ship
   return s;
 }
 
-bool Rule12Sailing::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
-  return common_end(world, other, cfg_.situation);
+bool Rule12Sailing::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
+  return common_end(world, other, s, cfg_.situation);
 }
 
 void Rule12Sailing::process(const WorldView& world, const ShipSnapshot& other, Situation& s,

@@ -32,7 +32,7 @@ bool Rule13Overtaking::end(const WorldView& world, const ShipSnapshot& other, co
   // 4.24's "left behind" would end the situation at once (and it started
   // again every other cycle, measured in case 5.1.15); past and clear, or
   // the overtaker drawing ahead (below), ends it.
-  if (s.role == Role::give_way ? common_end(world, other, sc) : past_and_clear(world, other, sc)) return true;
+  if (s.role == Role::give_way ? common_end(world, other, s, sc) : past_and_clear(world, other, s, sc)) return true;
   const double d = (other.position_m - own.position_m).norm();
   const bool approaching = is_approaching(own, other);
   if (d > sc.d_max_m(own, other) && !approaching) return true;  // far apart
@@ -45,8 +45,11 @@ bool Rule13Overtaking::end(const WorldView& world, const ShipSnapshot& other, co
     // farther than d_cpa_max away and still the faster ship. Fig. 4.24 alone
     // waits for the target direction too, which never comes when the target
     // lies beside the other's track (scenario 5.1.8); any new risk from here
-    // on is a crossing, judged afresh.
-    return ahead >= d_ofs && d >= sc.d_cpa_max_m(world, other) && own.speed_mps > other.speed_mps;
+    // on is a crossing, judged afresh. Not while the way back to the target
+    // would bring her within d_cpa_max again (13(d): a later bearing change
+    // does not make the overtaking ship a crossing, stand-on one).
+    return ahead >= d_ofs && d >= sc.d_cpa_max_m(world, other) && own.speed_mps > other.speed_mps &&
+           no_new_risk_back(world, other, sc);
   }
   // Being overtaken: the overtaker is d_ofs ahead of own and drawing away.
   const double ahead = (other.position_m - own.position_m).dot(heading_vector(own.heading_rad));

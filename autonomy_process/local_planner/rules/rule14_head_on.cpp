@@ -25,8 +25,8 @@ std::optional<Situation> Rule14HeadOn::start(const WorldView& world, const ShipS
   return make_situation(tag(), world, other, Role::give_way, e, cfg_.situation);
 }
 
-bool Rule14HeadOn::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
-  return common_end(world, other, cfg_.situation);
+bool Rule14HeadOn::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
+  return common_end(world, other, s, cfg_.situation);
 }
 
 void Rule14HeadOn::process(const WorldView& world, const ShipSnapshot& other, Situation& s,

@@ -107,7 +107,7 @@ bool Rule17StandOn::end(const WorldView& world, const ShipSnapshot& other, const
   // 17(a)(ii) action the cycle it began, and let 17(b) start only with her
   // within d_ofs of own's stern, where own's turn left 1-1.6 lengths.
   const bool approaching = is_approaching(world.own, other);
-  const bool clear = past_and_clear(world, other, cfg_.situation) ||
+  const bool clear = past_and_clear(world, other, s, cfg_.situation) ||
                      (!approaching && left_behind(world, other, cfg_.situation.d_ofs_m(world.own, other)));
   // One manoeuvre: it lasts until past and clear; ended when the range
   // first opened, own steered back at once and the action began again.

@@ -43,8 +43,8 @@ std::optional<Situation> Rule18Responsibilities::start(const WorldView& world, c
                         cfg_.situation);
 }
 
-bool Rule18Responsibilities::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
-  return common_end(world, other, cfg_.situation);
+bool Rule18Responsibilities::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
+  return common_end(world, other, s, cfg_.situation);
 }
 
 void Rule18Responsibilities::process(const WorldView& world, const ShipSnapshot& other, Situation& s,

@@ -92,12 +92,12 @@ std::optional<Situation> Rule19RestrictedVisibility::start(const WorldView& worl
   return make_situation(tag(), world, other, Role::give_way, e, sc);
 }
 
-bool Rule19RestrictedVisibility::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
+bool Rule19RestrictedVisibility::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
   // Past and clear of close quarters. Not "left behind" (fig. 4.24): a
   // vessel coming up from astern is left behind from the start, and the
   // situation ended before it began.
   const SituationConfig& sc = cfg_.situation;
-  return past_and_clear(world, other, sc, sc.end_clear_ratio * cfg_.close_quarters_m(world, other));
+  return past_and_clear(world, other, s, sc, sc.end_clear_ratio * cfg_.close_quarters_m(world, other));
 }
 
 void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnapshot& other, Situation& s,

@@ -196,3 +196,52 @@ TEST_CASE("Rule 17 processing: never to port for a crossing vessel on the port s
     CHECK(body_force(d.sources, w.view.own, ahead_of(w.view.own, 10.0)).y() < 0.0);
   }
 }
+
+TEST_CASE("Rule 17 end: not while the way back to the target closes on her again", "[rule17]") {
+  // The sweep's stand-on case (40 m craft, 10 m/s, omega 0.1 rad/s): own
+  // turned 45 deg to starboard for a give-way ship from port that did not
+  // act; the CPA achieved was 371 m and the range has just begun to open.
+  // She heads south at 5.8 m/s, on own's port quarter; the goal lies to the
+  // north-east. Turning back now (50 deg to port) closes on her to ~290 m:
+  // the closest approach would come after a turn to port towards a ship on
+  // the port side (rule 17(c)).
+  Situation s;
+  s.rule = "rule17";
+  set_rule_state(s, Rule17State{Rule17State::Start::not_acting});
+  const ShipSnapshot own = ship("own", 1072.23, -497.71, deg(-46.34), 10.0, VesselType::power_driven, 40.0, 10.0);
+  const ShipSnapshot her = ship("t1", 1095.30, -123.39, -0.5 * kPi, 5.7735, VesselType::power_driven, 40.0, 10.0);
+  const auto at = [&](double hold_s) {
+    ShipSnapshot o = own;
+    ShipSnapshot h = her;
+    o.position_m += o.velocity_mps() * hold_s;
+    h.position_m += h.velocity_mps() * hold_s;
+    return std::pair{o, h};
+  };
+  const Rule17StandOn r;
+  const auto end_after = [&](double hold_s, double achieved_m) {
+    const auto [o, h] = at(hold_s);
+    TestWorld w(o, {h});
+    w.own_class.omega_max_radps = 0.1;
+    w.own_class.v_max_mps = 10.0;
+    w.goal(2208, 0);
+    Situation t = s;
+    t.min_range_m = achieved_m;
+    REQUIRE_FALSE(is_approaching(w.view.own, w.other()));
+    const double d_pass = r.config().situation.d_pass_m(w.view, w.other());
+    REQUIRE(d_pass == Approx(288.0));
+    // Not the far fallback: she is within 3 d_pass throughout.
+    REQUIRE((h.position_m - o.position_m).norm() < r.config().situation.end_return_far_ratio * d_pass);
+    return r.end(w.view, w.other(), t);
+  };
+  SECTION("the way back would close on her below the CPA achieved: own keeps its avoiding course") {
+    CHECK_FALSE(end_after(0.0, 371.0));
+    CHECK_FALSE(end_after(20.0, 371.0));
+  }
+  SECTION("held on, the way back no longer comes closer than the CPA achieved: the situation ends") {
+    CHECK(end_after(45.0, 371.0));  // range 526 m, the way back ~480 m
+  }
+  SECTION("without a history only d_pass counts (a hand-made situation ends earlier)") {
+    CHECK(end_after(15.0, std::numeric_limits<double>::infinity()));
+    CHECK_FALSE(end_after(15.0, 371.0));
+  }
+}

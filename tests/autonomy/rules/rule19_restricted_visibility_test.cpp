@@ -149,6 +149,7 @@ TEST_CASE("Rule 19: start, processing and the steerage way of 19(e)", "[rule19]"
     }
     SECTION("past and clear of close quarters: the situation ends") {
       advance(w, 200.0);  // bravo 500 m beyond the crossing point, own 500 m beyond it
+      s->min_range_m = 0.0;  // the CPA achieved on the way, as the tracker keeps it (they met)
       CHECK(rule.end(w.view, w.other(), *s));
     }
   }
