@@ -161,6 +161,18 @@ double closest_after_turn(const WorldView& world, const Vec2& v_own, const ShipS
   return c.t_cpa_s <= 0.0 ? std::min(closest, (p - q).norm()) : std::min(closest, c.d_cpa_m);
 }
 
+// way_back_passes, the slow turn only when slow_turn is set.
+bool way_back_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m,
+                    bool slow_turn) {
+  const std::optional<Vec2> v = reaim_velocity(world, cfg);
+  if (!v) return true;
+  if (closest_after_turn(world, *v, other, v->norm()) < limit_m) return false;
+  // The combiner may take the turn slowly (tighter, she comes on meanwhile):
+  // also at the slowest speed it steers back with.
+  const double v_slow = cfg.reaim_speed_ratio * own_class_or_default(world).v_max_mps;
+  return !slow_turn || closest_after_turn(world, *v, other, v_slow) >= limit_m;
+}
+
 }  // namespace
 
 bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Situation& s,
@@ -179,20 +191,21 @@ bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Sit
   // as well, else the situation would just start again. Nor may it close on
   // her below the CPA already achieved (while she is near): the closest
   // approach must stay behind own, not come after the turn back.
+  // The CPA achieved counts for the stand-on ship's own action (rule 17,
+  // and its rule-15 encounter): the turn back would be towards a ship on
+  // own's port side (17(c)). For a give-way ship's manoeuvre only d_pass
+  // (at cruise speed) is asked: the thesis's case B must head for its goal
+  // within 30 s of passing.
+  const bool stand_on_action = s.role == Role::stand_on || s.rule == "rule17";
+  if (!stand_on_action) return way_back_clear(world, other, cfg, limit_m, false);
   double need_m = limit_m;
   if (std::isfinite(s.min_range_m) && range < cfg.end_return_far_ratio * limit_m)
     need_m = std::max(need_m, (1.0 + cfg.end_return_margin) * s.min_range_m);
-  return way_back_passes(world, other, cfg, need_m);
+  return way_back_clear(world, other, cfg, need_m, true);
 }
 
 bool way_back_passes(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m) {
-  const std::optional<Vec2> v = reaim_velocity(world, cfg);
-  if (!v) return true;
-  // The combiner may take the turn slowly (tighter, she comes on meanwhile):
-  // at the cruise speed and at the slowest speed it steers back with.
-  const double v_slow = cfg.reaim_speed_ratio * own_class_or_default(world).v_max_mps;
-  return closest_after_turn(world, *v, other, v->norm()) >= limit_m &&
-         closest_after_turn(world, *v, other, v_slow) >= limit_m;
+  return way_back_clear(world, other, cfg, limit_m, true);
 }
 
 bool no_new_risk_back(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
@@ -200,7 +213,7 @@ bool no_new_risk_back(const WorldView& world, const ShipSnapshot& other, const S
   if (range >= cfg.end_return_far_ratio * cfg.d_pass_m(world, other)) return true;
   // Within d_cpa_max already (left behind close by): the way back must only
   // keep the range opening.
-  return way_back_passes(world, other, cfg, std::min(cfg.d_cpa_max_m(world, other), range));
+  return way_back_clear(world, other, cfg, std::min(cfg.d_cpa_max_m(world, other), range), false);
 }
 
 bool common_end(const WorldView& world, const ShipSnapshot& other, const Situation& s, const SituationConfig& cfg) {
