@@ -309,10 +309,14 @@ bool left_behind(const WorldView& world, const ShipSnapshot& other, double d_ofs
 // "Past and clear" (SituationConfig::end_clear_ratio): the range is opening
 // (present velocities), the other is at least d_pass away, and steering for
 // the next target (turn at omega_max, then straight) would not bring own
-// closer than d_pass in the future, nor closer than (1 + end_return_margin)
-// x the situation's CPA achieved (s.min_range_m) while she is within
-// end_return_far_ratio x d_pass: the closest approach is the one already
-// made, own does not turn back towards a ship still closing on its quarter.
+// closer than d_pass in the future. For the stand-on ship's own action
+// (s.role stand_on, or a rule17 situation) also not closer than (1 +
+// end_return_margin) x the situation's CPA achieved (s.min_range_m) while
+// she is within end_return_far_ratio x d_pass, with the turn predicted at
+// cruise speed and at reaim_speed_ratio v_max: the closest approach is the
+// one already made, own does not turn back towards a ship still closing on
+// its quarter (17(c)). A give-way ship's manoeuvre keeps the d_pass test at
+// cruise speed (thesis case B heads for its goal within 30 s of passing).
 bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Situation& s,
                     const SituationConfig& cfg);
 // The same for another passing distance limit_m [m] (rule 19: close quarters).
