@@ -77,8 +77,8 @@ PassingDemand Rule18Responsibilities::passing_demand(const WorldView&, const Shi
   return d;
 }
 
-bool Rule18Responsibilities::end(const WorldView& world, const ShipSnapshot& other, const Situation&) const {
-  return common_end(world, other, cfg_.situation);
+bool Rule18Responsibilities::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
+  return common_end(world, other, s, cfg_.situation);
 }
 
 void Rule18Responsibilities::process(const WorldView& world, const ShipSnapshot& other, Situation& s,
