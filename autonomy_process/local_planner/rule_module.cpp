@@ -204,6 +204,12 @@ bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Sit
   return way_back_clear(world, other, cfg, need_m, true);
 }
 
+bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m) {
+  if (is_approaching(world.own, other)) return false;
+  if ((other.position_m - world.own.position_m).norm() < limit_m) return false;
+  return way_back_clear(world, other, cfg, limit_m, false);
+}
+
 bool way_back_passes(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m) {
   return way_back_clear(world, other, cfg, limit_m, true);
 }

@@ -322,6 +322,10 @@ bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Sit
 // The same for another passing distance limit_m [m] (rule 19: close quarters).
 bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Situation& s,
                     const SituationConfig& cfg, double limit_m);
+// The give-way ship's test for limit_m [m] without a situation (the range
+// opening and at least limit_m, the way back at cruise speed keeps it):
+// rule 19(d)(ii) asks it to lift its turn limit once she is past.
+bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m);
 
 // True when steering for the next target (reaim_velocity: turn at
 // omega_max, at that speed and at reaim_speed_ratio v_max, then straight)
