@@ -31,6 +31,11 @@ namespace helmsman {
 struct ManoeuvreDemand {
   const ShipSnapshot* other = nullptr;
   PassingDemand passing;
+  // Own is the stand-on ship to `other` (its own action under 17(a)(ii) or
+  // (b), or passing her clear under rule 2(b)): while she is on own's port
+  // side and still closing, the manoeuvre does not turn back to port onto
+  // its base course (17(c)); it holds its leg until she is past.
+  bool stand_on = false;
 };
 
 enum class ManoeuvrePhase : int8_t { none = 0, alter = 1, resume = 2 };

@@ -273,6 +273,7 @@ std::vector<ManoeuvreDemand> SituationTracker::manoeuvre_demands(const WorldView
     } else if (e.last_moment && by_manoeuvre(*e.last_moment)) {
       // 17(c): never to port for a vessel on own's port side.
       d.passing.starboard_only = relative_bearing_rad(world.own, other) > 0.0;
+      d.stand_on = true;
       demands.push_back(d);
     }
   }
@@ -284,6 +285,7 @@ std::vector<ManoeuvreDemand> SituationTracker::manoeuvre_demands(const WorldView
     it->second.departed = true;
     ManoeuvreDemand d;
     d.other = &other;
+    d.stand_on = true;
     demands.push_back(d);
   }
   return demands;

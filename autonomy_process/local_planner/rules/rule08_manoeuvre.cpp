@@ -510,7 +510,15 @@ void Rule08Manoeuvre::process(const WorldView& world, const std::vector<Manoeuvr
     q.v_cruise_mps = v_cruise;
     q.required_m = pass;
     const LegPrediction p = predict_leg(world, demands, q, cfg_);
-    if (p.in_route && p.score >= 1.0) {
+    // 17(c): the base course to port of the leg turns towards a ship on
+    // own's port side that own stands on for; while she still closes, the
+    // leg is held (one alteration out, one back once she is past).
+    const bool back_to_port = normalize_angle(state_.base_course_rad - state_.course_rad) > tol::kAngle_rad;
+    const bool port_ship_closing =
+        back_to_port && std::any_of(demands.begin(), demands.end(), [&](const ManoeuvreDemand& d) {
+          return d.stand_on && relative_bearing_rad(own, *d.other) > 0.0 && is_approaching(own, *d.other);
+        });
+    if (p.in_route && p.score >= 1.0 && !port_ship_closing) {
       state_.phase = ManoeuvrePhase::resume;
       state_.course_rad = state_.base_course_rad;
       state_.alteration_rad = 0.0;

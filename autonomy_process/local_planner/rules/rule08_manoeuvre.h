@@ -37,7 +37,9 @@
 //             ship at d_pass (for a mutual situation, rule 14, also should
 //             the other return to its course): the offset that is needed
 //             has been opened, own steers its base course again, parallel to
-//             its track.
+//             its track. Not while that is a turn to port and a ship own
+//             stands on for (ManoeuvreDemand::stand_on) is on its port side
+//             and still closing (17(c)): the leg is held until she is past.
 //   alter / resume -> re-planned when the present leg would pass a give-way
 //             ship closer than d_cpa_max (the situation's start threshold:
 //             20 % hysteresis against d_pass), or a new give-way situation

@@ -263,3 +263,50 @@ TEST_CASE("Rule 8: no small alteration that runs beside a crossing ship for most
   CHECK(m.state().alteration_rad < m_cheapest.state().alteration_rad);
   CHECK(hold(m) < 0.5 * hold(m_cheapest));
 }
+
+TEST_CASE("Rule 8: a stand-on ship's leg is held while the ship on its port side still closes", "[rule08]") {
+  // 17(a)(ii)/(c): own (10 m/s east) acts for a give-way ship from port that
+  // does not (10 m/s south, meeting at (700, 0) in 70 s). The leg to
+  // starboard opens the offset early; turning back to port onto the base
+  // course before she is past would be a turn towards her.
+  const auto run = [](bool stand_on) {
+    TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("give_way", 700, 700, -0.5 * kPi, 10.0)});
+    w.goal(5000, 0);
+    Rule08Manoeuvre m;
+    ManoeuvreDemand d = demand(w.other(), true);
+    d.stand_on = stand_on;
+    BehaviorData b;
+    m.process(w.view, {d}, b);
+    REQUIRE(m.active());
+    REQUIRE(m.state().alteration_rad < 0.0);
+    const double course = m.state().course_rad;
+    const Vec2 own0 = w.view.own.position_m;
+    const Vec2 her0 = w.other().position_m;
+    struct Out {
+      double t_resume_s = -1.0;
+      bool closing_at_resume = false;
+    } out;
+    for (double t = 1.0; t <= 200.0; t += 1.0) {
+      w.view.own.position_m = own0 + heading_vector(course) * (10.0 * t);
+      w.view.own.heading_rad = course;
+      w.view.others[0].position_m = her0 + Vec2(0.0, -10.0 * t);
+      BehaviorData bt;
+      m.process(w.view, {d}, bt);
+      if (m.state().phase == ManoeuvrePhase::resume) {
+        out.t_resume_s = t;
+        out.closing_at_resume = is_approaching(w.view.own, w.other());
+        break;
+      }
+    }
+    return out;
+  };
+  const auto give_way = run(false);
+  const auto stand_on = run(true);
+  // As a give-way demand, the base course is resumed once it passes at
+  // d_pass, with her still closing on the port side.
+  REQUIRE(give_way.t_resume_s > 0.0);
+  CHECK(give_way.closing_at_resume);
+  // As the stand-on ship's own action: held until she is past.
+  REQUIRE(stand_on.t_resume_s > give_way.t_resume_s);
+  CHECK_FALSE(stand_on.closing_at_resume);
+}
