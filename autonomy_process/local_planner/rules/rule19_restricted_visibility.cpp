@@ -65,14 +65,15 @@ bool close_quarters_unavoidable(const WorldView& world, const ShipSnapshot& othe
   if (!(c.d_cpa_m < d_cq)) return false;
   const double range = (other.position_m - world.own.position_m).norm();
   if (range < d_cq) return true;
-  // The time own needs to open the CPA to d_cq with the largest alteration
-  // it would make: turn through it at full rate, then run the missing
-  // distance at its speed (a slowed ship comes up to speed again).
+  // Outside d_cq the alteration of 19(d), made at speed, is the avoiding
+  // action: slowing to steerage way first takes away the way that makes
+  // the turn open the CPA (at 0.2 v_max a 60 deg turn moves own a fifth
+  // as far off her track). Close quarters cannot be avoided before she is
+  // within d_cq only when she arrives before own has even turned through
+  // the largest alteration it would make at full rate.
   const VesselClass& cls = own_class_or_default(world);
-  const double v = std::max(std::abs(world.own.speed_mps), cfg.situation.reaim_speed_ratio * cls.v_max_mps);
-  if (!(v > tol::kSpeed_mps) || !(cls.omega_max_radps > tol::kRateFloor_radps)) return true;
-  const double t_avoid = cfg.avoid_alteration_rad / cls.omega_max_radps + (d_cq - c.d_cpa_m) / v;
-  return c.t_cpa_s < t_avoid;
+  if (!(cls.omega_max_radps > tol::kRateFloor_radps)) return true;
+  return c.t_cpa_s < cfg.avoid_alteration_rad / cls.omega_max_radps;
 }
 
 double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg) {

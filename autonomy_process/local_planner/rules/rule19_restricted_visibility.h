@@ -63,9 +63,11 @@
 //    cycle, and own is left with a speed change;
 //  - 19(e): once close quarters cannot be avoided with the other forward of
 //    the beam (CPA below d_cq and the range already below d_cq, or t_cpa
-//    shorter than the time the largest alteration own would make needs:
-//    turning through avoid_alteration_rad at omega_max, then opening the CPA
-//    to d_cq at own's speed), the upper speed limit is steerage way,
+//    shorter than the time own needs to turn through the largest
+//    alteration it would make, avoid_alteration_rad at omega_max: outside
+//    d_cq the 19(d) turn made at speed is the avoiding action, and slowing
+//    first would take the way off that makes it work), the upper speed
+//    limit is steerage way,
 //    steerage_speed_frac x v_max, for the rest of the situation ("until
 //    danger of collision is over").
 //
@@ -124,8 +126,8 @@ struct Rule19Config {
       "rule 19(d): within 10 deg of the beam a ship counts as forward of it (i) and abeam (ii) at once: the "
       "limits do not swap sides at the beam");
     v(avoid_alteration_rad, "rule19.avoid_alteration_rad", 0.1, 3.1416, "rad",
-      "rule 19(e): close quarters cannot be avoided once t_cpa < this / omega_max + (d_cq - d_cpa) / v (a 90 "
-      "deg alteration, the classic fog manoeuvre, comes too late)");
+      "rule 19(e): outside d_cq, close quarters cannot be avoided once t_cpa < this / omega_max (no time to "
+      "make a 90 deg alteration, the classic fog manoeuvre, at speed)");
     v(steerage_speed_frac, "rule19.steerage_speed_frac", 0.0, 1.0, "-",
       "rule 19(e): steerage way = frac x v_max (2 m/s = 3.9 kn at 10 m/s), the upper speed limit once close "
       "quarters with a ship forward of the beam cannot be avoided");
@@ -163,8 +165,7 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
 
 // 19(e): a close-quarters situation with `other` can no longer be avoided
 // (approaching, d_cpa < d_cq, and the range < d_cq or t_cpa <
-// avoid_alteration / omega_max + (d_cq - d_cpa) / v, v = max(|v_own|,
-// reaim_speed_ratio v_max)). Says nothing about the bearing.
+// avoid_alteration / omega_max). Says nothing about the bearing.
 bool close_quarters_unavoidable(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 
 // [m/s] 19(e) steerage way of the own class.

@@ -156,14 +156,21 @@ TEST_CASE("Rule 19: start, processing and the steerage way of 19(e)", "[rule19]"
     CHECK(std::isinf(d.v_upper_mps));  // t_cpa 100 s > 15.7 s + 244 m / 5 m/s
     CHECK_FALSE(close_quarters_unavoidable(w.view, w.other(), rule.config()));
 
-    SECTION("60 s on, both held on: close quarters can no longer be avoided: steerage way") {
+    SECTION("60 s on, both held on: 325 m off, 40 s left: the turn at speed can still avoid close quarters") {
       advance(w, 60.0);
+      CHECK_FALSE(close_quarters_unavoidable(w.view, w.other(), rule.config()));
+      BehaviorData d2;
+      rule.process(w.view, w.other(), *s, d2);
+      CHECK(std::isinf(d2.v_upper_mps));
+    }
+    SECTION("75 s on, both held on: she is within d_cq (203 m): close quarters can no longer be avoided: steerage way") {
+      advance(w, 75.0);
       CHECK(close_quarters_unavoidable(w.view, w.other(), rule.config()));
       BehaviorData d2;
       rule.process(w.view, w.other(), *s, d2);
       CHECK(d2.v_upper_mps == Approx(2.0));  // 0.2 x v_max 10 m/s
       SECTION("... and kept for the rest of the situation") {
-        advance(w, -60.0);
+        advance(w, -75.0);
         BehaviorData d3;
         rule.process(w.view, w.other(), *s, d3);
         CHECK(d3.v_upper_mps == Approx(2.0));
