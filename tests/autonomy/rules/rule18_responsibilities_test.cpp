@@ -143,6 +143,16 @@ TEST_CASE("Rule 18 give-way processing alters to starboard", "[rule18]") {
 
 namespace {
 // The rule-8 manoeuvre's first cycle for the world's other ship with demand pd.
+// Rule 18's situation with w.other() at the start (own gives way) and its
+// passing demand.
+PassingDemand give_way_demand(const Rule18Responsibilities& r, const TestWorld& w, Situation& s) {
+  auto started = r.start(w.view, w.other());
+  REQUIRE(started);
+  REQUIRE(started->role == Role::give_way);
+  s = *started;
+  return r.passing_demand(w.view, w.other(), s);
+}
+
 ManoeuvreDemand first_leg(Rule08Manoeuvre& m, const TestWorld& w, const PassingDemand& pd) {
   ManoeuvreDemand d;
   d.other = &w.other();
@@ -163,10 +173,8 @@ TEST_CASE("Rule 18 give way to a vessel crossing from the starboard bow: starboa
   const Rule18Responsibilities r;
   TestWorld w(ship("own", 0, 0, 0.0, 10.0, VesselType::power_driven, 40.0, 10.0),
               {ship("ram", 253, -468, deg(30.0), 8.66, VesselType::restricted, 40.0, 10.0)});
-  auto s = r.start(w.view, w.other());
-  REQUIRE(s);
-  REQUIRE(s->role == Role::give_way);
-  const PassingDemand pd = r.passing_demand(w.view, w.other(), *s);
+  Situation s;
+  const PassingDemand pd = give_way_demand(r, w, s);
   CHECK(pd.starboard_only);
   CHECK(pd.pass_astern);
   SECTION("the manoeuvre: one starboard leg of at least 30 deg") {
@@ -177,7 +185,7 @@ TEST_CASE("Rule 18 give way to a vessel crossing from the starboard bow: starboa
   }
   SECTION("the fields: the crossing fences, no port-side line from her (it lay along the starboard leg)") {
     BehaviorData d;
-    r.process(w.view, w.other(), *s, d);
+    r.process(w.view, w.other(), s, d);
     REQUIRE(d.sources.size() == 2);
     // From own's port offset to where she crosses, and along her track ahead.
     CHECK(d.sources[1].points_m[0] == w.other().position_m);
@@ -201,16 +209,14 @@ TEST_CASE("Rule 18 give way to a vessel converging from the port bow: pass aster
   const Rule18Responsibilities r;
   TestWorld w(ship("own", 0, 0, 0.0, 10.0, VesselType::power_driven, 40.0, 10.0),
               {ship("fisher", 168, 379, -deg(30.0), 8.66, VesselType::fishing, 40.0, 10.0)});
-  auto s = r.start(w.view, w.other());
-  REQUIRE(s);
-  REQUIRE(s->role == Role::give_way);
-  const PassingDemand pd = r.passing_demand(w.view, w.other(), *s);
+  Situation s;
+  const PassingDemand pd = give_way_demand(r, w, s);
   CHECK(pd.pass_astern);
   CHECK_FALSE(pd.starboard_only);
   // Her give-way line alone: no fence to own's port side against passing
   // astern of her.
   BehaviorData d;
-  r.process(w.view, w.other(), *s, d);
+  r.process(w.view, w.other(), s, d);
   REQUIRE(d.sources.size() == 1);
   CHECK(body_force(d.sources, w.view.own, ahead_of(w.view.own, 10.0) + Vec2(0.0, 20.0)).norm() ==
         Approx(0.0).margin(1e-9));
