@@ -25,7 +25,12 @@ target_compile_options(helmsman_warnings INTERFACE -Wall -Wextra -Wpedantic)
 add_library(helmsman_sanitize INTERFACE)
 if(HELMSMAN_SANITIZE)
   target_compile_options(helmsman_sanitize INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+    # Line tables only (gcc: the last -g level wins over RelWithDebInfo's -g):
+    # the sanitizers' reports keep file:line, and the build shrinks from ~4 GB
+    # to a fraction of that (CGAL's templates made each binary 150-230 MB, and
+    # a CI machine ran out of disk linking them).
+    -g1)
   target_link_options(helmsman_sanitize INTERFACE -fsanitize=address,undefined)
 endif()
 # Call right after add_library / add_executable, before any other
