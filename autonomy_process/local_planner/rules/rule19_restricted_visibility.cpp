@@ -58,6 +58,21 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
   return t;
 }
 
+bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+  if (is_approaching(world.own, other)) return false;
+  const double b = std::abs(relative_bearing_rad(world.own, other));
+  if (!(b > 0.5 * kPi - cfg.abeam_sector_rad)) return false;  // not abeam or abaft: 19(d)(ii) does not bind
+  if (past_and_clear(world, other, cfg.situation, cfg.close_quarters_m(world, other))) return false;
+  // Own draws ahead of her at v_own - v_along (her speed along own's
+  // heading); slowed to steerage way she draws ahead of own at v_along -
+  // v_steer. Speed is kept only when it opens the range along the track
+  // faster than slowing would: against a ship as fast as own, slowing lets
+  // her pass ahead and own go round her stern.
+  const double v_own = world.own.speed_mps;
+  const double v_along = other.speed_mps * std::cos(normalize_angle(other.heading_rad - world.own.heading_rad));
+  return v_own - v_along > v_along - steerage_speed_mps(world, cfg);
+}
+
 bool close_quarters_unavoidable(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
   if (!is_approaching(world.own, other)) return false;
   const double d_cq = cfg.close_quarters_m(world, other);
@@ -115,6 +130,10 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   // 19(d)(i), (ii).
   const Rule19Turns t = rule19_forbidden_turns(world, other, cfg_);
   if (t.no_port || t.no_starboard) data.forbid_turns({tag(), other.name, t.no_port, t.no_starboard});
+  // Past her closest approach with the turn back towards her forbidden:
+  // keep cruise speed to draw clear (see the header).
+  if (draw_clear(world, other, cfg_)) data.limit_speed(own_class_or_default(world).v_max_mps,
+                                                       std::numeric_limits<double>::infinity());
 
   // 19(e): steerage way once close quarters with a vessel forward of the
   // beam cannot be avoided, until the situation ends.

@@ -61,6 +61,10 @@
 //    about the beam, where both limits hold: a ship about abeam counts as
 //    forward of it and as abeam, so the limits do not swap sides in one
 //    cycle, and own is left with a speed change;
+//  - past her closest approach, she abeam or abaft and the turn back
+//    forbidden by (ii): a lower speed limit of v_max (so the cruise speed the
+//    upper limits leave) while that draws own clear of her faster than
+//    slowing would (draw_clear());
 //  - 19(e): once close quarters cannot be avoided with the other forward of
 //    the beam (CPA below d_cq and the range already below d_cq, or t_cpa
 //    shorter than the time own needs to turn through the largest
@@ -162,6 +166,18 @@ struct Rule19Turns {
   bool no_starboard = false;
 };
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
+
+// Past her closest approach (the range opening), she abeam or abaft the
+// beam, and 19(d)(ii) still forbids the turn back towards her (not past and
+// clear of close quarters, rule19_forbidden_turns): own is held on its
+// avoiding course and draws clear by speed, when keeping it opens the range
+// along the track faster (v_own - v_along) than slowing to steerage way
+// would let her draw ahead (v_along - v_steer; v_along: her speed along
+// own's heading). The combiner would slow to turn in to a target far to the
+// side, a turn it may not make, and settle at her speed beside a slower
+// ship with the range never opening to the end; beside a ship as fast as
+// own that slowing is what lets her pass ahead, and nothing is asked.
+bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 
 // 19(e): a close-quarters situation with `other` can no longer be avoided
 // (approaching, d_cpa < d_cq, and the range < d_cq or t_cpa <

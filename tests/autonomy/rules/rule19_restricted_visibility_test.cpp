@@ -1,6 +1,8 @@
 #include "autonomy_process/local_planner/rules/rule19_restricted_visibility.h"
 #include "autonomy_process/local_planner/combiner.h"
 #include "autonomy_process/local_planner/situation_tracker.h"
+#include "autonomy/closed_loop.h"
+#include "autonomy_process/local_planner/combiners/potential_field_combiner.h"
 #include "rule_test_world.h"
 
 #include <catch2/catch.hpp>
@@ -293,4 +295,92 @@ TEST_CASE("Combiners: a turn restriction holds for every step of the plan", "[ru
     CHECK(first_turn(-500, false, true) >= -1e-9);
     CHECK(std::abs(first_turn(500, true, true)) <= 1e-9);
   }
+}
+
+TEST_CASE("Rule 19: past her, held on the avoiding course by 19(d)(ii): cruise speed, not her speed beside her",
+          "[rule19]") {
+  const Rule19RestrictedVisibility rule;
+  // The sweep's thesis-b030-c300-k0.5-power-rv 51 s after the closest
+  // approach: own (40 m) on its starboard alteration, she (40 m, 3.2 m/s)
+  // nearly parallel on own's port quarter, 460 m off and opening; the goal
+  // lies beyond her track, so the way back would cross close ahead of her.
+  TestWorld w(ship("own", 843.5, -533.4, -0.9015, 6.3, VesselType::power_driven, 40, 10),
+              {ship("bravo", 982.5, -93.2, -1.0472, 3.2, VesselType::power_driven, 40, 10)});
+  w.goal(2049, 0);
+  w.view.environment.sight_ratio = 0.4;
+  const Rule19Config& cfg = rule.config();
+  const double d_cq = cfg.close_quarters_m(w.view, w.other());
+  REQUIRE(d_cq == Approx(400.0));
+  REQUIRE_FALSE(is_approaching(w.view.own, w.other()));
+  REQUIRE(relative_bearing_rad(w.view.own, w.other()) > deg(120));
+  REQUIRE_FALSE(past_and_clear(w.view, w.other(), cfg.situation, d_cq));  // the way back crosses her bow
+  CHECK(draw_clear(w.view, w.other(), cfg));
+  Situation s;
+  s.rule = "rule19";
+  s.other_ship = "bravo";
+  s.role = Role::give_way;
+  BehaviorData d;
+  rule.process(w.view, w.other(), s, d);
+  REQUIRE(d.turn_restrictions.size() == 1);
+  CHECK(d.turn_restrictions[0].no_port);              // (ii): not back towards her yet
+  CHECK(d.v_lower_mps == Approx(10.0));               // v_max: the speed limits of rule 6 cap it
+  CHECK(std::isinf(d.v_upper_mps));
+
+  SECTION("she as fast as own: slowing lets her draw ahead, no lower limit") {
+    w.view.others[0].speed_mps = 6.3;  // along own's heading 6.2 m/s: 0.1 m/s to gain, 4.2 m/s by slowing
+    CHECK_FALSE(draw_clear(w.view, w.other(), cfg));
+    BehaviorData d2;
+    rule.process(w.view, w.other(), s, d2);
+    CHECK(std::isinf(d2.v_lower_mps));
+  }
+  SECTION("while she still closes (before the closest approach): no lower limit") {
+    TestWorld c(ship("own", 0, 0, 0.0, 6.4, VesselType::power_driven, 40, 10),
+                {ship("bravo", 716.9, 366.8, -1.0472, 3.2, VesselType::power_driven, 40, 10)});
+    c.goal(2049, 0);
+    c.view.environment.sight_ratio = 0.4;
+    CHECK_FALSE(draw_clear(c.view, c.other(), cfg));
+  }
+  SECTION("the way back keeps d_cq: (ii) lifted, no speed kept for it") {
+    w.goal(843.5 + 2000.0 * std::cos(-0.9015), -533.4 + 2000.0 * std::sin(-0.9015));  // straight on
+    BehaviorData d2;
+    rule.process(w.view, w.other(), s, d2);
+    CHECK(d2.turn_restrictions.empty());
+    CHECK(std::isinf(d2.v_lower_mps));
+  }
+}
+
+TEST_CASE("Rule 19, closed loop: after the closest approach own keeps its speed and draws clear of a slower ship",
+          "[rule19][closed_loop]") {
+  // The sweep case thesis-b030-c300-k0.5-power-rv with the whole local
+  // planner: own 40 m east at 6.4 m/s (rule 6's safe speed at sight ratio
+  // 0.4), she crosses from 27 deg on the port bow at 3.2 m/s (CPA 41 m in
+  // 145 s). Own alters to starboard onto a course nearly parallel to hers,
+  // the goal beyond her track. It used to slow to her speed (the combiner
+  // slowing to turn in to a goal 75 deg to port, a turn 19(d)(ii) forbade)
+  // and stay 450 m beside her.
+  const NavMesh mesh({rect(-2870, -2020, 2870, 2020)});
+  ClosedLoop<PotentialFieldCombiner> loop(mesh, {2049, 0});
+  loop.full_planner = true;
+  loop.cls.length_m = 40.0;
+  loop.cls.beam_m = 10.0;
+  loop.cls.a_min_mps2 = -1.0;
+  loop.env.sight_ratio = 0.4;
+  Traffic other;
+  other.name = "t1";
+  other.pos = {716.9, 366.8};
+  other.psi = -1.0472;
+  other.v = 3.2;
+  other.length = 40.0;
+  other.beam = 10.0;
+  loop.traffic = {other};
+  TestShip s;
+  s.v = 6.4;
+  const TestShip end = loop.run(s, 3000);  // 300 s, the CPA at about 120 s
+  const double range = (loop.traffic[0].pos - end.pos).norm();
+  INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") v " << end.v << " range " << range << " min speed "
+               << loop.min_speed_moving << " min centre d " << loop.min_centre_distance);
+  CHECK(loop.min_centre_distance > 0.5 * 400.0 + 40.0);  // half d_cq between the hulls (the sweep's test)
+  CHECK(loop.min_speed_moving > 6.0);                    // not down to her 3.2 m/s
+  CHECK(range > 600.0);                                  // drawn clear (it stayed 450 m beside her)
+  CHECK_FALSE(loop.nan);
 }
