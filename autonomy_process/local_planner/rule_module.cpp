@@ -198,9 +198,21 @@ bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Sit
   // within 30 s of passing.
   const bool stand_on_action = s.role == Role::stand_on || s.rule == "rule17";
   if (!stand_on_action) return way_back_clear(world, other, cfg, limit_m, false);
+  // The CPA achieved weighs fully while she is near it and fades as the
+  // range opens, to d_pass alone at end_return_far_ratio x d_pass (where
+  // the far fallback asks d_pass only): the margin covers the turn model's
+  // error near her, a CPA far beyond d_pass raises no safe distance once
+  // she is well past. A step at the far range held a stand-on ship that
+  // had turned 105 deg away (541 m achieved for 288 m) on its leg away from
+  // the passage until 3 d_pass, a minute after she was past and clear.
   double need_m = limit_m;
-  if (std::isfinite(s.min_range_m) && range < cfg.end_return_far_ratio * limit_m)
-    need_m = std::max(need_m, (1.0 + cfg.end_return_margin) * s.min_range_m);
+  const double far_m = cfg.end_return_far_ratio * limit_m;
+  if (std::isfinite(s.min_range_m) && range < far_m) {
+    const double achieved_m = (1.0 + cfg.end_return_margin) * s.min_range_m;
+    const double f = far_m > s.min_range_m ? std::clamp((range - s.min_range_m) / (far_m - s.min_range_m), 0.0, 1.0)
+                                           : 1.0;
+    need_m = std::max(need_m, (1.0 - f) * achieved_m + f * limit_m);
+  }
   return way_back_clear(world, other, cfg, need_m, true);
 }
 

@@ -113,7 +113,12 @@ struct SituationConfig {
   // port towards a ship on the port side: 371 m achieved, 269 m on the way
   // back). The margin is the turn model's error: it turns at the target
   // speed, the combiner slows down in the turn (at a_min, 10 -> 8 m/s for
-  // the thesis's 40 m craft), which lets her come ~10 % closer.
+  // the thesis's 40 m craft), which lets her come ~10 % closer. The demand
+  // fades linearly with the range opening beyond that CPA, to d_pass alone
+  // at end_return_far_ratio x d_pass: a large turn away (a stand-on ship's
+  // 17(a)(ii) action) passes far wider than the safe distance, and 1.1 x
+  // that, asked up to the far range, held own on its leg away from the
+  // passage long after she was past.
   double end_return_margin = 0.1;
   // [-] [1, 20] ... unless she is at least this many passing distances
   // d_pass away: then the way back need only keep d_pass (a situation
@@ -192,7 +197,8 @@ struct SituationConfig {
       " speeds up again");
     v(end_return_margin, "situation.end_return_margin", 0.0, 1.0, "-",
       "past and clear: the way back to the target (turn at omega_max, then straight) passes at least (1 + margin)"
-      " x the CPA achieved, so the closest approach stays the one made (margin: the combiner slows in the turn)");
+      " x the CPA achieved, so the closest approach stays the one made (margin: the combiner slows in the turn);"
+      " fading to d_pass as the range opens to end_return_far_ratio x d_pass");
     v(end_return_far_ratio, "situation.end_return_far_ratio", 1.0, 20.0, "-",
       "... unless the other is at least ratio x d_pass away: then the way back need only pass at d_pass");
     v(v_stopped_mps, "situation.v_stopped_mps", 0.0, 5.0, "m/s",
@@ -311,8 +317,9 @@ bool left_behind(const WorldView& world, const ShipSnapshot& other, double d_ofs
 // the next target (turn at omega_max, then straight) would not bring own
 // closer than d_pass in the future. For the stand-on ship's own action
 // (s.role stand_on, or a rule17 situation) also not closer than (1 +
-// end_return_margin) x the situation's CPA achieved (s.min_range_m) while
-// she is within end_return_far_ratio x d_pass, with the turn predicted at
+// end_return_margin) x the situation's CPA achieved (s.min_range_m),
+// fading linearly to d_pass as the range opens from it to
+// end_return_far_ratio x d_pass, with the turn predicted at
 // cruise speed and at reaim_speed_ratio v_max: the closest approach is the
 // one already made, own does not turn back towards a ship still closing on
 // its quarter (17(c)). A give-way ship's manoeuvre keeps the d_pass test at

@@ -314,3 +314,42 @@ TEST_CASE("Situation state: typed, one struct per rule", "[tracker]") {
   const Situation copy = s;  // copies with the situation
   CHECK(rule_state<StateB>(copy)->x == 2.5);
 }
+
+TEST_CASE("Past and clear: a stand-on ship's CPA achieved fades as the range opens", "[tracker]") {
+  // The sweep's three-ship case (40 m craft, 10 m/s, omega 0.1 rad/s): own
+  // stood on for t2 crossing from port, turned 105 deg away under
+  // 17(a)(ii) and passed her at 541 m (d_pass 288 m). She heads south-east
+  // and is past; the goal lies to the north-east, beyond her track, so the
+  // way back closes on her again before it opens.
+  Situation s;
+  s.rule = "rule15";
+  s.role = Role::stand_on;
+  s.min_range_m = 541.0;
+  const auto clear_at = [&](const ShipSnapshot& own, const ShipSnapshot& her) {
+    TestWorld w(own, {her});
+    w.own_class.omega_max_radps = 0.1;
+    w.own_class.v_max_mps = 10.0;
+    w.goal(2457, 0);
+    const SituationConfig cfg;
+    REQUIRE(cfg.d_pass_m(w.view, w.other()) == Approx(288.0));
+    REQUIRE_FALSE(is_approaching(w.view.own, w.other()));
+    // Within the far range throughout: the CPA achieved still counts.
+    REQUIRE((her.position_m - own.position_m).norm() < cfg.end_return_far_ratio * 288.0);
+    const bool d_pass_only = way_back_passes(w.view, w.other(), cfg, 288.0);
+    return std::pair{past_and_clear(w.view, w.other(), s, cfg), d_pass_only};
+  };
+  const auto at = [](double ox, double oy, double opsi, double hx, double hy) {
+    return std::pair{ship("own", ox, oy, opsi, 10.0, VesselType::power_driven, 40.0, 10.0),
+                     ship("t2", hx, hy, -1.00257, 9.24219, VesselType::power_driven, 40.0, 10.0)};
+  };
+  SECTION("range 773 m, the way back ~300 m: d_pass alone would end it, the CPA achieved still holds own") {
+    const auto [o, h] = at(1153.6, -1039.1, -1.5963, 1615.0, -418.8);
+    const auto [clear, d_pass_only] = clear_at(o, h);
+    CHECK(d_pass_only);
+    CHECK_FALSE(clear);
+  }
+  SECTION("range 822 m, the way back ~360 m (1.25 d_pass): past and clear, though short of 3 d_pass") {
+    const auto [o, h] = at(1151.8, -1139.1, -1.5822, 1664.7, -496.7);
+    CHECK(clear_at(o, h).first);
+  }
+}
