@@ -63,6 +63,11 @@ struct ManoeuvreState {
   // not checked yet).
   double hold_min = 1.0;
   std::vector<std::string> ships;  // give-way ships it answers, sorted
+  // Ships own stands on for (ManoeuvreDemand::stand_on) that have been on
+  // its port side in this manoeuvre, sorted: 17(c) holds for them until
+  // they are past, also once one has crossed ahead to the starboard bow
+  // while the range still closes.
+  std::vector<std::string> port_stand_on;
   int plans = 0;                   // legs chosen in this manoeuvre (1: one leg out; debug, events)
   // Per demand (in the order given when the leg was chosen): the smallest
   // distance to its give-way line the leg predicts (debug, events).

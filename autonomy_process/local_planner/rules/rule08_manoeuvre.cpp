@@ -396,6 +396,7 @@ void Rule08Manoeuvre::start_leg(const WorldView& world, double base, double v_cr
   s.base_course_rad = base;
   s.anchor_m = world.own.position_m;
   s.altered = state_.altered;
+  s.port_stand_on = state_.port_stand_on;
   s.plans = state_.plans + 1;
   s.predicted_m = best.min_m;
   // A feasible leg must hold d_cpa_max; the best achievable one what it
@@ -448,6 +449,48 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
   }
   if (keep_present_leg(world, demands, q, v_cruise, best)) return;
   start_leg(world, base, v_cruise, best);
+}
+
+bool Rule08Manoeuvre::port_ship_closes_on_return(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
+                                               double v_cruise) const {
+  // Own steady on its base course, or on the course to its next target
+  // (where the combiner steers it once free to), at cruise speed (or
+  // faster, as now): would the range to a ship own stands on for, that has
+  // been on its port side in this manoeuvre, close? The base course alone
+  // is not enough: once the range opened on it, own turned for its goal,
+  // towards her, and the closest approach came after that turn. Nor is her
+  // side now: crossed ahead onto own's starboard bow she may still close.
+  const ShipSnapshot& own = world.own;
+  const double v = std::max(std::abs(own.speed_mps), v_cruise);
+  const Vec2 v_base = heading_vector(state_.base_course_rad) * v;
+  const Vec2 v_target = heading_vector(course_to_target(world)) * v;
+  return std::any_of(demands.begin(), demands.end(), [&](const ManoeuvreDemand& d) {
+    if (!d.stand_on ||
+        !std::binary_search(state_.port_stand_on.begin(), state_.port_stand_on.end(), d.other->name))
+      return false;
+    const auto closes = [&](const Vec2& v_own) {
+      return range_rate_mps(own.position_m, v_own, d.other->position_m, d.other->velocity_mps()) <
+             -tol::kClosingSpeed_mps;
+    };
+    return closes(v_base) || closes(v_target);
+  });
+}
+
+void Rule08Manoeuvre::hold_port_of_base(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
+                                        double v_cruise, BehaviorData& data) const {
+  // 17(c): back on (or at) its base course, own is not drawn further to port
+  // (the pull of its goal, off to port once the leg to starboard has set it
+  // off its track) while a ship it stands on for, seen on its port side,
+  // would still close (port_ship_closes_on_return): port turns are
+  // forbidden this cycle.
+  if (state_.phase != ManoeuvrePhase::resume) return;
+  if (normalize_angle(world.own.heading_rad - state_.base_course_rad) < 0.0) return;
+  if (!port_ship_closes_on_return(world, demands, v_cruise)) return;
+  TurnRestriction r;
+  r.origin = tag();
+  r.other_ship = state_.ships.size() == 1 ? state_.ships.front() : std::string();
+  r.no_port = true;
+  data.forbid_turns(std::move(r));
 }
 
 void Rule08Manoeuvre::process(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
@@ -530,6 +573,13 @@ void Rule08Manoeuvre::process(const WorldView& world, const std::vector<Manoeuvr
     }
   }
   state_.ships = names;
+  for (const ManoeuvreDemand& d : demands)
+    if (d.stand_on && relative_bearing_rad(own, *d.other) > 0.0) {
+      auto& seen = state_.port_stand_on;
+      const auto at = std::lower_bound(seen.begin(), seen.end(), d.other->name);
+      if (at == seen.end() || *at != d.other->name) seen.insert(at, d.other->name);
+    }
+  hold_port_of_base(world, demands, v_cruise, data);
 
   // The leg as an attractive directed line from its start along its course,
   // to stand_on_line_s beyond the predicted opening of the ranges.

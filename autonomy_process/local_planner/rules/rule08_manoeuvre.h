@@ -40,6 +40,12 @@
 //             its track. Not while that is a turn to port and a ship own
 //             stands on for (ManoeuvreDemand::stand_on) is on its port side
 //             and still closing (17(c)): the leg is held until she is past.
+//             Resumed, own's heading is not drawn to port of its base course
+//             (by its goal, off to port once the leg has set it off its
+//             track) while such a ship (one that has been on its port side
+//             in this manoeuvre) would still close on that course or on the
+//             course to its next target: port turns are forbidden then
+//             (BehaviorData::turn_restrictions).
 //   alter / resume -> re-planned when the present leg would pass a give-way
 //             ship closer than d_cpa_max (the situation's start threshold:
 //             20 % hysteresis against d_pass), or a new give-way situation
@@ -251,6 +257,16 @@ class Rule08Manoeuvre : public ManoeuvreRule {
   bool keep_present_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& q,
                         double v_cruise, const LegChoice& best);
   void start_leg(const WorldView& world, double base, double v_cruise, const LegChoice& best);
+  // True when, own steady on its base course or on the course to its next
+  // target, the range to a ship it stands on for (ManoeuvreDemand::stand_on)
+  // that has been on its port side in this manoeuvre
+  // (ManoeuvreState::port_stand_on) would close.
+  bool port_ship_closes_on_return(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
+                                double v_cruise) const;
+  // 17(c): no turn to port of the base course while such a ship would close
+  // on it (a TurnRestriction in `data`, see the file comment).
+  void hold_port_of_base(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, double v_cruise,
+                         BehaviorData& data) const;
   // Per demand: d_pass plus the swing of turning back through the
   // alteration at speed v (where the prediction resumes the base course).
   std::vector<double> resume_distances(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,

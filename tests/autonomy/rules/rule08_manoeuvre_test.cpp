@@ -264,49 +264,134 @@ TEST_CASE("Rule 8: no small alteration that runs beside a crossing ship for most
   CHECK(hold(m) < 0.5 * hold(m_cheapest));
 }
 
-TEST_CASE("Rule 8: a stand-on ship's leg is held while the ship on its port side still closes", "[rule08]") {
-  // 17(a)(ii)/(c): own (10 m/s east) acts for a give-way ship from port that
-  // does not (10 m/s south, meeting at (700, 0) in 70 s). The leg to
-  // starboard opens the offset early; turning back to port onto the base
-  // course before she is past would be a turn towards her.
-  const auto run = [](bool stand_on) {
-    TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("give_way", 700, 700, -0.5 * kPi, 10.0)});
+namespace {
+// 17(a)(ii)/(c): own (10 m/s east, goal 5 km ahead) acts for a give-way
+// ship from port that does not (10 m/s south, meeting at (700, 0) in 70 s).
+struct PortCrossing {
+  TestWorld w;
+  Rule08Manoeuvre m;
+  ManoeuvreDemand d;
+  Vec2 own0, her0;
+  double leg = 0.0;       // the course of the leg chosen at the start
+  BehaviorData first;     // the first cycle's data
+
+  explicit PortCrossing(bool stand_on)
+      : w(ship("own", 0, 0, 0.0, 10.0), {ship("give_way", 700, 700, -0.5 * kPi, 10.0)}) {
     w.goal(5000, 0);
-    Rule08Manoeuvre m;
-    ManoeuvreDemand d = demand(w.other(), true);
+    d = demand(w.other(), true);
     d.stand_on = stand_on;
-    BehaviorData b;
-    m.process(w.view, {d}, b);
+    m.process(w.view, {d}, first);
     REQUIRE(m.active());
     REQUIRE(m.state().alteration_rad < 0.0);
-    const double course = m.state().course_rad;
-    const Vec2 own0 = w.view.own.position_m;
-    const Vec2 her0 = w.other().position_m;
-    struct Out {
-      double t_resume_s = -1.0;
-      bool closing_at_resume = false;
-    } out;
+    leg = m.state().course_rad;
+    own0 = w.view.own.position_m;
+    her0 = w.other().position_m;
+  }
+  // One cycle at t s: own at p on heading psi, she t s down her track.
+  BehaviorData cycle(double t, const Vec2& p, double psi) {
+    w.view.own.position_m = p;
+    w.view.own.heading_rad = psi;
+    w.view.others[0].position_m = her0 + Vec2(0.0, -10.0 * t);
+    BehaviorData b;
+    m.process(w.view, {d}, b);
+    return b;
+  }
+  // Along the leg, one cycle a second, until the manoeuvre resumes its base
+  // course: the time (-1: not within 200 s).
+  double run_leg() {
     for (double t = 1.0; t <= 200.0; t += 1.0) {
-      w.view.own.position_m = own0 + heading_vector(course) * (10.0 * t);
-      w.view.own.heading_rad = course;
-      w.view.others[0].position_m = her0 + Vec2(0.0, -10.0 * t);
-      BehaviorData bt;
-      m.process(w.view, {d}, bt);
-      if (m.state().phase == ManoeuvrePhase::resume) {
-        out.t_resume_s = t;
-        out.closing_at_resume = is_approaching(w.view.own, w.other());
-        break;
-      }
+      cycle(t, own0 + heading_vector(leg) * (10.0 * t), leg);
+      if (m.state().phase == ManoeuvrePhase::resume) return t;
     }
-    return out;
-  };
-  const auto give_way = run(false);
-  const auto stand_on = run(true);
+    return -1.0;
+  }
+};
+
+bool rule08_forbids_port(const BehaviorData& b) {
+  return std::any_of(b.turn_restrictions.begin(), b.turn_restrictions.end(),
+                     [](const TurnRestriction& r) { return r.origin == "rule08" && r.no_port; });
+}
+}  // namespace
+
+TEST_CASE("Rule 8: a stand-on ship's leg is held while the ship on its port side still closes", "[rule08]") {
+  // The leg to starboard opens the offset early; turning back to port onto
+  // the base course before she is past would be a turn towards her.
+  PortCrossing give_way(false), stand_on(true);
+  const double t_give_way = give_way.run_leg();
+  const double t_stand_on = stand_on.run_leg();
   // As a give-way demand, the base course is resumed once it passes at
   // d_pass, with her still closing on the port side.
-  REQUIRE(give_way.t_resume_s > 0.0);
-  CHECK(give_way.closing_at_resume);
+  REQUIRE(t_give_way > 0.0);
+  CHECK(is_approaching(give_way.w.view.own, give_way.w.other()));
   // As the stand-on ship's own action: held until she is past.
-  REQUIRE(stand_on.t_resume_s > give_way.t_resume_s);
-  CHECK_FALSE(stand_on.closing_at_resume);
+  REQUIRE(t_stand_on > t_give_way);
+  CHECK_FALSE(is_approaching(stand_on.w.view.own, stand_on.w.other()));
+}
+
+TEST_CASE("Rule 8: resumed, a stand-on ship is not drawn to port of its base course while the ship on its port side "
+          "still closes",
+          "[rule08]") {
+  // Once the leg to starboard has set own off its track, its goal lies to
+  // port of the base course: back on that course, port turns are forbidden
+  // while she would still close on it or on the course to the goal.
+  const auto closes_on_base_or_goal = [](const PortCrossing& c) {
+    const WorldView& v = c.w.view;
+    const Vec2 to_goal = (Vec2(5000.0, 0.0) - v.own.position_m).normalized() * 10.0;
+    const auto closes = [&](const Vec2& v_own) {
+      return range_rate_mps(v.own.position_m, v_own, c.w.other().position_m, c.w.other().velocity_mps()) < 0.0;
+    };
+    return closes(Vec2(10.0, 0.0)) || closes(to_goal);
+  };
+  PortCrossing c(true);
+  CHECK_FALSE(rule08_forbids_port(c.first));  // on the leg, to starboard of the base course
+  const double t_resume = c.run_leg();
+  REQUIRE(t_resume > 0.0);
+  const Vec2 p_resume = c.w.view.own.position_m;
+  // Off its track to starboard: the goal lies to port of the base course.
+  REQUIRE(p_resume.y() < -50.0);
+  // Steady on the base course from there: forbidden while she closes (on
+  // either course; the leg itself ran away from her), lifted once past.
+  bool forbidden_at_resume = false, forbidden_past = false, passed = false;
+  for (double s = 0.0; s <= 200.0 && !passed; s += 1.0) {
+    const BehaviorData b = c.cycle(t_resume + s, p_resume + Vec2(10.0 * s, 0.0), 0.0);
+    if (!c.m.active()) break;
+    const bool closing = closes_on_base_or_goal(c);
+    if (s == 0.0) {
+      REQUIRE(closing);
+      forbidden_at_resume = rule08_forbids_port(b);
+    }
+    passed = !closing;
+    if (passed) forbidden_past = rule08_forbids_port(b);
+  }
+  CHECK(forbidden_at_resume);
+  REQUIRE(passed);
+  CHECK_FALSE(forbidden_past);
+  // A give-way demand sets no such restriction.
+  PortCrossing g(false);
+  const double tg = g.run_leg();
+  REQUIRE(tg > 0.0);
+  CHECK_FALSE(rule08_forbids_port(g.cycle(tg, g.w.view.own.position_m, 0.0)));
+}
+
+TEST_CASE("Rule 8: the port-side hold lasts while she closes, also once she has crossed to the starboard bow",
+          "[rule08]") {
+  // A ship own stands on for, seen on its port side in this manoeuvre, that
+  // has crossed ahead onto the starboard bow and still closes on the course
+  // to the goal: turning to port now brings the closest approach after the
+  // turn, so port turns stay forbidden.
+  PortCrossing c(true);
+  const double t_resume = c.run_leg();
+  REQUIRE(t_resume > 0.0);
+  REQUIRE(c.m.state().port_stand_on == std::vector<std::string>{"give_way"});
+  // Own back on its base course; she 300 m ahead, 20 m to starboard, on
+  // her course south: on the starboard bow, the range closing.
+  const Vec2 p = c.w.view.own.position_m;
+  c.w.view.own.position_m = p;
+  c.w.view.own.heading_rad = 0.0;
+  c.w.view.others[0].position_m = p + Vec2(300.0, -20.0);
+  REQUIRE(relative_bearing_rad(c.w.view.own, c.w.other()) < 0.0);
+  BehaviorData b;
+  c.m.process(c.w.view, {c.d}, b);
+  REQUIRE(c.m.active());
+  CHECK(rule08_forbids_port(b));
 }
