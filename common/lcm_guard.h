@@ -119,17 +119,35 @@ class MessageGuard {
   template <class Msg>
   void route(const std::string& channel, std::function<void(const Msg&)> handler, int queue_capacity = 1000,
              bool prefix = false) {
-    Route r;
-    r.channel = channel;
-    r.prefix = prefix;
-    r.queue_capacity = queue_capacity;
-    r.handle = [this, h = std::move(handler)](const std::string& ch, const void* data, std::size_t size) {
-      Msg msg;
-      if (!decode(ch, data, size, msg)) return false;
-      h(msg);
-      return true;
-    };
-    routes_.push_back(std::move(r));
+    add_route(channel, prefix, queue_capacity,
+              [this, h = std::move(handler)](const std::string& ch, const void* data, std::size_t size) {
+                Msg msg;
+                if (!decode(ch, data, size, msg)) return false;
+                h(msg);
+                return true;
+              });
+  }
+
+  // A prefix route whose channels name their ship (COMMAND_<ship>,
+  // TASK_<ship>): a message whose `ship` field names another ship than its
+  // channel does is dropped and reported like a malformed one, so a process
+  // publishing on the wrong channel cannot steer or task another ship.
+  template <class Msg>
+  void route_per_ship(const std::string& prefix, std::function<void(const Msg&)> handler,
+                      int queue_capacity = 1000) {
+    add_route(prefix, /*prefix=*/true, queue_capacity,
+              [this, n = prefix.size(), h = std::move(handler)](const std::string& ch, const void* data,
+                                                                std::size_t size) {
+                Msg msg;
+                if (!decode(ch, data, size, msg)) return false;
+                if (ch.size() < n || ch.compare(n, std::string::npos, msg.ship) != 0) {
+                  drop(ch, std::string(Msg::getTypeName()) + ": ship '" + msg.ship + "' is not the ship of channel " +
+                               ch);
+                  return false;
+                }
+                h(msg);
+                return true;
+              });
   }
 
   // A message received on `channel`: decoded, validated and handled by the
@@ -163,6 +181,16 @@ class MessageGuard {
   const std::vector<Route>& routes() const { return routes_; }
 
  private:
+  void add_route(const std::string& channel, bool prefix, int queue_capacity,
+                 std::function<bool(const std::string&, const void*, std::size_t)> handle) {
+    Route r;
+    r.channel = channel;
+    r.prefix = prefix;
+    r.queue_capacity = queue_capacity;
+    r.handle = std::move(handle);
+    routes_.push_back(std::move(r));
+  }
+
   struct ChannelDrops {
     int64_t count = 0;
     int64_t reported = 0;  // count at the last warning

@@ -19,14 +19,14 @@ void LcmSimBus::publish(const sim_status_t& msg) { lcm_.publish(sim_channels::kS
 
 void add_sim_routes(MessageGuard& guard, Simulator& sim) {
   Simulator* s = &sim;
-  guard.route<command_t>(sim_channels::kCommandPrefix, [s](const command_t& m) { s->on_command(m); },
-                         kSimQueueCapacity, /*prefix=*/true);
+  guard.route_per_ship<command_t>(sim_channels::kCommandPrefix, [s](const command_t& m) { s->on_command(m); },
+                                  kSimQueueCapacity);
   guard.route<sim_control_t>(sim_channels::kSimControl, [s](const sim_control_t& m) { s->on_sim_control(m); },
                              kSimQueueCapacity);
   guard.route<control_handover_t>(sim_channels::kControlHandover,
                                   [s](const control_handover_t& m) { s->on_handover(m); }, kSimQueueCapacity);
-  guard.route<task_t>(sim_channels::kTaskPrefix, [s](const task_t& m) { s->on_task(m); }, kSimQueueCapacity,
-                      /*prefix=*/true);
+  guard.route_per_ship<task_t>(sim_channels::kTaskPrefix, [s](const task_t& m) { s->on_task(m); },
+                               kSimQueueCapacity);
   guard.route<heartbeat_t>(sim_channels::kHeartbeat, [s](const heartbeat_t& m) { s->on_heartbeat(m); },
                            kSimQueueCapacity);
   guard.route<event_t>(sim_channels::kEvents, [s](const event_t& m) { s->on_event(m); }, kSimQueueCapacity);

@@ -102,6 +102,10 @@ TEST_CASE("one malformed packet on any channel kills no process, and the run goe
   cmd.ship = "own";
   Bytes command_no_run_id = encode_bytes(cmd);
   set_int32(command_no_run_id, kRunIdLengthAt, 0);  // std::length_error in sim_process
+  // Well formed, but own's command on another ship's channel: dropped, not used.
+  cmd.v_target_mps = 0.0;
+  cmd.a_mps2 = 1.0;
+  const Bytes command_misaddressed = encode_bytes(cmd);
 
   world_state_t ws{};
   ws.run_id = run.run_id;
@@ -133,6 +137,7 @@ TEST_CASE("one malformed packet on any channel kills no process, and the run goe
 
   for (int i = 0; i < 3; ++i) {
     run.publish("COMMAND_own", command_no_run_id);
+    run.publish("COMMAND_ghost", command_misaddressed);
     run.publish("WORLD_STATE", world_no_run_id);
     run.publish("WORLD_STATE", world_minus_ships);
     run.publish("WORLD_STATE", world_huge_ships);
@@ -186,6 +191,7 @@ TEST_CASE("one malformed packet on any channel kills no process, and the run goe
 
   // Every drop was reported, naming its channel.
   CHECK(has_warning(log, "sim_process", "COMMAND_own"));
+  CHECK(has_warning(log, "sim_process", "COMMAND_ghost"));  // "ship 'own' is not the ship of channel ..."
   CHECK(has_warning(log, "sim_process", "SIM_CONTROL"));
   CHECK(has_warning(log, "autonomy_process/own", "WORLD_STATE"));
   CHECK(has_warning(log, "autonomy_process/own", "TASK_own"));

@@ -1,6 +1,8 @@
 // The simulator over real LCM (udpm loopback, a port of its own): startup on
 // a READY heartbeat, lock-step with a stand-in autonomy answering every
-// world state, the end of the run, and the same result as stepping directly.
+// world state, the end of the run, and the same result as stepping directly;
+// the sim's routes drop a command or task whose ship is not its channel's.
+#include "message_bytes.h"
 #include "sim_fixture.h"
 #include "sim_process/sim_channels.h"
 #include "sim_process/sim_lcm.h"
@@ -142,4 +144,53 @@ TEST_CASE("sim over LCM: lock-step with an autonomy, same states as direct stepp
     CHECK(a.ships[i].speed_mps == b.ships[i].speed_mps);
   }
   CHECK(a.ships[0].speed_mps == Approx(5.0 + 30 * 0.05));  // the autonomy's commands were followed
+}
+
+TEST_CASE("sim routes: a command or task naming another ship than its channel is dropped and reported",
+          "[sim][lcm][guard]") {
+  RecordingBus bus;
+  SimConfig cfg = test_config();
+  cfg.run_id = "run1";
+  Simulator sim(lcm_scenario(), cfg, bus);
+  MessageGuard guard = make_sim_guard(sim);
+  add_sim_routes(guard, sim);
+  sim.start();
+  const auto warnings_naming = [&](const std::string& what) {
+    int n = 0;
+    for (const event_t& e : bus.events)
+      if (e.kind == event_t::KIND_WARNING && e.text.find(what) != std::string::npos) ++n;
+    return n;
+  };
+
+  // alpha's command sent on charlie's channel: not used for either ship.
+  const Bytes misaddressed = encode_bytes(make_command("alpha", sim.tick(), 8.0, 0.5, 0.3, 0.05));
+  CHECK_FALSE(guard.handle("COMMAND_charlie", misaddressed.data(), misaddressed.size()));
+  CHECK(guard.dropped("COMMAND_charlie") == 1);
+  CHECK_FALSE(sim.commands_complete());
+  CHECK(warnings_naming("command_t: ship 'alpha' is not the ship of channel COMMAND_charlie") == 1);
+  // A channel that is only the prefix names no ship at all.
+  CHECK_FALSE(guard.handle("COMMAND_", misaddressed.data(), misaddressed.size()));
+  CHECK_FALSE(sim.commands_complete());
+
+  // The same command on its own channel steers alpha.
+  CHECK(guard.handle("COMMAND_alpha", misaddressed.data(), misaddressed.size()));
+  CHECK(sim.commands_complete());
+  sim.step();
+  CHECK(bus.states.back().ships[0].speed_mps == Approx(5.0 + 0.05));
+
+  // A task for charlie on alpha's channel is dropped before the sim answers it.
+  task_t task{};
+  task.run_id = "run1";
+  task.ship = "charlie";
+  task.kind = task_t::KIND_MOVE_TO;
+  task.num_points = 1;
+  task.x_m = {100.0};
+  task.y_m = {0.0};
+  task.sender = "test";
+  const Bytes task_bytes = encode_bytes(task);
+  const std::size_t events_before = bus.events.size();
+  CHECK_FALSE(guard.handle("TASK_alpha", task_bytes.data(), task_bytes.size()));
+  CHECK(guard.dropped("TASK_alpha") == 1);
+  CHECK(warnings_naming("task_t: ship 'charlie' is not the ship of channel TASK_alpha") == 1);
+  CHECK(bus.events.size() == events_before + 1);  // the warning only: no control answer
 }
