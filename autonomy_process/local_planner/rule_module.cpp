@@ -226,6 +226,10 @@ bool way_back_passes(const WorldView& world, const ShipSnapshot& other, const Si
   return way_back_clear(world, other, cfg, limit_m, true);
 }
 
+bool way_back_keeps(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m) {
+  return way_back_clear(world, other, cfg, limit_m, false);
+}
+
 bool no_new_risk_back(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {
   const double range = (other.position_m - world.own.position_m).norm();
   if (range >= cfg.end_return_far_ratio * cfg.d_pass_m(world, other)) return true;

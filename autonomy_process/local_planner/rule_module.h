@@ -339,6 +339,9 @@ bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Sit
 // keeps own at least limit_m [m] from `other` (present motion); true
 // without a target.
 bool way_back_passes(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m);
+// The same at the speed of the way back only (the give-way ship's test of
+// past_and_clear, without its range and range-rate tests).
+bool way_back_keeps(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m);
 // The end of a situation by geometry alone (left behind, rule 13(d) finally
 // past): the way back to the target does not bring own within d_cpa_max of
 // her (closer than now, when she is nearer already), i.e. does not start a

@@ -140,6 +140,7 @@ struct ClosedLoop {
   bool abeam_seen = false;
   double first_turn = 0.0;  // sign of the first heading change larger than 5 deg
   std::vector<Command> commands;
+  std::vector<TestShip> track;  // own after each tick
 
   ClosedLoop(const NavMesh& m, Vec2 g) : mesh(m), goal(g) {}
 
@@ -210,6 +211,7 @@ struct ClosedLoop {
       s = step(s, u, cls, env, dt);
       for (Traffic& t : traffic) t.pos += heading_vector(t.psi) * t.v * dt;
       measure(before, s, k, dt, psi0);
+      track.push_back(s);
     }
     return s;
   }

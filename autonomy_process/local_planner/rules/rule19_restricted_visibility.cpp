@@ -73,6 +73,30 @@ bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19C
   return v_own - v_along > v_along - steerage_speed_mps(world, cfg);
 }
 
+Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+  // (ii) does not bind: the way back keeps close quarters. (i) still does
+  // for a ship truly forward of the beam; the abeam sector that counts for
+  // both limits is there so they do not swap sides, and (ii) is gone.
+  Rule19Turns t;
+  const double b = relative_bearing_rad(world.own, other);
+  if (std::abs(b) < 0.5 * kPi && !is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad)) t.no_port = true;
+  return t;
+}
+
+bool on_way_back(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double achieved_m,
+                 Rule19State& st) {
+  if (std::isfinite(st.way_back_limit_m) &&
+      !way_back_keeps(world, other, cfg.situation, st.way_back_limit_m))
+    st.way_back_limit_m = std::numeric_limits<double>::quiet_NaN();
+  if (!std::isfinite(st.way_back_limit_m)) {
+    const double d_cq = cfg.close_quarters_m(world, other);
+    const double limit = std::isfinite(achieved_m) ? std::max(d_cq, achieved_m) : d_cq;
+    if (past_and_clear(world, other, cfg.situation, d_cq) && way_back_keeps(world, other, cfg.situation, limit))
+      st.way_back_limit_m = limit;
+  }
+  return std::isfinite(st.way_back_limit_m);
+}
+
 bool close_quarters_unavoidable(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
   if (!is_approaching(world.own, other)) return false;
   const double d_cq = cfg.close_quarters_m(world, other);
@@ -121,26 +145,31 @@ bool Rule19RestrictedVisibility::end(const WorldView& world, const ShipSnapshot&
 
 void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnapshot& other, Situation& s,
                                          BehaviorData& data) const {
+  // 19(d)(i), (ii); once own is on its way back, as that way allows.
+  Rule19State& state = mutable_rule_state<Rule19State>(s);
+  const bool back = on_way_back(world, other, cfg_, s.min_range_m, state);
+
   // 19(d): keep out of close quarters: the give-way line over the other,
-  // reaching d_cq.
+  // reaching d_cq; on the way back, the d_cq that way keeps (d_cq's time
+  // term grows as own's speed comes back: the line would push own off the
+  // way back, a second turn away).
   PotentialSource line = give_way_line(tag(), world, other, cfg_.situation);
   line.strength_m = cfg_.close_quarters_m(world, other);
+  if (back) line.strength_m = std::min(line.strength_m, state.way_back_limit_m);
   data.add(std::move(line));
 
-  // 19(d)(i), (ii).
-  const Rule19Turns t = rule19_forbidden_turns(world, other, cfg_);
+  const Rule19Turns t = back ? rule19_way_back_turns(world, other, cfg_) : rule19_forbidden_turns(world, other, cfg_);
   if (t.no_port || t.no_starboard) data.forbid_turns({tag(), other.name, t.no_port, t.no_starboard});
   // Past her closest approach with the turn back towards her forbidden:
   // keep cruise speed to draw clear (see the header).
-  if (draw_clear(world, other, cfg_)) data.limit_speed(own_class_or_default(world).v_max_mps,
+  if (!back && draw_clear(world, other, cfg_)) data.limit_speed(own_class_or_default(world).v_max_mps,
                                                        std::numeric_limits<double>::infinity());
 
   // 19(e): steerage way once close quarters with a vessel forward of the
   // beam cannot be avoided, until the situation ends.
   const bool forward = std::abs(relative_bearing_rad(world.own, other)) < 0.5 * kPi + cfg_.abeam_sector_rad;
-  if (forward && close_quarters_unavoidable(world, other, cfg_)) mutable_rule_state<Rule19State>(s).steerage = true;
-  const Rule19State* st = rule_state<Rule19State>(s);
-  if (st && st->steerage)
+  if (forward && close_quarters_unavoidable(world, other, cfg_)) state.steerage = true;
+  if (state.steerage)
     data.limit_speed(-std::numeric_limits<double>::infinity(), steerage_speed_mps(world, cfg_));
 }
 

@@ -61,6 +61,12 @@
 //    about the beam, where both limits hold: a ship about abeam counts as
 //    forward of it and as abeam, so the limits do not swap sides in one
 //    cycle, and own is left with a speed change;
+//  - the way back (on_way_back()): once (ii) first lets own turn back,
+//    the turn is one decisive manoeuvre: (ii) stays lifted, and the line
+//    reaches the d_cq of that moment, while the way back's predicted
+//    closest approach keeps that d_cq, not while the instant range rate
+//    and today's d_cq say so; (i) binds only for a ship truly forward of
+//    the beam;
 //  - past her closest approach, she abeam or abaft and the turn back
 //    forbidden by (ii): a lower speed limit of v_max (so the cruise speed the
 //    upper limits leave) while that draws own clear of her faster than
@@ -91,6 +97,7 @@
 #include "autonomy_process/local_planner/rule_module.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace helmsman {
 
@@ -190,7 +197,32 @@ double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 // What a rule-19 situation keeps (Situation::rule_state).
 struct Rule19State {
   bool steerage = false;  // 19(e) applied: steerage way until the situation ends
+  // [m] own is on its way back: d_cq when that way was first clear of close
+  // quarters (past_and_clear); NaN before and once it no longer is.
+  double way_back_limit_m = std::numeric_limits<double>::quiet_NaN();
 };
+
+// The way back, one decisive turn: once she is past and clear of close
+// quarters (past_and_clear with d_cq: the range opening, at least d_cq, the
+// way back to the next target at own's turn rate keeps d_cq) and that way
+// back keeps the closest approach already made (achieved_m, the
+// situation's least range: the closest approach stays behind own, the turn
+// back, to port for a ship that passed on the port side, comes after it),
+// own turns back, and keeps turning while the predicted closest approach of
+// that way back stays at least the larger of the two at that moment
+// (st.way_back_limit_m). Not the
+// range rate nor the range against today's d_cq: turning towards her holds
+// the range steady (it flickers between closing and opening), and d_cq's
+// time term grows as own's speed comes back, so both would bind (ii) again
+// half-way round and reverse the turn (three reversals where one out and
+// one back are allowed). Updates st; true while own is on that way back.
+bool on_way_back(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double achieved_m,
+                 Rule19State& st);
+
+// The alterations forbidden on the way back: (i) for a ship forward of the
+// beam (not the abeam sector), unless own overtakes her; (ii) none, the way
+// back keeps close quarters.
+Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 
 // A visibility rule (rule_module.h VisibilityRule).
 class Rule19RestrictedVisibility : public VisibilityRule {

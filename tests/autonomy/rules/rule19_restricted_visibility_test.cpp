@@ -349,6 +349,28 @@ TEST_CASE("Rule 19: past her, held on the avoiding course by 19(d)(ii): cruise s
   }
 }
 
+namespace {
+// The sweep's thesis scale in fog with the whole local planner: own a 40 m
+// craft (a_min -1 m/s^2), sight ratio 0.4, one ship "t1" holding course and
+// speed.
+void thesis_fog(ClosedLoop<PotentialFieldCombiner>& loop, Vec2 pos, double psi, double v, double length,
+                double beam) {
+  loop.full_planner = true;
+  loop.cls.length_m = 40.0;
+  loop.cls.beam_m = 10.0;
+  loop.cls.a_min_mps2 = -1.0;
+  loop.env.sight_ratio = 0.4;
+  Traffic other;
+  other.name = "t1";
+  other.pos = pos;
+  other.psi = psi;
+  other.v = v;
+  other.length = length;
+  other.beam = beam;
+  loop.traffic = {other};
+}
+}  // namespace
+
 TEST_CASE("Rule 19, closed loop: after the closest approach own keeps its speed and draws clear of a slower ship",
           "[rule19][closed_loop]") {
   // The sweep case thesis-b030-c300-k0.5-power-rv with the whole local
@@ -360,19 +382,7 @@ TEST_CASE("Rule 19, closed loop: after the closest approach own keeps its speed 
   // and stay 450 m beside her.
   const NavMesh mesh({rect(-2870, -2020, 2870, 2020)});
   ClosedLoop<PotentialFieldCombiner> loop(mesh, {2049, 0});
-  loop.full_planner = true;
-  loop.cls.length_m = 40.0;
-  loop.cls.beam_m = 10.0;
-  loop.cls.a_min_mps2 = -1.0;
-  loop.env.sight_ratio = 0.4;
-  Traffic other;
-  other.name = "t1";
-  other.pos = {716.9, 366.8};
-  other.psi = -1.0472;
-  other.v = 3.2;
-  other.length = 40.0;
-  other.beam = 10.0;
-  loop.traffic = {other};
+  thesis_fog(loop, {716.9, 366.8}, -1.0472, 3.2, 40.0, 10.0);
   TestShip s;
   s.v = 6.4;
   const TestShip end = loop.run(s, 3000);  // 300 s, the CPA at about 120 s
@@ -382,5 +392,115 @@ TEST_CASE("Rule 19, closed loop: after the closest approach own keeps its speed 
   CHECK(loop.min_centre_distance > 0.5 * 400.0 + 40.0);  // half d_cq between the hulls (the sweep's test)
   CHECK(loop.min_speed_moving > 6.0);                    // not down to her 3.2 m/s
   CHECK(range > 600.0);                                  // drawn clear (it stayed 450 m beside her)
+  CHECK_FALSE(loop.nan);
+}
+
+TEST_CASE("Rule 19: on the way back, a range held steady by the turn does not bind 19(d)(ii) again", "[rule19]") {
+  const Rule19RestrictedVisibility rule;
+  // As the sweep's thesis-b000-c180-k1.0-fishing-rv (head-on in fog) just
+  // past the closest approach, passed a little wider: own (40 m) 54 deg to
+  // starboard of its course, she (20 m fishing, 6.4 m/s) on own's port
+  // quarter, 415 m off, the goal ahead on own's old track. Turning back
+  // towards the goal holds the range steady, so the range rate flickers
+  // about zero; d_cq (the time term) grows as own's speed comes back.
+  TestWorld w(ship("own", 255.1, -297.5, -0.9352, 6.3, VesselType::power_driven, 40, 10),
+              {ship("t1", 404.2, 90.0, kPi, 6.4, VesselType::fishing, 20, 6)});
+  w.goal(1522, 0);
+  w.view.environment.sight_ratio = 0.4;
+  const Rule19Config& cfg = rule.config();
+  const double d_cq = cfg.close_quarters_m(w.view, w.other());
+  REQUIRE(past_and_clear(w.view, w.other(), cfg.situation, d_cq));
+  Rule19State st;
+  const double achieved = 385.0;  // the closest approach, a little before: the range has opened since
+  REQUIRE(on_way_back(w.view, w.other(), cfg, achieved, st));
+  CHECK(st.way_back_limit_m == Approx(achieved));  // the larger of it and d_cq
+  Situation s;
+  s.rule = "rule19";
+  s.other_ship = "t1";
+  s.role = Role::give_way;
+  s.min_range_m = achieved;
+  set_rule_state(s, st);
+
+  SECTION("turned part way back, the range closing by a little: (ii) stays lifted") {
+    w.view.own.heading_rad = -0.6;  // 19 deg further to port: the range now closes slowly
+    REQUIRE(is_approaching(w.view.own, w.other()));
+    REQUIRE(relative_bearing_rad(w.view.own, w.other()) > deg(90));  // abaft the beam, in the abeam sector
+    REQUIRE(rule19_forbidden_turns(w.view, w.other(), cfg).no_port);  // the instant test binds again
+    BehaviorData d;
+    rule.process(w.view, w.other(), s, d);
+    CHECK(d.turn_restrictions.empty());
+    CHECK(std::isinf(d.v_lower_mps));  // no speed kept to draw clear on the old course
+    REQUIRE(rule_state<Rule19State>(s));
+    CHECK(rule_state<Rule19State>(s)->way_back_limit_m == Approx(achieved));
+  }
+  SECTION("own's speed back, d_cq grown above the range: the line reaches only the d_cq of the way back") {
+    w.view.own.speed_mps = 10.0;  // v_rel ~16 m/s: d_cq ~490 m, beyond the range
+    REQUIRE(cfg.close_quarters_m(w.view, w.other()) > 415.0);
+    BehaviorData d;
+    rule.process(w.view, w.other(), s, d);
+    CHECK(d.turn_restrictions.empty());
+    REQUIRE(d.sources.size() == 1);
+    CHECK(d.sources[0].strength_m == Approx(achieved));
+  }
+  SECTION("a way back that would come within that d_cq ends it: (ii) binds again") {
+    w.goal(-600, 400);  // back across her track, close ahead of her
+    REQUIRE_FALSE(way_back_keeps(w.view, w.other(), cfg.situation, d_cq));
+    CHECK_FALSE(on_way_back(w.view, w.other(), cfg, achieved, st));
+    CHECK_FALSE(std::isfinite(st.way_back_limit_m));
+    BehaviorData d;
+    rule.process(w.view, w.other(), s, d);
+    REQUIRE(d.turn_restrictions.size() == 1);
+    CHECK(d.turn_restrictions[0].no_port);
+  }
+}
+
+namespace {
+// Turn reversals as the sweep counts them (tools/lib: turns of at least
+// 5 deg, ticks turning at 0.5 deg/s or more).
+int reversals(const std::vector<TestShip>& track, double dt) {
+  const double a_min = deg(5.0), rate_min = deg(0.5);
+  double h = 0.0, lo = 0.0, hi = 0.0, ext = 0.0;
+  int dir = 0, n = 0;
+  for (size_t k = 1; k < track.size(); ++k) {
+    const double dh = normalize_angle(track[k].psi - track[k - 1].psi);
+    if (std::abs(dh) < rate_min * dt) continue;
+    h += dh;
+    if (dir == 0) {
+      lo = std::min(lo, h);
+      hi = std::max(hi, h);
+      if (h - lo >= a_min) dir = 1, ext = h;
+      else if (hi - h >= a_min) dir = -1, ext = h;
+    } else if (dir * (h - ext) > 0) {
+      ext = h;
+    } else if (dir * (ext - h) >= a_min) {
+      ++n;
+      dir = -dir;
+      ext = h;
+    }
+  }
+  return n;
+}
+}  // namespace
+
+TEST_CASE("Rule 19, closed loop: head-on in fog, one alteration out and one back", "[rule19][closed_loop]") {
+  // thesis-b000-c180-k1.0-fishing-rv with the whole local planner: own 40 m
+  // east at 6.4 m/s, a 20 m fishing vessel 804 m ahead on the reciprocal
+  // course at 6.4 m/s (CPA 24 m in 63 s). Own altered to starboard, turned
+  // back after the closest approach, and turned out again half-way back
+  // (19(d)(ii) bound again: the range held steady by the turn read as
+  // closing, d_cq grew with own's speed), then back once more: 3 reversals.
+  const NavMesh mesh({rect(-2920, -870, 2920, 870)});
+  ClosedLoop<PotentialFieldCombiner> loop(mesh, {1522, 0});
+  thesis_fog(loop, {804.2, 23.8}, kPi, 6.4, 20.0, 6.0);
+  TestShip s;
+  s.v = 6.4;
+  const TestShip end = loop.run(s, 3000);  // 300 s
+  const int n = reversals(loop.track, 0.1);
+  INFO("reversals " << n << " end (" << end.pos.x() << ", " << end.pos.y() << ") min centre d "
+                    << loop.min_centre_distance << " first turn " << loop.first_turn);
+  CHECK(loop.first_turn < 0.0);                          // to starboard (19(d)(i))
+  CHECK(loop.min_centre_distance > 0.5 * 384.0 + 30.0);  // half d_cq between the hulls (the sweep's test)
+  CHECK(n <= 2);                                         // out, back, steadied on the goal course
+  CHECK((end.pos - Vec2(1522, 0)).norm() < 100.0);       // back on passage, at the goal by 300 s
   CHECK_FALSE(loop.nan);
 }
