@@ -354,17 +354,35 @@ Rule08Manoeuvre::LegChoice Rule08Manoeuvre::search_legs(const WorldView& world,
     // The slack of one turn out and back through the alteration at full rate.
     const double allowed_s = cfg_.hold_ratio * quickest_s + 2.0 * std::abs(c->alteration) / omega;
     if (p.score >= 1.0 && p.opens && hold_s(p) <= allowed_s)
-      return LegChoice{true, true, c->alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens};
+      return LegChoice{true, true, c->alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens, hold_s(p)};
   }
   // Legs on which the ranges open rank first: one that only runs
-  // alongside (never opens) is taken when nothing else is left.
+  // alongside (never opens) is taken when nothing else is left. Among the
+  // legs near the best achievable score the same hold_ratio applies as
+  // above (to the side of the cheapest of them): she was within d_pass
+  // already, every leg scored alike, and the cheapest (30 deg onto her
+  // very course, at 0.9 of her speed) ran beside her for 1000 s.
   for (int pass = 0; pass < 2; ++pass) {
     double best_top = -1.0;
     for (const auto& [c, p] : legs)
       if (p.opens || pass == 1) best_top = std::max(best_top, p.score);
-    for (const auto& [c, p] : legs)
-      if ((p.opens || pass == 1) && p.score >= kNearBestFrac * best_top)
-        return LegChoice{true, false, c->alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens};
+    const auto near_best = [&](const LegPrediction& p) {
+      return (p.opens || pass == 1) && p.score >= kNearBestFrac * best_top;
+    };
+    const Candidate* first = nullptr;
+    double quickest_near_s = std::numeric_limits<double>::infinity();
+    for (const auto& [c, p] : legs) {
+      if (!near_best(p)) continue;
+      if (!first) first = c;
+      if (first->alteration * c->alteration > 0.0) quickest_near_s = std::min(quickest_near_s, hold_s(p));
+    }
+    if (!first) continue;
+    for (const auto& [c, p] : legs) {
+      if (!near_best(p) || first->alteration * c->alteration < 0.0) continue;
+      const double allowed_s = cfg_.hold_ratio * quickest_near_s + 2.0 * std::abs(c->alteration) / omega;
+      if (hold_s(p) <= allowed_s)
+        return LegChoice{true, false, c->alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens, hold_s(p)};
+    }
   }
   return LegChoice{};
 }
@@ -445,7 +463,17 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
   // that helps: the slow leg passes at d_pass, or kScoreHysteresis of it wider.
   if (!best.feasible && cfg_.slow_speed_ratio < 1.0) {
     const LegChoice slow = search_legs(world, demands, cands, q, v_cruise, cfg_.slow_speed_ratio);
-    if (slow.found && (!best.found || slow.feasible || slow.score > best.score + kScoreHysteresis)) best = slow;
+    // Or when it scores about as well (kNearBestFrac) and the full-speed
+    // leg would hold own off its course more than hold_ratio times as long
+    // (plus a turn out and back): a ship of about own's speed, close
+    // already, is let past by slowing rather than run beside.
+    const double omega = std::max(own_class_or_default(world).omega_max_radps, tol::kRateFloor_radps);
+    const bool slow_lets_her_pass =
+        best.found && slow.found && (slow.opens || !best.opens) && slow.score >= kNearBestFrac * best.score &&
+        best.hold_s > cfg_.hold_ratio * slow.hold_s + 2.0 * std::abs(best.alteration) / omega;
+    if (slow.found &&
+        (!best.found || slow.feasible || slow.score > best.score + kScoreHysteresis || slow_lets_her_pass))
+      best = slow;
   }
   if (keep_present_leg(world, demands, q, v_cruise, best)) return;
   start_leg(world, base, v_cruise, best);

@@ -30,9 +30,14 @@
 //             of a costs as much as a starboard one of port_penalty x a
 //             (starboard is the practice of rules 14, 15 and 17(c)). When
 //             no alteration passes at d_pass (the other is closer already,
-//             narrow water), the cheapest within 5 % of the best achievable.
+//             narrow water), the cheapest within 5 % of the best achievable
+//             that does not hold own off its course more than hold_ratio
+//             times as long as the quickest of those.
 //             At full speed; at slow_speed_ratio (8(e)) only when that
-//             passes at d_pass or 0.1 of it wider than full speed can.
+//             passes at d_pass or 0.1 of it wider than full speed can, or
+//             (nothing passing at d_pass) as wide within 5 % while the
+//             full-speed leg would hold own off its course more than
+//             hold_ratio times as long.
 //   alter  -> resume  once the base course from here passes every give-way
 //             ship at d_pass (for a mutual situation, rule 14, also should
 //             the other return to its course): the offset that is needed
@@ -129,6 +134,10 @@ struct Rule08Config {
   // turn out and back through its alteration: 2. Onto a course 5-10 deg off
   // that of a crossing ship of about own's speed, own ran beside her for
   // 300-1700 s while a larger alteration let her pass in a fraction of it.
+  // When no leg passes at d_pass (she is inside it already), the same among
+  // the legs near the best achievable score, and between the full-speed
+  // and the slow leg (8(e)): the cheapest, 30 deg onto her very course at
+  // 0.9 of own's speed, ran beside her for 1000 s.
   double hold_ratio = 2.0;
 
   // Each field once more with its key, range, unit and doc (the default is
@@ -156,7 +165,8 @@ struct Rule08Config {
     v(hold_ratio, "rule08.hold_ratio", 1.0, 100.0, "-",
       "the cheapest leg passing every give-way ship at d_pass is not taken if it keeps own off its course more "
       "than this many times as long as the quickest such leg (plus a turn out and back through its alteration):"
-      " a course nearly parallel to a crossing ship of own's speed runs beside her");
+      " a course nearly parallel to a crossing ship of own's speed runs beside her; when none passes at d_pass, "
+      "the same among the legs near the best achievable score, and for the full-speed leg against the slow one");
     v(attract_strength_lengths, "rule08.attract_strength_lengths", 0.0, 100.0, "ship lengths",
       "|c| of the directed line along the manoeuvre's course");
   }
@@ -242,6 +252,7 @@ class Rule08Manoeuvre : public ManoeuvreRule {
     double alteration = 0.0, speed = 0.0, score = -1.0, t_open = 0.0;
     std::vector<double> min_m;
     bool opens = false;
+    double hold_s = 0.0;  // off its course: until it turns back, or the ranges open
   };
   // The re-plan in stages: the query (required distances, the other ships'
   // distances on the base course), the candidate alterations by cost, the

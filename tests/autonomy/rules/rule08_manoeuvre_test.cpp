@@ -228,6 +228,39 @@ TEST_CASE("Rule 8: back on a base course that passes clear resolves the encounte
   CHECK(p.min_distance_m[0] < 1000.0);
 }
 
+namespace {
+// The leg in hand of `m` predicted from `v` (base course 0 rad east, at
+// most 10 m/s, d_pass 144 m, turning back at 0.1 rad/s).
+LegPrediction leg_in_hand(const WorldView& v, const std::vector<ManoeuvreDemand>& ds, const Rule08Manoeuvre& m) {
+  LegQuery q;
+  q.base_course_rad = 0.0;
+  q.v_cruise_mps = std::min(10.0, m.state().speed_limit_mps);
+  q.required_m = {144.0};
+  q.course_rad = m.state().course_rad;
+  q.resume = true;
+  q.resume_m = {144.0 + 100.0 * (1.0 - std::cos(std::min(std::abs(m.state().alteration_rad), 0.5 * kPi)))};
+  return predict_leg(v, ds, q, m.config());
+}
+// How long it holds own off its base course: until the turn back, or the
+// ranges open.
+double hold_s(const LegPrediction& p) { return p.t_resume_s >= 0.0 ? p.t_resume_s : p.t_open_s; }
+// The first cycle of `m` and of `m_cheapest` (hold_ratio 100: the
+// cheapest leg, however long it holds); both must start a manoeuvre.
+void first_cycles(const WorldView& v, const std::vector<ManoeuvreDemand>& ds, Rule08Manoeuvre& m,
+                  Rule08Manoeuvre& m_cheapest) {
+  REQUIRE(m_cheapest.config().hold_ratio == 100.0);
+  BehaviorData d1, d2;
+  m_cheapest.process(v, ds, d1);
+  m.process(v, ds, d2);
+  REQUIRE(m_cheapest.active());
+  REQUIRE(m.active());
+}
+Rule08Config cheapest_config(Rule08Config c = {}) {
+  c.hold_ratio = 100.0;
+  return c;
+}
+}  // namespace
+
 TEST_CASE("Rule 8: no small alteration that runs beside a crossing ship for most of the prediction",
           "[rule08]") {
   // The stand-on ship's 17(a)(ii) action (to starboard only) for a ship
@@ -238,25 +271,12 @@ TEST_CASE("Rule 8: no small alteration that runs beside a crossing ship for most
   w.goal(3000, 0);
   const std::vector<ManoeuvreDemand> ds = {demand(w.other(), true)};
   const auto hold = [&](const Rule08Manoeuvre& m) {
-    LegQuery q;
-    q.base_course_rad = 0.0;
-    q.v_cruise_mps = 10.0;
-    q.required_m = {144.0};
-    q.course_rad = m.state().course_rad;
-    q.resume = true;
-    q.resume_m = {144.0 + 100.0 * (1.0 - std::cos(std::min(std::abs(m.state().alteration_rad), 0.5 * kPi)))};
-    const LegPrediction p = predict_leg(w.view, ds, q, m.config());
+    const LegPrediction p = leg_in_hand(w.view, ds, m);
     CHECK(p.score >= 1.0);
-    return p.t_resume_s >= 0.0 ? p.t_resume_s : p.t_open_s;
+    return hold_s(p);
   };
-  Rule08Config cheapest;
-  cheapest.hold_ratio = 100.0;  // the cheapest leg that passes, however long it holds
-  Rule08Manoeuvre m_cheapest(cheapest), m;
-  BehaviorData d1, d2;
-  m_cheapest.process(w.view, ds, d1);
-  m.process(w.view, ds, d2);
-  REQUIRE(m_cheapest.active());
-  REQUIRE(m.active());
+  Rule08Manoeuvre m_cheapest(cheapest_config()), m;  // the cheapest leg that passes
+  first_cycles(w.view, ds, m, m_cheapest);
   INFO("cheapest " << m_cheapest.state().alteration_rad * 180.0 / kPi << " deg, held " << hold(m_cheapest)
                    << " s; chosen " << m.state().alteration_rad * 180.0 / kPi << " deg, held " << hold(m));
   CHECK(m.state().alteration_rad < 0.0);  // to starboard
@@ -394,4 +414,75 @@ TEST_CASE("Rule 8: the port-side hold lasts while she closes, also once she has 
   c.m.process(c.w.view, {c.d}, b);
   REQUIRE(c.m.active());
   CHECK(rule08_forbids_port(b));
+}
+
+namespace {
+// The stand-on ship's 17(a)(ii) action (to starboard only) for a ship on
+// the port bow (60 deg, 130 m), inside d_pass (144 m) already, on a course
+// 30 deg to starboard of own's at 0.87 of its speed (10 m/s east, goal
+// 5 km ahead).
+struct InsideDPass {
+  TestWorld w;
+  ManoeuvreDemand d;
+  InsideDPass()
+      : w(ship("own", 0, 0, 0.0, 10.0),
+          {ship("other", 130.0 * std::cos(kPi / 3.0), 130.0 * std::sin(kPi / 3.0), -30.0 * kPi / 180.0, 8.7)}) {
+    w.goal(5000, 0);
+    d = demand(w.other(), true);
+    d.stand_on = true;
+  }
+};
+}  // namespace
+
+TEST_CASE("Rule 8: when no leg passes at d_pass, the near-best leg that runs beside her is not taken", "[rule08]") {
+  // InsideDPass: every leg scores alike (the range now), and the
+  // cheapest, 30 deg to starboard, is her very course: own runs beside
+  // her, the geometry hardly changes.
+  InsideDPass c;
+  TestWorld& w = c.w;
+  const std::vector<ManoeuvreDemand> ds = {c.d};
+  const auto hold = [&](const Rule08Manoeuvre& m) { return hold_s(leg_in_hand(w.view, ds, m)); };
+  Rule08Manoeuvre m_cheapest(cheapest_config()), m;  // the cheapest near-best leg
+  first_cycles(w.view, ds, m, m_cheapest);
+  INFO("cheapest " << m_cheapest.state().alteration_rad * 180.0 / kPi << " deg, held " << hold(m_cheapest)
+                   << " s; chosen " << m.state().alteration_rad * 180.0 / kPi << " deg at "
+                   << m.state().speed_limit_mps << " m/s, held " << hold(m) << " s");
+  // No leg passes at d_pass: both are the best achievable.
+  REQUIRE(m_cheapest.state().score < 1.0);
+  // The cheapest: the smallest alteration, onto her course.
+  CHECK(m_cheapest.state().alteration_rad == Approx(-30.0 * kPi / 180.0).margin(0.01));
+  // Chosen: to starboard, larger (or slower), and off the course for a
+  // good deal less (147 s against 103 s when written).
+  CHECK(m.state().alteration_rad < 0.0);
+  CHECK((m.state().alteration_rad < m_cheapest.state().alteration_rad - 0.1 ||
+         std::isfinite(m.state().speed_limit_mps)));
+  CHECK(hold(m) < 0.8 * hold(m_cheapest));
+  // It passes her no closer than the cheapest leg would (within the
+  // near-best band).
+  CHECK(m.state().score >= Rule08Manoeuvre::kNearBestFrac * m_cheapest.state().score);
+}
+
+TEST_CASE("Rule 8: when no leg passes at d_pass and every course runs beside her, own slows to let her pass",
+          "[rule08]") {
+  // As above, with alterations of at most 35 deg: at full speed both legs
+  // run beside her (30 deg is her course); at half speed (8(e)) she draws
+  // ahead and the range opens far sooner, as wide.
+  InsideDPass c;
+  TestWorld& w = c.w;
+  const std::vector<ManoeuvreDemand> ds = {c.d};
+  Rule08Config narrow;
+  narrow.max_alteration_rad = 35.0 * kPi / 180.0;
+  Rule08Manoeuvre m(narrow), m_cheapest(cheapest_config(narrow));
+  first_cycles(w.view, ds, m, m_cheapest);
+  INFO("cheapest " << m_cheapest.state().alteration_rad * 180.0 / kPi << " deg at "
+                   << m_cheapest.state().speed_limit_mps << " m/s; chosen "
+                   << m.state().alteration_rad * 180.0 / kPi << " deg at " << m.state().speed_limit_mps << " m/s");
+  // Without the hold comparison: full speed, onto her course.
+  CHECK_FALSE(std::isfinite(m_cheapest.state().speed_limit_mps));
+  // With it: half speed, to starboard, passing as wide (within 5 %).
+  REQUIRE(std::isfinite(m.state().speed_limit_mps));
+  CHECK(m.state().speed_limit_mps == Approx(5.0).margin(0.01));
+  CHECK(m.state().alteration_rad <= 0.0);
+  CHECK(m.state().score >= Rule08Manoeuvre::kNearBestFrac * m_cheapest.state().score);
+  CHECK(m.state().t_open_s < m_cheapest.state().t_open_s);
 }
