@@ -95,6 +95,136 @@ double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg) {
   return cfg.steerage_speed_frac * own_class_or_default(world).v_max_mps;
 }
 
+namespace {
+
+// [m] The closest own comes to her running straight from p_m for target_m at
+// v_mps (she at q_m with velocity u_mps), until it reaches the target.
+double straight_min_range_m(const Vec2& p_m, double v_mps, const Vec2& target_m, const Vec2& q_m,
+                            const Vec2& u_mps) {
+  const Vec2 to_target = target_m - p_m;
+  const double dist = to_target.norm();
+  if (!(dist > tol::kDistanceFloor_m) || !(v_mps > tol::kSpeedFloor_mps)) return (q_m - p_m).norm();
+  const Vec2 vel = to_target / dist * v_mps;
+  const Cpa c = compute_cpa(p_m, vel, q_m, u_mps);
+  const double t = std::clamp(c.t_cpa_s, 0.0, dist / v_mps);
+  return ((q_m + u_mps * t) - (p_m + vel * t)).norm();
+}
+
+// [s] From p_m heading psi_rad at v_mps: turn for the target at omega, run
+// there at cruise v0_mps, and what regaining v0 from v costs (accelerating
+// at a_mps2 loses (v0 - v)^2 / (2 a) of run).
+double time_to_target_s(const Vec2& p_m, double psi_rad, double v_mps, const Vec2& target_m, double v0_mps,
+                        double omega_radps, double a_mps2) {
+  const Vec2 d = target_m - p_m;
+  const double turn = std::abs(normalize_angle(std::atan2(d.y(), d.x()) - psi_rad)) / omega_radps;
+  const double regain = v0_mps > v_mps ? (v0_mps - v_mps) * (v0_mps - v_mps) / (2.0 * a_mps2 * v0_mps) : 0.0;
+  return turn + d.norm() / v0_mps + regain;
+}
+
+}  // namespace
+
+double Rule19Config::field_reach_m(const WorldView& world, const ShipSnapshot& other) const {
+  return close_quarters_m(world, other) + 0.5 * situation.give_way_line_factor * other.length_m;
+}
+
+bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
+                        double cruise_mps) {
+  const std::optional<Vec2> target = next_target(world);
+  if (!target) return true;
+  return straight_min_range_m(world.own.position_m, cruise_mps, *target, other.position_m,
+                              other.velocity_mps()) >= cfg.field_reach_m(world, other);
+}
+
+Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSnapshot& other,
+                                            const Rule19Config& cfg) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Rule19FirstManoeuvre m;
+  m.arrival_speed_s = m.back_speed_s = inf;
+  m.arrival_turn_s = m.back_turn_s = inf;
+  const std::optional<Vec2> target = next_target(world);
+  const VesselClass& cls = own_class_or_default(world);
+  const double v0 = world.own.speed_mps;
+  const double v_steer = steerage_speed_mps(world, cfg);
+  const double omega = cls.omega_max_radps;
+  const double a_acc = cls.a_max_mps2;
+  const double a_dec = -cls.a_min_mps2;
+  const double b0 = relative_bearing_rad(world.own, other);
+  // Only for a ship forward of the beam that own is not overtaking (the
+  // others leave own no port turn to weigh a reduction against, or are
+  // 19(d)(ii)'s), with a target, a speed above steerage way and a turn rate.
+  if (!target || !(std::abs(b0) < 0.5 * kPi + cfg.abeam_sector_rad) ||
+      is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad) || !(omega > tol::kRateFloor_radps) ||
+      !(a_acc > 0.0) || !(a_dec > 0.0) || !(v0 > v_steer + tol::kSpeedFloor_mps) || cfg.first_speed_steps <= 0)
+    return m;
+  const double d_cq = cfg.field_reach_m(world, other);
+  const double dt = cfg.avoid_alteration_rad / omega / std::max(1, cfg.first_sim_steps);
+  const double dist0 = (*target - world.own.position_m).norm();
+  // Horizon: twice the straight passage, at least a few turning times.
+  const double t_max = std::max(2.0 * dist0 / v0, 4.0 * cfg.avoid_alteration_rad / omega);
+  const Vec2 u = other.velocity_mps();
+  const double psi0 = world.own.heading_rad;
+
+  // Hold course, reduce to v_s, resume v0 once that keeps d_cq.
+  for (int j = 0; j < cfg.first_speed_steps; ++j) {
+    const double v_s = v_steer + (v0 - v_steer) * j / cfg.first_speed_steps;
+    Vec2 p = world.own.position_m;
+    Vec2 q = other.position_m;
+    double v = v0;
+    for (double t = 0.0; t < t_max; t += dt) {
+      v = std::max(v_s, v - a_dec * dt);
+      p += heading_vector(psi0) * (v * dt);
+      q += u * dt;
+      if ((q - p).norm() < d_cq) break;  // into close quarters: out
+      if (straight_min_range_m(p, v0, *target, q, u) >= d_cq) {
+        const double back = t + dt;
+        const double arrival = back + time_to_target_s(p, psi0, v, *target, v0, omega, a_acc);
+        if (back + arrival < m.back_speed_s + m.arrival_speed_s) {
+          m.back_speed_s = back;
+          m.arrival_speed_s = arrival;
+          m.speed_mps = v_s;
+        }
+        break;
+      }
+    }
+  }
+  // Alter to starboard at v0, turn back once 19(d)(i), (ii) allow it and the
+  // straight way back keeps d_cq.
+  const int n_turn = std::max(1, cfg.first_turn_steps);
+  for (int j = 1; j <= n_turn; ++j) {
+    const double psi_leg = psi0 - cfg.avoid_alteration_rad * j / n_turn;
+    Vec2 p = world.own.position_m;
+    Vec2 q = other.position_m;
+    double psi = psi0;
+    for (double t = 0.0; t < t_max; t += dt) {
+      psi = std::max(psi_leg, psi - omega * dt);
+      p += heading_vector(psi) * (v0 * dt);
+      q += u * dt;
+      const Vec2 rel = q - p;
+      const double range = rel.norm();
+      if (range < d_cq) break;
+      if (!(straight_min_range_m(p, v0, *target, q, u) >= d_cq)) continue;
+      const double b = relative_bearing_rad(p, psi, q);  // > 0 port
+      const Vec2 d = *target - p;
+      const bool back_to_port = normalize_angle(std::atan2(d.y(), d.x()) - psi) > 0.0;
+      const bool forward = std::abs(b) < 0.5 * kPi + cfg.abeam_sector_rad;
+      const bool abeam_or_abaft = std::abs(b) > 0.5 * kPi - cfg.abeam_sector_rad;
+      const bool opening = range_rate_mps(p, heading_vector(psi) * v0, q, u) > 0.0;
+      if (forward && back_to_port) continue;                                         // 19(d)(i)
+      if (abeam_or_abaft && !opening && (back_to_port == (b > 0.0))) continue;       // 19(d)(ii)
+      const double back = t + dt;
+      const double arrival = back + time_to_target_s(p, psi, v0, *target, v0, omega, a_acc);
+      if (back + arrival < m.back_turn_s + m.arrival_turn_s) {
+        m.back_turn_s = back;
+        m.arrival_turn_s = arrival;
+      }
+      break;
+    }
+  }
+  m.by_speed = m.back_speed_s + m.arrival_speed_s < m.back_turn_s + m.arrival_turn_s;
+  m.cruise_mps = v0;
+  return m;
+}
+
 bool Rule19RestrictedVisibility::in_sight(const WorldView& world, const ShipSnapshot& other,
                                           bool was_in_sight) const {
   return helmsman::in_sight(world, other, cfg_, was_in_sight);
@@ -134,6 +264,25 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   // keep cruise speed to draw clear (see the header).
   if (draw_clear(world, other, cfg_)) data.limit_speed(own_class_or_default(world).v_max_mps,
                                                        std::numeric_limits<double>::infinity());
+
+  // The first manoeuvre: a speed reduction when it gets own back on passage
+  // sooner than a turn (choose_first_manoeuvre), held until resuming speed
+  // keeps d_cq.
+  Rule19State& state = mutable_rule_state<Rule19State>(s);
+  if (!state.chosen) {
+    state.chosen = true;
+    const Rule19FirstManoeuvre m = choose_first_manoeuvre(world, other, cfg_);
+    if (m.by_speed) {
+      state.slow_mps = m.speed_mps;
+      state.cruise_mps = m.cruise_mps;
+    }
+  }
+  if (state.slow_mps > 0.0) {
+    if (resume_keeps_clear(world, other, cfg_, state.cruise_mps))
+      state.slow_mps = 0.0;
+    else
+      data.limit_speed(-std::numeric_limits<double>::infinity(), state.slow_mps);
+  }
 
   // 19(e): steerage way once close quarters with a vessel forward of the
   // beam cannot be avoided, until the situation ends.

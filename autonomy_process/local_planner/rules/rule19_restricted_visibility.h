@@ -104,6 +104,9 @@ struct Rule19Config {
   double abeam_sector_rad = 0.1745;      // [rad] [0, 0.7854] "abeam": within this of the beam
   double avoid_alteration_rad = 1.5708;  // [rad] [0.1, 3.1416] largest alteration own would make (19(e) test)
   double steerage_speed_frac = 0.2;      // [-] [0, 1] 19(e) steerage way = frac x v_max
+  int first_speed_steps = 4;             // [-] [0, 20] speed candidates of the first manoeuvre (0: none)
+  int first_turn_steps = 6;              // [-] [1, 36] turn candidates of the first manoeuvre
+  int first_sim_steps = 30;              // [-] [4, 400] prediction steps per avoid_alteration_rad / omega_max
   double overtaking_abaft_beam_rad = 0.3927;  // [rad] rule13.abaft_beam_rad: the overtaking sector
 
   // Each field once more with its key, range, unit and doc (the default is
@@ -135,6 +138,16 @@ struct Rule19Config {
     v(steerage_speed_frac, "rule19.steerage_speed_frac", 0.0, 1.0, "-",
       "rule 19(e): steerage way = frac x v_max (2 m/s = 3.9 kn at 10 m/s), the upper speed limit once close "
       "quarters with a ship forward of the beam cannot be avoided");
+    v(first_speed_steps, "rule19.first_speed_steps", 0.0, 20.0, "speeds",
+      "rule 19(d), (e): the first manoeuvre for a ship forward of the beam also weighs holding course at a "
+      "reduced speed: steerage way and this many - 1 speeds between it and the present one (0: turns only)");
+    v(first_turn_steps, "rule19.first_turn_steps", 1.0, 36.0, "turns",
+      "rule 19(d): ... against starboard alterations of avoid_alteration_rad x j / this, j = 1..this; the one "
+      "that keeps d_cq and reaches the next target soonest wins (a reduction is made by the rule, a turn by "
+      "the field)");
+    v(first_sim_steps, "rule19.first_sim_steps", 4.0, 400.0, "steps",
+      "rule 19(d): prediction step of the first manoeuvre's candidates = (avoid_alteration_rad / omega_max) / "
+      "this (0.5 s at 0.1 rad/s)");
   }
   static Rule19Config from_params(const std::map<std::string, double>& params);
 
@@ -144,6 +157,12 @@ struct Rule19Config {
   double visibility_m(double sight_ratio) const;
   // [m] d_cq for this pair (see the header), limited by the sea room.
   double close_quarters_m(const WorldView& world, const ShipSnapshot& other) const;
+  // [m] How far from her centre the 19(d) field reaches: d_cq beyond the
+  // ends of the give-way line laid over her (half of
+  // situation.give_way_line_factor x her length each side). The first
+  // manoeuvre's candidates keep this, so the plan they start is not pushed
+  // off by the field when own passes near her bow or stern.
+  double field_reach_m(const WorldView& world, const ShipSnapshot& other) const;
   // [m] d_cq in open water (inline: the sweep derives its rule-19
   // expectations from it). Size term: the hulls need room to turn clear of
   // each other; time term: the range within which an alteration of the
@@ -187,9 +206,55 @@ bool close_quarters_unavoidable(const WorldView& world, const ShipSnapshot& othe
 // [m/s] 19(e) steerage way of the own class.
 double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 
+// Rule 19's first manoeuvre for a ship forward of the beam (19(d): "avoiding
+// action", course or speed or both; 19(e) allows the speed change): the
+// candidate actions are predicted with both ships' motion (own a point at
+// its turn rate and acceleration, she holding course and speed) and the one
+// that keeps d_cq and brings own to its next target soonest wins:
+//  - hold course and reduce speed to v (steerage way and first_speed_steps
+//    - 1 speeds between it and the present one), resuming the present
+//    speed once that, on the course to the target, keeps d_cq from her: a
+//    slow ship crossing ahead is let through;
+//  - alter to starboard by avoid_alteration_rad x j / first_turn_steps
+//    (j = 1..first_turn_steps; 19(d)(i) forbids port) at the present speed,
+//    turning back only once 19(d)(i), (ii) allow it and the straight way
+//    back keeps d_cq (what the field's turn does; the field makes it).
+// A candidate that comes within d_cq (field_reach_m) of her is out. Back: the time the way
+// back (or the speed) is resumed, i.e. the time spent in the encounter
+// ("until danger of collision is over", 19(e)); arrival: back plus the way
+// back's turn at omega_max, its run at the present speed and what regaining
+// that speed costs. Cost: back + arrival, the time in the encounter and the
+// time to the target counted alike (a turn that crosses ahead of her and
+// is free to turn back only long after she has passed loses to letting her
+// cross, though it may arrive a little earlier). Only a speed reduction is
+// carried out by the rule itself (an upper speed limit, the course left to
+// the field); when a turn wins, the field's turn stands. Ran once, on the
+// situation's first cycle.
+struct Rule19FirstManoeuvre {
+  bool by_speed = false;         // reduce speed (and hold course) rather than turn
+  double speed_mps = 0.0;        // [m/s] the reduced speed (by_speed)
+  double cruise_mps = 0.0;       // [m/s] own's speed when it was chosen (resumed later)
+  double back_speed_s = 0.0;     // [s] predicted time back on passage, best speed candidate (inf: none keeps d_cq)
+  double arrival_speed_s = 0.0;  // [s] predicted arrival at the next target, best speed candidate
+  double back_turn_s = 0.0;      // [s] the same for the best turn candidate
+  double arrival_turn_s = 0.0;   // [s]
+};
+Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSnapshot& other,
+                                            const Rule19Config& cfg);
+// Own, back at `cruise_mps` on the course to its next target, keeps d_cq
+// (field_reach_m) from `other` (both holding course and speed): a speed reduction may end.
+// True without a target.
+bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
+                        double cruise_mps);
+
 // What a rule-19 situation keeps (Situation::rule_state).
 struct Rule19State {
   bool steerage = false;  // 19(e) applied: steerage way until the situation ends
+  bool chosen = false;    // the first manoeuvre was chosen (choose_first_manoeuvre)
+  // [m/s] > 0: the speed reduction of the first manoeuvre, while it lasts
+  // (0: none, or it ended: resume_keeps_clear).
+  double slow_mps = 0.0;
+  double cruise_mps = 0.0;  // [m/s] the speed it resumes
 };
 
 // A visibility rule (rule_module.h VisibilityRule).

@@ -349,15 +349,17 @@ TEST_CASE("Rule 19: past her, held on the avoiding course by 19(d)(ii): cruise s
   }
 }
 
-TEST_CASE("Rule 19, closed loop: after the closest approach own keeps its speed and draws clear of a slower ship",
+TEST_CASE("Rule 19, closed loop: own lets a slow ship crossing from the port bow pass ahead, then resumes speed",
           "[rule19][closed_loop]") {
   // The sweep case thesis-b030-c300-k0.5-power-rv with the whole local
   // planner: own 40 m east at 6.4 m/s (rule 6's safe speed at sight ratio
   // 0.4), she crosses from 27 deg on the port bow at 3.2 m/s (CPA 41 m in
-  // 145 s). Own alters to starboard onto a course nearly parallel to hers,
-  // the goal beyond her track. It used to slow to her speed (the combiner
-  // slowing to turn in to a goal 75 deg to port, a turn 19(d)(ii) forbade)
-  // and stay 450 m beside her.
+  // 145 s). It used to alter 52 deg to starboard onto a course nearly
+  // parallel to hers, the goal beyond her track, and run beside and ahead
+  // of her with the way back across her bow (first slowed to her speed,
+  // later at cruise speed, 1.7 km short of the goal at the end). Now the
+  // first manoeuvre is a speed reduction: she crosses ahead outside d_cq,
+  // own resumes its speed on its track and passes astern of her.
   const NavMesh mesh({rect(-2870, -2020, 2870, 2020)});
   ClosedLoop<PotentialFieldCombiner> loop(mesh, {2049, 0});
   loop.full_planner = true;
@@ -379,8 +381,91 @@ TEST_CASE("Rule 19, closed loop: after the closest approach own keeps its speed 
   const double range = (loop.traffic[0].pos - end.pos).norm();
   INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") v " << end.v << " range " << range << " min speed "
                << loop.min_speed_moving << " min centre d " << loop.min_centre_distance);
-  CHECK(loop.min_centre_distance > 0.5 * 400.0 + 40.0);  // half d_cq between the hulls (the sweep's test)
-  CHECK(loop.min_speed_moving > 6.0);                    // not down to her 3.2 m/s
-  CHECK(range > 600.0);                                  // drawn clear (it stayed 450 m beside her)
+  CHECK(loop.min_centre_distance > 400.0);     // d_cq kept
+  CHECK(loop.min_speed_moving < 3.2);          // slowed below her speed: she crossed ahead
+  CHECK(end.v > 6.0);                          // speed resumed
+  CHECK(std::abs(end.pos.y()) < 40.0);         // on its track (a ship length), not run off beside her
+  CHECK(std::abs(normalize_angle(end.psi)) < deg(10.0));  // heading for the goal
+  CHECK(end.pos.x() > 1000.0);                 // on its passage (1920 m at 6.4 m/s unhindered)
+  CHECK(loop.traffic[0].pos.y() < end.pos.y());  // she passed ahead to starboard
+  CHECK(range > 400.0);
   CHECK_FALSE(loop.nan);
+}
+
+namespace {
+
+// Own 40 m at 6.4 m/s heading east (the thesis class: 10 m/s, 0.1 rad/s,
+// +0.5 / -1 m/s^2), goal 2049 m ahead; she 40 m at 27 deg on the port bow,
+// 808 m off, crossing ahead towards starboard on 300 deg relative at
+// `speed_mps` (straight tracks meet: CPA 41 m in 145 s at 3.2 m/s).
+struct PortBowCrosser {
+  TestWorld w;
+  explicit PortBowCrosser(double speed_mps)
+      : w(ship("own", 0, 0, 0.0, 6.4), {ship("bravo", 716.9, 366.8, -1.0472, speed_mps)}) {
+    w.own_class.length_m = 40.0;
+    w.own_class.v_max_mps = 10.0;
+    w.own_class.a_max_mps2 = 0.5;
+    w.own_class.a_min_mps2 = -1.0;
+    w.own_class.omega_max_radps = 0.1;
+    w.view.own.length_m = 40.0;
+    w.view.others[0].length_m = 40.0;
+    w.view.environment.sight_ratio = 0.4;
+    w.goal(2049.0, 0.0);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("Rule 19: the first manoeuvre for a slow ship crossing ahead from the port bow is a speed reduction",
+          "[rule19]") {
+  const Rule19Config cfg;
+  PortBowCrosser s(3.2);
+  const double d_cq = cfg.close_quarters_m(s.w.view, s.w.other());
+  REQUIRE(compute_cpa(s.w.view.own, s.w.other()).d_cpa_m < d_cq);
+  const Rule19FirstManoeuvre m = choose_first_manoeuvre(s.w.view, s.w.other(), cfg);
+  INFO("speed " << m.arrival_speed_s << " s, turn " << m.arrival_turn_s << " s");
+  CHECK(m.by_speed);
+  CHECK(m.speed_mps < 6.4);
+  CHECK(m.speed_mps >= steerage_speed_mps(s.w.view, cfg));
+  CHECK(m.back_speed_s < m.back_turn_s);  // back on passage sooner than after any turn
+  // At the reduced speed she crosses ahead outside close quarters.
+  ShipSnapshot slowed = s.w.view.own;
+  slowed.speed_mps = m.speed_mps;
+  CHECK(compute_cpa(slowed, s.w.other()).d_cpa_m >= d_cq);
+  // Resuming the passage speed at once would not keep d_cq.
+  CHECK_FALSE(resume_keeps_clear(s.w.view, s.w.other(), cfg, 6.4));
+
+  SECTION("process() limits the speed until resuming it keeps d_cq, then lifts the limit") {
+    const Rule19RestrictedVisibility rule(cfg);
+    std::optional<Situation> sit = rule.start(s.w.view, s.w.other());
+    REQUIRE(sit);
+    BehaviorData data;
+    rule.process(s.w.view, s.w.other(), *sit, data);
+    CHECK(data.v_upper_mps == Approx(m.speed_mps));
+    // She crosses ahead while own runs at the reduced speed; the limit goes
+    // once she is far enough over to starboard.
+    bool lifted = false;
+    for (int i = 0; i < 400 && !lifted; ++i) {
+      s.w.view.own.speed_mps = m.speed_mps;
+      advance(s.w, 1.0);
+      BehaviorData d;
+      rule.process(s.w.view, s.w.other(), *sit, d);
+      CHECK((s.w.other().position_m - s.w.view.own.position_m).norm() >= d_cq);
+      lifted = !(d.v_upper_mps < 6.4);
+    }
+    CHECK(lifted);
+    CHECK(relative_bearing_rad(s.w.view.own, s.w.other()) < 0.0);  // she is on the starboard side then
+  }
+}
+
+TEST_CASE("Rule 19: the first manoeuvre for a ship as fast as own crossing from the port bow is a turn",
+          "[rule19]") {
+  // At own's speed she is 19(d)'s classic case: slowing only lets her close;
+  // the starboard turn is the action.
+  const Rule19Config cfg;
+  PortBowCrosser s(6.4);
+  s.w.view.others[0].position_m = {716.9 * 1.5, 366.8 * 1.5};
+  const Rule19FirstManoeuvre m = choose_first_manoeuvre(s.w.view, s.w.other(), cfg);
+  INFO("speed " << m.arrival_speed_s << " s, turn " << m.arrival_turn_s << " s");
+  CHECK(m.arrival_turn_s < std::numeric_limits<double>::infinity());
 }
