@@ -35,7 +35,16 @@ bool in_sight(const WorldView& world, const ShipSnapshot& other, const Rule19Con
   return (other.position_m - world.own.position_m).norm() <= limit;
 }
 
+bool past_close_quarters(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+  return past_and_clear(world, other, cfg.situation, cfg.close_quarters_m(world, other));
+}
+
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+  return rule19_forbidden_turns(world, other, cfg, past_close_quarters(world, other, cfg));
+}
+
+Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
+                                   bool past) {
   const double b = relative_bearing_rad(world.own, other);  // > 0 port
   const double beam = 0.5 * kPi;
   // The abeam sector belongs to both sides of the beam (see the header).
@@ -53,16 +62,19 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
   // forbidding it would hold own on its avoiding course (and slowed) until
   // the range had opened to the situation's end, long after the danger
   // was over.
-  const bool past = past_and_clear(world, other, cfg.situation, cfg.close_quarters_m(world, other));
   if (abeam_or_abaft && !past) (b > 0.0 ? t.no_port : t.no_starboard) = true;
   return t;
 }
 
-bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+namespace {
+
+// draw_clear() with `past` (past_close_quarters) asked only when it matters.
+template <class Past>
+bool draw_clear_if(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, const Past& past) {
   if (is_approaching(world.own, other)) return false;
   const double b = std::abs(relative_bearing_rad(world.own, other));
   if (!(b > 0.5 * kPi - cfg.abeam_sector_rad)) return false;  // not abeam or abaft: 19(d)(ii) does not bind
-  if (past_and_clear(world, other, cfg.situation, cfg.close_quarters_m(world, other))) return false;
+  if (past()) return false;
   // Own draws ahead of her at v_own - v_along (her speed along own's
   // heading); slowed to steerage way she draws ahead of own at v_along -
   // v_steer. Speed is kept only when it opens the range along the track
@@ -71,6 +83,16 @@ bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19C
   const double v_own = world.own.speed_mps;
   const double v_along = other.speed_mps * std::cos(normalize_angle(other.heading_rad - world.own.heading_rad));
   return v_own - v_along > v_along - steerage_speed_mps(world, cfg);
+}
+
+}  // namespace
+
+bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+  return draw_clear_if(world, other, cfg, [&] { return past_close_quarters(world, other, cfg); });
+}
+
+bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past) {
+  return draw_clear_if(world, other, cfg, [past] { return past; });
 }
 
 bool close_quarters_unavoidable(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
@@ -131,8 +153,14 @@ bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const
                         double cruise_mps) {
   const std::optional<Vec2> target = next_target(world);
   if (!target) return true;
-  return straight_min_range_m(world.own.position_m, cruise_mps, *target, other.position_m,
-                              other.velocity_mps()) >= cfg.field_reach_m(world, other);
+  const double reach = cfg.field_reach_m(world, other);
+  const Vec2& p = world.own.position_m;
+  if (straight_min_range_m(p, cruise_mps, *target, other.position_m, other.velocity_mps()) >= reach) return true;
+  // On the heading own holds (a turn back for the target may be one
+  // 19(d)(i) forbids, and the field holds the heading it has), as far as
+  // the target.
+  const Vec2 ahead = p + heading_vector(world.own.heading_rad) * (*target - p).norm();
+  return straight_min_range_m(p, cruise_mps, ahead, other.position_m, other.velocity_mps()) >= reach;
 }
 
 Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSnapshot& other,
@@ -156,13 +184,19 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
       is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad) || !(omega > tol::kRateFloor_radps) ||
       !(a_acc > 0.0) || !(a_dec > 0.0) || !(v0 > v_steer + tol::kSpeedFloor_mps) || cfg.first_speed_steps <= 0)
     return m;
+  // Only for a ship on the port side crossing towards starboard: 19(d)(i)
+  // leaves own no port turn, its starboard turn runs with her, and the way
+  // back to the target crosses her track (the reduction lets her cross
+  // ahead instead). A ship on the starboard side is passed round her stern
+  // by that starboard turn itself.
+  const Vec2 u = other.velocity_mps();
+  const double psi0 = world.own.heading_rad;
+  if (!(b0 > 0.0) || !(cross(heading_vector(psi0), u) < 0.0)) return m;
   const double d_cq = cfg.field_reach_m(world, other);
   const double dt = cfg.avoid_alteration_rad / omega / std::max(1, cfg.first_sim_steps);
   const double dist0 = (*target - world.own.position_m).norm();
   // Horizon: twice the straight passage, at least a few turning times.
   const double t_max = std::max(2.0 * dist0 / v0, 4.0 * cfg.avoid_alteration_rad / omega);
-  const Vec2 u = other.velocity_mps();
-  const double psi0 = world.own.heading_rad;
 
   // Hold course, reduce to v_s, resume v0 once that keeps d_cq.
   for (int j = 0; j < cfg.first_speed_steps; ++j) {
@@ -258,11 +292,12 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   data.add(std::move(line));
 
   // 19(d)(i), (ii).
-  const Rule19Turns t = rule19_forbidden_turns(world, other, cfg_);
+  const bool past = past_close_quarters(world, other, cfg_);
+  const Rule19Turns t = rule19_forbidden_turns(world, other, cfg_, past);
   if (t.no_port || t.no_starboard) data.forbid_turns({tag(), other.name, t.no_port, t.no_starboard});
   // Past her closest approach with the turn back towards her forbidden:
   // keep cruise speed to draw clear (see the header).
-  if (draw_clear(world, other, cfg_)) data.limit_speed(own_class_or_default(world).v_max_mps,
+  if (draw_clear(world, other, cfg_, past)) data.limit_speed(own_class_or_default(world).v_max_mps,
                                                        std::numeric_limits<double>::infinity());
 
   // The first manoeuvre: a speed reduction when it gets own back on passage

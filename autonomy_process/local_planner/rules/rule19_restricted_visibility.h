@@ -185,6 +185,13 @@ struct Rule19Turns {
   bool no_starboard = false;
 };
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
+// The same with past_close_quarters() already known (process() asks it
+// once per cycle for this and draw_clear()).
+Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
+                                   bool past);
+// She is past and clear of close quarters (past_and_clear with d_cq, the
+// give-way test without a situation): 19(d)(ii) lets own turn back.
+bool past_close_quarters(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 
 // Past her closest approach (the range opening), she abeam or abaft the
 // beam, and 19(d)(ii) still forbids the turn back towards her (not past and
@@ -197,6 +204,7 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
 // ship with the range never opening to the end; beside a ship as fast as
 // own that slowing is what lets her pass ahead, and nothing is asked.
 bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
+bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past);
 
 // 19(e): a close-quarters situation with `other` can no longer be avoided
 // (approaching, d_cpa < d_cq, and the range < d_cq or t_cpa <
@@ -206,8 +214,10 @@ bool close_quarters_unavoidable(const WorldView& world, const ShipSnapshot& othe
 // [m/s] 19(e) steerage way of the own class.
 double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 
-// Rule 19's first manoeuvre for a ship forward of the beam (19(d): "avoiding
-// action", course or speed or both; 19(e) allows the speed change): the
+// Rule 19's first manoeuvre for a ship forward of the port beam that crosses
+// towards starboard (19(d): "avoiding action", course or speed or both;
+// 19(e) allows the speed change; 19(d)(i) leaves no port turn, and the
+// starboard turn runs with her while the way back crosses her track): the
 // candidate actions are predicted with both ships' motion (own a point at
 // its turn rate and acceleration, she holding course and speed) and the one
 // that keeps d_cq and brings own to its next target soonest wins:
@@ -241,9 +251,10 @@ struct Rule19FirstManoeuvre {
 };
 Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSnapshot& other,
                                             const Rule19Config& cfg);
-// Own, back at `cruise_mps` on the course to its next target, keeps d_cq
-// (field_reach_m) from `other` (both holding course and speed): a speed reduction may end.
-// True without a target.
+// Own, back at `cruise_mps` on the course to its next target, or on its
+// present heading as far, keeps d_cq (field_reach_m) from `other` (both
+// holding course and speed): a speed reduction may end. True without a
+// target.
 bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
                         double cruise_mps);
 

@@ -469,3 +469,20 @@ TEST_CASE("Rule 19: the first manoeuvre for a ship as fast as own crossing from 
   INFO("speed " << m.arrival_speed_s << " s, turn " << m.arrival_turn_s << " s");
   CHECK(m.arrival_turn_s < std::numeric_limits<double>::infinity());
 }
+
+TEST_CASE("Rule 19: no speed reduction is weighed for a ship on the starboard bow", "[rule19]") {
+  // The same geometry mirrored: she crosses from 27 deg on the starboard bow
+  // towards port; own's starboard turn passes round her stern.
+  const Rule19Config cfg;
+  PortBowCrosser s(3.2);
+  s.w.view.others[0].position_m = {716.9, -366.8};
+  s.w.view.others[0].heading_rad = 1.0472;
+  const Rule19FirstManoeuvre m = choose_first_manoeuvre(s.w.view, s.w.other(), cfg);
+  CHECK_FALSE(m.by_speed);
+  const Rule19RestrictedVisibility rule(cfg);
+  std::optional<Situation> sit = rule.start(s.w.view, s.w.other());
+  REQUIRE(sit);
+  BehaviorData data;
+  rule.process(s.w.view, s.w.other(), *sit, data);
+  CHECK(std::isinf(data.v_upper_mps));
+}
