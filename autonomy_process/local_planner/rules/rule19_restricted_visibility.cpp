@@ -280,6 +280,11 @@ bool Rule19RestrictedVisibility::end(const WorldView& world, const ShipSnapshot&
   // vessel coming up from astern is left behind from the start, and the
   // situation ended before it began.
   const SituationConfig& sc = cfg_.situation;
+  // Not while own keeps clear only by its speed reduction (the first
+  // manoeuvre): slowed, the range opens, but back at speed it would close
+  // into close quarters again; the danger is not over.
+  const Rule19State* st = rule_state<Rule19State>(s);
+  if (st && st->slow_mps > 0.0 && !resume_keeps_clear(world, other, cfg_, st->cruise_mps)) return false;
   return past_and_clear(world, other, s, sc, sc.end_clear_ratio * cfg_.close_quarters_m(world, other));
 }
 
