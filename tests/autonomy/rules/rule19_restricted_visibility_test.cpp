@@ -452,6 +452,8 @@ TEST_CASE("Rule 19: the first manoeuvre for a slow ship crossing ahead from the 
       rule.process(s.w.view, s.w.other(), *sit, d);
       CHECK((s.w.other().position_m - s.w.view.own.position_m).norm() >= d_cq);
       lifted = !(d.v_upper_mps < 6.4);
+      // The situation does not end while only the reduction keeps own clear.
+      if (!lifted) CHECK_FALSE(rule.end(s.w.view, s.w.other(), *sit));
     }
     CHECK(lifted);
     CHECK(relative_bearing_rad(s.w.view.own, s.w.other()) < 0.0);  // she is on the starboard side then
