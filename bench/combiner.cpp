@@ -20,6 +20,12 @@
 //   search_tree    the default: best-first branch and bound, dt 5.2 s, 8 steps
 //   st_cold        the default without warm start
 //   potential      the potential-field combiner (alg. 8 + course offsets)
+//   planner_clear  the whole local planner (every rule module, the situation
+//                  tracker, the default potential-field combiner) in clear
+//                  weather: the other ships in sight, rules 13-18 and 8
+//   planner_fog    the same at sight ratio 0.4: no ship in sight, rule 19
+//                  for each (its first-manoeuvre choice, way back and
+//                  19(d)/(e) limits)
 // Reported per configuration and ship count: cycles, median and worst wall
 // time, median and worst CPU time of the thread, median nodes.
 //
@@ -158,6 +164,46 @@ Result run(const std::string& name, const std::function<std::unique_ptr<Combiner
   return r;
 }
 
+// The whole local planner, as the autonomy process runs it each cycle.
+Result run_planner(const std::string& name, double sight_ratio, int ships, int cycles) {
+  const NavMesh mesh({{{-3000, -2000}, {3000, -2000}, {3000, 2000}, {-3000, 2000}}});
+  VesselClass cls = machine();
+  cls.combiner = "potential_field";
+  const Vec2 goal(1500, 0);
+  test::TestShip own;
+  own.v = 8.0;
+  std::vector<ShipSnapshot> others = make_traffic(ships, own.pos, 0xC0FFEEULL + static_cast<uint64_t>(ships));
+  LocalPlanner planner(cls);
+  Result r;
+  r.config = name;
+  r.ships = ships;
+  r.cycles = cycles;
+  std::vector<double> wall, cpu;
+  Route route = mesh.plan(own.pos, goal);
+  for (int k = 0; k < cycles; ++k) {
+    WorldView w = test::single_view(&mesh, &route, cls, own.pos, own.psi, own.v, goal);
+    w.t_s = 0.1 * k;
+    w.environment.sight_ratio = sight_ratio;
+    w.others = others;
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = thread_cpu_s();
+    const LocalPlanResult p = planner.plan(w);
+    const double c1 = thread_cpu_s();
+    const auto t1 = std::chrono::steady_clock::now();
+    wall.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    cpu.push_back(1e3 * (c1 - c0));
+    if (!p.debug.plan_valid) ++r.invalid;
+    const double dt = 0.1;
+    own = test::step(own, p.command, cls, Environment{}, dt);
+    for (ShipSnapshot& o : others) o.position_m += o.velocity_mps() * dt;
+  }
+  r.wall_med_ms = median(wall);
+  r.wall_max_ms = *std::max_element(wall.begin(), wall.end());
+  r.cpu_med_ms = median(cpu);
+  r.cpu_max_ms = *std::max_element(cpu.begin(), cpu.end());
+  return r;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -208,17 +254,23 @@ int main(int argc, char** argv) {
       {"st_cold", [&] { return std::make_unique<SearchTreeCombiner>(cold); }, false, false},
       {"potential", [] { return std::make_unique<PotentialFieldCombiner>(); }, false, false},
   };
+  auto print = [](const Result& r) {
+    std::printf("%-15s %5d %6d %10.3f %10.3f %10.3f %10.3f %9ld %7d\n", r.config.c_str(), r.ships, r.cycles,
+                r.wall_med_ms, r.wall_max_ms, r.cpu_med_ms, r.cpu_max_ms, r.nodes_med, r.invalid);
+    std::fflush(stdout);
+  };
   std::printf("%-15s %5s %6s %10s %10s %10s %10s %9s %7s\n", "config", "ships", "cycles", "wall_med", "wall_max",
               "cpu_med", "cpu_max", "nodes_med", "invalid");
   std::printf("%-15s %5s %6s %10s %10s %10s %10s %9s %7s\n", "", "", "", "ms", "ms", "ms", "ms", "", "");
   for (const Config& c : configs) {
     if (!only.empty() && only != c.name) continue;
     for (int n : ship_counts) {
-      const Result r = run(c.name, c.make, n, c.thesis ? thesis_cycles : cycles, c.mt);
-      std::printf("%-15s %5d %6d %10.3f %10.3f %10.3f %10.3f %9ld %7d\n", r.config.c_str(), r.ships, r.cycles,
-                  r.wall_med_ms, r.wall_max_ms, r.cpu_med_ms, r.cpu_max_ms, r.nodes_med, r.invalid);
-      std::fflush(stdout);
+      print(run(c.name, c.make, n, c.thesis ? thesis_cycles : cycles, c.mt));
     }
+  }
+  for (const auto& [name, sight] : {std::pair<const char*, double>{"planner_clear", 1.0}, {"planner_fog", 0.4}}) {
+    if (!only.empty() && only != name) continue;
+    for (int n : ship_counts) print(run_planner(name, sight, n, cycles));
   }
   return 0;
 }
