@@ -40,12 +40,11 @@ bool past_close_quarters(const WorldView& world, const ShipSnapshot& other, cons
 }
 
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
-  return rule19_forbidden_turns(world, other, cfg, past_close_quarters(world, other, cfg),
-                                is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad));
+  return rule19_forbidden_turns(world, other, cfg, past_close_quarters(world, other, cfg));
 }
 
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
-                                   bool past, bool overtaking) {
+                                   bool past) {
   const double b = relative_bearing_rad(world.own, other);  // > 0 port
   const double beam = 0.5 * kPi;
   // The abeam sector belongs to both sides of the beam (see the header).
@@ -54,7 +53,7 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
   Rule19Turns t;
   // (i): no port alteration for a vessel forward of the beam, other than
   // for a vessel being overtaken (by own).
-  if (forward && !overtaking) t.no_port = true;
+  if (forward && !is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad)) t.no_port = true;
   // (ii): no alteration towards a vessel abeam or abaft the beam while she
   // closes, or while the turn would lead into close quarters. Once she is
   // past (the range opening, at least d_cq) and own's course back to its
@@ -96,13 +95,13 @@ bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19C
   return draw_clear_if(world, other, cfg, [past] { return past; });
 }
 
-Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, bool overtaking) {
+Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
   // (ii) does not bind: the way back keeps close quarters. (i) still does
   // for a ship truly forward of the beam; the abeam sector that counts for
   // both limits is there so they do not swap sides, and (ii) is gone.
   Rule19Turns t;
   const double b = relative_bearing_rad(world.own, other);
-  if (std::abs(b) < 0.5 * kPi && !overtaking) t.no_port = true;
+  if (std::abs(b) < 0.5 * kPi && !is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad)) t.no_port = true;
   return t;
 }
 
@@ -317,7 +316,6 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
                                          BehaviorData& data) const {
   // 19(d)(i), (ii); once own is on its way back, as that way allows.
   Rule19State& state = mutable_rule_state<Rule19State>(s);
-  if (!state.overtaking) state.overtaking = is_overtaking(world.own, other, cfg_.overtaking_abaft_beam_rad);
   const bool past = past_close_quarters(world, other, cfg_);
   const bool back = on_way_back(world, other, cfg_, s.min_range_m, past, state);
 
@@ -331,8 +329,7 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   data.add(std::move(line));
 
   const Rule19Turns t =
-      back ? rule19_way_back_turns(world, other, *state.overtaking)
-           : rule19_forbidden_turns(world, other, cfg_, past, *state.overtaking);
+      back ? rule19_way_back_turns(world, other, cfg_) : rule19_forbidden_turns(world, other, cfg_, past);
   if (t.no_port || t.no_starboard) data.forbid_turns({tag(), other.name, t.no_port, t.no_starboard});
   // Past her closest approach with the turn back towards her forbidden:
   // keep cruise speed to draw clear (see the header).

@@ -98,7 +98,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <optional>
 
 namespace helmsman {
 
@@ -194,10 +193,9 @@ struct Rule19Turns {
 };
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 // The same with past_close_quarters() already known (process() asks it
-// once per cycle for this and draw_clear()) and whether own overtakes her
-// decided once for the situation (Rule19State::overtaking, rule 13(d)).
+// once per cycle for this and draw_clear()).
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
-                                   bool past, bool overtaking);
+                                   bool past);
 // She is past and clear of close quarters (past_and_clear with d_cq, the
 // give-way test without a situation): 19(d)(ii) lets own turn back.
 bool past_close_quarters(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
@@ -278,14 +276,6 @@ struct Rule19State {
   // (0: none, or it ended: resume_keeps_clear).
   double slow_mps = 0.0;
   double cruise_mps = 0.0;  // [m/s] the speed it resumes
-  // Own is overtaking her (is_overtaking), decided on the situation's first
-  // cycle and kept to its end: rule 13(d), a subsequent alteration of the
-  // bearing does not make an overtaking vessel a crossing one, nor the
-  // reverse. Asked every cycle, the test flickers as own turns away (her
-  // bearing of own swings across 22.5 deg abaft her beam) and as own slows
-  // to her speed, switching 19(d)(i)'s port limit on and off: own reversed
-  // its turn before the closest approach.
-  std::optional<bool> overtaking;
 };
 
 // The way back, one decisive turn: once she is past and clear of close
@@ -309,8 +299,7 @@ bool on_way_back(const WorldView& world, const ShipSnapshot& other, const Rule19
 // The alterations forbidden on the way back: (i) for a ship forward of the
 // beam (not the abeam sector), unless own overtakes her; (ii) none, the way
 // back keeps close quarters.
-// `overtaking`: Rule19State::overtaking.
-Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, bool overtaking);
+Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 
 // A visibility rule (rule_module.h VisibilityRule).
 class Rule19RestrictedVisibility : public VisibilityRule {

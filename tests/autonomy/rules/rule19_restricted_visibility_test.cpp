@@ -1,5 +1,4 @@
 #include "autonomy_process/local_planner/rules/rule19_restricted_visibility.h"
-#include "autonomy_process/local_planner/rules/rule13_overtaking.h"
 #include "autonomy_process/local_planner/combiner.h"
 #include "autonomy_process/local_planner/situation_tracker.h"
 #include "autonomy/closed_loop.h"
@@ -401,56 +400,6 @@ TEST_CASE("Rule 19, closed loop: own lets a slow ship crossing from the port bow
   CHECK(loop.traffic[0].pos.y() < end.pos.y());  // she passed ahead to starboard
   CHECK(range > 400.0);
   CHECK_FALSE(loop.nan);
-}
-
-TEST_CASE("Rule 19(d)(i): whether own overtakes her is decided once, at the situation's start (rule 13(d))",
-          "[rule19]") {
-  // As the sweep's thesis-b330-c060-k0.5-fishing-rv: a slow fishing vessel
-  // (3.2 m/s) on own's starboard bow crossing ahead towards port; own (40 m,
-  // 6.4 m/s) sees her from 89 deg off her heading: crossing, not
-  // overtaking. Turned away to starboard and slowed to about her speed, own
-  // comes to bear more than 22.5 deg abaft her beam while she is still on
-  // its port bow, and its speed goes above and below hers: the test asked
-  // every cycle flickered and lifted 19(d)(i)'s port limit every other
-  // cycle (own swung back towards her before the closest approach).
-  const Rule19RestrictedVisibility rule;
-  const double her_psi = deg(60.0);
-  TestWorld w(ship("own", 0, 0, 0.0, 6.4, VesselType::power_driven, 40, 10),
-              {ship("t1", 691.6, -410.7, her_psi, 3.2, VesselType::fishing, 20, 6)});
-  w.goal(2049, 0);
-  w.view.environment.sight_ratio = 0.4;
-  const Rule19Config& cfg = rule.config();
-  REQUIRE_FALSE(is_overtaking(w.view.own, w.other(), cfg.overtaking_abaft_beam_rad));
-  std::optional<Situation> s = rule.start(w.view, w.other());
-  REQUIRE(s);
-  BehaviorData d0;
-  rule.process(w.view, w.other(), *s, d0);
-  REQUIRE(d0.turn_restrictions.size() == 1);
-  CHECK(d0.turn_restrictions[0].no_port);
-
-  // Later cycles: own at 320 m from her, heading 50 deg to starboard of its
-  // course; her bearing of own from 105 to 130 deg off her heading (across
-  // the 112.5 deg of the overtaking sector), own's speed alternately just
-  // above and below hers. She stays 35-60 deg on own's port bow.
-  int lifted_instant = 0;
-  int cycle = 0;
-  for (double own_from_her_deg = 105.0; own_from_her_deg <= 130.0; own_from_her_deg += 2.5, ++cycle) {
-    const double phi = deg(own_from_her_deg - 120.0);  // her direction from own (absolute)
-    w.view.t_s += 1.0;
-    w.view.own.heading_rad = deg(-50.0);
-    w.view.own.speed_mps = cycle % 2 == 0 ? 3.3 : 3.1;
-    w.view.others[0].position_m = w.view.own.position_m + 320.0 * heading_vector(phi);
-    INFO("own " << own_from_her_deg << " deg off her heading, own at " << w.view.own.speed_mps << " m/s");
-    const double b = relative_bearing_rad(w.view.own, w.other());
-    REQUIRE(b > deg(30.0));
-    REQUIRE(b < deg(65.0));  // forward of own's port beam
-    if (is_overtaking(w.view.own, w.other(), cfg.overtaking_abaft_beam_rad)) ++lifted_instant;
-    BehaviorData d;
-    rule.process(w.view, w.other(), *s, d);
-    REQUIRE(d.turn_restrictions.size() == 1);
-    CHECK(d.turn_restrictions[0].no_port);  // (i) holds every cycle: she is a crossing vessel to the end
-  }
-  CHECK(lifted_instant >= 3);  // the instant test does flicker over this sequence
 }
 
 TEST_CASE("Rule 19: on the way back, a range held steady by the turn does not bind 19(d)(ii) again", "[rule19]") {
