@@ -66,15 +66,14 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
   return t;
 }
 
-namespace {
+bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+  return draw_clear(world, other, cfg, past_close_quarters(world, other, cfg));
+}
 
-// draw_clear() with `past` (past_close_quarters) asked only when it matters.
-template <class Past>
-bool draw_clear_if(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, const Past& past) {
-  if (is_approaching(world.own, other)) return false;
+bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past) {
+  if (past || is_approaching(world.own, other)) return false;
   const double b = std::abs(relative_bearing_rad(world.own, other));
   if (!(b > 0.5 * kPi - cfg.abeam_sector_rad)) return false;  // not abeam or abaft: 19(d)(ii) does not bind
-  if (past()) return false;
   // Own draws ahead of her at v_own - v_along (her speed along own's
   // heading); slowed to steerage way she draws ahead of own at v_along -
   // v_steer. Speed is kept only when it opens the range along the track
@@ -83,16 +82,6 @@ bool draw_clear_if(const WorldView& world, const ShipSnapshot& other, const Rule
   const double v_own = world.own.speed_mps;
   const double v_along = other.speed_mps * std::cos(normalize_angle(other.heading_rad - world.own.heading_rad));
   return v_own - v_along > v_along - steerage_speed_mps(world, cfg);
-}
-
-}  // namespace
-
-bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
-  return draw_clear_if(world, other, cfg, [&] { return past_close_quarters(world, other, cfg); });
-}
-
-bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past) {
-  return draw_clear_if(world, other, cfg, [past] { return past; });
 }
 
 Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
