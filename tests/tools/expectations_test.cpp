@@ -308,6 +308,38 @@ TEST_CASE("stand_on and no_port_turn: the stand-on vessel of case 5.1.11", "[too
   }
 }
 
+TEST_CASE("no_port_turn with past_m: a later approach after she is past does not extend the encounter",
+          "[tools][expectations]") {
+  TempFile f("port_after_past.lcmlog");
+  RunBuilder b;
+  b.duration_s = 300;
+  // The stand-on geometry of a crossing from port at equal speed: she heads
+  // south from (916, 861); own stands on east to 36 s (closest approach
+  // 748 m), runs away to the south-south-west until 114 s (the range opens
+  // to about 1000 m), then heads 21.7 deg to port of its first course for
+  // its goal, passing 560 m astern of her at 166 s.
+  b.ships = {own(legs(Vec2(0, 0), {{36, 0.0, 10}, {78, -2.094, 10}, {1e9, 0.379, 10}})),
+             other(legs(Vec2(916, 861), {{1e9, -kPi / 2, 10}}))};
+  const RunLog log = b.write(f.path);
+  SECTION("without past_m the run's closest approach counts: the turn for the goal fails") {
+    check_result_contains(log, "{kind: no_port_turn, other: other, reason: r}", false, "at most 21.7° to port");
+  }
+  SECTION("past by 900 m, the later approach keeps 500 m: the encounter ended at the first closest approach") {
+    check_result_contains(log, "{kind: no_port_turn, other: other, past_m: 900, clear_m: 500, reason: r}", true,
+                          "at most 0.0° to port");
+    check_result_contains(log, "{kind: no_port_turn, other: other, past_m: 900, clear_m: 500, reason: r}", true,
+                          "(past by 900 m; a later approach, 560");
+  }
+  SECTION("the later approach comes within clear_m: it is part of the encounter") {
+    check_result_contains(log, "{kind: no_port_turn, other: other, past_m: 900, clear_m: 600, reason: r}", false,
+                          "at most 21.7° to port");
+  }
+  SECTION("the range never opened to past_m before the later approach: it is part of the encounter") {
+    check_result_contains(log, "{kind: no_port_turn, other: other, past_m: 1100, clear_m: 500, reason: r}", false,
+                          "at most 21.7° to port");
+  }
+}
+
 TEST_CASE("no_turn_towards: rule 19(d)(ii), no alteration towards a vessel abeam or abaft the beam",
           "[tools][expectations]") {
   TempFile f("towards.lcmlog");

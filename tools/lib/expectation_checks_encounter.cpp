@@ -181,6 +181,35 @@ void check_stand_on(const Expectation& e, const Context& c, std::vector<Expectat
   out.push_back(r);
 }
 
+namespace {
+
+// The closest approach of the encounter that begins at k0: the run's
+// closest approach, unless the range first opened to past_m after an
+// earlier minimum and never came below clear_m again. Rule 17 governs the
+// action taken while risk of collision exists; a ship past by past_m,
+// whose later approach keeps clear_m, meets own anew without that risk (own
+// heading for its goal astern of her once she is past).
+size_t encounter_cpa_index(const std::vector<PairSample>& ps, size_t k0, double past_m, double clear_m) {
+  const size_t kc = cpa_index(ps);
+  if (!(past_m > 0.0)) return kc;
+  const auto range = [&](size_t k) { return (ps[k].b.p - ps[k].a.p).norm(); };
+  size_t km = k0;
+  size_t k_past = ps.size();
+  for (size_t k = k0; k < ps.size(); ++k) {
+    if (range(k) < range(km)) km = k;
+    if (range(km) < past_m && range(k) >= past_m) {
+      k_past = k;
+      break;
+    }
+  }
+  if (k_past >= ps.size() || kc <= k_past) return kc;
+  for (size_t k = k_past; k < ps.size(); ++k)
+    if (range(k) < clear_m) return kc;
+  return km;
+}
+
+}  // namespace
+
 void check_no_port_turn(const Expectation& e, const Context& c, std::vector<ExpectationResult>& out) {
   const std::string own = own_of(e, c), other = e.text("other");
   ExpectationResult r =
@@ -188,7 +217,8 @@ void check_no_port_turn(const Expectation& e, const Context& c, std::vector<Expe
   const auto ps = pair_series(c.log, own, other);
   const size_t k0 = first_pair_at_or_after(ps, e.number("from_s"));
   if (k0 >= ps.size()) return out.push_back(no_data(r, "never in the world together"));
-  const size_t kc = cpa_index(ps);
+  const size_t k_run = cpa_index(ps);
+  const size_t kc = encounter_cpa_index(ps, k0, e.number("past_m"), e.number("clear_m"));
   const double h0 = ps[k0].a.heading;
   double port = 0.0, starboard = 0.0;
   for (size_t k = k0; k <= kc && k < ps.size(); ++k) {
@@ -199,6 +229,10 @@ void check_no_port_turn(const Expectation& e, const Context& c, std::vector<Expe
   r.pass = port <= e.number("max_deg") * kDeg;
   r.measured = "at most " + deg(port) + " to port (" + deg(starboard) + " to starboard) until the closest approach " +
                at_s(ps[std::min(kc, ps.size() - 1)].a.t_s);
+  if (kc != k_run)
+    r.measured += " (past by " + fmtg(e.number("past_m")) + " m; a later approach, " +
+                  fmt((ps[k_run].b.p - ps[k_run].a.p).norm(), 1) + " m " + at_s(ps[k_run].a.t_s) + ", kept " +
+                  fmtg(e.number("clear_m")) + " m)";
   out.push_back(r);
 }
 

@@ -44,6 +44,13 @@ constexpr double kStandOnMinLengths = 2.0;
 // Give-way and rule 19 threshold: at least this share of the passing distance
 // between the hulls.
 constexpr double kGiveWayMinPassingFraction = 0.5;
+// A stand-on target is past once the range has opened to this many passing
+// distances after the closest approach (the planner's default
+// situation.end_return_far_ratio, where its end test asks the passing
+// distance alone): a later approach that keeps the passing distance (own
+// heading for its goal astern of her) is a new one, without risk of
+// collision, and no longer bound by 17(c).
+constexpr double kStandOnPastPassingRatio = 3.0;
 
 // ---------------------------------------------------------------------------
 // Vessel classes per scale. Turning radius r = v / omega_max at service
@@ -348,8 +355,11 @@ void add_expectations(SweepCase& c, const ScaleSpec& spec) {
                        "(17(a)(ii): t_cpa " + until + " s, the planner's own time; last moment " + lm + " s)"));
     }
     if (r.role == SweepRole::stand_on && !r.target_on_starboard && !r.target_overtaking && met_first)
-      out.push_back(ex("no_port_turn", t.name, {},
-                       "rule 17(c): no alteration to port for a vessel on own's port side"));
+      out.push_back(ex("no_port_turn", t.name,
+                       {{"past_m", f0(kStandOnPastPassingRatio * th.passing_m)}, {"clear_m", f0(th.passing_m)}},
+                       "rule 17(c): no alteration to port for a vessel on own's port side (until she is past: the "
+                       "range opened to " + f0(kStandOnPastPassingRatio) + " passing distances, a later approach "
+                       "keeping the passing distance being without risk of collision)"));
     if (r.role == SweepRole::rule19 && r.target_forward_of_beam && !r.own_overtaking && met_first)
       out.push_back(ex("no_port_turn", t.name, {},
                        "rule 19(d)(i): no alteration to port for a vessel forward of the beam, other than one "
