@@ -40,11 +40,25 @@ bool past_close_quarters(const WorldView& world, const ShipSnapshot& other, cons
 }
 
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
-  return rule19_forbidden_turns(world, other, cfg, past_close_quarters(world, other, cfg));
+  return rule19_forbidden_turns(world, other, cfg, past_close_quarters(world, other, cfg),
+                                is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad));
+}
+
+bool overtaking_over(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+  // Past her: she has left (i)'s forward sector (the abeam sector counts
+  // as forward, see the header).
+  return std::abs(relative_bearing_rad(world.own, other)) > 0.5 * kPi + cfg.abeam_sector_rad;
+}
+
+bool held_overtaking(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
+                     Rule19State& st) {
+  if (!st.overtaking) st.overtaking = is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad);
+  if (*st.overtaking && overtaking_over(world, other, cfg)) st.overtaking = false;
+  return *st.overtaking;
 }
 
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
-                                   bool past) {
+                                   bool past, bool overtaking) {
   const double b = relative_bearing_rad(world.own, other);  // > 0 port
   const double beam = 0.5 * kPi;
   // The abeam sector belongs to both sides of the beam (see the header).
@@ -53,7 +67,7 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
   Rule19Turns t;
   // (i): no port alteration for a vessel forward of the beam, other than
   // for a vessel being overtaken (by own).
-  if (forward && !is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad)) t.no_port = true;
+  if (forward && !overtaking) t.no_port = true;
   // (ii): no alteration towards a vessel abeam or abaft the beam while she
   // closes, or while the turn would lead into close quarters. Once she is
   // past (the range opening, at least d_cq) and own's course back to its
@@ -74,6 +88,14 @@ bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19C
   if (past || is_approaching(world.own, other)) return false;
   const double b = std::abs(relative_bearing_rad(world.own, other));
   if (!(b > 0.5 * kPi - cfg.abeam_sector_rad)) return false;  // not abeam or abaft: 19(d)(ii) does not bind
+  // Running on brings own nearer its next target only while that lies
+  // forward of own's beam. Once own is abreast of it, speed kept only takes
+  // own away from it: with the target on or beyond her track ahead of her
+  // (own overtook her), the way back never clears and own ran on at speed
+  // to the edge of the area. There slowing, which 19(e) and rule 8(e) allow
+  // at any time, lets her draw ahead instead.
+  const std::optional<Vec2> target = next_target(world);
+  if (target && !((*target - world.own.position_m).dot(heading_vector(world.own.heading_rad)) > 0.0)) return false;
   // Own draws ahead of her at v_own - v_along (her speed along own's
   // heading); slowed to steerage way she draws ahead of own at v_along -
   // v_steer. Speed is kept only when it opens the range along the track
@@ -84,13 +106,36 @@ bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19C
   return v_own - v_along > v_along - steerage_speed_mps(world, cfg);
 }
 
-Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+bool let_draw_ahead(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past) {
+  if (past) return false;
+  const double b = relative_bearing_rad(world.own, other);  // > 0 port
+  if (!(std::abs(b) > 0.5 * kPi - cfg.abeam_sector_rad)) return false;  // 19(d)(ii) does not bind
+  const std::optional<Vec2> target = next_target(world);
+  if (!target) return false;
+  const Vec2 to_target = *target - world.own.position_m;
+  if (to_target.dot(heading_vector(world.own.heading_rad)) > 0.0) return false;  // still ahead: draw_clear
+  // The turn back is to her side (19(d)(ii) forbids it), and slowing lets
+  // her draw ahead (her speed along own's heading above steerage way).
+  const double b_target = relative_bearing_rad(world.own.position_m, world.own.heading_rad, *target);
+  if ((b_target > 0.0) != (b > 0.0)) return false;
+  const double v_steer = steerage_speed_mps(world, cfg);
+  const double v_along = other.speed_mps * std::cos(normalize_angle(other.heading_rad - world.own.heading_rad));
+  if (!(v_along > v_steer)) return false;
+  // Slowed, own lets her come up and pass: only while that keeps d_cq
+  // (the range closes once own is slower than she is).
+  const Vec2 v_slow = heading_vector(world.own.heading_rad) * v_steer;
+  const Cpa c = compute_cpa(world.own.position_m, v_slow, other.position_m, other.velocity_mps());
+  const double closest = c.t_cpa_s > 0.0 ? c.d_cpa_m : (other.position_m - world.own.position_m).norm();
+  return closest >= cfg.close_quarters_m(world, other);
+}
+
+Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, bool overtaking) {
   // (ii) does not bind: the way back keeps close quarters. (i) still does
   // for a ship truly forward of the beam; the abeam sector that counts for
   // both limits is there so they do not swap sides, and (ii) is gone.
   Rule19Turns t;
   const double b = relative_bearing_rad(world.own, other);
-  if (std::abs(b) < 0.5 * kPi && !is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad)) t.no_port = true;
+  if (std::abs(b) < 0.5 * kPi && !overtaking) t.no_port = true;
   return t;
 }
 
@@ -305,6 +350,7 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
                                          BehaviorData& data) const {
   // 19(d)(i), (ii); once own is on its way back, as that way allows.
   Rule19State& state = mutable_rule_state<Rule19State>(s);
+  const bool overtaking = held_overtaking(world, other, cfg_, state);
   const bool past = past_close_quarters(world, other, cfg_);
   const bool back = on_way_back(world, other, cfg_, s.min_range_m, past, state);
 
@@ -318,12 +364,17 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   data.add(std::move(line));
 
   const Rule19Turns t =
-      back ? rule19_way_back_turns(world, other, cfg_) : rule19_forbidden_turns(world, other, cfg_, past);
+      back ? rule19_way_back_turns(world, other, overtaking)
+           : rule19_forbidden_turns(world, other, cfg_, past, overtaking);
   if (t.no_port || t.no_starboard) data.forbid_turns({tag(), other.name, t.no_port, t.no_starboard});
   // Past her closest approach with the turn back towards her forbidden:
   // keep cruise speed to draw clear (see the header).
   if (!back && draw_clear(world, other, cfg_, past)) data.limit_speed(own_class_or_default(world).v_max_mps,
                                                        std::numeric_limits<double>::infinity());
+  // Abreast of its target or past it, the turn back forbidden: steerage
+  // way, so she draws ahead and own turns back round her stern.
+  if (!back && let_draw_ahead(world, other, cfg_, past))
+    data.limit_speed(-std::numeric_limits<double>::infinity(), steerage_speed_mps(world, cfg_));
 
   // The first manoeuvre: a speed reduction when it gets own back on passage
   // sooner than a turn (choose_first_manoeuvre), held until resuming speed

@@ -54,7 +54,9 @@
 //  - 19(d)(i), (ii): a TurnRestriction (behaviour data, behavior.h) that both
 //    combiners honour for the whole plan: no port alteration while the other
 //    is forward of the beam (unless own is overtaking her, the rule-13 test
-//    with rule13.abaft_beam_rad), no alteration towards her (to her side)
+//    with rule13.abaft_beam_rad made on the situation's first cycle and held
+//    until own is past her: held_overtaking()), no alteration
+//    towards her (to her side)
 //    while she is abeam or abaft and not yet past (past: the range opening
 //    and at least d_cq, and own's course back to its next target keeps d_cq
 //    from her too: that turn heads into no close quarters). "Abeam" is the sector of +-abeam_sector_rad
@@ -70,7 +72,9 @@
 //  - past her closest approach, she abeam or abaft and the turn back
 //    forbidden by (ii): a lower speed limit of v_max (so the cruise speed the
 //    upper limits leave) while that draws own clear of her faster than
-//    slowing would (draw_clear());
+//    slowing would and the next target is still ahead (draw_clear()); once
+//    the target is abeam or abaft, on her side, steerage way so that she
+//    draws ahead (let_draw_ahead());
 //  - 19(e): once close quarters cannot be avoided with the other forward of
 //    the beam (CPA below d_cq and the range already below d_cq, or t_cpa
 //    shorter than the time own needs to turn through the largest
@@ -98,6 +102,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 namespace helmsman {
 
@@ -193,9 +198,11 @@ struct Rule19Turns {
 };
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 // The same with past_close_quarters() already known (process() asks it
-// once per cycle for this and draw_clear()).
+// once per cycle for this and draw_clear()) and whether own overtakes her
+// as held for the situation (held_overtaking()); the overload above asks
+// both now.
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
-                                   bool past);
+                                   bool past, bool overtaking);
 // She is past and clear of close quarters (past_and_clear with d_cq, the
 // give-way test without a situation): 19(d)(ii) lets own turn back.
 bool past_close_quarters(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
@@ -209,9 +216,22 @@ bool past_close_quarters(const WorldView& world, const ShipSnapshot& other, cons
 // own's heading). The combiner would slow to turn in to a target far to the
 // side, a turn it may not make, and settle at her speed beside a slower
 // ship with the range never opening to the end; beside a ship as fast as
-// own that slowing is what lets her pass ahead, and nothing is asked.
+// own that slowing is what lets her pass ahead, and nothing is asked. Nor
+// once own's next target is abeam or abaft own's beam: running on would
+// only take own away from it (and towards the edge of the area).
 bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past);
+// The other way to draw clear, once own's next target is abeam or abaft
+// own's beam, on her side: the turn back to it is one 19(d)(ii) forbids
+// (not past and clear of close quarters, she abeam or abaft), and running
+// on would only take own away from it (coastal-b000-
+// c000-k0.5-power-rv ran on at speed to the edge of the area). Own slows to
+// steerage way (19(e), rule 8(e): a speed change is allowed at any time) so
+// that she draws ahead, when her speed along own's heading is above it and
+// she passes, own at that speed, no nearer than d_cq (the range may close
+// as she comes up: own is the slower ship now); then own turns back round
+// her stern. `past`: past_close_quarters().
+bool let_draw_ahead(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past);
 
 // 19(e): a close-quarters situation with `other` can no longer be avoided
 // (approaching, d_cpa < d_cq, and the range < d_cq or t_cpa <
@@ -276,7 +296,30 @@ struct Rule19State {
   // (0: none, or it ended: resume_keeps_clear).
   double slow_mps = 0.0;
   double cruise_mps = 0.0;  // [m/s] the speed it resumes
+  // Own overtakes her, for 19(d)(i) (held_overtaking()); unset before the
+  // situation's first cycle.
+  std::optional<bool> overtaking;
 };
+
+// 19(d)(i)'s "vessel being overtaken", held for the situation as rule
+// 13(d) holds it: decided on the first cycle (is_overtaking), then kept,
+// an overtaking until own is finally past her (overtaking_over), a
+// crossing to the end. Asked every cycle, the
+// test flickers for a slow ship crossing ahead: as own turns away her
+// bearing of own swings across the 22.5 deg abaft her beam, and slowed to
+// about her speed own goes above and below it every few tenths of a
+// second, so (i)'s port limit switched on and off and own swung back
+// towards her before the closest approach. Once over, it stays over: a
+// ship own has passed that comes forward of the beam again is not being
+// overtaken. Updates st.overtaking.
+bool held_overtaking(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, Rule19State& st);
+// Own's overtaking of her is over: she has left (i)'s forward sector
+// (abaft the beam and the abeam sector: own is past her). Geometry only,
+// no time constant. Not own's speed or the range rate: own's turn away to
+// pass her slows it to about her speed and opens the range for a while
+// (coastal-b000-c000-k0.5-power-rv: an end there forbade the port turn back
+// and held own on its alteration to the edge of the area).
+bool overtaking_over(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 
 // The way back, one decisive turn: once she is past and clear of close
 // quarters (past_and_clear with d_cq: the range opening, at least d_cq, the
@@ -297,9 +340,9 @@ bool on_way_back(const WorldView& world, const ShipSnapshot& other, const Rule19
                  bool past, Rule19State& st);
 
 // The alterations forbidden on the way back: (i) for a ship forward of the
-// beam (not the abeam sector), unless own overtakes her; (ii) none, the way
-// back keeps close quarters.
-Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
+// beam (not the abeam sector), unless own overtakes her (`overtaking`:
+// held_overtaking()); (ii) none, the way back keeps close quarters.
+Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, bool overtaking);
 
 // A visibility rule (rule_module.h VisibilityRule).
 class Rule19RestrictedVisibility : public VisibilityRule {

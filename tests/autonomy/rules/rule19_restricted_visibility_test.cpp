@@ -1,4 +1,5 @@
 #include "autonomy_process/local_planner/rules/rule19_restricted_visibility.h"
+#include "autonomy_process/local_planner/rules/rule13_overtaking.h"
 #include "autonomy_process/local_planner/combiner.h"
 #include "autonomy_process/local_planner/situation_tracker.h"
 #include "autonomy/closed_loop.h"
@@ -332,6 +333,7 @@ TEST_CASE("Rule 19: past her, held on the avoiding course by 19(d)(ii): cruise s
     BehaviorData d2;
     rule.process(w.view, w.other(), s, d2);
     CHECK(std::isinf(d2.v_lower_mps));
+    CHECK(std::isinf(d2.v_upper_mps));
   }
   SECTION("while she still closes (before the closest approach): no lower limit") {
     TestWorld c(ship("own", 0, 0, 0.0, 6.4, VesselType::power_driven, 40, 10),
@@ -339,6 +341,34 @@ TEST_CASE("Rule 19: past her, held on the avoiding course by 19(d)(ii): cruise s
     c.goal(2049, 0);
     c.view.environment.sight_ratio = 0.4;
     CHECK_FALSE(draw_clear(c.view, c.other(), cfg));
+  }
+  SECTION("own abreast of its goal, the goal beyond her: no speed kept, running on leads away from it") {
+    // As coastal-b000-c000-k0.5-power-rv: own overtook her and ran on at
+    // cruise speed with the goal beside and then behind it, the way back
+    // never clear of her, to the edge of the area.
+    w.goal(900, 0);
+    const Vec2 to_goal = Vec2(900, 0) - w.view.own.position_m;
+    REQUIRE(to_goal.dot(heading_vector(w.view.own.heading_rad)) < 0.0);  // abaft own's beam
+    REQUIRE_FALSE(past_and_clear(w.view, w.other(), cfg.situation, d_cq));
+    CHECK_FALSE(draw_clear(w.view, w.other(), cfg));
+    BehaviorData d2;
+    rule.process(w.view, w.other(), s, d2);
+    REQUIRE(d2.turn_restrictions.size() == 1);
+    CHECK(d2.turn_restrictions[0].no_port);  // (ii) still binds: slowing is left
+    CHECK(std::isinf(d2.v_lower_mps));
+    // Slowed to steerage way own would let her come up and pass 382 m off,
+    // inside d_cq: no speed limit either.
+    CHECK_FALSE(let_draw_ahead(w.view, w.other(), cfg, false));
+    CHECK(std::isinf(d2.v_upper_mps));
+    // 200 m farther off to port she passes outside d_cq: steerage way, she
+    // draws ahead at 1.2 m/s and own turns back round her stern.
+    w.view.others[0].position_m += 200.0 * port_vector(w.view.own.heading_rad);
+    REQUIRE_FALSE(past_and_clear(w.view, w.other(), cfg.situation, d_cq));
+    CHECK(let_draw_ahead(w.view, w.other(), cfg, false));
+    BehaviorData d3;
+    rule.process(w.view, w.other(), s, d3);
+    CHECK(std::isinf(d3.v_lower_mps));
+    CHECK(d3.v_upper_mps == Approx(2.0));  // steerage way, 0.2 v_max
   }
   SECTION("the way back keeps d_cq: (ii) lifted, no speed kept for it") {
     w.goal(843.5 + 2000.0 * std::cos(-0.9015), -533.4 + 2000.0 * std::sin(-0.9015));  // straight on
@@ -400,6 +430,104 @@ TEST_CASE("Rule 19, closed loop: own lets a slow ship crossing from the port bow
   CHECK(loop.traffic[0].pos.y() < end.pos.y());  // she passed ahead to starboard
   CHECK(range > 400.0);
   CHECK_FALSE(loop.nan);
+}
+
+namespace {
+// One cycle of `rule` for w's only other ship: the port limit of 19(d)(i).
+bool port_forbidden(const Rule19RestrictedVisibility& rule, const TestWorld& w, Situation& s) {
+  BehaviorData d;
+  rule.process(w.view, w.other(), s, d);
+  for (const TurnRestriction& t : d.turn_restrictions)
+    if (t.no_port) return true;
+  return false;
+}
+
+// w in fog (sight ratio 0.4), the goal at goal_x_m ahead on the x axis:
+// the rule-19 situation with its only other ship, whether own overtakes
+// her at the start as `overtaking` says.
+Situation fog_situation(const Rule19RestrictedVisibility& rule, TestWorld& w, double goal_x_m, bool overtaking) {
+  w.goal(goal_x_m, 0);
+  w.view.environment.sight_ratio = 0.4;
+  REQUIRE(is_overtaking(w.view.own, w.other(), rule.config().overtaking_abaft_beam_rad) == overtaking);
+  std::optional<Situation> s = rule.start(w.view, w.other());
+  REQUIRE(s);
+  return *s;
+}
+}  // namespace
+
+TEST_CASE("Rule 19(d)(i): a crossing ship stays a crossing ship to the situation's end (rule 13(d))", "[rule19]") {
+  // As the sweep's thesis-b330-c060-k0.5-fishing-rv: a slow fishing vessel
+  // (3.2 m/s) on own's starboard bow crossing ahead towards port; own (40 m,
+  // 6.4 m/s) sees her from 89 deg off her heading: crossing. Turned away to
+  // starboard and slowed to about her speed, own comes to bear more than
+  // 22.5 deg abaft her beam while she is on its port bow, and its speed
+  // goes above and below hers: the test asked every cycle lifted (i)'s
+  // port limit every other cycle and own swung back towards her before the
+  // closest approach (3 reversals).
+  const Rule19RestrictedVisibility rule;
+  TestWorld w(ship("own", 0, 0, 0.0, 6.4, VesselType::power_driven, 40, 10),
+              {ship("t1", 691.6, -410.7, deg(60.0), 3.2, VesselType::fishing, 20, 6)});
+  const Rule19Config& cfg = rule.config();
+  Situation s = fog_situation(rule, w, 2049, false);
+  CHECK(port_forbidden(rule, w, s));
+  int lifted_instant = 0;
+  int cycle = 0;
+  for (double own_from_her_deg = 105.0; own_from_her_deg <= 130.0; own_from_her_deg += 2.5, ++cycle) {
+    const double phi = deg(own_from_her_deg - 120.0);  // her direction from own
+    w.view.t_s += 1.0;
+    w.view.own.heading_rad = deg(-50.0);
+    w.view.own.speed_mps = cycle % 2 == 0 ? 3.3 : 3.1;
+    w.view.others[0].position_m = w.view.own.position_m + 320.0 * heading_vector(phi);
+    INFO("own " << own_from_her_deg << " deg off her heading at " << w.view.own.speed_mps << " m/s");
+    const double b = relative_bearing_rad(w.view.own, w.other());
+    REQUIRE(b > deg(30.0));
+    REQUIRE(b < deg(65.0));  // on own's port bow
+    if (is_overtaking(w.view.own, w.other(), cfg.overtaking_abaft_beam_rad)) ++lifted_instant;
+    CHECK(port_forbidden(rule, w, s));  // (i) every cycle
+  }
+  CHECK(lifted_instant >= 3);  // the instant test does flicker over this sequence
+}
+
+TEST_CASE("Rule 19(d)(i): an overtaking is held until own is past her, then over for good",
+          "[rule19]") {
+  // Own (40 m, 6.4 m/s) comes up from dead astern with a ship of half its
+  // speed 600 m ahead, the goal beyond her: overtaking, so (i) leaves own
+  // its port alteration round her.
+  const Rule19RestrictedVisibility rule;
+  TestWorld w(ship("own", 0, 0, 0.0, 6.4, VesselType::power_driven, 40, 10),
+              {ship("t1", 600, 0, 0.0, 3.2, VesselType::power_driven, 40, 10)});
+  const Rule19Config& cfg = rule.config();
+  Situation s = fog_situation(rule, w, 3000, true);
+  CHECK_FALSE(port_forbidden(rule, w, s));
+  // Own out to her starboard side and coming up: she 300 m abreast, own
+  // 100 m astern of her, heading 20 deg to port, still faster along her
+  // course. She bears 108 deg from her heading: the instant test says
+  // crossing, the overtaking holds.
+  auto place = [&](double behind_m, double beside_m, double heading_rad, double v) {
+    w.view.t_s += 1.0;
+    w.view.own.position_m = w.view.others[0].position_m + Vec2(-behind_m, -beside_m);
+    w.view.own.heading_rad = heading_rad;
+    w.view.own.speed_mps = v;
+  };
+  place(100.0, 300.0, deg(20.0), 6.4);
+  REQUIRE_FALSE(is_overtaking(w.view.own, w.other(), cfg.overtaking_abaft_beam_rad));
+  REQUIRE(relative_bearing_rad(w.view.own, w.other()) > 0.0);  // forward of own's beam, to port
+  REQUIRE(relative_bearing_rad(w.view.own, w.other()) < deg(80.0));
+  CHECK_FALSE(port_forbidden(rule, w, s));
+
+  SECTION("own slowed below her speed in its turn away: still overtaking") {
+    place(300.0, 300.0, deg(-20.0), 3.0);
+    REQUIRE_FALSE(is_overtaking(w.view.own, w.other(), cfg.overtaking_abaft_beam_rad));
+    CHECK_FALSE(port_forbidden(rule, w, s));
+  }
+  SECTION("own past her (she abaft own's beam and the abeam sector): over; forward again she is no longer overtaken") {
+    place(-200.0, 300.0, 0.0, 6.4);
+    REQUIRE(relative_bearing_rad(w.view.own, w.other()) > deg(100.0));
+    port_forbidden(rule, w, s);
+    place(400.0, 150.0, 0.0, 6.4);  // say own had turned round and come up from astern again
+    REQUIRE(is_overtaking(w.view.own, w.other(), cfg.overtaking_abaft_beam_rad));
+    CHECK(port_forbidden(rule, w, s));
+  }
 }
 
 TEST_CASE("Rule 19: on the way back, a range held steady by the turn does not bind 19(d)(ii) again", "[rule19]") {
