@@ -92,8 +92,8 @@ bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19C
   // forward of own's beam. Once own is abreast of it, speed kept only takes
   // own away from it: with the target on or beyond her track ahead of her
   // (own overtook her), the way back never clears and own ran on at speed
-  // to the edge of the area. There slowing, which 19(e) and rule 8(e) allow
-  // at any time, lets her draw ahead instead.
+  // to the edge of the area, unable to slow. There the speed is left to the
+  // field (19(e) and rule 8(e) allow a speed change at any time).
   const std::optional<Vec2> target = next_target(world);
   if (target && !((*target - world.own.position_m).dot(heading_vector(world.own.heading_rad)) > 0.0)) return false;
   // Own draws ahead of her at v_own - v_along (her speed along own's
@@ -104,29 +104,6 @@ bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19C
   const double v_own = world.own.speed_mps;
   const double v_along = other.speed_mps * std::cos(normalize_angle(other.heading_rad - world.own.heading_rad));
   return v_own - v_along > v_along - steerage_speed_mps(world, cfg);
-}
-
-bool let_draw_ahead(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past) {
-  if (past) return false;
-  const double b = relative_bearing_rad(world.own, other);  // > 0 port
-  if (!(std::abs(b) > 0.5 * kPi - cfg.abeam_sector_rad)) return false;  // 19(d)(ii) does not bind
-  const std::optional<Vec2> target = next_target(world);
-  if (!target) return false;
-  const Vec2 to_target = *target - world.own.position_m;
-  if (to_target.dot(heading_vector(world.own.heading_rad)) > 0.0) return false;  // still ahead: draw_clear
-  // The turn back is to her side (19(d)(ii) forbids it), and slowing lets
-  // her draw ahead (her speed along own's heading above steerage way).
-  const double b_target = relative_bearing_rad(world.own.position_m, world.own.heading_rad, *target);
-  if ((b_target > 0.0) != (b > 0.0)) return false;
-  const double v_steer = steerage_speed_mps(world, cfg);
-  const double v_along = other.speed_mps * std::cos(normalize_angle(other.heading_rad - world.own.heading_rad));
-  if (!(v_along > v_steer)) return false;
-  // Slowed, own lets her come up and pass: only while that keeps d_cq
-  // (the range closes once own is slower than she is).
-  const Vec2 v_slow = heading_vector(world.own.heading_rad) * v_steer;
-  const Cpa c = compute_cpa(world.own.position_m, v_slow, other.position_m, other.velocity_mps());
-  const double closest = c.t_cpa_s > 0.0 ? c.d_cpa_m : (other.position_m - world.own.position_m).norm();
-  return closest >= cfg.close_quarters_m(world, other);
 }
 
 Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, bool overtaking) {
@@ -371,10 +348,6 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   // keep cruise speed to draw clear (see the header).
   if (!back && draw_clear(world, other, cfg_, past)) data.limit_speed(own_class_or_default(world).v_max_mps,
                                                        std::numeric_limits<double>::infinity());
-  // Abreast of its target or past it, the turn back forbidden: steerage
-  // way, so she draws ahead and own turns back round her stern.
-  if (!back && let_draw_ahead(world, other, cfg_, past))
-    data.limit_speed(-std::numeric_limits<double>::infinity(), steerage_speed_mps(world, cfg_));
 
   // The first manoeuvre: a speed reduction when it gets own back on passage
   // sooner than a turn (choose_first_manoeuvre), held until resuming speed

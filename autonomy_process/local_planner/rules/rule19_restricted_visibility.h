@@ -72,9 +72,7 @@
 //  - past her closest approach, she abeam or abaft and the turn back
 //    forbidden by (ii): a lower speed limit of v_max (so the cruise speed the
 //    upper limits leave) while that draws own clear of her faster than
-//    slowing would and the next target is still ahead (draw_clear()); once
-//    the target is abeam or abaft, on her side, steerage way so that she
-//    draws ahead (let_draw_ahead());
+//    slowing would and the next target is still ahead (draw_clear());
 //  - 19(e): once close quarters cannot be avoided with the other forward of
 //    the beam (CPA below d_cq and the range already below d_cq, or t_cpa
 //    shorter than the time own needs to turn through the largest
@@ -221,17 +219,6 @@ bool past_close_quarters(const WorldView& world, const ShipSnapshot& other, cons
 // only take own away from it (and towards the edge of the area).
 bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past);
-// The other way to draw clear, once own's next target is abeam or abaft
-// own's beam, on her side: the turn back to it is one 19(d)(ii) forbids
-// (not past and clear of close quarters, she abeam or abaft), and running
-// on would only take own away from it (coastal-b000-
-// c000-k0.5-power-rv ran on at speed to the edge of the area). Own slows to
-// steerage way (19(e), rule 8(e): a speed change is allowed at any time) so
-// that she draws ahead, when her speed along own's heading is above it and
-// she passes, own at that speed, no nearer than d_cq (the range may close
-// as she comes up: own is the slower ship now); then own turns back round
-// her stern. `past`: past_close_quarters().
-bool let_draw_ahead(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past);
 
 // 19(e): a close-quarters situation with `other` can no longer be avoided
 // (approaching, d_cpa < d_cq, and the range < d_cq or t_cpa <

@@ -356,19 +356,7 @@ TEST_CASE("Rule 19: past her, held on the avoiding course by 19(d)(ii): cruise s
     REQUIRE(d2.turn_restrictions.size() == 1);
     CHECK(d2.turn_restrictions[0].no_port);  // (ii) still binds: slowing is left
     CHECK(std::isinf(d2.v_lower_mps));
-    // Slowed to steerage way own would let her come up and pass 382 m off,
-    // inside d_cq: no speed limit either.
-    CHECK_FALSE(let_draw_ahead(w.view, w.other(), cfg, false));
-    CHECK(std::isinf(d2.v_upper_mps));
-    // 200 m farther off to port she passes outside d_cq: steerage way, she
-    // draws ahead at 1.2 m/s and own turns back round her stern.
-    w.view.others[0].position_m += 200.0 * port_vector(w.view.own.heading_rad);
-    REQUIRE_FALSE(past_and_clear(w.view, w.other(), cfg.situation, d_cq));
-    CHECK(let_draw_ahead(w.view, w.other(), cfg, false));
-    BehaviorData d3;
-    rule.process(w.view, w.other(), s, d3);
-    CHECK(std::isinf(d3.v_lower_mps));
-    CHECK(d3.v_upper_mps == Approx(2.0));  // steerage way, 0.2 v_max
+    CHECK(std::isinf(d2.v_upper_mps));  // the speed is left to the field
   }
   SECTION("the way back keeps d_cq: (ii) lifted, no speed kept for it") {
     w.goal(843.5 + 2000.0 * std::cos(-0.9015), -533.4 + 2000.0 * std::sin(-0.9015));  // straight on
