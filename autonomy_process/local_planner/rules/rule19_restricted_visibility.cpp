@@ -156,6 +156,26 @@ double time_to_target_s(const Vec2& p_m, double psi_rad, double v_mps, const Vec
   return turn + d.norm() / v0_mps + regain;
 }
 
+// The way back of a starboard leg may start (the prediction's test, the
+// same for choose_first_manoeuvre() and the leg carried out by process()):
+// own at p heading psi, running straight for the target at v, keeps `reach`
+// from her (at q, velocity u), 19(d)(i) does not forbid it (no port turn
+// back for a ship forward of the beam) and 19(d)(ii) does not (no turn back
+// towards a ship abeam or abaft the beam while the range still closes).
+bool leg_may_turn_back(const Vec2& p, double psi, double v, const Vec2& target_m, const Vec2& q, const Vec2& u,
+                       const Rule19Config& cfg, double reach_m) {
+  if (!(straight_min_range_m(p, v, target_m, q, u) >= reach_m)) return false;
+  const double b = relative_bearing_rad(p, psi, q);  // > 0 port
+  const Vec2 d = target_m - p;
+  const bool back_to_port = normalize_angle(std::atan2(d.y(), d.x()) - psi) > 0.0;
+  const bool forward = std::abs(b) < 0.5 * kPi + cfg.abeam_sector_rad;
+  const bool abeam_or_abaft = std::abs(b) > 0.5 * kPi - cfg.abeam_sector_rad;
+  const bool opening = range_rate_mps(p, heading_vector(psi) * v, q, u) > 0.0;
+  if (forward && back_to_port) return false;                                    // 19(d)(i)
+  if (abeam_or_abaft && !opening && (back_to_port == (b > 0.0))) return false;  // 19(d)(ii)
+  return true;
+}
+
 }  // namespace
 
 double Rule19Config::field_reach_m(const WorldView& world, const ShipSnapshot& other) const {
@@ -176,6 +196,24 @@ bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const
   return straight_min_range_m(p, cruise_mps, ahead, other.position_m, other.velocity_mps()) >= reach;
 }
 
+bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double leg_rad,
+                 double cruise_mps, double achieved_m) {
+  const std::optional<Vec2> target = next_target(world);
+  if (!target) return true;
+  // The leg was predicted with her alone: not while another ship not in
+  // sight closes into close quarters too (the field weighs them all).
+  for (const ShipSnapshot& o : world.others)
+    if (o.name != other.name && Rule19RestrictedVisibility(cfg).start(world, o)) return true;
+  const Vec2& p = world.own.position_m;
+  const Vec2 u = other.velocity_mps();
+  const double reach = cfg.field_reach_m(world, other);
+  if (leg_may_turn_back(p, world.own.heading_rad, cruise_mps, *target, other.position_m, u, cfg,
+                        std::isfinite(achieved_m) ? std::max(reach, achieved_m) : reach))
+    return true;
+  const Cpa c = compute_cpa(p, heading_vector(leg_rad) * cruise_mps, other.position_m, u);
+  return c.t_cpa_s > 0.0 && c.d_cpa_m < cfg.close_quarters_m(world, other);
+}
+
 Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSnapshot& other,
                                             const Rule19Config& cfg) {
   const double inf = std::numeric_limits<double>::infinity();
@@ -190,11 +228,13 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   const double a_acc = cls.a_max_mps2;
   const double a_dec = -cls.a_min_mps2;
   const double b0 = relative_bearing_rad(world.own, other);
-  // Only for a ship forward of the beam that own is not overtaking (the
-  // others leave own no port turn to weigh a reduction against, or are
-  // 19(d)(ii)'s), with a target, a speed above steerage way and a turn rate.
-  if (!target || !(std::abs(b0) < 0.5 * kPi + cfg.abeam_sector_rad) ||
-      is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad) || !(omega > tol::kRateFloor_radps) ||
+  // Only for a ship forward of the beam (one abeam or abaft is 19(d)(ii)'s),
+  // with a target, a speed above steerage way and a turn rate. Also for a
+  // ship own overtakes: 19(d)(i) then allows a port turn too, but an
+  // overtaking ship keeps out of the way of the one overtaken (rule 13) by
+  // any means, and letting a slower ship cross ahead by slowing is one of
+  // them (19(e)); the starboard legs weighed against it are allowed as well.
+  if (!target || !(std::abs(b0) < 0.5 * kPi + cfg.abeam_sector_rad) || !(omega > tol::kRateFloor_radps) ||
       !(a_acc > 0.0) || !(a_dec > 0.0) || !(v0 > v_steer + tol::kSpeedFloor_mps) || cfg.first_speed_steps <= 0)
     return m;
   // Only for a ship on the port side crossing towards starboard: 19(d)(i)
@@ -242,27 +282,21 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
     Vec2 p = world.own.position_m;
     Vec2 q = other.position_m;
     double psi = psi0;
+    double achieved = (q - p).norm();  // the closest approach so far
     for (double t = 0.0; t < t_max; t += dt) {
       psi = std::max(psi_leg, psi - omega * dt);
       p += heading_vector(psi) * (v0 * dt);
       q += u * dt;
-      const Vec2 rel = q - p;
-      const double range = rel.norm();
+      const double range = (q - p).norm();
       if (range < d_cq) break;
-      if (!(straight_min_range_m(p, v0, *target, q, u) >= d_cq)) continue;
-      const double b = relative_bearing_rad(p, psi, q);  // > 0 port
-      const Vec2 d = *target - p;
-      const bool back_to_port = normalize_angle(std::atan2(d.y(), d.x()) - psi) > 0.0;
-      const bool forward = std::abs(b) < 0.5 * kPi + cfg.abeam_sector_rad;
-      const bool abeam_or_abaft = std::abs(b) > 0.5 * kPi - cfg.abeam_sector_rad;
-      const bool opening = range_rate_mps(p, heading_vector(psi) * v0, q, u) > 0.0;
-      if (forward && back_to_port) continue;                                         // 19(d)(i)
-      if (abeam_or_abaft && !opening && (back_to_port == (b > 0.0))) continue;       // 19(d)(ii)
+      achieved = std::min(achieved, range);
+      if (!leg_may_turn_back(p, psi, v0, *target, q, u, cfg, std::max(d_cq, achieved))) continue;
       const double back = t + dt;
       const double arrival = back + time_to_target_s(p, psi, v0, *target, v0, omega, a_acc);
       if (back + arrival < m.back_turn_s + m.arrival_turn_s) {
         m.back_turn_s = back;
         m.arrival_turn_s = arrival;
+        m.leg_rad = normalize_angle(psi_leg);
       }
       break;
     }
@@ -298,6 +332,12 @@ bool Rule19RestrictedVisibility::end(const WorldView& world, const ShipSnapshot&
   // into close quarters again; the danger is not over.
   const Rule19State* st = rule_state<Rule19State>(s);
   if (st && st->slow_mps > 0.0 && !resume_keeps_clear(world, other, cfg_, st->cruise_mps)) return false;
+  // Nor while own is held on its first manoeuvre's leg: the way back from
+  // it would bring own closer to her than it has been (leg_may_end), a
+  // second closest approach after the turn back to port.
+  if (st && std::isfinite(st->leg_rad) && world.t_s < st->leg_until_s &&
+      !leg_may_end(world, other, cfg_, st->leg_rad, st->cruise_mps, s.min_range_m))
+    return false;
   return past_and_clear(world, other, s, sc, sc.end_clear_ratio * cfg_.close_quarters_m(world, other));
 }
 
@@ -334,6 +374,28 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
     if (m.by_speed) {
       state.slow_mps = m.speed_mps;
       state.cruise_mps = m.cruise_mps;
+    } else if (std::isfinite(m.leg_rad)) {
+      state.leg_rad = m.leg_rad;
+      state.cruise_mps = m.cruise_mps;
+      // At the latest a turning time (through the largest alteration)
+      // after the prediction turned back: the leg is not held for ever
+      // should she not do what the prediction assumed.
+      state.leg_until_s = world.t_s + m.back_turn_s +
+                          cfg_.avoid_alteration_rad / std::max(own_class_or_default(world).omega_max_radps,
+                                                               tol::kRateFloor_radps);
+    }
+  }
+  // A turn that won: own is held on its leg (a course line, as a stand-on
+  // ship on its course) until the prediction would turn back.
+  if (std::isfinite(state.leg_rad)) {
+    if (!(world.t_s < state.leg_until_s) ||
+        leg_may_end(world, other, cfg_, state.leg_rad, state.cruise_mps, s.min_range_m)) {
+      state.leg_rad = std::numeric_limits<double>::quiet_NaN();
+    } else {
+      // Not cut at a stopping goal (stand_on_line's stop_goal_m): the leg
+      // runs off the course to the goal by design, and ends by the test
+      // above, not by the goal.
+      data.add(stand_on_line(tag(), world.own, other, state.leg_rad, cfg_.situation, std::nullopt));
     }
   }
   if (state.slow_mps > 0.0) {

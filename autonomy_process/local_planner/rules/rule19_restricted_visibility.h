@@ -71,6 +71,12 @@
 //    forbidden by (ii): a lower speed limit of v_max (so the cruise speed the
 //    upper limits leave) while that draws own clear of her faster than
 //    slowing would (draw_clear());
+//  - the first manoeuvre (choose_first_manoeuvre(), situation's first
+//    cycle, a ship on the port side crossing towards starboard): a speed
+//    reduction that wins is an upper speed limit until resuming keeps d_cq;
+//    a starboard leg that wins is a course line (stand_on_line) along it
+//    until the prediction's test for the way back holds for own now
+//    (leg_may_end()); the situation does not end while either holds;
 //  - 19(e): once close quarters cannot be avoided with the other forward of
 //    the beam (CPA below d_cq and the range already below d_cq, or t_cpa
 //    shorter than the time own needs to turn through the largest
@@ -150,8 +156,8 @@ struct Rule19Config {
       "reduced speed: steerage way and this many - 1 speeds between it and the present one (0: turns only)");
     v(first_turn_steps, "rule19.first_turn_steps", 1.0, 36.0, "turns",
       "rule 19(d): ... against starboard alterations of avoid_alteration_rad x j / this, j = 1..this; the one "
-      "that keeps d_cq and reaches the next target soonest wins (a reduction is made by the rule, a turn by "
-      "the field)");
+      "that keeps d_cq and reaches the next target soonest wins, made by the rule (a reduction as an upper speed "
+      "limit, a turn as a course line along its leg until the predicted turn back)");
     v(first_sim_steps, "rule19.first_sim_steps", 4.0, 400.0, "steps",
       "rule 19(d): prediction step of the first manoeuvre's candidates = (avoid_alteration_rad / omega_max) / "
       "this (0.5 s at 0.1 rad/s)");
@@ -235,7 +241,8 @@ double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 //  - alter to starboard by avoid_alteration_rad x j / first_turn_steps
 //    (j = 1..first_turn_steps; 19(d)(i) forbids port) at the present speed,
 //    turning back only once 19(d)(i), (ii) allow it and the straight way
-//    back keeps d_cq (what the field's turn does; the field makes it).
+//    back keeps d_cq and the closest approach made so far on the leg (it
+//    stays behind own: no second, closer approach after the turn back).
 // A candidate that comes within d_cq (field_reach_m) of her is out. Back: the time the way
 // back (or the speed) is resumed, i.e. the time spent in the encounter
 // ("until danger of collision is over", 19(e)); arrival: back plus the way
@@ -244,9 +251,13 @@ double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 // time to the target counted alike (a turn that crosses ahead of her and
 // is free to turn back only long after she has passed loses to letting her
 // cross, though it may arrive a little earlier). Only a speed reduction is
-// carried out by the rule itself (an upper speed limit, the course left to
-// the field); when a turn wins, the field's turn stands. Ran once, on the
-// situation's first cycle.
+// carried out by the rule as an upper speed limit, the course left to the
+// field. A turn that wins is carried out by the rule too (process()): a
+// course line along the chosen leg (stand_on_line) holds own on it from the
+// first cycle, as the prediction turns at once, until the prediction's own
+// test for the way back holds for own now (leg_may_end()); the field alone
+// turned later and less than the prediction, and came back long after it.
+// Ran once, on the situation's first cycle.
 struct Rule19FirstManoeuvre {
   bool by_speed = false;         // reduce speed (and hold course) rather than turn
   double speed_mps = 0.0;        // [m/s] the reduced speed (by_speed)
@@ -255,6 +266,8 @@ struct Rule19FirstManoeuvre {
   double arrival_speed_s = 0.0;  // [s] predicted arrival at the next target, best speed candidate
   double back_turn_s = 0.0;      // [s] the same for the best turn candidate
   double arrival_turn_s = 0.0;   // [s]
+  // [rad] the heading of the best turn candidate's leg (NaN: none keeps d_cq)
+  double leg_rad = std::numeric_limits<double>::quiet_NaN();
 };
 Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSnapshot& other,
                                             const Rule19Config& cfg);
@@ -264,6 +277,19 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
 // target.
 bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
                         double cruise_mps);
+
+// The first manoeuvre's starboard leg (heading leg_rad, at cruise_mps) is
+// over: the prediction's test for turning back holds now (straight for the
+// next target at cruise_mps keeps field_reach_m and the closest approach
+// already made, achieved_m: the closest approach stays behind own, the
+// turn back to port does not lead into a second, closer one; 19(d)(i) and (ii)
+// allow the turn: the way choose_first_manoeuvre() ends its turn
+// candidates), or the leg itself no longer keeps d_cq from her (she has
+// altered), or another ship not in sight closes into close quarters as well
+// (the leg was predicted with her alone; the field weighs them all). True
+// without a target.
+bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double leg_rad,
+                 double cruise_mps, double achieved_m);
 
 // What a rule-19 situation keeps (Situation::rule_state).
 struct Rule19State {
@@ -275,7 +301,13 @@ struct Rule19State {
   // [m/s] > 0: the speed reduction of the first manoeuvre, while it lasts
   // (0: none, or it ended: resume_keeps_clear).
   double slow_mps = 0.0;
-  double cruise_mps = 0.0;  // [m/s] the speed it resumes
+  double cruise_mps = 0.0;  // [m/s] the speed it resumes (or the leg's speed)
+  // [rad] the first manoeuvre's starboard leg while own is held on it (NaN:
+  // none, or it ended: leg_may_end).
+  double leg_rad = std::numeric_limits<double>::quiet_NaN();
+  // [s] sim time the leg ends at the latest: the prediction's turn back plus
+  // a turning time through avoid_alteration_rad (she did not do as assumed).
+  double leg_until_s = 0.0;
 };
 
 // The way back, one decisive turn: once she is past and clear of close

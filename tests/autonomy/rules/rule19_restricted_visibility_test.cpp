@@ -147,9 +147,16 @@ TEST_CASE("Rule 19: start, processing and the steerage way of 19(e)", "[rule19]"
     CHECK_FALSE(rule.end(w.view, w.other(), *s));
     BehaviorData d;
     rule.process(w.view, w.other(), *s, d);
-    REQUIRE(count_origin(d, "rule19") == 1);
+    // The line over her reaching d_cq, and the first manoeuvre's leg (a
+    // starboard turn wins against slowing for a ship as fast as own): its
+    // course line.
+    REQUIRE(count_origin(d, "rule19") == 2);
     CHECK(d.sources[0].kind == SourceKind::movable_line);
     CHECK(d.sources[0].strength_m == Approx(d_cq));
+    CHECK(d.sources[1].kind == SourceKind::directed_line);
+    CHECK(d.sources[1].strength_m < 0.0);
+    const Vec2 leg = d.sources[1].points_m[1] - d.sources[1].points_m[0];
+    CHECK(std::atan2(leg.y(), leg.x()) < -deg(10.0));  // to starboard
     REQUIRE(d.turn_restrictions.size() == 1);
     CHECK(d.turn_restrictions[0].origin == "rule19");
     CHECK(d.turn_restrictions[0].other_ship == "bravo");
@@ -518,19 +525,25 @@ namespace {
 // +0.5 / -1 m/s^2), goal 2049 m ahead; she 40 m at 27 deg on the port bow,
 // 808 m off, crossing ahead towards starboard on 300 deg relative at
 // `speed_mps` (straight tracks meet: CPA 41 m in 145 s at 3.2 m/s).
+// The thesis class in fog: own and she 40 m, own 10 m/s, 0.1 rad/s,
+// +0.5 / -1 m/s^2, sight ratio 0.4, own's goal on the x axis at goal_x.
+void thesis_fog_world(TestWorld& w, double goal_x) {
+  w.own_class.length_m = 40.0;
+  w.own_class.v_max_mps = 10.0;
+  w.own_class.a_max_mps2 = 0.5;
+  w.own_class.a_min_mps2 = -1.0;
+  w.own_class.omega_max_radps = 0.1;
+  w.view.own.length_m = 40.0;
+  w.view.others[0].length_m = 40.0;
+  w.view.environment.sight_ratio = 0.4;
+  w.goal(goal_x, 0.0);
+}
+
 struct PortBowCrosser {
   TestWorld w;
   explicit PortBowCrosser(double speed_mps)
       : w(ship("own", 0, 0, 0.0, 6.4), {ship("bravo", 716.9, 366.8, -1.0472, speed_mps)}) {
-    w.own_class.length_m = 40.0;
-    w.own_class.v_max_mps = 10.0;
-    w.own_class.a_max_mps2 = 0.5;
-    w.own_class.a_min_mps2 = -1.0;
-    w.own_class.omega_max_radps = 0.1;
-    w.view.own.length_m = 40.0;
-    w.view.others[0].length_m = 40.0;
-    w.view.environment.sight_ratio = 0.4;
-    w.goal(2049.0, 0.0);
+    thesis_fog_world(w, 2049.0);
   }
 };
 
@@ -607,4 +620,118 @@ TEST_CASE("Rule 19: no speed reduction is weighed for a ship on the starboard bo
   BehaviorData data;
   rule.process(s.w.view, s.w.other(), *sit, data);
   CHECK(std::isinf(data.v_upper_mps));
+}
+
+namespace {
+
+// The sweep case thesis-b030-c270-k0.5-restricted-rv: own 40 m east at
+// 6.4 m/s (the thesis class), goal 1816 m ahead; she 40 m at 29 deg on the
+// port bow, 804 m off, crossing ahead towards starboard on 270 deg relative
+// at 3.7 m/s (CPA 14 m in 109 s). A starboard turn beats slowing here.
+struct PortBowSouthbound {
+  TestWorld w;
+  PortBowSouthbound() : w(ship("own", 0, 0, 0.0, 6.4), {ship("t1", 703.5, 390.0, -0.5 * kPi, 3.695)}) {
+    thesis_fog_world(w, 1816.0);
+  }
+};
+
+// The rule's course line along the leg, if process() gave one.
+const PotentialSource* leg_line(const BehaviorData& d) {
+  for (const PotentialSource& s : d.sources)
+    if (s.origin == "rule19" && s.kind == SourceKind::directed_line) return &s;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("Rule 19: a first manoeuvre that turns is held on its leg until the prediction turns back", "[rule19]") {
+  const Rule19Config cfg;
+  PortBowSouthbound s;
+  const Rule19FirstManoeuvre m = choose_first_manoeuvre(s.w.view, s.w.other(), cfg);
+  INFO("speed " << m.back_speed_s << " + " << m.arrival_speed_s << " s, turn " << m.back_turn_s << " + "
+                << m.arrival_turn_s << " s, leg " << m.leg_rad);
+  REQUIRE_FALSE(m.by_speed);
+  REQUIRE(std::isfinite(m.leg_rad));
+  CHECK(m.leg_rad < -deg(10.0));  // to starboard (19(d)(i))
+  CHECK(m.leg_rad >= -cfg.avoid_alteration_rad - 1e-9);
+
+  const Rule19RestrictedVisibility rule(cfg);
+  std::optional<Situation> sit = rule.start(s.w.view, s.w.other());
+  REQUIRE(sit);
+  BehaviorData d0;
+  rule.process(s.w.view, s.w.other(), *sit, d0);
+  const PotentialSource* line = leg_line(d0);
+  REQUIRE(line);  // from the first cycle, not once the field's range is reached
+  CHECK(line->strength_m < 0.0);
+  const Vec2 dir = line->points_m[1] - line->points_m[0];
+  CHECK(std::abs(normalize_angle(std::atan2(dir.y(), dir.x()) - m.leg_rad)) < 1e-6);
+  CHECK(std::isinf(d0.v_upper_mps));  // no speed reduction with it
+
+  // Own runs the prediction's turn (omega_max onto the leg at 6.4 m/s), she
+  // holds on: the line stays until about the predicted turn back; the
+  // situation does not end meanwhile; d_cq is kept.
+  const double d_cq = cfg.close_quarters_m(s.w.view, s.w.other());
+  double released = -1.0, achieved = 1e9;
+  for (int i = 1; i <= 600 && released < 0.0; ++i) {
+    ShipSnapshot& own = s.w.view.own;
+    own.heading_rad = std::max(m.leg_rad, own.heading_rad - 0.1 * 0.5);
+    advance(s.w, 0.5);
+    const double range = (s.w.other().position_m - own.position_m).norm();
+    achieved = std::min(achieved, range);
+    sit->min_range_m = std::min(sit->min_range_m, range);
+    CHECK(range >= d_cq);
+    BehaviorData d;
+    rule.process(s.w.view, s.w.other(), *sit, d);
+    if (!leg_line(d)) released = s.w.view.t_s;
+    else CHECK_FALSE(rule.end(s.w.view, s.w.other(), *sit));
+  }
+  INFO("released at " << released << " s");
+  REQUIRE(released > 0.0);
+  CHECK(released == Approx(m.back_turn_s).margin(5.0));
+  // Released, the straight way back to the goal keeps the closest approach
+  // already made: it stays behind own (no second, closer approach).
+  ShipSnapshot back = s.w.view.own;
+  const Vec2 to_goal = Vec2(1816.0, 0.0) - back.position_m;
+  back.heading_rad = std::atan2(to_goal.y(), to_goal.x());
+  const Cpa c = compute_cpa(back, s.w.other());
+  CHECK((c.t_cpa_s <= 0.0 || c.d_cpa_m >= achieved - 1.0));
+}
+
+TEST_CASE("Rule 19, closed loop: a starboard leg chosen first is sailed as predicted and own comes back after the "
+          "closest approach", "[rule19][closed_loop]") {
+  // thesis-b030-c270-k0.5-restricted-rv with the whole local planner. The
+  // field alone turned late and by degrees (28 deg at 20 s, 59 deg by 120
+  // s), and headed for the goal 149 s after the closest approach (122 s
+  // allowed).
+  const NavMesh mesh({rect(-2620, -2370, 2620, 2370)});
+  ClosedLoop<PotentialFieldCombiner> loop(mesh, {1816, 0});
+  thesis_fog(loop, {703.5, 390.0}, -0.5 * kPi, 3.695, 40.0, 10.0);
+  const Vec2 her0 = loop.traffic[0].pos;
+  TestShip s;
+  s.v = 6.4;
+  loop.run(s, 4000);  // 400 s
+  // Her position at tick k (she holds course and speed), and the closest approach.
+  auto her = [&](size_t k) -> Vec2 { return her0 + Vec2(0.0, -3.695) * (0.1 * static_cast<double>(k + 1)); };
+  size_t kc = 0;
+  for (size_t k = 0; k < loop.track.size(); ++k)
+    if ((her(k) - loop.track[k].pos).norm() < (her(kc) - loop.track[kc].pos).norm()) kc = k;
+  double port = 0.0, stbd = 0.0, t_leg = -1.0, t_back = -1.0;
+  for (size_t k = 0; k < loop.track.size(); ++k) {
+    const double h = normalize_angle(loop.track[k].psi);
+    if (k <= kc) port = std::max(port, h), stbd = std::max(stbd, -h);
+    if (t_leg < 0.0 && -h >= deg(40.0)) t_leg = 0.1 * static_cast<double>(k + 1);
+    const Vec2 g = Vec2(1816, 0) - loop.track[k].pos;
+    if (k > kc && t_back < 0.0 && std::abs(normalize_angle(std::atan2(g.y(), g.x()) - h)) < deg(10.0))
+      t_back = 0.1 * static_cast<double>(k - kc);
+  }
+  INFO("CPA " << (her(kc) - loop.track[kc].pos).norm() << " m at " << 0.1 * kc << " s, leg reached at " << t_leg
+              << " s, port " << port << " stbd " << stbd << ", heading for the goal " << t_back
+              << " s after the CPA");
+  CHECK(loop.min_centre_distance > 400.0);  // d_cq (5 x 80 m)
+  CHECK(t_leg > 0.0);
+  CHECK(t_leg < 15.0);                      // the 45 deg leg at once: 8 s at 0.1 rad/s, not 100 s
+  CHECK(port <= deg(5.0));                  // no port turn before the closest approach (19(d)(i))
+  CHECK(t_back > 0.0);
+  CHECK(t_back < 122.0);                    // the sweep's returns_to_goal
+  CHECK_FALSE(loop.nan);
 }
