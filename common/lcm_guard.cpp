@@ -383,6 +383,22 @@ int64_t MessageGuard::dropped(const std::string& channel) const {
 }
 
 namespace {
+// Reads lcm::Subscription's protected C handle through a pointer to member
+// named in a derived class (the access rule allows it; no object is cast).
+struct SubscriptionHandle : lcm::Subscription {
+  static lcm_subscription_t* of(const lcm::Subscription& s) { return s.*(&SubscriptionHandle::c_subs); }
+};
+}  // namespace
+
+bool lcm_subscribed(const lcm::Subscription* s) { return s != nullptr && SubscriptionHandle::of(*s) != nullptr; }
+
+std::string lcm_subscribe_error(const std::string& channel) {
+  return "LCM refused the subscription to '" + channel +
+         "': for a udpm:// URL most likely its port is held by another socket (\"bind: Address already in use\" "
+         "above); choose another port in --lcm-url";
+}
+
+namespace {
 void on_raw(const lcm::ReceiveBuffer* rbuf, const std::string& channel, GuardedSubscriptions::Binding* b) {
   b->guard->handle_route(b->route, channel, rbuf->data, rbuf->data_size);
 }
@@ -395,9 +411,9 @@ GuardedSubscriptions::GuardedSubscriptions(lcm::LCM& lcm, MessageGuard& guard) :
     // A free function with a context pointer (subscribeFunction): LCM 1.3's
     // member-pointer trampoline misbehaves under GCC's -fsanitize=vptr.
     lcm::Subscription* s = lcm_.subscribeFunction(channel_regex(r.channel, r.prefix), &on_raw, bindings_.back().get());
-    if (!s) {
+    if (!lcm_subscribed(s)) {
       for (lcm::Subscription* done : subs_) lcm_.unsubscribe(done);
-      throw std::runtime_error("cannot subscribe to LCM channel '" + r.channel + (r.prefix ? "*'" : "'"));
+      throw std::runtime_error(lcm_subscribe_error(r.channel + (r.prefix ? "*" : "")));
     }
     s->setQueueCapacity(r.queue_capacity);
     subs_.push_back(s);

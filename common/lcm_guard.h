@@ -208,6 +208,18 @@ class MessageGuard {
 // The LCM pattern of a route: the channel regex-escaped, plus ".*" for a prefix.
 std::string channel_regex(const std::string& channel, bool prefix = false);
 
+// True when `s`, what lcm::LCM::subscribe*() returned, is a subscription.
+// LCM 1.3's C++ API returns a Subscription object even when the C call
+// failed (NULL inside): for udpm, when the receive socket cannot bind the
+// URL's port because another socket holds it without sharing ("bind:
+// Address already in use" on stderr). Its first use (setQueueCapacity,
+// unsubscribe) then crashes.
+bool lcm_subscribed(const lcm::Subscription* s);
+
+// What to say when LCM refuses a subscription: the channel, and the
+// likeliest cause.
+std::string lcm_subscribe_error(const std::string& channel);
+
 // Subscribes every route of `guard` on `lcm` as a raw subscription (the
 // guard decodes), with the route's queue capacity; unsubscribes when
 // destroyed. Throws std::runtime_error naming the channel when LCM refuses a

@@ -67,11 +67,12 @@ BusLogger::BusLogger(lcm::LCM& lcm, const std::string& path, const std::string& 
       }) {
   log_ = lcm_eventlog_create(path.c_str(), "w");
   if (!log_) throw std::runtime_error(path + ": cannot open the log file for writing: " + std::strerror(errno));
-  sub_ = lcm_.subscribeFunction(channel_regex, &on_raw_message, this);
-  if (!sub_) {
+  lcm::Subscription* sub = lcm_.subscribeFunction(channel_regex, &on_raw_message, this);
+  if (!lcm_subscribed(sub)) {
     close();
-    throw std::runtime_error("--channels: LCM cannot use '" + channel_regex + "' as a channel regex");
+    throw std::runtime_error("--channels '" + channel_regex + "' / --lcm-url: " + lcm_subscribe_error(channel_regex));
   }
+  sub_ = sub;
   sub_->setQueueCapacity(kQueueCapacity);
 }
 

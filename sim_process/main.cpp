@@ -65,5 +65,10 @@ int main(int argc, char** argv) {
   } catch (const SimConfigError& e) {
     std::cerr << "sim_process: " << opt.scenario_path << ": " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    // The bus refused a subscription (--lcm-url: its port is held), or
+    // another failure before or during the run: said, never an abort.
+    std::cerr << "sim_process: " << e.what() << "\n";
+    return 2;
   }
 }

@@ -147,9 +147,10 @@ Reads:
   EVENTS            event_t             KIND_TASK_DONE from an autonomy process
 
 Exit status: 0 at the end of a run (duration, all tasks done, SIM_CONTROL stop,
-SIGINT/SIGTERM), 2 on a bad option or scenario, 3 when the run ended because an
-autonomy process was lost, 4 when it completed without a lost autonomy
-(--on-autonomy-lost continue: not reproducible).
+SIGINT/SIGTERM), 2 on a bad option or scenario (or an --lcm-url whose port another
+socket holds), 3 when the run ended because an autonomy process was lost, 4 when
+it completed without a lost autonomy (--on-autonomy-lost continue: not
+reproducible).
 )";
 }
 

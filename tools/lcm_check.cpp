@@ -1,10 +1,12 @@
 // helmsman_lcm_check: publish a message and receive it back on an LCM URL.
 // Exit 0 when the bus works (used by tools/bootstrap on loopback multicast).
 #include "common/cli.h"
+#include "common/lcm_guard.h"
 
 #include <lcm/lcm-cpp.hpp>
 
 #include <iostream>
+#include <stdexcept>
 
 namespace {
 struct Echo {
@@ -29,7 +31,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     Echo echo;
-    lcm.subscribeFunction("HELMSMAN_LCM_CHECK", &on_echo, &echo);
+    if (!lcm_subscribed(lcm.subscribeFunction("HELMSMAN_LCM_CHECK", &on_echo, &echo)))
+      throw std::runtime_error(lcm_subscribe_error("HELMSMAN_LCM_CHECK"));
     const char payload[8] = {'h', 'e', 'l', 'm', 's', 'm', 'a', 'n'};
     for (int attempt = 0; attempt < 10 && echo.received == 0; ++attempt) {
       lcm.publish("HELMSMAN_LCM_CHECK", payload, sizeof payload);

@@ -1,8 +1,9 @@
 // helmsman_replay: replays a recorded run paced by simulation time, with a
 // clock that the view (or helmsman_ctl) pauses, steps, speeds up and seeks.
 // Wiring only: the log, the cursor and the clock are tools/lib/sim_time_replay.h.
-#include "common/cli.h"
 #include "common/channels.h"
+#include "common/cli.h"
+#include "common/lcm_guard.h"
 #include "tools/lib/sim_time_replay.h"
 
 #include "helmsman/heartbeat_t.hpp"
@@ -15,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
 
 namespace {
 const char* kHelp = R"HELP(helmsman_replay: replay a Helmsman log by simulation time.
@@ -77,6 +79,7 @@ int main(int argc, char** argv) {
     });
     Context ctx{&r};
     lcm::Subscription* sub = lcm.subscribeFunction(channels::kSimControl, &on_control, &ctx);
+    if (!lcm_subscribed(sub)) throw std::runtime_error("--lcm-url: " + lcm_subscribe_error(channels::kSimControl));
     if (!args.flag("--quiet"))
       std::cout << "helmsman_replay: run " << log.run_id << ", " << log.events.size() << " events, sim time "
                 << to_seconds(log.first_utime) << " to " << to_seconds(log.last_utime) << " s, speed " << speed << std::endl;

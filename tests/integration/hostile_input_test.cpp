@@ -24,6 +24,11 @@
 #include <thread>
 #include <vector>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 using namespace helmsman;
 using namespace helmsman::test;
 
@@ -297,4 +302,37 @@ TEST_CASE("a ship name with regular-expression characters is refused with exit 2
     CHECK(a.wait(std::chrono::milliseconds(10000)) == 2);
     CHECK_THAT(read_file(out), Catch::Contains("--ship"));
   }
+}
+
+TEST_CASE("a bus port held by another socket: every process says so and exits non-zero, never a crash",
+          "[integration][hostile]") {
+  // A plain UDP socket (no SO_REUSEADDR) on the URL's port: LCM's receive
+  // socket cannot bind it. LCM 1.3 then hands back a subscription with
+  // nothing inside, which crashed the logger (SIGSEGV) before.
+  const std::string url = unique_lcm_url();
+  const int port = std::stoi(url.substr(url.rfind(':') + 1));
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  REQUIRE(fd >= 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_ANY);
+  REQUIRE(bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0);
+  const std::string dir = fresh_run_dir("hostile_port_taken");
+  const std::vector<std::pair<std::string, std::vector<std::string>>> programs{
+      {"logger", {bin("helmsman_logger"), "--output", dir + "/run.lcmlog", "--lcm-url", url, "--quiet"}},
+      {"autonomy", {bin("autonomy_process"), "--ship", "own", "--run-id", "taken", "--lcm-url", url}},
+      {"sim", {bin("sim_process"), "--scenario", source("scenarios/evaluation/case_5_1_02_approach.yaml"),
+               "--run-id", "taken", "--lcm-url", url, "--no-autonomy"}},
+      {"view", {bin("helmsman_view"), "--lcm-url", url, "--port", "0"}}};
+  for (const auto& [name, argv] : programs) {
+    const std::string out = dir + "/" + name + ".log";
+    ChildProcess p(argv, out);
+    const int rc = p.wait(std::chrono::milliseconds(20000));
+    INFO(name << " exit " << rc << ", said: " << read_file(out));
+    CHECK(rc > 0);
+    CHECK(rc < 128);  // not killed by a signal
+    CHECK_THAT(read_file(out), Catch::Contains("choose another port in --lcm-url"));
+  }
+  close(fd);
 }

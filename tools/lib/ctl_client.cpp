@@ -70,6 +70,7 @@ std::optional<ControlAck> await_answer(lcm::LCM& lcm, const std::string& run_id,
                                        int64_t request_id, double timeout_s, const std::function<void()>& publish) {
   AnswerWait w{run_id, sender, request_id, std::nullopt};
   lcm::Subscription* sub = lcm.subscribeFunction(channels::kEvents, &on_event, &w);
+  if (!lcm_subscribed(sub)) throw std::runtime_error("--lcm-url: " + lcm_subscribe_error(channels::kEvents));
   publish();
   handle_until(lcm, timeout_s, [&] { return w.answer.has_value(); });
   lcm.unsubscribe(sub);
@@ -79,6 +80,7 @@ std::optional<ControlAck> await_answer(lcm::LCM& lcm, const std::string& run_id,
 std::optional<sim_status_t> await_status(lcm::LCM& lcm, const std::string& run_id, double timeout_s) {
   StatusWait w{run_id, std::nullopt};
   lcm::Subscription* sub = lcm.subscribeFunction(channels::kSimStatus, &on_status, &w);
+  if (!lcm_subscribed(sub)) throw std::runtime_error("--lcm-url: " + lcm_subscribe_error(channels::kSimStatus));
   handle_until(lcm, timeout_s, [&] { return w.status.has_value(); });
   lcm.unsubscribe(sub);
   return w.status;

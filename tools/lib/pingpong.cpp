@@ -1,5 +1,7 @@
 #include "tools/lib/pingpong.h"
 
+#include "common/lcm_guard.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -83,6 +85,7 @@ command_t pingpong_command(const std::string& ship, int64_t tick, const std::str
 int run_pong(lcm::LCM& lcm, const std::string& ship, const std::string& run_id, const std::function<bool()>& stop) {
   PongContext ctx{&lcm, &ship, &run_id, false};
   lcm::Subscription* sub = lcm.subscribeFunction(kPingChannel, &on_ping_state, &ctx);
+  if (!lcm_subscribed(sub)) throw std::runtime_error("--lcm-url: " + lcm_subscribe_error(kPingChannel));
   sub->setQueueCapacity(1000);
   while (!ctx.done && !stop()) {
     const int r = lcm.handleTimeout(100);
@@ -104,6 +107,7 @@ PingPongResult run_ping(lcm::LCM& lcm, const PingPongOptions& opt) {
   PingContext h;
   h.run_id = &opt.run_id;
   lcm::Subscription* sub = lcm.subscribeFunction(kPongChannel, &on_pong_command, &h);
+  if (!lcm_subscribed(sub)) throw std::runtime_error("--lcm-url: " + lcm_subscribe_error(kPongChannel));
   sub->setQueueCapacity(1000);
 
   const long total = opt.warmup + opt.round_trips;

@@ -2,8 +2,9 @@
 // Wires the bus (LCM), the state the page shows (view_state.h), the page's
 // controls (page_commands.h) and the HTTP / WebSocket server (view_server.h)
 // into one single-threaded event loop.
-#include "common/cli.h"
 #include "common/channels.h"
+#include "common/cli.h"
+#include "common/lcm_guard.h"
 #include "tools/lib/control_messages.h"
 #include "tools/view/json_writer.h"
 #include "tools/view/page_commands.h"
@@ -20,6 +21,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <stdexcept>
 
 #ifndef HELMSMAN_VIEW_WEB_DIR
 #define HELMSMAN_VIEW_WEB_DIR "tools/view/web"
@@ -100,6 +102,7 @@ int main(int argc, char** argv) {
     view::ViewState state(config);
     Context ctx{&state};
     lcm::Subscription* sub = lcm.subscribeFunction(kChannels, &on_raw, &ctx);
+    if (!lcm_subscribed(sub)) throw std::runtime_error("--lcm-url: " + lcm_subscribe_error(kChannels));
     sub->setQueueCapacity(kQueueCapacity);
 
     asio::io_context io;
