@@ -4,6 +4,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -94,8 +95,18 @@ std::string fresh_run_dir(const std::string& name) {
 
 std::string unique_lcm_url() {
   // ctest runs each test case in its own process: the pid makes the port
-  // unique among concurrent tests; the counter among runs of one test.
-  const int port = 20000 + (static_cast<int>(getpid()) * 13 + g_counter++ * 7919) % 40000;
+  // unique among concurrent tests; the counter among runs of one test. The
+  // port lies below the kernel's ephemeral range, as tools/lcm-port.bash
+  // explains: inside it, a sending socket of any LCM process on the machine
+  // can hold it, and the logger's bind fails ("Address already in use").
+  int lo = 32768, hi = 60999;
+  {
+    std::ifstream range("/proc/sys/net/ipv4/ip_local_port_range");
+    if (!(range >> lo >> hi)) lo = 32768, hi = 60999;
+  }
+  const int first = lo > 21000 ? 20000 : hi + 1;
+  const int count = std::max(1, lo > 21000 ? lo - 20000 : 65536 - first);
+  const int port = first + (static_cast<int>(getpid()) * 13 + g_counter++ * 7919) % count;
   return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0&recv_buf_size=8388608";
 }
 

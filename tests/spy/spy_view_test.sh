@@ -28,7 +28,8 @@ run=$("$root/tools/helmsman-run" "$root/scenarios/default.yaml" --build-dir "$bi
   --duration-s 5 --quiet | tail -n 1) || fail "the run that makes the log failed ($run)"
 [ -s "$run/run.lcmlog" ] || fail "no log in $run"
 
-port=$((20000 + (RANDOM * 32768 + RANDOM + $$) % 40000))
+. "$root/tools/lcm-port.bash"
+port=$(lcm_free_port)
 url="udpm://239.255.76.67:$port?ttl=0"
 timeout 300 xvfb-run -a -s "-screen 0 1280x1024x24" \
   java -cp "$cp" "$here/SpyViewCheck.java" --lcm-url "$url" --log "$run/run.lcmlog" >"$work/spy.log" 2>&1
