@@ -39,8 +39,13 @@ bool Rule13Overtaking::end(const WorldView& world, const ShipSnapshot& other, co
   const double d_ofs = sc.d_ofs_m(own, other);
   if (s.role == Role::give_way) {
     const double ahead = (own.position_m - other.position_m).dot(heading_vector(other.heading_rad));
-    // Own fell back: slower and d_ofs behind the other along its heading.
-    if (own.speed_mps < other.speed_mps && -ahead >= d_ofs) return true;
+    // Own fell back: slower, d_ofs behind the other along its heading, and
+    // the range no longer closing. Slower alone is not enough: own held at
+    // her speed (the give-way field's speed choice) crosses it by a fraction
+    // of a mm/s each way while the courses still converge, and the
+    // situation ended and started again every cycle (measured at deep sea:
+    // 114 times in 2000 s, own trailing her at her speed all the while).
+    if (own.speed_mps < other.speed_mps && -ahead >= d_ofs && !approaching) return true;
     // "Finally past and clear" (13(d)): d_ofs ahead of the other's bow,
     // farther than d_cpa_max away and still the faster ship. Fig. 4.24 alone
     // waits for the target direction too, which never comes when the target

@@ -103,6 +103,16 @@ TEST_CASE("Rule 13 end conditions", "[rule13]") {
     w.view.own.speed_mps = 4.0;
     CHECK_FALSE(r.end(w.view, w.other(), give_way));
   }
+  SECTION("own a hair slower but still closing on a converging course: not given up") {
+    // Held at her speed by the give-way field, own's speed crosses hers by
+    // a fraction of a mm/s either way; ending on that alone restarted the
+    // situation every cycle (deep sea: 114 times in 2000 s).
+    TestWorld w(ship("own", -500, -100, 0.3, 2.999), {slow});
+    w.goal(1000, 0);
+    CHECK_FALSE(r.end(w.view, w.other(), give_way));
+    w.view.own.heading_rad = 0.0;  // the same course: the range opens, she draws away
+    CHECK(r.end(w.view, w.other(), give_way));
+  }
   SECTION("past and clear: d_ofs ahead of the other's bow and beyond d_cpa_max (120 m)") {
     TestWorld w(ship("own", 100, -170, 0.7, 10.0), {slow});
     w.goal(400, 0);  // beside the other's track: fig. 4.24 alone would not end it
