@@ -430,9 +430,20 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   }
 
   // 19(e): steerage way once close quarters with a vessel forward of the
-  // beam cannot be avoided, until the situation ends.
+  // beam cannot be avoided, until the danger of collision is over: until
+  // close quarters can be avoided again, i.e. resuming the speed own had
+  // (on the course to its target, or on the heading it holds) keeps d_cq
+  // from her (resume_keeps_clear, as for the first manoeuvre's speed
+  // reduction). Held to the situation's end, own crawled on at steerage way
+  // away from its passage for 100 s and more after she had crossed ahead,
+  // with the range opening and nothing left to avoid.
   const bool forward = std::abs(relative_bearing_rad(world.own, other)) < 0.5 * kPi + cfg_.abeam_sector_rad;
-  if (forward && close_quarters_unavoidable(world, other, cfg_)) state.steerage = true;
+  if (forward && close_quarters_unavoidable(world, other, cfg_)) {
+    if (!state.steerage && !(state.cruise_mps > 0.0)) state.cruise_mps = world.own.speed_mps;
+    state.steerage = true;
+  } else if (state.steerage && resume_keeps_clear(world, other, cfg_, state.cruise_mps)) {
+    state.steerage = false;
+  }
   if (state.steerage)
     data.limit_speed(-std::numeric_limits<double>::infinity(), steerage_speed_mps(world, cfg_));
 }

@@ -86,8 +86,9 @@
 //    d_cq the 19(d) turn made at speed is the avoiding action, and slowing
 //    first would take the way off that makes it work), the upper speed
 //    limit is steerage way,
-//    steerage_speed_frac x v_max, for the rest of the situation ("until
-//    danger of collision is over").
+//    steerage_speed_frac x v_max, "until danger of collision is over":
+//    until resuming the speed own had keeps d_cq from her
+//    (resume_keeps_clear), i.e. close quarters can be avoided again.
 //
 // Config (keys "rule19.*", plus "situation.*" and rule13.abaft_beam_rad):
 //   restricted_sight_ratio [-] [0, 1]: 0.5 (3 NM with clear_visibility_m).
@@ -300,7 +301,7 @@ bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19
 
 // What a rule-19 situation keeps (Situation::rule_state).
 struct Rule19State {
-  bool steerage = false;  // 19(e) applied: steerage way until the situation ends
+  bool steerage = false;  // 19(e) applied: steerage way until resuming cruise_mps keeps d_cq
   // [m] own is on its way back: d_cq when that way was first clear of close
   // quarters (past_and_clear); NaN before and once it no longer is.
   double way_back_limit_m = std::numeric_limits<double>::quiet_NaN();

@@ -185,6 +185,29 @@ TEST_CASE("Rule 19: start, processing and the steerage way of 19(e)", "[rule19]"
         rule.process(w.view, w.other(), *s, d3);
         CHECK(d3.v_upper_mps == Approx(2.0));
       }
+      SECTION("... until the danger of collision is over: she has crossed ahead and resuming keeps d_cq") {
+        // Own on at steerage way, she on across its track: 60 s later she
+        // is 174 m off on the starboard quarter, inside d_cq: still held.
+        w.view.own.speed_mps = 2.0;
+        advance(w, 60.0);
+        REQUIRE((w.other().position_m - w.view.own.position_m).norm() == Approx(174.0).margin(2.0));
+        BehaviorData d3;
+        rule.process(w.view, w.other(), *s, d3);
+        CHECK(d3.v_upper_mps == Approx(2.0));
+        // 60 s more: 523 m off and opening; back at 5 m/s for the goal own
+        // keeps d_cq from her: the limit is lifted, the situation goes on.
+        advance(w, 60.0);
+        REQUIRE((w.other().position_m - w.view.own.position_m).norm() == Approx(523.0).margin(3.0));
+        REQUIRE(resume_keeps_clear(w.view, w.other(), rule.config(), 5.0));
+        BehaviorData d4;
+        rule.process(w.view, w.other(), *s, d4);
+        CHECK(std::isinf(d4.v_upper_mps));
+        // Not re-imposed while she draws away.
+        advance(w, 10.0);
+        BehaviorData d5;
+        rule.process(w.view, w.other(), *s, d5);
+        CHECK(std::isinf(d5.v_upper_mps));
+      }
     }
     SECTION("past and clear of close quarters: the situation ends") {
       advance(w, 200.0);  // bravo 500 m beyond the crossing point, own 500 m beyond it
