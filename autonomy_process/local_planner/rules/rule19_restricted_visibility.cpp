@@ -237,7 +237,7 @@ bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19
 }
 
 Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSnapshot& other,
-                                            const Rule19Config& cfg) {
+                                            const Rule19Config& cfg, bool overtaking) {
   const double inf = std::numeric_limits<double>::infinity();
   Rule19FirstManoeuvre m;
   m.arrival_speed_s = m.back_speed_s = inf;
@@ -297,16 +297,21 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
     }
   }
   // Alter to starboard at v0, turn back once 19(d)(i), (ii) allow it and the
-  // straight way back keeps d_cq.
+  // straight way back keeps d_cq. For a ship own overtakes, to port as well:
+  // 19(d)(i) excepts her, and rule 13 lets the overtaking ship keep out of
+  // the way on either side; a port leg passes astern of a slow ship crossing
+  // ahead towards starboard, where the starboard legs run with her and
+  // slowing waits for her to cross.
   const int n_turn = std::max(1, cfg.first_turn_steps);
-  for (int j = 1; j <= n_turn; ++j) {
-    const double psi_leg = psi0 - cfg.avoid_alteration_rad * j / n_turn;
+  for (int j = -n_turn; j <= n_turn; ++j) {
+    if (j == 0 || (j > 0 && !overtaking)) continue;
+    const double psi_leg = psi0 + cfg.avoid_alteration_rad * j / n_turn;  // j < 0: starboard
     Vec2 p = world.own.position_m;
     Vec2 q = other.position_m;
     double psi = psi0;
     double achieved = (q - p).norm();  // the closest approach so far
     for (double t = 0.0; t < t_max; t += dt) {
-      psi = std::max(psi_leg, psi - omega * dt);
+      psi = j < 0 ? std::max(psi_leg, psi - omega * dt) : std::min(psi_leg, psi + omega * dt);
       p += heading_vector(psi) * (v0 * dt);
       q += u * dt;
       const double range = (q - p).norm();
@@ -394,7 +399,7 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   // keeps d_cq.
   if (!state.chosen) {
     state.chosen = true;
-    const Rule19FirstManoeuvre m = choose_first_manoeuvre(world, other, cfg_);
+    const Rule19FirstManoeuvre m = choose_first_manoeuvre(world, other, cfg_, overtaking);
     if (m.by_speed) {
       state.slow_mps = m.speed_mps;
       state.cruise_mps = m.cruise_mps;

@@ -248,6 +248,10 @@ double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 //    slow ship crossing ahead is let through;
 //  - alter to starboard by avoid_alteration_rad x j / first_turn_steps
 //    (j = 1..first_turn_steps; 19(d)(i) forbids port) at the present speed,
+//    and to port by the same steps when own overtakes her (`overtaking`:
+//    held_overtaking(); (i) excepts a vessel being overtaken, rule 13 lets
+//    the overtaking ship pass on either side: a port leg goes astern of a
+//    slow ship crossing ahead towards starboard),
 //    turning back only once 19(d)(i), (ii) allow it and the straight way
 //    back keeps d_cq and the closest approach made so far on the leg (it
 //    stays behind own: no second, closer approach after the turn back).
@@ -278,7 +282,7 @@ struct Rule19FirstManoeuvre {
   double leg_rad = std::numeric_limits<double>::quiet_NaN();
 };
 Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSnapshot& other,
-                                            const Rule19Config& cfg);
+                                            const Rule19Config& cfg, bool overtaking = false);
 // Own, back at `cruise_mps` on the course to its next target, or on its
 // present heading as far, keeps d_cq (field_reach_m) from `other` (both
 // holding course and speed): a speed reduction may end. True without a

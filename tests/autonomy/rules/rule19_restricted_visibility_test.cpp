@@ -744,6 +744,47 @@ TEST_CASE("Rule 19: the first manoeuvre for a ship as fast as own crossing from 
   CHECK(m.arrival_turn_s < std::numeric_limits<double>::infinity());
 }
 
+TEST_CASE("Rule 19: the first manoeuvre for a slow ship own overtakes, crossing ahead towards starboard, may be a "
+          "port leg astern of her",
+          "[rule19]") {
+  // The sweep case thesis-b015-c330-k0.5-power-rv: she is 804 m off on the
+  // port bow (16 deg), heading 330 deg at 2.3 m/s, own coming up from more
+  // than 22.5 deg abaft her beam (rule 13: overtaking; 19(d)(i) excepts
+  // her). Starboard legs run with her and slowing waits ~430 s for her to
+  // cross; a port leg passes astern of her.
+  const Rule19Config cfg;
+  TestWorld w(ship("own", 0, 0, 0.0, 6.4), {ship("bravo", 772.4, 224.6, -0.523599, 2.34256)});
+  thesis_fog_world(w, 2257.0);
+  REQUIRE(is_overtaking(w.view.own, w.other(), cfg.overtaking_abaft_beam_rad));
+  const Rule19FirstManoeuvre crossing = choose_first_manoeuvre(w.view, w.other(), cfg, false);
+  CHECK_FALSE(crossing.leg_rad > 0.0);  // no port leg unless overtaking
+  const Rule19FirstManoeuvre m = choose_first_manoeuvre(w.view, w.other(), cfg, true);
+  INFO("speed " << m.back_speed_s << " + " << m.arrival_speed_s << " s, turn " << m.back_turn_s << " + "
+                << m.arrival_turn_s << " s, leg " << m.leg_rad);
+  CHECK_FALSE(m.by_speed);
+  CHECK(m.leg_rad > deg(10.0));  // to port
+  CHECK(m.leg_rad <= cfg.avoid_alteration_rad + 1e-9);
+  CHECK(m.back_turn_s + m.arrival_turn_s < crossing.back_speed_s + crossing.arrival_speed_s);
+  CHECK(m.back_turn_s + m.arrival_turn_s < crossing.back_turn_s + crossing.arrival_turn_s);
+
+  SECTION("process() holds own on that leg to port: a course line along it, no port limit") {
+    const Rule19RestrictedVisibility rule(cfg);
+    std::optional<Situation> sit = rule.start(w.view, w.other());
+    REQUIRE(sit);
+    BehaviorData d;
+    rule.process(w.view, w.other(), *sit, d);
+    bool port_line = false;
+    for (const PotentialSource& src : d.sources)
+      if (src.origin == "rule19" && src.kind == SourceKind::directed_line) {
+        const Vec2 leg = src.points_m[1] - src.points_m[0];
+        port_line = std::atan2(leg.y(), leg.x()) == Approx(m.leg_rad).margin(1e-6);
+      }
+    CHECK(port_line);
+    for (const TurnRestriction& t : d.turn_restrictions) CHECK_FALSE(t.no_port);
+    CHECK(std::isinf(d.v_upper_mps));
+  }
+}
+
 TEST_CASE("Rule 19: no speed reduction is weighed for a ship on the starboard bow", "[rule19]") {
   // The same geometry mirrored: she crosses from 27 deg on the starboard bow
   // towards port; own's starboard turn passes round her stern.
