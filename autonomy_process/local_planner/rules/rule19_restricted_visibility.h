@@ -86,8 +86,9 @@
 //    d_cq the 19(d) turn made at speed is the avoiding action, and slowing
 //    first would take the way off that makes it work), the upper speed
 //    limit is steerage way,
-//    steerage_speed_frac x v_max, for the rest of the situation ("until
-//    danger of collision is over").
+//    steerage_speed_frac x v_max, "until danger of collision is over":
+//    until resuming the speed own had keeps d_cq from her
+//    (resume_keeps_clear), i.e. close quarters can be avoided again.
 //
 // Config (keys "rule19.*", plus "situation.*" and rule13.abaft_beam_rad):
 //   restricted_sight_ratio [-] [0, 1]: 0.5 (3 NM with clear_visibility_m).
@@ -247,6 +248,10 @@ double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 //    slow ship crossing ahead is let through;
 //  - alter to starboard by avoid_alteration_rad x j / first_turn_steps
 //    (j = 1..first_turn_steps; 19(d)(i) forbids port) at the present speed,
+//    and to port by the same steps when own overtakes her (`overtaking`:
+//    held_overtaking(); (i) excepts a vessel being overtaken, rule 13 lets
+//    the overtaking ship pass on either side: a port leg goes astern of a
+//    slow ship crossing ahead towards starboard),
 //    turning back only once 19(d)(i), (ii) allow it and the straight way
 //    back keeps d_cq and the closest approach made so far on the leg (it
 //    stays behind own: no second, closer approach after the turn back).
@@ -277,7 +282,7 @@ struct Rule19FirstManoeuvre {
   double leg_rad = std::numeric_limits<double>::quiet_NaN();
 };
 Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSnapshot& other,
-                                            const Rule19Config& cfg);
+                                            const Rule19Config& cfg, bool overtaking = false);
 // Own, back at `cruise_mps` on the course to its next target, or on its
 // present heading as far, keeps d_cq (field_reach_m) from `other` (both
 // holding course and speed): a speed reduction may end. True without a
@@ -300,7 +305,7 @@ bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19
 
 // What a rule-19 situation keeps (Situation::rule_state).
 struct Rule19State {
-  bool steerage = false;  // 19(e) applied: steerage way until the situation ends
+  bool steerage = false;  // 19(e) applied: steerage way until resuming cruise_mps keeps d_cq
   // [m] own is on its way back: d_cq when that way was first clear of close
   // quarters (past_and_clear); NaN before and once it no longer is.
   double way_back_limit_m = std::numeric_limits<double>::quiet_NaN();
