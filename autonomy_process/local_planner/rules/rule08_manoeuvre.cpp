@@ -245,11 +245,24 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
     }
     if (check_route && out.in_route && !hull_in(route, pos, psi, length, beam)) out.in_route = false;
     if (t_open < 0.0 && settled && all_open) t_open = t;
+    if (lq.target_m && out.t_free_s < 0.0) {
+      const Vec2 to = *lq.target_m - pos;
+      const double v_to = std::max(v, lq.v_target_mps);
+      if (to.norm() < tol::kDistanceFloor_m ||
+          course_passes(pos, std::atan2(to.y(), to.x()), v_to, tracks, t, lq.free_m)) {
+        out.t_free_s = t;
+        // Speeding up from v to v_to at a_max loses (v_to - v)^2 / (2 a v_to).
+        out.t_arrive_s = t + to.norm() / std::max(v_to, tol::kSpeed_mps) +
+                         (v_to - v) * (v_to - v) / (2.0 * a_up * std::max(v_to, tol::kSpeed_mps));
+      }
+    }
     // After the ranges open the distances only grow (constant velocities);
     // the route is followed for stand_on_line_s more, the length of the leg
-    // beyond that point.
-    if (t_open >= 0.0 && t >= t_open + sc.stand_on_line_s) break;
+    // beyond that point (and, with a target, on until its course is free).
+    if (t_open >= 0.0 && t >= t_open + sc.stand_on_line_s && (!lq.target_m || out.t_free_s >= 0.0)) break;
   }
+  if (lq.target_m && out.t_free_s < 0.0)
+    out.t_arrive_s = t_end + (*lq.target_m - pos).norm() / std::max(lq.v_target_mps, tol::kSpeed_mps);
   out.t_open_s = t_open >= 0.0 ? t_open : t_cap;
   out.opens = t_open >= 0.0 || opens_beyond_horizon(pos, psi, v, course, t_end, tracks, lq, cfg, out, min_d);
   score_leg(tracks, min_d, out);
@@ -474,9 +487,67 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
     if (slow.found &&
         (!best.found || slow.feasible || slow.score > best.score + kScoreHysteresis || slow_lets_her_pass))
       best = slow;
+  } else if (best.feasible && best.alteration != 0.0) {
+    // Rule 8(c), (e): the course alteration passes, but it may run own
+    // beside her with its target beyond her track (she crosses from port at
+    // about own's speed along the leg: the course to the target stays
+    // blocked until own has drawn ahead of her or she has drawn clear).
+    // Holding the base course at a reduced speed lets her cross ahead, and
+    // own goes on for its target astern of her: taken when the alteration
+    // delays own's arrival more than hold_ratio times as much as the best
+    // such reduction (plus a turn out and back through its alteration).
+    // (Larger alterations were weighed the same way and measured: at sea
+    // scale none arrived sooner than the cheapest passing one.)
+    const LegChoice quicker = quicker_leg(world, demands, q, v_cruise, best);
+    if (quicker.found) best = quicker;
   }
   if (keep_present_leg(world, demands, q, v_cruise, best)) return;
   start_leg(world, base, v_cruise, best);
+}
+
+double Rule08Manoeuvre::arrival_s(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
+                                  const LegQuery& q, double v_cruise, double alteration, double ratio) const {
+  const std::optional<Vec2> tgt = next_target(world);
+  if (!tgt) return std::numeric_limits<double>::infinity();
+  LegQuery a = q;
+  a.course_rad = q.base_course_rad + alteration;
+  a.v_cruise_mps = v_cruise * ratio;
+  a.resume = true;
+  a.resume_m = resume_distances(world, demands, alteration, a.v_cruise_mps);
+  a.target_m = tgt;
+  a.v_target_mps = v_cruise;
+  a.free_m.clear();
+  for (const ManoeuvreDemand& d : demands) a.free_m.push_back(cfg_.situation.d_pass_m(world, *d.other));
+  // Against the straight run to the target at cruise speed.
+  return predict_leg(world, demands, a, cfg_).t_arrive_s -
+         (*tgt - world.own.position_m).norm() / std::max(v_cruise, tol::kSpeed_mps);
+}
+
+Rule08Manoeuvre::LegChoice Rule08Manoeuvre::quicker_leg(const WorldView& world,
+                                                        const std::vector<ManoeuvreDemand>& demands, LegQuery q,
+                                                        double v_cruise, const LegChoice& full) const {
+  const double omega = std::max(own_class_or_default(world).omega_max_radps, tol::kRateFloor_radps);
+  const double full_delay_s = arrival_s(world, demands, q, v_cruise, full.alteration, full.speed);
+  if (!std::isfinite(full_delay_s)) return LegChoice{};
+  // Worth it only below this delay.
+  double best_delay_s = (full_delay_s - 2.0 * std::abs(full.alteration) / omega) / cfg_.hold_ratio;
+  LegChoice best;
+  // The base course held at v_cruise x j / slow_speed_steps, the lowest
+  // about steerage way.
+  for (int j = cfg_.slow_speed_steps - 1; j >= 1; --j) {
+    const double ratio = static_cast<double>(j) / cfg_.slow_speed_steps;
+    q.course_rad = q.base_course_rad;
+    q.v_cruise_mps = v_cruise * ratio;
+    q.resume = false;
+    const LegPrediction p = predict_leg(world, demands, q, cfg_);
+    if (!p.in_route || p.score < 1.0 || !p.opens) continue;
+    const double delay_s = std::max(0.0, arrival_s(world, demands, q, v_cruise, 0.0, ratio));
+    if (delay_s < best_delay_s) {
+      best_delay_s = delay_s;
+      best = LegChoice{true, true, 0.0, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens, p.t_open_s};
+    }
+  }
+  return best;
 }
 
 bool Rule08Manoeuvre::port_ship_closes_on_return(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
@@ -595,6 +666,23 @@ void Rule08Manoeuvre::process(const WorldView& world, const std::vector<Manoeuvr
       state_.alteration_rad = 0.0;
       state_.speed_limit_mps = std::numeric_limits<double>::infinity();
       state_.anchor_m = own.position_m;
+      state_.t_open_s = p.t_open_s;
+      state_.score = p.score;
+      state_.hold_min = 1.0;
+    }
+  }
+  if (!need_plan && state_.phase == ManoeuvrePhase::resume && std::isfinite(state_.speed_limit_mps)) {
+    // Rule 8(e) in reverse: slowed on its base course (she was let cross
+    // ahead), own speeds up again once that course at cruise speed passes
+    // every give-way ship at d_pass, as a leg resumes its base course.
+    LegQuery q;
+    q.course_rad = state_.base_course_rad;
+    q.base_course_rad = state_.base_course_rad;
+    q.v_cruise_mps = v_cruise;
+    for (const ManoeuvreDemand& d : demands) q.required_m.push_back(sc.d_pass_m(world, *d.other));
+    const LegPrediction p = predict_leg(world, demands, q, cfg_);
+    if (p.in_route && p.score >= 1.0) {
+      state_.speed_limit_mps = std::numeric_limits<double>::infinity();
       state_.t_open_s = p.t_open_s;
       state_.score = p.score;
       state_.hold_min = 1.0;

@@ -89,6 +89,7 @@
 
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -139,6 +140,13 @@ struct Rule08Config {
   // and the slow leg (8(e)): the cheapest, 30 deg onto her very course at
   // 0.9 of own's speed, ran beside her for 1000 s.
   double hold_ratio = 2.0;
+  // [-] [0, 20] rule 8(c), (e): when a course alteration passes, holding
+  // the base course at v_cruise x j / steps (j = steps - 1 .. 1) is weighed
+  // against it by the delay in reaching the next target (0, 1: not):
+  // 2.5 m/s of 10. A stand-on ship's 17(a)(ii) turn to starboard for a ship
+  // crossing from port with the goal beyond her track ran beside her for
+  // 100-600 s; slowing lets her cross ahead.
+  int slow_speed_steps = 4;
 
   // Each field once more with its key, range, unit and doc (the default is
   // its initializer): autonomy_process/planner_params.h.
@@ -167,6 +175,10 @@ struct Rule08Config {
       "than this many times as long as the quickest such leg (plus a turn out and back through its alteration):"
       " a course nearly parallel to a crossing ship of own's speed runs beside her; when none passes at d_pass, "
       "the same among the legs near the best achievable score, and for the full-speed leg against the slow one");
+    v(slow_speed_steps, "rule08.slow_speed_steps", 0.0, 20.0, "speeds",
+      "rule 8(c), (e): a passing course alteration is weighed against holding the base course at v_cruise x j /"
+      " this (j = this - 1 .. 1) by the delay in reaching the next target; the reduction wins when the "
+      "alteration's delay is more than hold_ratio times its own plus a turn out and back (0, 1: not weighed)");
     v(attract_strength_lengths, "rule08.attract_strength_lengths", 0.0, 100.0, "ship lengths",
       "|c| of the directed line along the manoeuvre's course");
   }
@@ -186,6 +198,14 @@ struct LegQuery {
   std::vector<double> resume_m;    // per demand (with resume)
   const std::vector<const ShipSnapshot*>* others = nullptr;  // ships that are no demand
   std::vector<double> others_required_m;                    // per other ship
+  // With a target: when own could steer for it at v_target_mps, the course
+  // from its predicted position passing every demand at free_m[i] (and not
+  // ahead of one it must pass astern of), and when it would arrive
+  // (LegPrediction::t_free_s, t_arrive_s). The prediction runs on until
+  // then (t_max_s at most); its other outputs are for the leg as usual.
+  std::optional<Vec2> target_m;
+  double v_target_mps = 0.0;
+  std::vector<double> free_m;  // per demand (with a target)
 };
 
 // Prediction of one manoeuvre leg.
@@ -201,6 +221,12 @@ struct LegPrediction {
   std::vector<double> min_distance_m;  // per demand, to the other's give-way line
   std::vector<bool> crossed_ahead;     // per demand: own crossed its track ahead of it
   std::vector<double> others_min_distance_m;  // per other ship
+  // With LegQuery::target_m: when the course to the target first passes
+  // every demand (-1: not within t_max_s), and the arrival there: t_free_s,
+  // the straight run from there at v_target_mps, and the time lost speeding
+  // up to it (t_max_s plus that run when never free).
+  double t_free_s = -1.0;
+  double t_arrive_s = std::numeric_limits<double>::infinity();
 };
 
 // Predicts a leg (see the file comment): own at omega_max, a_max / |a_min|;
@@ -268,6 +294,17 @@ class Rule08Manoeuvre : public ManoeuvreRule {
   bool keep_present_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& q,
                         double v_cruise, const LegChoice& best);
   void start_leg(const WorldView& world, double base, double v_cruise, const LegChoice& best);
+  // Own's delay in reaching its next target on a leg (alteration, speed
+  // ratio; turning for the target once its course passes every demand at
+  // d_pass) against the straight run at cruise speed.
+  double arrival_s(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& q,
+                   double v_cruise, double alteration, double ratio) const;
+  // The full-speed leg `full` passes: the base course held at a reduced
+  // speed (v_cruise x j / slow_speed_steps, j = steps - 1 .. 1) that passes
+  // too and delays own's arrival least, if that beats `full` by the margin
+  // plan() states (not found: none).
+  LegChoice quicker_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, LegQuery q,
+                        double v_cruise, const LegChoice& full) const;
   // True when, own steady on its base course or on the course to its next
   // target, the range to a ship it stands on for (ManoeuvreDemand::stand_on)
   // that has been on its port side in this manoeuvre

@@ -486,3 +486,103 @@ TEST_CASE("Rule 8: when no leg passes at d_pass and every course runs beside her
   CHECK(m.state().score >= Rule08Manoeuvre::kNearBestFrac * m_cheapest.state().score);
   CHECK(m.state().t_open_s < m_cheapest.state().t_open_s);
 }
+
+namespace {
+// The stand-on ship's 17(a)(ii) action (to starboard only, 17(c)) for a
+// give-way ship from the port bow that does not act: 40 m ships (d_pass
+// 288 m, the thesis scale), she at 7.5 m/s on a course 44.5 deg to
+// starboard of own's (10 m/s east), meeting own's track 20 m astern of it
+// in 65 s; own's goal 1330 m ahead, beyond her track once own has turned
+// away to starboard: on any leg to starboard she runs along it beside own.
+struct PortBowSlower {
+  TestWorld w;
+  ManoeuvreDemand d;
+  static Vec2 her0() { return Vec2(650.0 - 20.0, 0.0) - heading_vector(-deg(44.5)) * (7.5 * 65.0); }
+  PortBowSlower()
+      : w(ship("own", 0, 0, 0.0, 10.0, VesselType::power_driven, 40.0, 10.0),
+          {ship("other", her0().x(), her0().y(), -deg(44.5), 7.5, VesselType::power_driven, 40.0, 10.0)}) {
+    w.goal(1330, 0);
+    d = demand(w.other(), true);
+    d.stand_on = true;
+  }
+};
+constexpr double kPass40_m = 288.0;  // d_pass of two 40 m ships
+// The leg in hand of `m` with the time own would reach its goal, turning
+// for it once that course passes her at d_pass, speeding up to 10 m/s.
+double arrival_in_hand(const WorldView& v, const std::vector<ManoeuvreDemand>& ds, const Rule08Manoeuvre& m) {
+  LegQuery q;
+  q.base_course_rad = 0.0;
+  q.v_cruise_mps = std::min(10.0, m.state().speed_limit_mps);
+  q.required_m = {kPass40_m};
+  q.course_rad = m.state().course_rad;
+  q.resume = true;
+  q.resume_m = {kPass40_m + 100.0 * (1.0 - std::cos(std::min(std::abs(m.state().alteration_rad), 0.5 * kPi)))};
+  q.target_m = Vec2(1330.0, 0.0);
+  q.v_target_mps = 10.0;
+  q.free_m = {kPass40_m};
+  return predict_leg(v, ds, q, m.config()).t_arrive_s;
+}
+}  // namespace
+
+TEST_CASE("Rule 8: a leg that passes but runs beside her with the goal beyond her track is not taken when slowing "
+          "on the base course gets own there much sooner",
+          "[rule08]") {
+  PortBowSlower c;
+  TestWorld& w = c.w;
+  const std::vector<ManoeuvreDemand> ds = {c.d};
+  Rule08Config no_weigh = cheapest_config();  // hold_ratio 100: the arrival is not weighed either
+  Rule08Manoeuvre m_cheapest(no_weigh), m;
+  first_cycles(w.view, ds, m, m_cheapest);
+  const double t_cheapest = arrival_in_hand(w.view, ds, m_cheapest);
+  const double t_chosen = arrival_in_hand(w.view, ds, m);
+  INFO("cheapest " << m_cheapest.state().alteration_rad * 180.0 / kPi << " deg at "
+                   << m_cheapest.state().speed_limit_mps << " m/s, at the goal in " << t_cheapest << " s; chosen "
+                   << m.state().alteration_rad * 180.0 / kPi << " deg at " << m.state().speed_limit_mps
+                   << " m/s, in " << t_chosen << " s");
+  // The cheapest passing leg: a turn to starboard at full speed, beside her.
+  REQUIRE(m_cheapest.state().alteration_rad < 0.0);
+  REQUIRE_FALSE(std::isfinite(m_cheapest.state().speed_limit_mps));
+  // Chosen: the base course at a reduced speed (she crosses ahead), that
+  // passes her at d_pass too and is at the goal sooner by more than half the
+  // cheapest leg's delay (the straight run takes 133 s).
+  CHECK(m.state().alteration_rad == 0.0);
+  REQUIRE(std::isfinite(m.state().speed_limit_mps));
+  CHECK(m.state().speed_limit_mps < 10.0);
+  CHECK(m.state().score >= 1.0);
+  CHECK(t_chosen - 133.0 < 0.5 * (t_cheapest - 133.0));
+}
+
+TEST_CASE("Rule 8: slowed on its base course, own speeds up once that course at cruise speed passes her at d_pass",
+          "[rule08]") {
+  // As above; she runs on down her track, own holds its base course at the
+  // chosen speed, one cycle a second.
+  PortBowSlower c;
+  WorldView& v = c.w.view;
+  Rule08Manoeuvre m;
+  BehaviorData first;
+  m.process(v, {c.d}, first);
+  REQUIRE(m.active());
+  REQUIRE(std::isfinite(m.state().speed_limit_mps));
+  const double v_slow = m.state().speed_limit_mps;
+  REQUIRE(v_slow < 10.0);
+  REQUIRE(m.state().alteration_rad == 0.0);
+  const Vec2 her0 = c.w.other().position_m;
+  const Vec2 her_v = c.w.other().velocity_mps();
+  double x = 0.0, t_up = -1.0;
+  for (double t = 1.0; t <= 200.0 && t_up < 0.0; t += 1.0) {
+    x += v_slow;
+    v.own.position_m = Vec2(x, 0.0);
+    v.own.speed_mps = v_slow;
+    v.others[0].position_m = her0 + her_v * t;
+    BehaviorData b;
+    m.process(v, {c.d}, b);
+    if (!std::isfinite(m.state().speed_limit_mps)) t_up = t;
+  }
+  INFO("slowed to " << v_slow << " m/s, up again at " << t_up << " s");
+  REQUIRE(t_up > 0.0);
+  // By then she is crossing ahead of own, and the base course at cruise
+  // speed passes her at d_pass (less half her give-way line) astern.
+  CHECK(c.w.other().position_m.x() > v.own.position_m.x() + kPass40_m);
+  const Cpa cpa = compute_cpa(v.own.position_m, Vec2(10.0, 0.0), c.w.other().position_m, her_v);
+  CHECK((cpa.t_cpa_s <= 0.0 || cpa.d_cpa_m >= kPass40_m - 60.0));
+}
