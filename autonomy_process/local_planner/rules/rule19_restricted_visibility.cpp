@@ -57,6 +57,11 @@ bool held_overtaking(const WorldView& world, const ShipSnapshot& other, const Ru
   return *st.overtaking;
 }
 
+bool port_turn_crosses_her_bow(const WorldView& world, const ShipSnapshot& other) {
+  return relative_bearing_rad(world.own, other) < 0.0 &&
+         cross(heading_vector(world.own.heading_rad), other.velocity_mps()) > 0.0;
+}
+
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
                                    bool past, bool overtaking) {
   const double b = relative_bearing_rad(world.own, other);  // > 0 port
@@ -66,8 +71,9 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
   const bool abeam_or_abaft = std::abs(b) > beam - cfg.abeam_sector_rad;
   Rule19Turns t;
   // (i): no port alteration for a vessel forward of the beam, other than
-  // for a vessel being overtaken (by own).
-  if (forward && !overtaking) t.no_port = true;
+  // for a vessel being overtaken (by own), and for her only while that
+  // alteration does not take own across her bow (the header).
+  if (forward && (!overtaking || port_turn_crosses_her_bow(world, other))) t.no_port = true;
   // (ii): no alteration towards a vessel abeam or abaft the beam while she
   // closes, or while the turn would lead into close quarters. Once she is
   // past (the range opening, at least d_cq) and own's course back to its
@@ -112,7 +118,7 @@ Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& ot
   // both limits is there so they do not swap sides, and (ii) is gone.
   Rule19Turns t;
   const double b = relative_bearing_rad(world.own, other);
-  if (std::abs(b) < 0.5 * kPi && !overtaking) t.no_port = true;
+  if (std::abs(b) < 0.5 * kPi && (!overtaking || port_turn_crosses_her_bow(world, other))) t.no_port = true;
   return t;
 }
 
@@ -250,23 +256,43 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   const double a_acc = cls.a_max_mps2;
   const double a_dec = -cls.a_min_mps2;
   const double b0 = relative_bearing_rad(world.own, other);
-  // Only for a ship forward of the beam (one abeam or abaft is 19(d)(ii)'s),
-  // with a target, a speed above steerage way and a turn rate. Also for a
+  // With a target, a speed above steerage way and a turn rate. Also for a
   // ship own overtakes: 19(d)(i) then allows a port turn too, but an
   // overtaking ship keeps out of the way of the one overtaken (rule 13) by
   // any means, and letting a slower ship cross ahead by slowing is one of
   // them (19(e)); the starboard legs weighed against it are allowed as well.
-  if (!target || !(std::abs(b0) < 0.5 * kPi + cfg.abeam_sector_rad) || !(omega > tol::kRateFloor_radps) ||
-      !(a_acc > 0.0) || !(a_dec > 0.0) || !(v0 > v_steer + tol::kSpeedFloor_mps) || cfg.first_speed_steps <= 0)
+  if (!target || !(omega > tol::kRateFloor_radps) || !(a_acc > 0.0) || !(a_dec > 0.0) ||
+      !(v0 > v_steer + tol::kSpeedFloor_mps) || cfg.first_speed_steps <= 0)
     return m;
-  // Only for a ship on the port side crossing towards starboard: 19(d)(i)
-  // leaves own no port turn, its starboard turn runs with her, and the way
-  // back to the target crosses her track (the reduction lets her cross
-  // ahead instead). A ship on the starboard side is passed round her stern
-  // by that starboard turn itself.
+  // Only for a ship whose track crosses ahead of own from the side she is
+  // on. On the port side, crossing towards starboard: 19(d)(i) leaves own
+  // no port turn for her while she is forward of the beam, its starboard
+  // turn runs with her, and the way back to the target crosses her track
+  // (the reduction lets her cross ahead instead). Abaft the starboard beam,
+  // crossing towards port: 19(d)(ii) leaves no starboard turn, and the turn
+  // away from her is to port. A ship abaft the beam comes up from the
+  // quarter: the field's repulsion reaches her only at about d_cq, too late
+  // for a ship that needs minutes to turn or stop, so she is answered from
+  // the first cycle as well ("in ample time", 19(d)). Forward of the
+  // starboard beam, crossing towards port: a ship crossing at a speed of
+  // her own is passed round her stern by the field's starboard turn; one
+  // own overtakes crosses slowly, and the field, with no port turn across
+  // her bow (port_turn_crosses_her_bow()), settled behind her at about her
+  // speed and wandered: she too is answered by a speed reduction or a
+  // starboard leg round her stern.
   const Vec2 u = other.velocity_mps();
   const double psi0 = world.own.heading_rad;
-  if (!(b0 > 0.0) || !(cross(heading_vector(psi0), u) < 0.0)) return m;
+  const double across = cross(heading_vector(psi0), u);  // > 0: she moves towards own's port side
+  const bool forward0 = std::abs(b0) < 0.5 * kPi + cfg.abeam_sector_rad;
+  const bool from_port = b0 > 0.0 && across < 0.0;
+  const bool from_starboard = b0 < 0.0 && across > 0.0;
+  const bool from_starboard_quarter = from_starboard && !forward0;
+  const bool overtaken_from_starboard =
+      from_starboard && forward0 && is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad);
+  if (!from_port && !from_starboard_quarter && !overtaken_from_starboard) return m;
+  // The legs turn to starboard, or to port (away from her) for a ship abaft
+  // the starboard beam.
+  const double away = from_starboard_quarter ? 1.0 : -1.0;
   const double d_cq = cfg.field_reach_m(world, other);
   const double dt = cfg.avoid_alteration_rad / omega / std::max(1, cfg.first_sim_steps);
   const double dist0 = (*target - world.own.position_m).norm();
@@ -296,17 +322,17 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
       }
     }
   }
-  // Alter to starboard at v0, turn back once 19(d)(i), (ii) allow it and the
-  // straight way back keeps d_cq.
+  // Alter away from her at v0, turn back once 19(d)(i), (ii) allow it and
+  // the straight way back keeps d_cq.
   const int n_turn = std::max(1, cfg.first_turn_steps);
   for (int j = 1; j <= n_turn; ++j) {
-    const double psi_leg = psi0 - cfg.avoid_alteration_rad * j / n_turn;
+    const double psi_leg = psi0 + away * cfg.avoid_alteration_rad * j / n_turn;
     Vec2 p = world.own.position_m;
     Vec2 q = other.position_m;
     double psi = psi0;
     double achieved = (q - p).norm();  // the closest approach so far
     for (double t = 0.0; t < t_max; t += dt) {
-      psi = std::max(psi_leg, psi - omega * dt);
+      psi = away < 0.0 ? std::max(psi_leg, psi - omega * dt) : std::min(psi_leg, psi + omega * dt);
       p += heading_vector(psi) * (v0 * dt);
       q += u * dt;
       const double range = (q - p).norm();

@@ -55,7 +55,8 @@
 //    combiners honour for the whole plan: no port alteration while the other
 //    is forward of the beam (unless own is overtaking her, the rule-13 test
 //    with rule13.abaft_beam_rad made on the situation's first cycle and held
-//    until own is past her: held_overtaking()), no alteration
+//    until own is past her: held_overtaking(); and not across her bow:
+//    port_turn_crosses_her_bow()), no alteration
 //    towards her (to her side)
 //    while she is abeam or abaft and not yet past (past: the range opening
 //    and at least d_cq, and own's course back to its next target keeps d_cq
@@ -195,6 +196,17 @@ struct Rule19Config {
 // widens that distance by the hysteresis.
 bool in_sight(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool was_in_sight);
 
+// 19(d)(i)'s exemption for a vessel being overtaken lets own pass her on
+// either side, as rule 13 lets an overtaking ship; it is no leave to cross
+// her bow. She is on own's starboard side and her course carries her
+// across own's heading towards port: a port alteration takes own up her
+// port side, across the track ahead of her, and leaves her between own and
+// its way back (the starboard turn, round her stern, is the one that opens
+// from her). Then (i) binds as for any ship forward of the beam. Geometry
+// only; a ship on own's course (her velocity along own's heading) or one
+// crossing towards starboard keeps the exemption.
+bool port_turn_crosses_her_bow(const WorldView& world, const ShipSnapshot& other);
+
 // The alterations 19(d)(i) and (ii) forbid for `other` now (see the header).
 struct Rule19Turns {
   bool no_port = false;
@@ -234,8 +246,13 @@ bool close_quarters_unavoidable(const WorldView& world, const ShipSnapshot& othe
 // [m/s] 19(e) steerage way of the own class.
 double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 
-// Rule 19's first manoeuvre for a ship forward of the port beam that crosses
-// towards starboard (19(d): "avoiding action", course or speed or both;
+// Rule 19's first manoeuvre for a ship on the port side that crosses towards
+// starboard, one abaft the starboard beam that crosses towards port (her
+// track crosses ahead of own from her side; the legs below then turn to
+// port, away from her, which 19(d)(ii) allows; the field alone reacted only
+// once she was about d_cq off), or one forward of the starboard beam that
+// crosses towards port while own overtakes her (the legs pass round her
+// stern) (19(d): "avoiding action", course or speed or both;
 // 19(e) allows the speed change; 19(d)(i) leaves no port turn, and the
 // starboard turn runs with her while the way back crosses her track): the
 // candidate actions are predicted with both ships' motion (own a point at
@@ -360,7 +377,9 @@ bool on_way_back(const WorldView& world, const ShipSnapshot& other, const Rule19
 
 // The alterations forbidden on the way back: (i) for a ship forward of the
 // beam (not the abeam sector), unless own overtakes her (`overtaking`:
-// held_overtaking()); (ii) none, the way back keeps close quarters.
+// held_overtaking()) and the port turn does not cross her bow
+// (port_turn_crosses_her_bow()); (ii) none, the way back keeps close
+// quarters.
 Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, bool overtaking);
 
 // A visibility rule (rule_module.h VisibilityRule).

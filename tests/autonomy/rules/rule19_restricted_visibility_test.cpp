@@ -643,17 +643,21 @@ namespace {
 // `speed_mps` (straight tracks meet: CPA 41 m in 145 s at 3.2 m/s).
 // The thesis class in fog: own and she 40 m, own 10 m/s, 0.1 rad/s,
 // +0.5 / -1 m/s^2, sight ratio 0.4, own's goal on the x axis at goal_x.
-void thesis_fog_world(TestWorld& w, double goal_x) {
-  w.own_class.length_m = 40.0;
-  w.own_class.v_max_mps = 10.0;
-  w.own_class.a_max_mps2 = 0.5;
-  w.own_class.a_min_mps2 = -1.0;
-  w.own_class.omega_max_radps = 0.1;
-  w.view.own.length_m = 40.0;
-  w.view.others[0].length_m = 40.0;
+// Own's class (length, v_max, acceleration, deceleration, turn rate) and
+// hers (length) in fog at sight ratio 0.4, own's goal on the x axis.
+void fog_world(TestWorld& w, double length_m, double v_max_mps, double a_max_mps2, double a_min_mps2,
+               double omega_radps, double other_length_m, double goal_x) {
+  w.own_class.length_m = length_m;
+  w.own_class.v_max_mps = v_max_mps;
+  w.own_class.a_max_mps2 = a_max_mps2;
+  w.own_class.a_min_mps2 = a_min_mps2;
+  w.own_class.omega_max_radps = omega_radps;
+  w.view.own.length_m = length_m;
+  w.view.others[0].length_m = other_length_m;
   w.view.environment.sight_ratio = 0.4;
   w.goal(goal_x, 0.0);
 }
+void thesis_fog_world(TestWorld& w, double goal_x) { fog_world(w, 40.0, 10.0, 0.5, -1.0, 0.1, 40.0, goal_x); }
 
 struct PortBowCrosser {
   TestWorld w;
@@ -850,4 +854,119 @@ TEST_CASE("Rule 19, closed loop: a starboard leg chosen first is sailed as predi
   CHECK(t_back > 0.0);
   CHECK(t_back < 122.0);                    // the sweep's returns_to_goal
   CHECK_FALSE(loop.nan);
+}
+
+TEST_CASE("Rule 19(d)(i): overtaking a ship that crosses towards port from the starboard bow, no port turn across "
+          "her bow",
+          "[rule19]") {
+  // The sweep case thesis-b330-c030-k0.5-power-rv: she 40 m at 27 deg on the
+  // starboard bow, 805 m off, heading 30 deg to port of own's course at
+  // 3.7 m/s; own overtakes her (rule 13's sector). The exemption of (i) for
+  // a vessel being overtaken lets own pass either side of a ship on its
+  // course; it does not let own cross ahead of one that crosses its bow.
+  const Rule19Config cfg;
+  TestWorld w(ship("own", 0, 0, 0.0, 6.4), {ship("t1", 715.6, -369.0, deg(30.0), 3.695)});
+  thesis_fog_world(w, 2513.0);
+  REQUIRE(is_overtaking(w.view.own, w.other(), cfg.overtaking_abaft_beam_rad));
+  CHECK(port_turn_crosses_her_bow(w.view, w.other()));
+  const Rule19Turns t = rule19_forbidden_turns(w.view, w.other(), cfg, false, true);
+  CHECK(t.no_port);
+  CHECK_FALSE(t.no_starboard);
+  CHECK(rule19_way_back_turns(w.view, w.other(), true).no_port);
+
+  SECTION("on own's course ahead, or crossing towards starboard, the exemption holds") {
+    for (const double heading : {0.0, deg(-30.0)}) {
+      INFO("her heading " << heading);
+      w.view.others[0].heading_rad = heading;
+      CHECK_FALSE(port_turn_crosses_her_bow(w.view, w.other()));
+      CHECK_FALSE(rule19_forbidden_turns(w.view, w.other(), cfg, false, true).no_port);
+    }
+  }
+  SECTION("once she is over on the port side the port turn follows behind her: allowed") {
+    w.view.others[0].position_m = {715.6, 369.0};
+    CHECK_FALSE(port_turn_crosses_her_bow(w.view, w.other()));
+    CHECK_FALSE(rule19_forbidden_turns(w.view, w.other(), cfg, false, true).no_port);
+  }
+  SECTION("the first manoeuvre is a starboard leg round her stern, held from the first cycle") {
+    const Rule19FirstManoeuvre m = choose_first_manoeuvre(w.view, w.other(), cfg);
+    INFO("speed " << m.back_speed_s << " + " << m.arrival_speed_s << " s, turn " << m.back_turn_s << " + "
+                  << m.arrival_turn_s << " s, leg " << m.leg_rad);
+    REQUIRE_FALSE(m.by_speed);
+    REQUIRE(std::isfinite(m.leg_rad));
+    CHECK(m.leg_rad < -deg(10.0));
+    const Rule19RestrictedVisibility rule(cfg);
+    std::optional<Situation> sit = rule.start(w.view, w.other());
+    REQUIRE(sit);
+    BehaviorData d0;
+    rule.process(w.view, w.other(), *sit, d0);
+    REQUIRE(leg_line(d0));
+    // On the leg (turned at omega_max) own keeps d_cq from her and passes
+    // astern of her: she ends up on own's port side.
+    const double d_cq = cfg.close_quarters_m(w.view, w.other());
+    for (int i = 0; i < 300; ++i) {
+      w.view.own.heading_rad = std::max(m.leg_rad, w.view.own.heading_rad - 0.1 * 0.5);
+      advance(w, 0.5);
+      CHECK((w.other().position_m - w.view.own.position_m).norm() >= d_cq);
+    }
+    CHECK(relative_bearing_rad(w.view.own, w.other()) > 0.0);
+  }
+}
+
+TEST_CASE("Rule 19: the first manoeuvre for a faster ship crossing ahead from abaft the starboard beam",
+          "[rule19]") {
+  // The sweep case b255-c030-k1.5-rv: she comes up from 102 deg on the
+  // starboard side, 30 deg to port of own's course, 1.4 x own's speed, her
+  // track crossing ahead of own. 19(d)(ii) forbids the starboard turn; the
+  // field's repulsion reached her only at about d_cq, too late for a ship
+  // that needs minutes to stop (the deep-sea run passed 775 m apart, 926 m
+  // asked). Answered from the first cycle: slow and let her cross ahead, or
+  // turn to port, away from her.
+  const Rule19Config cfg;
+  SECTION("thesis scale: a speed reduction, lifted once resuming keeps d_cq") {
+    TestWorld w(ship("own", 0, 0, 0.0, 6.4), {ship("t1", -164.0, -788.7, deg(30.0), 8.74)});
+    thesis_fog_world(w, 2257.0);
+    const double d_cq = cfg.close_quarters_m(w.view, w.other());
+    REQUIRE(compute_cpa(w.view.own, w.other()).d_cpa_m < d_cq);
+    const Rule19FirstManoeuvre m = choose_first_manoeuvre(w.view, w.other(), cfg);
+    INFO("speed " << m.back_speed_s << " + " << m.arrival_speed_s << " s, turn " << m.back_turn_s << " + "
+                  << m.arrival_turn_s << " s, leg " << m.leg_rad);
+    REQUIRE(m.by_speed);
+    CHECK(m.speed_mps < 6.4);
+    const Rule19RestrictedVisibility rule(cfg);
+    std::optional<Situation> sit = rule.start(w.view, w.other());
+    REQUIRE(sit);
+    BehaviorData d0;
+    rule.process(w.view, w.other(), *sit, d0);
+    CHECK(d0.v_upper_mps == Approx(m.speed_mps));
+    bool lifted = false;
+    for (int i = 0; i < 400 && !lifted; ++i) {
+      w.view.own.speed_mps = m.speed_mps;
+      advance(w, 1.0);
+      BehaviorData d;
+      rule.process(w.view, w.other(), *sit, d);
+      CHECK((w.other().position_m - w.view.own.position_m).norm() >= d_cq);
+      lifted = !(d.v_upper_mps < 6.4);
+    }
+    CHECK(lifted);
+    CHECK(relative_bearing_rad(w.view.own, w.other()) > -0.5 * kPi);  // she has come forward of the beam
+  }
+  SECTION("deep-sea scale: some candidate keeps d_cq, and the legs weighed turn to port") {
+    // 250 m at 4.8 m/s (7.5 m/s, 0.0086 rad/s, +0.008 / -0.012 m/s^2), she
+    // 60 m at 6.56 m/s, 4.7 km off when the situation starts.
+    TestWorld w(ship("own", 0, 0, 0.0, 4.8), {ship("t1", -947.0, -4715.0, deg(30.0), 6.557)});
+    fog_world(w, 250.0, 7.5, 0.008, -0.012, 0.00857, 60.0, 14842.0);
+    REQUIRE(compute_cpa(w.view.own, w.other()).d_cpa_m < cfg.close_quarters_m(w.view, w.other()));
+    const Rule19FirstManoeuvre m = choose_first_manoeuvre(w.view, w.other(), cfg);
+    INFO("speed " << m.back_speed_s << " + " << m.arrival_speed_s << " s, turn " << m.back_turn_s << " + "
+                  << m.arrival_turn_s << " s, leg " << m.leg_rad);
+    CHECK((std::isfinite(m.back_speed_s) || std::isfinite(m.back_turn_s)));
+    if (std::isfinite(m.leg_rad)) CHECK(m.leg_rad > 0.0);
+  }
+  SECTION("mirrored, from abaft the port beam crossing towards starboard: the legs turn to starboard") {
+    TestWorld w(ship("own", 0, 0, 0.0, 6.4), {ship("t1", -164.0, 788.7, deg(-30.0), 8.74)});
+    thesis_fog_world(w, 2257.0);
+    const Rule19FirstManoeuvre m = choose_first_manoeuvre(w.view, w.other(), cfg);
+    CHECK((std::isfinite(m.back_speed_s) || std::isfinite(m.back_turn_s)));
+    if (std::isfinite(m.leg_rad)) CHECK(m.leg_rad < 0.0);
+  }
 }
