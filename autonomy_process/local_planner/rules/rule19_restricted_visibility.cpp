@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace helmsman {
 
@@ -296,6 +297,27 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   const double d_cq = cfg.field_reach_m(world, other);
   const double dt = cfg.avoid_alteration_rad / omega / std::max(1, cfg.first_sim_steps);
   const double dist0 = (*target - world.own.position_m).norm();
+  // The other ships not in sight, outside their own reach now, each
+  // holding course and speed: a candidate that takes own into close
+  // quarters with one of them is out as well (a speed reduction for her
+  // left own at steerage way with two ships meeting it nearly head-on,
+  // deep_sea-m3-06-rv: 845 m between the hulls, 926 m asked).
+  struct Third {
+    Vec2 q, u;
+    double reach_m;
+  };
+  std::vector<Third> thirds;
+  for (const ShipSnapshot& o : world.others) {
+    if (o.name == other.name || helmsman::in_sight(world, o, cfg, false)) continue;
+    const double reach = cfg.field_reach_m(world, o);
+    if ((o.position_m - world.own.position_m).norm() >= reach)
+      thirds.push_back({o.position_m, o.velocity_mps(), reach});
+  }
+  auto thirds_clear = [&](const Vec2& p, double t) {
+    for (const Third& o : thirds)
+      if ((o.q + o.u * t - p).norm() < o.reach_m) return false;
+    return true;
+  };
   // Horizon: twice the straight passage, at least a few turning times.
   const double t_max = std::max(2.0 * dist0 / v0, 4.0 * cfg.avoid_alteration_rad / omega);
 
@@ -309,7 +331,7 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
       v = std::max(v_s, v - a_dec * dt);
       p += heading_vector(psi0) * (v * dt);
       q += u * dt;
-      if ((q - p).norm() < d_cq) break;  // into close quarters: out
+      if ((q - p).norm() < d_cq || !thirds_clear(p, t + dt)) break;  // into close quarters: out
       if (straight_min_range_m(p, v0, *target, q, u) >= d_cq) {
         const double back = t + dt;
         const double arrival = back + time_to_target_s(p, psi0, v, *target, v0, omega, a_acc);
@@ -336,7 +358,7 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
       p += heading_vector(psi) * (v0 * dt);
       q += u * dt;
       const double range = (q - p).norm();
-      if (range < d_cq) break;
+      if (range < d_cq || !thirds_clear(p, t + dt)) break;
       achieved = std::min(achieved, range);
       if (!leg_may_turn_back(p, psi, v0, *target, q, u, cfg, std::max(d_cq, achieved))) continue;
       const double back = t + dt;

@@ -970,3 +970,31 @@ TEST_CASE("Rule 19: the first manoeuvre for a faster ship crossing ahead from ab
     if (std::isfinite(m.leg_rad)) CHECK(m.leg_rad < 0.0);
   }
 }
+
+TEST_CASE("Rule 19: the first manoeuvre keeps out of close quarters with the other ships not in sight too",
+          "[rule19]") {
+  // The sweep case deep_sea-m3-06-rv at its start: 250 m own at 4.8 m/s
+  // (7.5 m/s, 0.0086 rad/s, +0.008 / -0.012 m/s^2); a 250 m ship (first of
+  // the list) on the port beam 7.2 km off crossing towards starboard, and two
+  // 70 m trawlers nearly head-on 7.4 and 9.6 km off. For her alone a
+  // reduction to steerage way wins; with the trawlers coming on, holding
+  // course at steerage way meets them inside close quarters (the run passed
+  // 845 m between the hulls, 926 m asked), so it is out.
+  const Rule19Config cfg;
+  TestWorld w(ship("own", 0, 0, 0.0, 4.8), {ship("t2", 297.2, 7222.1, -0.65299, 5.79464)});
+  fog_world(w, 250.0, 7.5, 0.008, -0.012, 0.00857, 250.0, 17894.0);
+  const Rule19FirstManoeuvre alone = choose_first_manoeuvre(w.view, w.other(), cfg);
+  REQUIRE(alone.by_speed);
+  w.view.others.push_back(ship("t1", 7343.4, 495.6, -3.03597, 5.25385));
+  w.view.others.push_back(ship("t3", 9390.4, 1889.0, -2.82684, 5.06712));
+  w.view.others[1].length_m = w.view.others[2].length_m = 70.0;
+  const Rule19FirstManoeuvre m = choose_first_manoeuvre(w.view, w.other(), cfg);
+  INFO("speed " << m.back_speed_s << " + " << m.arrival_speed_s << " s, turn " << m.back_turn_s << " + "
+                << m.arrival_turn_s << " s, leg " << m.leg_rad);
+  CHECK_FALSE(m.by_speed);
+  CHECK(std::isinf(m.back_speed_s));
+  SECTION("in sight, the others do not count") {
+    w.view.environment.sight_ratio = 1.0;
+    CHECK(choose_first_manoeuvre(w.view, w.other(), cfg).by_speed);
+  }
+}
