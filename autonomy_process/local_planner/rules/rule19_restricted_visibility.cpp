@@ -58,9 +58,11 @@ bool held_overtaking(const WorldView& world, const ShipSnapshot& other, const Ru
   return *st.overtaking;
 }
 
-bool port_turn_crosses_her_bow(const WorldView& world, const ShipSnapshot& other) {
-  return relative_bearing_rad(world.own, other) < 0.0 &&
-         cross(heading_vector(world.own.heading_rad), other.velocity_mps()) > 0.0;
+bool port_turn_crosses_her_bow(const WorldView& world, const ShipSnapshot& other, double passage_course_rad,
+                               const Rule19Config& cfg) {
+  const Vec2 along = heading_vector(passage_course_rad);
+  const bool starboard_side = cross(along, other.position_m - world.own.position_m) < 0.0;
+  return starboard_side && normalize_angle(other.heading_rad - passage_course_rad) > cfg.overtaken_crossing_rad;
 }
 
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
@@ -72,9 +74,8 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
   const bool abeam_or_abaft = std::abs(b) > beam - cfg.abeam_sector_rad;
   Rule19Turns t;
   // (i): no port alteration for a vessel forward of the beam, other than
-  // for a vessel being overtaken (by own), and for her only while that
-  // alteration does not take own across her bow (the header).
-  if (forward && (!overtaking || port_turn_crosses_her_bow(world, other))) t.no_port = true;
+  // for a vessel being overtaken (by own).
+  if (forward && !overtaking) t.no_port = true;
   // (ii): no alteration towards a vessel abeam or abaft the beam while she
   // closes, or while the turn would lead into close quarters. Once she is
   // past (the range opening, at least d_cq) and own's course back to its
@@ -119,7 +120,7 @@ Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& ot
   // both limits is there so they do not swap sides, and (ii) is gone.
   Rule19Turns t;
   const double b = relative_bearing_rad(world.own, other);
-  if (std::abs(b) < 0.5 * kPi && (!overtaking || port_turn_crosses_her_bow(world, other))) t.no_port = true;
+  if (std::abs(b) < 0.5 * kPi && !overtaking) t.no_port = true;
   return t;
 }
 
@@ -288,8 +289,9 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   const bool from_port = b0 > 0.0 && across < 0.0;
   const bool from_starboard = b0 < 0.0 && across > 0.0;
   const bool from_starboard_quarter = from_starboard && !forward0;
-  const bool overtaken_from_starboard =
-      from_starboard && forward0 && is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad);
+  const bool overtaken_from_starboard = from_starboard && forward0 &&
+                                        is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad) &&
+                                        port_turn_crosses_her_bow(world, other, intended_course(world), cfg);
   if (!from_port && !from_starboard_quarter && !overtaken_from_starboard) return m;
   // The legs turn to starboard, or to port (away from her) for a ship abaft
   // the starboard beam.
@@ -415,7 +417,11 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
                                          BehaviorData& data) const {
   // 19(d)(i), (ii); once own is on its way back, as that way allows.
   Rule19State& state = mutable_rule_state<Rule19State>(s);
-  const bool overtaking = held_overtaking(world, other, cfg_, state);
+  // (i)'s exemption for a ship being overtaken, not across her bow (against
+  // the situation's start course: own's manoeuvre does not swing it).
+  const double passage = s.start_course_rad.value_or(intended_course(world));
+  const bool overtaking =
+      held_overtaking(world, other, cfg_, state) && !port_turn_crosses_her_bow(world, other, passage, cfg_);
   const bool past = past_close_quarters(world, other, cfg_);
   const bool back = on_way_back(world, other, cfg_, s.min_range_m, past, state);
 

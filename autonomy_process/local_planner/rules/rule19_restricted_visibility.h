@@ -101,6 +101,8 @@
 //   avoid_alteration_rad [rad] [0.1, pi]: 90 deg (the fog manoeuvre that
 //     puts a ship on the bow abeam).
 //   steerage_speed_frac [-] [0, 1]: 0.2 (2 m/s = 3.9 kn at v_max 10 m/s).
+//   overtaken_crossing_rad [rad] [0, pi/2]: 10 deg (a course within it of
+//     own's is about own's course: a radar plot's course is no better).
 #pragma once
 
 #include "autonomy_process/local_planner/rule_module.h"
@@ -124,6 +126,7 @@ struct Rule19Config {
   int first_speed_steps = 4;             // [-] [0, 20] speed candidates of the first manoeuvre (0: none)
   int first_turn_steps = 6;              // [-] [1, 36] turn candidates of the first manoeuvre
   int first_sim_steps = 30;              // [-] [4, 400] prediction steps per avoid_alteration_rad / omega_max
+  double overtaken_crossing_rad = 0.1745;  // [rad] [0, pi/2] 19(d)(i): she crosses own's bow beyond this
   double overtaking_abaft_beam_rad = 0.3927;  // [rad] rule13.abaft_beam_rad: the overtaking sector
 
   // Each field once more with its key, range, unit and doc (the default is
@@ -162,6 +165,9 @@ struct Rule19Config {
       "rule 19(d): ... against starboard alterations of avoid_alteration_rad x j / this, j = 1..this; the one "
       "that keeps d_cq and reaches the next target soonest wins, made by the rule (a reduction as an upper speed "
       "limit, a turn as a course line along its leg until the predicted turn back)");
+    v(overtaken_crossing_rad, "rule19.overtaken_crossing_rad", 0.0, 1.5708, "rad",
+      "rule 19(d)(i): a ship being overtaken on the starboard side of own's passage course that heads more than "
+      "this to port of it crosses own's bow: no port turn for her (the exemption would take own across it)");
     v(first_sim_steps, "rule19.first_sim_steps", 4.0, 400.0, "steps",
       "rule 19(d): prediction step of the first manoeuvre's candidates = (avoid_alteration_rad / omega_max) / "
       "this (0.5 s at 0.1 rad/s)");
@@ -203,9 +209,14 @@ bool in_sight(const WorldView& world, const ShipSnapshot& other, const Rule19Con
 // port side, across the track ahead of her, and leaves her between own and
 // its way back (the starboard turn, round her stern, is the one that opens
 // from her). Then (i) binds as for any ship forward of the beam. Geometry
-// only; a ship on own's course (her velocity along own's heading) or one
-// crossing towards starboard keeps the exemption.
-bool port_turn_crosses_her_bow(const WorldView& world, const ShipSnapshot& other);
+// only, against own's passage course (the situation's start course, which
+// own's manoeuvre does not swing): she is on its starboard side and heads
+// more than overtaken_crossing_rad to port of it. A ship on about own's
+// course, one crossing towards starboard, or one already over on the port
+// side of the passage line (a port turn then follows behind her) keeps the
+// exemption. process() applies it to what it passes as `overtaking` below.
+bool port_turn_crosses_her_bow(const WorldView& world, const ShipSnapshot& other, double passage_course_rad,
+                               const Rule19Config& cfg);
 
 // The alterations 19(d)(i) and (ii) forbid for `other` now (see the header).
 struct Rule19Turns {
@@ -377,9 +388,9 @@ bool on_way_back(const WorldView& world, const ShipSnapshot& other, const Rule19
 
 // The alterations forbidden on the way back: (i) for a ship forward of the
 // beam (not the abeam sector), unless own overtakes her (`overtaking`:
-// held_overtaking()) and the port turn does not cross her bow
-// (port_turn_crosses_her_bow()); (ii) none, the way back keeps close
-// quarters.
+// held_overtaking(); process() passes it false while a port turn would
+// cross her bow, port_turn_crosses_her_bow()); (ii) none, the way back
+// keeps close quarters.
 Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, bool overtaking);
 
 // A visibility rule (rule_module.h VisibilityRule).

@@ -868,24 +868,34 @@ TEST_CASE("Rule 19(d)(i): overtaking a ship that crosses towards port from the s
   TestWorld w(ship("own", 0, 0, 0.0, 6.4), {ship("t1", 715.6, -369.0, deg(30.0), 3.695)});
   thesis_fog_world(w, 2513.0);
   REQUIRE(is_overtaking(w.view.own, w.other(), cfg.overtaking_abaft_beam_rad));
-  CHECK(port_turn_crosses_her_bow(w.view, w.other()));
-  const Rule19Turns t = rule19_forbidden_turns(w.view, w.other(), cfg, false, true);
-  CHECK(t.no_port);
-  CHECK_FALSE(t.no_starboard);
-  CHECK(rule19_way_back_turns(w.view, w.other(), true).no_port);
+  CHECK(port_turn_crosses_her_bow(w.view, w.other(), 0.0, cfg));
+  const Rule19RestrictedVisibility rule(cfg);
+  // The turn restriction process() gives on a cycle with own heading psi.
+  auto restriction = [&](double psi) {
+    std::optional<Situation> sit = rule.start(w.view, w.other());
+    REQUIRE(sit);
+    w.view.own.heading_rad = psi;
+    BehaviorData d;
+    rule.process(w.view, w.other(), *sit, d);
+    w.view.own.heading_rad = 0.0;
+    return d.turn_restrictions.empty() ? TurnRestriction{} : d.turn_restrictions.front();
+  };
+  CHECK(restriction(0.0).no_port);
+  CHECK_FALSE(restriction(0.0).no_starboard);
+  // Own's manoeuvre does not swing the test: it is made against the
+  // passage course, not own's heading.
+  CHECK(restriction(deg(-20.0)).no_port);
 
-  SECTION("on own's course ahead, or crossing towards starboard, the exemption holds") {
-    for (const double heading : {0.0, deg(-30.0)}) {
+  SECTION("about on own's course, or crossing towards starboard, the exemption holds") {
+    for (const double heading : {0.0, deg(5.0), deg(-30.0)}) {
       INFO("her heading " << heading);
       w.view.others[0].heading_rad = heading;
-      CHECK_FALSE(port_turn_crosses_her_bow(w.view, w.other()));
-      CHECK_FALSE(rule19_forbidden_turns(w.view, w.other(), cfg, false, true).no_port);
+      CHECK_FALSE(port_turn_crosses_her_bow(w.view, w.other(), 0.0, cfg));
     }
   }
-  SECTION("once she is over on the port side the port turn follows behind her: allowed") {
+  SECTION("once she is over on the port side of the passage line a port turn follows behind her: allowed") {
     w.view.others[0].position_m = {715.6, 369.0};
-    CHECK_FALSE(port_turn_crosses_her_bow(w.view, w.other()));
-    CHECK_FALSE(rule19_forbidden_turns(w.view, w.other(), cfg, false, true).no_port);
+    CHECK_FALSE(port_turn_crosses_her_bow(w.view, w.other(), 0.0, cfg));
   }
   SECTION("the first manoeuvre is a starboard leg round her stern, held from the first cycle") {
     const Rule19FirstManoeuvre m = choose_first_manoeuvre(w.view, w.other(), cfg);
@@ -894,7 +904,6 @@ TEST_CASE("Rule 19(d)(i): overtaking a ship that crosses towards port from the s
     REQUIRE_FALSE(m.by_speed);
     REQUIRE(std::isfinite(m.leg_rad));
     CHECK(m.leg_rad < -deg(10.0));
-    const Rule19RestrictedVisibility rule(cfg);
     std::optional<Situation> sit = rule.start(w.view, w.other());
     REQUIRE(sit);
     BehaviorData d0;
