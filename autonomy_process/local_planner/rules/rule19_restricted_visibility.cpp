@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace helmsman {
 
@@ -55,6 +56,13 @@ bool held_overtaking(const WorldView& world, const ShipSnapshot& other, const Ru
   if (!st.overtaking) st.overtaking = is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad);
   if (*st.overtaking && overtaking_over(world, other, cfg)) st.overtaking = false;
   return *st.overtaking;
+}
+
+bool port_turn_crosses_her_bow(const WorldView& world, const ShipSnapshot& other, double passage_course_rad,
+                               const Rule19Config& cfg) {
+  const Vec2 along = heading_vector(passage_course_rad);
+  const bool starboard_side = cross(along, other.position_m - world.own.position_m) < 0.0;
+  return starboard_side && normalize_angle(other.heading_rad - passage_course_rad) > cfg.overtaken_crossing_rad;
 }
 
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
@@ -250,26 +258,68 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   const double a_acc = cls.a_max_mps2;
   const double a_dec = -cls.a_min_mps2;
   const double b0 = relative_bearing_rad(world.own, other);
-  // Only for a ship forward of the beam (one abeam or abaft is 19(d)(ii)'s),
-  // with a target, a speed above steerage way and a turn rate. Also for a
+  // With a target, a speed above steerage way and a turn rate. Also for a
   // ship own overtakes: 19(d)(i) then allows a port turn too, but an
   // overtaking ship keeps out of the way of the one overtaken (rule 13) by
   // any means, and letting a slower ship cross ahead by slowing is one of
   // them (19(e)); the starboard legs weighed against it are allowed as well.
-  if (!target || !(std::abs(b0) < 0.5 * kPi + cfg.abeam_sector_rad) || !(omega > tol::kRateFloor_radps) ||
-      !(a_acc > 0.0) || !(a_dec > 0.0) || !(v0 > v_steer + tol::kSpeedFloor_mps) || cfg.first_speed_steps <= 0)
+  if (!target || !(omega > tol::kRateFloor_radps) || !(a_acc > 0.0) || !(a_dec > 0.0) ||
+      !(v0 > v_steer + tol::kSpeedFloor_mps) || cfg.first_speed_steps <= 0)
     return m;
-  // Only for a ship on the port side crossing towards starboard: 19(d)(i)
-  // leaves own no port turn, its starboard turn runs with her, and the way
-  // back to the target crosses her track (the reduction lets her cross
-  // ahead instead). A ship on the starboard side is passed round her stern
-  // by that starboard turn itself.
+  // Only for a ship whose track crosses ahead of own from the side she is
+  // on. On the port side, crossing towards starboard: 19(d)(i) leaves own
+  // no port turn for her while she is forward of the beam, its starboard
+  // turn runs with her, and the way back to the target crosses her track
+  // (the reduction lets her cross ahead instead). Abaft the starboard beam,
+  // crossing towards port: 19(d)(ii) leaves no starboard turn, and the turn
+  // away from her is to port. A ship abaft the beam comes up from the
+  // quarter: the field's repulsion reaches her only at about d_cq, too late
+  // for a ship that needs minutes to turn or stop, so she is answered from
+  // the first cycle as well ("in ample time", 19(d)). Forward of the
+  // starboard beam, crossing towards port: a ship crossing at a speed of
+  // her own is passed round her stern by the field's starboard turn; one
+  // own overtakes crosses slowly, and the field, with no port turn across
+  // her bow (port_turn_crosses_her_bow()), settled behind her at about her
+  // speed and wandered: she too is answered by a speed reduction or a
+  // starboard leg round her stern.
   const Vec2 u = other.velocity_mps();
   const double psi0 = world.own.heading_rad;
-  if (!(b0 > 0.0) || !(cross(heading_vector(psi0), u) < 0.0)) return m;
+  const double across = cross(heading_vector(psi0), u);  // > 0: she moves towards own's port side
+  const bool forward0 = std::abs(b0) < 0.5 * kPi + cfg.abeam_sector_rad;
+  const bool from_port = b0 > 0.0 && across < 0.0;
+  const bool from_starboard = b0 < 0.0 && across > 0.0;
+  const bool from_starboard_quarter = from_starboard && !forward0;
+  const bool overtaken_from_starboard = from_starboard && forward0 &&
+                                        is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad) &&
+                                        port_turn_crosses_her_bow(world, other, intended_course(world), cfg);
+  if (!from_port && !from_starboard_quarter && !overtaken_from_starboard) return m;
+  // The legs turn to starboard, or to port (away from her) for a ship abaft
+  // the starboard beam.
+  const double away = from_starboard_quarter ? 1.0 : -1.0;
   const double d_cq = cfg.field_reach_m(world, other);
   const double dt = cfg.avoid_alteration_rad / omega / std::max(1, cfg.first_sim_steps);
   const double dist0 = (*target - world.own.position_m).norm();
+  // The other ships not in sight, outside their own reach now, each
+  // holding course and speed: a candidate that takes own into close
+  // quarters with one of them is out as well (a speed reduction for her
+  // left own at steerage way with two ships meeting it nearly head-on,
+  // deep_sea-m3-06-rv: 845 m between the hulls, 926 m asked).
+  struct Third {
+    Vec2 q, u;
+    double reach_m;
+  };
+  std::vector<Third> thirds;
+  for (const ShipSnapshot& o : world.others) {
+    if (o.name == other.name || helmsman::in_sight(world, o, cfg, false)) continue;
+    const double reach = cfg.field_reach_m(world, o);
+    if ((o.position_m - world.own.position_m).norm() >= reach)
+      thirds.push_back({o.position_m, o.velocity_mps(), reach});
+  }
+  auto thirds_clear = [&](const Vec2& p, double t) {
+    for (const Third& o : thirds)
+      if ((o.q + o.u * t - p).norm() < o.reach_m) return false;
+    return true;
+  };
   // Horizon: twice the straight passage, at least a few turning times.
   const double t_max = std::max(2.0 * dist0 / v0, 4.0 * cfg.avoid_alteration_rad / omega);
 
@@ -283,7 +333,7 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
       v = std::max(v_s, v - a_dec * dt);
       p += heading_vector(psi0) * (v * dt);
       q += u * dt;
-      if ((q - p).norm() < d_cq) break;  // into close quarters: out
+      if ((q - p).norm() < d_cq || !thirds_clear(p, t + dt)) break;  // into close quarters: out
       if (straight_min_range_m(p, v0, *target, q, u) >= d_cq) {
         const double back = t + dt;
         const double arrival = back + time_to_target_s(p, psi0, v, *target, v0, omega, a_acc);
@@ -296,26 +346,30 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
       }
     }
   }
-  // Alter to starboard at v0, turn back once 19(d)(i), (ii) allow it and the
-  // straight way back keeps d_cq. For a ship own overtakes, to port as well:
-  // 19(d)(i) excepts her, and rule 13 lets the overtaking ship keep out of
-  // the way on either side; a port leg passes astern of a slow ship crossing
-  // ahead towards starboard, where the starboard legs run with her and
-  // slowing waits for her to cross.
+  // Alter away from her at v0, turn back once 19(d)(i), (ii) allow it and
+  // the straight way back keeps d_cq. For a ship own overtakes on the port
+  // side crossing towards starboard, to port as well: 19(d)(i) excepts her,
+  // and rule 13 lets the overtaking ship keep out of the way on either side;
+  // a port leg passes astern of a slow ship crossing ahead towards
+  // starboard, where the starboard legs run with her and slowing waits for
+  // her to cross. (Not for one crossing from the starboard bow: a port turn
+  // would cross her bow.)
   const int n_turn = std::max(1, cfg.first_turn_steps);
+  const bool both_ways = overtaking && from_port;
   for (int j = -n_turn; j <= n_turn; ++j) {
-    if (j == 0 || (j > 0 && !overtaking)) continue;
-    const double psi_leg = psi0 + cfg.avoid_alteration_rad * j / n_turn;  // j < 0: starboard
+    if (j == 0 || (j > 0 && !both_ways)) continue;
+    const double dir = j < 0 ? away : -away;  // j < 0: away from her; j > 0: the other way
+    const double psi_leg = psi0 + dir * cfg.avoid_alteration_rad * std::abs(j) / n_turn;
     Vec2 p = world.own.position_m;
     Vec2 q = other.position_m;
     double psi = psi0;
     double achieved = (q - p).norm();  // the closest approach so far
     for (double t = 0.0; t < t_max; t += dt) {
-      psi = j < 0 ? std::max(psi_leg, psi - omega * dt) : std::min(psi_leg, psi + omega * dt);
+      psi = dir < 0.0 ? std::max(psi_leg, psi - omega * dt) : std::min(psi_leg, psi + omega * dt);
       p += heading_vector(psi) * (v0 * dt);
       q += u * dt;
       const double range = (q - p).norm();
-      if (range < d_cq) break;
+      if (range < d_cq || !thirds_clear(p, t + dt)) break;
       achieved = std::min(achieved, range);
       if (!leg_may_turn_back(p, psi, v0, *target, q, u, cfg, std::max(d_cq, achieved))) continue;
       const double back = t + dt;
@@ -372,7 +426,11 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
                                          BehaviorData& data) const {
   // 19(d)(i), (ii); once own is on its way back, as that way allows.
   Rule19State& state = mutable_rule_state<Rule19State>(s);
-  const bool overtaking = held_overtaking(world, other, cfg_, state);
+  // (i)'s exemption for a ship being overtaken, not across her bow (against
+  // the situation's start course: own's manoeuvre does not swing it).
+  const double passage = s.start_course_rad.value_or(intended_course(world));
+  const bool overtaking =
+      held_overtaking(world, other, cfg_, state) && !port_turn_crosses_her_bow(world, other, passage, cfg_);
   const bool past = past_close_quarters(world, other, cfg_);
   const bool back = on_way_back(world, other, cfg_, s.min_range_m, past, state);
 
