@@ -39,6 +39,47 @@ bool past_close_quarters(const WorldView& world, const ShipSnapshot& other, cons
   return past_and_clear(world, other, cfg.situation, cfg.close_quarters_m(world, other));
 }
 
+double no_close_quarters_limit_m(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
+                                 double achieved_m) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double d_cq = cfg.close_quarters_m(world, other);
+  const double range = (other.position_m - world.own.position_m).norm();
+  if (!(range >= d_cq)) return nan;
+  // On present courses: no situation would start with her now (start():
+  // CPA below d_cq within the time own needs to act for it).
+  if (Rule19RestrictedVisibility(cfg).start(world, other)) return nan;
+  // The way back keeps d_cq, and near her the closest approach already
+  // made (it stays behind own), fading to d_cq alone as the range opens to
+  // end_return_far_ratio x d_cq (as past_and_clear weighs it for a
+  // stand-on ship's turn back towards a ship on its port side).
+  const SituationConfig& sc = cfg.situation;
+  double need_m = d_cq;
+  const double far_m = sc.end_return_far_ratio * d_cq;
+  if (std::isfinite(achieved_m) && range < far_m) {
+    const double f = far_m > achieved_m ? std::clamp((range - achieved_m) / (far_m - achieved_m), 0.0, 1.0) : 1.0;
+    need_m = std::max(need_m, (1.0 - f) * (1.0 + sc.end_return_margin) * achieved_m + f * d_cq);
+  }
+  return way_back_keeps(world, other, sc, need_m) ? need_m : nan;
+}
+
+bool no_close_quarters_developing(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
+                                  double achieved_m) {
+  return std::isfinite(no_close_quarters_limit_m(world, other, cfg, achieved_m));
+}
+
+bool held_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double achieved_m,
+                Rule19State& st) {
+  // Held while the way back keeps the limit of its start (and d_cq now):
+  // as own turns back its present course's CPA moves from the one it held
+  // to the way back's, and a situation may seem to start half-way round.
+  if (std::isfinite(st.clear_limit_m) &&
+      !((other.position_m - world.own.position_m).norm() >= cfg.close_quarters_m(world, other) &&
+        way_back_keeps(world, other, cfg.situation, std::max(st.clear_limit_m, cfg.close_quarters_m(world, other)))))
+    st.clear_limit_m = std::numeric_limits<double>::quiet_NaN();
+  if (!std::isfinite(st.clear_limit_m)) st.clear_limit_m = no_close_quarters_limit_m(world, other, cfg, achieved_m);
+  return std::isfinite(st.clear_limit_m);
+}
+
 Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
   return rule19_forbidden_turns(world, other, cfg, past_close_quarters(world, other, cfg),
                                 is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad));
@@ -368,7 +409,11 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   // 19(d)(i), (ii); once own is on its way back, as that way allows.
   Rule19State& state = mutable_rule_state<Rule19State>(s);
   const bool overtaking = held_overtaking(world, other, cfg_, state);
-  const bool past = past_close_quarters(world, other, cfg_);
+  // No close quarters developing with her (a ship beside own at a steady
+  // range, never past by the range rate): 19(d)'s limits on the avoiding
+  // action do not bind the way back (see the header).
+  const bool clear = held_clear(world, other, cfg_, s.min_range_m, state);
+  const bool past = clear || past_close_quarters(world, other, cfg_);
   const bool back = on_way_back(world, other, cfg_, s.min_range_m, past, state);
 
   // 19(d): keep out of close quarters: the give-way line over the other,
@@ -380,9 +425,9 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   if (back) line.strength_m = std::min(line.strength_m, state.way_back_limit_m);
   data.add(std::move(line));
 
-  const Rule19Turns t =
-      back ? rule19_way_back_turns(world, other, overtaking)
-           : rule19_forbidden_turns(world, other, cfg_, past, overtaking);
+  const Rule19Turns t = clear  ? Rule19Turns{}
+                        : back ? rule19_way_back_turns(world, other, overtaking)
+                               : rule19_forbidden_turns(world, other, cfg_, past, overtaking);
   if (t.no_port || t.no_starboard) data.forbid_turns({tag(), other.name, t.no_port, t.no_starboard});
   // Past her closest approach with the turn back towards her forbidden:
   // keep cruise speed to draw clear (see the header).

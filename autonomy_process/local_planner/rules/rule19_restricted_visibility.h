@@ -63,6 +63,10 @@
 //    about the beam, where both limits hold: a ship about abeam counts as
 //    forward of it and as abeam, so the limits do not swap sides in one
 //    cycle, and own is left with a speed change;
+//  - no close quarters developing with her (no_close_quarters_developing():
+//    at least d_cq off, no situation would start on present courses, the
+//    way back keeps d_cq and, near her, the closest approach made): no
+//    limit at all; a ship beside own at a steady range is never past;
 //  - the way back (on_way_back()): once (ii) first lets own turn back,
 //    the turn is one decisive manoeuvre: (ii) stays lifted, and the line
 //    reaches the d_cq of that moment, while the way back's predicted
@@ -211,6 +215,26 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
 // give-way test without a situation): 19(d)(ii) lets own turn back.
 bool past_close_quarters(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 
+// No close-quarters situation is developing with her (19(d) asks the
+// avoiding action, and its limits (i) and (ii), only while one is): the
+// range is at least d_cq, on present courses no situation would start with
+// her (start(): CPA below d_cq within the time own needs to act for it),
+// and own's way back to its next target (way_back_keeps) keeps d_cq from
+// her, and near her the closest approach already made (achieved_m, NaN:
+// none; with end_return_margin, fading to d_cq alone as the range opens to
+// end_return_far_ratio x d_cq, as past_and_clear weighs it for a stand-on
+// ship): a turn back that led to a second, closer approach would be an
+// alteration towards her before the closest approach. A ship beside own on a near-parallel course at about own's speed,
+// abeam at a steady range, is never past by the range rate, which flickers
+// about zero or closes by centimetres a second (a CPA inside d_cq an hour
+// away); while this holds rule 19 forbids no turn, and own turns back.
+bool no_close_quarters_developing(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
+                                  double achieved_m);
+// [m] The limit the way back keeps when no_close_quarters_developing()
+// holds (d_cq, or the faded closest approach made); NaN when it does not.
+double no_close_quarters_limit_m(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
+                                 double achieved_m);
+
 // Past her closest approach (the range opening), she abeam or abaft the
 // beam, and 19(d)(ii) still forbids the turn back towards her (not past and
 // clear of close quarters, rule19_forbidden_turns): own is held on its
@@ -318,7 +342,19 @@ struct Rule19State {
   // [s] sim time the leg ends at the latest: the prediction's turn back plus
   // a turning time through avoid_alteration_rad (she did not do as assumed).
   double leg_until_s = 0.0;
+  // [m] No close quarters developing with her (held_clear()): the limit
+  // own's way back keeps; NaN while there is none.
+  double clear_limit_m = std::numeric_limits<double>::quiet_NaN();
 };
+
+// no_close_quarters_developing(), held as one turn back: once it holds,
+// it stays while own is at least d_cq off and the way back keeps the limit
+// of that moment (st.clear_limit_m), not while the present course's CPA
+// says so (it moves as own turns back, and a situation seemed to start
+// half-way round: deep_sea-m2-11-rv stopped its turn back 56 deg short of
+// the goal course and met her again). Updates st; true while clear.
+bool held_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double achieved_m,
+                Rule19State& st);
 
 // 19(d)(i)'s "vessel being overtaken", held for the situation as rule
 // 13(d) holds it: decided on the first cycle (is_overtaking), then kept,

@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 
 using namespace helmsman;
 using namespace helmsman::test;
@@ -19,6 +20,15 @@ namespace {
 // own at the origin heading east, on `heading_rad` at `speed_mps`.
 ShipSnapshot at_bearing(double bearing_rad, double range_m, double heading_rad, double speed_mps) {
   return ship("bravo", range_m * std::cos(bearing_rad), range_m * std::sin(bearing_rad), heading_rad, speed_mps);
+}
+
+// A rule-19 situation with "bravo" (give way), without history.
+Situation give_way_situation() {
+  Situation s;
+  s.rule = "rule19";
+  s.other_ship = "bravo";
+  s.role = Role::give_way;
+  return s;
 }
 
 // Both ships moved on along their headings by dt.
@@ -323,10 +333,7 @@ TEST_CASE("Rule 19: past her, held on the avoiding course by 19(d)(ii): cruise s
   REQUIRE(relative_bearing_rad(w.view.own, w.other()) > deg(120));
   REQUIRE_FALSE(past_and_clear(w.view, w.other(), cfg.situation, d_cq));  // the way back crosses her bow
   CHECK(draw_clear(w.view, w.other(), cfg));
-  Situation s;
-  s.rule = "rule19";
-  s.other_ship = "bravo";
-  s.role = Role::give_way;
+  Situation s = give_way_situation();
   BehaviorData d;
   rule.process(w.view, w.other(), s, d);
   REQUIRE(d.turn_restrictions.size() == 1);
@@ -850,4 +857,130 @@ TEST_CASE("Rule 19, closed loop: a starboard leg chosen first is sailed as predi
   CHECK(t_back > 0.0);
   CHECK(t_back < 122.0);                    // the sweep's returns_to_goal
   CHECK_FALSE(loop.nan);
+}
+
+TEST_CASE("Rule 19: a ship beside own at a steady range, no close quarters developing, does not hold own off its "
+          "passage", "[rule19]") {
+  const Rule19RestrictedVisibility rule;
+  const Rule19Config& cfg = rule.config();
+  // thesis-m2-11-rv at 200 s: own (40 m) on its starboard alteration at
+  // 6.4 m/s, she (40 m, 6.59 m/s) on a near-parallel course 1269 m off,
+  // 104 deg on the port side. She draws ahead by 0.2 m/s, so the range
+  // closes by centimetres a second (CPA 326 m, but 3000 s away), and she
+  // was never "past": (i) and (ii) forbade the port turn back for 160 s.
+  TestWorld w(ship("own", 772.9, -973.3, -0.6998, 6.4, VesselType::power_driven, 40, 10),
+              {ship("bravo", 1322.3, 171.0, -0.6954, 6.589, VesselType::power_driven, 40, 10)});
+  w.goal(2654, 0);
+  w.view.environment.sight_ratio = 0.4;
+  const double d_cq = cfg.close_quarters_m(w.view, w.other());
+  REQUIRE(d_cq == Approx(400.0));
+  REQUIRE(is_approaching(w.view.own, w.other()));
+  REQUIRE(relative_bearing_rad(w.view.own, w.other()) > deg(100));
+  REQUIRE_FALSE(past_close_quarters(w.view, w.other(), cfg));  // the range closes
+  REQUIRE_FALSE(rule.start(w.view, w.other()));                // but no close quarters within act time
+  CHECK(no_close_quarters_developing(w.view, w.other(), cfg, 1045.0));
+  Situation s = give_way_situation();
+  BehaviorData d;
+  rule.process(w.view, w.other(), s, d);
+  CHECK(d.turn_restrictions.empty());  // own may turn back for its goal
+  CHECK(std::isinf(d.v_lower_mps));
+
+  SECTION("she closer, on the bow, heading for own (a situation would start): the limits hold") {
+    w.view.others[0].position_m = {772.9 + 600.0 * std::cos(-0.6998 + deg(60)),
+                                   -973.3 + 600.0 * std::sin(-0.6998 + deg(60))};
+    const Vec2 to_own = w.view.own.position_m - w.view.others[0].position_m;
+    w.view.others[0].heading_rad = std::atan2(to_own.y(), to_own.x());  // straight at own
+    REQUIRE(rule.start(w.view, w.other()));
+    CHECK_FALSE(no_close_quarters_developing(w.view, w.other(), cfg, 1045.0));
+    BehaviorData d2;
+    rule.process(w.view, w.other(), s, d2);
+    REQUIRE(d2.turn_restrictions.size() == 1);
+    CHECK(d2.turn_restrictions[0].no_port);
+  }
+  SECTION("the way back would pass her within d_cq: the limits hold") {
+    w.view.others[0].position_m = {772.9 + 450.0 * std::cos(-0.6998 + deg(104)),
+                                   -973.3 + 450.0 * std::sin(-0.6998 + deg(104))};
+    REQUIRE_FALSE(rule.start(w.view, w.other()));
+    REQUIRE_FALSE(way_back_keeps(w.view, w.other(), cfg.situation, d_cq));
+    CHECK_FALSE(no_close_quarters_developing(w.view, w.other(), cfg, 1045.0));
+  }
+  SECTION("nearer, the way back must keep the closest approach already made") {
+    // 1150 m off (inside end_return_far_ratio x d_cq = 1200 m): the way
+    // back keeps d_cq, but not the 1150 m already made (she ran beside own).
+    w.view.others[0].position_m = {772.9 + 1150.0 * std::cos(-0.6998 + deg(104)),
+                                   -973.3 + 1150.0 * std::sin(-0.6998 + deg(104))};
+    REQUIRE_FALSE(rule.start(w.view, w.other()));
+    REQUIRE(way_back_keeps(w.view, w.other(), cfg.situation, d_cq));
+    REQUIRE_FALSE(way_back_keeps(w.view, w.other(), cfg.situation, 1150.0));
+    CHECK(no_close_quarters_developing(w.view, w.other(), cfg, std::numeric_limits<double>::quiet_NaN()));
+    CHECK_FALSE(no_close_quarters_developing(w.view, w.other(), cfg, 1150.0));
+  }
+  SECTION("inside d_cq: the limits hold") {
+    w.view.others[0].position_m = {772.9 + 350.0 * std::cos(-0.6998 + deg(104)),
+                                   -973.3 + 350.0 * std::sin(-0.6998 + deg(104))};
+    CHECK_FALSE(no_close_quarters_developing(w.view, w.other(), cfg, 1045.0));
+  }
+}
+
+TEST_CASE("Rule 19, closed loop: ships crossing from the port bow, one left beside own at a steady range, own "
+          "comes back to its passage", "[rule19][closed_loop]") {
+  // The sweep case thesis-m2-11-rv with the whole local planner: own 40 m
+  // east at 6.4 m/s, goal 2654 m ahead; t1 (20 m) 20 deg on the port bow at
+  // 5.1 m/s (CPA 20 m in 63 s), t2 (40 m) 73 deg on the port bow at 6.6 m/s
+  // on a course 40 deg south of east (CPA 11 m in 240 s). After its
+  // starboard alteration own ran beside t2, 1269 m off at a steady range,
+  // until 360 s: the goal at 679 s, 631 s allowed.
+  const NavMesh mesh({rect(-4670, -2970, 4670, 2970)});
+  const Vec2 goal(2654, 0);
+  ClosedLoop<PotentialFieldCombiner> loop(mesh, goal);
+  thesis_fog(loop, {631.1, 232.7}, -2.40548, 5.05603, 20.0, 6.0);
+  Traffic t2;
+  t2.name = "t2";
+  t2.pos = {310.5, 1015.4};
+  t2.psi = -0.695419;
+  t2.v = 6.58926;
+  t2.length = 40.0;
+  t2.beam = 10.0;
+  loop.traffic.push_back(t2);
+  TestShip s;
+  s.v = 6.4;
+  loop.run(s, 6310);  // 631 s, the sweep's limit for the passage
+  INFO("arrived at " << loop.arrived_t << " s, closest " << loop.min_centre_distance << " m");
+  CHECK(loop.arrived_t > 0.0);
+  CHECK(loop.min_centre_distance > 200.0);  // half d_cq (5 x 80 m)
+  CHECK_FALSE(loop.nan);
+}
+
+TEST_CASE("Rule 19: no close quarters developing is held as one turn back while the way back keeps its limit",
+          "[rule19]") {
+  const Rule19RestrictedVisibility rule;
+  const Rule19Config& cfg = rule.config();
+  // Own 40 m heading 40 deg to starboard of its goal course (east) at 6.4
+  // m/s; she (40 m) stopped 680 m off on that heading's starboard side:
+  // on the present heading she comes within d_cq (a situation would
+  // start), on the way back east she stays 530 m off.
+  TestWorld w(ship("own", 0, 0, deg(-40.0), 6.4, VesselType::power_driven, 40, 10),
+              {ship("bravo", 400, -550, 0.0, 0.0, VesselType::power_driven, 40, 10)});
+  w.goal(3000, 0);
+  w.view.environment.sight_ratio = 0.4;
+  const double d_cq = cfg.close_quarters_m(w.view, w.other());
+  REQUIRE(d_cq == Approx(400.0));
+  REQUIRE(rule.start(w.view, w.other()));
+  REQUIRE(way_back_keeps(w.view, w.other(), cfg.situation, d_cq));
+  CHECK_FALSE(no_close_quarters_developing(w.view, w.other(), cfg, std::numeric_limits<double>::quiet_NaN()));
+  SECTION("not clear before: not started half-way round") {
+    Rule19State st;
+    CHECK_FALSE(held_clear(w.view, w.other(), cfg, std::numeric_limits<double>::quiet_NaN(), st));
+  }
+  SECTION("clear since an earlier cycle: held, the way back keeps its limit") {
+    Rule19State st;
+    st.clear_limit_m = d_cq;
+    CHECK(held_clear(w.view, w.other(), cfg, std::numeric_limits<double>::quiet_NaN(), st));
+    SECTION("... no longer once the way back would pass her inside it") {
+      w.view.others[0].position_m = {400, -250};
+      REQUIRE_FALSE(way_back_keeps(w.view, w.other(), cfg.situation, d_cq));
+      CHECK_FALSE(held_clear(w.view, w.other(), cfg, std::numeric_limits<double>::quiet_NaN(), st));
+      CHECK(std::isnan(st.clear_limit_m));
+    }
+  }
 }
