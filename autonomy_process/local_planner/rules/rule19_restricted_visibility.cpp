@@ -423,7 +423,10 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   PotentialSource line = give_way_line(tag(), world, other, cfg_.situation);
   line.strength_m = cfg_.close_quarters_m(world, other);
   if (back) line.strength_m = std::min(line.strength_m, state.way_back_limit_m);
-  data.add(std::move(line));
+  // No close quarters developing (held_clear): no avoiding action is asked,
+  // and the line would push own off the way back that keeps d_cq (a second
+  // turn away, snaking).
+  if (!clear) data.add(std::move(line));
 
   const Rule19Turns t = clear  ? Rule19Turns{}
                         : back ? rule19_way_back_turns(world, other, overtaking)

@@ -65,8 +65,10 @@
 //    cycle, and own is left with a speed change;
 //  - no close quarters developing with her (no_close_quarters_developing():
 //    at least d_cq off, no situation would start on present courses, the
-//    way back keeps d_cq and, near her, the closest approach made): no
-//    limit at all; a ship beside own at a steady range is never past;
+//    way back keeps d_cq and, near her, the closest approach made; held
+//    as one turn back, held_clear()): no turn limit and no line (19(d)
+//    asks no avoiding action; the line pushed own off that way back, a
+//    second turn away); a ship beside own at a steady range is never past;
 //  - the way back (on_way_back()): once (ii) first lets own turn back,
 //    the turn is one decisive manoeuvre: (ii) stays lifted, and the line
 //    reaches the d_cq of that moment, while the way back's predicted
@@ -227,7 +229,8 @@ bool past_close_quarters(const WorldView& world, const ShipSnapshot& other, cons
 // alteration towards her before the closest approach. A ship beside own on a near-parallel course at about own's speed,
 // abeam at a steady range, is never past by the range rate, which flickers
 // about zero or closes by centimetres a second (a CPA inside d_cq an hour
-// away); while this holds rule 19 forbids no turn, and own turns back.
+// away); while this holds (held_clear()) rule 19 forbids no turn and lays
+// no line over her, and own turns back.
 bool no_close_quarters_developing(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
                                   double achieved_m);
 // [m] The limit the way back keeps when no_close_quarters_developing()

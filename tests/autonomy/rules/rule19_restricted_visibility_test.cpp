@@ -883,6 +883,7 @@ TEST_CASE("Rule 19: a ship beside own at a steady range, no close quarters devel
   BehaviorData d;
   rule.process(w.view, w.other(), s, d);
   CHECK(d.turn_restrictions.empty());  // own may turn back for its goal
+  CHECK(count_origin(d, "rule19") == 0);  // no line to push it off that way back
   CHECK(std::isinf(d.v_lower_mps));
 
   SECTION("she closer, on the bow, heading for own (a situation would start): the limits hold") {
@@ -896,6 +897,7 @@ TEST_CASE("Rule 19: a ship beside own at a steady range, no close quarters devel
     rule.process(w.view, w.other(), s, d2);
     REQUIRE(d2.turn_restrictions.size() == 1);
     CHECK(d2.turn_restrictions[0].no_port);
+    CHECK(count_origin(d2, "rule19") == 1);  // the 19(d) line over her
   }
   SECTION("the way back would pass her within d_cq: the limits hold") {
     w.view.others[0].position_m = {772.9 + 450.0 * std::cos(-0.6998 + deg(104)),
