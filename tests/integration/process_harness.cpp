@@ -156,7 +156,8 @@ RunResult run_scenario(const std::string& scenario_path, const std::string& name
     opt.during(live);
   }
   r.sim_exit = sim.wait(std::chrono::duration_cast<std::chrono::milliseconds>(opt.timeout));
-  if (r.sim_exit < 0) sim.terminate(), r.sim_exit = sim.wait(std::chrono::milliseconds(5000));
+  r.timed_out = r.sim_exit < 0;
+  if (r.timed_out) sim.terminate(), r.sim_exit = sim.wait(std::chrono::milliseconds(5000));
   for (ChildProcess& a : autonomy) {
     int rc = a.wait(opt.after_sim_wait);
     if (rc < 0) a.terminate(), rc = a.wait(std::chrono::milliseconds(5000));

@@ -51,6 +51,9 @@ struct RunResult {
   int sim_exit = -1;
   int logger_exit = -1;
   std::vector<int> autonomy_exits;
+  // The simulator had not ended within RunOptions::timeout (wall) and was
+  // stopped (SIGTERM: it then exits 0, so sim_exit alone does not say it).
+  bool timed_out = false;
 };
 
 // The processes of a run in progress (RunOptions::during).
