@@ -97,7 +97,15 @@ void AutonomyApp::plan(const world_state_t& m) {
 
 void AutonomyApp::on_task(const task_t& m) {
   const task_t* msg = &m;
-  if (msg->run_id != opt_.run_id || msg->ship != opt_.ship || !core_.ready()) return;
+  if (msg->run_id != opt_.run_id) return;  // another run's: not ours to answer
+  const std::string channel = channels::task(opt_.ship);
+  // The simulator answers a task request; a task this process cannot plan
+  // is reported, never dropped silently (the ship would keep another task
+  // than the one the simulator confirmed).
+  if (msg->ship != opt_.ship)
+    return guard_.drop(channel, "task_t: ship '" + msg->ship + "' is not the ship of channel " + channel);
+  if (!core_.ready())
+    return guard_.drop(channel, "task_t: received before the scenario; the scenario's task applies");
   core_.on_task(*msg);
 }
 

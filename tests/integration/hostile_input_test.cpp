@@ -221,10 +221,16 @@ TEST_CASE("messages of another run neither stop nor steer this run", "[integrati
   task.run_id = other;
   task.ship = "own";
   task.kind = task_t::KIND_NONE;
+  // This run's task for another ship, on own's channel: reported, not planned.
+  task_t misaddressed{};
+  misaddressed.run_id = run.run_id;
+  misaddressed.ship = "ghost";
+  misaddressed.kind = task_t::KIND_NONE;
   for (int i = 0; i < 3; ++i) {
     run.publish("EVENTS", encode_bytes(end));
     run.publish("SIM_CONTROL", encode_bytes(stop));
     run.publish("TASK_own", encode_bytes(task));
+    run.publish("TASK_own", encode_bytes(misaddressed));
   }
   sleep_ms(1000);  // the logger's grace after RUN_END is 0.5 s
   CHECK(run.logger.running());
@@ -239,6 +245,7 @@ TEST_CASE("messages of another run neither stop nor steer this run", "[integrati
   CHECK(log.world_states.back().tick == 300);
   // A logger with a run id records its run only.
   CHECK(log.run_ids_seen == std::vector<std::string>{run.run_id});
+  CHECK(has_warning(log, "autonomy_process/own", "TASK_own"));  // "ship 'ghost' is not the ship of channel ..."
   // The forged "no task" did not stop the ship (it would slow down and stop).
   CHECK(distance_to_goal(log.world_states.back()) < distance_to_goal(log.world_states.front()));
   CHECK(speed_of_own(log.world_states.back()) > 2.0);
