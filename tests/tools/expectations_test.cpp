@@ -306,6 +306,16 @@ TEST_CASE("stand_on and no_port_turn: the stand-on vessel of case 5.1.11", "[too
     b.ships = {own(legs(Vec2(-400, 0), {{20, 0.0, 10}, {1e9, 0.3, 10}})), crossing};
     check_result_contains(b.write(f.path), "{kind: no_port_turn, other: other, max_deg: 5, reason: r}", false, "at most 17.2° to port");
   }
+  SECTION("a round turn to starboard past 180 deg is no alteration to port") {
+    // 30 deg to starboard a second from 5 s, to 270 deg: the heading then
+    // reads 90 deg to port of the first, but own never turned to port.
+    std::vector<std::array<double, 3>> round{{5, 0.0, 10}};
+    for (int i = 1; i <= 8; ++i) round.push_back({1.0, -0.5236 * i, 10});
+    round.push_back({1e9, -0.5236 * 9, 10});
+    b.ships = {own(legs(Vec2(-400, 0), round)), crossing};
+    check_result_contains(b.write(f.path), "{kind: no_port_turn, other: other, reason: r}", true,
+                          "at most 0.0° to port (270.0° to starboard)");
+  }
 }
 
 TEST_CASE("no_port_turn with past_m: a later approach after she is past does not extend the encounter",

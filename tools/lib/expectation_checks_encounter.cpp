@@ -219,10 +219,14 @@ void check_no_port_turn(const Expectation& e, const Context& c, std::vector<Expe
   if (k0 >= ps.size()) return out.push_back(no_data(r, "never in the world together"));
   const size_t k_run = cpa_index(ps);
   const size_t kc = encounter_cpa_index(ps, k0, e.number("past_m"), e.number("clear_m"));
-  const double h0 = ps[k0].a.heading;
-  double port = 0.0, starboard = 0.0;
+  // The alteration is the heading change summed sample by sample, not the
+  // heading against the first one wrapped to +-180 deg: a starboard turn
+  // that goes on past 180 deg (a round turn) is no alteration to port,
+  // though its heading then reads as one (thesis-m3-12-rv: about 356 deg
+  // to starboard read as 179.7 deg to port).
+  double d = 0.0, port = 0.0, starboard = 0.0;
   for (size_t k = k0; k <= kc && k < ps.size(); ++k) {
-    const double d = normalize_angle(ps[k].a.heading - h0);
+    if (k > k0) d += normalize_angle(ps[k].a.heading - ps[k - 1].a.heading);
     port = std::max(port, d);
     starboard = std::max(starboard, -d);
   }
@@ -245,9 +249,10 @@ void check_no_turn_towards(const Expectation& e, const Context& c, std::vector<E
   const size_t kc = cpa_index(ps);
   const double aft = 0.5 * kPi - e.number("abeam_deg") * kDeg;
   // Each stretch with her abeam or abaft has its own reference heading: the
-  // heading when she came that far aft.
+  // heading when she came that far aft. The turn since then is summed sample
+  // by sample, as in no_port_turn (a round turn away is no turn towards her).
   bool in = false;
-  double h_ref = 0.0, side = 0.0, worst = 0.0, t_worst = 0.0, t_first = -1.0;
+  double turned = 0.0, side = 0.0, worst = 0.0, t_worst = 0.0, t_first = -1.0;
   for (size_t k = 0; k <= kc && k < ps.size(); ++k) {
     const Vec2 rel = ps[k].b.p - ps[k].a.p;
     const double b = normalize_angle(std::atan2(rel.y(), rel.x()) - ps[k].a.heading);
@@ -257,11 +262,13 @@ void check_no_turn_towards(const Expectation& e, const Context& c, std::vector<E
     }
     if (!in) {
       in = true;
-      h_ref = ps[k].a.heading;
+      turned = 0.0;
       side = b > 0.0 ? 1.0 : -1.0;
       if (t_first < 0.0) t_first = ps[k].a.t_s;
+    } else {
+      turned += normalize_angle(ps[k].a.heading - ps[k - 1].a.heading);
     }
-    const double towards = side * normalize_angle(ps[k].a.heading - h_ref);
+    const double towards = side * turned;
     if (towards > worst) {
       worst = towards;
       t_worst = ps[k].a.t_s;
