@@ -41,6 +41,10 @@ struct Situation {
   // with rule_state<T>() / set_rule_state() (rule_module.h). Empty when the
   // rule keeps nothing.
   std::any rule_state;
+  // What the owning rule decided for it and why (debug text, e.g. rule 19's
+  // first manoeuvre and the ship that decided it): the situation tracker
+  // reports each new note once as a decision event. Empty: nothing to say.
+  std::string note;
 };
 
 // An alteration of course a rule forbids this cycle (rule 19(d)(i), (ii)):

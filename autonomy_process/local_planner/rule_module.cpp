@@ -161,19 +161,66 @@ double closest_after_turn(const WorldView& world, const Vec2& v_own, const ShipS
   return c.t_cpa_s <= 0.0 ? std::min(closest, (p - q).norm()) : std::min(closest, c.d_cpa_m);
 }
 
-// way_back_passes, the slow turn only when slow_turn is set.
+// The closest range to `other` (present motion) of own steering back for
+// the course `course_rad`: turning at omega_max from its heading while it
+// speeds up from its present speed to v_cruise_mps at a_max, then straight
+// at that speed (the CPA of the rest). A ship slowed for the manoeuvre
+// (rule 8(e)) speeds up again once the situation is over; predicted at its
+// slow speed throughout, the way back of a 250 m ship (0.008 m/s^2: 460 s
+// from 3.8 to 7.5 m/s) passed ahead of her at 2200 m and took own within
+// 1000 m of her bow.
+double closest_speeding_up(const WorldView& world, double course_rad, double v_cruise_mps, const ShipSnapshot& other) {
+  const ShipSnapshot& own = world.own;
+  const VesselClass& cls = own_class_or_default(world);
+  const double omega = std::max(cls.omega_max_radps, tol::kRateFloor_radps);
+  const double a_up = std::max(cls.a_max_mps2, tol::kAccelFloor_mps2);
+  const double dt = std::clamp(0.1 / omega, 0.25, 2.0);
+  Vec2 p = own.position_m;
+  Vec2 q = other.position_m;
+  const Vec2 vq = other.velocity_mps();
+  double closest = (p - q).norm();
+  double psi = own.heading_rad;
+  double v = std::max(0.0, own.speed_mps);
+  // Until steady on the course at cruise speed (bounded: 4000 steps).
+  for (int i = 0; i < 4000; ++i) {
+    const double left = normalize_angle(course_rad - psi);
+    if (std::abs(left) < tol::kTurnDone_rad && v >= v_cruise_mps - tol::kSpeed_mps) break;
+    const double turn = std::clamp(left, -omega * dt, omega * dt);
+    const double v1 = std::min(v_cruise_mps, v + a_up * dt);
+    p += heading_vector(psi + 0.5 * turn) * (0.5 * (v + v1) * dt);
+    q += vq * dt;
+    psi = normalize_angle(psi + turn);
+    v = v1;
+    closest = std::min(closest, (p - q).norm());
+  }
+  const Cpa c = compute_cpa(p, heading_vector(psi) * v, q, vq);
+  return c.t_cpa_s <= 0.0 ? std::min(closest, (p - q).norm()) : std::min(closest, c.d_cpa_m);
+}
+
+// way_back_passes, the slow turn only when slow_turn is set, own speeding
+// up to v_max on the way back only when speed_up is set.
 bool way_back_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m,
-                    bool slow_turn) {
+                    bool slow_turn, bool speed_up = false) {
   const std::optional<Vec2> v = reaim_velocity(world, cfg);
   if (!v) return true;
   if (closest_after_turn(world, *v, other, v->norm()) < limit_m) return false;
   // The combiner may take the turn slowly (tighter, she comes on meanwhile):
   // also at the slowest speed it steers back with.
-  const double v_slow = cfg.reaim_speed_ratio * own_class_or_default(world).v_max_mps;
-  return !slow_turn || closest_after_turn(world, *v, other, v_slow) >= limit_m;
+  const double v_max = own_class_or_default(world).v_max_mps;
+  const double v_slow = cfg.reaim_speed_ratio * v_max;
+  if (slow_turn && closest_after_turn(world, *v, other, v_slow) < limit_m) return false;
+  // Slowed below its cruise speed, own speeds up again on the way back.
+  if (speed_up && v->norm() < v_max - tol::kSpeed_mps &&
+      closest_speeding_up(world, std::atan2(v->y(), v->x()), v_max, other) < limit_m)
+    return false;
+  return true;
 }
 
 }  // namespace
+
+double closest_on_turn_to_m(const WorldView& world, const Vec2& v_own, const ShipSnapshot& other) {
+  return closest_after_turn(world, v_own, other, v_own.norm());
+}
 
 bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Situation& s,
                     const SituationConfig& cfg) {
@@ -213,7 +260,7 @@ bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Sit
                                            : 1.0;
     need_m = std::max(need_m, (1.0 - f) * achieved_m + f * limit_m);
   }
-  return way_back_clear(world, other, cfg, need_m, true);
+  return way_back_clear(world, other, cfg, need_m, true, true);
 }
 
 bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m) {
@@ -238,9 +285,22 @@ bool no_new_risk_back(const WorldView& world, const ShipSnapshot& other, const S
   return way_back_clear(world, other, cfg, std::min(cfg.d_cpa_max_m(world, other), range), false);
 }
 
+bool left_behind_end(const WorldView& world, const ShipSnapshot& other, const Situation& s, const SituationConfig& cfg) {
+  if (!(left_behind(world, other, cfg.d_ofs_m(world.own, other)) && no_new_risk_back(world, other, cfg))) return false;
+  // A stand-on ship (17(c)) that left her behind on its port quarter: the
+  // way back to the target must not close on her again while she is within
+  // the far range, as past_and_clear asks of its own action (the closest
+  // approach is the one already made). deep_sea-m3-01: own ahead of t1 by
+  // more than d_ofs, 2578 m off, turned 6.9 deg to port for its goal, and
+  // she came on to 2529 m.
+  const bool stand_on = s.role == Role::stand_on || s.rule == "rule17";
+  const double range = (other.position_m - world.own.position_m).norm();
+  return !stand_on || range >= cfg.end_return_far_ratio * cfg.d_pass_m(world, other) ||
+         way_back_clear(world, other, cfg, range, false);
+}
+
 bool common_end(const WorldView& world, const ShipSnapshot& other, const Situation& s, const SituationConfig& cfg) {
-  return (left_behind(world, other, cfg.d_ofs_m(world.own, other)) && no_new_risk_back(world, other, cfg)) ||
-         past_and_clear(world, other, s, cfg);
+  return left_behind_end(world, other, s, cfg) || past_and_clear(world, other, s, cfg);
 }
 
 double intended_course(const WorldView& world) {

@@ -320,9 +320,11 @@ bool left_behind(const WorldView& world, const ShipSnapshot& other, double d_ofs
 // end_return_margin) x the situation's CPA achieved (s.min_range_m),
 // fading linearly to d_pass as the range opens from it to
 // end_return_far_ratio x d_pass, with the turn predicted at
-// cruise speed and at reaim_speed_ratio v_max: the closest approach is the
-// one already made, own does not turn back towards a ship still closing on
-// its quarter (17(c)). A give-way ship's manoeuvre keeps the d_pass test at
+// cruise speed and at reaim_speed_ratio v_max, and (own slower than its
+// v_max, e.g. slowed by the manoeuvre) speeding up at a_max to v_max on the
+// way back: the closest approach is the one already made, own does not
+// turn back towards a ship still closing on its quarter or crossing ahead
+// of it (17(c)). A give-way ship's manoeuvre keeps the d_pass test at
 // cruise speed (thesis case B heads for its goal within 30 s of passing).
 bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Situation& s,
                     const SituationConfig& cfg);
@@ -339,6 +341,10 @@ bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Sit
 // keeps own at least limit_m [m] from `other` (present motion); true
 // without a target.
 bool way_back_passes(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m);
+// The closest range [m] to `other` (present motion) of own turning at
+// omega_max from its heading to the course of v_own (at that speed), then
+// straight; the range now when it only opens.
+double closest_on_turn_to_m(const WorldView& world, const Vec2& v_own, const ShipSnapshot& other);
 // The same at the speed of the way back only (the give-way ship's test of
 // past_and_clear, without its range and range-rate tests).
 bool way_back_keeps(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m);
@@ -356,7 +362,14 @@ bool no_new_risk_back(const WorldView& world, const ShipSnapshot& other, const S
 // max(v_own, reaim_speed_ratio v_max); none without a target (or on it).
 std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig& cfg);
 
-// The end test the rules share: left_behind(d_ofs) with no_new_risk_back,
+// Left behind (d_ofs) with no_new_risk_back; for a stand-on situation
+// (s.role stand_on, or a rule17 one) also, while she is within
+// end_return_far_ratio x d_pass, the way back at cruise speed does not
+// bring her closer than she is now (17(c): no closer approach after a turn
+// back towards a ship on own's port quarter).
+bool left_behind_end(const WorldView& world, const ShipSnapshot& other, const Situation& s, const SituationConfig& cfg);
+
+// The end test the rules share: left_behind_end,
 // or past_and_clear. Never
 // before the closest point of approach: a manoeuvre that ended early would
 // let both ships steer back for their tracks at once, into a new situation

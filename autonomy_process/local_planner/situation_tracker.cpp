@@ -314,7 +314,19 @@ void SituationTracker::process_situations(const WorldView& world, BehaviorData& 
     if (!e.encounter) continue;
     const bool stand_on = e.encounter->role == Role::stand_on;
     if (stand_on && (e.last_moment || manoeuvre_->active())) continue;
+    const std::string note = e.encounter->note;
     rule_by_tag(e.encounter->rule)->process(world, other, *e.encounter, data);
+    // A new note of the rule (what it decided and why): reported once.
+    if (!e.encounter->note.empty() && e.encounter->note != note) {
+      SituationEvent ev;
+      ev.kind = SituationEvent::Kind::decision;
+      ev.rule = e.encounter->rule;
+      ev.other_ship = e.encounter->other_ship;
+      ev.role = e.encounter->role;
+      ev.t_s = world.t_s;
+      ev.text = e.encounter->rule + ' ' + e.encounter->note;
+      events_.push_back(std::move(ev));
+    }
   }
 }
 

@@ -567,9 +567,20 @@ bool Rule08Manoeuvre::port_ship_closes_on_return(const WorldView& world, const s
     if (!d.stand_on ||
         !std::binary_search(state_.port_stand_on.begin(), state_.port_stand_on.end(), d.other->name))
       return false;
+    // Closing on the course itself, or on the way there: the turn from the
+    // base course to the course to the target passes through the headings
+    // between, and with her crossing ahead from port those may close while
+    // both ends do not (deep_sea-b105-c330-k1.5-power: at her CPA, 2487 m,
+    // the base course held the range, the target course 39 deg to port
+    // opened it, the first 10 deg of the turn closed it again and the
+    // closest approach came after own had turned 5.5 deg to port). The
+    // turn is predicted at omega_max; it must not bring her closer than
+    // she is now.
+    const double range_m = (d.other->position_m - own.position_m).norm();
     const auto closes = [&](const Vec2& v_own) {
       return range_rate_mps(own.position_m, v_own, d.other->position_m, d.other->velocity_mps()) <
-             -tol::kClosingSpeed_mps;
+                 -tol::kClosingSpeed_mps ||
+             closest_on_turn_to_m(world, v_own, *d.other) < range_m - tol::kLength_m;
     };
     return closes(v_base) || closes(v_target);
   });

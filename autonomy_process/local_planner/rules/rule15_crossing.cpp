@@ -62,7 +62,7 @@ std::optional<Situation> Rule15Crossing::start(const WorldView& world, const Shi
 
 bool Rule15Crossing::end(const WorldView& world, const ShipSnapshot& other, const Situation& s) const {
   const SituationConfig& sc = cfg_.situation;
-  if (left_behind(world, other, sc.d_ofs_m(world.own, other)) && no_new_risk_back(world, other, sc)) return true;
+  if (left_behind_end(world, other, s, sc)) return true;
   if (!past_and_clear(world, other, s, sc)) return false;
   if (s.role != Role::give_way || !rule15_passes_astern(s)) return true;
   // Rule 15: do not cross ahead. Steering for the target must not take own

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace helmsman {
@@ -94,7 +96,7 @@ bool overtaking_over(const WorldView& world, const ShipSnapshot& other, const Ru
 
 bool held_overtaking(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
                      Rule19State& st) {
-  if (!st.overtaking) st.overtaking = is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad);
+  if (!st.overtaking) st.overtook = *(st.overtaking = is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad));
   if (*st.overtaking && overtaking_over(world, other, cfg)) st.overtaking = false;
   return *st.overtaking;
 }
@@ -153,6 +155,57 @@ bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19C
   const double v_own = world.own.speed_mps;
   const double v_along = other.speed_mps * std::cos(normalize_angle(other.heading_rad - world.own.heading_rad));
   return v_own - v_along > v_along - steerage_speed_mps(world, cfg);
+}
+
+bool let_her_draw_ahead(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past) {
+  if (past || is_approaching(world.own, other)) return false;
+  const double b = relative_bearing_rad(world.own, other);  // > 0 port
+  if (!(std::abs(b) > 0.5 * kPi - cfg.abeam_sector_rad)) return false;  // forward of the beam: (ii) does not bind
+  // Near her: within the distance at which the situation would end once past
+  // (end_clear_ratio x d_cq). Farther off, the field and held_clear() bring
+  // own back (thesis-m2-11-rv: a ship beside own 1269 m off at a steady
+  // range, d_cq 400 m); slowing there would only let her close.
+  if (!((other.position_m - world.own.position_m).norm() <
+        cfg.situation.end_clear_ratio * cfg.close_quarters_m(world, other)))
+    return false;
+  const std::optional<Vec2> target = next_target(world);
+  if (!target) return false;
+  // The turn back for the target is towards her: (ii) forbids it.
+  const double to_target = normalize_angle(
+      std::atan2((*target - world.own.position_m).y(), (*target - world.own.position_m).x()) - world.own.heading_rad);
+  if ((to_target > 0.0) != (b > 0.0)) return false;
+  // Slowing lets her draw ahead faster than running on draws own ahead
+  // (draw_clear()'s comparison the other way), and she does draw ahead.
+  const double v_own = world.own.speed_mps;
+  const double v_steer = steerage_speed_mps(world, cfg);
+  const double v_along = other.speed_mps * std::cos(normalize_angle(other.heading_rad - world.own.heading_rad));
+  if (!(v_along > v_steer + tol::kSpeedFloor_mps)) return false;
+  if (v_own - v_along > v_along - v_steer) return false;
+  // Own's turn away has settled (the runaway holds a heading): at its
+  // present rate own would turn less than the abeam sector in the time it
+  // needs for the largest alteration. Mid-turn the heading it will hold is
+  // not yet known.
+  const double omega = own_class_or_default(world).omega_max_radps;
+  if (omega > tol::kRateFloor_radps &&
+      !(std::abs(world.own.turn_rate_radps) * cfg.avoid_alteration_rad / omega < cfg.abeam_sector_rad))
+    return false;
+  for (const ShipSnapshot& o : world.others)
+    if (o.name != other.name && Rule19RestrictedVisibility(cfg).start(world, o)) return false;
+  return true;
+}
+
+bool fall_back_over(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool lifted,
+                    double fall_back_mps) {
+  if (lifted || !next_target(world)) return true;
+  if (!(other.speed_mps > steerage_speed_mps(world, cfg) + tol::kSpeedFloor_mps)) return true;
+  // She no longer draws ahead along her course of own at the fall back's
+  // speed (she slowed, or own's heading came round to hers with the speed
+  // held above hers): holding it would only keep own beside her.
+  const double own_along_her = fall_back_mps * std::cos(normalize_angle(world.own.heading_rad - other.heading_rad));
+  if (!(other.speed_mps > own_along_her + tol::kSpeedFloor_mps)) return true;
+  for (const ShipSnapshot& o : world.others)
+    if (o.name != other.name && Rule19RestrictedVisibility(cfg).start(world, o)) return true;
+  return false;
 }
 
 Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& other, bool overtaking) {
@@ -227,6 +280,43 @@ double time_to_target_s(const Vec2& p_m, double psi_rad, double v_mps, const Vec
   return turn + d.norm() / v0_mps + regain;
 }
 
+// Own, running straight from p_m for target_m at v_mps, crosses her track
+// (she at q_m with velocity u_mps, the line through her along it, ahead of
+// her and astern) before it reaches the target. Not a way back that runs
+// beside her track, or away from it on the side own is already on.
+bool crosses_her_track(const Vec2& p_m, const Vec2& target_m, const Vec2& q_m, const Vec2& u_mps) {
+  const double her_speed = u_mps.norm();
+  if (!(her_speed > tol::kSpeedFloor_mps)) return true;  // stopped: no track to keep beside
+  const Vec2 f = u_mps / her_speed;
+  // Own and the target on opposite sides of her track (or own on it).
+  return cross(f, p_m - q_m) * cross(f, target_m - q_m) <= 0.0;
+}
+
+// [m] What the straight way back from a rule-19 leg keeps from her: the
+// field's reach (d_cq beyond the line over her) and the closest approach
+// already made (achieved_m; NaN: none): the turn back, to port towards a
+// ship that passed on the port side and is now abaft the beam, must not
+// lead into a second, closer approach (19(d)(ii): no alteration towards a
+// vessel abeam or abaft the beam; the first approach stays the closest).
+// Except for a ship own overtook at the situation's start (`overtaking`:
+// Rule19State::overtook) when the way back does not cross her track: own,
+// faster, comes up on a near-parallel course and passes her on the side it
+// is already on, as any overtaking ship keeps out of her way (rule 13's
+// practice; 19(d)(i) excepts a vessel being overtaken), and d_cq, close
+// quarters (19(d)), is what that passage keeps. Held to the closest
+// approach made, a 45 deg leg that passed her at 601 m ran on until the
+// way back kept 601 m (thesis-b345-c030-k0.5-restricted-rv: back 151 s
+// after the closest approach, 122 s allowed). A crossing ship is not
+// excepted: letting the way back come closer than the first pass turned
+// own back towards her on her quarter and made the second approach the
+// closest (thesis-b015-c270-k0.5-power-rv: 572 m, then 496 m; b075-c300:
+// 754 m, then 523 m astern of her).
+double leg_way_back_limit_m(const Vec2& p_m, const Vec2& target_m, const Vec2& q_m, const Vec2& u_mps,
+                            double reach_m, double achieved_m, bool overtaking) {
+  if (!std::isfinite(achieved_m) || (overtaking && !crosses_her_track(p_m, target_m, q_m, u_mps))) return reach_m;
+  return std::max(reach_m, achieved_m);
+}
+
 // The way back of a starboard leg may start (the prediction's test, the
 // same for choose_first_manoeuvre() and the leg carried out by process()):
 // own at p heading psi, running straight for the target at v, keeps `reach`
@@ -249,6 +339,78 @@ bool leg_may_turn_back(const Vec2& p, double psi, double v, const Vec2& target_m
 
 }  // namespace
 
+Rule19FallBack choose_fall_back(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+  Rule19FallBack best;
+  const std::optional<Vec2> target = next_target(world);
+  const VesselClass& cls = own_class_or_default(world);
+  const double omega = cls.omega_max_radps;
+  const double a_dec = -cls.a_min_mps2;
+  const double a_acc = cls.a_max_mps2;
+  const double v0 = world.own.speed_mps;
+  const double v_steer = steerage_speed_mps(world, cfg);
+  if (!target || !(omega > tol::kRateFloor_radps) || !(a_dec > 0.0) || !(a_acc > 0.0)) return best;
+  const double reach = cfg.field_reach_m(world, other);
+  // She is near already (the runaway begins about d_cq off): no candidate
+  // may keep d_cq, and 19(e)'s close quarters cannot be avoided. The
+  // candidates that keep the clear-weather CPA limit (d_cpa_max, no risk of
+  // collision, rule 8(d)) are alike; below it the larger closest approach
+  // wins.
+  const double keep_m = std::min(reach, cfg.situation.d_cpa_max_m(world, other));
+  // Away from the side of the next target, where she is (let_her_draw_ahead):
+  // her bearing's sign flips about dead astern, the target's side does not.
+  const Vec2 to_t = *target - world.own.position_m;
+  const double away = normalize_angle(std::atan2(to_t.y(), to_t.x()) - world.own.heading_rad) > 0.0 ? -1.0 : 1.0;
+  const double psi0 = world.own.heading_rad;
+  const double dt = cfg.avoid_alteration_rad / omega / std::max(1, cfg.first_sim_steps);
+  const double dist0 = (*target - world.own.position_m).norm();
+  const double v_ref = std::max(v0, v_steer + tol::kSpeedFloor_mps);
+  const double t_max = std::max(2.0 * dist0 / v_ref, 4.0 * cfg.avoid_alteration_rad / omega);
+  const Vec2 u = other.velocity_mps();
+  const int n_turn = std::max(1, cfg.first_turn_steps);
+  const int n_speed = std::max(1, cfg.first_speed_steps);
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int j = 0; j <= n_turn; ++j) {
+    const double psi_f = psi0 + away * cfg.avoid_alteration_rad * j / n_turn;
+    for (int k = 0; k < n_speed; ++k) {
+      const double v_s = v_steer + (v0 - v_steer) * k / n_speed;
+      Vec2 p = world.own.position_m;
+      Vec2 q = other.position_m;
+      double psi = psi0;
+      double v = v0;
+      double achieved = (q - p).norm();
+      double back = std::numeric_limits<double>::infinity();
+      double arrival = back;
+      for (double t = 0.0; t < t_max; t += dt) {
+        psi = away < 0.0 ? std::max(psi_f, psi - omega * dt) : std::min(psi_f, psi + omega * dt);
+        v = std::max(v_s, v - a_dec * dt);
+        p += heading_vector(psi) * (v * dt);
+        q += u * dt;
+        const double range = (q - p).norm();
+        achieved = std::min(achieved, range);
+        const bool opening = range_rate_mps(p, heading_vector(psi) * v, q, u) > 0.0;
+        if (opening && range >= reach && straight_min_range_m(p, v0, *target, q, u) >= std::max(reach, achieved)) {
+          back = t + dt;
+          arrival = back + time_to_target_s(p, psi, v, *target, v0, omega, a_acc);
+          break;
+        }
+      }
+      if (!std::isfinite(back)) continue;
+      const double kept = std::min(achieved, keep_m);
+      const double cost = back + arrival;
+      if (!std::isfinite(best.heading_rad) || kept > best.min_range_m + tol::kDistanceFloor_m ||
+          (kept > best.min_range_m - tol::kDistanceFloor_m && cost < best_cost)) {
+        best.heading_rad = normalize_angle(psi_f);
+        best.speed_mps = v_s;
+        best.min_range_m = kept;
+        best.back_s = back;
+        best.side = -away;
+        best_cost = cost;
+      }
+    }
+  }
+  return best;
+}
+
 double Rule19Config::field_reach_m(const WorldView& world, const ShipSnapshot& other) const {
   return close_quarters_m(world, other) + 0.5 * situation.give_way_line_factor * other.length_m;
 }
@@ -268,7 +430,7 @@ bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const
 }
 
 bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double leg_rad,
-                 double cruise_mps, double achieved_m) {
+                 double cruise_mps, double achieved_m, bool overtaking) {
   const std::optional<Vec2> target = next_target(world);
   if (!target) return true;
   // The leg was predicted with her alone: not while another ship not in
@@ -279,7 +441,7 @@ bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19
   const Vec2 u = other.velocity_mps();
   const double reach = cfg.field_reach_m(world, other);
   if (leg_may_turn_back(p, world.own.heading_rad, cruise_mps, *target, other.position_m, u, cfg,
-                        std::isfinite(achieved_m) ? std::max(reach, achieved_m) : reach))
+                        leg_way_back_limit_m(p, *target, other.position_m, u, reach, achieved_m, overtaking)))
     return true;
   const Cpa c = compute_cpa(p, heading_vector(leg_rad) * cruise_mps, other.position_m, u);
   return c.t_cpa_s > 0.0 && c.d_cpa_m < cfg.close_quarters_m(world, other);
@@ -346,46 +508,84 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   // left own at steerage way with two ships meeting it nearly head-on,
   // deep_sea-m3-06-rv: 845 m between the hulls, 926 m asked).
   struct Third {
+    std::string name;
     Vec2 q, u;
     double reach_m;
+    double floor_m;  // clear weather's risk limit (d_cpa_max): the fallback's yardstick
   };
   std::vector<Third> thirds;
   for (const ShipSnapshot& o : world.others) {
     if (o.name == other.name || helmsman::in_sight(world, o, cfg, false)) continue;
     const double reach = cfg.field_reach_m(world, o);
     if ((o.position_m - world.own.position_m).norm() >= reach)
-      thirds.push_back({o.position_m, o.velocity_mps(), reach});
+      thirds.push_back({o.name, o.position_m, o.velocity_mps(), reach, cfg.situation.d_cpa_max_m(world, o)});
   }
-  auto thirds_clear = [&](const Vec2& p, double t) {
-    for (const Third& o : thirds)
-      if ((o.q + o.u * t - p).norm() < o.reach_m) return false;
-    return true;
-  };
+  // The fallback's yardstick for her (see Rule19Fallback).
+  const double floor_other = cfg.situation.d_cpa_max_m(world, other);
   // Horizon: twice the straight passage, at least a few turning times.
   const double t_max = std::max(2.0 * dist0 / v0, 4.0 * cfg.avoid_alteration_rad / omega);
 
+  // Every candidate once: whether it keeps out of close quarters with every
+  // ship weighed (`clear`: the choice below as before), and for the fallback
+  // the closest it comes to each, as a fraction of that ship's d_cpa_max,
+  // on its way out and its straight way back (`worst`, `worst_ship`).
+  struct Candidate {
+    bool by_speed = false;
+    double speed_mps = 0.0;
+    double leg_rad = 0.0;
+    bool clear = true;
+    double back_s = std::numeric_limits<double>::infinity();
+    double arrival_s = std::numeric_limits<double>::infinity();
+    double worst = std::numeric_limits<double>::infinity();
+    std::string worst_ship;
+  };
+  std::vector<Candidate> cands;
+  auto note_range = [](Candidate& c, double range_m, double floor_m, const std::string& name) {
+    const double r = range_m / std::max(floor_m, tol::kDistanceFloor_m);
+    if (r < c.worst) {
+      c.worst = r;
+      c.worst_ship = name;
+    }
+  };
+  auto note_step = [&](Candidate& c, const Vec2& p, const Vec2& q, double t) {
+    const double range = (q - p).norm();
+    if (range < d_cq) c.clear = false;
+    note_range(c, range, floor_other, other.name);
+    for (const Third& o : thirds) {
+      const double r = (o.q + o.u * t - p).norm();
+      if (r < o.reach_m) c.clear = false;
+      note_range(c, r, o.floor_m, o.name);
+    }
+  };
+  // The straight way back from p at time t, against the other ships
+  // (against her it keeps d_cq by the test that ends the candidate).
+  auto note_way_back = [&](Candidate& c, const Vec2& p, double t) {
+    for (const Third& o : thirds)
+      note_range(c, straight_min_range_m(p, v0, *target, o.q + o.u * t, o.u), o.floor_m, o.name);
+  };
+
   // Hold course, reduce to v_s, resume v0 once that keeps d_cq.
   for (int j = 0; j < cfg.first_speed_steps; ++j) {
-    const double v_s = v_steer + (v0 - v_steer) * j / cfg.first_speed_steps;
+    Candidate c;
+    c.by_speed = true;
+    c.speed_mps = v_steer + (v0 - v_steer) * j / cfg.first_speed_steps;
     Vec2 p = world.own.position_m;
     Vec2 q = other.position_m;
     double v = v0;
     for (double t = 0.0; t < t_max; t += dt) {
-      v = std::max(v_s, v - a_dec * dt);
+      v = std::max(c.speed_mps, v - a_dec * dt);
       p += heading_vector(psi0) * (v * dt);
       q += u * dt;
-      if ((q - p).norm() < d_cq || !thirds_clear(p, t + dt)) break;  // into close quarters: out
+      note_step(c, p, q, t + dt);
+      if (!c.clear && thirds.empty()) break;  // into close quarters with her alone: out
       if (straight_min_range_m(p, v0, *target, q, u) >= d_cq) {
-        const double back = t + dt;
-        const double arrival = back + time_to_target_s(p, psi0, v, *target, v0, omega, a_acc);
-        if (back + arrival < m.back_speed_s + m.arrival_speed_s) {
-          m.back_speed_s = back;
-          m.arrival_speed_s = arrival;
-          m.speed_mps = v_s;
-        }
+        c.back_s = t + dt;
+        c.arrival_s = c.back_s + time_to_target_s(p, psi0, v, *target, v0, omega, a_acc);
+        note_way_back(c, p, t + dt);
         break;
       }
     }
+    cands.push_back(c);
   }
   // Alter away from her at v0, turn back once 19(d)(i), (ii) allow it and
   // the straight way back keeps d_cq. For a ship own overtakes on the port
@@ -395,12 +595,18 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   // starboard, where the starboard legs run with her and slowing waits for
   // her to cross. (Not for one crossing from the starboard bow: a port turn
   // would cross her bow.)
+  // Own overtakes her (held_overtaking() on the first cycle, without the
+  // bow-crossing limit on its port turns): the way back may pass her as an
+  // overtaking ship (leg_way_back_limit_m).
+  const bool overtakes = is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad);
   const int n_turn = std::max(1, cfg.first_turn_steps);
   const bool both_ways = overtaking && from_port;
   for (int j = -n_turn; j <= n_turn; ++j) {
     if (j == 0 || (j > 0 && !both_ways)) continue;
     const double dir = j < 0 ? away : -away;  // j < 0: away from her; j > 0: the other way
     const double psi_leg = psi0 + dir * cfg.avoid_alteration_rad * std::abs(j) / n_turn;
+    Candidate c;
+    c.leg_rad = normalize_angle(psi_leg);
     Vec2 p = world.own.position_m;
     Vec2 q = other.position_m;
     double psi = psi0;
@@ -410,22 +616,78 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
       p += heading_vector(psi) * (v0 * dt);
       q += u * dt;
       const double range = (q - p).norm();
-      if (range < d_cq || !thirds_clear(p, t + dt)) break;
+      note_step(c, p, q, t + dt);
+      if (!c.clear && thirds.empty()) break;
       achieved = std::min(achieved, range);
-      if (!leg_may_turn_back(p, psi, v0, *target, q, u, cfg, std::max(d_cq, achieved))) continue;
-      const double back = t + dt;
-      const double arrival = back + time_to_target_s(p, psi, v0, *target, v0, omega, a_acc);
-      if (back + arrival < m.back_turn_s + m.arrival_turn_s) {
-        m.back_turn_s = back;
-        m.arrival_turn_s = arrival;
-        m.leg_rad = normalize_angle(psi_leg);
-      }
+      if (!leg_may_turn_back(p, psi, v0, *target, q, u, cfg,
+                             leg_way_back_limit_m(p, *target, q, u, d_cq, achieved, overtakes)))
+        continue;
+      c.back_s = t + dt;
+      c.arrival_s = c.back_s + time_to_target_s(p, psi, v0, *target, v0, omega, a_acc);
+      note_way_back(c, p, t + dt);
       break;
+    }
+    cands.push_back(c);
+  }
+  // As before: the clear candidate back on passage and at the target
+  // soonest, a speed reduction against a leg.
+  for (const Candidate& c : cands) {
+    if (!c.clear || !std::isfinite(c.back_s)) continue;
+    if (c.by_speed && c.back_s + c.arrival_s < m.back_speed_s + m.arrival_speed_s) {
+      m.back_speed_s = c.back_s;
+      m.arrival_speed_s = c.arrival_s;
+      m.speed_mps = c.speed_mps;
+    } else if (!c.by_speed && c.back_s + c.arrival_s < m.back_turn_s + m.arrival_turn_s) {
+      m.back_turn_s = c.back_s;
+      m.arrival_turn_s = c.arrival_s;
+      m.leg_rad = c.leg_rad;
+    }
+  }
+  // The fallback (see the header): with other ships weighed
+  // and no candidate clear of them all.
+  if (!std::isfinite(m.back_speed_s) && !std::isfinite(m.back_turn_s) && !thirds.empty()) {
+    // 19(e): a reduction (holding course) with a way back that keeps every
+    // ship at d_cpa_max or more, the one keeping them farthest. No leg, and
+    // no reduction that comes closer (see the header: both were measured
+    // worse than the field's own answer).
+    const Candidate* best = nullptr;
+    for (const Candidate& c : cands)
+      if (c.by_speed && std::isfinite(c.back_s) && c.worst >= 1.0 && (!best || c.worst > best->worst)) best = &c;
+    if (best) {
+      m.fallback = true;
+      m.worst_ratio = best->worst;
+      m.worst_ship = best->worst_ship;
+      m.back_speed_s = best->back_s;
+      m.arrival_speed_s = best->arrival_s;
+      m.speed_mps = best->speed_mps;
     }
   }
   m.by_speed = m.back_speed_s + m.arrival_speed_s < m.back_turn_s + m.arrival_turn_s;
   m.cruise_mps = v0;
   return m;
+}
+
+std::string first_manoeuvre_note(const Rule19FirstManoeuvre& m, const std::string& her, double heading_rad) {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(0);
+  os << "first manoeuvre for " << her << ": ";
+  if (m.by_speed) {
+    os.precision(1);
+    os << "hold course at " << m.speed_mps << " m/s";
+    os.precision(0);
+  } else if (std::isfinite(m.leg_rad)) {
+    const double alt = normalize_angle(m.leg_rad - heading_rad);
+    os << std::abs(alt) * 180.0 / kPi << " deg to " << (alt < 0.0 ? "starboard" : "port") << " and hold the leg";
+  } else {
+    return "";
+  }
+  if (m.fallback) {
+    os.precision(2);
+    os << "; no candidate keeps d_cq from every ship not in sight; 19(e): holding course slowed keeps "
+       << m.worst_ratio << " x d_cpa_max, decided by " << m.worst_ship;
+  }
+  return os.str();
 }
 
 bool Rule19RestrictedVisibility::in_sight(const WorldView& world, const ShipSnapshot& other,
@@ -458,7 +720,7 @@ bool Rule19RestrictedVisibility::end(const WorldView& world, const ShipSnapshot&
   // it would bring own closer to her than it has been (leg_may_end), a
   // second closest approach after the turn back to port.
   if (st && std::isfinite(st->leg_rad) && world.t_s < st->leg_until_s &&
-      !leg_may_end(world, other, cfg_, st->leg_rad, st->cruise_mps, s.min_range_m))
+      !leg_may_end(world, other, cfg_, st->leg_rad, st->cruise_mps, s.min_range_m, st->overtook))
     return false;
   return past_and_clear(world, other, s, sc, sc.end_clear_ratio * cfg_.close_quarters_m(world, other));
 }
@@ -485,20 +747,56 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   // way back, a second turn away).
   PotentialSource line = give_way_line(tag(), world, other, cfg_.situation);
   line.strength_m = cfg_.close_quarters_m(world, other);
-  if (back) line.strength_m = std::min(line.strength_m, state.way_back_limit_m);
+  // The limit is measured from her centre; the line reaches its strength
+  // beyond its ends as well, half the line further along her track.
+  if (back)
+    state.way_back_reach_m = std::max(0.0, state.way_back_limit_m -
+                                               0.5 * cfg_.situation.give_way_line_factor * other.length_m);
+  if (std::isfinite(state.way_back_reach_m)) line.strength_m = std::min(line.strength_m, state.way_back_reach_m);
   // No close quarters developing (held_clear): no avoiding action is asked,
   // and the line would push own off the way back that keeps d_cq (a second
   // turn away, snaking).
   if (!clear) data.add(std::move(line));
 
-  const Rule19Turns t = clear  ? Rule19Turns{}
-                        : back ? rule19_way_back_turns(world, other, overtaking)
-                               : rule19_forbidden_turns(world, other, cfg_, past, overtaking);
+  Rule19Turns t = clear  ? Rule19Turns{}
+                  : back ? rule19_way_back_turns(world, other, overtaking)
+                         : rule19_forbidden_turns(world, other, cfg_, past, overtaking);
+  // Falling back with her about dead astern (within the abeam sector of
+  // it): her bearing's sign flips from cycle to cycle, and with it the side
+  // (ii) forbids; a turn either way is as much towards her. The side is
+  // held from the fall back's start: hers, the side of own's way back.
+  if (state.fall_back && !clear && !back &&
+      std::abs(relative_bearing_rad(world.own, other)) > kPi - cfg_.abeam_sector_rad) {
+    t.no_port = t.no_port && state.fall_back_side > 0.0;
+    t.no_starboard = t.no_starboard && state.fall_back_side < 0.0;
+    (state.fall_back_side > 0.0 ? t.no_port : t.no_starboard) = true;
+  }
   if (t.no_port || t.no_starboard) data.forbid_turns({tag(), other.name, t.no_port, t.no_starboard});
   // Past her closest approach with the turn back towards her forbidden:
   // keep cruise speed to draw clear (see the header).
   if (!back && draw_clear(world, other, cfg_, past)) data.limit_speed(own_class_or_default(world).v_max_mps,
                                                        std::numeric_limits<double>::infinity());
+  // Or, when running on does not draw own clear, slow so she draws ahead
+  // (the runaway; let_her_draw_ahead), held until the way back is free.
+  if (state.fall_back && (fall_back_over(world, other, cfg_, past || back, state.fall_back_mps) || !(world.t_s < state.fall_back_until_s))) {
+    state.fall_back = false;
+  } else if (!state.fall_back && !back && state.chosen && !std::isfinite(state.leg_rad) &&
+             let_her_draw_ahead(world, other, cfg_, past)) {
+    const Rule19FallBack f = choose_fall_back(world, other, cfg_);
+    if (std::isfinite(f.heading_rad)) {
+      state.fall_back = true;
+      state.fall_back_rad = f.heading_rad;
+      state.fall_back_mps = f.speed_mps;
+      state.fall_back_side = f.side;
+      state.fall_back_until_s =
+          world.t_s + f.back_s +
+          cfg_.avoid_alteration_rad / std::max(own_class_or_default(world).omega_max_radps, tol::kRateFloor_radps);
+    }
+  }
+  if (state.fall_back) {
+    data.limit_speed(-std::numeric_limits<double>::infinity(), state.fall_back_mps);
+    data.add(stand_on_line(tag(), world.own, other, state.fall_back_rad, cfg_.situation, std::nullopt));
+  }
 
   // The first manoeuvre: a speed reduction when it gets own back on passage
   // sooner than a turn (choose_first_manoeuvre), held until resuming speed
@@ -506,6 +804,8 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   if (!state.chosen) {
     state.chosen = true;
     const Rule19FirstManoeuvre m = choose_first_manoeuvre(world, other, cfg_, overtaking);
+    state.fallback = m.fallback;
+    s.note = first_manoeuvre_note(m, other.name, world.own.heading_rad);
     if (m.by_speed) {
       state.slow_mps = m.speed_mps;
       state.cruise_mps = m.cruise_mps;
@@ -524,7 +824,7 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   // ship on its course) until the prediction would turn back.
   if (std::isfinite(state.leg_rad)) {
     if (!(world.t_s < state.leg_until_s) ||
-        leg_may_end(world, other, cfg_, state.leg_rad, state.cruise_mps, s.min_range_m)) {
+        leg_may_end(world, other, cfg_, state.leg_rad, state.cruise_mps, s.min_range_m, state.overtook)) {
       state.leg_rad = std::numeric_limits<double>::quiet_NaN();
     } else {
       // Not cut at a stopping goal (stand_on_line's stop_goal_m): the leg

@@ -80,6 +80,13 @@
 //    forbidden by (ii): a lower speed limit of v_max (so the cruise speed the
 //    upper limits leave) while that draws own clear of her faster than
 //    slowing would and the next target is still ahead (draw_clear());
+//  - the runaway (let_her_draw_ahead()): past her closest approach,
+//    within the situation's end distance, she abeam or abaft on the side of
+//    own's next target and running on not drawing own clear (the other half
+//    of draw_clear()'s comparison): own falls back (choose_fall_back(): a
+//    predicted heading away from her and a reduced speed, held as a course
+//    line and an upper speed limit) so she draws ahead, until the way back
+//    astern of her is free (fall_back_over());
 //  - the first manoeuvre (choose_first_manoeuvre(), situation's first
 //    cycle, a ship on the port side crossing towards starboard): a speed
 //    reduction that wins is an upper speed limit until resuming keeps d_cq;
@@ -117,6 +124,7 @@
 #include <algorithm>
 #include <limits>
 #include <optional>
+#include <string>
 
 namespace helmsman {
 
@@ -277,6 +285,53 @@ double no_close_quarters_limit_m(const WorldView& world, const ShipSnapshot& oth
 bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past);
 
+// The runaway's answer, the other half of draw_clear(): past her closest
+// approach (the range not closing), within the situation's end distance
+// (situation.end_clear_ratio x d_cq), she abeam or abaft the beam on the side
+// of own's next target, so that 19(d)(ii) forbids the turn back towards it
+// (own's way back would cross her bow inside d_cq), and keeping speed
+// would draw own ahead of her more slowly than slowing to steerage way
+// would let her draw ahead (v_own - v_along <= v_along - v_steer; v_along
+// her speed along own's heading, above steerage way): own ahead of a ship
+// on its quarter on about her course and speed never draws clear by
+// running on, and its turn away grows round to her course (the runaway
+// class: thesis-m2-12-rv ran 458-515 m ahead of her for 440 s, 133 deg off
+// its goal). Rules 19(e), 8(e) and 6: reduce speed so that she draws
+// ahead, then turn back astern of her once that way back keeps d_cq
+// (past_close_quarters, on_way_back or held_clear lift (ii)).
+// process() holds it (Rule19State::fall_back) from this test until
+// fall_back_over().
+bool let_her_draw_ahead(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past);
+// How own falls back (choose_fall_back()): on its heading, or turned away
+// from her (19(d)(ii) allows the turn away; she on own's quarter, slowing
+// on her track alone lets her run up close), at a reduced speed, predicted
+// with her holding course and speed until own's straight way back to its
+// next target at cruise speed keeps d_cq (field_reach_m) and the closest
+// approach made on the way (her drawn ahead, the range opening). Candidates:
+// headings own's + away x avoid_alteration_rad x j / first_turn_steps (j =
+// 0..first_turn_steps) times speeds steerage way + (v0 - steerage) x k /
+// first_speed_steps (k = 0..first_speed_steps - 1). The one with the
+// largest closest approach (up to field_reach_m: beyond it all are alike)
+// wins, then the soonest back + arrival (as choose_first_manoeuvre()).
+struct Rule19FallBack {
+  double heading_rad = std::numeric_limits<double>::quiet_NaN();  // NaN: none predicted
+  double speed_mps = 0.0;
+  double min_range_m = 0.0;  // [m] predicted closest approach
+  double back_s = 0.0;       // [s] predicted time the way back is free
+  double side = 0.0;         // +1: she (and the way back) to port of own, -1: to starboard
+};
+Rule19FallBack choose_fall_back(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
+
+// The held speed reduction of let_her_draw_ahead() ends: 19(d)(ii) no
+// longer forbids the way back (`lifted`: past, on the way back or no close
+// quarters developing), she makes no more than steerage way, or no more
+// along her course than own at the fall back's speed `fall_back_mps` (she
+// does not draw ahead of own), own has no next target, or another ship not
+// in sight closes into close quarters (start(): her own limits and the
+// field answer that one; the reduction was weighed for this ship alone).
+bool fall_back_over(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool lifted,
+                    double fall_back_mps);
+
 // 19(e): a close-quarters situation with `other` can no longer be avoided
 // (approaching, d_cpa < d_cq, and the range < d_cq or t_cpa <
 // avoid_alteration / omega_max). Says nothing about the bearing.
@@ -309,7 +364,9 @@ double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 //    slow ship crossing ahead towards starboard),
 //    turning back only once 19(d)(i), (ii) allow it and the straight way
 //    back keeps d_cq and the closest approach made so far on the leg (it
-//    stays behind own: no second, closer approach after the turn back).
+//    stays behind own: no second, closer approach after the turn back;
+//    for a ship own overtakes, a way back that does not cross her track
+//    keeps d_cq only: it passes her as an overtaking ship, leg_may_end()).
 // A candidate that comes within d_cq (field_reach_m) of her is out. Back: the time the way
 // back (or the speed) is resumed, i.e. the time spent in the encounter
 // ("until danger of collision is over", 19(e)); arrival: back plus the way
@@ -325,6 +382,31 @@ double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 // test for the way back holds for own now (leg_may_end()); the field alone
 // turned later and less than the prediction, and came back long after it.
 // Ran once, on the situation's first cycle.
+//
+// The fallback, with other ships not in sight weighed: when no candidate
+// keeps d_cq from all of them (two or three ships converging leave no
+// course or speed clear of every one: thesis-m3-04-rv, a sailing vessel
+// crossing from the port bow and two ships from the port side; at 1bcfc78
+// the field alone then answered, 340 m short of the goal at the end), close
+// quarters cannot be avoided by the first manoeuvre. Each
+// candidate is predicted through its close-quarters approaches instead of
+// being dropped at the first, and scored by the closest it comes to any
+// ship, on its way out and its straight way back, as a fraction of that
+// ship's d_cpa_max (clear weather's risk-of-collision limit, the yardstick
+// the ships would use in sight). 19(e) decides the kind: a vessel that
+// cannot avoid close quarters reduces her speed to the minimum at which she
+// can be kept on her course. So the fallback is a speed reduction holding
+// course, with a way back, that keeps every ship at d_cpa_max or more (the
+// one keeping them farthest), carried out as any winning reduction; when
+// none does, nothing is chosen and the field answers, as before. Measured
+// worse than that (the sweep's thesis restricted half): taking the leg that
+// keeps the largest fraction (thesis-m3-04-rv: a 90 deg leg held 220 s,
+// 1.4 km off the track, and no longer back on passage in time), and taking
+// a reduction to steerage way whatever it keeps (thesis-m2-08-rv: 0.57
+// d_cpa_max predicted; at 2 m/s the field circled own through 180 deg to
+// port, failing 19(d)(i), where the field alone passed). The situation's
+// debug note (Situation::note) says what was chosen and, for the fallback,
+// which ship decided it (the closest predicted approach).
 struct Rule19FirstManoeuvre {
   bool by_speed = false;         // reduce speed (and hold course) rather than turn
   double speed_mps = 0.0;        // [m/s] the reduced speed (by_speed)
@@ -335,9 +417,19 @@ struct Rule19FirstManoeuvre {
   double arrival_turn_s = 0.0;   // [s]
   // [rad] the heading of the best turn candidate's leg (NaN: none keeps d_cq)
   double leg_rad = std::numeric_limits<double>::quiet_NaN();
+  // The fallback chose (see below): no candidate keeps d_cq from every ship
+  // weighed; worst_ratio is the chosen one's closest predicted approach to
+  // any of them as a fraction of that ship's d_cpa_max, worst_ship the ship.
+  bool fallback = false;
+  double worst_ratio = std::numeric_limits<double>::quiet_NaN();
+  std::string worst_ship;
 };
 Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSnapshot& other,
                                             const Rule19Config& cfg, bool overtaking = false);
+// The situation's debug note for the first manoeuvre chosen (Situation::
+// note; empty when none was): what it is, and for the fallback the ship
+// that decided it and how close it comes. heading_rad: own's heading then.
+std::string first_manoeuvre_note(const Rule19FirstManoeuvre& m, const std::string& her, double heading_rad);
 // Own, back at `cruise_mps` on the course to its next target, or on its
 // present heading as far, keeps d_cq (field_reach_m) from `other` (both
 // holding course and speed): a speed reduction may end. True without a
@@ -349,14 +441,19 @@ bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const
 // over: the prediction's test for turning back holds now (straight for the
 // next target at cruise_mps keeps field_reach_m and the closest approach
 // already made, achieved_m: the closest approach stays behind own, the
-// turn back to port does not lead into a second, closer one; 19(d)(i) and (ii)
+// turn back to port does not lead into a second, closer one; except for a
+// ship own overtook at the situation's start (`overtaking`,
+// Rule19State::overtook) when that way does
+// not cross her track: passing her on the side own is on, as an
+// overtaking ship, it keeps field_reach_m, close quarters, only;
+// 19(d)(i) and (ii)
 // allow the turn: the way choose_first_manoeuvre() ends its turn
 // candidates), or the leg itself no longer keeps d_cq from her (she has
 // altered), or another ship not in sight closes into close quarters as well
 // (the leg was predicted with her alone; the field weighs them all). True
 // without a target.
 bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double leg_rad,
-                 double cruise_mps, double achieved_m);
+                 double cruise_mps, double achieved_m, bool overtaking = false);
 
 // What a rule-19 situation keeps (Situation::rule_state).
 struct Rule19State {
@@ -364,6 +461,9 @@ struct Rule19State {
   // [m] own is on its way back: d_cq when that way was first clear of close
   // quarters (past_and_clear); NaN before and once it no longer is.
   double way_back_limit_m = std::numeric_limits<double>::quiet_NaN();
+  // [m] The line's reach on the way back (the limit less half the line),
+  // kept once set: NaN before own is first on its way back.
+  double way_back_reach_m = std::numeric_limits<double>::quiet_NaN();
   bool chosen = false;    // the first manoeuvre was chosen (choose_first_manoeuvre)
   // [m/s] > 0: the speed reduction of the first manoeuvre, while it lasts
   // (0: none, or it ended: resume_keeps_clear).
@@ -372,15 +472,29 @@ struct Rule19State {
   // Own overtakes her, for 19(d)(i) (held_overtaking()); unset before the
   // situation's first cycle.
   std::optional<bool> overtaking;
+  // Own overtook her on the situation's first cycle (the first value of
+  // `overtaking`, kept once that is over): the encounter was an overtaking,
+  // for the leg's way back (leg_may_end()).
+  bool overtook = false;
   // [rad] the first manoeuvre's starboard leg while own is held on it (NaN:
   // none, or it ended: leg_may_end).
   double leg_rad = std::numeric_limits<double>::quiet_NaN();
   // [s] sim time the leg ends at the latest: the prediction's turn back plus
   // a turning time through avoid_alteration_rad (she did not do as assumed).
   double leg_until_s = 0.0;
+  // The first manoeuvre is the fallback's (choose_first_manoeuvre; debug,
+  // tests).
+  bool fallback = false;
   // [m] No close quarters developing with her (held_clear()): the limit
   // own's way back keeps; NaN while there is none.
   double clear_limit_m = std::numeric_limits<double>::quiet_NaN();
+  // Own slows to steerage way so that she draws ahead (let_her_draw_ahead),
+  // until fall_back_over().
+  bool fall_back = false;
+  double fall_back_rad = std::numeric_limits<double>::quiet_NaN();  // [rad] its heading (choose_fall_back)
+  double fall_back_mps = 0.0;                                       // [m/s] its speed
+  double fall_back_side = 0.0;     // Rule19FallBack::side
+  double fall_back_until_s = 0.0;  // [s] at the latest: the predicted end plus a turning time
 };
 
 // no_close_quarters_developing(), held as one turn back: once it holds,

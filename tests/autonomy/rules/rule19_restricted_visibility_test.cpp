@@ -593,6 +593,9 @@ TEST_CASE("Rule 19: on the way back, a range held steady by the turn does not bi
     REQUIRE(rule_state<Rule19State>(s));
     CHECK(rule_state<Rule19State>(s)->way_back_limit_m == Approx(achieved));
   }
+  // The limit is from her centre; the line reaches its strength beyond its
+  // ends too, half the line (3 x 20 m / 2) further along her track.
+  const double half_line = 0.5 * cfg.situation.give_way_line_factor * 20.0;
   SECTION("own's speed back, d_cq grown above the range: the line reaches only the d_cq of the way back") {
     w.view.own.speed_mps = 10.0;  // v_rel ~16 m/s: d_cq ~490 m, beyond the range
     REQUIRE(cfg.close_quarters_m(w.view, w.other()) > 415.0);
@@ -600,7 +603,20 @@ TEST_CASE("Rule 19: on the way back, a range held steady by the turn does not bi
     rule.process(w.view, w.other(), s, d);
     CHECK(d.turn_restrictions.empty());
     REQUIRE(d.sources.size() == 1);
-    CHECK(d.sources[0].strength_m == Approx(achieved));
+    CHECK(d.sources[0].strength_m == Approx(achieved - half_line));
+  }
+  SECTION("the way back's reach is kept once the way back flickers off: no jump in the line's push") {
+    w.view.own.speed_mps = 10.0;  // d_cq ~490 m: the way back's reach binds
+    BehaviorData d;
+    rule.process(w.view, w.other(), s, d);
+    REQUIRE(d.sources.size() == 1);
+    CHECK(d.sources[0].strength_m == Approx(achieved - half_line));
+    w.goal(-600, 400);  // back across her track: the way back ends
+    BehaviorData d2;
+    rule.process(w.view, w.other(), s, d2);
+    REQUIRE_FALSE(std::isfinite(rule_state<Rule19State>(s)->way_back_limit_m));
+    REQUIRE(d2.sources.size() == 1);
+    CHECK(d2.sources[0].strength_m == Approx(achieved - half_line));
   }
   SECTION("a way back that would come within that d_cq ends it: (ii) binds again") {
     w.goal(-600, 400);  // back across her track, close ahead of her
@@ -1204,5 +1220,208 @@ TEST_CASE("Rule 19: no close quarters developing is held as one turn back while 
       CHECK_FALSE(held_clear(w.view, w.other(), cfg, std::numeric_limits<double>::quiet_NaN(), st));
       CHECK(std::isnan(st.clear_limit_m));
     }
+  }
+}
+
+TEST_CASE("Rule 19: the leg's way back keeps the closest approach made, d_cq only when it overtakes her beside "
+          "her track",
+          "[rule19]") {
+  // thesis-b345-c030-k0.5-restricted-rv at 160 s: own (overtaking her at
+  // the first cycle) on its 45 deg leg, the closest approach (601 m) made
+  // with her on the port side; she (2.3 m/s, heading 30 deg) draws
+  // north-east, and the straight way back to the goal overtakes her
+  // without crossing her track, keeping 485 m: more than the field's reach
+  // (d_cq 400 m + 60 m), less than 601 m. The leg may end (before: held to
+  // 220 s, back 151 s after the closest approach).
+  const Rule19Config cfg;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  {
+    TestWorld w(ship("own", 733.3, -707.7, -deg(45.0), 6.4), {ship("t1", 1096.8, -38.3, deg(30.0), 2.34256)});
+    thesis_fog_world(w, 2257.0);
+    const double reach = cfg.field_reach_m(w.view, w.other());
+    INFO("reach " << reach);
+    CHECK(reach < 485.0);
+    CHECK(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 601.0, true));
+    // A ship own does not overtake: the first approach stays the closest.
+    CHECK_FALSE(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 601.0, false));
+    // Not while the way back comes inside the reach (at 150 s: 454 m).
+    TestWorld w150(ship("own", 688.1, -662.5, -deg(45.0), 6.4), {ship("t1", 1076.5, -50.0, deg(30.0), 2.34256)});
+    thesis_fog_world(w150, 2257.0);
+    CHECK_FALSE(leg_may_end(w150.view, w150.other(), cfg, -deg(45.0), 6.4, 601.0, true));
+  }
+  // thesis-b015-c300-k0.5-power-rv at 220 s: the way back to the goal
+  // crosses ahead of her (1.7 m/s, heading -60 deg), 494 m at its closest,
+  // less than the 638 m already made: the leg is held, overtaking or not
+  // (a second, closer approach across her track).
+  {
+    TestWorld w(ship("own", 1005.0, -979.0, -deg(45.0), 6.4), {ship("t1", 964.0, -116.0, -deg(60.0), 1.71487)});
+    thesis_fog_world(w, 2017.0);
+    CHECK_FALSE(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 638.0, true));
+    CHECK_FALSE(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 638.0, false));
+    // Without a closest approach to keep, the reach alone: it may end.
+    CHECK(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, nan, false));
+  }
+}
+
+
+TEST_CASE("Rule 19: own ahead of a ship on its quarter on about her course and speed falls back so she draws ahead",
+          "[rule19]") {
+  const Rule19RestrictedVisibility rule;
+  const Rule19Config& cfg = rule.config();
+  // The sweep's thesis-m2-12-rv at 54 s (main 1bcfc78): own (40 m, 6.4
+  // m/s) has turned 133 deg to starboard for two ships and runs on about
+  // the course and speed of "bravo" (40 m, 5.94 m/s), who is 450 m off
+  // nearly dead astern, a little on the port quarter; the goal lies 160 deg
+  // to port, so the way back crosses her bow.
+  TestWorld w(ship("own", 120.8, -271.0, -2.3083, 6.4, VesselType::power_driven, 40, 10),
+              {ship("bravo", 424.1, 62.8, -2.22438, 5.93953, VesselType::power_driven, 40, 10)});
+  w.goal(1677, 0);
+  w.view.environment.sight_ratio = 0.4;
+  const double b = relative_bearing_rad(w.view.own, w.other());
+  REQUIRE(std::abs(b) > deg(170));  // about dead astern
+  REQUIRE_FALSE(is_approaching(w.view.own, w.other()));
+  REQUIRE_FALSE(past_close_quarters(w.view, w.other(), cfg));  // the way back crosses her bow
+  CHECK_FALSE(draw_clear(w.view, w.other(), cfg));             // running on does not draw own clear
+  CHECK(let_her_draw_ahead(w.view, w.other(), cfg, false));
+
+  const Rule19FallBack f = choose_fall_back(w.view, w.other(), cfg);
+  REQUIRE(std::isfinite(f.heading_rad));
+  CHECK(f.speed_mps < w.other().speed_mps);                          // slower than she: she draws ahead
+  CHECK(normalize_angle(f.heading_rad - w.view.own.heading_rad) < 0.0);  // off her track, away from the goal side
+  CHECK(f.side > 0.0);                                                // she and the way back to port
+  CHECK(f.min_range_m >= cfg.situation.d_cpa_max_m(w.view, w.other()) - 1e-6);  // no closer than 240 m predicted
+  CHECK(f.back_s > 0.0);
+
+  SECTION("process: held as an upper speed limit and a course line, (ii) on her held side") {
+    std::optional<Situation> s0 = rule.start(w.view, w.other());
+    Situation s = s0 ? *s0 : give_way_situation();
+    BehaviorData d0;
+    rule.process(w.view, w.other(), s, d0);  // first cycle: the first manoeuvre is chosen
+    BehaviorData d;
+    rule.process(w.view, w.other(), s, d);
+    const Rule19State* st = rule_state<Rule19State>(s);
+    REQUIRE(st);
+    REQUIRE(st->fall_back);
+    CHECK(d.v_upper_mps == Approx(st->fall_back_mps));
+    CHECK(d.v_upper_mps < w.other().speed_mps);
+    CHECK(count_origin(d, "rule19") >= 2);  // the line over her and the fall back's course line
+    bool no_port = false, no_starboard = false;
+    for (const TurnRestriction& t : d.turn_restrictions) {
+      no_port = no_port || t.no_port;
+      no_starboard = no_starboard || t.no_starboard;
+    }
+    CHECK(no_port);             // not back towards her yet
+    CHECK_FALSE(no_starboard);  // the turn away is free, whatever the sign of her bearing astern
+    // Her bearing flips to the other side of dead astern: the side held.
+    w.view.own.heading_rad += 2.0 * (kPi - std::abs(b)) * (b > 0.0 ? 1.0 : -1.0) + deg(0.5) * (b > 0.0 ? 1.0 : -1.0);
+    BehaviorData d2;
+    rule.process(w.view, w.other(), s, d2);
+    bool port2 = false, starboard2 = false;
+    for (const TurnRestriction& t : d2.turn_restrictions) {
+      port2 = port2 || t.no_port;
+      starboard2 = starboard2 || t.no_starboard;
+    }
+    CHECK(port2);
+    CHECK_FALSE(starboard2);
+  }
+  SECTION("over once the way back keeps d_cq, or she makes no more than steerage way") {
+    CHECK(fall_back_over(w.view, w.other(), cfg, true, f.speed_mps));
+    CHECK_FALSE(fall_back_over(w.view, w.other(), cfg, false, f.speed_mps));
+    CHECK(fall_back_over(w.view, w.other(), cfg, false, 6.4));  // at own's speed she does not draw ahead
+    w.view.others[0].speed_mps = steerage_speed_mps(w.view, cfg);
+    CHECK(fall_back_over(w.view, w.other(), cfg, false, f.speed_mps));
+  }
+  SECTION("not while own's turn away is still under way") {
+    w.view.own.turn_rate_radps = -0.05;  // half the rate of a 40 m craft
+    CHECK_FALSE(let_her_draw_ahead(w.view, w.other(), cfg, false));
+  }
+  SECTION("not with the goal on the other side: the way back turns away from her") {
+    w.goal(120.8 + 2000.0 * std::cos(-2.3083 - 0.5), -271.0 + 2000.0 * std::sin(-2.3083 - 0.5));
+    CHECK_FALSE(let_her_draw_ahead(w.view, w.other(), cfg, false));
+  }
+  SECTION("not for a slower ship: own draws clear by its speed (draw_clear)") {
+    w.view.others[0].speed_mps = 3.0;
+    CHECK_FALSE(let_her_draw_ahead(w.view, w.other(), cfg, false));
+  }
+}
+
+TEST_CASE("Rule 19, closed loop: the runaway: own falls back, lets her draw ahead and heads for its goal",
+          "[rule19][closed_loop]") {
+  // thesis-m2-12-rv from 50 s with the whole local planner and t1 alone:
+  // at main own ran on ahead of her on her course, 458-515 m ahead, for
+  // 440 s and ended 3954 m short of its goal.
+  const NavMesh mesh({rect(-2520, -4420, 2520, 4420)});
+  ClosedLoop<PotentialFieldCombiner> loop(mesh, {1677, 0});
+  thesis_fog(loop, {438.5, 81.6}, -2.22438, 5.93953, 40.0, 10.0);
+  TestShip s;
+  s.pos = {137.9, -252.0};
+  s.psi = -2.2757;
+  s.v = 6.4;
+  const TestShip end = loop.run(s, 4400);
+  const double to_goal = (Vec2(1677, 0) - end.pos).norm();
+  INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") psi " << end.psi << " v " << end.v << " to goal "
+               << to_goal << " min speed " << loop.min_speed_moving << " min centre d "
+               << loop.min_centre_distance);
+  CHECK(loop.min_centre_distance > 240.0);  // d_cpa_max kept: she passed clear
+  CHECK(loop.min_speed_moving < 5.9);       // slowed below her speed: she drew ahead
+  CHECK(to_goal < 1000.0);                  // on its way (1677 m at the start of the sweep case)
+  CHECK_FALSE(loop.nan);
+}
+
+TEST_CASE("Rule 19: with no first manoeuvre clear of every ship not in sight, a reduction keeping them all at "
+          "d_cpa_max is made and the ship that decided it named", "[rule19]") {
+  const Rule19Config cfg;
+  SECTION("thesis-m3-07-rv at its start: holding course slowed keeps every ship at d_cpa_max") {
+    // Own 40 m at 6.4 m/s east, goal 2276 m ahead; t2 (40 m, 3.66 m/s) on
+    // the starboard bow crossing slowly towards port, t1 (15 m yacht,
+    // 9.29 m/s) from the starboard quarter heading north, t3 (15 m yacht,
+    // 7.21 m/s) from the port bow heading south.
+    TestWorld w(ship("own", 0, 0, 0.0, 6.4), {ship("t2", 554.3, -272.1, 0.426348, 3.6648)});
+    thesis_fog_world(w, 2276.0);
+    w.view.others.push_back(ship("t1", 406.3, -585.5, 1.5822, 9.29104));
+    w.view.others.push_back(ship("t3", 827.2, 754.1, -1.78261, 7.21024));
+    w.view.others[1].length_m = w.view.others[2].length_m = 15.0;
+    const Rule19FirstManoeuvre m = choose_first_manoeuvre(w.view, w.other(), cfg);
+    INFO("speed " << m.back_speed_s << " + " << m.arrival_speed_s << " s at " << m.speed_mps << " m/s, turn "
+                  << m.back_turn_s << " + " << m.arrival_turn_s << " s, leg " << m.leg_rad << ", worst "
+                  << m.worst_ratio << " (" << m.worst_ship << ")");
+    REQUIRE(m.fallback);
+    REQUIRE(m.by_speed);
+    CHECK(std::isfinite(m.back_speed_s));
+    CHECK(m.speed_mps < 6.4);
+    CHECK(m.worst_ratio >= 1.0);
+    CHECK((m.worst_ship == "t1" || m.worst_ship == "t2" || m.worst_ship == "t3"));
+    const std::string note = first_manoeuvre_note(m, "t2", 0.0);
+    CHECK(note.find("first manoeuvre for t2: hold course at") != std::string::npos);
+    CHECK(note.find("decided by " + m.worst_ship) != std::string::npos);
+    SECTION("in sight the others do not count: no fallback") {
+      w.view.environment.sight_ratio = 1.0;
+      CHECK_FALSE(choose_first_manoeuvre(w.view, w.other(), cfg).fallback);
+    }
+  }
+  SECTION("thesis-m3-04-rv at its start: no reduction keeps them all at d_cpa_max, nothing is chosen") {
+    // Own as above, goal 2793 m ahead; t1 (15 m sailing, 8.81 m/s) 917 m
+    // off on the port bow crossing towards starboard, t2 and t3 (40 m) from
+    // the port bow and beam crossing too. Steerage way is predicted to
+    // come within 0.55 d_cpa_max of t1, a 90 deg leg kept 1.4 d_cpa_max but
+    // held own 1.4 km off its track: the field answers, as before.
+    TestWorld w(ship("own", 0, 0, 0.0, 6.4), {ship("t1", 854.0, 334.5, -2.55956, 8.81185)});
+    thesis_fog_world(w, 2793.0);
+    w.view.others[0].length_m = 15.0;
+    w.view.others.push_back(ship("t2", 469.0, 689.0, -0.837544, 5.3035));
+    w.view.others.push_back(ship("t3", -419.8, 763.1, -0.363717, 8.40757));
+    const Rule19FirstManoeuvre m = choose_first_manoeuvre(w.view, w.other(), cfg);
+    CHECK_FALSE(m.fallback);
+    CHECK_FALSE(m.by_speed);
+    CHECK(std::isinf(m.back_speed_s));
+    CHECK_FALSE(std::isfinite(m.leg_rad));
+    CHECK(first_manoeuvre_note(m, "t1", 0.0).empty());
+    const Rule19RestrictedVisibility rule(cfg);
+    std::optional<Situation> sit = rule.start(w.view, w.other());
+    REQUIRE(sit);
+    BehaviorData d;
+    rule.process(w.view, w.other(), *sit, d);
+    CHECK(sit->note.empty());
+    CHECK(std::isinf(d.v_upper_mps));
   }
 }

@@ -353,3 +353,128 @@ TEST_CASE("Past and clear: a stand-on ship's CPA achieved fades as the range ope
     CHECK(clear_at(o, h).first);
   }
 }
+
+TEST_CASE("Past and clear: a stand-on ship slowed by its action speeds up on the way back", "[tracker]") {
+  // deep_sea-b045-c330-k0.5-power at 2600 s (250 m ship, 7.5 m/s, omega
+  // 0.00857 rad/s, a_max 0.008 m/s^2): the 17(a)(ii) leg, 40 deg to
+  // starboard at 3.8 m/s, let t1 (5.5 m/s, heading -30 deg) cross ahead
+  // from port; the goal lies to the east-north-east, beyond her track. At
+  // its slow speed the way back passes her ahead at about her CPA achieved
+  // (2025 m); speeding up to 7.5 m/s (460 s at a_max) it crosses her bow
+  // at about 1 km.
+  Situation s;
+  s.rule = "rule15";
+  s.role = Role::stand_on;
+  s.min_range_m = 2025.0;
+  const auto own_at = [](double v) {
+    return ship("own", 18446.0, -1080.0, -37.7 * kPi / 180.0, v, VesselType::power_driven, 250.0, 40.0);
+  };
+  const ShipSnapshot her = ship("t1", 20229.0, 546.0, -kPi / 6.0, 5.49, VesselType::power_driven, 250.0, 40.0);
+  const auto clear = [&](double own_v, double v_max) {
+    TestWorld w(own_at(own_v), {her});
+    w.own_class.omega_max_radps = 0.00857143;
+    w.own_class.a_max_mps2 = 0.008;
+    w.own_class.v_max_mps = v_max;
+    w.goal(29298.0, 0.0);
+    const SituationConfig cfg;
+    REQUIRE_FALSE(is_approaching(w.view.own, w.other()));
+    return past_and_clear(w.view, w.other(), s, cfg);
+  };
+  SECTION("at its cruise speed already (v_max 3.84 m/s): past and clear") { CHECK(clear(3.84, 3.84)); }
+  SECTION("slowed to 3.84 of 7.5 m/s: not yet, the way back at speed would cross her bow") {
+    CHECK_FALSE(clear(3.84, 7.5));
+  }
+}
+
+TEST_CASE("Left behind: a stand-on ship's way back must not close on her again", "[tracker]") {
+  // deep_sea-m3-01 at 1388 s (250 m ships, omega 0.00857 rad/s): own,
+  // stand-on for t1 crossing from port, gave way to t3 (rule 2(b)) and is
+  // 1.2 km ahead of t1, 2.5 km off; she heads south across own's wake. The
+  // way back to the goal (7 deg to port) brings her to ~2530 m.
+  const ShipSnapshot own = ship("own", 8507.9, -4582.7, 0.0, 7.5, VesselType::power_driven, 250.0, 40.0);
+  const ShipSnapshot her = ship("t1", 7273.4, -2319.7, -1.40544, 4.84324, VesselType::power_driven, 250.0, 40.0);
+  TestWorld w(own, {her});
+  w.own_class.omega_max_radps = 0.00857143;
+  w.own_class.a_max_mps2 = 0.008;
+  w.own_class.v_max_mps = 7.5;
+  w.goal(23109.0, 0.0);
+  const SituationConfig cfg;
+  REQUIRE(left_behind(w.view, w.other(), cfg.d_ofs_m(w.view.own, w.other())));
+  REQUIRE(no_new_risk_back(w.view, w.other(), cfg));
+  const double range = (her.position_m - own.position_m).norm();
+  const Vec2 v_back = *reaim_velocity(w.view, cfg);
+  CHECK(closest_on_turn_to_m(w.view, v_back, w.other()) < range - 10.0);
+  Situation s;
+  s.rule = "rule15";
+  s.min_range_m = range;
+  SECTION("stand-on: not ended") {
+    s.role = Role::stand_on;
+    CHECK_FALSE(left_behind_end(w.view, w.other(), s, cfg));
+  }
+  SECTION("give-way: ended as before") {
+    s.role = Role::give_way;
+    CHECK(left_behind_end(w.view, w.other(), s, cfg));
+  }
+}
+
+TEST_CASE("Way back: the turn to the target may close on her where both courses do not", "[tracker]") {
+  // deep_sea-b105-c330-k1.5-power at 2722 s: own on its base course (east)
+  // at t1's CPA (2487 m), t1 (10.2 m/s, heading -30 deg) crossing ahead
+  // from port; the goal is 39 deg to port. Neither the base course nor the
+  // course to the goal closes on her, but the headings between do.
+  const ShipSnapshot own = ship("own", 18695.9, -4030.6, 0.0, 7.5, VesselType::power_driven, 250.0, 40.0);
+  const ShipSnapshot her = ship("t1", 21096.3, -3378.8, -kPi / 6.0, 10.2452, VesselType::power_driven, 250.0, 40.0);
+  TestWorld w(own, {her});
+  w.own_class.omega_max_radps = 0.00857143;
+  w.own_class.v_max_mps = 7.5;
+  w.goal(23606.0, 0.0);
+  const SituationConfig cfg;
+  const Vec2 v_base = heading_vector(0.0) * 7.5;
+  const Vec2 v_goal = *reaim_velocity(w.view, cfg);
+  const Vec2 v_mid = heading_vector(0.2) * 7.5;
+  CHECK(range_rate_mps(own.position_m, v_base, her.position_m, her.velocity_mps()) > -0.05);
+  CHECK(range_rate_mps(own.position_m, v_goal, her.position_m, her.velocity_mps()) > 0.0);
+  CHECK(range_rate_mps(own.position_m, v_mid, her.position_m, her.velocity_mps()) < 0.0);
+  const double range = (her.position_m - own.position_m).norm();
+  CHECK(closest_on_turn_to_m(w.view, v_goal, w.other()) < range - 0.1);  // 0.6 m: a flat CPA
+}
+
+TEST_CASE("Tracker: a rule's note on its situation (rule 19's first manoeuvre) is reported once as a decision",
+          "[tracker][rule19]") {
+  // thesis-m3-07-rv at its start (rule19_restricted_visibility_test.cpp):
+  // in fog no first manoeuvre for t2 keeps d_cq from all three ships, and
+  // holding course slowed keeps each at d_cpa_max; the event names the ship
+  // that decided it.
+  SituationTracker tr;
+  TestWorld w(ship("own", 0, 0, 0.0, 6.4), {ship("t2", 554.3, -272.1, 0.426348, 3.6648),
+                                            ship("t1", 406.3, -585.5, 1.5822, 9.29104),
+                                            ship("t3", 827.2, 754.1, -1.78261, 7.21024)});
+  w.own_class.length_m = 40.0;
+  w.own_class.v_max_mps = 10.0;
+  w.own_class.a_max_mps2 = 0.5;
+  w.own_class.a_min_mps2 = -1.0;
+  w.own_class.omega_max_radps = 0.1;
+  w.view.own.length_m = w.view.others[0].length_m = 40.0;
+  w.view.others[1].length_m = w.view.others[2].length_m = 15.0;
+  w.view.environment.sight_ratio = 0.4;
+  w.goal(2276.0, 0.0);
+  BehaviorData d;
+  tr.process(w.view, d);
+  const std::vector<SituationEvent> ev = tr.take_events();
+  int notes = 0;
+  for (const SituationEvent& e : ev) {
+    if (e.kind != SituationEvent::Kind::decision || e.rule != "rule19") continue;
+    ++notes;
+    INFO(e.text);
+    CHECK(e.text.find("rule19 first manoeuvre for " + e.other_ship) == 0);
+    if (e.other_ship == "t2") CHECK(e.text.find("decided by t") != std::string::npos);
+  }
+  CHECK(notes >= 1);
+  SECTION("the same note is not reported again") {
+    BehaviorData d2;
+    w.view.t_s = 0.1;
+    tr.process(w.view, d2);
+    for (const SituationEvent& e : tr.take_events())
+      CHECK_FALSE((e.kind == SituationEvent::Kind::decision && e.rule == "rule19"));
+  }
+}
