@@ -225,7 +225,10 @@ bool on_way_back(const WorldView& world, const ShipSnapshot& other, const Rule19
     st.way_back_limit_m = std::numeric_limits<double>::quiet_NaN();
   if (!std::isfinite(st.way_back_limit_m)) {
     const double d_cq = cfg.close_quarters_m(world, other);
-    const double limit = std::isfinite(achieved_m) ? std::max(d_cq, achieved_m) : d_cq;
+    // The closest approach made, up to the situation's end distance (see
+    // leg_way_back_limit_m()).
+    const double limit =
+        std::isfinite(achieved_m) ? std::max(d_cq, std::min(achieved_m, cfg.way_back_clear_m(world, other))) : d_cq;
     if (past && way_back_keeps(world, other, cfg.situation, limit))
       st.way_back_limit_m = limit;
   }
@@ -311,10 +314,21 @@ bool crosses_her_track(const Vec2& p_m, const Vec2& target_m, const Vec2& q_m, c
 // own back towards her on her quarter and made the second approach the
 // closest (thesis-b015-c270-k0.5-power-rv: 572 m, then 496 m; b075-c300:
 // 754 m, then 523 m astern of her).
+// The closest approach made counts only up to clear_m, the situation's end
+// distance (Rule19Config::way_back_clear_m: end_clear_ratio x d_cq): 19(d)
+// asks a vessel to avoid close quarters, and a way back that passes her at
+// the distance at which rule 19 holds her past and clear is no close-quarters
+// situation developing, ahead of her or astern, whatever range own's first
+// alteration happened to open. Held to a closest approach far beyond it,
+// own ran on its leg long after she was past (thesis-b015-c300-k0.5-power-rv:
+// 45 deg to starboard for 318 s, back 244 s after passing her at 638 m,
+// d_cq 400 m; b075-c300-k1.5-restricted-rv: the 754 m "made" in the first
+// 15 s, the range before own's 90 deg turn had taken effect, held own on
+// the leg for 150 s).
 double leg_way_back_limit_m(const Vec2& p_m, const Vec2& target_m, const Vec2& q_m, const Vec2& u_mps,
-                            double reach_m, double achieved_m, bool overtaking) {
+                            double reach_m, double achieved_m, double clear_m, bool overtaking) {
   if (!std::isfinite(achieved_m) || (overtaking && !crosses_her_track(p_m, target_m, q_m, u_mps))) return reach_m;
-  return std::max(reach_m, achieved_m);
+  return std::max(reach_m, std::min(achieved_m, clear_m));
 }
 
 // The way back of a starboard leg may start (the prediction's test, the
@@ -415,6 +429,10 @@ double Rule19Config::field_reach_m(const WorldView& world, const ShipSnapshot& o
   return close_quarters_m(world, other) + 0.5 * situation.give_way_line_factor * other.length_m;
 }
 
+double Rule19Config::way_back_clear_m(const WorldView& world, const ShipSnapshot& other) const {
+  return situation.end_clear_ratio * close_quarters_m(world, other);
+}
+
 bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
                         double cruise_mps) {
   const std::optional<Vec2> target = next_target(world);
@@ -441,7 +459,8 @@ bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19
   const Vec2 u = other.velocity_mps();
   const double reach = cfg.field_reach_m(world, other);
   if (leg_may_turn_back(p, world.own.heading_rad, cruise_mps, *target, other.position_m, u, cfg,
-                        leg_way_back_limit_m(p, *target, other.position_m, u, reach, achieved_m, overtaking)))
+                        leg_way_back_limit_m(p, *target, other.position_m, u, reach, achieved_m,
+                                             cfg.way_back_clear_m(world, other), overtaking)))
     return true;
   const Cpa c = compute_cpa(p, heading_vector(leg_rad) * cruise_mps, other.position_m, u);
   return c.t_cpa_s > 0.0 && c.d_cpa_m < cfg.close_quarters_m(world, other);
@@ -500,6 +519,15 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   // the starboard beam.
   const double away = from_starboard_quarter ? 1.0 : -1.0;
   const double d_cq = cfg.field_reach_m(world, other);
+  // The legs' way back keeps the closest approach made on them in full
+  // here, not only up to way_back_clear_m() as the leg carried out does
+  // (leg_may_end()): the choice between a speed reduction and a leg stays
+  // as measured in rounds four to seven (with the cap, three thesis
+  // restricted-visibility cases that let a slow ship cross ahead by
+  // slowing to 2 m/s chose a 90 deg leg instead, and three first-manoeuvre
+  // unit tests, deep_sea-m3-06-rv's among them, chose otherwise). The leg
+  // chosen then ends no later than predicted.
+  const double clear_m = std::numeric_limits<double>::infinity();
   const double dt = cfg.avoid_alteration_rad / omega / std::max(1, cfg.first_sim_steps);
   const double dist0 = (*target - world.own.position_m).norm();
   // The other ships not in sight, outside their own reach now, each
@@ -620,7 +648,7 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
       if (!c.clear && thirds.empty()) break;
       achieved = std::min(achieved, range);
       if (!leg_may_turn_back(p, psi, v0, *target, q, u, cfg,
-                             leg_way_back_limit_m(p, *target, q, u, d_cq, achieved, overtakes)))
+                             leg_way_back_limit_m(p, *target, q, u, d_cq, achieved, clear_m, overtakes)))
         continue;
       c.back_s = t + dt;
       c.arrival_s = c.back_s + time_to_target_s(p, psi, v0, *target, v0, omega, a_acc);

@@ -201,6 +201,13 @@ struct Rule19Config {
   // manoeuvre's candidates keep this, so the plan they start is not pushed
   // off by the field when own passes near her bow or stern.
   double field_reach_m(const WorldView& world, const ShipSnapshot& other) const;
+  // [m] The most of the closest approach already made that a way back must
+  // keep (leg_may_end(), on_way_back()): the situation's end distance,
+  // situation.end_clear_ratio x d_cq, at which she is past and clear of
+  // close quarters (19(d) asks no more; the sweep's rule-19 passing
+  // distance). A closest approach made farther off, say by own's first
+  // alteration before she had come near, is no range a way back must keep.
+  double way_back_clear_m(const WorldView& world, const ShipSnapshot& other) const;
   // [m] d_cq in open water (inline: the sweep derives its rule-19
   // expectations from it). Size term: the hulls need room to turn clear of
   // each other; time term: the range within which an alteration of the
@@ -440,8 +447,9 @@ bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const
 // The first manoeuvre's starboard leg (heading leg_rad, at cruise_mps) is
 // over: the prediction's test for turning back holds now (straight for the
 // next target at cruise_mps keeps field_reach_m and the closest approach
-// already made, achieved_m: the closest approach stays behind own, the
-// turn back to port does not lead into a second, closer one; except for a
+// already made, achieved_m, up to way_back_clear_m(): the closest approach
+// stays behind own, the turn back to port does not lead into a second,
+// closer one inside the situation's end distance; except for a
 // ship own overtook at the situation's start (`overtaking`,
 // Rule19State::overtook) when that way does
 // not cross her track: passing her on the side own is on, as an
@@ -530,8 +538,9 @@ bool overtaking_over(const WorldView& world, const ShipSnapshot& other, const Ru
 // quarters (past_and_clear with d_cq: the range opening, at least d_cq, the
 // way back to the next target at own's turn rate keeps d_cq) and that way
 // back keeps the closest approach already made (achieved_m, the
-// situation's least range: the closest approach stays behind own, the turn
-// back, to port for a ship that passed on the port side, comes after it),
+// situation's least range, up to way_back_clear_m(): the closest approach
+// stays behind own, the turn back, to port for a ship that passed on the
+// port side, comes after it, or passes her past and clear of close quarters),
 // own turns back, and keeps turning while the predicted closest approach of
 // that way back stays at least the larger of the two at that moment
 // (st.way_back_limit_m). Not the

@@ -896,12 +896,13 @@ TEST_CASE("Rule 19: a first manoeuvre that turns is held on its leg until the pr
   REQUIRE(released > 0.0);
   CHECK(released == Approx(m.back_turn_s).margin(5.0));
   // Released, the straight way back to the goal keeps the closest approach
-  // already made: it stays behind own (no second, closer approach).
+  // already made, up to the situation's end distance: it stays behind own
+  // (no second, closer approach inside close quarters and its margin).
   ShipSnapshot back = s.w.view.own;
   const Vec2 to_goal = Vec2(1816.0, 0.0) - back.position_m;
   back.heading_rad = std::atan2(to_goal.y(), to_goal.x());
   const Cpa c = compute_cpa(back, s.w.other());
-  CHECK((c.t_cpa_s <= 0.0 || c.d_cpa_m >= achieved - 1.0));
+  CHECK((c.t_cpa_s <= 0.0 || c.d_cpa_m >= std::min(achieved, cfg.way_back_clear_m(s.w.view, s.w.other())) - 1.0));
 }
 
 TEST_CASE("Rule 19, closed loop: a starboard leg chosen first is sailed as predicted and own comes back after the "
@@ -1242,8 +1243,9 @@ TEST_CASE("Rule 19: the leg's way back keeps the closest approach made, d_cq onl
     INFO("reach " << reach);
     CHECK(reach < 485.0);
     CHECK(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 601.0, true));
-    // A ship own does not overtake: the first approach stays the closest.
-    CHECK_FALSE(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 601.0, false));
+    // A ship own does not overtake: the closest approach made is kept up to
+    // the situation's end distance (480 m), which 485 m keeps as well.
+    CHECK(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 601.0, false));
     // Not while the way back comes inside the reach (at 150 s: 454 m).
     TestWorld w150(ship("own", 688.1, -662.5, -deg(45.0), 6.4), {ship("t1", 1076.5, -50.0, deg(30.0), 2.34256)});
     thesis_fog_world(w150, 2257.0);
@@ -1251,16 +1253,57 @@ TEST_CASE("Rule 19: the leg's way back keeps the closest approach made, d_cq onl
   }
   // thesis-b015-c300-k0.5-power-rv at 220 s: the way back to the goal
   // crosses ahead of her (1.7 m/s, heading -60 deg), 494 m at its closest,
-  // less than the 638 m already made: the leg is held, overtaking or not
-  // (a second, closer approach across her track).
+  // less than the 638 m already made but more than the situation's end
+  // distance (end_clear_ratio x d_cq = 480 m), where rule 19 holds her past
+  // and clear: no close quarters develop, the leg may end, overtaking or
+  // not (before: held to 318 s, back 244 s after the closest approach).
   {
     TestWorld w(ship("own", 1005.0, -979.0, -deg(45.0), 6.4), {ship("t1", 964.0, -116.0, -deg(60.0), 1.71487)});
     thesis_fog_world(w, 2017.0);
-    CHECK_FALSE(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 638.0, true));
-    CHECK_FALSE(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 638.0, false));
+    INFO("end distance " << cfg.way_back_clear_m(w.view, w.other()));
+    CHECK(cfg.way_back_clear_m(w.view, w.other()) == Approx(480.0));
+    CHECK(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 638.0, true));
+    CHECK(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 638.0, false));
     // Without a closest approach to keep, the reach alone: it may end.
     CHECK(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, nan, false));
   }
+  // The same at 190 s: the way back would pass her at about 433 m, inside
+  // the end distance and the field's reach (460 m): the leg is held,
+  // whatever closest approach was made.
+  {
+    TestWorld w(ship("own", 870.0, -843.0, -deg(45.0), 6.4), {ship("t1", 939.3, -72.2, -deg(60.0), 1.71487)});
+    thesis_fog_world(w, 2017.0);
+    CHECK_FALSE(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 638.0, false));
+    CHECK_FALSE(leg_may_end(w.view, w.other(), cfg, -deg(45.0), 6.4, 470.0, false));
+  }
+}
+
+TEST_CASE("Rule 19: the way back keeps the closest approach made only up to the situation's end distance",
+          "[rule19]") {
+  // thesis-b075-c300-k1.5-restricted-rv at 100 s: own on its 90 deg leg
+  // south; she (9.6 m/s, heading -60 deg), fast from the port side, crossed
+  // astern of own and draws off to the south-east. The "closest approach
+  // made", 754 m, is the range at 15 s, before own's turn had taken effect.
+  // The way back to the goal crosses astern of her at about 520 m: past and
+  // clear of close quarters (d_cq 400 m, the end distance 480 m), so own
+  // turns back now, with 480 m the limit its way back keeps (before: 754 m,
+  // held on the leg to 150 s, the goal 16 s late).
+  const Rule19Config cfg;
+  TestWorld w(ship("own", 64.0, -603.0, -deg(90.0), 6.4), {ship("t1", 0.0, 0.0, -deg(60.0), 9.6)});
+  thesis_fog_world(w, 1777.0);
+  // She 865 m off on own's port quarter, as in the run.
+  w.view.others[0].position_m = w.view.own.position_m + 865.0 * heading_vector(-deg(90.0) + deg(135.5));
+  const double d_cq = cfg.close_quarters_m(w.view, w.other());
+  INFO("d_cq " << d_cq);
+  CHECK(d_cq == Approx(400.0));
+  CHECK(past_close_quarters(w.view, w.other(), cfg));
+  Rule19State st;
+  CHECK(on_way_back(w.view, w.other(), cfg, 754.0, true, st));
+  CHECK(st.way_back_limit_m == Approx(1.2 * d_cq));
+  // A closest approach made inside the end distance is kept.
+  Rule19State st2;
+  on_way_back(w.view, w.other(), cfg, 430.0, true, st2);
+  CHECK(st2.way_back_limit_m == Approx(430.0));
 }
 
 
