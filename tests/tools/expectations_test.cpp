@@ -348,6 +348,15 @@ TEST_CASE("no_port_turn with past_m: a later approach after she is past does not
     check_result_contains(log, "{kind: no_port_turn, other: other, past_m: 1100, clear_m: 500, reason: r}", false,
                           "at most 21.7° to port");
   }
+  SECTION("a closest approach beyond past_m (rule 19's: 748 m, past_m 500 m): past once the range opens from it") {
+    // The later approach (560 m) keeps clear_m 500 m: no close quarters
+    // developing, the turn for the goal comes after the encounter.
+    check_result_contains(log, "{kind: no_port_turn, other: other, past_m: 500, clear_m: 500, reason: r}", true,
+                          "at most 0.0° to port");
+    // It comes within clear_m 600 m: part of the encounter.
+    check_result_contains(log, "{kind: no_port_turn, other: other, past_m: 500, clear_m: 600, reason: r}", false,
+                          "at most 21.7° to port");
+  }
 }
 
 TEST_CASE("no_turn_towards: rule 19(d)(ii), no alteration towards a vessel abeam or abaft the beam",

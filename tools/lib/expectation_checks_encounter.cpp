@@ -188,7 +188,11 @@ namespace {
 // earlier minimum and never came below clear_m again. Rule 17 governs the
 // action taken while risk of collision exists; a ship past by past_m,
 // whose later approach keeps clear_m, meets own anew without that risk (own
-// heading for its goal astern of her once she is past).
+// heading for its goal astern of her once she is past). A closest approach
+// made beyond past_m (own's first alteration opened the range before she
+// came near) is past once the range opens from it at all: rule 19's turn
+// back that then passes her at clear_m, outside close quarters, is such a
+// new approach.
 size_t encounter_cpa_index(const std::vector<PairSample>& ps, size_t k0, double past_m, double clear_m) {
   const size_t kc = cpa_index(ps);
   if (!(past_m > 0.0)) return kc;
@@ -197,7 +201,7 @@ size_t encounter_cpa_index(const std::vector<PairSample>& ps, size_t k0, double 
   size_t k_past = ps.size();
   for (size_t k = k0; k < ps.size(); ++k) {
     if (range(k) < range(km)) km = k;
-    if (range(km) < past_m && range(k) >= past_m) {
+    if (range(k) >= past_m && range(k) > range(km)) {
       k_past = k;
       break;
     }

@@ -67,7 +67,8 @@ void add_encounter_kinds(KindTable& t) {
          false,
          "until the closest approach own's heading never goes more than max_deg to port of its heading at from_s "
          "(rule 17(c)); with past_m, the closest approach is the encounter's: once the range has opened to past_m "
-         "after it, a later approach that keeps clear_m is a new one, without risk of collision",
+         "after it (or opened at all from one beyond past_m), a later approach that keeps clear_m is a new one, "
+         "without risk of collision",
          {txt("other", true, kOtherRequired), num("max_deg", false, 5.0, "deg", "tolerated port excursion"),
           num("from_s", false, 0.0, "s", kFromS),
           num("past_m", false, 0.0, "m", "she is past once the range has opened to this after the closest approach "

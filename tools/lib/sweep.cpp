@@ -360,10 +360,18 @@ void add_expectations(SweepCase& c, const ScaleSpec& spec) {
                        "rule 17(c): no alteration to port for a vessel on own's port side (until she is past: the "
                        "range opened to " + f0(kStandOnPastPassingRatio) + " passing distances, a later approach "
                        "keeping the passing distance being without risk of collision)"));
-    if (r.role == SweepRole::rule19 && r.target_forward_of_beam && !r.own_overtaking && met_first)
-      out.push_back(ex("no_port_turn", t.name, {},
+    if (r.role == SweepRole::rule19 && r.target_forward_of_beam && !r.own_overtaking && met_first) {
+      // Until the encounter's closest approach: a later approach that keeps
+      // rule 19's passing distance (end_clear_ratio x d_cq, where the
+      // planner holds her past and clear) is no close-quarters situation
+      // developing, and 19(d) limits only the action that avoids one (own's
+      // turn back for its goal, across her track ahead or astern of her).
+      const std::string kept = f0(kept_passing_m(spec, t, th.v_mps));
+      out.push_back(ex("no_port_turn", t.name, {{"past_m", kept}, {"clear_m", kept}},
                        "rule 19(d)(i): no alteration to port for a vessel forward of the beam, other than one "
-                       "being overtaken"));
+                       "being overtaken (until she is past: a later approach keeping " + kept +
+                           " m, rule 19's end_clear_ratio x d_cq, develops no close quarters)"));
+    }
   }
   if (first_act && demands_starboard(first_act->role))
     out.push_back(ex("first_turn", "", {{"direction", "starboard"}},
