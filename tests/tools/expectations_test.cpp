@@ -439,6 +439,32 @@ TEST_CASE("early_action: the 20 deg alteration begins while t_cpa is still large
   }
 }
 
+TEST_CASE("returns_to_goal with past_m: the clock starts at the encounter's closest approach",
+          "[tools][expectations]") {
+  TempFile f("returns_after_past.lcmlog");
+  RunBuilder b;
+  b.duration_s = 300;
+  // no_port_turn's past_m geometry: closest approach 748 m at 36 s, own
+  // away to the south-south-west until 114 s, then straight for its goal,
+  // passing 560 m astern of her at 166 s.
+  const Vec2 turn = Vec2(360, 0) + 780.0 * heading_vector(-2.094);
+  const Vec2 goal = turn + 2000.0 * heading_vector(0.379);
+  b.ships = {own(legs(Vec2(0, 0), {{36, 0.0, 10}, {78, -2.094, 10}, {1e9, 0.379, 10}}), goal),
+             other(legs(Vec2(916, 861), {{1e9, -kPi / 2, 10}}))};
+  const RunLog log = b.write(f.path);
+  SECTION("without past_m: from the run's closest approach, the later one at 166 s") {
+    check_result_contains(log, "{kind: returns_to_goal, other: other, within_s: 60, reason: r}", true,
+                          "0.0 s after the closest approach (165.9 s)");
+  }
+  SECTION("with past_m: from the encounter's, 36 s; heading for the goal 78 s later") {
+    check_result_contains(log,
+                          "{kind: returns_to_goal, other: other, within_s: 60, past_m: 500, clear_m: 500, reason: r}",
+                          false, "closest approach (36.0 s)");
+    CHECK(check_one(log, "{kind: returns_to_goal, other: other, within_s: 90, past_m: 500, clear_m: 500, reason: r}")
+              .pass);
+  }
+}
+
 TEST_CASE("returns_to_goal: heading for the goal soon after the closest approach", "[tools][expectations]") {
   TempFile f("returns.lcmlog");
   RunBuilder b;

@@ -181,8 +181,6 @@ void check_stand_on(const Expectation& e, const Context& c, std::vector<Expectat
   out.push_back(r);
 }
 
-namespace {
-
 // The closest approach of the encounter that begins at k0: the run's
 // closest approach, unless the range first opened to past_m after an
 // earlier minimum and never came below clear_m again. Rule 17 governs the
@@ -211,8 +209,6 @@ size_t encounter_cpa_index(const std::vector<PairSample>& ps, size_t k0, double 
     if (range(k) < clear_m) return kc;
   return km;
 }
-
-}  // namespace
 
 void check_no_port_turn(const Expectation& e, const Context& c, std::vector<ExpectationResult>& out) {
   const std::string own = own_of(e, c), other = e.text("other");

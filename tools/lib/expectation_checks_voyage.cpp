@@ -25,8 +25,15 @@ void check_returns_to_goal(const Expectation& e, const Context& c, std::vector<E
                                       fmtg(e.number("within_s")) + " s of passing " + whom);
   const std::optional<Vec2> goal = goal_of(c, own);
   if (!goal) return out.push_back(no_data(r, "own has no goal"));
-  const std::optional<double> t_clear = last_cpa_time(c, own, others);
+  std::optional<double> t_clear = last_cpa_time(c, own, others);
   if (!t_clear) return out.push_back(no_data(r, "never in the world together"));
+  // With past_m, for one other ship: the encounter's closest approach (a
+  // later approach that keeps clear_m, own's way back passing her outside
+  // close quarters, does not restart the clock).
+  if (e.number("past_m") > 0.0 && !e.text("other").empty()) {
+    const auto ps = pair_series(c.log, own, e.text("other"));
+    if (!ps.empty()) t_clear = ps[encounter_cpa_index(ps, 0, e.number("past_m"), e.number("clear_m"))].a.t_s;
+  }
   const std::optional<double> t_goal = goal_time(c, own);
   const auto s = series(c.log, own);
   for (size_t k = first_at_or_after(s, *t_clear); k < s.size(); ++k) {

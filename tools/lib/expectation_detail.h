@@ -84,6 +84,11 @@ std::vector<PairSample> pair_series(const RunLog& log, const std::string& a, con
 double tcpa_s(const PairSample& s);
 // Index of the closest approach of the hull centres (the first on a tie).
 size_t cpa_index(const std::vector<PairSample>& ps);
+// The closest approach of the encounter that begins at k0: the run's
+// (cpa_index), unless the range first opened to past_m after an earlier
+// minimum (or opened at all from one beyond past_m) and never came below
+// clear_m again; then that earlier minimum (no_port_turn, returns_to_goal).
+size_t encounter_cpa_index(const std::vector<PairSample>& ps, size_t k0, double past_m, double clear_m);
 // > 0: `p` lies to port of a ship at `from` heading `heading`.
 double side_of(const Vec2& from, double heading, const Vec2& p);
 // The first sample (pair sample) at or after t [s], or size() when none.

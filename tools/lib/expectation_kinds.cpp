@@ -113,8 +113,12 @@ void add_voyage_kinds(KindTable& t) {
          "its goal within max_deg, or has reached it (rule 8(d), back to track once past and clear)",
          {txt("other", false, "other ship; unset: after the last closest approach of all"),
           num("within_s", true, 0.0, "s", "time allowed after the closest approach"),
-          num("max_deg", false, 10.0, "deg", "heading within this of the bearing to the goal")}},
-        {kAny, kNonNegative, kDegrees});
+          num("max_deg", false, 10.0, "deg", "heading within this of the bearing to the goal"),
+          num("past_m", false, 0.0, "m", "with other: the closest approach is the encounter's, as no_port_turn's "
+                                          "past_m (0: the run's closest approach)"),
+          num("clear_m", false, 0.0, "m", "with past_m: a later approach that keeps at least this range does not "
+                                           "extend the encounter")}},
+        {kAny, kNonNegative, kDegrees, kNonNegative, kNonNegative});
   t.add({"no_astern",
          false,
          "own's speed through the water never goes below -tolerance_mps (no going astern, rule 8)",

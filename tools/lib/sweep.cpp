@@ -392,7 +392,15 @@ void add_expectations(SweepCase& c, const ScaleSpec& spec) {
     for (const SweepTarget& t : c.targets)
       if (own_acts(t.role)) passing_m = std::max(passing_m, kept_passing_m(spec, t, th.v_mps));
     const double within = 3.0 * th.turn_time_s + passing_m / th.v_mps;
-    out.push_back(ex("returns_to_goal", multi ? "" : c.targets.front().name, {{"within_s", f0(within)}},
+    // One ship in restricted visibility: from the encounter's closest
+    // approach, as no_port_turn's (a way back that passes her again at rule
+    // 19's passing distance does not restart the clock).
+    std::vector<std::pair<std::string, std::string>> fields{{"within_s", f0(within)}};
+    if (!multi && c.targets.front().role.role == SweepRole::rule19) {
+      fields.push_back({"past_m", f0(passing_m)});
+      fields.push_back({"clear_m", f0(passing_m)});
+    }
+    out.push_back(ex("returns_to_goal", multi ? "" : c.targets.front().name, fields,
                      "rule 8(d): back on passage once past and clear (three turning times plus a passing "
                      "distance's run, " + f0(passing_m) + " m" +
                          (passing_m > th.passing_m ? ": rule 19's end_clear_ratio x d_cq" : "") + ")"));
