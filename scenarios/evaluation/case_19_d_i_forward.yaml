@@ -46,8 +46,10 @@ run:
 expectations:
   - {kind: expected_path, points: [[-400, 0], [-250, -60], [0, -250], [250, -150], [400, 0]]}
   - {kind: no_collision, reason: "rule 19(d): avoiding action must avoid collision"}
-  - {kind: no_port_turn, other: other, max_deg: 5,
-     reason: "rule 19(d)(i): no alteration to port for a vessel forward of the beam (she is 30° on the port bow)"}
+  - {kind: no_port_turn, other: other, max_deg: 5, past_m: 360, clear_m: 360,
+     reason: "rule 19(d)(i): no alteration to port for a vessel forward of the beam (she is 30° on the port bow),
+       until she is past: a later approach that keeps rule 19's end distance (end_clear_ratio x d_cq = 1.2 x
+       300 m) develops no close quarters"}
   - {kind: first_turn, direction: starboard, min_deg: 20,
      reason: "rule 19(d), 8(b): a substantial alteration, and to starboard, since port is barred"}
   - {kind: early_action, other: other, min_change_deg: 20, min_tcpa_s: 45,
