@@ -369,9 +369,11 @@ Rule19FallBack choose_fall_back(const WorldView& world, const ShipSnapshot& othe
   const int n_turn = std::max(1, cfg.first_turn_steps);
   const int n_speed = std::max(1, cfg.first_speed_steps);
   double best_cost = std::numeric_limits<double>::infinity();
+  bool any = false;
   for (int j = 0; j <= n_turn; ++j) {
     const double psi_f = psi0 + away * cfg.avoid_alteration_rad * j / n_turn;
-    for (int k = 0; k < n_speed; ++k) {
+    // k = n_speed, on own's heading only: holding course and speed.
+    for (int k = 0; k < n_speed || (j == 0 && k == n_speed); ++k) {
       const double v_s = v_steer + (v0 - v_steer) * k / n_speed;
       Vec2 p = world.own.position_m;
       Vec2 q = other.position_m;
@@ -397,9 +399,11 @@ Rule19FallBack choose_fall_back(const WorldView& world, const ShipSnapshot& othe
       if (!std::isfinite(back)) continue;
       const double kept = std::min(achieved, keep_m);
       const double cost = back + arrival;
-      if (!std::isfinite(best.heading_rad) || kept > best.min_range_m + tol::kDistanceFloor_m ||
+      if (!any || kept > best.min_range_m + tol::kDistanceFloor_m ||
           (kept > best.min_range_m - tol::kDistanceFloor_m && cost < best_cost)) {
-        best.heading_rad = normalize_angle(psi_f);
+        any = true;
+        best.hold_on = k == n_speed;
+        best.heading_rad = best.hold_on ? std::numeric_limits<double>::quiet_NaN() : normalize_angle(psi_f);
         best.speed_mps = v_s;
         best.min_range_m = kept;
         best.back_s = back;
@@ -690,6 +694,25 @@ std::string first_manoeuvre_note(const Rule19FirstManoeuvre& m, const std::strin
   return os.str();
 }
 
+std::string fall_back_note(const Rule19FallBack& f, const std::string& her, double heading_rad) {
+  if (f.hold_on) return "hold course and speed for " + her + ": she passes clear of own sooner than by a fall back";
+  if (!std::isfinite(f.heading_rad)) return "";
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(0);
+  const double alt = normalize_angle(f.heading_rad - heading_rad);
+  os << "fall back for " << her << " so she draws ahead: ";
+  if (std::abs(alt) > tol::kTurnDone_rad)
+    os << std::abs(alt) * 180.0 / kPi << " deg to " << (alt < 0.0 ? "starboard" : "port") << " at ";
+  else
+    os << "hold course at ";
+  os.precision(1);
+  os << f.speed_mps << " m/s";
+  os.precision(0);
+  os << ", predicted " << f.min_range_m << " m at the closest, the way back free in " << f.back_s << " s";
+  return os.str();
+}
+
 bool Rule19RestrictedVisibility::in_sight(const WorldView& world, const ShipSnapshot& other,
                                           bool was_in_sight) const {
   return helmsman::in_sight(world, other, cfg_, was_in_sight);
@@ -783,6 +806,8 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   } else if (!state.fall_back && !back && state.chosen && !std::isfinite(state.leg_rad) &&
              let_her_draw_ahead(world, other, cfg_, past)) {
     const Rule19FallBack f = choose_fall_back(world, other, cfg_);
+    const std::string note = fall_back_note(f, other.name, world.own.heading_rad);
+    if (!note.empty()) s.note = note;
     if (std::isfinite(f.heading_rad)) {
       state.fall_back = true;
       state.fall_back_rad = f.heading_rad;

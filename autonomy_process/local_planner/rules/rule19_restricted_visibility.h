@@ -86,7 +86,8 @@
 //    of draw_clear()'s comparison): own falls back (choose_fall_back(): a
 //    predicted heading away from her and a reduced speed, held as a course
 //    line and an upper speed limit) so she draws ahead, until the way back
-//    astern of her is free (fall_back_over());
+//    astern of her is free (fall_back_over()); no fall back when holding
+//    course and speed clears her as soon (Rule19FallBack::hold_on);
 //  - the first manoeuvre (choose_first_manoeuvre(), situation's first
 //    cycle, a ship on the port side crossing towards starboard): a speed
 //    reduction that wins is an upper speed limit until resuming keeps d_cq;
@@ -310,15 +311,21 @@ bool let_her_draw_ahead(const WorldView& world, const ShipSnapshot& other, const
 // approach made on the way (her drawn ahead, the range opening). Candidates:
 // headings own's + away x avoid_alteration_rad x j / first_turn_steps (j =
 // 0..first_turn_steps) times speeds steerage way + (v0 - steerage) x k /
-// first_speed_steps (k = 0..first_speed_steps - 1). The one with the
-// largest closest approach (up to field_reach_m: beyond it all are alike)
-// wins, then the soonest back + arrival (as choose_first_manoeuvre()).
+// first_speed_steps (k = 0..first_speed_steps - 1), and holding course and
+// speed (hold_on). The one with the largest closest approach (up to
+// field_reach_m: beyond it all are alike) wins, then the soonest back +
+// arrival (as choose_first_manoeuvre()). When holding on wins, no fall back
+// is made (heading NaN, hold_on): she passes clear as soon by own's keeping
+// on, and slowing would only let her run up closer (coastal-m2-08-rv: held
+// on, she passed 625 m off and the way back was free after 217 s; slowed
+// to 3.18 m/s, 580 m, d_cq 600 m, and own reached its goal 273 s later).
 struct Rule19FallBack {
   double heading_rad = std::numeric_limits<double>::quiet_NaN();  // NaN: none predicted
   double speed_mps = 0.0;
   double min_range_m = 0.0;  // [m] predicted closest approach
   double back_s = 0.0;       // [s] predicted time the way back is free
   double side = 0.0;         // +1: she (and the way back) to port of own, -1: to starboard
+  bool hold_on = false;      // holding course and speed is the best: no fall back (heading NaN)
 };
 Rule19FallBack choose_fall_back(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 
@@ -430,6 +437,9 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
 // note; empty when none was): what it is, and for the fallback the ship
 // that decided it and how close it comes. heading_rad: own's heading then.
 std::string first_manoeuvre_note(const Rule19FirstManoeuvre& m, const std::string& her, double heading_rad);
+// The situation's note of a fall back decided (choose_fall_back()): its
+// alteration and speed, or holding on; "" for none predicted.
+std::string fall_back_note(const Rule19FallBack& f, const std::string& her, double heading_rad);
 // Own, back at `cruise_mps` on the course to its next target, or on its
 // present heading as far, keeps d_cq (field_reach_m) from `other` (both
 // holding course and speed): a speed reduction may end. True without a

@@ -1345,6 +1345,53 @@ TEST_CASE("Rule 19: own ahead of a ship on its quarter on about her course and s
   }
 }
 
+TEST_CASE("Rule 19: a ship coming up from astern that passes clear while own holds on: no fall back",
+          "[rule19]") {
+  const Rule19RestrictedVisibility rule;
+  const Rule19Config& cfg = rule.config();
+  // The sweep's coastal-m2-08-rv at 450 s (main 94d222c: 446.6 s): own (90 m
+  // coaster, 3.84 m/s) heading about south after its 60 deg leg; "t1" (30 m
+  // sailing, 4.11 m/s) 625 m off nearly dead astern on a course 20 deg to
+  // starboard of own's, drawing past on own's starboard side; the goal
+  // (4599, 0) to port, so the way back crosses her bow. At main own slowed
+  // to 3.18 m/s: she passed at 580 m (d_cq 600 m), and own was 273 s late.
+  // Held on, she passes at 625 m and the way back is free sooner.
+  TestWorld w(ship("own", 947.54, -1339.77, -1.52053, 3.84, VesselType::power_driven, 90, 15),
+              {ship("t1", 916.38, -715.45, -1.8925, 4.1096, VesselType::sailing, 30, 7)});
+  fog_world(w, 90.0, 6.0, 0.03, -0.045, 0.0222222, 30.0, 4599.0);
+  const bool past = past_close_quarters(w.view, w.other(), cfg);
+  REQUIRE(let_her_draw_ahead(w.view, w.other(), cfg, past));  // the runaway's test holds
+  const Rule19FallBack f = choose_fall_back(w.view, w.other(), cfg);
+  CHECK(f.hold_on);
+  CHECK_FALSE(std::isfinite(f.heading_rad));
+  CHECK(f.min_range_m >= cfg.situation.d_cpa_max_m(w.view, w.other()) - 1e-6);
+  CHECK(fall_back_note(f, "t1", w.view.own.heading_rad).find("hold course and speed for t1") == 0);
+
+  // process(): no speed limit and no fall back course line; own holds on.
+  std::optional<Situation> s0 = rule.start(w.view, w.other());
+  Situation s = s0 ? *s0 : give_way_situation();
+  mutable_rule_state<Rule19State>(s).chosen = true;  // its first manoeuvre (the leg) is over
+  BehaviorData d;
+  rule.process(w.view, w.other(), s, d);
+  CHECK_FALSE(rule_state<Rule19State>(s)->fall_back);
+  CHECK(std::isinf(d.v_upper_mps));
+  CHECK(s.note.find("hold course and speed for t1") == 0);
+
+  SECTION("a ship that holding on would keep beside own: the fall back is made") {
+    // As coastal-m2-12-rv at 1195.9 s: "t2" (90 m, not under command,
+    // 2.84 m/s) 910 m off on the port quarter on about own's course, a
+    // little slower; held on, the way back is free only after some 1400 s,
+    // turned away and slowed after 170 s.
+    TestWorld b(ship("own", 3031.1, -1550.2, -1.22138, 3.1764, VesselType::power_driven, 90, 15),
+                {ship("t2", 3730.6, -971.0, -1.0627, 2.83697, VesselType::not_under_command, 90, 15)});
+    fog_world(b, 90.0, 6.0, 0.03, -0.045, 0.0222222, 90.0, 5735.0);
+    REQUIRE(let_her_draw_ahead(b.view, b.other(), cfg, past_close_quarters(b.view, b.other(), cfg)));
+    const Rule19FallBack g = choose_fall_back(b.view, b.other(), cfg);
+    CHECK_FALSE(g.hold_on);
+    CHECK(std::isfinite(g.heading_rad));
+  }
+}
+
 TEST_CASE("Rule 19, closed loop: the runaway: own falls back, lets her draw ahead and heads for its goal",
           "[rule19][closed_loop]") {
   // thesis-m2-12-rv from 50 s with the whole local planner and t1 alone:
