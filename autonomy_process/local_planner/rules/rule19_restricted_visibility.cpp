@@ -788,8 +788,19 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   // it): her bearing's sign flips from cycle to cycle, and with it the side
   // (ii) forbids; a turn either way is as much towards her. The side is
   // held from the fall back's start: hers, the side of own's way back.
+  // Held too while own turns away onto the fall back's heading: that turn
+  // itself swings her bearing from about dead astern onto the quarter on
+  // the side own turns to, where (ii), read on the bearing, forbade the rest
+  // of the turn as one towards her. Own then came round only as fast as her
+  // bearing drew aft (thesis-m2-12-rv: about 0.5 deg/s of omega_max's 5.7,
+  // 54 deg of the 90 deg turn when the fall back timed out). The turn, off
+  // her track and chosen to keep her at the predicted closest approach
+  // (choose_fall_back()), is one manoeuvre away from her.
+  const bool turning_away =
+      state.fall_back && normalize_angle(state.fall_back_rad - world.own.heading_rad) * state.fall_back_side <
+                             -tol::kTurnDone_rad;
   if (state.fall_back && !clear && !back &&
-      std::abs(relative_bearing_rad(world.own, other)) > kPi - cfg_.abeam_sector_rad) {
+      (turning_away || std::abs(relative_bearing_rad(world.own, other)) > kPi - cfg_.abeam_sector_rad)) {
     t.no_port = t.no_port && state.fall_back_side > 0.0;
     t.no_starboard = t.no_starboard && state.fall_back_side < 0.0;
     (state.fall_back_side > 0.0 ? t.no_port : t.no_starboard) = true;

@@ -86,8 +86,11 @@
 //    of draw_clear()'s comparison): own falls back (choose_fall_back(): a
 //    predicted heading away from her and a reduced speed, held as a course
 //    line and an upper speed limit) so she draws ahead, until the way back
-//    astern of her is free (fall_back_over()); no fall back when holding
-//    course and speed clears her as soon (Rule19FallBack::hold_on);
+//    astern of her is free (fall_back_over()); (ii) is held on her side
+//    from the fall back's start while she is about dead astern or own is
+//    still turning onto the fall back's heading (the turn swings her
+//    bearing onto the quarter on the side own turns to); no fall back when
+//    holding course and speed clears her as soon (Rule19FallBack::hold_on);
 //  - the first manoeuvre (choose_first_manoeuvre(), situation's first
 //    cycle, a ship on the port side crossing towards starboard): a speed
 //    reduction that wins is an upper speed limit until resuming keeps d_cq;

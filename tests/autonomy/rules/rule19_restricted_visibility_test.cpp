@@ -1324,6 +1324,43 @@ TEST_CASE("Rule 19: own ahead of a ship on its quarter on about her course and s
     CHECK(port2);
     CHECK_FALSE(starboard2);
   }
+  SECTION("process: the turn away onto the fall back's heading is free once her bearing leaves dead astern") {
+    // The turn to starboard itself swings her bearing from just to port of
+    // dead astern onto the starboard quarter; (ii) read on that bearing
+    // forbade the rest of the turn, and own came round at about 0.5 deg/s.
+    REQUIRE(normalize_angle(f.heading_rad - w.view.own.heading_rad) < -deg(60.0));
+    std::optional<Situation> s0 = rule.start(w.view, w.other());
+    Situation s = s0 ? *s0 : give_way_situation();
+    BehaviorData d0;
+    rule.process(w.view, w.other(), s, d0);
+    BehaviorData d1;
+    rule.process(w.view, w.other(), s, d1);
+    REQUIRE(rule_state<Rule19State>(s)->fall_back);
+    const auto turns = [&](double alteration_rad, bool& no_port, bool& no_starboard) {
+      const double psi0 = w.view.own.heading_rad;
+      w.view.own.heading_rad = psi0 + alteration_rad;
+      REQUIRE_FALSE(past_close_quarters(w.view, w.other(), cfg));
+      BehaviorData d;
+      rule.process(w.view, w.other(), s, d);
+      w.view.own.heading_rad = psi0;
+      REQUIRE(rule_state<Rule19State>(s)->fall_back);
+      no_port = no_starboard = false;
+      for (const TurnRestriction& r : d.turn_restrictions) {
+        no_port = no_port || r.no_port;
+        no_starboard = no_starboard || r.no_starboard;
+      }
+    };
+    bool no_port = false, no_starboard = false;
+    turns(-deg(30.0), no_port, no_starboard);  // a third of the way round: she 28 deg off dead astern to starboard
+    REQUIRE(std::abs(relative_bearing_rad(w.view.own.position_m, w.view.own.heading_rad - deg(30.0),
+                                          w.other().position_m)) < kPi - cfg.abeam_sector_rad);
+    CHECK(no_port);             // not back towards the goal side, where she was
+    CHECK_FALSE(no_starboard);  // the rest of the turn away is free
+    // Past the fall back's heading she is on the starboard beam: (ii) binds
+    // again, no further turn towards her.
+    turns(normalize_angle(f.heading_rad - w.view.own.heading_rad) - deg(10.0), no_port, no_starboard);
+    CHECK(no_starboard);
+  }
   SECTION("over once the way back keeps d_cq, or she makes no more than steerage way") {
     CHECK(fall_back_over(w.view, w.other(), cfg, true, f.speed_mps));
     CHECK_FALSE(fall_back_over(w.view, w.other(), cfg, false, f.speed_mps));
