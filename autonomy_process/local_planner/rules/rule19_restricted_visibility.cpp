@@ -817,8 +817,12 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   } else if (!state.fall_back && !back && state.chosen && !std::isfinite(state.leg_rad) &&
              let_her_draw_ahead(world, other, cfg_, past)) {
     const Rule19FallBack f = choose_fall_back(world, other, cfg_);
+    // Reported once per kind: a fall back that ends at once (she does not
+    // draw ahead at its speed, fall_back_over()) is chosen afresh each
+    // cycle, with figures that change as own slows.
     const std::string note = fall_back_note(f, other.name, world.own.heading_rad);
-    if (!note.empty()) s.note = note;
+    const bool noted = s.note.rfind(f.hold_on ? "hold course and speed for " : "fall back for ", 0) == 0;
+    if (!note.empty() && !noted) s.note = note;
     if (std::isfinite(f.heading_rad)) {
       state.fall_back = true;
       state.fall_back_rad = f.heading_rad;
