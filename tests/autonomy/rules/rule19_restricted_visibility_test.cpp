@@ -1367,6 +1367,43 @@ TEST_CASE("Rule 19: own ahead of a ship on its quarter on about her course and s
     CHECK(port2);
     CHECK_FALSE(starboard2);
   }
+  SECTION("process: the turn away onto the fall back's heading is free once her bearing leaves dead astern") {
+    // The turn to starboard itself swings her bearing from just to port of
+    // dead astern onto the starboard quarter; (ii) read on that bearing
+    // forbade the rest of the turn, and own came round at about 0.5 deg/s.
+    REQUIRE(normalize_angle(f.heading_rad - w.view.own.heading_rad) < -deg(60.0));
+    std::optional<Situation> s0 = rule.start(w.view, w.other());
+    Situation s = s0 ? *s0 : give_way_situation();
+    BehaviorData d0;
+    rule.process(w.view, w.other(), s, d0);
+    BehaviorData d1;
+    rule.process(w.view, w.other(), s, d1);
+    REQUIRE(rule_state<Rule19State>(s)->fall_back);
+    const auto turns = [&](double alteration_rad, bool& no_port, bool& no_starboard) {
+      const double psi0 = w.view.own.heading_rad;
+      w.view.own.heading_rad = psi0 + alteration_rad;
+      REQUIRE_FALSE(past_close_quarters(w.view, w.other(), cfg));
+      BehaviorData d;
+      rule.process(w.view, w.other(), s, d);
+      w.view.own.heading_rad = psi0;
+      REQUIRE(rule_state<Rule19State>(s)->fall_back);
+      no_port = no_starboard = false;
+      for (const TurnRestriction& r : d.turn_restrictions) {
+        no_port = no_port || r.no_port;
+        no_starboard = no_starboard || r.no_starboard;
+      }
+    };
+    bool no_port = false, no_starboard = false;
+    turns(-deg(30.0), no_port, no_starboard);  // a third of the way round: she 28 deg off dead astern to starboard
+    REQUIRE(std::abs(relative_bearing_rad(w.view.own.position_m, w.view.own.heading_rad - deg(30.0),
+                                          w.other().position_m)) < kPi - cfg.abeam_sector_rad);
+    CHECK(no_port);             // not back towards the goal side, where she was
+    CHECK_FALSE(no_starboard);  // the rest of the turn away is free
+    // Past the fall back's heading she is on the starboard beam: (ii) binds
+    // again, no further turn towards her.
+    turns(normalize_angle(f.heading_rad - w.view.own.heading_rad) - deg(10.0), no_port, no_starboard);
+    CHECK(no_starboard);
+  }
   SECTION("over once the way back keeps d_cq, or she makes no more than steerage way") {
     CHECK(fall_back_over(w.view, w.other(), cfg, true, f.speed_mps));
     CHECK_FALSE(fall_back_over(w.view, w.other(), cfg, false, f.speed_mps));
@@ -1385,6 +1422,53 @@ TEST_CASE("Rule 19: own ahead of a ship on its quarter on about her course and s
   SECTION("not for a slower ship: own draws clear by its speed (draw_clear)") {
     w.view.others[0].speed_mps = 3.0;
     CHECK_FALSE(let_her_draw_ahead(w.view, w.other(), cfg, false));
+  }
+}
+
+TEST_CASE("Rule 19: a ship coming up from astern that passes clear while own holds on: no fall back",
+          "[rule19]") {
+  const Rule19RestrictedVisibility rule;
+  const Rule19Config& cfg = rule.config();
+  // The sweep's coastal-m2-08-rv at 450 s (main 94d222c: 446.6 s): own (90 m
+  // coaster, 3.84 m/s) heading about south after its 60 deg leg; "t1" (30 m
+  // sailing, 4.11 m/s) 625 m off nearly dead astern on a course 20 deg to
+  // starboard of own's, drawing past on own's starboard side; the goal
+  // (4599, 0) to port, so the way back crosses her bow. At main own slowed
+  // to 3.18 m/s: she passed at 580 m (d_cq 600 m), and own was 273 s late.
+  // Held on, she passes at 625 m and the way back is free sooner.
+  TestWorld w(ship("own", 947.54, -1339.77, -1.52053, 3.84, VesselType::power_driven, 90, 15),
+              {ship("t1", 916.38, -715.45, -1.8925, 4.1096, VesselType::sailing, 30, 7)});
+  fog_world(w, 90.0, 6.0, 0.03, -0.045, 0.0222222, 30.0, 4599.0);
+  const bool past = past_close_quarters(w.view, w.other(), cfg);
+  REQUIRE(let_her_draw_ahead(w.view, w.other(), cfg, past));  // the runaway's test holds
+  const Rule19FallBack f = choose_fall_back(w.view, w.other(), cfg);
+  CHECK(f.hold_on);
+  CHECK_FALSE(std::isfinite(f.heading_rad));
+  CHECK(f.min_range_m >= cfg.situation.d_cpa_max_m(w.view, w.other()) - 1e-6);
+  CHECK(fall_back_note(f, "t1", w.view.own.heading_rad).find("hold course and speed for t1") == 0);
+
+  // process(): no speed limit and no fall back course line; own holds on.
+  std::optional<Situation> s0 = rule.start(w.view, w.other());
+  Situation s = s0 ? *s0 : give_way_situation();
+  mutable_rule_state<Rule19State>(s).chosen = true;  // its first manoeuvre (the leg) is over
+  BehaviorData d;
+  rule.process(w.view, w.other(), s, d);
+  CHECK_FALSE(rule_state<Rule19State>(s)->fall_back);
+  CHECK(std::isinf(d.v_upper_mps));
+  CHECK(s.note.find("hold course and speed for t1") == 0);
+
+  SECTION("a ship that holding on would keep beside own: the fall back is made") {
+    // As coastal-m2-12-rv at 1195.9 s: "t2" (90 m, not under command,
+    // 2.84 m/s) 910 m off on the port quarter on about own's course, a
+    // little slower; held on, the way back is free only after some 1400 s,
+    // turned away and slowed after 170 s.
+    TestWorld b(ship("own", 3031.1, -1550.2, -1.22138, 3.1764, VesselType::power_driven, 90, 15),
+                {ship("t2", 3730.6, -971.0, -1.0627, 2.83697, VesselType::not_under_command, 90, 15)});
+    fog_world(b, 90.0, 6.0, 0.03, -0.045, 0.0222222, 90.0, 5735.0);
+    REQUIRE(let_her_draw_ahead(b.view, b.other(), cfg, past_close_quarters(b.view, b.other(), cfg)));
+    const Rule19FallBack g = choose_fall_back(b.view, b.other(), cfg);
+    CHECK_FALSE(g.hold_on);
+    CHECK(std::isfinite(g.heading_rad));
   }
 }
 
