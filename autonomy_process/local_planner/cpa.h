@@ -37,8 +37,10 @@ Cpa compute_cpa(const ShipSnapshot& own, const ShipSnapshot& other);
 double range_rate_mps(const Vec2& x1_m, const Vec2& v1_mps, const Vec2& x2_m, const Vec2& v2_mps);
 
 // "Approaching" test of the encounter rules (ch. 4.2.4.3, Situationsbeginn):
-// the range decreases faster than eps_mps [m/s] >= 0.
-bool is_approaching(const ShipSnapshot& own, const ShipSnapshot& other, double eps_mps = 1e-3);
+// the range decreases faster than eps_mps [m/s] >= 0 (by default
+// kApproachingRate_mps).
+inline constexpr double kApproachingRate_mps = 1e-3;
+bool is_approaching(const ShipSnapshot& own, const ShipSnapshot& other, double eps_mps = kApproachingRate_mps);
 
 // [rad] in (-pi, pi]: bearing of `target` seen from a ship at `from` with
 // heading `heading_rad`, relative to its bow: 0 dead ahead, > 0 to port,

@@ -120,6 +120,33 @@ std::optional<Vec2> reaim_velocity(const WorldView& world, const SituationConfig
   return to_tgt.normalized() * v;
 }
 
+double closest_on_turn_m(const Vec2& p0_m, double psi0_rad, double omega_radps, const Vec2& v_own,
+                         double turn_speed_mps, const Vec2& q0_m, const Vec2& vq_mps) {
+  const double speed = v_own.norm();
+  const double turn_speed = std::min(speed, std::max(turn_speed_mps, 0.0));
+  const double course = std::atan2(v_own.y(), v_own.x());
+  Vec2 p = p0_m;
+  Vec2 q = q0_m;
+  double closest = (p - q).norm();
+  double psi = psi0_rad;
+  if (omega_radps > tol::kRateFloor_radps && turn_speed > tol::kSpeedZero_mps) {
+    const double dt = std::clamp(0.1 / omega_radps, 0.25, 2.0);
+    for (int i = 0; i < 4000; ++i) {
+      const double left = normalize_angle(course - psi);
+      if (std::abs(left) < tol::kTurnDone_rad) break;
+      const double turn = std::clamp(left, -omega_radps * dt, omega_radps * dt);
+      p += heading_vector(psi + 0.5 * turn) * (turn_speed * dt);
+      q += vq_mps * dt;
+      psi = normalize_angle(psi + turn);
+      closest = std::min(closest, (p - q).norm());
+    }
+  } else {
+    psi = course;
+  }
+  const Cpa c = compute_cpa(p, heading_vector(psi) * speed, q, vq_mps);
+  return c.t_cpa_s <= 0.0 ? std::min(closest, (p - q).norm()) : std::min(closest, c.d_cpa_m);
+}
+
 namespace {
 
 // The closest range to `other` (present motion) of a ship that, from own's
@@ -133,32 +160,8 @@ namespace {
 // to turn tighter), v_own's after it.
 double closest_after_turn(const WorldView& world, const Vec2& v_own, const ShipSnapshot& other,
                           double turn_speed_mps) {
-  const ShipSnapshot& own = world.own;
-  const double omega = own_class_or_default(world).omega_max_radps;
-  const double speed = v_own.norm();
-  const double turn_speed = std::min(speed, std::max(turn_speed_mps, 0.0));
-  const double course = std::atan2(v_own.y(), v_own.x());
-  Vec2 p = own.position_m;
-  Vec2 q = other.position_m;
-  const Vec2 vq = other.velocity_mps();
-  double closest = (p - q).norm();
-  double psi = own.heading_rad;
-  if (omega > tol::kRateFloor_radps && turn_speed > tol::kSpeedZero_mps) {
-    const double dt = std::clamp(0.1 / omega, 0.25, 2.0);
-    for (int i = 0; i < 4000; ++i) {
-      const double left = normalize_angle(course - psi);
-      if (std::abs(left) < tol::kTurnDone_rad) break;
-      const double turn = std::clamp(left, -omega * dt, omega * dt);
-      p += heading_vector(psi + 0.5 * turn) * (turn_speed * dt);
-      q += vq * dt;
-      psi = normalize_angle(psi + turn);
-      closest = std::min(closest, (p - q).norm());
-    }
-  } else {
-    psi = course;
-  }
-  const Cpa c = compute_cpa(p, heading_vector(psi) * speed, q, vq);
-  return c.t_cpa_s <= 0.0 ? std::min(closest, (p - q).norm()) : std::min(closest, c.d_cpa_m);
+  return closest_on_turn_m(world.own.position_m, world.own.heading_rad, own_class_or_default(world).omega_max_radps,
+                           v_own, turn_speed_mps, other.position_m, other.velocity_mps());
 }
 
 // The closest range to `other` (present motion) of own steering back for

@@ -345,6 +345,12 @@ bool way_back_passes(const WorldView& world, const ShipSnapshot& other, const Si
 // omega_max from its heading to the course of v_own (at that speed), then
 // straight; the range now when it only opens.
 double closest_on_turn_to_m(const WorldView& world, const Vec2& v_own, const ShipSnapshot& other);
+// The same for any state: a ship at p0_m heading psi0_rad, turning at
+// omega_radps (at turn_speed_mps, at most |v_own|) to the course of v_own,
+// then straight at |v_own|; the other from q0_m at vq_mps (rule 8's
+// prediction asks it of own's predicted state).
+double closest_on_turn_m(const Vec2& p0_m, double psi0_rad, double omega_radps, const Vec2& v_own,
+                         double turn_speed_mps, const Vec2& q0_m, const Vec2& vq_mps);
 // The same at the speed of the way back only (the give-way ship's test of
 // past_and_clear, without its range and range-rate tests).
 bool way_back_keeps(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m);

@@ -26,6 +26,7 @@ struct Track {
   int demand = -1;   // index into the demands, -1 for another ship
   int other = -1;    // index into `others`
   bool astern = false;
+  bool reciprocal = false;  // a mutual demand's other back on the reciprocal of the base course
 };
 
 Track make_track(const ShipSnapshot& s, const Vec2& vel, double heading_rad, double required_m,
@@ -86,6 +87,31 @@ bool course_passes(const Vec2& p, double course, double v, const std::vector<Tra
   return true;
 }
 
+// True when own at p (heading psi, velocity v_own) may turn for its target
+// on `course` at v_to as the give-way situations would end then
+// (past_and_clear): every demand's range no longer closes, is free_m or
+// more, and the way back through the turn at omega_max keeps free_m. The
+// prediction turned for the target while the range still closed (own
+// beside a faster ship converging at a fine angle) and the course to the
+// target alone passed at d_pass: in thesis-m3-04 it freed own at 120 s, the
+// situation ended at 142 s, when the range stopped closing, and the 95 deg
+// leg cost ~145 s, not the 96.5 s predicted (155 s now). (A mutual
+// demand's track on the reciprocal of the base course is a what-if of her
+// turning back, not a ship whose range the situation's end tests:
+// course_passes alone weighs it.)
+bool past_and_clear_at(const Vec2& p, double psi, const Vec2& v_own, double course, double v_to, double omega,
+                       const std::vector<Track>& tracks, double t, const std::vector<double>& free_m) {
+  const Vec2 v_back = heading_vector(course) * v_to;
+  for (const Track& tr : tracks) {
+    if (tr.demand < 0 || tr.reciprocal) continue;
+    const Vec2 q = tr.p0 + tr.vel * t;
+    if (range_rate_mps(p, v_own, q, tr.vel) < -kApproachingRate_mps) return false;
+    if ((p - q).norm() < free_m[tr.demand]) return false;
+    if (closest_on_turn_m(p, psi, omega, v_back, v_to, q, tr.vel) < free_m[tr.demand]) return false;
+  }
+  return true;
+}
+
 // The ships the prediction moves: each demand (a mutual one also on the
 // reciprocal of the base course), then the other ships.
 std::vector<Track> leg_tracks(const std::vector<ManoeuvreDemand>& demands, const LegQuery& lq,
@@ -103,6 +129,7 @@ std::vector<Track> leg_tracks(const std::vector<ManoeuvreDemand>& demands, const
       Track r = make_track(o, heading_vector(psi) * std::abs(o.speed_mps), psi, lq.required_m[i], sc);
       r.demand = t.demand;
       r.astern = t.astern;
+      r.reciprocal = true;
       tracks.push_back(r);
     }
   }
@@ -248,8 +275,10 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
     if (lq.target_m && out.t_free_s < 0.0) {
       const Vec2 to = *lq.target_m - pos;
       const double v_to = std::max(v, lq.v_target_mps);
+      const double course_to = std::atan2(to.y(), to.x());
       if (to.norm() < tol::kDistanceFloor_m ||
-          course_passes(pos, std::atan2(to.y(), to.x()), v_to, tracks, t, lq.free_m)) {
+          (course_passes(pos, course_to, v_to, tracks, t, lq.free_m) &&
+           past_and_clear_at(pos, psi, v_own, course_to, v_to, omega, tracks, t, lq.free_m))) {
         out.t_free_s = t;
         // Speeding up from v to v_to at a_max loses (v_to - v)^2 / (2 a v_to).
         out.t_arrive_s = t + to.norm() / std::max(v_to, tol::kSpeed_mps) +
@@ -261,8 +290,12 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
     // beyond that point (and, with a target, on until its course is free).
     if (t_open >= 0.0 && t >= t_open + sc.stand_on_line_s && (!lq.target_m || out.t_free_s >= 0.0)) break;
   }
-  if (lq.target_m && out.t_free_s < 0.0)
-    out.t_arrive_s = t_end + (*lq.target_m - pos).norm() / std::max(lq.v_target_mps, tol::kSpeed_mps);
+  // Never free within the prediction: the arrival is not predicted
+  // (t_arrive_s stays infinite). Estimated as a free run from the
+  // prediction's end, a leg that set own beside her with its goal beyond her
+  // track, ahead of her, looked 1146 s late where own never got free
+  // (deep_sea-b045-c330-k0.5-fishing: 19.8 km short at the end), and the
+  // half-speed leg that lets her cross ahead (532 s) was not taken.
   out.t_open_s = t_open >= 0.0 ? t_open : t_cap;
   out.opens = t_open >= 0.0 || opens_beyond_horizon(pos, psi, v, course, t_end, tracks, lq, cfg, out, min_d);
   score_leg(tracks, min_d, out);
@@ -497,7 +530,11 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
     // delays own's arrival more than hold_ratio times as much as the best
     // such reduction (plus a turn out and back through its alteration).
     // (Larger alterations were weighed the same way and measured: at sea
-    // scale none arrived sooner than the cheapest passing one.)
+    // scale none arrived sooner than the cheapest passing one.) Slower
+    // than own along the leg, she never crosses ahead and the course to the
+    // target stays blocked: own ran on beside her, ahead of her, for good
+    // (deep_sea-b045-c330-k0.5-fishing). Then the alteration is kept at a
+    // reduced speed, so that she draws ahead and own passes astern of her.
     const LegChoice quicker = quicker_leg(world, demands, q, v_cruise, best);
     if (quicker.found) best = quicker;
   }
@@ -527,26 +564,41 @@ Rule08Manoeuvre::LegChoice Rule08Manoeuvre::quicker_leg(const WorldView& world,
                                                         const std::vector<ManoeuvreDemand>& demands, LegQuery q,
                                                         double v_cruise, const LegChoice& full) const {
   const double omega = std::max(own_class_or_default(world).omega_max_radps, tol::kRateFloor_radps);
+  if (!next_target(world)) return LegChoice{};
+  // Infinite when the alteration never frees own's course to the target
+  // within the prediction (she crosses from port slower than own along the
+  // leg: own draws ahead of her, beside her, the goal beyond her track).
   const double full_delay_s = arrival_s(world, demands, q, v_cruise, full.alteration, full.speed);
-  if (!std::isfinite(full_delay_s)) return LegChoice{};
   // Worth it only below this delay.
   double best_delay_s = (full_delay_s - 2.0 * std::abs(full.alteration) / omega) / cfg_.hold_ratio;
   LegChoice best;
-  // The base course held at v_cruise x j / slow_speed_steps, the lowest
-  // about steerage way.
-  for (int j = cfg_.slow_speed_steps - 1; j >= 1; --j) {
-    const double ratio = static_cast<double>(j) / cfg_.slow_speed_steps;
-    q.course_rad = q.base_course_rad;
-    q.v_cruise_mps = v_cruise * ratio;
-    q.resume = false;
-    const LegPrediction p = predict_leg(world, demands, q, cfg_);
-    if (!p.in_route || p.score < 1.0 || !p.opens) continue;
-    const double delay_s = std::max(0.0, arrival_s(world, demands, q, v_cruise, 0.0, ratio));
-    if (delay_s < best_delay_s) {
-      best_delay_s = delay_s;
-      best = LegChoice{true, true, 0.0, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens, p.t_open_s};
+  // The leg's course (alteration, 0: the base course) held at v_cruise x j
+  // / slow_speed_steps, the lowest about steerage way.
+  const auto weigh = [&](double alteration) {
+    for (int j = cfg_.slow_speed_steps - 1; j >= 1; --j) {
+      const double ratio = static_cast<double>(j) / cfg_.slow_speed_steps;
+      q.course_rad = q.base_course_rad + alteration;
+      q.v_cruise_mps = v_cruise * ratio;
+      q.resume = alteration != 0.0;
+      q.resume_m = resume_distances(world, demands, alteration, q.v_cruise_mps);
+      const LegPrediction p = predict_leg(world, demands, q, cfg_);
+      if (!p.in_route || p.score < 1.0 || !p.opens) continue;
+      const double delay_s = std::max(0.0, arrival_s(world, demands, q, v_cruise, alteration, ratio));
+      if (delay_s < best_delay_s) {
+        best_delay_s = delay_s;
+        const double hold_s = p.t_resume_s >= 0.0 ? p.t_resume_s : p.t_open_s;
+        best = LegChoice{true, true, alteration, ratio, p.score, p.t_open_s, p.min_distance_m, p.opens, hold_s};
+      }
     }
-  }
+  };
+  // Never free on the alteration at full speed: first the same alteration
+  // at a reduced speed (rules 8(b), 16: the course change stays substantial
+  // and readily apparent; slowed, own no longer draws ahead of her along
+  // the leg, she crosses ahead and own resumes its passage astern of her).
+  if (!std::isfinite(full_delay_s)) weigh(full.alteration);
+  // Else (or when that frees own nowhere within the prediction) the base
+  // course at a reduced speed: she crosses ahead.
+  if (!best.found) weigh(0.0);
   return best;
 }
 

@@ -224,7 +224,7 @@ struct LegPrediction {
   // With LegQuery::target_m: when the course to the target first passes
   // every demand (-1: not within t_max_s), and the arrival there: t_free_s,
   // the straight run from there at v_target_mps, and the time lost speeding
-  // up to it (t_max_s plus that run when never free).
+  // up to it (infinite when never free within t_max_s: not predicted).
   double t_free_s = -1.0;
   double t_arrive_s = std::numeric_limits<double>::infinity();
 };
@@ -302,7 +302,9 @@ class Rule08Manoeuvre : public ManoeuvreRule {
   // The full-speed leg `full` passes: the base course held at a reduced
   // speed (v_cruise x j / slow_speed_steps, j = steps - 1 .. 1) that passes
   // too and delays own's arrival least, if that beats `full` by the margin
-  // plan() states (not found: none).
+  // plan() states (not found: none). When `full` never frees own's course
+  // to the target within the prediction, its alteration at a reduced speed
+  // first, then the base course.
   LegChoice quicker_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, LegQuery q,
                         double v_cruise, const LegChoice& full) const;
   // True when, own steady on its base course or on the course to its next

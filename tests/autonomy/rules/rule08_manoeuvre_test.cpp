@@ -586,3 +586,96 @@ TEST_CASE("Rule 8: slowed on its base course, own speeds up once that course at 
   const Cpa cpa = compute_cpa(v.own.position_m, Vec2(10.0, 0.0), c.w.other().position_m, her_v);
   CHECK((cpa.t_cpa_s <= 0.0 || cpa.d_cpa_m >= kPass40_m - 60.0));
 }
+
+TEST_CASE("Rule 8's prediction frees the course to the target only once she is past, as the situation ends",
+          "[rule08]") {
+  // thesis-m3-04 at 60 s (40 m craft, d_pass 288 m): own on a 95 deg leg to
+  // starboard, heading south at 10 m/s, beside t3 (not under command,
+  // 13.4 m/s, 7 deg to port of own's course, 1.1 km off on the port
+  // quarter); the goal lies to the north-east, beyond her track. The course
+  // to the goal passes astern of her at d_pass from about 60 s on while
+  // she still closes; the give-way situation ends (past_and_clear) only once
+  // the range no longer closes, at the CPA of the two tracks.
+  TestWorld w(ship("own", 460.0, -337.0, -deg(97.1), 10.0, VesselType::power_driven, 40.0, 10.0),
+              {ship("t3", 992.0, 619.0, -deg(82.6), 13.38, VesselType::not_under_command, 40.0, 10.0)});
+  w.goal(2547.0, 0.0);
+  const std::vector<ManoeuvreDemand> ds = {demand(w.other())};
+  LegQuery q;
+  q.course_rad = -deg(97.1);
+  q.base_course_rad = -deg(97.1);
+  q.v_cruise_mps = 10.0;
+  q.required_m = {kPass40_m};
+  q.target_m = Vec2(2547.0, 0.0);
+  q.v_target_mps = 10.0;
+  q.free_m = {kPass40_m};
+  const LegPrediction p = predict_leg(w.view, ds, q, Rule08Config{});
+  const Cpa cpa = compute_cpa(w.view.own, w.other());
+  INFO("free at " << p.t_free_s << " s; the range stops closing at " << cpa.t_cpa_s << " s");
+  REQUIRE(cpa.t_cpa_s > 60.0);
+  REQUIRE(p.t_free_s > 0.0);
+  CHECK(p.t_free_s >= cpa.t_cpa_s - 1.0);
+  CHECK(p.t_free_s <= cpa.t_cpa_s + 5.0);
+}
+
+namespace {
+// deep_sea-b045-c330-k0.5-fishing at 1722 s, the situation's start: own,
+// 250 m at 7.5 m/s east (omega 0.00857 rad/s, a_max 0.008, a_min -0.012
+// m/s^2, d_pass 2222 m), gives way by rule 18 to a fishing vessel (70 m,
+// 5.5 m/s, on a course 30 deg to starboard of own's) 4.1 km off on the port
+// bow; her track meets own's 8 km ahead, own's goal 16.4 km ahead.
+struct SlowFishingFromPort {
+  TestWorld w;
+  ManoeuvreDemand d;
+  SlowFishingFromPort()
+      : w(ship("own", 12918.0, 0.0, 0.0, 7.5, VesselType::power_driven, 250.0, 40.0),
+          {ship("t1", 16056.1, 2955.4, -kPi / 6.0, 5.49, VesselType::fishing, 70.0, 14.0)}) {
+    w.own_class.omega_max_radps = 0.00857143;
+    w.own_class.a_max_mps2 = 0.008;
+    w.own_class.a_min_mps2 = -0.012;
+    w.own_class.v_max_mps = 7.5;
+    w.goal(29298.0, 0.0);
+    d = demand(w.other(), false, true);  // rule 18 from port, converging: astern of her
+  }
+};
+}  // namespace
+
+TEST_CASE("Rule 8: a leg that leaves own ahead of a slower ship, beside her, with the goal beyond her track, "
+          "is slowed so that she crosses ahead",
+          "[rule08]") {
+  SlowFishingFromPort c;
+  WorldView& v = c.w.view;
+  const std::vector<ManoeuvreDemand> ds = {c.d};
+  // 45 deg to starboard at full speed passes her, but along it own is faster
+  // than she (7.5 cos 15 deg > 5.5 m/s): it draws ahead of her and the course
+  // to the goal crosses ahead of her throughout the prediction.
+  const Rule08Config cfg;
+  LegQuery q;
+  q.base_course_rad = 0.0;
+  q.course_rad = -deg(45.0);
+  q.v_cruise_mps = 7.5;
+  q.required_m = {cfg.situation.d_pass_m(v, c.w.other())};
+  q.target_m = Vec2(29298.0, 0.0);
+  q.v_target_mps = 7.5;
+  q.free_m = q.required_m;
+  const LegPrediction full = predict_leg(v, ds, q, cfg);
+  CHECK(full.score >= 1.0);
+  CHECK(full.t_free_s < 0.0);
+  CHECK_FALSE(std::isfinite(full.t_arrive_s));  // never free: no arrival predicted
+  // The manoeuvre: a substantial alteration to starboard (rule 16), held at
+  // a reduced speed (8(e)), so that she draws ahead and own passes astern.
+  Rule08Manoeuvre m;
+  BehaviorData b;
+  m.process(v, ds, b);
+  REQUIRE(m.active());
+  INFO(m.state().alteration_rad * 180.0 / kPi << " deg at " << m.state().speed_limit_mps << " m/s");
+  CHECK(m.state().alteration_rad <= -deg(30.0) + 1e-6);
+  REQUIRE(std::isfinite(m.state().speed_limit_mps));
+  CHECK(m.state().speed_limit_mps < 5.49 / std::cos(deg(15.0)));
+  CHECK(m.state().score >= 1.0);
+  // On that leg the course to the goal frees within the prediction.
+  q.course_rad = m.state().course_rad;
+  q.v_cruise_mps = m.state().speed_limit_mps;
+  q.resume = true;
+  q.resume_m = q.required_m;
+  CHECK(predict_leg(v, ds, q, cfg).t_free_s > 0.0);
+}
