@@ -245,9 +245,14 @@ bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Sit
   // and its rule-15 encounter): the turn back would be towards a ship on
   // own's port side (17(c)). For a give-way ship's manoeuvre only d_pass
   // (at cruise speed) is asked: the thesis's case B must head for its goal
-  // within 30 s of passing.
+  // within 30 s of passing. Slowed for the manoeuvre (rule 8(e)), the
+  // give-way ship speeds up on its way back as well: predicted at its slow
+  // speed, the way back of a 250 m ship slowed to 5.5 m/s on a 45 deg leg
+  // passed at d_pass; back at 7.5 m/s it closed on her again, the
+  // situation began anew 110 s after it ended and own made a second leg
+  // (deep_sea-b045-c330-k0.5-fishing).
   const bool stand_on_action = s.role == Role::stand_on || s.rule == "rule17";
-  if (!stand_on_action) return way_back_clear(world, other, cfg, limit_m, false);
+  if (!stand_on_action) return way_back_clear(world, other, cfg, limit_m, false, true);
   // The CPA achieved weighs fully while she is near it and fades as the
   // range opens, to d_pass alone at end_return_far_ratio x d_pass (where
   // the far fallback asks d_pass only): the margin covers the turn model's

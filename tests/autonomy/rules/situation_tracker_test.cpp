@@ -386,6 +386,35 @@ TEST_CASE("Past and clear: a stand-on ship slowed by its action speeds up on the
   }
 }
 
+TEST_CASE("Past and clear: a give-way ship slowed for its manoeuvre speeds up on the way back", "[tracker]") {
+  // deep_sea-b045-c330-k0.5-fishing at 1887 s (250 m ship, 7.5 m/s, omega
+  // 0.00857 rad/s, a_max 0.008 m/s^2, d_pass 2222 m): own gives way by rule
+  // 18 to t1 (fishing, 5.5 m/s, heading -30 deg) on a 45 deg leg to
+  // starboard slowed to 5.5 m/s; she is 4.2 km off on the port bow, the goal
+  // to the east-north-east beyond her track. At 5.5 m/s the way back passes
+  // her at d_pass; speeding up to 7.5 m/s it closes to well inside it.
+  Situation s;
+  s.rule = "rule18";
+  s.role = Role::give_way;
+  s.min_range_m = 4178.0;
+  const ShipSnapshot her = ship("t1", 16840.1, 2502.7, -kPi / 6.0, 5.49, VesselType::fishing, 70.0, 14.0);
+  const auto clear = [&](double v_max) {
+    TestWorld w(ship("own", 13759.7, -577.5, -0.94565, 5.52, VesselType::power_driven, 250.0, 40.0), {her});
+    w.own_class.omega_max_radps = 0.00857143;
+    w.own_class.a_max_mps2 = 0.008;
+    w.own_class.v_max_mps = v_max;
+    w.goal(29298.0, 0.0);
+    const SituationConfig cfg;
+    REQUIRE(cfg.d_pass_m(w.view, w.other()) == Approx(2222.4));
+    REQUIRE_FALSE(is_approaching(w.view.own, w.other()));
+    return past_and_clear(w.view, w.other(), s, cfg);
+  };
+  SECTION("at its cruise speed already (v_max 5.52 m/s): past and clear") { CHECK(clear(5.52)); }
+  SECTION("slowed to 5.52 of 7.5 m/s: not yet, the way back at speed would close on her") {
+    CHECK_FALSE(clear(7.5));
+  }
+}
+
 TEST_CASE("Left behind: a stand-on ship's way back must not close on her again", "[tracker]") {
   // deep_sea-m3-01 at 1388 s (250 m ships, omega 0.00857 rad/s): own,
   // stand-on for t1 crossing from port, gave way to t3 (rule 2(b)) and is
