@@ -250,9 +250,10 @@ bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Sit
   // speed, the way back of a 250 m ship slowed to 5.5 m/s on a 45 deg leg
   // passed at d_pass; back at 7.5 m/s it closed on her again, the
   // situation began anew 110 s after it ended and own made a second leg
-  // (deep_sea-b045-c330-k0.5-fishing).
+  // (deep_sea-b045-c330-k0.5-fishing). Not for rule 19, which tests its
+  // own way back at cruise speed (resume_keeps_clear, at d_cq).
   const bool stand_on_action = s.role == Role::stand_on || s.rule == "rule17";
-  if (!stand_on_action) return way_back_clear(world, other, cfg, limit_m, false, true);
+  if (!stand_on_action) return way_back_clear(world, other, cfg, limit_m, false, s.rule != "rule19");
   // The CPA achieved weighs fully while she is near it and fades as the
   // range opens, to d_pass alone at end_return_far_ratio x d_pass (where
   // the far fallback asks d_pass only): the margin covers the turn model's

@@ -88,9 +88,12 @@ bool course_passes(const Vec2& p, double course, double v, const std::vector<Tra
 }
 
 // True when own at p (heading psi, velocity v_own) may turn for its target
-// on `course` at v_to as the give-way situations would end then
-// (past_and_clear): every demand's range no longer closes, is free_m or
-// more, and the way back through the turn at omega_max keeps free_m. The
+// on `course` at v_to as the give-way situations with a ship it must pass
+// astern of would end then (past_and_clear): each such range no longer
+// closes, is free_m or more, and the way back through the turn at
+// omega_max keeps free_m. (Not asked for the others: an overtaking ends
+// also once she is left behind, which this does not model; asked of
+// them, case 5.1.8 slowed to 3 m/s behind her and missed its goal.) The
 // prediction turned for the target while the range still closed (own
 // beside a faster ship converging at a fine angle) and the course to the
 // target alone passed at d_pass: in thesis-m3-04 it freed own at 120 s, the
@@ -103,13 +106,29 @@ bool past_and_clear_at(const Vec2& p, double psi, const Vec2& v_own, double cour
                        const std::vector<Track>& tracks, double t, const std::vector<double>& free_m) {
   const Vec2 v_back = heading_vector(course) * v_to;
   for (const Track& tr : tracks) {
-    if (tr.demand < 0 || tr.reciprocal) continue;
+    if (tr.demand < 0 || tr.reciprocal || !tr.astern) continue;
     const Vec2 q = tr.p0 + tr.vel * t;
     if (range_rate_mps(p, v_own, q, tr.vel) < -kApproachingRate_mps) return false;
     if ((p - q).norm() < free_m[tr.demand]) return false;
     if (closest_on_turn_m(p, psi, omega, v_back, v_to, q, tr.vel) < free_m[tr.demand]) return false;
   }
   return true;
+}
+
+// True when own at p (velocity v_own) at time t is held off its target by a
+// ship it must pass astern of: the target lies beyond her track, own is
+// ahead of her along it and no slower than she along her course. Then she
+// never crosses ahead of own, and every course to the target crosses ahead
+// of her: the way is not free while own holds on so (it has to slow down or
+// turn round her stern).
+bool held_ahead_of_her(const Vec2& p, const Vec2& v_own, const Vec2& target, const std::vector<Track>& tracks,
+                       double t) {
+  return std::any_of(tracks.begin(), tracks.end(), [&](const Track& tr) {
+    if (tr.demand < 0 || tr.reciprocal || !tr.astern) return false;
+    const Vec2 q = tr.p0 + tr.vel * t;
+    const bool beyond = cross(tr.dir, p - q) * cross(tr.dir, target - q) < 0.0;
+    return beyond && (p - q).dot(tr.dir) > 0.0 && v_own.dot(tr.dir) >= tr.vel.norm();
+  });
 }
 
 // The ships the prediction moves: each demand (a mutual one also on the
@@ -290,12 +309,15 @@ LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDem
     // beyond that point (and, with a target, on until its course is free).
     if (t_open >= 0.0 && t >= t_open + sc.stand_on_line_s && (!lq.target_m || out.t_free_s >= 0.0)) break;
   }
-  // Never free within the prediction: the arrival is not predicted
-  // (t_arrive_s stays infinite). Estimated as a free run from the
-  // prediction's end, a leg that set own beside her with its goal beyond her
-  // track, ahead of her, looked 1146 s late where own never got free
+  // Never free within the prediction: the straight run from its end, unless
+  // own is then held ahead of a ship it must pass astern of: the arrival is
+  // not predicted (t_arrive_s stays infinite). Estimated as that run, a leg
+  // that set own beside her with its goal beyond her track, ahead of her,
+  // looked 1146 s late where own never got free
   // (deep_sea-b045-c330-k0.5-fishing: 19.8 km short at the end), and the
   // half-speed leg that lets her cross ahead (532 s) was not taken.
+  if (lq.target_m && out.t_free_s < 0.0 && !held_ahead_of_her(pos, heading_vector(psi) * v, *lq.target_m, tracks, t_end))
+    out.t_arrive_s = t_end + (*lq.target_m - pos).norm() / std::max(lq.v_target_mps, tol::kSpeed_mps);
   out.t_open_s = t_open >= 0.0 ? t_open : t_cap;
   out.opens = t_open >= 0.0 || opens_beyond_horizon(pos, psi, v, course, t_end, tracks, lq, cfg, out, min_d);
   score_leg(tracks, min_d, out);
@@ -566,8 +588,9 @@ Rule08Manoeuvre::LegChoice Rule08Manoeuvre::quicker_leg(const WorldView& world,
   const double omega = std::max(own_class_or_default(world).omega_max_radps, tol::kRateFloor_radps);
   if (!next_target(world)) return LegChoice{};
   // Infinite when the alteration never frees own's course to the target
-  // within the prediction (she crosses from port slower than own along the
-  // leg: own draws ahead of her, beside her, the goal beyond her track).
+  // within the prediction and holds own ahead of her (she crosses from port
+  // slower than own along the leg: own draws ahead of her, beside her, the
+  // goal beyond her track).
   const double full_delay_s = arrival_s(world, demands, q, v_cruise, full.alteration, full.speed);
   // Worth it only below this delay.
   double best_delay_s = (full_delay_s - 2.0 * std::abs(full.alteration) / omega) / cfg_.hold_ratio;

@@ -224,7 +224,9 @@ struct LegPrediction {
   // With LegQuery::target_m: when the course to the target first passes
   // every demand (-1: not within t_max_s), and the arrival there: t_free_s,
   // the straight run from there at v_target_mps, and the time lost speeding
-  // up to it (infinite when never free within t_max_s: not predicted).
+  // up to it (never free within t_max_s: t_max_s plus that run, or
+  // infinite, not predicted, when own is then held ahead of a ship it must
+  // pass astern of, its target beyond her track).
   double t_free_s = -1.0;
   double t_arrive_s = std::numeric_limits<double>::infinity();
 };
@@ -303,7 +305,7 @@ class Rule08Manoeuvre : public ManoeuvreRule {
   // speed (v_cruise x j / slow_speed_steps, j = steps - 1 .. 1) that passes
   // too and delays own's arrival least, if that beats `full` by the margin
   // plan() states (not found: none). When `full` never frees own's course
-  // to the target within the prediction, its alteration at a reduced speed
+  // to the target (held ahead of her), its alteration at a reduced speed
   // first, then the base course.
   LegChoice quicker_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, LegQuery q,
                         double v_cruise, const LegChoice& full) const;

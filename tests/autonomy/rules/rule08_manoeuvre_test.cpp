@@ -599,7 +599,7 @@ TEST_CASE("Rule 8's prediction frees the course to the target only once she is p
   TestWorld w(ship("own", 460.0, -337.0, -deg(97.1), 10.0, VesselType::power_driven, 40.0, 10.0),
               {ship("t3", 992.0, 619.0, -deg(82.6), 13.38, VesselType::not_under_command, 40.0, 10.0)});
   w.goal(2547.0, 0.0);
-  const std::vector<ManoeuvreDemand> ds = {demand(w.other())};
+  const std::vector<ManoeuvreDemand> ds = {demand(w.other(), false, true)};  // rule 18: astern of her
   LegQuery q;
   q.course_rad = -deg(97.1);
   q.base_course_rad = -deg(97.1);
