@@ -565,7 +565,8 @@ void Rule08Manoeuvre::plan(const WorldView& world, const std::vector<ManoeuvreDe
 }
 
 double Rule08Manoeuvre::arrival_s(const WorldView& world, const std::vector<ManoeuvreDemand>& demands,
-                                  const LegQuery& q, double v_cruise, double alteration, double ratio) const {
+                                  const LegQuery& q, double v_cruise, double alteration, double ratio,
+                                  bool* freed) const {
   const std::optional<Vec2> tgt = next_target(world);
   if (!tgt) return std::numeric_limits<double>::infinity();
   LegQuery a = q;
@@ -578,8 +579,9 @@ double Rule08Manoeuvre::arrival_s(const WorldView& world, const std::vector<Mano
   a.free_m.clear();
   for (const ManoeuvreDemand& d : demands) a.free_m.push_back(cfg_.situation.d_pass_m(world, *d.other));
   // Against the straight run to the target at cruise speed.
-  return predict_leg(world, demands, a, cfg_).t_arrive_s -
-         (*tgt - world.own.position_m).norm() / std::max(v_cruise, tol::kSpeed_mps);
+  const LegPrediction p = predict_leg(world, demands, a, cfg_);
+  if (freed) *freed = p.t_free_s >= 0.0;
+  return p.t_arrive_s - (*tgt - world.own.position_m).norm() / std::max(v_cruise, tol::kSpeed_mps);
 }
 
 Rule08Manoeuvre::LegChoice Rule08Manoeuvre::quicker_leg(const WorldView& world,
@@ -606,7 +608,14 @@ Rule08Manoeuvre::LegChoice Rule08Manoeuvre::quicker_leg(const WorldView& world,
       q.resume_m = resume_distances(world, demands, alteration, q.v_cruise_mps);
       const LegPrediction p = predict_leg(world, demands, q, cfg_);
       if (!p.in_route || p.score < 1.0 || !p.opens) continue;
-      const double delay_s = std::max(0.0, arrival_s(world, demands, q, v_cruise, alteration, ratio));
+      bool freed = false;
+      const double delay_s = std::max(0.0, arrival_s(world, demands, q, v_cruise, alteration, ratio, &freed));
+      // Against a leg that never frees own, only a leg that does within the
+      // prediction: a slow leg's straight-run estimate from the
+      // prediction's end is no arrival either (deep_sea-b015-c300-k0.5-
+      // fishing: 30 deg at a quarter of own's speed taken so, she crossed
+      // no sooner and own never got free, 9.5 km short).
+      if (!std::isfinite(full_delay_s) && !freed) continue;
       if (delay_s < best_delay_s) {
         best_delay_s = delay_s;
         const double hold_s = p.t_resume_s >= 0.0 ? p.t_resume_s : p.t_open_s;

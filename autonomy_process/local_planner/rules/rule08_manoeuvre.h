@@ -299,8 +299,10 @@ class Rule08Manoeuvre : public ManoeuvreRule {
   // Own's delay in reaching its next target on a leg (alteration, speed
   // ratio; turning for the target once its course passes every demand at
   // d_pass) against the straight run at cruise speed.
+  // freed (when given): whether the course to the target frees within the
+  // prediction.
   double arrival_s(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& q,
-                   double v_cruise, double alteration, double ratio) const;
+                   double v_cruise, double alteration, double ratio, bool* freed = nullptr) const;
   // The full-speed leg `full` passes: the base course held at a reduced
   // speed (v_cruise x j / slow_speed_steps, j = steps - 1 .. 1) that passes
   // too and delays own's arrival least, if that beats `full` by the margin
