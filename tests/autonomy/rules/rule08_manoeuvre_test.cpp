@@ -679,3 +679,41 @@ TEST_CASE("Rule 8: a leg that leaves own ahead of a slower ship, beside her, wit
   q.resume_m = q.required_m;
   CHECK(predict_leg(v, ds, q, cfg).t_free_s > 0.0);
 }
+
+TEST_CASE("Rule 8: a leg slowed against a leg that never frees own must itself free own within the prediction",
+          "[rule08]") {
+  // deep_sea-b015-c300-k0.5-fishing at 525 s: own (250 m, 7.5 m/s east)
+  // gives way by rule 18 to a fishing vessel (70 m, 2 m/s, heading -60 deg)
+  // 7.5 km off, 15 deg on the port bow; the goal 16.4 km ahead. A 30 deg
+  // leg at a quarter of own's speed, taken on its straight-run estimate,
+  // never freed own (she crosses no sooner).
+  TestWorld w(ship("own", 3939.75, 0.0, 0.0, 7.5, VesselType::power_driven, 250.0, 40.0),
+              {ship("t1", 11143.5, 1951.1, -deg(60.0), 2.00962, VesselType::fishing, 70.0, 14.0)});
+  w.own_class.omega_max_radps = 0.00857143;
+  w.own_class.a_max_mps2 = 0.008;
+  w.own_class.a_min_mps2 = -0.012;
+  w.own_class.v_max_mps = 7.5;
+  w.goal(20320.0, 0.0);
+  const std::vector<ManoeuvreDemand> ds = {demand(w.other(), false, true)};
+  Rule08Manoeuvre m;
+  BehaviorData b;
+  m.process(w.view, ds, b);
+  REQUIRE(m.active());
+  INFO(m.state().alteration_rad * 180.0 / kPi << " deg at " << m.state().speed_limit_mps << " m/s");
+  CHECK(m.state().alteration_rad <= -deg(30.0) + 1e-6);
+  if (std::isfinite(m.state().speed_limit_mps)) {
+    // Slowed: that leg frees the course to the goal within the prediction.
+    const Rule08Config cfg;
+    LegQuery q;
+    q.base_course_rad = 0.0;
+    q.course_rad = m.state().course_rad;
+    q.v_cruise_mps = m.state().speed_limit_mps;
+    q.required_m = {cfg.situation.d_pass_m(w.view, w.other())};
+    q.resume = true;
+    q.resume_m = q.required_m;
+    q.target_m = Vec2(20320.0, 0.0);
+    q.v_target_mps = 7.5;
+    q.free_m = q.required_m;
+    CHECK(predict_leg(w.view, ds, q, cfg).t_free_s > 0.0);
+  }
+}
