@@ -224,7 +224,9 @@ struct LegPrediction {
   // With LegQuery::target_m: when the course to the target first passes
   // every demand (-1: not within t_max_s), and the arrival there: t_free_s,
   // the straight run from there at v_target_mps, and the time lost speeding
-  // up to it (t_max_s plus that run when never free).
+  // up to it (never free within t_max_s: t_max_s plus that run, or
+  // infinite, not predicted, when own is then held ahead of a ship it must
+  // pass astern of, its target beyond her track).
   double t_free_s = -1.0;
   double t_arrive_s = std::numeric_limits<double>::infinity();
 };
@@ -297,12 +299,16 @@ class Rule08Manoeuvre : public ManoeuvreRule {
   // Own's delay in reaching its next target on a leg (alteration, speed
   // ratio; turning for the target once its course passes every demand at
   // d_pass) against the straight run at cruise speed.
+  // freed (when given): whether the course to the target frees within the
+  // prediction.
   double arrival_s(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& q,
-                   double v_cruise, double alteration, double ratio) const;
+                   double v_cruise, double alteration, double ratio, bool* freed = nullptr) const;
   // The full-speed leg `full` passes: the base course held at a reduced
   // speed (v_cruise x j / slow_speed_steps, j = steps - 1 .. 1) that passes
   // too and delays own's arrival least, if that beats `full` by the margin
-  // plan() states (not found: none).
+  // plan() states (not found: none). When `full` never frees own's course
+  // to the target (held ahead of her), its alteration at a reduced speed
+  // first, then the base course.
   LegChoice quicker_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, LegQuery q,
                         double v_cruise, const LegChoice& full) const;
   // True when, own steady on its base course or on the course to its next
