@@ -57,6 +57,22 @@ struct TurnRestriction {
   bool no_starboard = false;
 };
 
+// A departure from the rules (rule 2(b)) a rule decided this cycle: the
+// alterations it allows are allowed whatever a TurnRestriction forbids, and
+// the combined upper speed limit is at least keep_speed_mps (the way the
+// departure's turn needs; rule 19(e)'s steerage way would take it off).
+// Rule 19 makes one when every turn is forbidden (19(d)(i) for a ship
+// ahead, (ii) for another abaft the beam) and taking all way off does not
+// keep the ship ahead out of close quarters (rule19_restricted_visibility.h,
+// choose_departure()).
+struct TurnDeparture {
+  std::string origin;      // module tag, e.g. "rule19"
+  std::string other_ship;  // the ship it is for (the immediate danger)
+  bool port = false;       // a port alteration is allowed
+  bool starboard = false;  // a starboard alteration is allowed
+  double keep_speed_mps = 0.0;
+};
+
 struct BehaviorData {
   // [m/s] velocity limits: the combiner uses (max of lowers, min of uppers).
   double v_lower_mps = -std::numeric_limits<double>::infinity();
@@ -64,6 +80,9 @@ struct BehaviorData {
   std::vector<PotentialSource> sources;
   // Forbidden alterations: the combiner honours all of them.
   std::vector<TurnRestriction> turn_restrictions;
+  // Departures (rule 2(b)): they override the restrictions and upper speed
+  // limits above (combiner.h, combined_turn_limits / combined_speed_limits).
+  std::vector<TurnDeparture> departures;
 
   void limit_speed(double lower_mps, double upper_mps) {
     v_lower_mps = std::max(v_lower_mps, lower_mps);
@@ -71,6 +90,7 @@ struct BehaviorData {
   }
   void add(PotentialSource s) { sources.push_back(std::move(s)); }
   void forbid_turns(TurnRestriction r) { turn_restrictions.push_back(std::move(r)); }
+  void depart(TurnDeparture d) { departures.push_back(std::move(d)); }
 };
 
 }  // namespace helmsman

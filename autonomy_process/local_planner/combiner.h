@@ -73,6 +73,9 @@ SpeedLimits combined_speed_limits(const BehaviorData& data, const VesselClass& c
 // step of a plan to the allowed directions (plan::PlanContext::clamp_step:
 // a step that would turn the forbidden way keeps its heading), for the
 // whole horizon: the rules that forbid a turn recompute it every cycle.
+// A departure (BehaviorData::departures, rule 2(b)) allows the directions it
+// names whatever the restrictions say, and raises the upper speed limit to
+// the way it keeps (combined_speed_limits).
 struct TurnLimits {
   bool no_port = false;
   bool no_starboard = false;

@@ -18,7 +18,9 @@ namespace helmsman {
 SpeedLimits combined_speed_limits(const BehaviorData& data, const VesselClass& cls) {
   SpeedLimits l;
   const double lo = std::isnan(data.v_lower_mps) ? cls.v_min_mps : data.v_lower_mps;
-  const double hi = std::isnan(data.v_upper_mps) ? cls.v_max_mps : data.v_upper_mps;
+  double hi = std::isnan(data.v_upper_mps) ? cls.v_max_mps : data.v_upper_mps;
+  // A departure (rule 2(b)) keeps the way its turn needs.
+  for (const TurnDeparture& d : data.departures) hi = std::max(hi, d.keep_speed_mps);
   l.upper_mps = std::clamp(hi, cls.v_min_mps, cls.v_max_mps);
   l.lower_mps = std::clamp(lo, cls.v_min_mps, cls.v_max_mps);
   if (l.lower_mps > l.upper_mps) l.lower_mps = l.upper_mps;
@@ -30,6 +32,11 @@ TurnLimits combined_turn_limits(const BehaviorData& data) {
   for (const TurnRestriction& r : data.turn_restrictions) {
     t.no_port = t.no_port || r.no_port;
     t.no_starboard = t.no_starboard || r.no_starboard;
+  }
+  // A departure from the rules (rule 2(b)) allows what it names.
+  for (const TurnDeparture& d : data.departures) {
+    if (d.port) t.no_port = false;
+    if (d.starboard) t.no_starboard = false;
   }
   return t;
 }
