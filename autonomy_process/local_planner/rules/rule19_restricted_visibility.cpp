@@ -690,6 +690,150 @@ std::string first_manoeuvre_note(const Rule19FirstManoeuvre& m, const std::strin
   return os.str();
 }
 
+Rule19Departure choose_departure(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
+                                 const Rule19Turns& turns) {
+  Rule19Departure best;
+  const VesselClass& cls = own_class_or_default(world);
+  const double omega = cls.omega_max_radps;
+  const double a_dec = -cls.a_min_mps2;
+  const double a_acc = cls.a_max_mps2;
+  if (!(omega > tol::kRateFloor_radps) || !(a_dec > 0.0) || !(a_acc > 0.0)) return best;
+  // She is forward of the beam, closing into close quarters.
+  if (!(std::abs(relative_bearing_rad(world.own, other)) < 0.5 * kPi) || !is_approaching(world.own, other))
+    return best;
+  const Cpa c0 = compute_cpa(world.own, other);
+  if (!(c0.d_cpa_m < cfg.close_quarters_m(world, other))) return best;
+  // Every alteration forbidden: hers and those of the other ships closing.
+  Rule19Turns all = turns;
+  // The ships whose limits forbid each side (the note names them).
+  std::string forbids_port = turns.no_port ? other.name : "";
+  std::string forbids_starboard = turns.no_starboard ? other.name : "";
+  auto named = [](std::string& list, const std::string& name) { list += (list.empty() ? "" : ", ") + name; };
+  const double sc_end = cfg.situation.end_clear_ratio;
+  for (const ShipSnapshot& o : world.others) {
+    if (o.name == other.name || helmsman::in_sight(world, o, cfg, false)) continue;
+    const bool closing = is_approaching(world.own, o) &&
+                         (o.position_m - world.own.position_m).norm() < sc_end * cfg.close_quarters_m(world, o);
+    if (!closing && !Rule19RestrictedVisibility(cfg).start(world, o)) continue;
+    const Rule19Turns t = rule19_forbidden_turns(world, o, cfg);
+    if (t.no_port) named(forbids_port, o.name);
+    if (t.no_starboard) named(forbids_starboard, o.name);
+    all.no_port = all.no_port || t.no_port;
+    all.no_starboard = all.no_starboard || t.no_starboard;
+  }
+  if (!all.no_port || !all.no_starboard) return best;
+
+  // The ships weighed: her and every other not in sight.
+  struct Ship {
+    std::string name;
+    Vec2 q, u;
+    double d_cq_m;
+  };
+  std::vector<Ship> ships{{other.name, other.position_m, other.velocity_mps(), cfg.close_quarters_m(world, other)}};
+  for (const ShipSnapshot& o : world.others)
+    if (o.name != other.name && !helmsman::in_sight(world, o, cfg, false))
+      ships.push_back({o.name, o.position_m, o.velocity_mps(), cfg.close_quarters_m(world, o)});
+  const double turn_s = cfg.avoid_alteration_rad / omega;
+  const double dt = turn_s / std::max(1, cfg.first_sim_steps);
+  const double t_max = std::max(4.0 * turn_s, 1.5 * c0.t_cpa_s);
+  const double psi0 = world.own.heading_rad;
+  const double v0 = world.own.speed_mps;
+  const double v_leg = std::max(v0, steerage_speed_mps(world, cfg));
+  struct Outcome {
+    double score = 1.0;
+    std::string worst;
+    double t_her_s = 0.0;  // her closest approach
+  };
+  // dir: 0 the stop, else the leg's side (+1 port) and alteration.
+  auto predict = [&](double dir, double alteration_rad) {
+    Outcome out;
+    Vec2 p = world.own.position_m;
+    double psi = psi0;
+    double v = v0;
+    const double psi_leg = psi0 + dir * alteration_rad;
+    double her_min = std::numeric_limits<double>::infinity();
+    for (double t = 0.0; t < t_max; t += dt) {
+      if (dir == 0.0) {
+        v = std::max(0.0, v - a_dec * dt);
+      } else {
+        psi = dir < 0.0 ? std::max(psi_leg, psi - omega * dt) : std::min(psi_leg, psi + omega * dt);
+        v = std::min(v_leg, v + a_acc * dt);
+      }
+      p += heading_vector(psi) * (v * dt);
+      for (const Ship& sh : ships) {
+        const double r = (sh.q + sh.u * (t + dt) - p).norm();
+        if (sh.name == other.name && r < her_min) {
+          her_min = r;
+          out.t_her_s = t + dt;
+        }
+        const double f = r / std::max(sh.d_cq_m, tol::kDistanceFloor_m);
+        if (f < out.score) {
+          out.score = f;
+          out.worst = sh.name;
+        }
+      }
+    }
+    return out;
+  };
+  const Outcome stop = predict(0.0, 0.0);
+  // Stopping keeps her out of close quarters: 19(e) and (d) suffice.
+  if (stop.score >= 1.0) return best;
+  const int n = std::max(1, cfg.first_turn_steps);
+  Outcome won;
+  double won_alt = 0.0, won_dir = 0.0;
+  // The side 19(d) allows for her first (for a ship ahead, starboard: the
+  // alteration she expects of a vessel in fog), then the other: the
+  // departure is from the other ships' limits when that does as well, and
+  // from hers only when it keeps every ship clearly farther off.
+  const double own_side = turns.no_port ? -1.0 : 1.0;
+  for (const double dir : {own_side, -own_side}) {
+    for (int j = 1; j <= n; ++j) {
+      const double alt = cfg.avoid_alteration_rad * j / n;
+      const Outcome o = predict(dir, alt);
+      if (won_dir == 0.0 || o.score > won.score + tol::kCostTie) {
+        won = o;
+        won_alt = alt;
+        won_dir = dir;
+      }
+    }
+  }
+  best.stop_score = stop.score;
+  if (won_dir == 0.0 || !(won.score >= stop.score + cfg.departure_min_gain)) return best;
+  best.leg_rad = normalize_angle(psi0 + won_dir * won_alt);
+  best.speed_mps = v_leg;
+  best.hold_s = won.t_her_s + turn_s;
+  best.score = won.score;
+  best.worst_ship = won.worst.empty() ? other.name : won.worst;
+  best.forbidder = won_dir > 0.0 ? forbids_port : forbids_starboard;
+  return best;
+}
+
+bool departure_over(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double speed_mps) {
+  if (!is_approaching(world.own, other)) return true;
+  const std::optional<Vec2> target = next_target(world);
+  if (!target) return true;
+  // The straight way to the target keeps her field's reach: 19(d) and its
+  // way back answer her again.
+  return straight_min_range_m(world.own.position_m, std::max(speed_mps, tol::kSpeedFloor_mps), *target,
+                              other.position_m, other.velocity_mps()) >= cfg.field_reach_m(world, other);
+}
+
+std::string departure_note(const Rule19Departure& d, const std::string& her, double heading_rad) {
+  if (!std::isfinite(d.leg_rad)) return "";
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(0);
+  const double alt = normalize_angle(d.leg_rad - heading_rad);
+  os << "rule 2(b) departure for " << her << ": " << std::abs(alt) * 180.0 / kPi << " deg to "
+     << (alt < 0.0 ? "starboard" : "port") << " keeping ";
+  os.precision(1);
+  os << d.speed_mps << " m/s, departing from 19(d) for " << d.forbidder
+     << " (every alteration forbidden, and all way off leaves " << her << " at ";
+  os.precision(2);
+  os << d.stop_score << " x d_cq); the leg keeps " << d.score << " x d_cq, decided by " << d.worst_ship;
+  return os.str();
+}
+
 bool Rule19RestrictedVisibility::in_sight(const WorldView& world, const ShipSnapshot& other,
                                           bool was_in_sight) const {
   return helmsman::in_sight(world, other, cfg_, was_in_sight);
@@ -818,6 +962,31 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
       state.leg_until_s = world.t_s + m.back_turn_s +
                           cfg_.avoid_alteration_rad / std::max(own_class_or_default(world).omega_max_radps,
                                                                tol::kRateFloor_radps);
+    }
+  }
+  // Rule 2(b): every alteration forbidden and stopping leaves her within
+  // d_cq (choose_departure): the departure, decided once while own still
+  // has way, held as a course line along its leg with its side allowed and
+  // its way kept until she is past (the range opening) or the predicted
+  // closest approach plus a turning time.
+  if (!state.departed && !clear && !back && !past) {
+    const Rule19Departure d = choose_departure(world, other, cfg_, t);
+    if (std::isfinite(d.leg_rad)) {
+      state.departed = true;
+      state.departure_rad = d.leg_rad;
+      state.departure_mps = d.speed_mps;
+      state.departure_until_s = world.t_s + d.hold_s;
+      state.departure_port = normalize_angle(d.leg_rad - world.own.heading_rad) > 0.0;
+      const std::string dn = departure_note(d, other.name, world.own.heading_rad);
+      s.note = s.note.empty() ? dn : s.note + "; then " + dn;
+    }
+  }
+  if (std::isfinite(state.departure_rad)) {
+    if (!(world.t_s < state.departure_until_s) || departure_over(world, other, cfg_, state.departure_mps)) {
+      state.departure_rad = std::numeric_limits<double>::quiet_NaN();
+    } else {
+      data.add(stand_on_line(tag(), world.own, other, state.departure_rad, cfg_.situation, std::nullopt));
+      data.depart({tag(), other.name, state.departure_port, !state.departure_port, state.departure_mps});
     }
   }
   // A turn that won: own is held on its leg (a course line, as a stand-on

@@ -102,7 +102,23 @@
 //    limit is steerage way,
 //    steerage_speed_frac x v_max, "until danger of collision is over":
 //    until resuming the speed own had keeps d_cq from her
-//    (resume_keeps_clear), i.e. close quarters can be avoided again.
+//    (resume_keeps_clear), i.e. close quarters can be avoided again;
+//  - rule 2(b), the departure (choose_departure()): a ship forward of the
+//    beam closing into close quarters, every alteration forbidden (19(d)(i)
+//    for her, (ii) for another ship abeam or abaft the beam, or the other
+//    way round), and taking all way off on the present heading would still
+//    leave her within d_cq of own (she comes at own, stopped on her track):
+//    19(d)'s limits hold "so far as possible" and rule 2(b) asks a
+//    departure from the rules to avoid immediate danger. Decided at once,
+//    while own still has way: the alteration (on the side 19(d) allows for
+//    her when that does as well) that keeps the
+//    largest closest approach to every ship not in sight, as a fraction of
+//    its d_cq, if it keeps departure_min_gain of d_cq more than stopping;
+//    carried out as a course line along its leg, with the forbidden side
+//    allowed and the way kept (BehaviorData::departures), until she is past
+//    (the range opening), the straight way to the target keeps her field's
+//    reach (departure_over()) or the prediction's closest approach with her
+//    plus a turning time. Reported once as the situation's note.
 //
 // Config (keys "rule19.*", plus "situation.*" and rule13.abaft_beam_rad):
 //   restricted_sight_ratio [-] [0, 1]: 0.5 (3 NM with clear_visibility_m).
@@ -117,6 +133,9 @@
 //   steerage_speed_frac [-] [0, 1]: 0.2 (2 m/s = 3.9 kn at v_max 10 m/s).
 //   overtaken_crossing_rad [rad] [0, pi/2]: 10 deg (a course within it of
 //     own's is about own's course: a radar plot's course is no better).
+//   departure_min_gain [-] [0, 1]: 0.25 (a departure from the rules must
+//     keep a quarter of d_cq more than stopping: clearly better, not a
+//     prediction's noise).
 #pragma once
 
 #include "autonomy_process/local_planner/rule_module.h"
@@ -142,6 +161,7 @@ struct Rule19Config {
   int first_turn_steps = 6;              // [-] [1, 36] turn candidates of the first manoeuvre
   int first_sim_steps = 30;              // [-] [4, 400] prediction steps per avoid_alteration_rad / omega_max
   double overtaken_crossing_rad = 0.1745;  // [rad] [0, pi/2] 19(d)(i): she crosses own's bow beyond this
+  double departure_min_gain = 0.25;  // [-] [0, 1] rule 2(b): the departure keeps this x d_cq more than stopping
   double overtaking_abaft_beam_rad = 0.3927;  // [rad] rule13.abaft_beam_rad: the overtaking sector
 
   // Each field once more with its key, range, unit and doc (the default is
@@ -186,6 +206,10 @@ struct Rule19Config {
     v(first_sim_steps, "rule19.first_sim_steps", 4.0, 400.0, "steps",
       "rule 19(d): prediction step of the first manoeuvre's candidates = (avoid_alteration_rad / omega_max) / "
       "this (0.5 s at 0.1 rad/s)");
+    v(departure_min_gain, "rule19.departure_min_gain", 0.0, 1.0, "-",
+      "rule 2(b): with every alteration forbidden by 19(d)(i), (ii) and a ship ahead that taking all way off "
+      "leaves within d_cq, the alteration keeping the largest closest approach (fraction of each ship's d_cq) "
+      "is made when it keeps this x d_cq more than stopping");
   }
   static Rule19Config from_params(const std::map<std::string, double>& params);
 
@@ -455,6 +479,43 @@ bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const
 bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double leg_rad,
                  double cruise_mps, double achieved_m, bool overtaking = false);
 
+// Rule 2(b)'s departure from 19(d) (see the header): for `other` forward of
+// the beam (not the abeam sector), approaching with a CPA below d_cq, when
+// `turns` (what 19(d) forbids for her this cycle) together with the limits
+// of every other ship not in sight closing on own (rule19_forbidden_turns:
+// approaching within end_clear_ratio x her d_cq, or a situation would
+// start with her) forbid both sides, and own taking all way off on its
+// heading (decelerating at a_min) would still come within d_cq of her.
+// Candidates, predicted with every ship not in sight holding course and
+// speed, own at its turn rate and holding max(speed, steerage way):
+// alterations of avoid_alteration_rad x j / first_turn_steps to either side
+// (j = 1..first_turn_steps) to either side, and the stop. Each is scored by its closest
+// approach to any of those ships as a fraction of that ship's d_cq, capped
+// at 1 (beyond d_cq no close quarters: alike), over a horizon of 1.5 x her
+// t_cpa and at least 4 turning times (avoid_alteration_rad / omega_max).
+// The highest score wins, then the side 19(d) allows for her (the
+// departure is from the other ships' limits; from hers only when that keeps
+// every ship clearly farther off), then the smallest alteration; it is made
+// when it scores departure_min_gain more than the stop. leg_rad NaN: none.
+struct Rule19Departure {
+  double leg_rad = std::numeric_limits<double>::quiet_NaN();  // [rad] the leg's heading
+  double speed_mps = 0.0;    // [m/s] the way kept
+  double hold_s = 0.0;       // [s] her predicted closest approach on the leg plus a turning time
+  double score = 0.0;        // [-] the leg's closest approach / d_cq of that ship (capped at 1)
+  double stop_score = 0.0;   // [-] the same for taking all way off
+  std::string worst_ship;    // the ship of the leg's closest approach (the immediate danger it weighs)
+  std::string forbidder;     // the ships whose 19(d) limits forbid the leg's side ("t2" or "t1, t3")
+};
+Rule19Departure choose_departure(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
+                                 const Rule19Turns& turns);
+// The departure held (process()) is over: she is past (the range opening),
+// own has no next target, or own's straight way to it at speed_mps keeps
+// her field's reach (field_reach_m): 19(d) and its way back answer her
+// again.
+bool departure_over(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double speed_mps);
+// The situation's note for a departure (Situation::note).
+std::string departure_note(const Rule19Departure& d, const std::string& her, double heading_rad);
+
 // What a rule-19 situation keeps (Situation::rule_state).
 struct Rule19State {
   bool steerage = false;  // 19(e) applied: steerage way until resuming cruise_mps keeps d_cq
@@ -495,6 +556,14 @@ struct Rule19State {
   double fall_back_mps = 0.0;                                       // [m/s] its speed
   double fall_back_side = 0.0;     // Rule19FallBack::side
   double fall_back_until_s = 0.0;  // [s] at the latest: the predicted end plus a turning time
+  // Rule 2(b)'s departure (choose_departure) while it is held: its leg, its
+  // way and its end at the latest; `departed`: it was made (once per
+  // situation).
+  bool departed = false;
+  double departure_rad = std::numeric_limits<double>::quiet_NaN();
+  double departure_mps = 0.0;
+  double departure_until_s = 0.0;
+  bool departure_port = false;  // the leg is to port
 };
 
 // no_close_quarters_developing(), held as one turn back: once it holds,

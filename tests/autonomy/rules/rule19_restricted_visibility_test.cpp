@@ -1425,3 +1425,86 @@ TEST_CASE("Rule 19: with no first manoeuvre clear of every ship not in sight, a 
     CHECK(std::isinf(d.v_upper_mps));
   }
 }
+
+namespace {
+// thesis-m3-11-rv of seed 2027 at its start: own 40 m at 6.4 m/s east, goal
+// 2351 m ahead; t1 (40 m, restricted) 5 deg on the starboard bow nearly
+// head-on (CPA 45 m in 63 s), t2 (40 m) from the starboard quarter
+// overtaking (CPA 26 m in 192 s), t3 (40 m, nuc) from 43 deg on the
+// starboard bow crossing towards port (CPA 28 m in 89 s).
+struct ThreeInFog {
+  TestWorld w;
+  ThreeInFog() : w(ship("own", 0, 0, 0.0, 6.4), {ship("t1", 848.6, -74.4, 3.07513, 7.14651)}) {
+    thesis_fog_world(w, 2351.0);
+    w.view.others.push_back(ship("t2", -381.4, -503.0, 0.289878, 8.85472));
+    w.view.others.push_back(ship("t3", 787.3, -731.4, 1.83271, 8.7835));
+    for (ShipSnapshot& o : w.view.others) o.length_m = 40.0;
+  }
+};
+}  // namespace
+
+TEST_CASE("Rule 2(b): every alteration forbidden in fog and stopping leaves the ship ahead in close quarters: "
+          "the departure that keeps every ship farthest", "[rule19]") {
+  const Rule19Config cfg;
+  ThreeInFog f;
+  const ShipSnapshot& t1 = f.w.other(0);
+  // 19(d)(i) forbids port for t1 (and t3), (ii) starboard for t2 on the
+  // starboard quarter.
+  const Rule19Turns turns = rule19_forbidden_turns(f.w.view, t1, cfg);
+  REQUIRE(turns.no_port);
+  REQUIRE_FALSE(turns.no_starboard);
+  CHECK(rule19_forbidden_turns(f.w.view, f.w.other(1), cfg).no_starboard);
+  const Rule19Departure d = choose_departure(f.w.view, t1, cfg, turns);
+  INFO("leg " << d.leg_rad << " score " << d.score << " stop " << d.stop_score << " worst " << d.worst_ship);
+  // Stopped on her track, she still comes within 0.4 d_cq; every starboard
+  // leg runs into t2 or t3 (worse than stopping); a port leg keeps all
+  // three at d_cq or more.
+  CHECK(d.stop_score < 0.5);
+  REQUIRE(std::isfinite(d.leg_rad));
+  CHECK(d.leg_rad > 0.0);  // to port, away from all three
+  CHECK(d.leg_rad <= cfg.avoid_alteration_rad + 1e-9);
+  CHECK(d.score >= d.stop_score + cfg.departure_min_gain);
+  CHECK(d.speed_mps == Approx(6.4));  // the way is kept
+  CHECK(d.forbidder.find("t1") != std::string::npos);
+  const std::string note = departure_note(d, "t1", 0.0);
+  CHECK(note.find("rule 2(b) departure for t1") != std::string::npos);
+  CHECK(note.find("to port") != std::string::npos);
+
+  SECTION("process(): the departure is held as a leg, its side allowed and the way kept, reported once") {
+    const Rule19RestrictedVisibility rule(cfg);
+    std::optional<Situation> sit = rule.start(f.w.view, t1);
+    REQUIRE(sit);
+    BehaviorData data;
+    rule.process(f.w.view, t1, *sit, data);
+    REQUIRE(data.departures.size() == 1);
+    CHECK(data.departures[0].port);
+    CHECK_FALSE(data.departures[0].starboard);
+    CHECK(data.departures[0].keep_speed_mps == Approx(6.4));
+    CHECK(sit->note.find("rule 2(b) departure for t1") != std::string::npos);
+    // t2's and t3's limits, made in their own processing, do not hold it.
+    data.forbid_turns({"rule19", "t2", false, true});
+    data.forbid_turns({"rule19", "t3", true, false});
+    data.limit_speed(-std::numeric_limits<double>::infinity(), steerage_speed_mps(f.w.view, cfg));
+    const TurnLimits lim = combined_turn_limits(data);
+    CHECK_FALSE(lim.no_port);
+    CHECK(lim.no_starboard);
+    CHECK(combined_speed_limits(data, f.w.own_class).upper_mps == Approx(6.4));
+    // Decided once: a later cycle adds no second note.
+    const std::string first = sit->note;
+    advance(f.w, 1.0);
+    BehaviorData later;
+    rule.process(f.w.view, f.w.other(0), *sit, later);
+    CHECK(sit->note == first);
+    CHECK(later.departures.size() == 1);
+  }
+  SECTION("with one side free of every limit, no departure: 19(d) answers") {
+    f.w.view.others.erase(f.w.view.others.begin() + 1);  // t2 gone: starboard is free
+    CHECK_FALSE(std::isfinite(choose_departure(f.w.view, f.w.other(0), cfg, turns).leg_rad));
+  }
+  SECTION("stopping keeps her out of close quarters: no departure") {
+    // t1 passing 500 m off to starboard.
+    f.w.view.others[0].position_m = {848.6, -574.4};
+    f.w.view.others[0].heading_rad = kPi;
+    CHECK_FALSE(std::isfinite(choose_departure(f.w.view, f.w.other(0), cfg, turns).leg_rad));
+  }
+}
