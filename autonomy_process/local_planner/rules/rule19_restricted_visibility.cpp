@@ -715,6 +715,13 @@ Rule19Departure choose_departure(const WorldView& world, const ShipSnapshot& oth
     const bool closing = is_approaching(world.own, o) &&
                          (o.position_m - world.own.position_m).norm() < sc_end * cfg.close_quarters_m(world, o);
     if (!closing && !Rule19RestrictedVisibility(cfg).start(world, o)) continue;
+    // The immediate danger first: one departure, for the ship ahead that
+    // comes into close quarters soonest (its prediction weighs them all);
+    // not a second for a ship met later.
+    if (std::abs(relative_bearing_rad(world.own, o)) < 0.5 * kPi) {
+      const Cpa co = compute_cpa(world.own, o);
+      if (co.t_cpa_s > 0.0 && co.t_cpa_s < c0.t_cpa_s && co.d_cpa_m < cfg.close_quarters_m(world, o)) return best;
+    }
     const Rule19Turns t = rule19_forbidden_turns(world, o, cfg);
     if (t.no_port) named(forbids_port, o.name);
     if (t.no_starboard) named(forbids_starboard, o.name);
@@ -743,6 +750,7 @@ Rule19Departure choose_departure(const WorldView& world, const ShipSnapshot& oth
     double score = 1.0;
     std::string worst;
     double t_her_s = 0.0;  // her closest approach
+    double her_m = 0.0;    // [m] and its range
   };
   // dir: 0 the stop, else the leg's side (+1 port) and alteration.
   auto predict = [&](double dir, double alteration_rad) {
@@ -763,7 +771,7 @@ Rule19Departure choose_departure(const WorldView& world, const ShipSnapshot& oth
       for (const Ship& sh : ships) {
         const double r = (sh.q + sh.u * (t + dt) - p).norm();
         if (sh.name == other.name && r < her_min) {
-          her_min = r;
+          out.her_m = her_min = r;
           out.t_her_s = t + dt;
         }
         const double f = r / std::max(sh.d_cq_m, tol::kDistanceFloor_m);
@@ -776,8 +784,13 @@ Rule19Departure choose_departure(const WorldView& world, const ShipSnapshot& oth
     return out;
   };
   const Outcome stop = predict(0.0, 0.0);
-  // Stopping keeps her out of close quarters: 19(e) and (d) suffice.
-  if (stop.score >= 1.0) return best;
+  // Immediate danger (rule 2(b)): stopped, own would still have her hull
+  // pass within departure_hull_frac of the passing distance (d_cpa_max) of
+  // its own (the hull distance as the range less half the two lengths), not
+  // only within d_cq. Short of it 19(e) and (d) suffice.
+  const double stop_hull_m = stop.her_m - 0.5 * (world.own.length_m + other.length_m);
+  if (stop.score >= 1.0 || !(stop_hull_m < cfg.departure_hull_frac * cfg.situation.d_cpa_max_m(world, other)))
+    return best;
   const int n = std::max(1, cfg.first_turn_steps);
   Outcome won;
   double won_alt = 0.0, won_dir = 0.0;

@@ -107,7 +107,8 @@
 //    beam closing into close quarters, every alteration forbidden (19(d)(i)
 //    for her, (ii) for another ship abeam or abaft the beam, or the other
 //    way round), and taking all way off on the present heading would still
-//    leave her within d_cq of own (she comes at own, stopped on her track):
+//    have her hull pass within half the passing distance of own's (she
+//    comes at own, stopped on her track): the immediate danger of 2(b);
 //    19(d)'s limits hold "so far as possible" and rule 2(b) asks a
 //    departure from the rules to avoid immediate danger. Decided at once,
 //    while own still has way: the alteration (on the side 19(d) allows for
@@ -133,6 +134,8 @@
 //   steerage_speed_frac [-] [0, 1]: 0.2 (2 m/s = 3.9 kn at v_max 10 m/s).
 //   overtaken_crossing_rad [rad] [0, pi/2]: 10 deg (a course within it of
 //     own's is about own's course: a radar plot's course is no better).
+//   departure_hull_frac [-] [0, 1]: 0.5 (the least hull distance, as a
+//     fraction of the passing distance, that rule 8(d) accepts).
 //   departure_min_gain [-] [0, 1]: 0.25 (a departure from the rules must
 //     keep a quarter of d_cq more than stopping: clearly better, not a
 //     prediction's noise).
@@ -162,6 +165,7 @@ struct Rule19Config {
   int first_sim_steps = 30;              // [-] [4, 400] prediction steps per avoid_alteration_rad / omega_max
   double overtaken_crossing_rad = 0.1745;  // [rad] [0, pi/2] 19(d)(i): she crosses own's bow beyond this
   double departure_min_gain = 0.25;  // [-] [0, 1] rule 2(b): the departure keeps this x d_cq more than stopping
+  double departure_hull_frac = 0.5;  // [-] [0, 1] rule 2(b): danger when stopped her hull passes within this x d_cpa_max
   double overtaking_abaft_beam_rad = 0.3927;  // [rad] rule13.abaft_beam_rad: the overtaking sector
 
   // Each field once more with its key, range, unit and doc (the default is
@@ -210,6 +214,9 @@ struct Rule19Config {
       "rule 2(b): with every alteration forbidden by 19(d)(i), (ii) and a ship ahead that taking all way off "
       "leaves within d_cq, the alteration keeping the largest closest approach (fraction of each ship's d_cq) "
       "is made when it keeps this x d_cq more than stopping");
+    v(departure_hull_frac, "rule19.departure_hull_frac", 0.0, 1.0, "-",
+      "rule 2(b): the immediate danger that justifies the departure: all way off, the ship ahead would pass "
+      "with her hull within this x the passing distance (d_cpa_max) of own's (rule 8(d)'s least pass)");
   }
   static Rule19Config from_params(const std::map<std::string, double>& params);
 
@@ -485,7 +492,13 @@ bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19
 // of every other ship not in sight closing on own (rule19_forbidden_turns:
 // approaching within end_clear_ratio x her d_cq, or a situation would
 // start with her) forbid both sides, and own taking all way off on its
-// heading (decelerating at a_min) would still come within d_cq of her.
+// heading (decelerating at a_min) would still have her hull pass within
+// departure_hull_frac x the passing distance (situation d_cpa_max) of own's
+// (range less half the two lengths; rule 8(d)'s least acceptable pass: the
+// immediate danger of rule 2(b); within d_cq alone 19(e) answers).
+// The immediate danger first: none when another of those ships forward of
+// the beam comes within its d_cq sooner (its departure weighs this one).
+// Weighed every cycle until one is made (process(): once per situation).
 // Candidates, predicted with every ship not in sight holding course and
 // speed, own at its turn rate and holding max(speed, steerage way):
 // alterations of avoid_alteration_rad x j / first_turn_steps to either side

@@ -1456,7 +1456,8 @@ TEST_CASE("Rule 2(b): every alteration forbidden in fog and stopping leaves the 
   CHECK(rule19_forbidden_turns(f.w.view, f.w.other(1), cfg).no_starboard);
   const Rule19Departure d = choose_departure(f.w.view, t1, cfg, turns);
   INFO("leg " << d.leg_rad << " score " << d.score << " stop " << d.stop_score << " worst " << d.worst_ship);
-  // Stopped on her track, she still comes within 0.4 d_cq; every starboard
+  // Stopped on her track, she still comes within 0.4 d_cq (her hull 116 m
+  // off own's, under half the passing distance, 120 m); every starboard
   // leg runs into t2 or t3 (worse than stopping); a port leg keeps all
   // three at d_cq or more.
   CHECK(d.stop_score < 0.5);
@@ -1497,6 +1498,11 @@ TEST_CASE("Rule 2(b): every alteration forbidden in fog and stopping leaves the 
     CHECK(sit->note == first);
     CHECK(later.departures.size() == 1);
   }
+  SECTION("the immediate danger first: none for t3, whom t1 meets sooner (t1's departure weighs her)") {
+    const ShipSnapshot& t3 = f.w.other(2);
+    const Rule19Departure d3 = choose_departure(f.w.view, t3, cfg, rule19_forbidden_turns(f.w.view, t3, cfg));
+    CHECK_FALSE(std::isfinite(d3.leg_rad));
+  }
   SECTION("with one side free of every limit, no departure: 19(d) answers") {
     f.w.view.others.erase(f.w.view.others.begin() + 1);  // t2 gone: starboard is free
     CHECK_FALSE(std::isfinite(choose_departure(f.w.view, f.w.other(0), cfg, turns).leg_rad));
@@ -1507,4 +1513,27 @@ TEST_CASE("Rule 2(b): every alteration forbidden in fog and stopping leaves the 
     f.w.view.others[0].heading_rad = kPi;
     CHECK_FALSE(std::isfinite(choose_departure(f.w.view, f.w.other(0), cfg, turns).leg_rad));
   }
+}
+
+TEST_CASE("Rule 2(b): stopped, the ship ahead would pass outside the passing distance: no departure, 19(e) answers",
+          "[rule19]") {
+  // thesis-m2-12-rv of seed 2027 at 1.8 s, own turned 10 deg to
+  // starboard: t1 (40 m) 23 deg on the port bow crossing towards
+  // starboard (CPA 19 m in 63 s at the start), t2 (20 m fishing) from the
+  // starboard quarter overtaking. (i) forbids port for t1, (ii) starboard
+  // for t2; taking all way off leaves t1 inside d_cq (400 m) but her hull
+  // about 200 m off own's, beyond half the passing distance (120 m): no
+  // immediate danger, the rules hold (a departure to port passed her at
+  // 346-389 m, failing 19(d)(i); the rules alone passed her at 121 m).
+  const Rule19Config cfg;
+  TestWorld w(ship("own", 11.458, -1.034, -0.18, 6.4), {ship("t1", 730.935, 309.658, -2.34697, 7.50619)});
+  thesis_fog_world(w, 2765.0);
+  w.view.others.push_back(ship("t2", -510.249, -697.592, 0.295741, 8.97356));
+  w.view.others[1].length_m = 20.0;
+  const ShipSnapshot& t1 = w.other(0);
+  const Rule19Turns turns = rule19_forbidden_turns(w.view, t1, cfg);
+  REQUIRE(turns.no_port);
+  REQUIRE(Rule19RestrictedVisibility(cfg).start(w.view, w.other(1)));
+  REQUIRE(rule19_forbidden_turns(w.view, w.other(1), cfg).no_starboard);
+  CHECK_FALSE(std::isfinite(choose_departure(w.view, t1, cfg, turns).leg_rad));
 }
