@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 using namespace helmsman;
@@ -377,4 +378,26 @@ TEST_CASE("sweep: the stand-on window ends at the planner's 17(a)(ii) time", "[t
     if (e.kind == "stand_on")
       for (const auto& [k, v] : e.fields)
         if (k == "until_tcpa_s") CHECK(std::stod(v) == Approx(std::ceil(0.5236 / 0.1 + 240.0 / (10.0 * std::sin(0.5236)))));
+}
+
+TEST_CASE("sweep: no_snaking counts turns from a share of own's turn rate at every scale", "[tools][sweep]") {
+  // A fixed 0.5 deg/s counted no turn of the deep-sea ship at all: it turns
+  // at 0.49 deg/s with full rudder.
+  const auto min_rate_degps = [](const SweepCase& c) {
+    for (const SweepExpectation& e : c.expectations)
+      if (e.kind == "no_snaking")
+        for (const auto& [k, v] : e.fields)
+          if (k == "min_rate_degps") return std::stod(v);
+    return -1.0;
+  };
+  const std::map<std::string, double> expected{{"thesis-b000-c180-k1.0-power", 0.5},
+                                               {"coastal-b000-c180-k1.0-power", 0.111},
+                                               {"deep_sea-b000-c180-k1.0-power", 0.0428}};
+  for (const auto& [id, rate] : expected) {
+    INFO(id);
+    const SweepCase& c = find_case(id);
+    const double full_rudder_degps = scale_spec(c.scale).own.omega_max_radps * 180.0 / kPi;
+    CHECK(min_rate_degps(c) == Approx(rate).margin(0.001));
+    CHECK(min_rate_degps(c) < 0.2 * full_rudder_degps);
+  }
 }

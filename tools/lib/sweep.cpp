@@ -51,6 +51,13 @@ constexpr double kGiveWayMinPassingFraction = 0.5;
 // heading for its goal astern of her) is a new one, without risk of
 // collision, and no longer bound by 17(c).
 constexpr double kStandOnPastPassingRatio = 3.0;
+// no_snaking counts a heading change as a turn only at this share of own's
+// turn rate or faster (slower is drift and course keeping): the expectation's
+// 0.5 deg/s default at the thesis craft's 0.1 rad/s (5.7 deg/s), so 0.5 x
+// 0.49 / 5.7 deg/s at deep sea and 0.11 deg/s at the coastal scale; a fixed
+// 0.5 deg/s counted no turn at all of the deep-sea ship (0.49 deg/s at full
+// rudder) and only the faster 60 % of the coaster's (1.27 deg/s).
+constexpr double kSnakeTurnRateRatio = 0.5 * kDeg / 0.1;
 
 // ---------------------------------------------------------------------------
 // Vessel classes per scale. Turning radius r = v / omega_max at service
@@ -380,7 +387,9 @@ void add_expectations(SweepCase& c, const ScaleSpec& spec) {
                            : "rules 14, 15 practice: alter to starboard"));
   if (avoided > 0) {
     const int reversals = std::max(2, 2 * avoided);
-    out.push_back(ex("no_snaking", "", {{"max_reversals", std::to_string(reversals)}},
+    out.push_back(ex("no_snaking", "",
+                     {{"max_reversals", std::to_string(reversals)},
+                      {"min_rate_degps", num(kSnakeTurnRateRatio * spec.own.omega_max_radps / kDeg, 3)}},
                      "one alteration out and one back per ship avoided (given way to, or stood on for while "
                      "her give-way ship holds on: rule 17(a)(ii), (b)); more is snaking"));
   }
