@@ -21,6 +21,18 @@ set(area_libs_fuzz helmsman_sim helmsman_autonomy helmsman_logger helmsman_tools
 
 set(area_libs_view helmsman_view_lib)
 
+# Wall-time limits of the tests (ctest's TIMEOUT and the integration runs'
+# RunOptions::timeout) are hang guards, not timed assertions. Under the
+# sanitizers every process runs several times slower (evaluation 5.1.1, 3168 s
+# of sim time: 51-63 s in Release, 437 s under ASan + UBSan beside other load),
+# so the limits are this many times longer there.
+if(HELMSMAN_SANITIZE)
+  set(helmsman_wall_scale 3)
+else()
+  set(helmsman_wall_scale 1)
+endif()
+math(EXPR helmsman_test_timeout_s "600 * ${helmsman_wall_scale}")
+
 foreach(area common sim autonomy tools navmesh integration budget fuzz view)
   # *_test.cpp plus support files (fixtures, the process harness) of the folder
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
@@ -37,8 +49,9 @@ foreach(area common sim autonomy tools navmesh integration budget fuzz view)
   target_link_libraries(test_${area} PRIVATE ${area_libs_${area}} Catch2::Catch2)
   target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${area} PRIVATE
-    HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELMSMAN_BIN_DIR="${HELMSMAN_BIN_DIR}")
-  catch_discover_tests(test_${area} TEST_PREFIX "${area}: " PROPERTIES TIMEOUT 600)
+    HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELMSMAN_BIN_DIR="${HELMSMAN_BIN_DIR}"
+    HELMSMAN_WALL_SCALE=${helmsman_wall_scale})
+  catch_discover_tests(test_${area} TEST_PREFIX "${area}: " PROPERTIES TIMEOUT ${helmsman_test_timeout_s})
 endforeach()
 
 # Script tests (bash), run on the built binaries of this build tree.

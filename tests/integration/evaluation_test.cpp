@@ -94,15 +94,16 @@ void evaluate_case(const std::string& file) {
   REQUIRE_FALSE(expectations.empty());
   RunOptions options;
   options.autonomous_ships = autonomous_ships(path);
-  // Wall time for the whole run, inside ctest's 600 s: case 5.1.1 (45 km,
-  // 2300 s of sim time) took 211-282 s under ASan + UBSan beside other load
-  // and once 302 s, when a 300 s limit cut it short.
+  // Wall time for the whole run at Release speed, inside ctest's 600 s (both
+  // scaled by wall_limit under the sanitizers): case 5.1.1 (45 km, 3168 s of
+  // sim time) took 51-63 s in Release and 437 s under ASan + UBSan beside
+  // other load, when the limit was 540 s for both builds.
   options.timeout = std::chrono::seconds(540);
   const std::string name = std::filesystem::path(file).stem().string();
   const RunResult run = run_scenario(path, name, options);
   INFO("run folder: " << run.dir);
   if (run.timed_out)
-    FAIL("the run did not end within " << options.timeout.count()
+    FAIL("the run did not end within " << wall_limit(options.timeout).count()
                                        << " s wall (a slow or loaded machine, a sanitizer build): stopped there");
   REQUIRE(run.sim_exit == 0);
   const RunLog log = read_run_log(run.log_file);

@@ -155,7 +155,7 @@ RunResult run_scenario(const std::string& scenario_path, const std::string& name
     for (std::size_t i = 0; i < autonomy.size(); ++i) live.autonomy_pids[opt.autonomous_ships[i]] = autonomy[i].pid();
     opt.during(live);
   }
-  r.sim_exit = sim.wait(std::chrono::duration_cast<std::chrono::milliseconds>(opt.timeout));
+  r.sim_exit = sim.wait(std::chrono::duration_cast<std::chrono::milliseconds>(wall_limit(opt.timeout)));
   r.timed_out = r.sim_exit < 0;
   if (r.timed_out) sim.terminate(), r.sim_exit = sim.wait(std::chrono::milliseconds(5000));
   for (ChildProcess& a : autonomy) {
@@ -171,6 +171,13 @@ RunResult run_scenario(const std::string& scenario_path, const std::string& name
 }  // namespace helmsman::test
 
 namespace helmsman::test {
+
+std::chrono::seconds wall_limit(std::chrono::seconds base) {
+#ifndef HELMSMAN_WALL_SCALE
+#define HELMSMAN_WALL_SCALE 1
+#endif
+  return base * HELMSMAN_WALL_SCALE;
+}
 
 int64_t wait_for_tick(const std::string& url, const std::string& run_id, int64_t tick, std::chrono::seconds timeout) {
   lcm::LCM lcm(url);

@@ -75,8 +75,14 @@ struct RunOptions {
   std::chrono::milliseconds after_sim_wait{5000};
   bool autonomy = true;                 // start autonomy_process for autonomous ships
   std::vector<std::string> autonomous_ships;  // which ships (when autonomy)
+  // Wall limit of the run at Release speed (a hang guard); run_scenario
+  // waits wall_limit(timeout), longer under the sanitizers.
   std::chrono::seconds timeout{300};
 };
+
+// A wall-time limit scaled for this build: HELMSMAN_WALL_SCALE (tests/CMakeLists.txt)
+// times base, as the processes run several times slower under the sanitizers.
+std::chrono::seconds wall_limit(std::chrono::seconds base);
 
 // Logger + autonomy processes + sim_process on a unique URL, until the sim ends.
 RunResult run_scenario(const std::string& scenario_path, const std::string& name, const RunOptions& opt);
