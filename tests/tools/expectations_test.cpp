@@ -318,6 +318,29 @@ TEST_CASE("stand_on and no_port_turn: the stand-on vessel of case 5.1.11", "[too
   }
 }
 
+TEST_CASE("no_port_turn while forward_of_beam: rule 19(d)(i) limits the turn for a vessel forward of the beam",
+          "[tools][expectations]") {
+  TempFile f("port_forward_of_beam.lcmlog");
+  RunBuilder b;
+  b.duration_s = 60;
+  SECTION("she is on the starboard quarter, own turns 20 deg to port at 10 s: counted only without while") {
+    // She comes up from (-300, -200) at 6 m/s against own's 5 m/s; the
+    // closest approach is at about 21 s, with her abaft the beam throughout.
+    b.ships = {own(legs(Vec2(0, 0), {{10, 0.0, 5}, {1e9, 0.349, 5}})),
+               other(legs(Vec2(-300, -200), {{1e9, 0.0, 6}}))};
+    const RunLog log = b.write(f.path);
+    check_result_contains(log, "{kind: no_port_turn, other: other, reason: r}", false, "at most 20.0° to port");
+    check_result_contains(log, "{kind: no_port_turn, other: other, while: forward_of_beam, reason: r}", true,
+                          "at most 0.0° to port (0.0° to starboard) while she was forward of the beam");
+  }
+  SECTION("she is forward of the beam when own turns to port: counted") {
+    b.ships = {own(legs(Vec2(-400, 0), {{20, 0.0, 10}, {1e9, 0.3, 10}})),
+               other(legs(Vec2(100, 300), {{1e9, -2.0, 10}}))};
+    check_result_contains(b.write(f.path), "{kind: no_port_turn, other: other, while: forward_of_beam, reason: r}",
+                          false, "at most 17.2° to port");
+  }
+}
+
 TEST_CASE("no_port_turn with past_m: a later approach after she is past does not extend the encounter",
           "[tools][expectations]") {
   TempFile f("port_after_past.lcmlog");

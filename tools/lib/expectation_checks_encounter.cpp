@@ -224,14 +224,27 @@ void check_no_port_turn(const Expectation& e, const Context& c, std::vector<Expe
   // that goes on past 180 deg (a round turn) is no alteration to port,
   // though its heading then reads as one (thesis-m3-12-rv: about 356 deg
   // to starboard read as 179.7 deg to port).
+  // With while: forward_of_beam, each stretch with her forward of own's
+  // beam has its own reference heading, the heading when she came forward:
+  // 19(d)(i) limits the alteration made for a vessel forward of the beam.
+  const bool forward_only = e.text("while") == "forward_of_beam";
+  const auto forward = [&](size_t k) {
+    const Vec2 rel = ps[k].b.p - ps[k].a.p;
+    return std::abs(normalize_angle(std::atan2(rel.y(), rel.x()) - ps[k].a.heading)) < 0.5 * kPi;
+  };
   double d = 0.0, port = 0.0, starboard = 0.0;
   for (size_t k = k0; k <= kc && k < ps.size(); ++k) {
-    if (k > k0) d += normalize_angle(ps[k].a.heading - ps[k - 1].a.heading);
+    if (forward_only && !forward(k)) {
+      d = 0.0;
+      continue;
+    }
+    if (k > k0 && (!forward_only || forward(k - 1))) d += normalize_angle(ps[k].a.heading - ps[k - 1].a.heading);
     port = std::max(port, d);
     starboard = std::max(starboard, -d);
   }
   r.pass = port <= e.number("max_deg") * kDeg;
-  r.measured = "at most " + deg(port) + " to port (" + deg(starboard) + " to starboard) until the closest approach " +
+  r.measured = "at most " + deg(port) + " to port (" + deg(starboard) + " to starboard)" +
+               (forward_only ? " while she was forward of the beam" : "") + " until the closest approach " +
                at_s(ps[std::min(kc, ps.size() - 1)].a.t_s);
   if (kc != k_run)
     r.measured += " (past by " + fmtg(e.number("past_m")) + " m; a later approach, " +

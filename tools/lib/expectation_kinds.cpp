@@ -74,8 +74,11 @@ void add_encounter_kinds(KindTable& t) {
           num("past_m", false, 0.0, "m", "she is past once the range has opened to this after the closest approach "
                                           "(0: the run's closest approach counts)"),
           num("clear_m", false, 0.0, "m", "with past_m: a later approach that keeps at least this range does not "
-                                           "extend the encounter")}},
-        {kAny, kDegrees, kNonNegative, kNonNegative, kNonNegative});
+                                           "extend the encounter"),
+          txt("while", false, "forward_of_beam: only the alteration made while she is forward of own's beam counts, "
+                              "summed from the heading when she came forward (rule 19(d)(i); abaft the beam "
+                              "19(d)(ii) applies, no_turn_towards); unset: from from_s on")}},
+        {kAny, kDegrees, kNonNegative, kNonNegative, kNonNegative, kAny});
   t.add({"no_turn_towards",
          false,
          "until the closest approach, while the other lies abeam or abaft own's beam (relative bearing more than "

@@ -132,6 +132,8 @@ Expectation parse_entry(const YAML::Node& n, size_t index, const std::string& fi
         const std::string s = v.Scalar();
         if ((key == "side" || key == "direction") && s != "port" && s != "starboard")
           fail_at(file, v.Mark(), fpath, "expected port or starboard, got '" + s + "'");
+        if (key == "while" && s != "forward_of_beam")
+          fail_at(file, v.Mark(), fpath, "expected forward_of_beam, got '" + s + "'");
         e.texts[key] = s;
         break;
       }

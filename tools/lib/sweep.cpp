@@ -374,10 +374,10 @@ void add_expectations(SweepCase& c, const ScaleSpec& spec) {
       // developing, and 19(d) limits only the action that avoids one (own's
       // turn back for its goal, across her track ahead or astern of her).
       const std::string kept = f0(kept_passing_m(spec, t, th.v_mps));
-      out.push_back(ex("no_port_turn", t.name, {{"past_m", kept}, {"clear_m", kept}},
+      out.push_back(ex("no_port_turn", t.name, {{"past_m", kept}, {"clear_m", kept}, {"while", "forward_of_beam"}},
                        "rule 19(d)(i): no alteration to port for a vessel forward of the beam, other than one "
-                       "being overtaken (until she is past: a later approach keeping " + kept +
-                           " m, rule 19's end_clear_ratio x d_cq, develops no close quarters)"));
+                       "being overtaken (while she is forward of the beam, until she is past: a later approach "
+                       "keeping " + kept + " m, rule 19's end_clear_ratio x d_cq, develops no close quarters)"));
     }
   }
   if (first_act && demands_starboard(first_act->role))
