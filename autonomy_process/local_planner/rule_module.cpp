@@ -250,8 +250,9 @@ bool past_and_clear(const WorldView& world, const ShipSnapshot& other, const Sit
   // speed, the way back of a 250 m ship slowed to 5.5 m/s on a 45 deg leg
   // passed at d_pass; back at 7.5 m/s it closed on her again, the
   // situation began anew 110 s after it ended and own made a second leg
-  // (deep_sea-b045-c330-k0.5-fishing). Not for rule 19, which tests its
-  // own way back at cruise speed (resume_keeps_clear, at d_cq).
+  // (deep_sea-b045-c330-k0.5-fishing). Not for rule 19 here: it speeds up
+  // to its safe speed in fog, not v_max (Rule19RestrictedVisibility::end(),
+  // way_back_keeps_speeding_up; resume_keeps_clear at d_cq).
   const bool stand_on_action = s.role == Role::stand_on || s.rule == "rule17";
   if (!stand_on_action) return way_back_clear(world, other, cfg, limit_m, false, s.rule != "rule19");
   // The CPA achieved weighs fully while she is near it and fades as the
@@ -284,6 +285,13 @@ bool way_back_passes(const WorldView& world, const ShipSnapshot& other, const Si
 
 bool way_back_keeps(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m) {
   return way_back_clear(world, other, cfg, limit_m, false);
+}
+
+bool way_back_keeps_speeding_up(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg,
+                                double limit_m, double v_cruise_mps) {
+  const std::optional<Vec2> v = reaim_velocity(world, cfg);
+  if (!v || !(v->norm() < v_cruise_mps - tol::kSpeed_mps)) return true;
+  return closest_speeding_up(world, std::atan2(v->y(), v->x()), v_cruise_mps, other) >= limit_m;
 }
 
 bool no_new_risk_back(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg) {

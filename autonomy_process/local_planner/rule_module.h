@@ -354,6 +354,17 @@ double closest_on_turn_m(const Vec2& p0_m, double psi0_rad, double omega_radps, 
 // The same at the speed of the way back only (the give-way ship's test of
 // past_and_clear, without its range and range-rate tests).
 bool way_back_keeps(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double limit_m);
+// The same with own speeding up on that way back, from its present speed to
+// v_cruise_mps at a_max while it turns at omega_max, then straight at
+// v_cruise_mps: the way back as own sails it once the speed reduction of a
+// manoeuvre is over. A way back predicted at the reduced speed passes ahead
+// of her later and farther off; back at cruise speed own closes on her
+// again, the situation starts anew and own makes a second alteration
+// (coastal-b315-c030-k0.5-restricted-rv-: ended at 2.97 m/s predicting
+// 1035 m, back at 3.84 m/s 790 m, two more reversals). True without a
+// target, or when own is already as fast as v_cruise_mps.
+bool way_back_keeps_speeding_up(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg,
+                                double limit_m, double v_cruise_mps);
 // The end of a situation by geometry alone (left behind, rule 13(d) finally
 // past): the way back to the target does not bring own within d_cpa_max of
 // her (closer than now, when she is nearer already), i.e. does not start a

@@ -1,5 +1,6 @@
 #include "autonomy_process/local_planner/rules/rule19_restricted_visibility.h"
 
+#include "autonomy_process/local_planner/rules/rule06_safe_speed.h"
 #include "autonomy_process/local_planner/rules/rule13_overtaking.h"
 #include "autonomy_process/planner_params.h"
 #include "autonomy_process/local_planner/planning_tolerances.h"
@@ -38,6 +39,25 @@ bool in_sight(const WorldView& world, const ShipSnapshot& other, const Rule19Con
   return (other.position_m - world.own.position_m).norm() <= limit;
 }
 
+namespace {
+
+// Own's way back to its next target keeps limit_m [m] from her at the
+// speed it turns back with (way_back_keeps) and as it speeds up again to
+// its safe speed (way_back_keeps_speeding_up, Rule19Config::
+// way_back_speed_mps()): slowed by 19(e) or the field, a way back
+// predicted at the reduced speed passes ahead of her later and farther off
+// than own will once it has its way again (coastal-b300-c030-k1.0-sailing-
+// rv: at 2.2 m/s predicted clear of 641 m, own turned back 60 deg to port
+// with her 45 deg on the port bow and, back at 3.84 m/s, closed on her to
+// 634 m).
+bool way_back_keeps_at_safe_speed(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
+                                  double limit_m) {
+  return way_back_keeps(world, other, cfg.situation, limit_m) &&
+         way_back_keeps_speeding_up(world, other, cfg.situation, limit_m, cfg.way_back_speed_mps(world));
+}
+
+}  // namespace
+
 bool past_close_quarters(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
   return past_and_clear(world, other, cfg.situation, cfg.close_quarters_m(world, other));
 }
@@ -62,7 +82,7 @@ double no_close_quarters_limit_m(const WorldView& world, const ShipSnapshot& oth
     const double f = far_m > achieved_m ? std::clamp((range - achieved_m) / (far_m - achieved_m), 0.0, 1.0) : 1.0;
     need_m = std::max(need_m, (1.0 - f) * (1.0 + sc.end_return_margin) * achieved_m + f * d_cq);
   }
-  return way_back_keeps(world, other, sc, need_m) ? need_m : nan;
+  return way_back_keeps_at_safe_speed(world, other, cfg, need_m) ? need_m : nan;
 }
 
 bool no_close_quarters_developing(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
@@ -77,7 +97,7 @@ bool held_clear(const WorldView& world, const ShipSnapshot& other, const Rule19C
   // to the way back's, and a situation may seem to start half-way round.
   if (std::isfinite(st.clear_limit_m) &&
       !((other.position_m - world.own.position_m).norm() >= cfg.close_quarters_m(world, other) &&
-        way_back_keeps(world, other, cfg.situation, std::max(st.clear_limit_m, cfg.close_quarters_m(world, other)))))
+        way_back_keeps_at_safe_speed(world, other, cfg, std::max(st.clear_limit_m, cfg.close_quarters_m(world, other)))))
     st.clear_limit_m = std::numeric_limits<double>::quiet_NaN();
   if (!std::isfinite(st.clear_limit_m)) st.clear_limit_m = no_close_quarters_limit_m(world, other, cfg, achieved_m);
   return std::isfinite(st.clear_limit_m);
@@ -221,7 +241,7 @@ Rule19Turns rule19_way_back_turns(const WorldView& world, const ShipSnapshot& ot
 bool on_way_back(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double achieved_m,
                  bool past, Rule19State& st) {
   if (std::isfinite(st.way_back_limit_m) &&
-      !way_back_keeps(world, other, cfg.situation, st.way_back_limit_m))
+      !way_back_keeps_at_safe_speed(world, other, cfg, st.way_back_limit_m))
     st.way_back_limit_m = std::numeric_limits<double>::quiet_NaN();
   if (!std::isfinite(st.way_back_limit_m)) {
     const double d_cq = cfg.close_quarters_m(world, other);
@@ -229,7 +249,7 @@ bool on_way_back(const WorldView& world, const ShipSnapshot& other, const Rule19
     // leg_way_back_limit_m()).
     const double limit =
         std::isfinite(achieved_m) ? std::max(d_cq, std::min(achieved_m, cfg.way_back_clear_m(world, other))) : d_cq;
-    if (past && way_back_keeps(world, other, cfg.situation, limit))
+    if (past && way_back_keeps_at_safe_speed(world, other, cfg, limit))
       st.way_back_limit_m = limit;
   }
   return std::isfinite(st.way_back_limit_m);
@@ -435,6 +455,11 @@ double Rule19Config::field_reach_m(const WorldView& world, const ShipSnapshot& o
 
 double Rule19Config::way_back_clear_m(const WorldView& world, const ShipSnapshot& other) const {
   return situation.end_clear_ratio * close_quarters_m(world, other);
+}
+
+double Rule19Config::way_back_speed_mps(const WorldView& world) const {
+  const double v_max = own_class_or_default(world).v_max_mps;
+  return std::min(v_max, visibility_speed_limit_mps(v_max, world.environment.sight_ratio));
 }
 
 bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
@@ -930,7 +955,12 @@ bool Rule19RestrictedVisibility::end(const WorldView& world, const ShipSnapshot&
   if (st && std::isfinite(st->leg_rad) && world.t_s < st->leg_until_s &&
       !leg_may_end(world, other, cfg_, st->leg_rad, st->cruise_mps, s.min_range_m, st->overtook))
     return false;
-  return past_and_clear(world, other, s, sc, sc.end_clear_ratio * cfg_.close_quarters_m(world, other));
+  // Past and clear also with own back at its safe speed on the way back:
+  // slowed (19(e), the field), the way back passes ahead of her later and
+  // farther off than it will once own has its way again.
+  const double limit_m = cfg_.way_back_clear_m(world, other);
+  return past_and_clear(world, other, s, sc, limit_m) &&
+         way_back_keeps_speeding_up(world, other, sc, limit_m, cfg_.way_back_speed_mps(world));
 }
 
 void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnapshot& other, Situation& s,

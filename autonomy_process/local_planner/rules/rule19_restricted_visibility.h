@@ -45,7 +45,8 @@
 // + size_other), close_quarters_time_s x |v_own - v_other|), no more than the
 // sea room of a narrow channel (SituationConfig::sea_room_m).
 // End: past and clear of close quarters (range opening, >= end_clear_ratio
-// d_cq away, the course to the next target passes that far too). Not the
+// d_cq away, the course to the next target passes that far too, also with
+// own speeding up to its safe speed on it: way_back_speed_mps()). Not the
 // "left behind" of fig. 4.24, which a vessel coming up from astern is from
 // the start.
 // Processing, per cycle:
@@ -243,6 +244,15 @@ struct Rule19Config {
   // distance). A closest approach made farther off, say by own's first
   // alteration before she had come near, is no range a way back must keep.
   double way_back_clear_m(const WorldView& world, const ShipSnapshot& other) const;
+  // [m/s] The speed own resumes on its way back once a speed reduction
+  // (19(e), the first manoeuvre's, the field's) is over: rule 6's safe
+  // speed in this visibility (visibility_speed_limit_mps, eq. 4.11), at
+  // most v_max. end() predicts the way back speeding up to it
+  // (way_back_keeps_speeding_up): the situation is not over while the way
+  // back, as own will sail it, leads into a second approach inside the
+  // end distance. no_close_quarters_developing(), held_clear() and
+  // on_way_back() ask the same of the way back they lift 19(d)'s limits for.
+  double way_back_speed_mps(const WorldView& world) const;
   // [m] d_cq in open water (inline: the sweep derives its rule-19
   // expectations from it). Size term: the hulls need room to turn clear of
   // each other; time term: the range within which an alteration of the

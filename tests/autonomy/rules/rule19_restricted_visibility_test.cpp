@@ -1664,3 +1664,81 @@ TEST_CASE("Rule 2(b): stopped, the ship ahead would pass outside the passing dis
   REQUIRE(rule19_forbidden_turns(w.view, w.other(1), cfg).no_starboard);
   CHECK_FALSE(std::isfinite(choose_departure(w.view, t1, cfg, turns).leg_rad));
 }
+
+TEST_CASE("Rule 19: the situation ends only when the way back at the safe speed keeps the end distance",
+          "[rule19]") {
+  const Rule19RestrictedVisibility rule;
+  const Rule19Config& cfg = rule.config();
+  // The sweep's coastal-b315-c030-k0.5-restricted-rv at 692.7 s (main
+  // ed4a4d0): own (90 m coaster, v_max 6 m/s, safe speed in fog 3.84 m/s)
+  // on its 55 deg leg to starboard, slowed to 2.97 m/s; "t1" (90 m,
+  // restricted, 2.81 m/s on 030) 1080 m off on the port bow, past her
+  // closest approach (998 m) and drawing ahead; the goal (6763, 0) 10 deg
+  // to port of east. The way back at 2.97 m/s passes her at the end
+  // distance (1080 m); back at 3.84 m/s own closes on her to 790 m. At main
+  // the situation ended here, began again at 749 s and own snaked (three
+  // reversals).
+  TestWorld w(ship("own", 2153.39, -795.01, -0.95416, 2.967, VesselType::power_driven, 90, 15),
+              {ship("t1", 3210.45, -573.18, 0.523599, 2.81108, VesselType::restricted, 90, 15)});
+  fog_world(w, 90.0, 6.0, 0.03, -0.045, 0.0222222, 90.0, 6763.0);
+  REQUIRE(cfg.way_back_speed_mps(w.view) == Approx(3.84).margin(0.01));
+  const double limit_m = cfg.way_back_clear_m(w.view, w.other());
+  REQUIRE(limit_m == Approx(1080.0).margin(1.0));
+  advance(w, 2.0);  // the range just past the end distance (1080.1 m at 692.7 s)
+  Situation s = give_way_situation();
+  s.min_range_m = 998.0;
+  mutable_rule_state<Rule19State>(s).chosen = true;
+  // Past and clear at the reduced speed alone...
+  REQUIRE(past_and_clear(w.view, w.other(), s, cfg.situation, limit_m));
+  // ... not back at its safe speed: the situation goes on, own holds on.
+  CHECK_FALSE(way_back_keeps_speeding_up(w.view, w.other(), cfg.situation, limit_m, cfg.way_back_speed_mps(w.view)));
+  CHECK_FALSE(rule.end(w.view, w.other(), s));
+  // Own already at its safe speed: nothing to speed up, the test is the
+  // way back as it is (it is not the fix for a ship not slowed).
+  w.view.own.speed_mps = 3.84;
+  CHECK(way_back_keeps_speeding_up(w.view, w.other(), cfg.situation, limit_m, 3.84));
+  // Held on its leg until the way back at the safe speed keeps the end
+  // distance: then it ends, one turn back.
+  w.view.own.speed_mps = 2.967;
+  bool ended = false;
+  double held_s = 0.0;
+  for (; held_s < 1200.0 && !ended; held_s += 10.0) {
+    advance(w, 10.0);
+    ended = rule.end(w.view, w.other(), s);
+  }
+  CHECK(ended);
+  CHECK(held_s > 10.0);
+  CHECK(way_back_keeps_speeding_up(w.view, w.other(), cfg.situation, limit_m, 3.84));
+}
+
+TEST_CASE("Rule 19: no turn back towards a ship on the bow that the way back at the safe speed closes on",
+          "[rule19]") {
+  const Rule19RestrictedVisibility rule;
+  const Rule19Config& cfg = rule.config();
+  // The sweep's coastal-b300-c030-k1.0-sailing-rv at 791.5 s (main
+  // ed4a4d0): own (90 m coaster, safe speed in fog 3.84 m/s) on its 55 deg
+  // leg to starboard, slowed to 2.5 m/s; "t1" (30 m sailing, 3.33 m/s on
+  // 030) 697 m off, 49 deg on the port bow, past her closest approach
+  // (638 m) and crossing on ahead to port; the goal (6911, 0). At main own
+  // turned back 60 deg to port here, towards her, and back at 3.84 m/s
+  // came within 607 m of her (19(d)(i): 7.8 deg to port before the closest
+  // approach).
+  TestWorld w(ship("own", 2626.28, -518.72, -0.96156, 2.502, VesselType::power_driven, 90, 15),
+              {ship("t1", 3319.72, -590.72, 0.523599, 3.32554, VesselType::sailing, 30, 7)});
+  fog_world(w, 90.0, 6.0, 0.03, -0.045, 0.0222222, 30.0, 6911.0);
+  const double achieved_m = 638.0;
+  const double d_cq = cfg.close_quarters_m(w.view, w.other());
+  // At the speed own turns back with, the way back keeps the closest
+  // approach made; back at its safe speed it does not.
+  CHECK(way_back_keeps(w.view, w.other(), cfg.situation, achieved_m));
+  CHECK_FALSE(
+      way_back_keeps_speeding_up(w.view, w.other(), cfg.situation, achieved_m, cfg.way_back_speed_mps(w.view)));
+  // So no close quarters-free way back lifts 19(d)'s limits: (i) holds for
+  // her on the port bow, and own stays on its leg.
+  CHECK_FALSE(no_close_quarters_developing(w.view, w.other(), cfg, achieved_m));
+  Rule19State st;
+  CHECK_FALSE(held_clear(w.view, w.other(), cfg, achieved_m, st));
+  CHECK_FALSE(on_way_back(w.view, w.other(), cfg, achieved_m, past_close_quarters(w.view, w.other(), cfg), st));
+  CHECK(rule19_forbidden_turns(w.view, w.other(), cfg).no_port);
+  CHECK(d_cq < achieved_m);
+}
