@@ -77,6 +77,11 @@ struct BehaviorData {
   // [m/s] velocity limits: the combiner uses (max of lowers, min of uppers).
   double v_lower_mps = -std::numeric_limits<double>::infinity();
   double v_upper_mps = std::numeric_limits<double>::infinity();
+  // Who set the binding limit above (debug, LocalPlanner's limit report):
+  // "<module> <ship>: <what>", e.g. "rule19 t2: 19(e) steerage way"; the
+  // first of equal limits; empty when no module limited it.
+  std::string v_lower_by;
+  std::string v_upper_by;
   std::vector<PotentialSource> sources;
   // Forbidden alterations: the combiner honours all of them.
   std::vector<TurnRestriction> turn_restrictions;
@@ -84,9 +89,15 @@ struct BehaviorData {
   // limits above (combiner.h, combined_turn_limits / combined_speed_limits).
   std::vector<TurnDeparture> departures;
 
-  void limit_speed(double lower_mps, double upper_mps) {
-    v_lower_mps = std::max(v_lower_mps, lower_mps);
-    v_upper_mps = std::min(v_upper_mps, upper_mps);
+  void limit_speed(double lower_mps, double upper_mps, const std::string& by = {}) {
+    if (lower_mps > v_lower_mps) {
+      v_lower_mps = lower_mps;
+      v_lower_by = by;
+    }
+    if (upper_mps < v_upper_mps) {
+      v_upper_mps = upper_mps;
+      v_upper_by = by;
+    }
   }
   void add(PotentialSource s) { sources.push_back(std::move(s)); }
   void forbid_turns(TurnRestriction r) { turn_restrictions.push_back(std::move(r)); }

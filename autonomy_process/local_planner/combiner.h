@@ -46,6 +46,11 @@ struct PlanDebug {
   std::string reason;        // why the plan is invalid or which shortcut was taken
   double v_lower_mps = 0.0;  // combined velocity limits, clipped to the class's range
   double v_upper_mps = 0.0;
+  // What in the combiner chose the target-directed speed of the current
+  // state below v_upper_mps (plan::PlanContext::target_step's `why`, e.g.
+  // "turn-in speed, the target far to the side, the turn to port held"):
+  // empty when the upper limit (a module's, BehaviorData::v_upper_by) binds.
+  std::string speed_by;
   std::vector<PlanNode> nodes;  // [0] is the root (current state) when planned
   int nodes_expanded = 0;       // search effort, also when nodes were not recorded
 };

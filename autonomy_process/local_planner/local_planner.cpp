@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace helmsman {
@@ -49,6 +50,49 @@ LocalPlanResult LocalPlanner::plan(const WorldView& view) {
   for (const SituationEvent& e : situations_.take_events())
     r.changes.push_back({e.kind == SituationEvent::Kind::start, e.kind == SituationEvent::Kind::decision, e.rule,
                          e.other_ship, e.role, e.text});
+  LimitReport lr = limit_report(r.behavior, r.debug, r.command.v_target_mps);
+  if (lr.key != limits_key_) {
+    limits_key_ = std::move(lr.key);
+    r.changes.push_back({false, true, "", "", Role::none, std::move(lr.text)});
+  }
+  return r;
+}
+
+LimitReport limit_report(const BehaviorData& behavior, const PlanDebug& debug, double commanded_mps) {
+  LimitReport r;
+  char fig[48];
+  const auto mps = [&fig](double v) {
+    std::snprintf(fig, sizeof fig, "%.1f m/s", v);
+    return std::string(fig);
+  };
+  const std::string upper_by = behavior.v_upper_by.empty() ? "the class's v_max" : behavior.v_upper_by;
+  if (!debug.speed_by.empty()) {
+    r.key = "speed by the combiner: " + debug.speed_by + " (upper by " + upper_by + ")";
+    r.text = "speed <= " + mps(std::min(commanded_mps, debug.v_upper_mps)) + " by the combiner: " + debug.speed_by +
+             " (upper " + mps(debug.v_upper_mps) + " by " + upper_by + ")";
+  } else {
+    r.key = "speed by " + upper_by;
+    r.text = "speed <= " + mps(debug.v_upper_mps) + " by " + upper_by;
+  }
+  if (!behavior.v_lower_by.empty()) {
+    r.key += "; lower by " + behavior.v_lower_by;
+    r.text += "; speed >= " + mps(debug.v_lower_mps) + " by " + behavior.v_lower_by;
+  }
+  for (const TurnDeparture& d : behavior.departures) {
+    const std::string t = std::string("; rule 2(b) ") + (d.port ? "port" : "") + (d.port && d.starboard ? " and " : "") +
+                          (d.starboard ? "starboard" : "") + " turn allowed: " + d.origin + " " + d.other_ship;
+    r.key += t;
+    r.text += t;
+  }
+  for (const TurnRestriction& t : behavior.turn_restrictions) {
+    const std::string s = std::string("; no ") + (t.no_port && t.no_starboard ? "port or starboard"
+                                                  : t.no_port                 ? "port"
+                                                                              : "starboard") +
+                          " turn: " + t.origin + " " + t.other_ship;
+    r.key += s;
+    r.text += s;
+  }
+  r.text = "limits: " + r.text;
   return r;
 }
 

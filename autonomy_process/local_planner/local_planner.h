@@ -47,8 +47,25 @@ struct LocalPlanResult {
   PlanDebug debug;
   BehaviorData behavior;
   std::vector<Situation> situations;      // active after this cycle
-  std::vector<SituationChange> changes;   // starts and ends this cycle
+  std::vector<SituationChange> changes;   // starts and ends this cycle, decisions, the limit report
 };
+
+// The limit report (debug): what bounds own's speed and forbids its turns
+// this cycle, and who set it: the module and ship of the binding upper and
+// lower speed limits (BehaviorData::v_upper_by, v_lower_by), the combiner's
+// own reason when it plans below the upper limit (PlanDebug::speed_by, e.g.
+// its turn-in speed), and every turn restriction (rule 19(d)). `key` names
+// only who and what, `text` adds the figures:
+//   "limits: speed <= 3.0 m/s by the combiner: turn-in speed, the target far
+//    to the side, the turn to port held (upper 6.4 m/s by rule06: safe speed
+//    in the visibility); no port turn: rule19 t2"
+// LocalPlanner::plan() reports the text as a decision (an info event)
+// whenever the key changes.
+struct LimitReport {
+  std::string key;
+  std::string text;
+};
+LimitReport limit_report(const BehaviorData& behavior, const PlanDebug& debug, double commanded_mps);
 
 class LocalPlanner {
  public:
@@ -66,6 +83,7 @@ class LocalPlanner {
   SituationTracker situations_;                   // 6
   std::unique_ptr<Combiner> combiner_;            // 7
   ChannelSectionCache channel_cache_;             // route geometry across cycles (lent through WorldView)
+  std::string limits_key_;                        // the last limit report's key (limit_report())
 };
 
 // The debug view on PLANNER_DEBUG_<ship>. plan_tree: every node the

@@ -4,6 +4,7 @@
 // at 10 Hz.
 #include "autonomy_process/local_planner/combiner.h"
 #include "autonomy_process/local_planner/combiners/potential_field_combiner.h"
+#include "autonomy_process/local_planner/local_planner.h"
 #include "autonomy_process/local_planner/modules/route_bounds.h"
 #include "autonomy_process/local_planner/modules/target.h"
 
@@ -238,4 +239,50 @@ TEST_CASE("closed loop: a goal too close to the route's edge for the hull: stop 
   CHECK_FALSE(loop.nan);
   CHECK(std::abs(end.v) < 0.25);
   CHECK((end.pos - Vec2(0, 96)).norm() < 0.75 * 20.0);  // within about half a length and a margin
+}
+
+TEST_CASE("limit report: which module and ship bound own's speed and turns", "[combiner][debug]") {
+  const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
+  VesselClass cls;  // v_max 10, turn-in speed 0.3 v_max = 3 m/s
+  PotentialFieldCombiner comb;
+  SECTION("the binding upper limit and its module") {
+    BehaviorData d;
+    d.limit_speed(-10.0, 6.4, "rule06: safe speed in the visibility");
+    d.limit_speed(-10.0, 2.0, "rule19 t2: 19(e) steerage way");
+    d.limit_speed(-10.0, 5.0, "rule19 t1: the fall back's speed");  // not binding
+    d.limit_speed(1.0, 12.0, "rule19 t1: cruise speed to draw clear");
+    CHECK(d.v_upper_mps == 2.0);
+    CHECK(d.v_upper_by == "rule19 t2: 19(e) steerage way");
+    CHECK(d.v_lower_by == "rule19 t1: cruise speed to draw clear");
+    d.forbid_turns({"rule19", "t2", true, false});
+    const Route route = mesh.plan({0, 0}, {800, 0});
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 2.0, Vec2(800, 0)), d, &dbg);
+    CHECK(dbg.speed_by.empty());  // the target ahead: the upper limit binds, not the combiner
+    const LimitReport r = limit_report(d, dbg, u.v_target_mps);
+    CHECK(r.text == "limits: speed <= 2.0 m/s by rule19 t2: 19(e) steerage way; speed >= 1.0 m/s by rule19 t1: "
+                    "cruise speed to draw clear; no port turn: rule19 t2");
+    CHECK(r.key.find("2.0") == std::string::npos);  // who, not how much: reported on a change of binder
+  }
+  SECTION("the combiner's turn-in speed, with the turn to port held by a rule") {
+    // The goal astern, slightly to port: alg. 8 slows to the turn-in speed
+    // to turn in; 19(d)(ii) holds the port turn, so own runs on slowed.
+    const Route route = mesh.plan({0, 0}, {-500, 10});
+    BehaviorData d;
+    d.forbid_turns({"rule19", "t2", true, false});
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 8.0, Vec2(-500, 10)), d, &dbg);
+    CHECK(dbg.speed_by == "turn-in speed, the target far to the side, the turn to port held");
+    const LimitReport r = limit_report(d, dbg, u.v_target_mps);
+    CHECK(r.text.find("limits: speed <= 7.0 m/s by the combiner: turn-in speed") == 0);
+    CHECK(r.text.find("(upper 10.0 m/s by the class's v_max); no port turn: rule19 t2") != std::string::npos);
+  }
+  SECTION("the target at the side: speed kept (never back up to the limit)") {
+    const Route route = mesh.plan({0, 0}, {500, 500});
+    BehaviorData d;
+    d.limit_speed(-10.0, 9.0, "rule06: safe speed in the visibility");
+    PlanDebug dbg;
+    comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 6.0, Vec2(500, 500)), d, &dbg);
+    CHECK(dbg.speed_by == "speed kept, the target at the side");
+  }
 }

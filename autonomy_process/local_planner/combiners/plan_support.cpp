@@ -233,9 +233,11 @@ double PlanContext::crab(double course, double v) const {
 }
 
 Step PlanContext::target_step(const PlanState& n, int aim, bool in_field, double offset_rad,
-                              double hold_heading_rad, bool& approaching) const {
+                              double hold_heading_rad, bool& approaching, std::string* why) const {
+  std::string reason;
   if (aims_.empty()) {  // hold: stop, keep the heading (or the offset one)
     approaching = true;
+    if (why) *why = "holding: stopping";
     return clamp_step(n.v_mps, normalize_angle(hold_heading_rad - n.psi_rad), hold_speed());
   }
   const Aim& a = aims_[aim];
@@ -251,6 +253,7 @@ Step PlanContext::target_step(const PlanState& n, int aim, bool in_field, double
   if (rel < tp_.ahead_angle_rad) {
     v_des = v_hi_;
   } else if (rel < tp_.side_angle_rad || in_field) {
+    reason = "speed kept, the target at the side";
     // (Also far to the side while inside a source's range: the field holds
     // the ship off and it goes round; slowing to turn in would not help
     // and is the thesis's "speed drops where a course change would do".)
@@ -260,8 +263,10 @@ Step PlanContext::target_step(const PlanState& n, int aim, bool in_field, double
     // Far beyond the turning circle: turning in at speed costs nothing
     // (slowing is for a target within a few turning circles, thesis 5.1.2).
     v_des = std::clamp(std::max(n.v_mps, v_turn), v_lo_, v_hi_);
+    reason = "speed kept, the target far to the side";
   } else {
     v_des = v_turn;
+    reason = "turn-in speed, the target far to the side";
   }
   // Corners ahead: arrive at each no faster than its corner speed.
   double along = d_aim;
@@ -269,19 +274,34 @@ Step PlanContext::target_step(const PlanState& n, int aim, bool in_field, double
   for (size_t k = aim; k + 1 < aims_.size(); ++k) {
     if (k > static_cast<size_t>(aim)) along += (aims_[k].p_m - aims_[k - 1].p_m).norm();
     const double vc = aims_[k].corner_speed_mps;
-    if (std::isfinite(vc)) v_des = std::min(v_des, std::sqrt(vc * vc + 2.0 * b * std::max(0.0, along - reach_)));
+    const double v_corner = std::isfinite(vc) ? std::sqrt(vc * vc + 2.0 * b * std::max(0.0, along - reach_)) : kInf;
+    if (v_corner < v_des) {
+      v_des = v_corner;
+      reason = "corner speed";
+    }
   }
   double dpsi = normalize_angle(psi_des - n.psi_rad);
   approaching = false;
   if (world_.stop_at_goal) {
     const double d_goal = d_aim + a.rest_m - margin_;
-    v_des = std::min(v_des, braking_speed(std::max(0.0, n.v_mps), d_goal));
+    const double v_brake = braking_speed(std::max(0.0, n.v_mps), d_goal);
+    if (v_brake < v_des) {
+      v_des = v_brake;
+      reason = "braking for the goal";
+    }
     approaching = d_goal <= n.v_mps * n.v_mps / (2.0 * b) + std::abs(n.v_mps) * dt_;
     // At the goal but it is not ahead (overshot, drifted): stop, don't circle.
     if (a.is_goal && d_aim < d_near_ && rel >= tp_.ahead_angle_rad) {
       v_des = 0.0;
       dpsi = 0.0;
+      reason = "at the goal, not ahead: stopping";
     }
+  }
+  if (why) {
+    *why = v_des < v_hi_ - tol::kSpeed_mps ? reason : std::string();
+    // A turn the restrictions hold straight (clamp_step below).
+    if (!why->empty() && ((dpsi > tol::kStepTurn_rad && turns_.no_port) || (dpsi < -tol::kStepTurn_rad && turns_.no_starboard)))
+      *why += dpsi > 0.0 ? ", the turn to port held" : ", the turn to starboard held";
   }
   return clamp_step(n.v_mps, dpsi, v_des);
 }
@@ -369,6 +389,7 @@ void begin_plan_debug(PlanDebug& debug, const char* combiner, bool valid, const 
   debug.v_lower_mps = lim.lower_mps;
   debug.v_upper_mps = lim.upper_mps;
   debug.nodes_expanded = nodes_expanded;
+  debug.speed_by.clear();
   debug.nodes.clear();
 }
 

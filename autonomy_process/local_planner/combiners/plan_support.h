@@ -207,9 +207,11 @@ class PlanContext {
   // repulsive source's range (keep speed instead of slowing to turn in);
   // `offset_rad`: course offset added to the aim's direction; holding (no
   // aims): stop on `hold_heading_rad`. `approaching` receives whether the
-  // goal is within braking distance (plus a step).
+  // goal is within braking distance (plus a step). `why` (when given)
+  // receives what chose the step's speed below the upper limit (debug:
+  // "turn-in speed", "kept at the side", ...; "" when it is the limit).
   Step target_step(const PlanState& n, int aim, bool in_field, double offset_rad, double hold_heading_rad,
-                   bool& approaching) const;
+                   bool& approaching, std::string* why = nullptr) const;
   // Highest speed from which the corners ahead (from aim) and, when
   // stopping, the goal can still be taken with |a_min| (infinite when none
   // limits it). What target_step() keeps to.

@@ -122,6 +122,15 @@ class Planner {
 
   bool is_leaf(const Node& n) const { return near_target(n); }
 
+  // Debug (PlanDebug::speed_by): what chose the root's target-directed speed.
+  std::string speed_reason(const Node& root) const {
+    bool approaching = false;
+    std::string why;
+    ctx_.target_step(state(root), root.aim, root.penetration > 0.0 || root.held, 0.0, root_heading_, approaching,
+                     &why);
+    return why;
+  }
+
   // One alg. 8 tree from a copy of `root` with the target-directed course
   // offset by `offset_rad` (0: alg. 8 itself), within `budget` new nodes.
   // Returns the leaf index or -1.
@@ -456,6 +465,7 @@ Command PotentialFieldCombiner::combine(const WorldView& world, const BehaviorDa
 
   if (debug) {
     plan::begin_plan_debug(*debug, name(), choice.valid, choice.reason, lim, planner.expanded());
+    debug->speed_by = planner.speed_reason(root);
     write_debug(nodes, leaf, *debug);
   }
   return cmd;

@@ -222,6 +222,7 @@ Command SearchTreeCombiner::combine(const WorldView& world, const BehaviorData& 
 
   if (debug) {
     plan::begin_plan_debug(*debug, name(), choice.valid, choice.reason, lim, search.expanded);
+    debug->speed_by = tree.speed_reason(search.nodes.front());
     write_debug(search, tree, chain, cfg_.debug_nodes, *debug);
   }
   return cmd;

@@ -170,6 +170,13 @@ class Tree {
 
   bool root_is_leaf(const Node& r) const { return ctx_.near_target(r.aim, r.s.pos_m, r.s.v_mps); }
 
+  // Debug (PlanDebug::speed_by): what chose the root's target-directed speed.
+  std::string speed_reason(const Node& root) const {
+    std::string why;
+    plain_step(root, &why);
+    return why;
+  }
+
   // Child of p along `branch`; false when the branch does not exist here
   // (saturated speed, or the target-directed step equals a full-rate one).
   // The stages below add to its cost in this order (the order of the sum
@@ -383,9 +390,9 @@ class Tree {
     c.key = c.leaf ? c.f : c.g + cfg_.heuristic_weight * h;
   }
 
-  Step plain_step(const Node& n) const {
+  Step plain_step(const Node& n, std::string* why = nullptr) const {
     bool approaching = false;
-    return ctx_.target_step(n.s, n.aim, n.penetration > 0.0, 0.0, root_psi_, approaching);
+    return ctx_.target_step(n.s, n.aim, n.penetration > 0.0, 0.0, root_psi_, approaching, why);
   }
 
   Step discrete_step(const Node& p, int b) const {

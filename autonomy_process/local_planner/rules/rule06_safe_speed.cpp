@@ -62,7 +62,9 @@ void Rule06SafeSpeed::process(const WorldView& world, BehaviorData& data) {
   const double sum = traffic_density(world, density_radius_m(world), cfg_.v_stopped_mps);
   const double v_traffic = density_speed_limit_mps(v_max, sum, cfg_);
   const double v = std::min(v_vis, v_traffic);
-  if (v < v_max) data.limit_speed(-std::numeric_limits<double>::infinity(), v);
+  if (v < v_max)
+    data.limit_speed(-std::numeric_limits<double>::infinity(), v,
+                     v_vis <= v_traffic ? "rule06: safe speed in the visibility" : "rule06: safe speed in the traffic");
 }
 
 }  // namespace helmsman

@@ -814,7 +814,11 @@ void Rule08Manoeuvre::process(const WorldView& world, const std::vector<Manoeuvr
     line.points_m = {state_.anchor_m, state_.anchor_m + dir * len};
     data.add(line);
   }
-  if (std::isfinite(state_.speed_limit_mps)) data.limit_speed(-std::numeric_limits<double>::infinity(), state_.speed_limit_mps);
+  if (std::isfinite(state_.speed_limit_mps)) {
+    std::string by = "rule08";
+    for (const std::string& n : names) by += " " + n;
+    data.limit_speed(-std::numeric_limits<double>::infinity(), state_.speed_limit_mps, by + ": the manoeuvre's speed");
+  }
 }
 
 }  // namespace helmsman

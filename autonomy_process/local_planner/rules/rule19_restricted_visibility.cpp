@@ -993,8 +993,10 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   if (t.no_port || t.no_starboard) data.forbid_turns({tag(), other.name, t.no_port, t.no_starboard});
   // Past her closest approach with the turn back towards her forbidden:
   // keep cruise speed to draw clear (see the header).
-  if (!back && draw_clear(world, other, cfg_, past)) data.limit_speed(own_class_or_default(world).v_max_mps,
-                                                       std::numeric_limits<double>::infinity());
+  const std::string by = std::string(tag()) + " " + other.name + ": ";
+  if (!back && draw_clear(world, other, cfg_, past))
+    data.limit_speed(own_class_or_default(world).v_max_mps, std::numeric_limits<double>::infinity(),
+                     by + "cruise speed to draw clear");
   // Or, when running on does not draw own clear, slow so she draws ahead
   // (the runaway; let_her_draw_ahead), held until the way back is free.
   if (state.fall_back && (fall_back_over(world, other, cfg_, past || back, state.fall_back_mps) || !(world.t_s < state.fall_back_until_s))) {
@@ -1019,7 +1021,7 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
     }
   }
   if (state.fall_back) {
-    data.limit_speed(-std::numeric_limits<double>::infinity(), state.fall_back_mps);
+    data.limit_speed(-std::numeric_limits<double>::infinity(), state.fall_back_mps, by + "the fall back's speed");
     data.add(stand_on_line(tag(), world.own, other, state.fall_back_rad, cfg_.situation, std::nullopt));
   }
 
@@ -1087,7 +1089,8 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
     if (resume_keeps_clear(world, other, cfg_, state.cruise_mps))
       state.slow_mps = 0.0;
     else
-      data.limit_speed(-std::numeric_limits<double>::infinity(), state.slow_mps);
+      data.limit_speed(-std::numeric_limits<double>::infinity(), state.slow_mps,
+                       by + "the first manoeuvre's speed reduction");
   }
 
   // 19(e): steerage way once close quarters with a vessel forward of the
@@ -1106,7 +1109,8 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
     state.steerage = false;
   }
   if (state.steerage)
-    data.limit_speed(-std::numeric_limits<double>::infinity(), steerage_speed_mps(world, cfg_));
+    data.limit_speed(-std::numeric_limits<double>::infinity(), steerage_speed_mps(world, cfg_),
+                     by + "19(e) steerage way");
 }
 
 }  // namespace helmsman
