@@ -161,13 +161,16 @@ bool let_her_draw_ahead(const WorldView& world, const ShipSnapshot& other, const
   if (past || is_approaching(world.own, other)) return false;
   const double b = relative_bearing_rad(world.own, other);  // > 0 port
   if (!(std::abs(b) > 0.5 * kPi - cfg.abeam_sector_rad)) return false;  // forward of the beam: (ii) does not bind
-  // Near her: within the distance at which the situation would end once past
-  // (end_clear_ratio x d_cq). Farther off, the field and held_clear() bring
-  // own back (thesis-m2-11-rv: a ship beside own 1269 m off at a steady
-  // range, d_cq 400 m); slowing there would only let her close.
-  if (!((other.position_m - world.own.position_m).norm() <
-        cfg.situation.end_clear_ratio * cfg.close_quarters_m(world, other)))
-    return false;
+  // At any range while she holds own off its way back (not past, not
+  // held_clear: the caller's past): a ship beside own at a steady range
+  // with no close quarters developing is held_clear() and frees the way
+  // back (thesis-m2-11-rv, 1269 m off, d_cq 400 m), and choose_fall_back()
+  // weighs holding course and speed with the rest, so a fall back is taken
+  // only when it gets own back on passage sooner. Gated to the situation's
+  // end distance (end_clear_ratio x d_cq), own ran on beside a slower ship
+  // on its port quarter 2-3 d_cq off, the range opening at 1.2 m/s, for
+  // 300 s before the straight way back cleared her bow (thesis-m3-04-rv:
+  // 340 m short at the end).
   const std::optional<Vec2> target = next_target(world);
   if (!target) return false;
   // The turn back for the target is towards her: (ii) forbids it.

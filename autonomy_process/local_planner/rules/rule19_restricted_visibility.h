@@ -81,7 +81,7 @@
 //    upper limits leave) while that draws own clear of her faster than
 //    slowing would and the next target is still ahead (draw_clear());
 //  - the runaway (let_her_draw_ahead()): past her closest approach,
-//    within the situation's end distance, she abeam or abaft on the side of
+//    at any range while she holds own off its way back, she abeam or abaft on the side of
 //    own's next target and running on not drawing own clear (the other half
 //    of draw_clear()'s comparison): own falls back (choose_fall_back(): a
 //    predicted heading away from her and a reduced speed, held as a course
@@ -328,8 +328,10 @@ bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19C
 bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past);
 
 // The runaway's answer, the other half of draw_clear(): past her closest
-// approach (the range not closing), within the situation's end distance
-// (situation.end_clear_ratio x d_cq), she abeam or abaft the beam on the side
+// approach (the range not closing), at any range while she holds own off
+// its way back (choose_fall_back() weighs holding on against falling
+// back; a ship at a steady range with no close quarters developing is
+// held_clear(), which frees the way back), she abeam or abaft the beam on the side
 // of own's next target, so that 19(d)(ii) forbids the turn back towards it
 // (own's way back would cross her bow inside d_cq), and keeping speed
 // would draw own ahead of her more slowly than slowing to steerage way

@@ -1307,6 +1307,40 @@ TEST_CASE("Rule 19: the way back keeps the closest approach made only up to the 
 }
 
 
+namespace {
+
+// The runaway (let_her_draw_ahead()): she is past her closest approach,
+// the way back across her bow, and running on does not draw own clear.
+void check_runaway(const TestWorld& w, const Rule19Config& cfg) {
+  REQUIRE_FALSE(is_approaching(w.view.own, w.other()));
+  REQUIRE_FALSE(past_close_quarters(w.view, w.other(), cfg));  // the way back crosses her bow
+  CHECK_FALSE(draw_clear(w.view, w.other(), cfg));             // running on does not draw own clear
+  CHECK(let_her_draw_ahead(w.view, w.other(), cfg, false));
+}
+
+// A fall back turned away from her, to starboard with her and the way back
+// on the port side, slower than she, keeping her at d_cpa_max or more.
+void check_falls_back_to_starboard(const Rule19FallBack& f, const TestWorld& w, const Rule19Config& cfg) {
+  REQUIRE(std::isfinite(f.heading_rad));
+  CHECK(f.speed_mps < w.other().speed_mps);
+  CHECK(normalize_angle(f.heading_rad - w.view.own.heading_rad) < 0.0);
+  CHECK(f.side > 0.0);
+  CHECK(f.min_range_m >= cfg.situation.d_cpa_max_m(w.view, w.other()) - 1e-6);
+}
+
+// The situation with her started and processed twice (the first cycle
+// chooses the first manoeuvre); d holds the second cycle's data.
+Situation processed_twice(const Rule19RestrictedVisibility& rule, const TestWorld& w, BehaviorData& d) {
+  std::optional<Situation> s0 = rule.start(w.view, w.other());
+  Situation s = s0 ? *s0 : give_way_situation();
+  BehaviorData d0;
+  rule.process(w.view, w.other(), s, d0);
+  rule.process(w.view, w.other(), s, d);
+  return s;
+}
+
+}  // namespace
+
 TEST_CASE("Rule 19: own ahead of a ship on its quarter on about her course and speed falls back so she draws ahead",
           "[rule19]") {
   const Rule19RestrictedVisibility rule;
@@ -1322,26 +1356,15 @@ TEST_CASE("Rule 19: own ahead of a ship on its quarter on about her course and s
   w.view.environment.sight_ratio = 0.4;
   const double b = relative_bearing_rad(w.view.own, w.other());
   REQUIRE(std::abs(b) > deg(170));  // about dead astern
-  REQUIRE_FALSE(is_approaching(w.view.own, w.other()));
-  REQUIRE_FALSE(past_close_quarters(w.view, w.other(), cfg));  // the way back crosses her bow
-  CHECK_FALSE(draw_clear(w.view, w.other(), cfg));             // running on does not draw own clear
-  CHECK(let_her_draw_ahead(w.view, w.other(), cfg, false));
+  check_runaway(w, cfg);
 
   const Rule19FallBack f = choose_fall_back(w.view, w.other(), cfg);
-  REQUIRE(std::isfinite(f.heading_rad));
-  CHECK(f.speed_mps < w.other().speed_mps);                          // slower than she: she draws ahead
-  CHECK(normalize_angle(f.heading_rad - w.view.own.heading_rad) < 0.0);  // off her track, away from the goal side
-  CHECK(f.side > 0.0);                                                // she and the way back to port
-  CHECK(f.min_range_m >= cfg.situation.d_cpa_max_m(w.view, w.other()) - 1e-6);  // no closer than 240 m predicted
+  check_falls_back_to_starboard(f, w, cfg);  // no closer than 240 m predicted
   CHECK(f.back_s > 0.0);
 
   SECTION("process: held as an upper speed limit and a course line, (ii) on her held side") {
-    std::optional<Situation> s0 = rule.start(w.view, w.other());
-    Situation s = s0 ? *s0 : give_way_situation();
-    BehaviorData d0;
-    rule.process(w.view, w.other(), s, d0);  // first cycle: the first manoeuvre is chosen
     BehaviorData d;
-    rule.process(w.view, w.other(), s, d);
+    Situation s = processed_twice(rule, w, d);
     const Rule19State* st = rule_state<Rule19State>(s);
     REQUIRE(st);
     REQUIRE(st->fall_back);
@@ -1423,6 +1446,39 @@ TEST_CASE("Rule 19: own ahead of a ship on its quarter on about her course and s
     w.view.others[0].speed_mps = 3.0;
     CHECK_FALSE(let_her_draw_ahead(w.view, w.other(), cfg, false));
   }
+}
+
+TEST_CASE("Rule 19: a slower ship on the quarter beyond the situation's end distance, holding own off its way "
+          "back: own falls back so she draws ahead",
+          "[rule19]") {
+  // The sweep's thesis-m3-04-rv at 21 s (main ed4a4d0): own (40 m, 6.4 m/s)
+  // has turned 54 deg to starboard for two ships crossing from port; t2
+  // (40 m, 5.3 m/s) is 820 m off on the port quarter, on about own's course,
+  // the range opening. The goal lies to port, across her bow. At ed4a4d0 own
+  // ran on 380 s on this heading (her range opening at 1.2 m/s) before the
+  // straight way back cleared her, and ended 340 m short of its goal.
+  TestWorld w(ship("own", 98.7, -84.5, -0.942666, 6.4, VesselType::power_driven, 40, 10),
+              {ship("t2", 543.9, 605.9, -0.837544, 5.3035, VesselType::power_driven, 40, 10)});
+  w.view.environment.sight_ratio = 0.4;
+  w.goal(2793, 0);
+  const Rule19RestrictedVisibility rule;
+  const Rule19Config& cfg = rule.config();
+  REQUIRE(relative_bearing_rad(w.view.own, w.other()) > 0.5 * kPi);  // abaft the port beam
+  const double range = (w.other().position_m - w.view.own.position_m).norm();
+  REQUIRE(range > cfg.situation.end_clear_ratio * cfg.close_quarters_m(w.view, w.other()));  // beyond the end distance
+  // She holds own off its way back at this range too: weighed as near her.
+  check_runaway(w, cfg);
+
+  const Rule19FallBack f = choose_fall_back(w.view, w.other(), cfg);
+  CHECK_FALSE(f.hold_on);  // falling back beats holding course and speed
+  check_falls_back_to_starboard(f, w, cfg);
+
+  // process() takes it, as an upper speed limit below her speed.
+  BehaviorData data;
+  Situation sit = processed_twice(rule, w, data);
+  CHECK(data.v_upper_mps < w.other().speed_mps);
+  REQUIRE(rule_state<Rule19State>(sit));
+  CHECK(rule_state<Rule19State>(sit)->fall_back);
 }
 
 TEST_CASE("Rule 19: a ship coming up from astern that passes clear while own holds on: no fall back",
