@@ -105,13 +105,46 @@ TEST_CASE("single cycle decisions in open water", "[combiner]") {
     CHECK(u.v_target_mps == Approx(6.0));
     CHECK(u.psi_target_rad == Approx(0.2));  // omega_max * dt, to port
   }
-  SECTION("target behind: slow to the turn-in speed (0.3 v_max) and turn") {
+  SECTION("target behind, outside the turning circle, open water: keep speed and turn") {
+    // 500 m, within 10 turning diameters (2 km), but the turn at 8 m/s
+    // (radius 80 m, the rate omega_max at any speed) reaches it: no slowing.
     const Route route = mesh.plan({0, 0}, {-500, 10});
     PlanDebug dbg;
     const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 8.0, Vec2(-500, 10)), {}, &dbg);
+    CHECK(u.v_target_mps == Approx(8.0));
+    CHECK(u.psi_target_rad == Approx(0.2));  // the goal is slightly to port
+  }
+  SECTION("target behind, outside the turning circle, the turn to it forbidden: slow to the turn-in speed") {
+    // A rule forbids the port turn (19(d)(ii) for a ship abaft the port
+    // beam): running on at speed would only carry own away.
+    const Route route = mesh.plan({0, 0}, {-500, 10});
+    BehaviorData data;
+    data.forbid_turns({"rule19", "t1", true, false});
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 8.0, Vec2(-500, 10)), data, &dbg);
+    CHECK(u.v_target_mps == Approx(7.0));  // 8 - |a_min| * 2 s, on the way to 3
+  }
+  SECTION("target behind, inside the turning circle: slow to the turn-in speed (0.3 v_max) and turn") {
+    // Circle to port centred (0, 80), radius 80 m; the goal 14 m from its
+    // centre: at speed own would circle round it.
+    const Route route = mesh.plan({0, 0}, {-10, 70});
+    PlanDebug dbg;
+    const Command u = comb.combine(single_view(&mesh, &route, cls, {0, 0}, 0.0, 8.0, Vec2(-10, 70)), {}, &dbg);
     CHECK(u.v_target_mps == Approx(7.0));  // 8 - |a_min| * 2 s, on the way to 3
     CHECK(u.a_mps2 == Approx(0.5));
-    CHECK(u.psi_target_rad == Approx(0.2));  // the goal is slightly to port
+    CHECK(u.psi_target_rad == Approx(0.2));
+  }
+  SECTION("target behind in a channel narrower than the turning circle: slow to the turn-in speed") {
+    // 120 m wide, own 20 m from its southern bank: at 5 m/s the turn to
+    // port sweeps 100 m north (and the hull), beyond the northern bank; at
+    // the turn-in speed, 3 m/s, 60 m.
+    const NavMesh channel({rect(-1000, -60, 1000, 60)});
+    const Route route = channel.plan({0, -40}, {-500, -30});
+    PlanDebug dbg;
+    const Command u =
+        comb.combine(single_view(&channel, &route, cls, {0, -40}, 0.0, 5.0, Vec2(-500, -30)), {}, &dbg);
+    CHECK(dbg.plan_valid);
+    CHECK(u.v_target_mps == Approx(4.0));  // 5 - |a_min| * 2 s, on the way to 3
   }
   SECTION("goal close ahead: brake so it is not overshot") {
     const Route route = mesh.plan({0, 0}, {60, 0});

@@ -260,6 +260,13 @@ Step PlanContext::target_step(const PlanState& n, int aim, bool in_field, double
     // Far beyond the turning circle: turning in at speed costs nothing
     // (slowing is for a target within a few turning circles, thesis 5.1.2).
     v_des = std::clamp(std::max(n.v_mps, v_turn), v_lo_, v_hi_);
+  } else if (tp_.turn_in_room_diameters > 0.0 &&
+             turn_in_fits_at_speed(n, normalize_angle(psi_des - n.psi_rad), a.p_m)) {
+    // Within those diameters, but the turn at speed reaches the target in
+    // the water it has (thesis-b015-c210-k1.0-restricted-rv: the 120 deg
+    // turn back from a rule-19 leg, 1.7 km from the goal, slowed to 3 m/s
+    // and arrived 0.4 s late).
+    v_des = std::clamp(std::max(n.v_mps, v_turn), v_lo_, v_hi_);
   } else {
     v_des = v_turn;
   }
@@ -284,6 +291,27 @@ Step PlanContext::target_step(const PlanState& n, int aim, bool in_field, double
     }
   }
   return clamp_step(n.v_mps, dpsi, v_des);
+}
+
+bool PlanContext::turn_in_fits_at_speed(const PlanState& n, double dpsi_rad, const Vec2& target_m) const {
+  if (!(omega_ > tol::kRateFloor_radps) || !(n.v_mps > tol::kSpeed_mps)) return false;
+  // A rule forbids the turn (19(d)(ii) towards a ship abeam, ...): own
+  // runs on until it may turn; at speed that would take it away at speed
+  // (thesis-m2-06-rv: held heading away from the goal at 6.4 m/s, 4.3 km
+  // short; slowed, the ship abaft the beam draws clear and the turn is free).
+  if (dpsi_rad > 0.0 ? turns_.no_port : turns_.no_starboard) return false;
+  const double r = n.v_mps / omega_;
+  const double side = dpsi_rad > 0.0 ? 1.0 : -1.0;  // port: the circle's centre to port
+  const Vec2 c = n.pos_m + heading_vector(n.psi_rad + side * 0.5 * kPi) * r;
+  if (!((target_m - c).norm() > r)) return false;  // inside the circle: at speed own circles round it
+  // The arc through the turn, at the hull's positions and headings on it.
+  constexpr int kArcSamples = 8;  // samples of the arc (a discretisation, not a threshold)
+  for (int k = 1; k <= kArcSamples; ++k) {
+    const double phi = std::abs(dpsi_rad) * k / kArcSamples;
+    const double psi = n.psi_rad + side * phi;
+    if (!valid(c + heading_vector(psi - side * 0.5 * kPi) * r, psi)) return false;
+  }
+  return true;
 }
 
 double PlanContext::approach_speed_cap(int aim, const Vec2& pos) const {

@@ -38,6 +38,9 @@ struct TargetParams {
   double turn_in_speed_frac = 0.3;
   // [turning diameters] [0, 1000]: ... unless the target is farther than
   // this many turning diameters (2 v_max / omega_max); 0: always slow.
+  // Nearer, the speed is kept too when the turn at speed fits
+  // (PlanContext::turn_in_fits_at_speed: the target outside the turning
+  // circle and the arc in the plan's water); 0 still always slows (alg. 8).
   double turn_in_room_diameters = 10.0;
   // [ship lengths] > 0: d_nearTgt; a stopping plan ends within this distance
   // of the goal at speed ~ 0 (= task.arrival_radius_lengths).
@@ -218,6 +221,15 @@ class PlanContext {
   // as the combiners command the ship: speed and heading ramp linearly over
   // dt, with drift.
   PlanState integrate(const PlanState& n, const Step& s) const;
+  // The turn in for target_m, dpsi_rad (> 0 port) from n's heading, can be
+  // made at n's speed: in the kinematic model (eq. 2.15) the turn rate
+  // omega_max does not depend on speed, so slowing only shrinks the turning
+  // circle (radius v / omega_max). It is needed only when the target lies
+  // inside the circle on the side of the turn (at speed own would circle
+  // round it), or when the arc swept at speed leaves the water the plan may
+  // use (valid(), e.g. a channel's banks), or when a rule forbids the turn
+  // (the turn limits).
+  bool turn_in_fits_at_speed(const PlanState& n, double dpsi_rad, const Vec2& target_m) const;
 
  private:
   void build_aims();

@@ -6,7 +6,8 @@
 //     route's funnel path (offset into the water along its gate), or the
 //     goal; target ahead (< ahead_angle) -> upper speed limit, at the side
 //     (< side_angle) -> keep speed (at least the turn-in speed), else slow to
-//     the turn-in speed; brake so the goal is not overshot (v^2 = 2 |a_min|
+//     the turn-in speed unless the turn at speed reaches the target in the
+//     water the plan may use (PlanContext::turn_in_fits_at_speed); brake so the goal is not overshot (v^2 = 2 |a_min|
 //     d) and so a sharp corner is taken at a speed whose turning circle fits
 //     its gate;
 //  2. step the kinematics (the simulator's model, eq. 2.14-2.19, with drift);
