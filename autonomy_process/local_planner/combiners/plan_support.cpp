@@ -260,12 +260,13 @@ Step PlanContext::target_step(const PlanState& n, int aim, bool in_field, double
     // Far beyond the turning circle: turning in at speed costs nothing
     // (slowing is for a target within a few turning circles, thesis 5.1.2).
     v_des = std::clamp(std::max(n.v_mps, v_turn), v_lo_, v_hi_);
-  } else if (tp_.turn_in_room_diameters > 0.0 &&
+  } else if (tp_.turn_in_room_diameters > 0.0 && aims_.size() == 1 && a.is_goal &&
              turn_in_fits_at_speed(n, normalize_angle(psi_des - n.psi_rad), a.p_m)) {
-    // Within those diameters, but the turn at speed reaches the target in
-    // the water it has (thesis-b015-c210-k1.0-restricted-rv: the 120 deg
-    // turn back from a rule-19 leg, 1.7 km from the goal, slowed to 3 m/s
-    // and arrived 0.4 s late).
+    // Within those diameters, but the turn at speed reaches the goal in the
+    // water it has (thesis-b015-c210-k1.0-restricted-rv: the 120 deg turn
+    // back from a rule-19 leg, 1.7 km from the goal, slowed to 3 m/s and
+    // arrived 0.4 s late). Only for the goal as the route's one aim (no
+    // corner: the test sees one turn, not the legs and gates of a route).
     v_des = std::clamp(std::max(n.v_mps, v_turn), v_lo_, v_hi_);
   } else {
     v_des = v_turn;
@@ -304,12 +305,18 @@ bool PlanContext::turn_in_fits_at_speed(const PlanState& n, double dpsi_rad, con
   const double side = dpsi_rad > 0.0 ? 1.0 : -1.0;  // port: the circle's centre to port
   const Vec2 c = n.pos_m + heading_vector(n.psi_rad + side * 0.5 * kPi) * r;
   if (!((target_m - c).norm() > r)) return false;  // inside the circle: at speed own circles round it
-  // The arc through the turn, at the hull's positions and headings on it.
-  constexpr int kArcSamples = 8;  // samples of the arc (a discretisation, not a threshold)
-  for (int k = 1; k <= kArcSamples; ++k) {
-    const double phi = std::abs(dpsi_rad) * k / kArcSamples;
-    const double psi = n.psi_rad + side * phi;
-    if (!valid(c + heading_vector(psi - side * 0.5 * kPi) * r, psi)) return false;
+  // Open water on that side: the whole turning circle at full speed
+  // (radius v_max / omega_max, through own's position), at the hull's
+  // positions and headings on it, lies in the water the plan may use. Not
+  // just the arc at the node's speed: in thesis case 5.1.4's channel (198 m
+  // wide, the circle 200 m) that arc fitted at 5 m/s and the plans turned
+  // in at speed and swung wide (3 turn reversals).
+  const double r_room = cls_.v_max_mps / omega_;
+  const Vec2 c_room = n.pos_m + heading_vector(n.psi_rad + side * 0.5 * kPi) * r_room;
+  constexpr int kCircleSamples = 16;  // samples of the circle (a discretisation, not a threshold)
+  for (int k = 1; k < kCircleSamples; ++k) {
+    const double psi = n.psi_rad + side * 2.0 * kPi * k / kCircleSamples;
+    if (!valid(c_room + heading_vector(psi - side * 0.5 * kPi) * r_room, psi)) return false;
   }
   return true;
 }

@@ -39,8 +39,9 @@ struct TargetParams {
   // [turning diameters] [0, 1000]: ... unless the target is farther than
   // this many turning diameters (2 v_max / omega_max); 0: always slow.
   // Nearer, the speed is kept too when the turn at speed fits
-  // (PlanContext::turn_in_fits_at_speed: the target outside the turning
-  // circle and the arc in the plan's water); 0 still always slows (alg. 8).
+  // (PlanContext::turn_in_fits_at_speed: the goal outside the turning
+  // circle, open water for a full-speed turn, the turn allowed); 0 still
+  // always slows (alg. 8).
   double turn_in_room_diameters = 10.0;
   // [ship lengths] > 0: d_nearTgt; a stopping plan ends within this distance
   // of the goal at speed ~ 0 (= task.arrival_radius_lengths).
@@ -226,9 +227,9 @@ class PlanContext {
   // omega_max does not depend on speed, so slowing only shrinks the turning
   // circle (radius v / omega_max). It is needed only when the target lies
   // inside the circle on the side of the turn (at speed own would circle
-  // round it), or when the arc swept at speed leaves the water the plan may
-  // use (valid(), e.g. a channel's banks), or when a rule forbids the turn
-  // (the turn limits).
+  // round it), when there is no open water for it (the whole turning circle
+  // at full speed on that side in the water the plan may use, valid(): a
+  // channel's banks), or when a rule forbids the turn (the turn limits).
   bool turn_in_fits_at_speed(const PlanState& n, double dpsi_rad, const Vec2& target_m) const;
 
  private:
