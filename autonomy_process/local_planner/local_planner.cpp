@@ -50,12 +50,25 @@ LocalPlanResult LocalPlanner::plan(const WorldView& view) {
   for (const SituationEvent& e : situations_.take_events())
     r.changes.push_back({e.kind == SituationEvent::Kind::start, e.kind == SituationEvent::Kind::decision, e.rule,
                          e.other_ship, e.role, e.text});
-  LimitReport lr = limit_report(r.behavior, r.debug, r.command.v_target_mps);
-  if (lr.key != limits_key_) {
-    limits_key_ = std::move(lr.key);
-    r.changes.push_back({false, true, "", "", Role::none, std::move(lr.text)});
-  }
+  std::string report = limits_.update(limit_report(r.behavior, r.debug, r.command.v_target_mps), world.t_s);
+  if (!report.empty()) r.changes.push_back({false, true, "", "", Role::none, std::move(report)});
   return r;
+}
+
+std::string LimitReportHold::update(LimitReport report, double t_s) {
+  if (report.key == reported_key_) {
+    pending_key_.clear();
+    return {};
+  }
+  if (report.key != pending_key_) {
+    pending_key_ = std::move(report.key);
+    pending_since_s_ = t_s;
+    return {};
+  }
+  if (t_s - pending_since_s_ < kHold_s - 1e-9) return {};
+  reported_key_ = std::move(pending_key_);
+  pending_key_.clear();
+  return std::move(report.text);
 }
 
 LimitReport limit_report(const BehaviorData& behavior, const PlanDebug& debug, double commanded_mps) {

@@ -60,12 +60,29 @@ struct LocalPlanResult {
 //    to the side, the turn to port held (upper 6.4 m/s by rule06: safe speed
 //    in the visibility); no port turn: rule19 t2"
 // LocalPlanner::plan() reports the text as a decision (an info event)
-// whenever the key changes.
+// once a new key has held for LimitReportHold::kHold_s of sim time.
 struct LimitReport {
   std::string key;
   std::string text;
 };
 LimitReport limit_report(const BehaviorData& behavior, const PlanDebug& debug, double commanded_mps);
+
+// Which limit reports become events: a new key once it has held kHold_s.
+// A binder that flickers (19(d)(ii)'s side with her about dead astern
+// switched every 0.1-1 s in thesis-m2-04-rv: 170 reports in one run) is
+// not reported at every switch; going back to the reported key reports
+// nothing.
+class LimitReportHold {
+ public:
+  static constexpr double kHold_s = 1.0;  // [s] of sim time (debug output only)
+  // The text to report at sim time t_s, or empty.
+  std::string update(LimitReport report, double t_s);
+
+ private:
+  std::string reported_key_;
+  std::string pending_key_;
+  double pending_since_s_ = 0.0;
+};
 
 class LocalPlanner {
  public:
@@ -83,7 +100,7 @@ class LocalPlanner {
   SituationTracker situations_;                   // 6
   std::unique_ptr<Combiner> combiner_;            // 7
   ChannelSectionCache channel_cache_;             // route geometry across cycles (lent through WorldView)
-  std::string limits_key_;                        // the last limit report's key (limit_report())
+  LimitReportHold limits_;                        // which limit reports become events
 };
 
 // The debug view on PLANNER_DEBUG_<ship>. plan_tree: every node the

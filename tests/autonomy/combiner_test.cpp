@@ -274,6 +274,24 @@ TEST_CASE("closed loop: a goal too close to the route's edge for the hull: stop 
   CHECK((end.pos - Vec2(0, 96)).norm() < 0.75 * 20.0);  // within about half a length and a margin
 }
 
+TEST_CASE("limit report hold: a new binder is reported once it has held a second, a flicker is not",
+          "[combiner][debug]") {
+  LimitReportHold hold;
+  const LimitReport a{"speed by rule06", "limits: a"}, b{"speed by rule19 t2", "limits: b"};
+  CHECK(hold.update(a, 0.0).empty());
+  CHECK(hold.update(a, 0.5).empty());
+  CHECK(hold.update(a, 1.0) == "limits: a");
+  CHECK(hold.update(a, 1.1).empty());  // reported once
+  // b for 0.2 s, back to a, b again: the flicker is not reported.
+  CHECK(hold.update(b, 2.0).empty());
+  CHECK(hold.update(b, 2.2).empty());
+  CHECK(hold.update(a, 2.3).empty());
+  CHECK(hold.update(b, 2.4).empty());
+  CHECK(hold.update(b, 3.3).empty());  // held 0.9 s since it came back
+  CHECK(hold.update(b, 3.4) == "limits: b");
+  CHECK(hold.update(b, 5.0).empty());
+}
+
 TEST_CASE("limit report: which module and ship bound own's speed and turns", "[combiner][debug]") {
   const NavMesh mesh({rect(-1000, -1000, 1000, 1000)});
   VesselClass cls;  // v_max 10, turn-in speed 0.3 v_max = 3 m/s
