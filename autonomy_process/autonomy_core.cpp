@@ -191,6 +191,14 @@ void AutonomyCore::run_local_planner(const WorldView& view, const world_state_t&
     e.y_m = view.own.position_m.y();
     out.events.push_back(e);
   }
+  // The limit report is an info event too, but not a situation change: it
+  // does not make the debug schedule record every tick.
+  if (!plan.limit_event.empty()) {
+    event_t e = make_event(event_t::KIND_INFO, msg.utime, plan.limit_event);
+    e.x_m = view.own.position_m.x();
+    e.y_m = view.own.position_m.y();
+    out.events.push_back(e);
+  }
   if (plan.debug.plan_valid != last_plan_valid_) {
     out.events.push_back(make_event(plan.debug.plan_valid ? event_t::KIND_INFO : event_t::KIND_NO_VALID_PLAN,
                                     msg.utime,

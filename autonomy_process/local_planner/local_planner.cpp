@@ -50,8 +50,7 @@ LocalPlanResult LocalPlanner::plan(const WorldView& view) {
   for (const SituationEvent& e : situations_.take_events())
     r.changes.push_back({e.kind == SituationEvent::Kind::start, e.kind == SituationEvent::Kind::decision, e.rule,
                          e.other_ship, e.role, e.text});
-  std::string report = limits_.update(limit_report(r.behavior, r.debug, r.command.v_target_mps), world.t_s);
-  if (!report.empty()) r.changes.push_back({false, true, "", "", Role::none, std::move(report)});
+  r.limit_event = limits_.update(limit_report(r.behavior, r.debug, r.command.v_target_mps), world.t_s);
   return r;
 }
 

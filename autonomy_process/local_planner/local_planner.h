@@ -47,7 +47,8 @@ struct LocalPlanResult {
   PlanDebug debug;
   BehaviorData behavior;
   std::vector<Situation> situations;      // active after this cycle
-  std::vector<SituationChange> changes;   // starts and ends this cycle, decisions, the limit report
+  std::vector<SituationChange> changes;   // starts and ends this cycle, decisions
+  std::string limit_event;                // the limit report to send this cycle (LimitReportHold), or empty
 };
 
 // The limit report (debug): what bounds own's speed and forbids its turns
@@ -59,7 +60,7 @@ struct LocalPlanResult {
 //   "limits: speed <= 3.0 m/s by the combiner: turn-in speed, the target far
 //    to the side, the turn to port held (upper 6.4 m/s by rule06: safe speed
 //    in the visibility); no port turn: rule19 t2"
-// LocalPlanner::plan() reports the text as a decision (an info event)
+// LocalPlanner::plan() hands the text on as LocalPlanResult::limit_event (an info event)
 // once a new key has held for LimitReportHold::kHold_s of sim time.
 struct LimitReport {
   std::string key;
