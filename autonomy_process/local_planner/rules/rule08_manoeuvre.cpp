@@ -217,6 +217,26 @@ void score_leg(const std::vector<Track>& tracks, const std::vector<double>& min_
 
 }  // namespace
 
+Vec2 leg_anchor_m(const ShipSnapshot& own, double course_rad, double omega_max_radps) {
+  // Turning through a = course - heading at omega_max, at its present
+  // speed, own runs r sin|a| ahead and r (1 - cos a) to the side of the
+  // turn (r = v / omega_max) before it is steady on the course: the leg
+  // begins there, abreast of own. Laid through own's present position, the
+  // line's pull (towards its end) drew own across it once the turn was
+  // done: beyond rule 8's 45 deg leg (deep_sea-b105-c330), and 15 deg to
+  // port of the base course after turning back from 40 deg to starboard
+  // (deep_sea-b000-c180), then back again while the situation lasted.
+  const double a = normalize_angle(course_rad - own.heading_rad);
+  const double r = std::abs(own.speed_mps) / std::max(omega_max_radps, tol::kRateFloor_radps);
+  const Vec2 fwd = heading_vector(own.heading_rad);
+  const Vec2 left(-fwd.y(), fwd.x());
+  const double side = a >= 0.0 ? 1.0 : -1.0;
+  const Vec2 steady =
+      own.position_m + fwd * (r * std::sin(std::abs(a))) + left * (side * r * (1.0 - std::cos(a)));
+  const Vec2 dir = heading_vector(course_rad);
+  return steady - dir * (steady - own.position_m).dot(dir);
+}
+
 LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& lq,
                           const Rule08Config& cfg) {
   const SituationConfig& sc = cfg.situation;
@@ -480,7 +500,6 @@ bool Rule08Manoeuvre::keep_present_leg(const WorldView& world, const std::vector
 void Rule08Manoeuvre::start_leg(const WorldView& world, double base, double v_cruise, const LegChoice& best) {
   ManoeuvreState s;
   s.base_course_rad = base;
-  s.anchor_m = world.own.position_m;
   s.altered = state_.altered;
   s.port_stand_on = state_.port_stand_on;
   s.plans = state_.plans + 1;
@@ -502,6 +521,7 @@ void Rule08Manoeuvre::start_leg(const WorldView& world, double base, double v_cr
     s.t_open_s = best.t_open;
     s.score = best.score;
   }
+  s.anchor_m = leg_anchor_m(world.own, s.course_rad, own_class_or_default(world).omega_max_radps);
   state_ = s;
 }
 
@@ -760,7 +780,7 @@ void Rule08Manoeuvre::process(const WorldView& world, const std::vector<Manoeuvr
       state_.course_rad = state_.base_course_rad;
       state_.alteration_rad = 0.0;
       state_.speed_limit_mps = std::numeric_limits<double>::infinity();
-      state_.anchor_m = own.position_m;
+      state_.anchor_m = leg_anchor_m(own, state_.course_rad, cls.omega_max_radps);
       state_.t_open_s = p.t_open_s;
       state_.score = p.score;
       state_.hold_min = 1.0;

@@ -77,7 +77,8 @@
 // succession of alterations).
 // Output, once course or speed has been altered (a clear base course needs
 // nothing): an attractive directed line (origin "rule08") from where the leg
-// began along its course, reaching stand_on_line_s of travel beyond the
+// began (abreast of own where its turn onto the leg ends, leg_anchor_m())
+// along its course, reaching stand_on_line_s of travel beyond the
 // point where the ranges open, of strength attract_strength_lengths l_own;
 // plus the upper speed limit of a slow manoeuvre.
 //
@@ -237,6 +238,13 @@ struct LegPrediction {
 // until own is steady and every demand's range opens, plus stand_on_line_s.
 LegPrediction predict_leg(const WorldView& world, const std::vector<ManoeuvreDemand>& demands, const LegQuery& q,
                           const Rule08Config& cfg);
+
+// Where a leg on `course_rad` begins: abreast of own on the line own is on
+// once it has turned from its heading to that course at omega_max, at its
+// present speed (the prediction's turn). The manoeuvre's directed line is
+// laid from there, so that it pulls own along the course once the turn is
+// done rather than across it (rule 8(b): no succession of alterations).
+Vec2 leg_anchor_m(const ShipSnapshot& own, double course_rad, double omega_max_radps);
 
 // The manoeuvre rule (manoeuvre.h ManoeuvreRule).
 class Rule08Manoeuvre : public ManoeuvreRule {

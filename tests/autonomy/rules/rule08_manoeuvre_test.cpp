@@ -105,11 +105,20 @@ TEST_CASE("Rule 8 head-on at long range: 30 deg to starboard, then back on the b
   const PotentialSource& line = d.sources[0];
   CHECK(line.kind == SourceKind::directed_line);
   CHECK(line.strength_m == Approx(-100.0));  // 5 ship lengths
-  CHECK(line.points_m[0].x() == Approx(0.0));
   const Vec2 dir = (line.points_m[1] - line.points_m[0]).normalized();
   CHECK(std::atan2(dir.y(), dir.x()) == Approx(-deg(30.0)));
-  // It pulls own along the new course.
-  const Vec2 f = field_force(d.sources, w.view.own.position_m, 0.0);
+  // The leg is laid where own is steady on it after turning 30 deg at
+  // omega_max (r = 100 m): r sin 30 ahead, r (1 - cos 30) to starboard,
+  // 13.4 m to port of the same course through own's position, abreast of
+  // own (leg_anchor_m).
+  const double r = 100.0;
+  const Vec2 steady(r * std::sin(deg(30.0)), -r * (1.0 - std::cos(deg(30.0))));
+  const Vec2 port_of_leg(std::sin(deg(30.0)), std::cos(deg(30.0)));
+  CHECK(line.points_m[0].dot(dir) == Approx(0.0).margin(1e-9));
+  CHECK(line.points_m[0].dot(port_of_leg) == Approx(r * (1.0 - std::cos(deg(30.0)))));
+  CHECK(steady.dot(port_of_leg) == Approx(r * (1.0 - std::cos(deg(30.0)))));
+  // There it pulls own along the new course, not across it.
+  const Vec2 f = field_force(d.sources, steady, 0.0);
   CHECK(std::atan2(f.y(), f.x()) == Approx(-deg(30.0)));
 
   SECTION("held while it still passes clear; resumed once the offset is open") {
@@ -120,7 +129,7 @@ TEST_CASE("Rule 8 head-on at long range: 30 deg to starboard, then back on the b
     BehaviorData d2;
     m.process(w.view, {demand(w.other(), true, false, true)}, d2);
     CHECK(m.state().phase == ManoeuvrePhase::alter);
-    CHECK(m.state().anchor_m.x() == Approx(0.0));
+    CHECK(m.state().anchor_m.x() == Approx(line.points_m[0].x()));
     // 200 m off the other's track (> 144 m + 30 m of its line): resume.
     w.view.own.position_m = {350, -200};
     w.view.others[0].position_m = {800, 0};
@@ -128,8 +137,15 @@ TEST_CASE("Rule 8 head-on at long range: 30 deg to starboard, then back on the b
     m.process(w.view, {demand(w.other(), true, false, true)}, d3);
     CHECK(m.state().phase == ManoeuvrePhase::resume);
     CHECK(m.state().course_rad == Approx(0.0));
+    // Turning back 30 deg to port at omega_max own runs on 13.4 m to
+    // starboard before it is steady on its base course: the line is laid
+    // there, abreast of own, not through own's position (whose pull to its
+    // end drew own across it, to port of its base course, and back).
+    const double swing = r * (1.0 - std::cos(deg(30.0)));
     CHECK(m.state().anchor_m.x() == Approx(350.0));
-    const Vec2 f3 = field_force(d3.sources, w.view.own.position_m, 0.0);
+    CHECK(m.state().anchor_m.y() == Approx(-200.0 - swing));
+    const Vec2 back(350.0 + r * std::sin(deg(30.0)), -200.0 - swing);
+    const Vec2 f3 = field_force(d3.sources, back, 0.0);
     CHECK(std::atan2(f3.y(), f3.x()) == Approx(0.0).margin(1e-9));
   }
   SECTION("no give-way situation left: the manoeuvre ends, no line") {
