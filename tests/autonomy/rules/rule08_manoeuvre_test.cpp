@@ -733,3 +733,33 @@ TEST_CASE("Rule 8: a leg slowed against a leg that never frees own must itself f
     CHECK(predict_leg(w.view, ds, q, cfg).t_free_s > 0.0);
   }
 }
+
+TEST_CASE("Rule 8: a leg begins abreast of own where its turn onto the leg ends", "[rule08]") {
+  // The deep-sea ship: 7.5 m/s, 0.49 deg/s at full rudder, r = 877 m.
+  const double omega = deg(0.49);
+  const double r = 7.5 / omega;
+  ShipSnapshot own = ship("own", 0, 0, 0.0, 7.5);
+  SECTION("no turn: the leg begins at own") {
+    const Vec2 a = leg_anchor_m(own, 0.0, omega);
+    CHECK(a.x() == Approx(0.0).margin(1e-9));
+    CHECK(a.y() == Approx(0.0).margin(1e-9));
+  }
+  SECTION("90 deg to starboard: the leg runs south r to the east of own") {
+    const Vec2 a = leg_anchor_m(own, -deg(90.0), omega);
+    CHECK(a.x() == Approx(r));
+    CHECK(a.y() == Approx(0.0).margin(1e-6));
+  }
+  SECTION("turning back 40 deg to port onto the base course: r (1 - cos 40) on to starboard") {
+    own.heading_rad = -deg(40.0);
+    const Vec2 a = leg_anchor_m(own, 0.0, omega);
+    CHECK(a.x() == Approx(0.0).margin(1e-6));
+    CHECK(a.y() == Approx(-r * (1.0 - std::cos(deg(40.0)))));
+    CHECK(-a.y() == Approx(205.0).margin(1.0));
+  }
+  SECTION("stopped: no swing") {
+    own.speed_mps = 0.0;
+    own.heading_rad = -deg(40.0);
+    const Vec2 a = leg_anchor_m(own, 0.0, omega);
+    CHECK(a.norm() == Approx(0.0).margin(1e-9));
+  }
+}
