@@ -218,13 +218,20 @@ bool let_her_draw_ahead(const WorldView& world, const ShipSnapshot& other, const
 }
 
 bool fall_back_over(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool lifted,
-                    double fall_back_mps) {
+                    double fall_back_mps, double fall_back_rad) {
   if (lifted || !next_target(world)) return true;
   if (!(other.speed_mps > steerage_speed_mps(world, cfg) + tol::kSpeedFloor_mps)) return true;
   // She no longer draws ahead along her course of own at the fall back's
-  // speed (she slowed, or own's heading came round to hers with the speed
-  // held above hers): holding it would only keep own beside her.
-  const double own_along_her = fall_back_mps * std::cos(normalize_angle(world.own.heading_rad - other.heading_rad));
+  // speed on the fall back's heading (she slowed, or own's speed is held
+  // above hers on about her course): holding it would only keep own beside
+  // her. Own's present heading only when the fall back keeps it: chosen
+  // with own mid-swing, or before the turn away, the present heading lies
+  // near hers and the test ended the fall back in the cycle it began
+  // (thesis-m3-09-rv at 215 s: own on -96 deg at 5.3 m/s, she on -104 deg
+  // at 3.85 m/s 985 m off; the fall back 90 deg to starboard at 4.5 m/s,
+  // chosen afresh and ended each cycle, and own ran on beside her for 340 s).
+  const double psi = std::isfinite(fall_back_rad) ? fall_back_rad : world.own.heading_rad;
+  const double own_along_her = fall_back_mps * std::cos(normalize_angle(psi - other.heading_rad));
   if (!(other.speed_mps > own_along_her + tol::kSpeedFloor_mps)) return true;
   for (const ShipSnapshot& o : world.others)
     if (o.name != other.name && Rule19RestrictedVisibility(cfg).start(world, o)) return true;
@@ -375,6 +382,19 @@ bool leg_may_turn_back(const Vec2& p, double psi, double v, const Vec2& target_m
 }
 
 }  // namespace
+
+bool fall_back_way_back_free(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+  const std::optional<Vec2> target = next_target(world);
+  if (!target) return true;
+  if (is_approaching(world.own, other)) return false;
+  // choose_fall_back()'s end of the fall back: she opens beyond the field's
+  // reach, and the straight way back keeps that reach; at the speed own
+  // will sail it (rule 6's, way_back_speed_mps()).
+  const double reach = cfg.field_reach_m(world, other);
+  if (!((other.position_m - world.own.position_m).norm() >= reach)) return false;
+  return straight_min_range_m(world.own.position_m, cfg.way_back_speed_mps(world), *target, other.position_m,
+                              other.velocity_mps()) >= reach;
+}
 
 Rule19FallBack choose_fall_back(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
   Rule19FallBack best;
@@ -1032,7 +1052,25 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
                      by + "cruise speed to draw clear");
   // Or, when running on does not draw own clear, slow so she draws ahead
   // (the runaway; let_her_draw_ahead), held until the way back is free.
-  if (state.fall_back && (fall_back_over(world, other, cfg_, past || back, state.fall_back_mps) || !(world.t_s < state.fall_back_until_s))) {
+  // Held until its own end (fall_back_way_back_free()), not past close
+  // quarters alone: the fall back is taken with her about d_cq off the way
+  // back, where past_close_quarters() flips with own's first few degrees of
+  // turn and first tenths of a m/s of slowing (thesis-m3-09-rv at 215.4 s:
+  // ended in the cycle after it began, again at 261 s half-way round).
+  const bool fall_back_lifted = clear || back || fall_back_way_back_free(world, other, cfg_);
+  // Whether she draws ahead is read on the fall back's heading while own
+  // comes round to it or holds it; on own's present heading when own does
+  // not (another ship's limits hold the turn: thesis-m3-02-rv at 95 s, the
+  // fall back 90 deg to port for t1 while 19(d)(i) for t3 forbade any port
+  // turn, own ran on beside t1).
+  const double to_fall_back =
+      state.fall_back ? normalize_angle(state.fall_back_rad - world.own.heading_rad) : 0.0;
+  const bool coming_round = std::abs(to_fall_back) < tol::kTurnDone_rad ||
+                            to_fall_back * world.own.turn_rate_radps > tol::kRateFloor_radps;
+  if (state.fall_back &&
+      (fall_back_over(world, other, cfg_, fall_back_lifted, state.fall_back_mps,
+                      coming_round ? state.fall_back_rad : std::numeric_limits<double>::quiet_NaN()) ||
+       !(world.t_s < state.fall_back_until_s))) {
     state.fall_back = false;
   } else if (!state.fall_back && !back && state.chosen && !std::isfinite(state.leg_rad) &&
              let_her_draw_ahead(world, other, cfg_, past)) {

@@ -382,15 +382,24 @@ struct Rule19FallBack {
 };
 Rule19FallBack choose_fall_back(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
 
+// The fall back's way back is free (its end, as choose_fall_back() predicts
+// it): she is not approaching, beyond the field's reach
+// (Rule19Config::field_reach_m()), and own's straight way back for its next
+// target at its way-back speed keeps that reach. True with no target.
+bool fall_back_way_back_free(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
+
 // The held speed reduction of let_her_draw_ahead() ends: 19(d)(ii) no
-// longer forbids the way back (`lifted`: past, on the way back or no close
-// quarters developing), she makes no more than steerage way, or no more
-// along her course than own at the fall back's speed `fall_back_mps` (she
-// does not draw ahead of own), own has no next target, or another ship not
-// in sight closes into close quarters (start(): her own limits and the
-// field answer that one; the reduction was weighed for this ship alone).
+// longer forbids the way back (`lifted`: its way back free,
+// fall_back_way_back_free(), on the way back or no close quarters developing), she makes no more than steerage way, or no more
+// along her course than own at the fall back's speed `fall_back_mps` on the
+// fall back's heading `fall_back_rad` (she does not draw ahead of own; NaN:
+// own's present heading, the fall back holds course), own has no next
+// target, or another ship not in sight closes into close quarters (start():
+// her own limits and the field answer that one; the reduction was weighed
+// for this ship alone).
 bool fall_back_over(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool lifted,
-                    double fall_back_mps);
+                    double fall_back_mps,
+                    double fall_back_rad = std::numeric_limits<double>::quiet_NaN());
 
 // 19(e): a close-quarters situation with `other` can no longer be avoided
 // (approaching, d_cpa < d_cq, and the range < d_cq or t_cpa <

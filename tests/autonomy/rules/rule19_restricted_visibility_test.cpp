@@ -1481,6 +1481,100 @@ TEST_CASE("Rule 19: a slower ship on the quarter beyond the situation's end dist
   CHECK(rule_state<Rule19State>(sit)->fall_back);
 }
 
+TEST_CASE("Rule 19: a fall back chosen before the turn away is held: its end test reads the fall back's heading",
+          "[rule19]") {
+  const Rule19RestrictedVisibility rule;
+  const Rule19Config& cfg = rule.config();
+  // The sweep's thesis-m3-09-rv at 215.3 s (main e85deb3): own (40 m) runs
+  // south at 5.3 m/s, steady on -96 deg after its turns for three ships;
+  // "bravo" (40 m, 3.85 m/s) 985 m off on the port quarter on about own's
+  // course (-104 deg); the goal lies far to port, across her bow. Own falls
+  // back 90 deg to starboard, slower than she: on that heading she draws
+  // ahead. On own's present heading, before the turn, own at the fall
+  // back's speed still makes more along her course than she does: the end
+  // test read that heading, ended the fall back in the next cycle, and own
+  // ran on beside her 985 m off for 340 s (3596 m short at the end).
+  TestWorld w(ship("own", -682.99, -742.78, -1.67974, 5.30022, VesselType::power_driven, 40, 10),
+              {ship("bravo", 277.09, -522.35, -1.81475, 3.84804, VesselType::power_driven, 40, 10)});
+  w.goal(2339, 0);
+  w.view.environment.sight_ratio = 0.4;
+  REQUIRE(let_her_draw_ahead(w.view, w.other(), cfg, false));
+  const Rule19FallBack f = choose_fall_back(w.view, w.other(), cfg);
+  REQUIRE(std::isfinite(f.heading_rad));
+  REQUIRE(normalize_angle(f.heading_rad - w.view.own.heading_rad) < -deg(60.0));  // to starboard, still to come
+  CHECK(f.side > 0.0);
+  CHECK(f.min_range_m >= cfg.situation.d_cpa_max_m(w.view, w.other()) - 1e-6);
+  // Faster than she, but across her course: she draws ahead along it.
+  CHECK(f.speed_mps * std::cos(normalize_angle(f.heading_rad - w.other().heading_rad)) < w.other().speed_mps);
+  const double own_along_her_now = f.speed_mps * std::cos(normalize_angle(w.view.own.heading_rad - w.other().heading_rad));
+  REQUIRE(own_along_her_now > w.other().speed_mps);  // before the turn she does not draw ahead
+
+  // The situation after its first manoeuvre and the fall back's choice.
+  const auto falling_back = [&]() {
+    BehaviorData d;
+    Situation s = processed_twice(rule, w, d);  // the first manoeuvre, then the fall back
+    REQUIRE(rule_state<Rule19State>(s)->fall_back);
+    return s;
+  };
+
+  SECTION("fall_back_over(): not over on the fall back's heading, over on own's present one") {
+    CHECK_FALSE(fall_back_over(w.view, w.other(), cfg, false, f.speed_mps, f.heading_rad));
+    CHECK(fall_back_over(w.view, w.other(), cfg, false, f.speed_mps));  // a fall back holding course
+    CHECK(fall_back_over(w.view, w.other(), cfg, true, f.speed_mps, f.heading_rad));  // lifted: the way back free
+  }
+  SECTION("process: held from cycle to cycle while own has not yet come round") {
+    Situation s = falling_back();
+    const double chosen_rad = rule_state<Rule19State>(s)->fall_back_rad;
+    // Own comes round to starboard at the rate of a 40 m craft (0.1 rad/s).
+    w.view.own.turn_rate_radps = -0.1;
+    for (int i = 0; i < 5; ++i) {
+      advance(w, 0.1);
+      w.view.own.heading_rad -= 0.01;
+      BehaviorData d;
+      rule.process(w.view, w.other(), s, d);
+      const Rule19State* st = rule_state<Rule19State>(s);
+      REQUIRE(st->fall_back);
+      CHECK(st->fall_back_rad == Approx(chosen_rad));  // the same decision, not one chosen afresh
+      CHECK(d.v_upper_mps == Approx(st->fall_back_mps));
+    }
+  }
+  SECTION("process: held when own's first degrees of the turn away make her seem past close quarters") {
+    Situation s = falling_back();
+    // The next tick of the run: 0.57 deg into the turn to starboard, 0.04
+    // m/s slower. The straight way back now keeps d_cq (past close
+    // quarters), not the field's reach the fall back was chosen to give her.
+    w.view.t_s += 0.1;
+    w.view.own.position_m = Vec2(-683.05, -743.31);
+    w.view.own.heading_rad = -1.68974;
+    w.view.own.speed_mps = 5.25897;
+    w.view.own.turn_rate_radps = -0.1;
+    w.view.others[0].position_m = Vec2(276.99, -522.73);
+    REQUIRE(past_close_quarters(w.view, w.other(), cfg));
+    CHECK_FALSE(fall_back_way_back_free(w.view, w.other(), cfg));
+    BehaviorData d;
+    rule.process(w.view, w.other(), s, d);
+    CHECK(rule_state<Rule19State>(s)->fall_back);
+    CHECK(d.v_upper_mps == Approx(rule_state<Rule19State>(s)->fall_back_mps));
+  }
+  SECTION("process: over when own does not come round to the fall back's heading (another ship holds the turn)") {
+    Situation s = falling_back();
+    w.view.own.turn_rate_radps = 0.05;  // turning to port, away from the fall back's heading
+    advance(w, 0.1);
+    w.view.own.heading_rad += 0.005;
+    BehaviorData d;
+    rule.process(w.view, w.other(), s, d);
+    CHECK_FALSE(rule_state<Rule19State>(s)->fall_back);
+  }
+  SECTION("fall_back_way_back_free(): once she has drawn ahead, the straight way back keeps the field's reach") {
+    // 150 s on, own on the fall back's heading at its speed: she is well
+    // ahead of own's way back across her track.
+    w.view.own.heading_rad = f.heading_rad;
+    w.view.own.speed_mps = f.speed_mps;
+    advance(w, 150.0);
+    CHECK(fall_back_way_back_free(w.view, w.other(), cfg));
+  }
+}
+
 TEST_CASE("Rule 19: a ship coming up from astern that passes clear while own holds on: no fall back",
           "[rule19]") {
   const Rule19RestrictedVisibility rule;
