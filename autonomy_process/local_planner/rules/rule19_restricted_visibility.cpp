@@ -374,6 +374,15 @@ bool leg_may_turn_back(const Vec2& p, double psi, double v, const Vec2& target_m
   return true;
 }
 
+// [m] From p_m to the give-way line laid over her (centre q_m, half_m from
+// the centre to either end along her heading): the distance the 19(d) field
+// measures its reach from.
+double line_range_m(const Vec2& p_m, const Vec2& q_m, const Vec2& half_m) {
+  const double h2 = half_m.dot(half_m);
+  const double s = h2 > 0.0 ? std::clamp((p_m - q_m).dot(half_m) / h2, -1.0, 1.0) : 0.0;
+  return (p_m - (q_m + half_m * s)).norm();
+}
+
 }  // namespace
 
 Rule19FallBack choose_fall_back(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
@@ -561,6 +570,19 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   // chosen then ends no later than predicted.
   const double clear_m = std::numeric_limits<double>::infinity();
   const double dt = cfg.avoid_alteration_rad / omega / std::max(1, cfg.first_sim_steps);
+  // Into close quarters with her, for the stop: within d_cq of the
+  // give-way line laid over her (give_way_line(), half give_way_line_factor
+  // x her length either side of her centre along her heading), the
+  // distance the 19(d) field measures its reach from. Stopped, own sees her
+  // cross ahead and is closest with her abeam of her track, where her line
+  // is no nearer than her centre (thesis-b030-c240-k1.0-nuc-rv: 407 m, d_cq
+  // 400 m); d_cq from her centre plus the half line (field_reach_m, 460 m
+  // there) is that distance off her bow or stern, and stays the test of
+  // the candidates under way, as measured (with the line's distance a
+  // starboard leg became clear in thesis-m3-04-rv, where none is taken).
+  const Vec2 her_half_line =
+      heading_vector(other.heading_rad) * (0.5 * cfg.situation.give_way_line_factor * other.length_m);
+  const double d_cq_line = cfg.close_quarters_m(world, other);
   const double dist0 = (*target - world.own.position_m).norm();
   // The other ships not in sight, outside their own reach now, each
   // holding course and speed: a candidate that takes own into close
@@ -591,6 +613,7 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   // on its way out and its straight way back (`worst`, `worst_ship`).
   struct Candidate {
     bool by_speed = false;
+    bool all_way_off = false;  // the speed reduction to a stop (19(e))
     double speed_mps = 0.0;
     double leg_rad = 0.0;
     bool clear = true;
@@ -609,7 +632,7 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   };
   auto note_step = [&](Candidate& c, const Vec2& p, const Vec2& q, double t) {
     const double range = (q - p).norm();
-    if (range < d_cq) c.clear = false;
+    if (c.all_way_off ? line_range_m(p, q, her_half_line) < d_cq_line : range < d_cq) c.clear = false;
     note_range(c, range, floor_other, other.name);
     for (const Third& o : thirds) {
       const double r = (o.q + o.u * t - p).norm();
@@ -624,11 +647,14 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
       note_range(c, straight_min_range_m(p, v0, *target, o.q + o.u * t, o.u), o.floor_m, o.name);
   };
 
-  // Hold course, reduce to v_s, resume v0 once that keeps d_cq.
-  for (int j = 0; j < cfg.first_speed_steps; ++j) {
+  // Hold course, reduce to v_s, resume v0 once that keeps d_cq. j = -1:
+  // take all way off (19(e): "if necessary take all her way off"; weighed
+  // below only when it is necessary).
+  for (int j = -1; j < cfg.first_speed_steps; ++j) {
     Candidate c;
     c.by_speed = true;
-    c.speed_mps = v_steer + (v0 - v_steer) * j / cfg.first_speed_steps;
+    c.all_way_off = j < 0;
+    c.speed_mps = c.all_way_off ? 0.0 : v_steer + (v0 - v_steer) * j / cfg.first_speed_steps;
     Vec2 p = world.own.position_m;
     Vec2 q = other.position_m;
     double v = v0;
@@ -692,7 +718,7 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   // As before: the clear candidate back on passage and at the target
   // soonest, a speed reduction against a leg.
   for (const Candidate& c : cands) {
-    if (!c.clear || !std::isfinite(c.back_s)) continue;
+    if (!c.clear || !std::isfinite(c.back_s) || c.all_way_off) continue;
     if (c.by_speed && c.back_s + c.arrival_s < m.back_speed_s + m.arrival_speed_s) {
       m.back_speed_s = c.back_s;
       m.arrival_speed_s = c.arrival_s;
@@ -703,6 +729,34 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
       m.leg_rad = c.leg_rad;
     }
   }
+  // 19(e): take all way off when it is necessary: no reduction that keeps
+  // steerage way lets her pass clear, and the legs clear of close quarters
+  // run with her so long that stopped, own would be at its target sooner
+  // by more than the time it needs to turn through the largest alteration
+  // (avoid_alteration_rad / omega_max; less than that a leg, which keeps
+  // own's way and its steering, is as good). A ship as fast as own crossing
+  // from the port bow on a course 120 deg across own's: steerage way leaves
+  // own in her path and every starboard leg runs with her; stopped, own
+  // lets her cross ahead at about the range she bore when it stopped
+  // (thesis-b030-c240-k1.0-nuc-rv: 407 m, d_cq 400 m, the goal at 394 s;
+  // the 90 deg leg, the one clear starboard leg, held own beside her for
+  // 258 s and it ended 976 m short at 470 s). With no leg clear either the
+  // fallback below stays as measured. Her alone: stopped, own could not get
+  // out of the way of another ship unseen in fog that alters (with two
+  // trawlers nearly head-on, deep_sea-m3-06-rv's start, the 90 deg leg
+  // stays the choice). For a ship forward of the beam, as 19(e) says: for
+  // a faster ship from abaft the starboard beam the turn away keeps more
+  // (thesis-b240-c030-k1.5-power-rv: stopped 407 m and the goal 17 s
+  // later than after the 90 deg leg's 546 m).
+  if (!std::isfinite(m.back_speed_s) && std::isfinite(m.back_turn_s) && thirds.empty() && forward0) {
+    const double turn_s = cfg.avoid_alteration_rad / omega;
+    for (const Candidate& c : cands)
+      if (c.all_way_off && c.clear && std::isfinite(c.back_s) && c.arrival_s + turn_s < m.arrival_turn_s) {
+        m.back_speed_s = c.back_s;
+        m.arrival_speed_s = c.arrival_s;
+        m.speed_mps = c.speed_mps;
+      }
+  }
   // The fallback (see the header): with other ships weighed
   // and no candidate clear of them all.
   if (!std::isfinite(m.back_speed_s) && !std::isfinite(m.back_turn_s) && !thirds.empty()) {
@@ -712,7 +766,9 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
     // worse than the field's own answer).
     const Candidate* best = nullptr;
     for (const Candidate& c : cands)
-      if (c.by_speed && std::isfinite(c.back_s) && c.worst >= 1.0 && (!best || c.worst > best->worst)) best = &c;
+      if (c.by_speed && !c.all_way_off && std::isfinite(c.back_s) && c.worst >= 1.0 &&
+          (!best || c.worst > best->worst))
+        best = &c;
     if (best) {
       m.fallback = true;
       m.worst_ratio = best->worst;
@@ -951,7 +1007,7 @@ bool Rule19RestrictedVisibility::end(const WorldView& world, const ShipSnapshot&
   // manoeuvre): slowed, the range opens, but back at speed it would close
   // into close quarters again; the danger is not over.
   const Rule19State* st = rule_state<Rule19State>(s);
-  if (st && st->slow_mps > 0.0 && !resume_keeps_clear(world, other, cfg_, st->cruise_mps)) return false;
+  if (st && st->slowed && !resume_keeps_clear(world, other, cfg_, st->cruise_mps)) return false;
   // Nor while own is held on its first manoeuvre's leg: the way back from
   // it would bring own closer to her than it has been (leg_may_end), a
   // second closest approach after the turn back to port.
@@ -1067,6 +1123,7 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
     state.fallback = m.fallback;
     s.note = first_manoeuvre_note(m, other.name, world.own.heading_rad);
     if (m.by_speed) {
+      state.slowed = true;
       state.slow_mps = m.speed_mps;
       state.cruise_mps = m.cruise_mps;
     } else if (std::isfinite(m.leg_rad)) {
@@ -1118,9 +1175,9 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
       data.add(stand_on_line(tag(), world.own, other, state.leg_rad, cfg_.situation, std::nullopt));
     }
   }
-  if (state.slow_mps > 0.0) {
+  if (state.slowed) {
     if (resume_keeps_clear(world, other, cfg_, state.cruise_mps))
-      state.slow_mps = 0.0;
+      state.slowed = false;
     else
       data.limit_speed(-std::numeric_limits<double>::infinity(), state.slow_mps,
                        by + "the first manoeuvre's speed reduction");

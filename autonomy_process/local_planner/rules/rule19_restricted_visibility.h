@@ -416,6 +416,13 @@ double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 //    - 1 speeds between it and the present one), resuming the present
 //    speed once that, on the course to the target, keeps d_cq from her: a
 //    slow ship crossing ahead is let through;
+//  - hold course and take all way off (19(e): "if necessary"), resuming
+//    as above; weighed only with her alone and forward of the beam, no
+//    reduction above clear and a
+//    leg clear, and taken only when it reaches the target sooner than that
+//    leg by more than a turning time (avoid_alteration_rad / omega_max):
+//    a ship as fast as own crossing from the port bow on a course that
+//    every starboard leg runs with is let through ahead;
 //  - alter to starboard by avoid_alteration_rad x j / first_turn_steps
 //    (j = 1..first_turn_steps; 19(d)(i) forbids port) at the present speed,
 //    and to port by the same steps when own overtakes her (`overtaking`:
@@ -427,7 +434,8 @@ double steerage_speed_mps(const WorldView& world, const Rule19Config& cfg);
 //    stays behind own: no second, closer approach after the turn back;
 //    for a ship own overtakes, a way back that does not cross her track
 //    keeps d_cq only: it passes her as an overtaking ship, leg_may_end()).
-// A candidate that comes within d_cq (field_reach_m) of her is out. Back: the time the way
+// A candidate that comes within d_cq (field_reach_m) of her is out (the
+// stop: within d_cq of the give-way line laid over her). Back: the time the way
 // back (or the speed) is resumed, i.e. the time spent in the encounter
 // ("until danger of collision is over", 19(e)); arrival: back plus the way
 // back's turn at omega_max, its run at the present speed and what regaining
@@ -572,8 +580,9 @@ struct Rule19State {
   // kept once set: NaN before own is first on its way back.
   double way_back_reach_m = std::numeric_limits<double>::quiet_NaN();
   bool chosen = false;    // the first manoeuvre was chosen (choose_first_manoeuvre)
-  // [m/s] > 0: the speed reduction of the first manoeuvre, while it lasts
-  // (0: none, or it ended: resume_keeps_clear).
+  // The first manoeuvre's speed reduction holds, to slow_mps [m/s] (0:
+  // all way off), until resuming speed keeps clear (resume_keeps_clear).
+  bool slowed = false;
   double slow_mps = 0.0;
   double cruise_mps = 0.0;  // [m/s] the speed it resumes (or the leg's speed)
   // Own overtakes her, for 19(d)(i) (held_overtaking()); unset before the

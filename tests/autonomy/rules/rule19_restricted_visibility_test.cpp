@@ -771,6 +771,68 @@ TEST_CASE("Rule 19: the first manoeuvre for a ship as fast as own crossing from 
   CHECK(m.arrival_turn_s < std::numeric_limits<double>::infinity());
 }
 
+TEST_CASE("Rule 19(e): for a ship as fast as own crossing from the port bow on a course 120 deg across own's, "
+          "the first manoeuvre takes all way off",
+          "[rule19]") {
+  // The sweep case thesis-b030-c240-k1.0-nuc-rv: she is 28 deg on the port
+  // bow, 805 m off, at own's speed on 240 deg relative (CPA 28 m in 73 s).
+  // Steerage way leaves own in her path (about 230 m), and every starboard
+  // leg runs with her: the one clear of close quarters, 90 deg, held own
+  // beside her until it could turn back at 258 s, and own ended 976 m
+  // short of its goal. Stopped, own lets her cross ahead at the range she
+  // bears from its stopping point (about 407 m from her centre and her
+  // give-way line, d_cq 400 m).
+  const Rule19Config cfg;
+  TestWorld w(ship("own", 0, 0, 0.0, 6.4), {ship("bravo", 710.7, 377.6, -2.0944, 6.4)});
+  thesis_fog_world(w, 1584.0);
+  const double d_cq = cfg.close_quarters_m(w.view, w.other());
+  REQUIRE(compute_cpa(w.view.own, w.other()).d_cpa_m < 50.0);
+  const Rule19FirstManoeuvre m = choose_first_manoeuvre(w.view, w.other(), cfg);
+  INFO("speed " << m.back_speed_s << " + " << m.arrival_speed_s << " s, turn " << m.back_turn_s << " + "
+                << m.arrival_turn_s << " s");
+  CHECK(m.by_speed);
+  CHECK(m.speed_mps == 0.0);
+  CHECK(m.back_speed_s < m.back_turn_s);
+  // Stopped where the deceleration leaves own (6.4^2 / 2 m ahead), she
+  // crosses ahead outside d_cq; at steerage way she would not.
+  ShipSnapshot stopped = w.view.own;
+  stopped.position_m.x() += 6.4 * 6.4 / 2.0;
+  stopped.speed_mps = 0.0;
+  CHECK(compute_cpa(stopped, w.other()).d_cpa_m >= d_cq);
+  ShipSnapshot steerage = w.view.own;
+  steerage.speed_mps = steerage_speed_mps(w.view, cfg);
+  CHECK(compute_cpa(steerage, w.other()).d_cpa_m < d_cq);
+
+  SECTION("process() holds the upper speed limit at zero until resuming keeps clear") {
+    const Rule19RestrictedVisibility rule(cfg);
+    std::optional<Situation> sit = rule.start(w.view, w.other());
+    REQUIRE(sit);
+    BehaviorData data;
+    rule.process(w.view, w.other(), *sit, data);
+    CHECK(data.v_upper_mps == Approx(0.0).margin(1e-9));
+  }
+}
+
+TEST_CASE("Rule 19, closed loop: own takes all way off for a ship as fast as own crossing from the port bow, "
+          "she crosses ahead, own resumes its passage",
+          "[rule19][closed_loop]") {
+  // thesis-b030-c240-k1.0-nuc-rv with the whole local planner (see above).
+  const NavMesh mesh({rect(-2420, -3070, 2420, 3070)});
+  ClosedLoop<PotentialFieldCombiner> loop(mesh, {1584, 0});
+  thesis_fog(loop, {710.7, 377.6}, -2.0944, 6.4, 40.0, 10.0);
+  TestShip s;
+  s.v = 6.4;
+  const TestShip end = loop.run(s, 2500);  // 250 s; she crosses ahead at about 105 s
+  INFO("end (" << end.pos.x() << ", " << end.pos.y() << ") v " << end.v << " min speed " << loop.min_speed_moving
+               << " min centre d " << loop.min_centre_distance);
+  CHECK(loop.min_centre_distance > 400.0);               // d_cq kept
+  CHECK(std::abs(end.pos.y()) < 40.0);                   // on its track, not run off beside her
+  CHECK(std::abs(normalize_angle(end.psi)) < deg(10.0));  // heading for the goal
+  CHECK(end.v > 6.0);                                    // speed resumed
+  CHECK(end.pos.x() > 500.0);                            // on its passage (the 90 deg leg: x 64 m)
+  CHECK_FALSE(loop.nan);
+}
+
 TEST_CASE("Rule 19: the first manoeuvre for a slow ship own overtakes, crossing ahead towards starboard, may be a "
           "port leg astern of her",
           "[rule19]") {
