@@ -788,7 +788,9 @@ std::string first_manoeuvre_note(const Rule19FirstManoeuvre& m, const std::strin
   os.setf(std::ios::fixed);
   os.precision(0);
   os << "first manoeuvre for " << her << ": ";
-  if (m.by_speed) {
+  if (m.by_speed && !(m.speed_mps > 0.0)) {
+    os << "hold course and take all way off (19(e))";
+  } else if (m.by_speed) {
     os.precision(1);
     os << "hold course at " << m.speed_mps << " m/s";
     os.precision(0);

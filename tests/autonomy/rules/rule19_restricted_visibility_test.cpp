@@ -802,6 +802,7 @@ TEST_CASE("Rule 19(e): for a ship as fast as own crossing from the port bow on a
   ShipSnapshot steerage = w.view.own;
   steerage.speed_mps = steerage_speed_mps(w.view, cfg);
   CHECK(compute_cpa(steerage, w.other()).d_cpa_m < d_cq);
+  CHECK(first_manoeuvre_note(m, "bravo", 0.0) == "first manoeuvre for bravo: hold course and take all way off (19(e))");
 
   SECTION("process() holds the upper speed limit at zero until resuming keeps clear") {
     const Rule19RestrictedVisibility rule(cfg);
