@@ -4,6 +4,7 @@
 #include "autonomy_process/local_planner/rules/rule13_overtaking.h"
 #include "autonomy_process/planner_params.h"
 #include "autonomy_process/local_planner/planning_tolerances.h"
+#include "common/geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -381,15 +382,6 @@ bool leg_may_turn_back(const Vec2& p, double psi, double v, const Vec2& target_m
   return true;
 }
 
-// [m] From p_m to the give-way line laid over her (centre q_m, half_m from
-// the centre to either end along her heading): the distance the 19(d) field
-// measures its reach from.
-double line_range_m(const Vec2& p_m, const Vec2& q_m, const Vec2& half_m) {
-  const double h2 = half_m.dot(half_m);
-  const double s = h2 > 0.0 ? std::clamp((p_m - q_m).dot(half_m) / h2, -1.0, 1.0) : 0.0;
-  return (p_m - (q_m + half_m * s)).norm();
-}
-
 }  // namespace
 
 bool fall_back_way_back_free(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
@@ -652,7 +644,8 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   };
   auto note_step = [&](Candidate& c, const Vec2& p, const Vec2& q, double t) {
     const double range = (q - p).norm();
-    if (c.all_way_off ? line_range_m(p, q, her_half_line) < d_cq_line : range < d_cq) c.clear = false;
+    if (c.all_way_off ? distance_point_segment(p, q - her_half_line, q + her_half_line) < d_cq_line : range < d_cq)
+      c.clear = false;
     note_range(c, range, floor_other, other.name);
     for (const Third& o : thirds) {
       const double r = (o.q + o.u * t - p).norm();
