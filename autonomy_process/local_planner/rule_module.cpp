@@ -302,6 +302,12 @@ bool no_new_risk_back(const WorldView& world, const ShipSnapshot& other, const S
   return way_back_clear(world, other, cfg, std::min(cfg.d_cpa_max_m(world, other), range), false);
 }
 
+bool no_new_risk_back(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double pass_m) {
+  const double range = (other.position_m - world.own.position_m).norm();
+  if (range >= cfg.end_return_far_ratio * cfg.d_pass_m(world, other)) return true;
+  return way_back_clear(world, other, cfg, std::min(pass_m, range), false, true);
+}
+
 bool left_behind_end(const WorldView& world, const ShipSnapshot& other, const Situation& s, const SituationConfig& cfg) {
   if (!(left_behind(world, other, cfg.d_ofs_m(world.own, other)) && no_new_risk_back(world, other, cfg))) return false;
   // A stand-on ship (17(c)) that left her behind on its port quarter: the

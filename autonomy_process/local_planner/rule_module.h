@@ -374,6 +374,16 @@ bool way_back_keeps_speeding_up(const WorldView& world, const ShipSnapshot& othe
 // she is end_return_far_ratio x d_pass away (a new situation then is a
 // new encounter).
 bool no_new_risk_back(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg);
+// The same asking the way back to pass her at pass_m (or, nearer already,
+// not to close on her), own speeding up to v_max on it as past_and_clear
+// has a give-way ship's way back: the overtaking ship finally past and
+// clear (rule 13(d)) asks d_pass, end_clear_ratio above the start
+// threshold. Asked at d_cpa_max itself, a way back predicted at 1852 m
+// for a 1852 m threshold came out at 1851 m as sailed (the heading settles
+// on the goal course more slowly than the turn model's omega_max): rule 18
+// began with the same ship 57 s after rule 13 ended, a second turn out and
+// back (deep_sea-b015-c330-k0.5-fishing, -b030-c330-k0.5-restricted).
+bool no_new_risk_back(const WorldView& world, const ShipSnapshot& other, const SituationConfig& cfg, double pass_m);
 
 // Velocity own would take to steer straight for its next target at
 // max(v_own, reaim_speed_ratio v_max); none without a target (or on it).

@@ -51,10 +51,13 @@ bool Rule13Overtaking::end(const WorldView& world, const ShipSnapshot& other, co
     // waits for the target direction too, which never comes when the target
     // lies beside the other's track (scenario 5.1.8); any new risk from here
     // on is a crossing, judged afresh. Not while the way back to the target
-    // would bring her within d_cpa_max again (13(d): a later bearing change
-    // does not make the overtaking ship a crossing, stand-on one).
+    // would not pass her at d_pass (13(d): a later bearing change does not
+    // make the overtaking ship a crossing one; she keeps out of the way
+    // until finally past and clear, and the way back passes at the
+    // distance the manoeuvre aimed at, not at the start threshold itself:
+    // no_new_risk_back with d_pass).
     return ahead >= d_ofs && d >= sc.d_cpa_max_m(world, other) && own.speed_mps > other.speed_mps &&
-           no_new_risk_back(world, other, sc);
+           no_new_risk_back(world, other, sc, sc.d_pass_m(world, other));
   }
   // Being overtaken: the overtaker is d_ofs ahead of own and drawing away.
   const double ahead = (other.position_m - own.position_m).dot(heading_vector(own.heading_rad));

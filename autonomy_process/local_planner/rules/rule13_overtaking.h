@@ -17,7 +17,8 @@
 // overtaker from the start); also when far apart (beyond d_max and opening); for the
 // overtaker also when it became slower and lies d_ofs behind the other along
 // the other's heading (gave up), or when it is past and clear: d_ofs ahead
-// along the other's heading, beyond d_cpa_max and still faster (13(d));
+// along the other's heading, beyond d_cpa_max and still faster, the way
+// back to the target passing her at d_pass (13(d));
 // for the overtaken also when the overtaker is d_ofs ahead along own heading
 // and the range opens (passed).
 // Processing: give way -> movable line over the other (+ starboard bias:

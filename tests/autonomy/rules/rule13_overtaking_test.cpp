@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <memory>
 
 using namespace helmsman;
 using namespace helmsman::test;
@@ -133,5 +134,57 @@ TEST_CASE("Rule 13 end conditions", "[rule13]") {
     // end it (it started and ended every other cycle).
     w.view.others[0].position_m = {-300, 20};
     CHECK_FALSE(r.end(w.view, w.other(), stand_on));
+  }
+}
+
+TEST_CASE("Rule 13 end: finally past and clear only once the way back passes her at d_pass", "[rule13]") {
+  // deep_sea-b015-c330-k0.5-fishing (250 m ship, 7.5 m/s, omega 0.00857
+  // rad/s; d_cpa_max 1852 m, d_pass 2222 m): own overtook t1 (fishing, 2.75
+  // m/s, heading -30 deg) on a 30 deg leg to starboard and is back on its
+  // base course (east), ~2.4 km off her, ~1.1 km ahead of her bow and still
+  // closing. The goal lies beyond her track, 18 deg to port. Rule 13 ended
+  // at 2176.2 s (at(0)), the way back predicted at the start threshold
+  // itself (1852 m); own turned to port, the straight CPA came out at 1851
+  // m, rule 18 started with her 57 s later and own turned out and back
+  // again (three reversals). 10 s on (at(10)) the way back is predicted at
+  // 1868 m: still well inside d_pass, so 13(d) she is not finally past and
+  // clear yet.
+  const Rule13Overtaking r;
+  Situation s;
+  s.rule = "rule13";
+  s.role = Role::give_way;
+  s.min_range_m = 2427.0;
+  const ShipSnapshot her0 = ship("t1", 15804.9, -179.7, -kPi / 6.0, 2.74519, VesselType::fishing, 70.0, 14.0);
+  // The state dt_s after 2176.2 s, both ships holding course and speed.
+  const auto at = [&](double dt_s) {
+    auto w = std::make_unique<TestWorld>(
+        ship("own", 15646.1 + 7.5 * dt_s, -2601.5, 0.0, 7.5, VesselType::power_driven, 250.0, 40.0),
+        std::vector<ShipSnapshot>{her0});
+    w->view.others[0].position_m += her0.velocity_mps() * dt_s;
+    w->own_class.omega_max_radps = 0.00857143;
+    w->own_class.a_max_mps2 = 0.008;
+    w->own_class.v_max_mps = 7.5;
+    w->goal(23606.0, 0.0);
+    return w;
+  };
+  const SituationConfig& sc = r.config().situation;
+  {
+    const auto w = at(10.0);
+    REQUIRE(sc.d_cpa_max_m(w->view, w->other()) == Approx(1852.0));
+    REQUIRE(is_approaching(w->view.own, w->other()));
+    const double back_m = closest_on_turn_to_m(w->view, *reaim_velocity(w->view, sc), w->other());
+    CHECK(back_m > sc.d_cpa_max_m(w->view, w->other()));  // the old test's limit: it ended here
+    CHECK(back_m < sc.d_pass_m(w->view, w->other()));
+    CHECK_FALSE(r.end(w->view, w->other(), s));
+  }
+  {
+    // 250 s on along the base course: past her CPA (at ~147 s), the range
+    // opening and the way back passing her beyond d_pass: finally past and
+    // clear (the fixed run ended it at 2374 s, 198 s on).
+    const auto w = at(250.0);
+    REQUIRE_FALSE(is_approaching(w->view.own, w->other()));
+    const double back_m = closest_on_turn_to_m(w->view, *reaim_velocity(w->view, sc), w->other());
+    CHECK(back_m > sc.d_pass_m(w->view, w->other()));
+    CHECK(r.end(w->view, w->other(), s));
   }
 }
