@@ -133,8 +133,17 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
                                    bool past, bool overtaking) {
   const double b = relative_bearing_rad(world.own, other);  // > 0 port
   const double beam = 0.5 * kPi;
-  // The abeam sector belongs to both sides of the beam (see the header).
-  const bool forward = std::abs(b) < beam + cfg.abeam_sector_rad;
+  // The abeam sector belongs to both sides of the beam (see the header), so
+  // the limits do not swap sides while she is about abeam. Once she is past
+  // (below), (ii) is lifted and there is nothing left to swap: (i) binds
+  // only for a ship truly forward of the beam, as on the way back
+  // (rule19_way_back_turns()). Held over the sector, a ship just abaft the
+  // port beam at a steady range, past and clear of own's way back, kept
+  // own off it: own's turn back swings her bearing forward into the sector
+  // and (i) stopped the turn there, own crawling on at its turn-in speed
+  // beside her (thesis-m2-03-rv: 99.7 deg, 1.2 km off, d_cq 400 m, the way
+  // back keeping 421 m, for 80 s).
+  const bool forward = std::abs(b) < beam + (past ? 0.0 : cfg.abeam_sector_rad);
   const bool abeam_or_abaft = std::abs(b) > beam - cfg.abeam_sector_rad;
   Rule19Turns t;
   // (i): no port alteration for a vessel forward of the beam, other than
@@ -152,12 +161,40 @@ Rule19Turns rule19_forbidden_turns(const WorldView& world, const ShipSnapshot& o
   return t;
 }
 
+bool past_closest_approach(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
+  if (!is_approaching(world.own, other)) return true;
+  // Closing, but at a steady range: on present courses she never comes
+  // within d_cq, and over the time own needs to act for close quarters
+  // (start()'s horizon, SituationConfig::act_time_s with d_cq) she comes no
+  // closer than the present range less the prediction's margin on d_cq
+  // (situation.end_return_margin x d_cq, the margin the way-back tests allow
+  // the turn model). She is at her closest approach now, and no
+  // close-quarters situation is developing with her. Read on the sign of
+  // the range rate alone, a ship beside own at a steady range flipped
+  // between "closing" and "past" from cycle to cycle and neither the draw
+  // clear nor the fall back was made: own ran on beside her at its turn-in
+  // speed (thesis-m2-03-rv: 1206-1209 m abeam to port, -0.04 m/s, d_cq
+  // 400 m, for 190 s; coastal-m3-06-rv: 3.2 km, 2000 s). A ship coming up
+  // from the quarter at 1.2 m/s to a CPA of 745 m is not at it: a fall back
+  // for her took own 90 deg away from its goal (thesis-m2-04-rv at 44.6 s).
+  const ShipSnapshot& own = world.own;
+  const double d_cq = cfg.close_quarters_m(world, other);
+  const Cpa c = compute_cpa(own, other);
+  if (!(c.d_cpa_m >= d_cq)) return false;
+  const double horizon_s =
+      std::clamp(cfg.situation.act_time_s(own, d_cq, own_class_or_default(world)), 0.0, std::max(c.t_cpa_s, 0.0));
+  const Vec2 rel_m = other.position_m - own.position_m;
+  const Vec2 rel_mps = other.velocity_mps() - own.velocity_mps();
+  const double closing_m = rel_m.norm() - (rel_m + rel_mps * horizon_s).norm();
+  return closing_m <= cfg.situation.end_return_margin * d_cq;
+}
+
 bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg) {
   return draw_clear(world, other, cfg, past_close_quarters(world, other, cfg));
 }
 
 bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past) {
-  if (past || is_approaching(world.own, other)) return false;
+  if (past || !past_closest_approach(world, other, cfg)) return false;
   const double b = std::abs(relative_bearing_rad(world.own, other));
   if (!(b > 0.5 * kPi - cfg.abeam_sector_rad)) return false;  // not abeam or abaft: 19(d)(ii) does not bind
   // Running on brings own nearer its next target only while that lies
@@ -179,7 +216,7 @@ bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19C
 }
 
 bool let_her_draw_ahead(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past) {
-  if (past || is_approaching(world.own, other)) return false;
+  if (past || !past_closest_approach(world, other, cfg)) return false;
   const double b = relative_bearing_rad(world.own, other);  // > 0 port
   if (!(std::abs(b) > 0.5 * kPi - cfg.abeam_sector_rad)) return false;  // forward of the beam: (ii) does not bind
   // At any range while she holds own off its way back (not past, not

@@ -64,7 +64,8 @@
 //    from her too: that turn heads into no close quarters). "Abeam" is the sector of +-abeam_sector_rad
 //    about the beam, where both limits hold: a ship about abeam counts as
 //    forward of it and as abeam, so the limits do not swap sides in one
-//    cycle, and own is left with a speed change;
+//    cycle, and own is left with a speed change; once she is past, (ii) is
+//    lifted and (i) binds only for a ship truly forward of the beam;
 //  - no close quarters developing with her (no_close_quarters_developing():
 //    at least d_cq off, no situation would start on present courses, the
 //    way back keeps d_cq and, near her, the closest approach made; held
@@ -322,7 +323,16 @@ bool no_close_quarters_developing(const WorldView& world, const ShipSnapshot& ot
 double no_close_quarters_limit_m(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg,
                                  double achieved_m);
 
-// Past her closest approach (the range opening), she abeam or abaft the
+// Past her closest approach, or at it: the range opening, or closing by so
+// little that on present courses she keeps d_cq and, within the time own
+// needs to act (start()'s horizon), comes no more than
+// situation.end_return_margin x d_cq closer (a ship at a steady
+// range beside own, the range rate about zero: no close-quarters situation
+// is developing, and the range rate's sign alone flips from cycle to
+// cycle). draw_clear() and let_her_draw_ahead() ask it.
+bool past_closest_approach(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg);
+
+// Past her closest approach (past_closest_approach()), she abeam or abaft the
 // beam, and 19(d)(ii) still forbids the turn back towards her (not past and
 // clear of close quarters, rule19_forbidden_turns): own is held on its
 // avoiding course and draws clear by speed, when keeping it opens the range
@@ -338,7 +348,7 @@ bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19C
 bool draw_clear(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, bool past);
 
 // The runaway's answer, the other half of draw_clear(): past her closest
-// approach (the range not closing), at any range while she holds own off
+// approach (past_closest_approach()), at any range while she holds own off
 // its way back (choose_fall_back() weighs holding on against falling
 // back; a ship at a steady range with no close quarters developing is
 // held_clear(), which frees the way back), she abeam or abaft the beam on the side

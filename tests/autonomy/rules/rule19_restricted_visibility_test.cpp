@@ -120,6 +120,30 @@ TEST_CASE("Rule 19(d)(i), (ii): the alterations forbidden by the other's bearing
     back.goal(3000, 0);  // ahead: the way on keeps clear of her
     CHECK_FALSE(rule19_forbidden_turns(back.view, back.other(), cfg).no_port);
   }
+  SECTION("just abaft the beam and past: (i)'s abeam sector no longer holds the turn back") {
+    // 5 deg abaft the port beam, 1000 m off (d_cq 300 m) on the reciprocal
+    // course, drawing away; the goal ahead and to port, the way back to it
+    // clear of her. (ii) is lifted, and (i) binds only for a ship truly
+    // forward of the beam: the sector, there so that the limits do not swap
+    // sides, no longer forbids the port turn.
+    TestWorld w(ship("own", 0, 0, 0.0, 5.0), {at_bearing(deg(95.0), 1000, kPi, 5.0)});
+    w.goal(3000, 1000);
+    REQUIRE(past_close_quarters(w.view, w.other(), cfg));
+    const Rule19Turns t = rule19_forbidden_turns(w.view, w.other(), cfg);
+    CHECK_FALSE(t.no_port);
+    CHECK_FALSE(t.no_starboard);
+    // 5 deg forward of the beam, drawing away to the north, past as well:
+    // (i) still forbids the port turn.
+    TestWorld fwd(ship("own", 0, 0, 0.0, 5.0), {at_bearing(deg(85.0), 1000, 0.5 * kPi, 5.0)});
+    fwd.goal(3000, 1000);
+    REQUIRE(past_close_quarters(fwd.view, fwd.other(), cfg));
+    CHECK(rule19_forbidden_turns(fwd.view, fwd.other(), cfg).no_port);
+    // 5 deg abaft the beam and closing (not past): both limits hold there.
+    TestWorld closing(ship("own", 0, 0, 0.0, 5.0), {at_bearing(deg(95.0), 1000, 0.0, 8.0)});
+    closing.goal(3000, 1000);
+    REQUIRE_FALSE(past_close_quarters(closing.view, closing.other(), cfg));
+    CHECK(rule19_forbidden_turns(closing.view, closing.other(), cfg).no_port);
+  }
   SECTION("a vessel being overtaken by own, forward of the beam: a port alteration is allowed") {
     const Rule19Turns t = turns(10.0, 0.0, 2.0);  // ahead, same course, slower
     CHECK_FALSE(t.no_port);
@@ -1507,6 +1531,39 @@ TEST_CASE("Rule 19: own ahead of a ship on its quarter on about her course and s
   }
   SECTION("not for a slower ship: own draws clear by its speed (draw_clear)") {
     w.view.others[0].speed_mps = 3.0;
+    CHECK_FALSE(let_her_draw_ahead(w.view, w.other(), cfg, false));
+  }
+}
+
+TEST_CASE("Rule 19: a ship abeam at a steady range, the way back across her bow: at her closest approach, own "
+          "falls back so she draws ahead",
+          "[rule19]") {
+  const Rule19Config cfg;
+  // thesis-m2-03-rv at 160 s: own on -67.1 deg at 4.5 m/s (its turn-in
+  // speed), t2 1209 m off 93.5 deg on the port beam on -68.8 deg at 3.47 m/s;
+  // the range closes at 0.04 m/s and the way back to the goal crosses her bow
+  // inside d_cq (400 m).
+  TestWorld w(ship("own", 12.05, -442.07, -1.17125, 4.5, VesselType::power_driven, 40, 10),
+              {ship("bravo", 1095.07, 94.89, -1.20119, 3.47005, VesselType::power_driven, 40, 10)});
+  w.own_class.v_max_mps = 10.0;
+  w.own_class.omega_max_radps = 0.1;
+  w.own_class.a_max_mps2 = 0.5;
+  w.goal(2260, 0);
+  w.view.environment.sight_ratio = 0.4;
+  REQUIRE(is_approaching(w.view.own, w.other()));
+  REQUIRE(range_rate_mps(w.view.own.position_m, w.view.own.velocity_mps(), w.other().position_m,
+                         w.other().velocity_mps()) > -0.1);
+  REQUIRE_FALSE(past_close_quarters(w.view, w.other(), cfg));  // the way back crosses her bow
+  // Closing by centimetres a second, the closest approach on present
+  // courses far beyond d_cq: she is at her closest approach now.
+  CHECK(past_closest_approach(w.view, w.other(), cfg));
+  CHECK_FALSE(draw_clear(w.view, w.other(), cfg));  // she is about as fast as own: running on does not clear her
+  CHECK(let_her_draw_ahead(w.view, w.other(), cfg, false));
+  SECTION("not when she closes into close quarters") {
+    w.view.others[0].heading_rad = -2.086;  // at 8 m/s on a collision course
+    w.view.others[0].speed_mps = 8.0;
+    REQUIRE(compute_cpa(w.view.own, w.other()).d_cpa_m < 50.0);
+    CHECK_FALSE(past_closest_approach(w.view, w.other(), cfg));
     CHECK_FALSE(let_her_draw_ahead(w.view, w.other(), cfg, false));
   }
 }
