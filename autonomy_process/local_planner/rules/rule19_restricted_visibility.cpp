@@ -501,7 +501,7 @@ bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const
 }
 
 bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double leg_rad,
-                 double cruise_mps, double achieved_m, bool overtaking) {
+                 double cruise_mps, double achieved_m, bool overtaking, bool overtaken_ahead) {
   const std::optional<Vec2> target = next_target(world);
   if (!target) return true;
   // The leg was predicted with her alone: not while another ship not in
@@ -510,7 +510,7 @@ bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19
     if (o.name != other.name && Rule19RestrictedVisibility(cfg).start(world, o)) return true;
   const Vec2& p = world.own.position_m;
   const Vec2 u = other.velocity_mps();
-  const double reach = cfg.field_reach_m(world, other);
+  const double reach = overtaken_ahead ? cfg.close_quarters_m(world, other) : cfg.field_reach_m(world, other);
   if (leg_may_turn_back(p, world.own.heading_rad, cruise_mps, *target, other.position_m, u, cfg,
                         leg_way_back_limit_m(p, *target, other.position_m, u, reach, achieved_m,
                                              cfg.way_back_clear_m(world, other), overtaking)))
@@ -567,7 +567,18 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   const bool overtaken_from_starboard = from_starboard && forward0 &&
                                         is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad) &&
                                         port_turn_crosses_her_bow(world, other, intended_course(world), cfg);
-  if (!from_port && !from_starboard_quarter && !overtaken_from_starboard) return m;
+  // Fine on the bow on about own's course (within overtaken_crossing_rad,
+  // no crossing either way) and being overtaken: 19(d)(i) excepts her, and
+  // the overtaking ship passes her on either side at the passing distance,
+  // then crosses back ahead of her once that keeps it. The field alone
+  // answered her at its edge, braking against the line over her, and came
+  // up abreast of a goal on her track too late to cross ahead of her
+  // (coastal-b000-c000-k0.5-power-rv: 2.3 m/s of 3.84 for 500 s, then
+  // 19(d)(ii) held the turn back, 161 m short at the end).
+  const bool overtaken_ahead =
+      forward0 && !from_port && !from_starboard && is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad) &&
+      std::abs(normalize_angle(other.heading_rad - psi0)) <= cfg.overtaken_crossing_rad;
+  if (!from_port && !from_starboard_quarter && !overtaken_from_starboard && !overtaken_ahead) return m;
   // The legs turn to starboard, or to port (away from her) for a ship abaft
   // the starboard beam.
   const double away = from_starboard_quarter ? 1.0 : -1.0;
@@ -626,6 +637,7 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   struct Candidate {
     bool by_speed = false;
     bool all_way_off = false;  // the speed reduction to a stop (19(e))
+    bool from_line = false;    // close quarters measured from the line over her (all_way_off's test)
     double speed_mps = 0.0;
     double leg_rad = 0.0;
     bool clear = true;
@@ -644,7 +656,8 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   };
   auto note_step = [&](Candidate& c, const Vec2& p, const Vec2& q, double t) {
     const double range = (q - p).norm();
-    if (c.all_way_off ? distance_point_segment(p, q - her_half_line, q + her_half_line) < d_cq_line : range < d_cq)
+    if (c.all_way_off || c.from_line ? distance_point_segment(p, q - her_half_line, q + her_half_line) < d_cq_line
+                                     : range < d_cq)
       c.clear = false;
     note_range(c, range, floor_other, other.name);
     for (const Third& o : thirds) {
@@ -699,19 +712,29 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
   // overtaking ship (leg_way_back_limit_m).
   const bool overtakes = is_overtaking(world.own, other, cfg.overtaking_abaft_beam_rad);
   const int n_turn = std::max(1, cfg.first_turn_steps);
-  const bool both_ways = overtaking && from_port;
-  for (int j = -n_turn; j <= n_turn; ++j) {
-    if (j == 0 || (j > 0 && !both_ways)) continue;
-    const double dir = j < 0 ? away : -away;  // j < 0: away from her; j > 0: the other way
-    const double psi_leg = psi0 + dir * cfg.avoid_alteration_rad * std::abs(j) / n_turn;
+  const bool both_ways = (overtaking && from_port) || overtaken_ahead;
+  // Her track (the line through her along her course), for a ship
+  // overtaken ahead: the leg turns out until own is d_cq off her track on
+  // its side (abeam, the line over her is no nearer), then steers her course (parallel_rad)
+  // until the way back may start; one alteration out, one to the parallel
+  // course and the turn back, all on the side away from her.
+  const Vec2 her_f = heading_vector(other.heading_rad);
+  auto leg_candidate = [&](double psi_leg, double dir) {
     Candidate c;
     c.leg_rad = normalize_angle(psi_leg);
+    c.from_line = overtaken_ahead;
     Vec2 p = world.own.position_m;
     Vec2 q = other.position_m;
     double psi = psi0;
+    double psi_cmd = psi_leg;
     double achieved = (q - p).norm();  // the closest approach so far
     for (double t = 0.0; t < t_max; t += dt) {
-      psi = dir < 0.0 ? std::max(psi_leg, psi - omega * dt) : std::min(psi_leg, psi + omega * dt);
+      if (overtaken_ahead && psi_cmd == psi_leg && dir * cross(her_f, p - q) >= d_cq_line)
+        psi_cmd = other.heading_rad;
+      if (psi_cmd == psi_leg)
+        psi = dir < 0.0 ? std::max(psi_leg, psi - omega * dt) : std::min(psi_leg, psi + omega * dt);
+      else
+        psi += std::clamp(normalize_angle(psi_cmd - psi), -omega * dt, omega * dt);
       p += heading_vector(psi) * (v0 * dt);
       q += u * dt;
       const double range = (q - p).norm();
@@ -719,15 +742,41 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
       if (!c.clear && thirds.empty()) break;
       achieved = std::min(achieved, range);
       if (!leg_may_turn_back(p, psi, v0, *target, q, u, cfg,
-                             leg_way_back_limit_m(p, *target, q, u, d_cq, achieved, clear_m, overtakes)))
+                             leg_way_back_limit_m(p, *target, q, u, overtaken_ahead ? d_cq_line : d_cq, achieved,
+                                                  clear_m, overtakes)))
         continue;
       c.back_s = t + dt;
       c.arrival_s = c.back_s + time_to_target_s(p, psi, v0, *target, v0, omega, a_acc);
       note_way_back(c, p, t + dt);
       break;
     }
-    cands.push_back(c);
+    return c;
+  };
+  for (int j = -n_turn; j <= n_turn; ++j) {
+    if (j == 0 || (j > 0 && !both_ways)) continue;
+    const double dir = j < 0 ? away : -away;  // j < 0: away from her; j > 0: the other way
+    cands.push_back(leg_candidate(psi0 + dir * cfg.avoid_alteration_rad * std::abs(j) / n_turn, dir));
   }
+  // For a ship overtaken ahead, on each side also the least alteration
+  // whose leg keeps d_cq from the line over her (halved down to the heading own turns
+  // in one prediction step): the passing distance opened without a wider
+  // detour than it needs, the goal beyond her on her track reached before
+  // she comes up to it.
+  if (overtaken_ahead)
+    for (const double dir : {away, -away}) {
+      double lo = 0.0;
+      double hi = cfg.avoid_alteration_rad / n_turn;
+      while (hi <= cfg.avoid_alteration_rad && !leg_candidate(psi0 + dir * hi, dir).clear) {
+        lo = hi;
+        hi += cfg.avoid_alteration_rad / n_turn;
+      }
+      if (!(hi <= cfg.avoid_alteration_rad)) continue;
+      while (hi - lo > omega * dt) {
+        const double mid = 0.5 * (lo + hi);
+        (leg_candidate(psi0 + dir * mid, dir).clear ? hi : lo) = mid;
+      }
+      cands.push_back(leg_candidate(psi0 + dir * hi, dir));
+    }
   // As before: the clear candidate back on passage and at the target
   // soonest, a speed reduction against a leg.
   for (const Candidate& c : cands) {
@@ -740,6 +789,11 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
       m.back_turn_s = c.back_s;
       m.arrival_turn_s = c.arrival_s;
       m.leg_rad = c.leg_rad;
+      if (overtaken_ahead) {
+        m.parallel_rad = other.heading_rad;
+        m.parallel_offset_m = d_cq_line;
+        m.overtaken_ahead = true;
+      }
     }
   }
   // 19(e): take all way off when it is necessary: no reduction that keeps
@@ -1027,7 +1081,8 @@ bool Rule19RestrictedVisibility::end(const WorldView& world, const ShipSnapshot&
   // it would bring own closer to her than it has been (leg_may_end), a
   // second closest approach after the turn back to port.
   if (st && std::isfinite(st->leg_rad) && world.t_s < st->leg_until_s &&
-      !leg_may_end(world, other, cfg_, st->leg_rad, st->cruise_mps, s.min_range_m, st->overtook))
+      !leg_may_end(world, other, cfg_, st->leg_rad, st->cruise_mps, s.min_range_m, st->overtook,
+                   st->overtaken_ahead))
     return false;
   // Past and clear also with own back at its safe speed on the way back:
   // slowed (19(e), the field), the way back passes ahead of her later and
@@ -1162,6 +1217,10 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
     } else if (std::isfinite(m.leg_rad)) {
       state.leg_rad = m.leg_rad;
       state.cruise_mps = m.cruise_mps;
+      state.parallel_rad = m.parallel_rad;
+      state.parallel_offset_m = m.parallel_offset_m;
+      state.overtaken_ahead = m.overtaken_ahead;
+      state.leg_side = normalize_angle(m.leg_rad - world.own.heading_rad) > 0.0 ? 1.0 : -1.0;
       // At the latest a turning time (through the largest alteration)
       // after the prediction turned back: the leg is not held for ever
       // should she not do what the prediction assumed.
@@ -1197,9 +1256,18 @@ void Rule19RestrictedVisibility::process(const WorldView& world, const ShipSnaps
   }
   // A turn that won: own is held on its leg (a course line, as a stand-on
   // ship on its course) until the prediction would turn back.
+  // The overtaking leg: out to d_cq off her track, then her
+  // course (as choose_first_manoeuvre() predicted it).
+  if (std::isfinite(state.leg_rad) && std::isfinite(state.parallel_rad) &&
+      state.leg_side * cross(heading_vector(other.heading_rad), world.own.position_m - other.position_m) >=
+          state.parallel_offset_m) {
+    state.leg_rad = state.parallel_rad;
+    state.parallel_rad = std::numeric_limits<double>::quiet_NaN();
+  }
   if (std::isfinite(state.leg_rad)) {
     if (!(world.t_s < state.leg_until_s) ||
-        leg_may_end(world, other, cfg_, state.leg_rad, state.cruise_mps, s.min_range_m, state.overtook)) {
+        leg_may_end(world, other, cfg_, state.leg_rad, state.cruise_mps, s.min_range_m, state.overtook,
+                    state.overtaken_ahead)) {
       state.leg_rad = std::numeric_limits<double>::quiet_NaN();
     } else {
       // Not cut at a stopping goal (stand_on_line's stop_goal_m): the leg

@@ -494,6 +494,12 @@ struct Rule19FirstManoeuvre {
   double arrival_turn_s = 0.0;   // [s]
   // [rad] the heading of the best turn candidate's leg (NaN: none keeps d_cq)
   double leg_rad = std::numeric_limits<double>::quiet_NaN();
+  // [rad] For a ship overtaken ahead on about own's course: her course,
+  // which the leg steers once own is parallel_offset_m [m] (d_cq) off her
+  // track on the leg's side (NaN: a leg of one heading).
+  double parallel_rad = std::numeric_limits<double>::quiet_NaN();
+  double parallel_offset_m = std::numeric_limits<double>::quiet_NaN();
+  bool overtaken_ahead = false;  // the leg passes a ship overtaken ahead (leg_may_end())
   // The fallback chose (see below): no candidate keeps d_cq from every ship
   // weighed; worst_ratio is the chosen one's closest predicted approach to
   // any of them as a fraction of that ship's d_cpa_max, worst_ship the ship.
@@ -533,8 +539,14 @@ bool resume_keeps_clear(const WorldView& world, const ShipSnapshot& other, const
 // altered), or another ship not in sight closes into close quarters as well
 // (the leg was predicted with her alone; the field weighs them all). True
 // without a target.
+// For the overtaking leg past a ship ahead on about own's course
+// (overtaken_ahead, choose_first_manoeuvre()) the way back keeps d_cq
+// (close_quarters_m) from her centre, as on_way_back() does once own turns
+// back: she passed abeam at d_cq off her track, where the field's line is
+// no nearer than her centre, and the line's reach on the way back is that
+// limit less half the line.
 bool leg_may_end(const WorldView& world, const ShipSnapshot& other, const Rule19Config& cfg, double leg_rad,
-                 double cruise_mps, double achieved_m, bool overtaking = false);
+                 double cruise_mps, double achieved_m, bool overtaking = false, bool overtaken_ahead = false);
 
 // Rule 2(b)'s departure from 19(d) (see the header): for `other` forward of
 // the beam (not the abeam sector), approaching with a CPA below d_cq, when
@@ -607,6 +619,13 @@ struct Rule19State {
   // [s] sim time the leg ends at the latest: the prediction's turn back plus
   // a turning time through avoid_alteration_rad (she did not do as assumed).
   double leg_until_s = 0.0;
+  // [rad] The overtaking leg's second course (Rule19FirstManoeuvre::
+  // parallel_rad), steered once own is parallel_offset_m [m] off her track
+  // on the side leg_side (> 0: her port side); NaN once steered, or none.
+  double parallel_rad = std::numeric_limits<double>::quiet_NaN();
+  double parallel_offset_m = 0.0;
+  double leg_side = 0.0;
+  bool overtaken_ahead = false;  // the leg is the overtaking leg (leg_may_end()'s limit)
   // The first manoeuvre is the fallback's (choose_first_manoeuvre; debug,
   // tests).
   bool fallback = false;

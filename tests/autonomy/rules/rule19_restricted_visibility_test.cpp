@@ -1955,3 +1955,77 @@ TEST_CASE("Rule 19: no turn back towards a ship on the bow that the way back at 
   CHECK(rule19_forbidden_turns(w.view, w.other(), cfg).no_port);
   CHECK(d_cq < achieved_m);
 }
+
+TEST_CASE("Rule 19(d)(i): a slow ship dead ahead on own's course with the goal beyond her on her track: pass her "
+          "at d_cq off her track, then cross back ahead of her keeping d_cq",
+          "[rule19]") {
+  // coastal-b000-c000-k0.5-power-rv at the situation's start: two 90 m
+  // coasters, own at its fog speed 3.84 m/s, she at half that 1886 m ahead
+  // on the same course, the goal 6349 m ahead on her track. Holding course
+  // slowed (19(e)) let her draw ahead through the goal and own reached it
+  // after 2878 s; the field alone braked against the line over her, came up
+  // abreast of the goal too late to cross ahead of her and ended 161 m short.
+  const Rule19Config cfg;
+  TestWorld w(ship("own", 0, 0, 0.0, 3.84), {ship("t1", 1886.0, 5.6, 0.0, 1.92)});
+  fog_world(w, 90.0, 6.0, 0.03, -0.045, 0.0222222, 90.0, 6349.0);
+  const double d_cq = cfg.close_quarters_m(w.view, w.other());
+  const Rule19FirstManoeuvre m = choose_first_manoeuvre(w.view, w.other(), cfg);
+  INFO("speed " << m.back_speed_s << " + " << m.arrival_speed_s << " s, turn " << m.back_turn_s << " + "
+                << m.arrival_turn_s << " s, leg " << m.leg_rad * 180.0 / kPi << " deg");
+  REQUIRE_FALSE(m.by_speed);
+  REQUIRE(std::isfinite(m.leg_rad));
+  CHECK(m.overtaken_ahead);
+  // The least alteration that opens d_cq, not a 30 deg or wider detour,
+  // and more than a radar plot's noise.
+  CHECK(std::abs(m.leg_rad) > deg(10.0));
+  CHECK(std::abs(m.leg_rad) < deg(30.0) - 1e-6);
+  CHECK(m.parallel_rad == Approx(0.0).margin(1e-9));  // her course
+  CHECK(m.parallel_offset_m == Approx(d_cq));
+  // At the goal well before she reaches it: before the slowed hold's 2878 s.
+  CHECK(m.arrival_turn_s < 2000.0);
+
+  // Carried out (own turns at omega_max towards the rule's leg line, she
+  // holds on): out, then parallel to her course d_cq off her track, then
+  // released with the straight way back to the goal keeping d_cq from her.
+  const Rule19RestrictedVisibility rule(cfg);
+  std::optional<Situation> sit = rule.start(w.view, w.other());
+  REQUIRE(sit);
+  double released = -1.0, parallel_at = -1.0, achieved = 1e9;
+  for (int i = 0; i <= 6000 && released < 0.0; ++i) {
+    BehaviorData d;
+    rule.process(w.view, w.other(), *sit, d);
+    const PotentialSource* line = leg_line(d);
+    if (!line) {
+      released = w.view.t_s;
+      break;
+    }
+    const Vec2 dir = line->points_m[1] - line->points_m[0];
+    const double leg = std::atan2(dir.y(), dir.x());
+    if (parallel_at < 0.0 && std::abs(leg) < 1e-6) parallel_at = w.view.t_s;
+    ShipSnapshot& own = w.view.own;
+    own.heading_rad += std::clamp(normalize_angle(leg - own.heading_rad), -0.0222222 * 0.5, 0.0222222 * 0.5);
+    advance(w, 0.5);
+    const double range = (w.other().position_m - own.position_m).norm();
+    achieved = std::min(achieved, range);
+    sit->min_range_m = std::min(sit->min_range_m, range);
+    CHECK_FALSE(rule.end(w.view, w.other(), *sit));
+  }
+  INFO("parallel at " << parallel_at << " s, released at " << released << " s, closest " << achieved << " m");
+  REQUIRE(parallel_at > 0.0);
+  REQUIRE(released > parallel_at);
+  CHECK(released == Approx(m.back_turn_s).margin(30.0));
+  CHECK(achieved >= d_cq - 5.0);
+  // Own is past her and ahead when released, off her track by d_cq.
+  const Vec2 rel = w.view.own.position_m - w.other().position_m;
+  CHECK(rel.x() > 0.0);
+  CHECK(-rel.y() == Approx(d_cq).margin(20.0));
+  // The straight way back at the fog speed keeps d_cq from her.
+  const Vec2 to_goal = Vec2(6349.0, 0.0) - w.view.own.position_m;
+  const double t_run = to_goal.norm() / 3.84;
+  double closest = 1e9;
+  for (double t = 0.0; t <= t_run; t += 1.0)
+    closest = std::min(closest, ((w.other().position_m + w.other().velocity_mps() * t) -
+                                 (w.view.own.position_m + to_goal / to_goal.norm() * (3.84 * t)))
+                                    .norm());
+  CHECK(closest >= d_cq - 1.0);
+}
