@@ -729,8 +729,15 @@ Rule19FirstManoeuvre choose_first_manoeuvre(const WorldView& world, const ShipSn
     double psi_cmd = psi_leg;
     double achieved = (q - p).norm();  // the closest approach so far
     for (double t = 0.0; t < t_max; t += dt) {
-      if (overtaken_ahead && psi_cmd == psi_leg && dir * cross(her_f, p - q) >= d_cq_line)
+      if (overtaken_ahead && psi_cmd == psi_leg && dir * cross(her_f, p - q) >= d_cq_line) {
         psi_cmd = other.heading_rad;
+        // The turn onto her course is towards her: made with her abeam,
+        // 19(d)(ii) forbids it and own runs on out on the leg (thesis scale,
+        // seed 2027, b000-c000-k0.5-power-rv: the 17 deg leg 814 m off her
+        // track, then a fall back). The leg must open d_cq while she is
+        // still forward of the abeam sector.
+        if (!(std::abs(relative_bearing_rad(p, psi, q)) < 0.5 * kPi - cfg.abeam_sector_rad)) c.clear = false;
+      }
       if (psi_cmd == psi_leg)
         psi = dir < 0.0 ? std::max(psi_leg, psi - omega * dt) : std::min(psi_leg, psi + omega * dt);
       else

@@ -1956,6 +1956,60 @@ TEST_CASE("Rule 19: no turn back towards a ship on the bow that the way back at 
   CHECK(d_cq < achieved_m);
 }
 
+namespace {
+
+// The overtaking leg carried out: own turns at omega_radps towards the
+// rule's leg line each cycle of 0.5 s (she holds on) until the rule
+// releases it; the situation must not end meanwhile.
+struct OvertakingLeg {
+  double parallel_at_s = -1.0;     // the leg line first along her course
+  double parallel_bearing_rad = 0;  // her relative bearing then
+  double released_s = -1.0;        // no leg line any more
+  double achieved_m = 1e9;         // the closest approach on the way
+};
+OvertakingLeg sail_overtaking_leg(TestWorld& w, double omega_radps) {
+  const Rule19RestrictedVisibility rule{Rule19Config{}};
+  std::optional<Situation> sit = rule.start(w.view, w.other());
+  REQUIRE(sit);
+  OvertakingLeg r;
+  for (int i = 0; i <= 6000; ++i) {
+    BehaviorData d;
+    rule.process(w.view, w.other(), *sit, d);
+    const PotentialSource* line = leg_line(d);
+    if (!line) {
+      r.released_s = w.view.t_s;
+      break;
+    }
+    const Vec2 dir = line->points_m[1] - line->points_m[0];
+    const double leg = std::atan2(dir.y(), dir.x());
+    if (r.parallel_at_s < 0.0 && std::abs(normalize_angle(leg - w.other().heading_rad)) < 1e-6) {
+      r.parallel_at_s = w.view.t_s;
+      r.parallel_bearing_rad = relative_bearing_rad(w.view.own, w.other());
+    }
+    ShipSnapshot& own = w.view.own;
+    own.heading_rad += std::clamp(normalize_angle(leg - own.heading_rad), -omega_radps * 0.5, omega_radps * 0.5);
+    advance(w, 0.5);
+    const double range = (w.other().position_m - own.position_m).norm();
+    r.achieved_m = std::min(r.achieved_m, range);
+    sit->min_range_m = std::min(sit->min_range_m, range);
+    CHECK_FALSE(rule.end(w.view, w.other(), *sit));
+  }
+  return r;
+}
+
+// [m] The closest the straight way from own to the goal at v_mps comes to her.
+double straight_way_closest_m(const TestWorld& w, const Vec2& goal_m, double v_mps) {
+  const Vec2 to_goal = goal_m - w.view.own.position_m;
+  const Vec2 vel = to_goal / to_goal.norm() * v_mps;
+  double closest = 1e9;
+  for (double t = 0.0; t <= to_goal.norm() / v_mps; t += 1.0)
+    closest = std::min(closest, ((w.other().position_m + w.other().velocity_mps() * t) -
+                                 (w.view.own.position_m + vel * t)).norm());
+  return closest;
+}
+
+}  // namespace
+
 TEST_CASE("Rule 19(d)(i): a slow ship dead ahead on own's course with the goal beyond her on her track: pass her "
           "at d_cq off her track, then cross back ahead of her keeping d_cq",
           "[rule19]") {
@@ -1984,48 +2038,45 @@ TEST_CASE("Rule 19(d)(i): a slow ship dead ahead on own's course with the goal b
   // At the goal well before she reaches it: before the slowed hold's 2878 s.
   CHECK(m.arrival_turn_s < 2000.0);
 
-  // Carried out (own turns at omega_max towards the rule's leg line, she
-  // holds on): out, then parallel to her course d_cq off her track, then
+  // Carried out: out, then parallel to her course d_cq off her track, then
   // released with the straight way back to the goal keeping d_cq from her.
-  const Rule19RestrictedVisibility rule(cfg);
-  std::optional<Situation> sit = rule.start(w.view, w.other());
-  REQUIRE(sit);
-  double released = -1.0, parallel_at = -1.0, achieved = 1e9;
-  for (int i = 0; i <= 6000 && released < 0.0; ++i) {
-    BehaviorData d;
-    rule.process(w.view, w.other(), *sit, d);
-    const PotentialSource* line = leg_line(d);
-    if (!line) {
-      released = w.view.t_s;
-      break;
-    }
-    const Vec2 dir = line->points_m[1] - line->points_m[0];
-    const double leg = std::atan2(dir.y(), dir.x());
-    if (parallel_at < 0.0 && std::abs(leg) < 1e-6) parallel_at = w.view.t_s;
-    ShipSnapshot& own = w.view.own;
-    own.heading_rad += std::clamp(normalize_angle(leg - own.heading_rad), -0.0222222 * 0.5, 0.0222222 * 0.5);
-    advance(w, 0.5);
-    const double range = (w.other().position_m - own.position_m).norm();
-    achieved = std::min(achieved, range);
-    sit->min_range_m = std::min(sit->min_range_m, range);
-    CHECK_FALSE(rule.end(w.view, w.other(), *sit));
-  }
-  INFO("parallel at " << parallel_at << " s, released at " << released << " s, closest " << achieved << " m");
-  REQUIRE(parallel_at > 0.0);
-  REQUIRE(released > parallel_at);
-  CHECK(released == Approx(m.back_turn_s).margin(30.0));
-  CHECK(achieved >= d_cq - 5.0);
+  const OvertakingLeg r = sail_overtaking_leg(w, 0.0222222);
+  INFO("parallel at " << r.parallel_at_s << " s, released at " << r.released_s << " s, closest " << r.achieved_m
+                      << " m");
+  REQUIRE(r.parallel_at_s > 0.0);
+  REQUIRE(r.released_s > r.parallel_at_s);
+  CHECK(r.released_s == Approx(m.back_turn_s).margin(30.0));
+  CHECK(r.achieved_m >= d_cq - 5.0);
   // Own is past her and ahead when released, off her track by d_cq.
   const Vec2 rel = w.view.own.position_m - w.other().position_m;
   CHECK(rel.x() > 0.0);
   CHECK(-rel.y() == Approx(d_cq).margin(20.0));
-  // The straight way back at the fog speed keeps d_cq from her.
-  const Vec2 to_goal = Vec2(6349.0, 0.0) - w.view.own.position_m;
-  const double t_run = to_goal.norm() / 3.84;
-  double closest = 1e9;
-  for (double t = 0.0; t <= t_run; t += 1.0)
-    closest = std::min(closest, ((w.other().position_m + w.other().velocity_mps() * t) -
-                                 (w.view.own.position_m + to_goal / to_goal.norm() * (3.84 * t)))
-                                    .norm());
-  CHECK(closest >= d_cq - 1.0);
+  CHECK(straight_way_closest_m(w, Vec2(6349.0, 0.0), 3.84) >= d_cq - 1.0);
+}
+
+TEST_CASE("Rule 19(d)(ii): the overtaking leg opens d_cq off her track while she is still forward of the beam",
+          "[rule19]") {
+  // thesis-b000-c000-k0.5-power-rv, seed 2027: 40 m craft, own at 6.4
+  // m/s, she at half that 804 m ahead on own's course, the goal 2728 m
+  // ahead. The least 15-deg-step-free leg (17 deg) came out d_cq off her
+  // track with her already in the abeam sector, where 19(d)(ii) forbade the
+  // port turn onto her course: own ran on out on the leg to 814 m off her
+  // track, and a fall back left it 1017 m short at the end.
+  const Rule19Config cfg;
+  TestWorld w(ship("own", 0, 0, 0.0, 6.4), {ship("t1", 804.2, 7.1, 0.0, 3.2)});
+  thesis_fog_world(w, 2728.0);
+  const double d_cq = cfg.close_quarters_m(w.view, w.other());
+  const Rule19FirstManoeuvre m = choose_first_manoeuvre(w.view, w.other(), cfg);
+  INFO("leg " << m.leg_rad * 180.0 / kPi << " deg");
+  REQUIRE(std::isfinite(m.leg_rad));
+  REQUIRE(m.overtaken_ahead);
+  const OvertakingLeg r = sail_overtaking_leg(w, 0.1);
+  INFO("parallel at " << r.parallel_at_s << " s, her bearing " << r.parallel_bearing_rad * 180.0 / kPi
+                      << " deg, released at " << r.released_s << " s, closest " << r.achieved_m << " m");
+  REQUIRE(r.parallel_at_s > 0.0);
+  CHECK(std::abs(r.parallel_bearing_rad) < 0.5 * kPi - cfg.abeam_sector_rad);
+  REQUIRE(r.released_s > r.parallel_at_s);
+  CHECK(r.achieved_m >= d_cq - 5.0);
+  CHECK(-(w.view.own.position_m - w.other().position_m).y() == Approx(d_cq).margin(20.0));
+  CHECK(straight_way_closest_m(w, Vec2(2728.0, 0.0), 6.4) >= d_cq - 1.0);
 }
