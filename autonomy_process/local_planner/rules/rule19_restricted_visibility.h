@@ -98,6 +98,13 @@
 //    a starboard leg that wins is a course line (stand_on_line) along it
 //    until the prediction's test for the way back holds for own now
 //    (leg_may_end()); the situation does not end while either holds;
+//    for a ship own overtakes fine on the bow on about own's course
+//    (within overtaken_crossing_rad), legs on either side (19(d)(i)
+//    excepts her), among them the least alteration that opens d_cq from
+//    the line over her: out until own is d_cq off her track (with her
+//    still forward of the abeam sector, so the turn onto her course is
+//    not one towards a ship abeam, (ii)), then her course, and the turn
+//    back across ahead of her once the straight way back keeps d_cq;
 //  - 19(e): once close quarters cannot be avoided with the other forward of
 //    the beam (CPA below d_cq and the range already below d_cq, or t_cpa
 //    shorter than the time own needs to turn through the largest
