@@ -391,7 +391,14 @@ std::vector<Rule08Manoeuvre::Candidate> Rule08Manoeuvre::plan_candidates(bool po
   const auto change = [&](double a) { return in_manoeuvre ? cfg_.change_penalty * std::abs(a - a_now) : 0.0; };
   std::vector<Candidate> cands = {{0.0, change(0.0)}};
   const double step = std::max(cfg_.alteration_step_rad, tol::kAlterationStepFloor_rad);
-  for (double a = cfg_.situation.act_alteration_rad; a <= cfg_.max_alteration_rad + tol::kAngle_rad; a += step) {
+  // The smallest is the readily apparent alteration plus the heading-keeping
+  // accuracy (apparent_margin_rad): own holds a leg's course only within it,
+  // and a leg at exactly act_alteration_rad settled at 29.99 deg of 30.
+  const double act = cfg_.situation.act_alteration_rad;
+  const double smallest = act + cfg_.apparent_margin_rad;
+  for (double grid = act; grid <= cfg_.max_alteration_rad + tol::kAngle_rad; grid += step) {
+    const double a = grid == act ? smallest : grid;
+    if (a < smallest) continue;
     if (starboard_ok) cands.push_back({-a, a + change(-a)});
     if (port_ok) cands.push_back({a, cfg_.port_penalty * a + change(a)});
   }

@@ -25,8 +25,10 @@
 //             that is forbidden, without bringing any other ship closer than
 //             it would come anyway, and staying inside the route. The
 //             alteration is 0 (the base course is clear) or between
-//             act_alteration_rad (readily apparent, 8(b)) and
-//             max_alteration_rad, in alteration_step_rad; a port alteration
+//             act_alteration_rad (readily apparent, 8(b)) plus
+//             apparent_margin_rad (the heading held is the course only
+//             within the heading-keeping accuracy) and max_alteration_rad,
+//             in alteration_step_rad; a port alteration
 //             of a costs as much as a starboard one of port_penalty x a
 //             (starboard is the practice of rules 14, 15 and 17(c)). When
 //             no alteration passes at d_pass (the other is closer already,
@@ -107,6 +109,18 @@ struct Rule08Config {
   double max_alteration_rad = 2.3562;
   // [rad] [0.01, 0.5] resolution of the alterations tried: 5 deg.
   double alteration_step_rad = 0.0873;
+  // [rad] [0, 0.1] the smallest alteration tried is act_alteration_rad plus
+  // this (the larger ones stay on the alteration_step_rad grid above
+  // act_alteration_rad): 1 deg, about the heading-keeping accuracy of an
+  // autopilot in calm water. Own steers the leg through the combiner, and
+  // the heading it holds is the leg's course only within that accuracy: the
+  // directed line pulls towards its end, so a cross-track offset the turn
+  // leaves (3 m there: the predicted turn is not the steered one) bends
+  // own's heading by offset / remaining length, and the other ships' fields
+  // and the goal pull it too. Decided exactly at the readily apparent threshold, the
+  // leg was not readily apparent in fact: a 30 deg leg of a 250 m ship held
+  // 29.99 deg (deep_sea-b030-c300-k0.5-restricted, rule 8(b)).
+  double apparent_margin_rad = 0.01745;
   // [-] [1, 10] a port alteration of a counts like a starboard one of
   // penalty x a (rules 12, 13, 18 prescribe no side).
   double port_penalty = 1.5;
@@ -160,6 +174,11 @@ struct Rule08Config {
       "parallel at equal speed");
     v(alteration_step_rad, "rule08.alteration_step_rad", 0.01, 0.5, "rad",
       "resolution of the alterations tried (5 deg)");
+    v(apparent_margin_rad, "rule08.apparent_margin_rad", 0.0, 0.1, "rad",
+      "the smallest alteration tried is situation.act_alteration_rad plus this (1 deg, about an autopilot's "
+      "heading-keeping accuracy in calm water): the heading own holds on a leg differs from its course by that "
+      "much (the line's pull from a cross-track offset, the other fields), and a leg decided at exactly the "
+      "readily apparent threshold held 29.99 deg");
     v(port_penalty, "rule08.port_penalty", 1.0, 10.0, "-",
       "a port alteration of a counts like a starboard one of penalty x a (rules 12, 13, 18 prescribe no side)");
     v(slow_speed_ratio, "rule08.slow_speed_ratio", 0.0, 1.0, "-",

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 using namespace helmsman;
 using namespace helmsman::test;
 
@@ -97,29 +99,31 @@ TEST_CASE("Rule 8 head-on at long range: 30 deg to starboard, then back on the b
   const ManoeuvreState& s = m.state();
   CHECK(s.phase == ManoeuvrePhase::alter);
   CHECK(s.base_course_rad == Approx(0.0));
-  // The smallest readily apparent alteration suffices (and port is not allowed).
-  CHECK(s.alteration_rad == Approx(-deg(30.0)));
-  CHECK(s.course_rad == Approx(-deg(30.0)));
+  // The smallest readily apparent alteration suffices (and port is not
+  // allowed): 30 deg plus the heading-keeping margin, 31 deg.
+  const double a = m.config().situation.act_alteration_rad + m.config().apparent_margin_rad;
+  CHECK(s.alteration_rad == Approx(-a));
+  CHECK(s.course_rad == Approx(-a));
   CHECK(std::isinf(s.speed_limit_mps));
   REQUIRE(count_origin(d, "rule08") == 1);
   const PotentialSource& line = d.sources[0];
   CHECK(line.kind == SourceKind::directed_line);
   CHECK(line.strength_m == Approx(-100.0));  // 5 ship lengths
   const Vec2 dir = (line.points_m[1] - line.points_m[0]).normalized();
-  CHECK(std::atan2(dir.y(), dir.x()) == Approx(-deg(30.0)));
-  // The leg is laid where own is steady on it after turning 30 deg at
-  // omega_max (r = 100 m): r sin 30 ahead, r (1 - cos 30) to starboard,
-  // 13.4 m to port of the same course through own's position, abreast of
+  CHECK(std::atan2(dir.y(), dir.x()) == Approx(-a));
+  // The leg is laid where own is steady on it after turning 31 deg at
+  // omega_max (r = 100 m): r sin 31 ahead, r (1 - cos 31) to starboard,
+  // 14.3 m to port of the same course through own's position, abreast of
   // own (leg_anchor_m).
   const double r = 100.0;
-  const Vec2 steady(r * std::sin(deg(30.0)), -r * (1.0 - std::cos(deg(30.0))));
-  const Vec2 port_of_leg(std::sin(deg(30.0)), std::cos(deg(30.0)));
+  const Vec2 steady(r * std::sin(a), -r * (1.0 - std::cos(a)));
+  const Vec2 port_of_leg(std::sin(a), std::cos(a));
   CHECK(line.points_m[0].dot(dir) == Approx(0.0).margin(1e-9));
-  CHECK(line.points_m[0].dot(port_of_leg) == Approx(r * (1.0 - std::cos(deg(30.0)))));
-  CHECK(steady.dot(port_of_leg) == Approx(r * (1.0 - std::cos(deg(30.0)))));
+  CHECK(line.points_m[0].dot(port_of_leg) == Approx(r * (1.0 - std::cos(a))));
+  CHECK(steady.dot(port_of_leg) == Approx(r * (1.0 - std::cos(a))));
   // There it pulls own along the new course, not across it.
   const Vec2 f = field_force(d.sources, steady, 0.0);
-  CHECK(std::atan2(f.y(), f.x()) == Approx(-deg(30.0)));
+  CHECK(std::atan2(f.y(), f.x()) == Approx(-a));
 
   SECTION("held while it still passes clear; resumed once the offset is open") {
     // 10 s later, turned and 50 m off: still altering.
@@ -195,7 +199,7 @@ TEST_CASE("Rule 8 side and speed when the route is narrow to starboard", "[rule0
     Rule08Manoeuvre m;
     BehaviorData d;
     m.process(w.view, {demand(w.other())}, d);
-    CHECK(m.state().alteration_rad == Approx(deg(30.0)));
+    CHECK(m.state().alteration_rad == Approx(deg(30.0) + m.config().apparent_margin_rad));
     CHECK(std::isinf(m.state().speed_limit_mps));
   }
   SECTION("starboard demanded: the best it can do, at half speed (rule 8(e)) when that is best") {
@@ -204,6 +208,44 @@ TEST_CASE("Rule 8 side and speed when the route is narrow to starboard", "[rule0
     m.process(w.view, {demand(w.other(), true)}, d);
     CHECK(m.state().alteration_rad <= 0.0);
     CHECK(m.state().score < 1.0);
+  }
+}
+
+TEST_CASE("Rule 8: the smallest leg is readily apparent with the heading-keeping margin", "[rule08]") {
+  // Head-on at long range (as above): the smallest alteration suffices.
+  // Decided at exactly 30 deg (margin 0) own holds it only within the
+  // heading-keeping accuracy: a 250 m ship's 30 deg leg settled at 29.99 deg
+  // (deep_sea-b030-c300-k0.5-restricted, early_action). With the margin the
+  // leg is 31 deg; the next one tried stays on the 5 deg grid (35 deg).
+  TestWorld w(ship("own", 0, 0, 0.0, 10.0), {ship("other", 1160, 0, kPi, 10.0)});
+  w.goal(5000, 0);
+  const std::vector<ManoeuvreDemand> ds = {demand(w.other(), true, false, true)};
+  Rule08Config exact;
+  exact.apparent_margin_rad = 0.0;
+  Rule08Manoeuvre m_exact(exact), m;
+  BehaviorData d1, d2;
+  m_exact.process(w.view, ds, d1);
+  m.process(w.view, ds, d2);
+  CHECK(m_exact.state().alteration_rad == Approx(-deg(30.0)).margin(1e-4));
+  CHECK(m.config().apparent_margin_rad == Approx(deg(1.0)).margin(1e-4));
+  CHECK(m.state().alteration_rad == Approx(-deg(31.0)).margin(1e-4));
+  CHECK(-m.state().alteration_rad > m.config().situation.act_alteration_rad + 0.5 * m.config().apparent_margin_rad);
+  // The leg's line runs along the decided course: own steadied on it has
+  // turned more than the readily apparent 30 deg.
+  REQUIRE(count_origin(d2, "rule08") == 1);
+  const Vec2 dir = (d2.sources[0].points_m[1] - d2.sources[0].points_m[0]).normalized();
+  CHECK(-std::atan2(dir.y(), dir.x()) > m.config().situation.act_alteration_rad + 0.5 * deg(1.0));
+
+  SECTION("a leg larger than the smallest stays on the grid") {
+    // Head-on at 600 m: 31 deg does not pass at d_pass; the next leg tried
+    // is act_alteration + one step (35 deg), not the margin's 36.
+    TestWorld w2(ship("own", 0, 0, 0.0, 10.0), {ship("other", 600, 0, kPi, 10.0)});
+    w2.goal(5000, 0);
+    Rule08Manoeuvre m2;
+    BehaviorData d3;
+    m2.process(w2.view, {demand(w2.other(), true, false, true)}, d3);
+    CHECK(m2.state().alteration_rad ==
+          Approx(-(m2.config().situation.act_alteration_rad + m2.config().alteration_step_rad)).margin(1e-6));
   }
 }
 
@@ -465,8 +507,10 @@ TEST_CASE("Rule 8: when no leg passes at d_pass, the near-best leg that runs bes
                    << m.state().speed_limit_mps << " m/s, held " << hold(m) << " s");
   // No leg passes at d_pass: both are the best achievable.
   REQUIRE(m_cheapest.state().score < 1.0);
-  // The cheapest: the smallest alteration, onto her course.
-  CHECK(m_cheapest.state().alteration_rad == Approx(-30.0 * kPi / 180.0).margin(0.01));
+  // The cheapest: the smallest alteration (31 deg), about onto her course.
+  CHECK(m_cheapest.state().alteration_rad ==
+        Approx(-(m_cheapest.config().situation.act_alteration_rad + m_cheapest.config().apparent_margin_rad))
+            .margin(0.01));
   // Chosen: to starboard, larger (or slower), and off the course for a
   // good deal less (147 s against 103 s when written).
   CHECK(m.state().alteration_rad < 0.0);
