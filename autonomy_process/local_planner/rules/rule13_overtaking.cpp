@@ -32,7 +32,16 @@ bool Rule13Overtaking::end(const WorldView& world, const ShipSnapshot& other, co
   // 4.24's "left behind" would end the situation at once (and it started
   // again every other cycle, measured in case 5.1.15); past and clear, or
   // the overtaker drawing ahead (below), ends it.
-  if (s.role == Role::give_way ? common_end(world, other, s, sc) : past_and_clear(world, other, s, sc)) return true;
+  // Overtaking, own has left her behind (fig. 4.24, common_end's
+  // left_behind_end) only once the way back passes her at d_pass, as 13(d)
+  // below asks. Asked at the start threshold d_cpa_max itself it ended with
+  // her on own's port quarter, converging, the range still closing and the
+  // way back passing her at 2078 m: clear of d_cpa_max (1852 m at deep
+  // sea), not of d_pass (2222 m); sailed, such a way back comes out at the
+  // threshold and the situation begins again (restart12's knife-edge).
+  const bool left_behind_clear = s.role == Role::give_way && left_behind(world, other, sc.d_ofs_m(own, other)) &&
+                                 no_new_risk_back(world, other, sc, sc.d_pass_m(world, other));
+  if (left_behind_clear || past_and_clear(world, other, s, sc)) return true;
   const double d = (other.position_m - own.position_m).norm();
   const bool approaching = is_approaching(own, other);
   if (d > sc.d_max_m(own, other) && !approaching) return true;  // far apart

@@ -13,8 +13,9 @@
 //  - own is being overtaken (missed by the thesis): the other lies in own's
 //    astern sector, is faster, common start -> stand on (keep course and
 //    speed, rule 17(a)(i)).
-// End: common end (overtaken: only past and clear, since it is ahead of the
-// overtaker from the start); also when far apart (beyond d_max and opening); for the
+// End: common end, its "left behind" asking the way back to pass her at
+// d_pass as 13(d) below (overtaken: only past and clear, since it is ahead
+// of the overtaker from the start); also when far apart (beyond d_max and opening); for the
 // overtaker also when it became slower and lies d_ofs behind the other along
 // the other's heading (gave up), or when it is past and clear: d_ofs ahead
 // along the other's heading, beyond d_cpa_max and still faster, the way

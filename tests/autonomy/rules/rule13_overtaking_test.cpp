@@ -16,6 +16,30 @@ ShipSnapshot own_at_bearing(double bearing_rad) {
   const Vec2 p = heading_vector(bearing_rad) * 300.0;
   return ship("own", p.x(), p.y(), std::atan2(-p.y(), -p.x()), 10.0);
 }
+
+// A 250 m deep-sea ship (7.5 m/s east, omega 0.00857 rad/s) at own_m
+// overtaking `her`, dt_s on with both ships holding course and speed; the
+// goal at goal_m (moved with own when goal_moves).
+std::unique_ptr<TestWorld> deep_sea_overtaking(Vec2 own_m, const ShipSnapshot& her, double dt_s, Vec2 goal_m,
+                                               bool goal_moves = false) {
+  auto w = std::make_unique<TestWorld>(
+      ship("own", own_m.x() + 7.5 * dt_s, own_m.y(), 0.0, 7.5, VesselType::power_driven, 250.0, 40.0),
+      std::vector<ShipSnapshot>{her});
+  w->view.others[0].position_m += her.velocity_mps() * dt_s;
+  w->own_class.omega_max_radps = 0.00857143;
+  w->own_class.a_max_mps2 = 0.008;
+  w->own_class.v_max_mps = 7.5;
+  w->goal(goal_m.x() + (goal_moves ? 7.5 * dt_s : 0.0), goal_m.y());
+  return w;
+}
+
+Situation overtaking_situation(double min_range_m) {
+  Situation s;
+  s.rule = "rule13";
+  s.role = Role::give_way;
+  s.min_range_m = min_range_m;
+  return s;
+}
 }  // namespace
 
 TEST_CASE("Rule 13 start: 22.5 deg abaft the beam", "[rule13]") {
@@ -150,23 +174,10 @@ TEST_CASE("Rule 13 end: finally past and clear only once the way back passes her
   // 1868 m: still well inside d_pass, so 13(d) she is not finally past and
   // clear yet.
   const Rule13Overtaking r;
-  Situation s;
-  s.rule = "rule13";
-  s.role = Role::give_way;
-  s.min_range_m = 2427.0;
+  const Situation s = overtaking_situation(2427.0);
   const ShipSnapshot her0 = ship("t1", 15804.9, -179.7, -kPi / 6.0, 2.74519, VesselType::fishing, 70.0, 14.0);
   // The state dt_s after 2176.2 s, both ships holding course and speed.
-  const auto at = [&](double dt_s) {
-    auto w = std::make_unique<TestWorld>(
-        ship("own", 15646.1 + 7.5 * dt_s, -2601.5, 0.0, 7.5, VesselType::power_driven, 250.0, 40.0),
-        std::vector<ShipSnapshot>{her0});
-    w->view.others[0].position_m += her0.velocity_mps() * dt_s;
-    w->own_class.omega_max_radps = 0.00857143;
-    w->own_class.a_max_mps2 = 0.008;
-    w->own_class.v_max_mps = 7.5;
-    w->goal(23606.0, 0.0);
-    return w;
-  };
+  const auto at = [&](double dt_s) { return deep_sea_overtaking({15646.1, -2601.5}, her0, dt_s, {23606.0, 0.0}); };
   const SituationConfig& sc = r.config().situation;
   {
     const auto w = at(10.0);
@@ -184,6 +195,42 @@ TEST_CASE("Rule 13 end: finally past and clear only once the way back passes her
     const auto w = at(250.0);
     REQUIRE_FALSE(is_approaching(w->view.own, w->other()));
     const double back_m = closest_on_turn_to_m(w->view, *reaim_velocity(w->view, sc), w->other());
+    CHECK(back_m > sc.d_pass_m(w->view, w->other()));
+    CHECK(r.end(w->view, w->other(), s));
+  }
+}
+
+TEST_CASE("Rule 13 end: left behind only once the way back passes her at d_pass", "[rule13]") {
+  // A 250 m ship (7.5 m/s, omega 0.00857 rad/s; d_cpa_max 1852 m, d_pass
+  // 2222 m) overtaking a fishing vessel (4.5 m/s, heading 30 deg to
+  // starboard of own's, converging on own's track), 400 m ahead of her and
+  // 2.2 km to starboard, the goal 2 km ahead. Own has left her behind by
+  // fig. 4.24 (d_ofs 320 m ahead along its heading and its goal direction),
+  // the range still closes, and the way back passes her at 2078 m: clear of
+  // the start threshold, not of d_pass. Before, common_end's left_behind_end
+  // ended the situation here (13(d)'s own test did not).
+  const Rule13Overtaking r;
+  const Situation s = overtaking_situation(2236.0);
+  const ShipSnapshot her0 = ship("t1", 0, 0, -deg(30.0), 4.5, VesselType::fishing, 70.0, 14.0);
+  const auto at = [&](double dt_s) {
+    return deep_sea_overtaking({400.0, -2200.0}, her0, dt_s, {2400.0, -2200.0}, true);
+  };
+  const SituationConfig& sc = r.config().situation;
+  {
+    const auto w = at(0.0);
+    REQUIRE(left_behind(w->view, w->other(), sc.d_ofs_m(w->view.own, w->other())));
+    REQUIRE(is_approaching(w->view.own, w->other()));
+    const double back_m = closest_on_turn_to_m(w->view, *reaim_velocity(w->view, sc), w->other());
+    CHECK(back_m > sc.d_cpa_max_m(w->view, w->other()));  // the old limit: it ended here
+    CHECK(back_m < sc.d_pass_m(w->view, w->other()));
+    CHECK_FALSE(r.end(w->view, w->other(), s));
+  }
+  {
+    // Later on the base course, the way back passing her beyond d_pass:
+    // left behind and clear.
+    const auto w = at(400.0);
+    const double back_m = closest_on_turn_to_m(w->view, *reaim_velocity(w->view, sc), w->other());
+    INFO("way back " << back_m << " m");
     CHECK(back_m > sc.d_pass_m(w->view, w->other()));
     CHECK(r.end(w->view, w->other(), s));
   }
